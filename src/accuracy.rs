@@ -1,0 +1,137 @@
+//! How far each normal method is from the true normal of the continuous ground surface.
+//!
+//! The true normal at a base direction `n` is taken from central differences of the
+//! surface `X(n) = (R + e(R n)) n` along two tangent directions, in f64 positions from the
+//! f32 elevation, with a step of `FD_STEP` = 0.05 world units: small against the finest
+//! octave's features (wavelength about 1 / (9 s) = 11 units at the default s = 0.01, so
+//! the truncation error is about (0.05/11)^2, 2e-5 relative), large against the f32
+//! rounding of the elevation (about 1e-5 units, 2e-4 rad in slope).
+//! Smooth methods are measured at every vertex; flat normals at every triangle's centroid.
+
+use crate::mesh::{Mesh, normalize};
+use crate::normals;
+use crate::params::{NormalMethod, Params};
+use crate::shells::{GroundField, PLANET_RADIUS, ground};
+use crate::sphere::BaseSphere;
+use rayon::prelude::*;
+
+const FD_STEP: f64 = 0.05;
+
+/// The error statistics of one method at one resolution, in degrees.
+#[derive(Clone, Debug)]
+pub struct Accuracy {
+    pub method: NormalMethod,
+    pub segments: u32,
+    pub samples: usize,
+    pub mean_deg: f64,
+    pub p95_deg: f64,
+    pub max_deg: f64,
+}
+
+fn surface(field: &GroundField, n: [f64; 3]) -> [f64; 3] {
+    let r = PLANET_RADIUS as f64;
+    let p = n.map(|c| (c * r) as f32);
+    let e = field.elevation(p) as f64;
+    n.map(|c| c * (r + e))
+}
+
+fn unit(v: [f64; 3]) -> [f64; 3] {
+    let l = (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt();
+    v.map(|c| c / l)
+}
+
+fn cross(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
+    [
+        a[1] * b[2] - a[2] * b[1],
+        a[2] * b[0] - a[0] * b[2],
+        a[0] * b[1] - a[1] * b[0],
+    ]
+}
+
+/// The true unit normal of the ground at unit direction `n`.
+pub fn true_normal(field: &GroundField, n: [f64; 3]) -> [f64; 3] {
+    let n = unit(n);
+    let helper = if n[1].abs() < 0.9 {
+        [0.0, 1.0, 0.0]
+    } else {
+        [1.0, 0.0, 0.0]
+    };
+    let t1 = unit(cross(helper, n));
+    let t2 = cross(n, t1);
+    let h = FD_STEP / PLANET_RADIUS as f64;
+    let at = |t: [f64; 3], s: f64| surface(field, unit([0, 1, 2].map(|k| n[k] + s * h * t[k])));
+    let d = |t| {
+        let (a, b) = (at(t, 1.0), at(t, -1.0));
+        [a[0] - b[0], a[1] - b[1], a[2] - b[2]]
+    };
+    unit(cross(d(t1), d(t2)))
+}
+
+fn angle_deg(a: [f32; 3], b: [f64; 3]) -> f64 {
+    let a = normalize(a);
+    let d = a[0] as f64 * b[0] + a[1] as f64 * b[1] + a[2] as f64 * b[2];
+    d.clamp(-1.0, 1.0).acos().to_degrees()
+}
+
+/// Measures `method` on the ground of `params` at `segments`.
+pub fn measure(params: &Params, segments: u32, method: NormalMethod) -> Accuracy {
+    let base = BaseSphere::new(params.sphere, segments);
+    let field = GroundField::new(params);
+    let mut mesh: Mesh = ground(params, &base);
+    let mut errors: Vec<f64> = match method {
+        NormalMethod::Analytic | NormalMethod::Average => {
+            if method == NormalMethod::Average {
+                mesh.normals = normals::angle_weighted(&mesh);
+            }
+            (0..mesh.vertex_count())
+                .into_par_iter()
+                .map(|i| {
+                    angle_deg(
+                        mesh.normals[i],
+                        true_normal(&field, base.dirs[i].map(|c| c as f64)),
+                    )
+                })
+                .collect()
+        }
+        NormalMethod::Flat => {
+            let faces = normals::face_normals(&mesh);
+            mesh.indices
+                .par_chunks_exact(3)
+                .zip(faces.par_iter())
+                .map(|(t, &f)| {
+                    let mut c = [0.0f64; 3];
+                    for &v in t {
+                        for k in 0..3 {
+                            c[k] += base.dirs[v as usize][k] as f64;
+                        }
+                    }
+                    angle_deg(f, true_normal(&field, c))
+                })
+                .collect()
+        }
+    };
+    errors.sort_by(|a, b| a.total_cmp(b));
+    let n = errors.len();
+    Accuracy {
+        method,
+        segments,
+        samples: n,
+        mean_deg: errors.iter().sum::<f64>() / n as f64,
+        p95_deg: errors[((n as f64 * 0.95) as usize).min(n - 1)],
+        max_deg: errors[n - 1],
+    }
+}
+
+/// The Markdown table `planet accuracy` prints.
+pub fn table(rows: &[Accuracy]) -> String {
+    let mut s = String::from(
+        "| normals | segments | samples | mean error (deg) | 95th percentile (deg) | max (deg) |\n| --- | --- | --- | --- | --- | --- |\n",
+    );
+    for r in rows {
+        s.push_str(&format!(
+            "| {} | {} | {} | {:.4} | {:.4} | {:.3} |\n",
+            r.method, r.segments, r.samples, r.mean_deg, r.p95_deg, r.max_deg
+        ));
+    }
+    s
+}

@@ -1,0 +1,78 @@
+//! `planet export`.
+
+use super::params::ParamArgs;
+use clap::Args;
+use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
+use little_planet::Planet;
+use little_planet::export::{self, Format};
+use little_planet::planet::BUILD_STAGES;
+use std::io::IsTerminal;
+use std::path::PathBuf;
+use std::time::Instant;
+
+#[derive(Args, Debug)]
+pub struct ExportArgs {
+    #[command(flatten)]
+    params: ParamArgs,
+    /// What to write: glb (planet.glb), gltf (planet.gltf + planet.bin), obj (one .obj and
+    /// .mtl per shell), or all. planet.toml is always written beside them.
+    #[arg(long, value_name = "FORMAT", default_value = "glb", value_parser = parse_format)]
+    format: Format,
+    /// Output folder (created if missing).
+    #[arg(long, value_name = "DIR", default_value = "out")]
+    out: PathBuf,
+    /// No progress bar and no summary line.
+    #[arg(long, short)]
+    quiet: bool,
+}
+
+fn parse_format(s: &str) -> Result<Format, String> {
+    s.parse()
+}
+
+/// A progress bar on stderr, hidden when `quiet` or when stderr is not a terminal.
+pub fn progress(len: u64, quiet: bool) -> ProgressBar {
+    let bar = ProgressBar::with_draw_target(Some(len), ProgressDrawTarget::stderr());
+    if quiet || !std::io::stderr().is_terminal() {
+        bar.set_draw_target(ProgressDrawTarget::hidden());
+    }
+    bar.set_style(
+        ProgressStyle::with_template("{spinner} [{bar:30}] {pos}/{len} {msg}")
+            .expect("valid template")
+            .progress_chars("=> "),
+    );
+    bar
+}
+
+pub fn run(args: ExportArgs) -> anyhow::Result<()> {
+    let start = Instant::now();
+    let params = args.params.resolve()?;
+    // Fail on an unusable output folder before any work.
+    export::atomic::prepare_dir(&args.out)?;
+
+    let bar = progress(BUILD_STAGES.len() as u64 + 1, args.quiet);
+    bar.set_message("ground");
+    let planet = Planet::build(&params, |stage| {
+        bar.inc(1);
+        bar.set_message(format!("{stage} done"));
+    });
+    bar.set_message("writing");
+    let files = export::write(&planet, &params, args.format, &args.out)?;
+    bar.finish_and_clear();
+
+    if !args.quiet {
+        let names: Vec<String> = files.iter().map(|p| p.display().to_string()).collect();
+        let shells: Vec<String> = planet
+            .meshes()
+            .iter()
+            .map(|m| format!("{} {}v/{}t", m.name, m.vertex_count(), m.triangle_count()))
+            .collect();
+        println!(
+            "exported {} ({}) in {:.0} ms",
+            names.join(", "),
+            shells.join(", "),
+            start.elapsed().as_secs_f64() * 1000.0
+        );
+    }
+    Ok(())
+}

@@ -1,0 +1,91 @@
+//! `planet params`, and the parameter options every planet-making command shares.
+
+use anyhow::Context;
+use clap::Args;
+use little_planet::Params;
+use little_planet::params::{PRESETS, params_markdown, params_table};
+use std::path::PathBuf;
+
+/// Where parameters come from. Later sources win: defaults, `--preset`, `--config`, the
+/// shorthand options, then each `--set` in order.
+#[derive(Args, Debug, Clone, Default)]
+pub struct ParamArgs {
+    /// Start from a preset: default (Figure 4), poles (Figure 2), highlands (Figure 3).
+    #[arg(long, value_name = "NAME", default_value = "default")]
+    pub preset: String,
+    /// Read parameters from a TOML file (keys as `planet params` lists; a planet.toml
+    /// written by an export regenerates that export exactly).
+    #[arg(long, value_name = "FILE.toml")]
+    pub config: Option<PathBuf>,
+    /// Vertex normals: analytic (exact), average (angle-weighted) or flat (faceted).
+    #[arg(long, value_name = "METHOD")]
+    pub normals: Option<String>,
+    /// Segments of the base sphere (default 256).
+    #[arg(long, value_name = "N")]
+    pub segments: Option<String>,
+    /// Base sphere: uv (the original's) or ico (geodesic, no poles or seam).
+    #[arg(long, value_name = "KIND")]
+    pub sphere: Option<String>,
+    /// Seed: 0 is the original planet, any other value another planet.
+    #[arg(long, value_name = "N")]
+    pub seed: Option<String>,
+    /// Set one parameter, e.g. `--set altitude=60 --set cloud_color=#ffeedd` (repeatable).
+    #[arg(long = "set", value_name = "KEY=VALUE")]
+    pub set: Vec<String>,
+}
+
+impl ParamArgs {
+    /// The validated parameters.
+    pub fn resolve(&self) -> anyhow::Result<Params> {
+        let mut p = Params::preset(&self.preset)?;
+        if let Some(path) = &self.config {
+            let text = std::fs::read_to_string(path)
+                .with_context(|| format!("cannot read config file {}", path.display()))?;
+            p.apply_toml(&text, &path.display().to_string())?;
+        }
+        for (key, value) in [
+            ("normals", &self.normals),
+            ("segments", &self.segments),
+            ("sphere", &self.sphere),
+            ("seed", &self.seed),
+        ] {
+            if let Some(v) = value {
+                p.set(key, v)?;
+            }
+        }
+        for kv in &self.set {
+            let Some((k, v)) = kv.split_once('=') else {
+                return Err(little_planet::ParamError::Invalid {
+                    key: kv.clone(),
+                    value: String::new(),
+                    allowed: "KEY=VALUE, e.g. --set altitude=60".into(),
+                }
+                .into());
+            };
+            p.set(k.trim(), v.trim())?;
+        }
+        p.validate()?;
+        Ok(p)
+    }
+}
+
+#[derive(Args, Debug)]
+pub struct ParamsArgs {
+    /// Print a Markdown table (as in README.md) instead of plain text.
+    #[arg(long)]
+    markdown: bool,
+}
+
+pub fn run(args: ParamsArgs) -> anyhow::Result<()> {
+    if args.markdown {
+        print!("{}", params_markdown());
+    } else {
+        println!("Parameters (set with --set KEY=VALUE or in a --config TOML file):");
+        print!("{}", params_table());
+        println!("\nPresets (--preset NAME):");
+        for (name, what) in PRESETS {
+            println!("  {name:<10} {what}");
+        }
+    }
+    Ok(())
+}

@@ -1,0 +1,49 @@
+//! The library's errors. Each names what is wrong and what is allowed.
+
+use std::path::PathBuf;
+
+/// A parameter that cannot be used.
+#[derive(Debug, thiserror::Error)]
+pub enum ParamError {
+    #[error("unknown parameter `{key}`; known parameters: {known}")]
+    UnknownKey { key: String, known: String },
+    #[error("parameter `{key}` = `{value}` is not allowed: expected {allowed}")]
+    Invalid {
+        key: String,
+        value: String,
+        allowed: String,
+    },
+    #[error("unknown preset `{name}`; presets: {known}")]
+    UnknownPreset { name: String, known: String },
+    #[error("{file}:{line}:{col}: malformed TOML: {message}")]
+    Toml {
+        file: String,
+        line: usize,
+        col: usize,
+        message: String,
+    },
+    #[error(
+        "parameter `segments` = {segments} would need about {need} of memory for the meshes, \
+         but only {available} is available; allowed: at most {max_segments} segments here"
+    )]
+    TooLarge {
+        segments: u32,
+        need: String,
+        available: String,
+        max_segments: u32,
+    },
+}
+
+/// An export that could not be written. Nothing was changed on disk.
+#[derive(Debug, thiserror::Error)]
+pub enum ExportError {
+    #[error("output folder {}: {reason}", path.display())]
+    OutDir { path: PathBuf, reason: String },
+    #[error("cannot write {}: {source}", path.display())]
+    Write {
+        path: PathBuf,
+        source: std::io::Error,
+    },
+    #[error("{0}")]
+    Format(String),
+}

@@ -1,0 +1,427 @@
+//! glTF 2.0 writer (`.glb`, or `.gltf` with a `.bin`), following the spec and the gltf
+//! crate's export example: one buffer, one tightly packed bufferView per attribute, each
+//! starting on a 4-byte boundary; POSITION with min/max; u16 indices where they fit.
+//!
+//! The scene: nodes and meshes `ground`, `water`, `clouds`, `atmosphere`, `sun`, the light
+//! `light` (KHR_lights_punctual) and the camera `camera`, all as the original placed them.
+//! The full parameter set is the asset's `extras.little_planet`.
+
+use crate::color::srgb_to_linear3;
+use crate::error::ExportError;
+use crate::mesh::Mesh;
+use crate::params::Params;
+use crate::planet::Planet;
+use crate::shells::{CAMERA_FAR, CAMERA_FOV_Y_DEG, CAMERA_NEAR, CAMERA_POSITION, LIGHT_POSITION};
+use glam::{Quat, Vec3};
+use gltf::json;
+use json::validation::Checked::Valid;
+use json::validation::USize64;
+use std::collections::BTreeMap;
+
+/// The glTF roughness that gives the look of Phong shininess `n`: Blinn-Phong exponent
+/// `n` matches a Beckmann / GGX distribution of `alpha^2 = 2 / (n + 2)` (Walter et al.,
+/// "Microfacet models for refraction", EGSR 2007), and glTF's `roughness` is `sqrt(alpha)`.
+pub fn roughness_from_shininess(n: f32) -> f32 {
+    (2.0 / (n + 2.0)).powf(0.25)
+}
+
+/// Illuminance of the directional light. A Lambertian surface of albedo `a` under
+/// illuminance `E` reflects `a E / pi`; `E = pi` gives the original's `a * dot(n, l)` with
+/// its diffuse intensity 1.
+pub const LIGHT_INTENSITY: f32 = std::f32::consts::PI;
+
+struct Builder {
+    root: json::Root,
+    bin: Vec<u8>,
+}
+
+fn raw_extras(value: &serde_json::Value) -> json::Extras {
+    Some(serde_json::value::to_raw_value(value).expect("JSON values always serialise"))
+}
+
+impl Builder {
+    fn view(
+        &mut self,
+        bytes: &[u8],
+        target: json::buffer::Target,
+    ) -> json::Index<json::buffer::View> {
+        debug_assert_eq!(self.bin.len() % 4, 0);
+        let offset = self.bin.len();
+        self.bin.extend_from_slice(bytes);
+        while !self.bin.len().is_multiple_of(4) {
+            self.bin.push(0);
+        }
+        self.root.push(json::buffer::View {
+            buffer: json::Index::new(0),
+            byte_length: USize64::from(bytes.len()),
+            byte_offset: Some(USize64::from(offset)),
+            byte_stride: None,
+            extensions: None,
+            extras: None,
+            name: None,
+            target: Some(Valid(target)),
+        })
+    }
+
+    #[allow(clippy::too_many_arguments)]
+    fn accessor(
+        &mut self,
+        bytes: &[u8],
+        count: usize,
+        component: json::accessor::ComponentType,
+        type_: json::accessor::Type,
+        target: json::buffer::Target,
+        min: Option<serde_json::Value>,
+        max: Option<serde_json::Value>,
+    ) -> json::Index<json::Accessor> {
+        let view = self.view(bytes, target);
+        self.root.push(json::Accessor {
+            buffer_view: Some(view),
+            byte_offset: None,
+            count: USize64::from(count),
+            component_type: Valid(json::accessor::GenericComponentType(component)),
+            extensions: None,
+            extras: None,
+            type_: Valid(type_),
+            min,
+            max,
+            name: None,
+            normalized: false,
+            sparse: None,
+        })
+    }
+
+    fn floats<const N: usize>(
+        &mut self,
+        data: &[[f32; N]],
+        type_: json::accessor::Type,
+    ) -> json::Index<json::Accessor> {
+        let bytes = f32_bytes(data);
+        self.accessor(
+            &bytes,
+            data.len(),
+            json::accessor::ComponentType::F32,
+            type_,
+            json::buffer::Target::ArrayBuffer,
+            None,
+            None,
+        )
+    }
+
+    fn mesh(
+        &mut self,
+        mesh: &Mesh,
+        material: json::Index<json::Material>,
+    ) -> json::Index<json::Mesh> {
+        use json::accessor::Type;
+        let (min, max) = mesh.bounds();
+        let pos_bytes = f32_bytes(&mesh.positions);
+        let positions = self.accessor(
+            &pos_bytes,
+            mesh.vertex_count(),
+            json::accessor::ComponentType::F32,
+            Type::Vec3,
+            json::buffer::Target::ArrayBuffer,
+            Some(serde_json::json!(min)),
+            Some(serde_json::json!(max)),
+        );
+        let mut attributes = BTreeMap::new();
+        attributes.insert(Valid(json::mesh::Semantic::Positions), positions);
+        attributes.insert(
+            Valid(json::mesh::Semantic::Normals),
+            self.floats(&mesh.normals, Type::Vec3),
+        );
+        if let Some(c) = &mesh.colors {
+            attributes.insert(
+                Valid(json::mesh::Semantic::Colors(0)),
+                self.floats(c, Type::Vec3),
+            );
+        }
+        if let Some(uv) = &mesh.texcoords {
+            attributes.insert(
+                Valid(json::mesh::Semantic::TexCoords(0)),
+                self.floats(uv, Type::Vec2),
+            );
+        }
+        let (bytes, component) = index_bytes(&mesh.indices, mesh.vertex_count());
+        let indices = self.accessor(
+            &bytes,
+            mesh.indices.len(),
+            component,
+            Type::Scalar,
+            json::buffer::Target::ElementArrayBuffer,
+            None,
+            None,
+        );
+        self.root.push(json::Mesh {
+            extensions: None,
+            extras: None,
+            name: Some(mesh.name.clone()),
+            primitives: vec![json::mesh::Primitive {
+                attributes,
+                extensions: None,
+                extras: None,
+                indices: Some(indices),
+                material: Some(material),
+                mode: Valid(json::mesh::Mode::Triangles),
+                targets: None,
+            }],
+            weights: None,
+        })
+    }
+}
+
+/// f32 components as little-endian bytes.
+pub fn f32_bytes<const N: usize>(data: &[[f32; N]]) -> Vec<u8> {
+    let mut out = Vec::with_capacity(data.len() * N * 4);
+    for v in data {
+        for c in v {
+            out.extend_from_slice(&c.to_le_bytes());
+        }
+    }
+    out
+}
+
+/// Indices as u16 where every index fits below u16::MAX (the spec reserves the maximum
+/// value), else u32.
+fn index_bytes(indices: &[u32], vertex_count: usize) -> (Vec<u8>, json::accessor::ComponentType) {
+    if vertex_count < u16::MAX as usize {
+        let mut out = Vec::with_capacity(indices.len() * 2);
+        for &i in indices {
+            out.extend_from_slice(&(i as u16).to_le_bytes());
+        }
+        (out, json::accessor::ComponentType::U16)
+    } else {
+        let mut out = Vec::with_capacity(indices.len() * 4);
+        for &i in indices {
+            out.extend_from_slice(&i.to_le_bytes());
+        }
+        (out, json::accessor::ComponentType::U32)
+    }
+}
+
+/// One material of the Phong look, as far as glTF's metallic-roughness model goes.
+struct Look {
+    name: &'static str,
+    color: [f32; 3],
+    alpha: f32,
+    shininess: Option<f32>,
+    emissive: [f32; 3],
+}
+
+fn material(look: &Look) -> json::Material {
+    let blend = look.alpha < 1.0;
+    json::Material {
+        alpha_cutoff: None,
+        alpha_mode: Valid(if blend {
+            json::material::AlphaMode::Blend
+        } else {
+            json::material::AlphaMode::Opaque
+        }),
+        double_sided: false,
+        name: Some(look.name.into()),
+        pbr_metallic_roughness: json::material::PbrMetallicRoughness {
+            base_color_factor: json::material::PbrBaseColorFactor([
+                look.color[0],
+                look.color[1],
+                look.color[2],
+                look.alpha,
+            ]),
+            base_color_texture: None,
+            metallic_factor: json::material::StrengthFactor(0.0),
+            roughness_factor: json::material::StrengthFactor(
+                look.shininess.map_or(1.0, roughness_from_shininess),
+            ),
+            metallic_roughness_texture: None,
+            extensions: None,
+            extras: None,
+        },
+        normal_texture: None,
+        occlusion_texture: None,
+        emissive_texture: None,
+        emissive_factor: json::material::EmissiveFactor(look.emissive),
+        extensions: None,
+        extras: None,
+    }
+}
+
+/// The materials of the five shells, from the original's shading constants: the ground's
+/// colour is its COLOR_0 (no specular: roughness 1); water blue at opacity 0.6 (the
+/// original blended it additively, which glTF cannot say: BLEND is the closest), clouds
+/// and atmosphere at their opacities, the sun unlit white (emissive).
+fn looks(params: &Params) -> [Look; 5] {
+    let lin = |c: crate::params::Color| srgb_to_linear3(c.srgb());
+    [
+        Look {
+            name: "ground",
+            color: [1.0; 3],
+            alpha: 1.0,
+            shininess: None,
+            emissive: [0.0; 3],
+        },
+        Look {
+            name: "water",
+            color: [0.0, 0.0, 1.0],
+            alpha: 0.6,
+            shininess: Some(20.0),
+            emissive: [0.0; 3],
+        },
+        Look {
+            name: "clouds",
+            color: lin(params.cloud_color),
+            alpha: params.effective_cloud_density(),
+            shininess: Some(20.0),
+            emissive: [0.0; 3],
+        },
+        Look {
+            name: "atmosphere",
+            color: lin(params.atmosphere_color),
+            alpha: params.atmosphere_opacity,
+            shininess: Some(10.0),
+            emissive: [0.0; 3],
+        },
+        Look {
+            name: "sun",
+            color: [1.0; 3],
+            alpha: 1.0,
+            shininess: None,
+            emissive: [1.0; 3],
+        },
+    ]
+}
+
+/// The glTF document and its binary buffer. `bin_uri`: the `.bin` file's name for
+/// `.gltf`, `None` for `.glb` (the buffer is the GLB's BIN chunk).
+pub fn document(planet: &Planet, params: &Params, bin_uri: Option<&str>) -> (json::Root, Vec<u8>) {
+    let mut b = Builder {
+        root: json::Root::default(),
+        bin: Vec::new(),
+    };
+    b.root.asset = json::Asset {
+        copyright: None,
+        extensions: None,
+        extras: raw_extras(&serde_json::json!({ "little_planet": params.to_toml_table() })),
+        generator: Some(concat!("little-planet ", env!("CARGO_PKG_VERSION")).into()),
+        min_version: None,
+        version: "2.0".into(),
+    };
+    let mut nodes = Vec::new();
+    for (mesh, look) in planet.meshes().into_iter().zip(looks(params).iter()) {
+        let mat = b.root.push(material(look));
+        let m = b.mesh(mesh, mat);
+        let translation = (mesh.name == "sun").then_some(LIGHT_POSITION);
+        nodes.push(b.root.push(json::Node {
+            mesh: Some(m),
+            name: Some(mesh.name.clone()),
+            translation,
+            ..Default::default()
+        }));
+    }
+
+    // The original's light was a point light without falloff: every surface got the same
+    // intensity, from the direction of L. A glTF point light falls off with the square of
+    // the distance (from 10000 away the planet would be lit 1e-8 as bright, and unevenly),
+    // so a directional light along L -> origin matches the original better.
+    use json::extensions::scene::khr_lights_punctual as klp;
+    let light = klp::Light {
+        color: [1.0, 1.0, 1.0],
+        extensions: None,
+        extras: None,
+        intensity: LIGHT_INTENSITY,
+        name: Some("light".into()),
+        range: None,
+        spot: None,
+        type_: Valid(klp::Type::Directional),
+    };
+    b.root.extensions = Some(json::extensions::root::Root {
+        khr_lights_punctual: Some(json::extensions::root::KhrLightsPunctual {
+            lights: vec![light],
+        }),
+    });
+    b.root.extensions_used.push("KHR_lights_punctual".into());
+    let l = Vec3::from(LIGHT_POSITION);
+    let rot = Quat::from_rotation_arc(Vec3::NEG_Z, (-l).normalize());
+    nodes.push(b.root.push(json::Node {
+        name: Some("light".into()),
+        translation: Some(LIGHT_POSITION),
+        rotation: Some(json::scene::UnitQuaternion(rot.to_array())),
+        extensions: Some(json::extensions::scene::Node {
+            khr_lights_punctual: Some(klp::KhrLightsPunctual {
+                light: json::Index::new(0),
+            }),
+        }),
+        ..Default::default()
+    }));
+
+    // The original's camera at (0, 0, 1000) looking at the origin: along -Z, as glTF's
+    // cameras look, so it needs no rotation.
+    let camera = b.root.push(json::Camera {
+        name: Some("camera".into()),
+        orthographic: None,
+        perspective: Some(json::camera::Perspective {
+            aspect_ratio: None,
+            yfov: CAMERA_FOV_Y_DEG.to_radians(),
+            zfar: Some(CAMERA_FAR),
+            znear: CAMERA_NEAR,
+            extensions: None,
+            extras: None,
+        }),
+        type_: Valid(json::camera::Type::Perspective),
+        extensions: None,
+        extras: None,
+    });
+    nodes.push(b.root.push(json::Node {
+        camera: Some(camera),
+        name: Some("camera".into()),
+        translation: Some(CAMERA_POSITION),
+        ..Default::default()
+    }));
+
+    let scene = b.root.push(json::Scene {
+        extensions: None,
+        extras: None,
+        name: Some("little planet".into()),
+        nodes,
+    });
+    b.root.scene = Some(scene);
+    b.root.push(json::Buffer {
+        byte_length: USize64::from(b.bin.len()),
+        extensions: None,
+        extras: None,
+        name: None,
+        uri: bin_uri.map(Into::into),
+    });
+    (b.root, b.bin)
+}
+
+/// The planet as one binary glTF (`.glb`) file. Fails when it would pass GLB's 4 GiB
+/// limit (its lengths are u32).
+pub fn encode_glb(planet: &Planet, params: &Params) -> Result<Vec<u8>, ExportError> {
+    let (root, bin) = document(planet, params, None);
+    let json = json::serialize::to_vec(&root).expect("glTF JSON always serialises");
+    let total = 12 + 8 + json.len().next_multiple_of(4) + 8 + bin.len();
+    if total as u64 > u32::MAX as u64 {
+        return Err(ExportError::Format(format!(
+            "a .glb holds at most 4 GiB, and this planet needs {}; use --format gltf or obj, \
+             or fewer segments",
+            crate::memory::human_bytes(total as u64)
+        )));
+    }
+    let glb = gltf::binary::Glb {
+        header: gltf::binary::Header {
+            magic: *b"glTF",
+            version: 2,
+            length: 0, // to_vec computes it
+        },
+        json: std::borrow::Cow::Owned(json),
+        bin: Some(std::borrow::Cow::Owned(bin)),
+    };
+    Ok(glb.to_vec().expect("writing to memory cannot fail"))
+}
+
+/// The planet as a `.gltf` JSON text and its `.bin` buffer named `bin_name`.
+pub fn encode_gltf(planet: &Planet, params: &Params, bin_name: &str) -> (Vec<u8>, Vec<u8>) {
+    let (root, bin) = document(planet, params, Some(bin_name));
+    let json = json::serialize::to_vec_pretty(&root).expect("glTF JSON always serialises");
+    (json, bin)
+}

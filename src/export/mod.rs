@@ -1,0 +1,126 @@
+//! Exporters: glTF 2.0 (`.glb`, `.gltf` + `.bin`) and OBJ (+ MTL), written atomically, and
+//! `planet.toml` beside them so any export can be regenerated exactly.
+
+pub mod atomic;
+pub mod gltf;
+pub mod obj;
+
+use crate::color::srgb_to_linear;
+use crate::error::ExportError;
+use crate::params::Params;
+use crate::planet::Planet;
+use std::fmt;
+use std::path::{Path, PathBuf};
+use std::str::FromStr;
+
+/// What `planet export --format` writes.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Format {
+    /// `planet.glb`: binary glTF, one file.
+    Glb,
+    /// `planet.gltf` with its buffer `planet.bin`.
+    Gltf,
+    /// `ground.obj`, `water.obj`, `clouds.obj`, `atmosphere.obj`, each with its `.mtl`.
+    Obj,
+    /// All of the above.
+    All,
+}
+
+impl FromStr for Format {
+    type Err = String;
+    fn from_str(s: &str) -> Result<Self, String> {
+        match s {
+            "glb" => Ok(Format::Glb),
+            "gltf" => Ok(Format::Gltf),
+            "obj" => Ok(Format::Obj),
+            "all" => Ok(Format::All),
+            _ => Err(format!(
+                "unknown format `{s}`; allowed: glb, gltf, obj, all"
+            )),
+        }
+    }
+}
+
+impl fmt::Display for Format {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(match self {
+            Format::Glb => "glb",
+            Format::Gltf => "gltf",
+            Format::Obj => "obj",
+            Format::All => "all",
+        })
+    }
+}
+
+/// The shells an OBJ set holds (the sun is only in glTF, beside its light).
+pub const OBJ_SHELLS: [&str; 4] = ["ground", "water", "clouds", "atmosphere"];
+
+/// Encodes `planet` in `format` into `(file name, bytes)` pairs, `planet.toml` last.
+pub fn encode(
+    planet: &Planet,
+    params: &Params,
+    format: Format,
+) -> Result<Vec<(String, Vec<u8>)>, ExportError> {
+    let mut files = Vec::new();
+    if matches!(format, Format::Glb | Format::All) {
+        files.push(("planet.glb".to_string(), gltf::encode_glb(planet, params)?));
+    }
+    if matches!(format, Format::Gltf | Format::All) {
+        let (json, bin) = gltf::encode_gltf(planet, params, "planet.bin");
+        files.push(("planet.gltf".to_string(), json));
+        files.push(("planet.bin".to_string(), bin));
+    }
+    if matches!(format, Format::Obj | Format::All) {
+        for mesh in planet
+            .meshes()
+            .into_iter()
+            .filter(|m| OBJ_SHELLS.contains(&m.name.as_str()))
+        {
+            let mtl = format!("{}.mtl", mesh.name);
+            // Back to display values: the mesh holds linear colours for glTF.
+            let srgb: Option<Vec<[f32; 3]>> = mesh
+                .colors
+                .as_ref()
+                .map(|c| c.iter().map(|c| c.map(linear_to_srgb)).collect());
+            files.push((
+                format!("{}.obj", mesh.name),
+                obj::encode_obj(mesh, &mtl, srgb.as_deref()).into_bytes(),
+            ));
+            files.push((mtl, obj::encode_mtl(mesh, params).into_bytes()));
+        }
+    }
+    files.push((
+        "planet.toml".to_string(),
+        params.to_toml_string().into_bytes(),
+    ));
+    Ok(files)
+}
+
+/// The inverse of [`srgb_to_linear`], to within f32 rounding.
+pub fn linear_to_srgb(c: f32) -> f32 {
+    let c = c.clamp(0.0, 1.0);
+    let s = if c <= 0.0031308 {
+        c * 12.92
+    } else {
+        1.055 * c.powf(1.0 / 2.4) - 0.055
+    };
+    debug_assert!((srgb_to_linear(s) - c).abs() < 1e-4);
+    s
+}
+
+/// Encodes and writes `planet` into `dir`, all files or none. Returns the paths written.
+pub fn write(
+    planet: &Planet,
+    params: &Params,
+    format: Format,
+    dir: &Path,
+) -> Result<Vec<PathBuf>, ExportError> {
+    atomic::prepare_dir(dir)?;
+    let files = encode(planet, params, format)?;
+    let list: Vec<(PathBuf, &[u8])> = files
+        .iter()
+        .map(|(n, b)| (dir.join(n), b.as_slice()))
+        .collect();
+    atomic::write_all(&list)?;
+    Ok(list.into_iter().map(|(p, _)| p).collect())
+}

@@ -1,0 +1,118 @@
+//! Wavefront OBJ writer: one `.obj` and `.mtl` per shell, `v x y z r g b` (vertex colours
+//! in the common MeshLab/Blender extension, as sRGB display values like the original's),
+//! `vt`, `vn`, and `f v/vt/vn`. The MTL carries the Phong constants of the original
+//! (Ka, Kd, Ks, Ns, and d for opacity).
+
+use crate::mesh::Mesh;
+use crate::params::{Color, Params};
+use std::fmt::Write;
+
+/// Phong material of a shell, in the original's terms.
+struct Phong {
+    ka: [f32; 3],
+    kd: [f32; 3],
+    ks: [f32; 3],
+    ns: f32,
+    d: f32,
+}
+
+fn phong(name: &str, params: &Params) -> Phong {
+    let c = |c: Color| c.srgb();
+    match name {
+        "ground" => Phong {
+            ka: [0.1; 3],
+            kd: [1.0; 3],
+            ks: [0.0; 3],
+            ns: 1.0,
+            d: 1.0,
+        },
+        "water" => Phong {
+            ka: [0.0, 0.0, 0.1],
+            kd: [0.0, 0.0, 1.0],
+            ks: [1.0; 3],
+            ns: 20.0,
+            d: 0.6,
+        },
+        "clouds" => {
+            let cc = c(params.cloud_color);
+            Phong {
+                ka: cc.map(|v| 0.05 * v),
+                kd: cc,
+                ks: [1.0; 3],
+                ns: 20.0,
+                d: params.effective_cloud_density(),
+            }
+        }
+        _ => {
+            let ac = c(params.atmosphere_color);
+            Phong {
+                ka: ac.map(|v| 0.05 * v),
+                kd: [1.0; 3],
+                ks: ac,
+                ns: 10.0,
+                d: params.atmosphere_opacity,
+            }
+        }
+    }
+}
+
+/// The `.mtl` text for `mesh`.
+pub fn encode_mtl(mesh: &Mesh, params: &Params) -> String {
+    let m = phong(&mesh.name, params);
+    let v = |c: [f32; 3]| format!("{} {} {}", c[0], c[1], c[2]);
+    format!(
+        "# little-planet {} material\nnewmtl {}\nKa {}\nKd {}\nKs {}\nNs {}\nd {}\nillum 2\n",
+        mesh.name,
+        mesh.name,
+        v(m.ka),
+        v(m.kd),
+        v(m.ks),
+        m.ns,
+        m.d
+    )
+}
+
+/// The `.obj` text for `mesh`, referring to `mtl_name`. `srgb_colors`: the vertex colours
+/// as display values (the mesh holds them linear).
+pub fn encode_obj(mesh: &Mesh, mtl_name: &str, srgb_colors: Option<&[[f32; 3]]>) -> String {
+    let n = mesh.vertex_count();
+    let mut s = String::with_capacity(n * 110 + mesh.indices.len() * 12);
+    let _ = writeln!(
+        s,
+        "# little-planet {}: {} vertices, {} triangles",
+        mesh.name,
+        n,
+        mesh.triangle_count()
+    );
+    let _ = writeln!(s, "mtllib {mtl_name}\no {}", mesh.name);
+    for (i, p) in mesh.positions.iter().enumerate() {
+        match srgb_colors {
+            Some(c) => {
+                let c = c[i];
+                let _ = writeln!(s, "v {} {} {} {} {} {}", p[0], p[1], p[2], c[0], c[1], c[2]);
+            }
+            None => {
+                let _ = writeln!(s, "v {} {} {}", p[0], p[1], p[2]);
+            }
+        }
+    }
+    if let Some(uv) = &mesh.texcoords {
+        for t in uv {
+            let _ = writeln!(s, "vt {} {}", t[0], t[1]);
+        }
+    }
+    for v in &mesh.normals {
+        let _ = writeln!(s, "vn {} {} {}", v[0], v[1], v[2]);
+    }
+    let _ = writeln!(s, "usemtl {}\ns 1", mesh.name);
+    let has_uv = mesh.texcoords.is_some();
+    for t in mesh.indices.chunks_exact(3) {
+        let [a, b, c] = [t[0] + 1, t[1] + 1, t[2] + 1];
+        if has_uv {
+            let _ = writeln!(s, "f {a}/{a}/{a} {b}/{b}/{b} {c}/{c}/{c}");
+        } else {
+            let _ = writeln!(s, "f {a}//{a} {b}//{b} {c}//{c}");
+        }
+    }
+    s
+}

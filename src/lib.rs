@@ -1,0 +1,28 @@
+//! little-planet: the planet of "My Little Planet" (Klas Eskilson, TNM084) computed on the
+//! CPU with smooth normals, and exported as glTF 2.0 and OBJ.
+//!
+//! Settings are plain data ([`Params`]); every shell is a pure function of them
+//! ([`shells`]), built into a [`Mesh`] whose normals come from [`normals`] or the
+//! shells' exact fields, and written by [`export`].
+
+// Index loops over small fixed arrays read like the formulas they implement.
+#![allow(clippy::needless_range_loop)]
+
+pub mod accuracy;
+pub mod clip;
+pub mod color;
+pub mod error;
+pub mod export;
+pub mod memory;
+pub mod mesh;
+pub mod noise;
+pub mod normals;
+pub mod params;
+pub mod planet;
+pub mod shells;
+pub mod sphere;
+
+pub use error::{ExportError, ParamError};
+pub use mesh::Mesh;
+pub use params::{NormalMethod, Params, SphereKind};
+pub use planet::Planet;

@@ -1,0 +1,60 @@
+//! How much memory a planet's meshes need, checked before any is built.
+
+use crate::error::ParamError;
+use crate::params::Params;
+
+/// Bytes one base-sphere vertex costs at peak, over all shells: the displaced mesh
+/// (position, normal, colour, texcoord, 44 bytes), its share of the indices (2 triangles,
+/// 24 bytes), the scratch of normal computation and the encoded export (about as much
+/// again), for ground, water, clouds and atmosphere.
+pub const BYTES_PER_VERTEX: u64 = 4 * 2 * (44 + 24);
+
+/// Vertices of the base sphere for `segments` (the UV sphere's count; ico is close).
+pub fn base_vertices(segments: u32) -> u64 {
+    let s = segments as u64 + 1;
+    s * s
+}
+
+/// Estimated peak bytes for a planet with `segments`.
+pub fn estimate_bytes(segments: u32) -> u64 {
+    base_vertices(segments) * BYTES_PER_VERTEX
+}
+
+/// Memory available to this process: `MemAvailable` of /proc/meminfo where there is one.
+pub fn available_bytes() -> Option<u64> {
+    let text = std::fs::read_to_string("/proc/meminfo").ok()?;
+    let line = text.lines().find(|l| l.starts_with("MemAvailable:"))?;
+    let kib: u64 = line.split_whitespace().nth(1)?.parse().ok()?;
+    Some(kib * 1024)
+}
+
+/// Formats bytes as KiB/MiB/GiB.
+pub fn human_bytes(b: u64) -> String {
+    let b = b as f64;
+    if b >= 1024.0 * 1024.0 * 1024.0 {
+        format!("{:.1} GiB", b / (1024.0 * 1024.0 * 1024.0))
+    } else if b >= 1024.0 * 1024.0 {
+        format!("{:.1} MiB", b / (1024.0 * 1024.0))
+    } else {
+        format!("{:.1} KiB", b / 1024.0)
+    }
+}
+
+/// Fails when the meshes for `params.segments` would not fit in available memory.
+pub fn check_segments(params: &Params) -> Result<(), ParamError> {
+    let Some(available) = available_bytes() else {
+        return Ok(());
+    };
+    let need = estimate_bytes(params.segments);
+    if need <= available {
+        return Ok(());
+    }
+    let max_vertices = available / BYTES_PER_VERTEX;
+    let max_segments = ((max_vertices as f64).sqrt() as u32).saturating_sub(1);
+    Err(ParamError::TooLarge {
+        segments: params.segments,
+        need: human_bytes(need),
+        available: human_bytes(available),
+        max_segments,
+    })
+}

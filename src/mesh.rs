@@ -1,0 +1,74 @@
+//! The mesh every shell is built into and every exporter writes.
+
+/// An indexed triangle mesh with per-vertex attributes.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Mesh {
+    /// The shell's name: the glTF node and mesh name, the OBJ file's stem.
+    pub name: String,
+    pub positions: Vec<[f32; 3]>,
+    /// Unit vertex normals.
+    pub normals: Vec<[f32; 3]>,
+    /// Linear RGB vertex colours, where the shell has them (the ground).
+    pub colors: Option<Vec<[f32; 3]>>,
+    /// TEXCOORD_0, where the base sphere has them (the UV sphere).
+    pub texcoords: Option<Vec<[f32; 2]>>,
+    /// Counter-clockwise triangles.
+    pub indices: Vec<u32>,
+    /// For each vertex, the first vertex at the same position (`None`: all distinct).
+    pub weld: Option<Vec<u32>>,
+}
+
+impl Mesh {
+    pub fn vertex_count(&self) -> usize {
+        self.positions.len()
+    }
+
+    pub fn triangle_count(&self) -> usize {
+        self.indices.len() / 3
+    }
+
+    /// Component-wise minimum and maximum of the positions (glTF POSITION min/max).
+    pub fn bounds(&self) -> ([f32; 3], [f32; 3]) {
+        let mut min = [f32::INFINITY; 3];
+        let mut max = [f32::NEG_INFINITY; 3];
+        for p in &self.positions {
+            for k in 0..3 {
+                min[k] = min[k].min(p[k]);
+                max[k] = max[k].max(p[k]);
+            }
+        }
+        (min, max)
+    }
+}
+
+/// `v / |v|`, computed in f64 so the result is unit length to f32 precision; `(0, 1, 0)`
+/// for a zero vector.
+#[inline]
+pub fn normalize(v: [f32; 3]) -> [f32; 3] {
+    let (x, y, z) = (v[0] as f64, v[1] as f64, v[2] as f64);
+    let len = (x * x + y * y + z * z).sqrt();
+    if len > 0.0 && len.is_finite() {
+        [(x / len) as f32, (y / len) as f32, (z / len) as f32]
+    } else {
+        [0.0, 1.0, 0.0]
+    }
+}
+
+#[inline]
+pub fn sub(a: [f32; 3], b: [f32; 3]) -> [f32; 3] {
+    [a[0] - b[0], a[1] - b[1], a[2] - b[2]]
+}
+
+#[inline]
+pub fn cross(a: [f32; 3], b: [f32; 3]) -> [f32; 3] {
+    [
+        a[1] * b[2] - a[2] * b[1],
+        a[2] * b[0] - a[0] * b[2],
+        a[0] * b[1] - a[1] * b[0],
+    ]
+}
+
+#[inline]
+pub fn dot(a: [f32; 3], b: [f32; 3]) -> f32 {
+    a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
+}

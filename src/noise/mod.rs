@@ -1,0 +1,27 @@
+//! The webgl-noise functions of the original program, ported to f32.
+//!
+//! Algorithms: Ian McEwan and Stefan Gustavson, "Efficient computational noise in GLSL"
+//! (Journal of Graphics Tools 16(2), 2012), i.e. the `noise3D`, `noise4D`,
+//! `classicnoise3D` and `classicnoise4D` files of webgl-noise as the original shipped them
+//! (permutation polynomial `(34x + 1)x mod 289`, Taylor inverse square root).
+//!
+//! Every operation is written in the order Mesa's llvmpipe evaluated the GLSL (see
+//! `../shared/reference/README.md`): `dot(a, b) = a0*b0 + (a1*b1 + (a2*b2 + a3*b3))`, and
+//! divisions by constants are multiplications by their f32 reciprocals. The ports are
+//! therefore bit-exact against the reference files, and there is no fused multiply-add
+//! anywhere, so every machine and every batch path produces the same bits.
+//!
+//! Each function is a pure scalar kernel (`snoise3`, `snoise4`, `cnoise3`, `cnoise4`, and
+//! the gradients `snoise3_grad`, `snoise4_grad`); [`batch`] has the slice versions.
+
+pub mod batch;
+mod classic3;
+mod classic4;
+mod common;
+mod simplex3;
+mod simplex4;
+
+pub use classic3::cnoise3;
+pub use classic4::cnoise4;
+pub use simplex3::{snoise3, snoise3_grad, snoise3_webgl};
+pub use simplex4::{snoise4, snoise4_grad};

@@ -1,0 +1,459 @@
+//! The planet's parameters: plain data with named defaults, ranges and documented effects.
+//!
+//! Every key of the original's panel (`../shared/paper/ORIGINAL.md`) with the original's
+//! default and range, plus the keys of this re-make (`segments`, `sphere`, `normals`,
+//! `time`, `seed`). Parameters enter through [`Params::set`] (one `key=value`), a TOML
+//! table ([`Params::apply_toml`]) or a preset, and are checked once by
+//! [`Params::validate`]; generators are pure functions of a validated `Params`.
+
+use crate::error::ParamError;
+use std::fmt;
+use std::str::FromStr;
+
+/// An sRGB colour as the original's colour pickers held it, written `"#rrggbb"`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Color(pub [u8; 3]);
+
+impl Color {
+    /// The colour's sRGB-encoded components in 0..1.
+    pub fn srgb(self) -> [f32; 3] {
+        self.0.map(|c| c as f32 / 255.0)
+    }
+}
+
+impl fmt::Display for Color {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        let [r, g, b] = self.0;
+        write!(f, "#{r:02x}{g:02x}{b:02x}")
+    }
+}
+
+impl FromStr for Color {
+    type Err = String;
+    fn from_str(s: &str) -> Result<Self, String> {
+        let hex = s.strip_prefix('#').unwrap_or("");
+        if hex.len() != 6 || !hex.bytes().all(|b| b.is_ascii_hexdigit()) {
+            return Err("a colour written \"#rrggbb\" (six hex digits)".into());
+        }
+        let byte = |i: usize| u8::from_str_radix(&hex[i..i + 2], 16).unwrap();
+        Ok(Color([byte(0), byte(2), byte(4)]))
+    }
+}
+
+/// The base sphere every shell is displaced from.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum SphereKind {
+    /// The original's UV sphere (Three.js `SphereGeometry`): `segments` x `segments`,
+    /// a duplicated seam column and a row of coincident vertices at each pole.
+    Uv,
+    /// A geodesic (subdivided icosahedron) sphere with about as many vertices, no poles and
+    /// no seam.
+    Ico,
+}
+
+/// How the exported shells get their vertex normals.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum NormalMethod {
+    /// The exact normal of the displaced surface, from the noise's analytic gradient.
+    Analytic,
+    /// Angle-weighted average of the face normals around each welded position.
+    Average,
+    /// One normal per triangle: the look of the original's derivative shading.
+    Flat,
+}
+
+macro_rules! keyword_enum {
+    ($ty:ident { $($variant:ident = $name:literal),* }) => {
+        impl $ty {
+            /// Every accepted spelling.
+            pub const NAMES: &'static [&'static str] = &[$($name),*];
+            /// The spelling used in config files and on the command line.
+            pub fn name(self) -> &'static str {
+                match self { $($ty::$variant => $name),* }
+            }
+        }
+        impl FromStr for $ty {
+            type Err = String;
+            fn from_str(s: &str) -> Result<Self, String> {
+                match s {
+                    $($name => Ok($ty::$variant),)*
+                    _ => Err(format!("one of {}", Self::NAMES.join(", "))),
+                }
+            }
+        }
+        impl fmt::Display for $ty {
+            fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+                f.write_str(self.name())
+            }
+        }
+    };
+}
+keyword_enum!(SphereKind { Uv = "uv", Ico = "ico" });
+keyword_enum!(NormalMethod { Analytic = "analytic", Average = "average", Flat = "flat" });
+
+/// A value type a parameter can hold.
+pub trait ParamValue: Sized + fmt::Display {
+    /// Parses a command-line or config value; the error says what is allowed.
+    fn parse_value(s: &str) -> Result<Self, String>;
+    /// The value as a number, for range checks (`None` for colours and keywords).
+    fn as_number(&self) -> Option<f64>;
+    /// The value as TOML.
+    fn to_toml(&self) -> toml::Value;
+}
+
+impl ParamValue for f32 {
+    fn parse_value(s: &str) -> Result<Self, String> {
+        match s.trim().parse::<f32>() {
+            Ok(v) if v.is_finite() => Ok(v),
+            Ok(_) => Err("a finite number".into()),
+            Err(_) => Err("a number".into()),
+        }
+    }
+    fn as_number(&self) -> Option<f64> {
+        Some(*self as f64)
+    }
+    fn to_toml(&self) -> toml::Value {
+        // Through the shortest decimal that round-trips to this f32, so files read well.
+        toml::Value::Float(self.to_string().parse::<f64>().unwrap())
+    }
+}
+
+macro_rules! integer_param {
+    ($t:ty) => {
+        impl ParamValue for $t {
+            fn parse_value(s: &str) -> Result<Self, String> {
+                s.trim()
+                    .parse::<$t>()
+                    .map_err(|_| "a whole number".to_string())
+            }
+            fn as_number(&self) -> Option<f64> {
+                Some(*self as f64)
+            }
+            fn to_toml(&self) -> toml::Value {
+                toml::Value::Integer(*self as i64)
+            }
+        }
+    };
+}
+integer_param!(u32);
+
+macro_rules! text_param {
+    ($t:ty) => {
+        impl ParamValue for $t {
+            fn parse_value(s: &str) -> Result<Self, String> {
+                s.trim().parse()
+            }
+            fn as_number(&self) -> Option<f64> {
+                None
+            }
+            fn to_toml(&self) -> toml::Value {
+                toml::Value::String(self.to_string())
+            }
+        }
+    };
+}
+text_param!(Color);
+text_param!(SphereKind);
+text_param!(NormalMethod);
+
+/// One parameter's documentation: what `planet params` prints and README.md shows.
+#[derive(Clone, Debug)]
+pub struct ParamSpec {
+    pub key: &'static str,
+    /// The original's panel group (Weather, Planet, Space!, Advanced) or "Mesh".
+    pub group: &'static str,
+    pub default: String,
+    pub min: Option<f64>,
+    pub max: Option<f64>,
+    /// What is allowed, in words, for values without a numeric range.
+    pub allowed: &'static str,
+    pub effect: &'static str,
+}
+
+impl ParamSpec {
+    /// The range in words, as error messages and `planet params` state it.
+    pub fn range_text(&self) -> String {
+        match (self.min, self.max) {
+            (Some(a), Some(b)) => format!("{a} to {b}"),
+            (Some(a), None) => format!("at least {a}"),
+            (None, Some(b)) => format!("at most {b}"),
+            (None, None) => self.allowed.to_string(),
+        }
+    }
+}
+
+macro_rules! define_params {
+    ($( $group:literal { $(
+        $(#[doc = $doc:literal])+
+        $field:ident : $ty:ty = $default:expr, $min:expr, $max:expr, $allowed:literal;
+    )* } )*) => {
+        /// Every parameter of the planet. `Default` is the paper's default planet.
+        #[derive(Clone, Debug, PartialEq)]
+        pub struct Params {
+            $($( $(#[doc = $doc])+ pub $field: $ty, )*)*
+        }
+
+        impl Default for Params {
+            fn default() -> Self {
+                Params { $($( $field: $default, )*)* }
+            }
+        }
+
+        impl Params {
+            /// Every parameter's key, group, default, range and effect, in panel order.
+            pub fn specs() -> Vec<ParamSpec> {
+                let d = Params::default();
+                vec![$($( ParamSpec {
+                    key: stringify!($field),
+                    group: $group,
+                    default: d.$field.to_string(),
+                    min: $min,
+                    max: $max,
+                    allowed: $allowed,
+                    effect: concat!($($doc),+).trim(),
+                }, )*)*]
+            }
+
+            /// Sets one parameter from its text form (`--set key=value`, a TOML value).
+            /// Checks the type here; ranges are checked by [`Params::validate`].
+            pub fn set(&mut self, key: &str, value: &str) -> Result<(), ParamError> {
+                match key {
+                    $($( stringify!($field) => {
+                        self.$field = <$ty as ParamValue>::parse_value(value).map_err(|allowed| {
+                            ParamError::Invalid { key: key.into(), value: value.into(), allowed }
+                        })?;
+                    } )*)*
+                    _ => return Err(ParamError::UnknownKey {
+                        key: key.into(),
+                        known: Self::specs().iter().map(|s| s.key).collect::<Vec<_>>().join(", "),
+                    }),
+                }
+                Ok(())
+            }
+
+            /// Checks every value against its range, once, where parameters enter.
+            pub fn validate(&self) -> Result<(), ParamError> {
+                let specs = Self::specs();
+                let mut i = 0;
+                $($(
+                    let spec = &specs[i];
+                    i += 1;
+                    if let Some(v) = ParamValue::as_number(&self.$field) {
+                        let below = spec.min.is_some_and(|m| v < m);
+                        let above = spec.max.is_some_and(|m| v > m);
+                        if below || above {
+                            return Err(ParamError::Invalid {
+                                key: spec.key.into(),
+                                value: self.$field.to_string(),
+                                allowed: spec.range_text(),
+                            });
+                        }
+                    }
+                )*)*
+                let _ = i;
+                crate::memory::check_segments(self)
+            }
+
+            /// Every parameter as a TOML table, in panel order (`planet.toml`).
+            pub fn to_toml_table(&self) -> toml::Table {
+                let mut t = toml::Table::new();
+                $($( t.insert(stringify!($field).into(), ParamValue::to_toml(&self.$field)); )*)*
+                t
+            }
+        }
+    };
+}
+
+define_params! {
+    "Weather" {
+        /// Average temperature in degrees C. Raising it raises the sea level by the same
+        /// amount (sea level used = sea_level + temperature - 18).
+        temperature: f32 = 18.0, Some(-100.0), Some(100.0), "";
+        /// Humidity in percent. Raising it raises the cloud density by the same amount / 100,
+        /// clamped to 0..1 (density used = cloud_density + (humidity - 80) / 100).
+        humidity: f32 = 80.0, Some(0.0), Some(100.0), "";
+    }
+    "Planet" {
+        /// Mountain altitude A: the elevation is A times the nine-octave noise sum.
+        altitude: f32 = 40.0, Some(0.0), Some(1000.0), "";
+        /// Pole size P: how far the polar snow caps reach towards the equator (0 = none).
+        pole_size: f32 = 0.0, Some(0.0), Some(0.5), "";
+        /// Sea level O: offsets the water shell and shifts the ground colour bands.
+        sea_level: f32 = 0.0, Some(-50.0), Some(1000.0), "";
+    }
+    "Space!" {
+        /// Atmosphere colour: its ambient and specular colour.
+        atmosphere_color: Color = Color([0xdd, 0xdd, 0x00]), None, None, "a colour \"#rrggbb\"";
+        /// Atmosphere altitude above the radius-300 ground sphere (default radius 400).
+        atmosphere_altitude: f32 = 100.0, Some(0.0), Some(500.0), "";
+    }
+    "Advanced" {
+        /// Atmosphere opacity (alpha of the atmosphere shell).
+        atmosphere_opacity: f32 = 0.2, Some(0.0), Some(1.0), "";
+        /// Cloud animation ca: how fast the clouds change with time.
+        cloud_animation: f32 = 0.5, Some(0.0), Some(50.0), "";
+        /// Cloud colour (diffuse and ambient colour of the clouds).
+        cloud_color: Color = Color([0xff, 0xff, 0xff]), None, None, "a colour \"#rrggbb\"";
+        /// Cloud density: the clouds' opacity.
+        cloud_density: f32 = 0.8, Some(0.0), Some(1.0), "";
+        /// Cloud height ch: how far the cloud noise pushes the cloud shell in and out.
+        cloud_height: f32 = 16.0, Some(0.0), Some(1000.0), "";
+        /// Cloud limit: a cloud is wherever the cloud noise f >= this limit (higher = fewer).
+        cloud_limit: f32 = 0.25, Some(-1.0), Some(1.0), "";
+        /// Cloud variation cv: spatial frequency of the cloud noise (higher = smaller clouds).
+        cloud_variation: f32 = 0.007, Some(0.0), Some(0.02), "";
+        /// Ocean roughness rho: height of the waves on the water shell.
+        ocean_roughness: f32 = 1.5, Some(0.0), Some(5.0), "";
+        /// Ocean intensity k: spatial and temporal frequency of the waves.
+        ocean_intensity: f32 = 0.15, Some(0.0), Some(1.0), "";
+        /// Surface intensity s: spatial frequency of the ground noise (lower = broader
+        /// continents and mountains).
+        surface_intensity: f32 = 0.01, Some(0.0), Some(0.1), "";
+        /// Surface noise offset o: added to every ground noise coordinate; moves the
+        /// continents.
+        noise_offset: f32 = 0.0, Some(0.0), Some(10000.0), "";
+    }
+    "Mesh" {
+        /// Segments of the base sphere: a UV sphere has segments x segments quads,
+        /// (segments + 1)^2 vertices; an ico sphere about as many vertices.
+        segments: u32 = 256, Some(3.0), Some(65000.0), "";
+        /// Base sphere: uv (the original's, with poles and a seam) or ico (geodesic, none).
+        sphere: SphereKind = SphereKind::Uv, None, None, "uv or ico";
+        /// Vertex normals: analytic (exact, from the noise gradient), average
+        /// (angle-weighted face normals) or flat (one per triangle, the original's look).
+        normals: NormalMethod = NormalMethod::Analytic, None, None, "analytic, average or flat";
+        /// Time tau of the water and cloud noise (the original advanced it by 4 per second).
+        time: f32 = 0.0, Some(-1.0e6), Some(1.0e6), "";
+        /// Seed: 0 is the original planet; any other value shifts the noise offsets of the
+        /// ground, water and clouds by amounts derived from it, giving another planet.
+        seed: u32 = 0, Some(0.0), Some(4294967295.0), "";
+    }
+}
+
+/// The presets of `--preset`: the paper's figures.
+pub const PRESETS: &[(&str, &str)] = &[
+    ("default", "the paper's default planet (Figure 4)"),
+    ("poles", "larger poles and a lower sea (Figure 2)"),
+    (
+        "highlands",
+        "less surface variation and higher mountains (Figure 3)",
+    ),
+];
+
+impl Params {
+    /// A preset by name. The figure presets were read off the paper's screenshots: the
+    /// paper does not state their slider values.
+    pub fn preset(name: &str) -> Result<Params, ParamError> {
+        let mut p = Params::default();
+        match name {
+            "default" => {}
+            "poles" => {
+                p.pole_size = 0.35;
+                p.sea_level = -15.0;
+            }
+            "highlands" => {
+                p.surface_intensity = 0.005;
+                p.altitude = 70.0;
+            }
+            _ => {
+                return Err(ParamError::UnknownPreset {
+                    name: name.into(),
+                    known: PRESETS.iter().map(|p| p.0).collect::<Vec<_>>().join(", "),
+                });
+            }
+        }
+        Ok(p)
+    }
+
+    /// Applies a TOML document's keys (a `--config` file or `planet.toml`).
+    pub fn apply_toml(&mut self, text: &str, origin: &str) -> Result<(), ParamError> {
+        let table: toml::Table = text.parse().map_err(|e: toml::de::Error| {
+            let (line, col) = e.span().map(|s| line_col(text, s.start)).unwrap_or((1, 1));
+            ParamError::Toml {
+                file: origin.into(),
+                line,
+                col,
+                message: e.message().to_string(),
+            }
+        })?;
+        for (key, value) in &table {
+            let text = match value {
+                toml::Value::String(s) => s.clone(),
+                toml::Value::Integer(i) => i.to_string(),
+                toml::Value::Float(f) => f.to_string(),
+                other => {
+                    return Err(ParamError::Invalid {
+                        key: key.clone(),
+                        value: other.to_string(),
+                        allowed: "a number, or a string for colours and keywords".into(),
+                    });
+                }
+            };
+            self.set(key, &text)?;
+        }
+        Ok(())
+    }
+
+    /// The parameters as the text of a `planet.toml` that regenerates them exactly.
+    pub fn to_toml_string(&self) -> String {
+        format!(
+            "# little-planet parameters: `planet export --config planet.toml` makes this planet again.\n{}",
+            toml::to_string(&self.to_toml_table()).expect("a flat table always serialises")
+        )
+    }
+
+    /// The sea level the shells use: `sea_level + (temperature - 18)`.
+    pub fn effective_sea_level(&self) -> f32 {
+        self.sea_level + (self.temperature - 18.0)
+    }
+
+    /// The cloud density the shells use: `clamp(cloud_density + (humidity - 80) / 100, 0, 1)`.
+    pub fn effective_cloud_density(&self) -> f32 {
+        (self.cloud_density + (self.humidity - 80.0) / 100.0).clamp(0.0, 1.0)
+    }
+}
+
+fn line_col(text: &str, offset: usize) -> (usize, usize) {
+    let before = &text[..offset.min(text.len())];
+    let line = before.matches('\n').count() + 1;
+    let col = before.len() - before.rfind('\n').map_or(0, |i| i + 1) + 1;
+    (line, col)
+}
+
+/// `planet params`: every key with its default, range and effect, grouped as the panel.
+pub fn params_table() -> String {
+    let mut out = String::new();
+    let mut group = "";
+    for s in Params::specs() {
+        if s.group != group {
+            group = s.group;
+            out.push_str(&format!("\n[{group}]\n"));
+        }
+        out.push_str(&format!(
+            "  {:<20} default {:<10} range {}\n      {}\n",
+            s.key,
+            s.default,
+            s.range_text(),
+            s.effect
+        ));
+    }
+    out
+}
+
+/// The same table in Markdown, for README.md.
+pub fn params_markdown() -> String {
+    let mut out = String::from(
+        "| key | group | default | range | effect |\n| --- | --- | --- | --- | --- |\n",
+    );
+    for s in Params::specs() {
+        out.push_str(&format!(
+            "| `{}` | {} | `{}` | {} | {} |\n",
+            s.key,
+            s.group,
+            s.default,
+            s.range_text(),
+            s.effect
+        ));
+    }
+    out
+}

@@ -1,0 +1,144 @@
+//! The ground ("surface") shell: nine octaves of 3D simplex noise, biome and pole colours.
+
+use super::field::{RadialField, Sample, displace};
+use super::{PLANET_RADIUS, seed_offset};
+use crate::color::{mix3, smoothstep, srgb_to_linear3};
+use crate::mesh::Mesh;
+use crate::noise::{cnoise3, snoise3, snoise3_grad};
+use crate::params::Params;
+use crate::sphere::BaseSphere;
+
+/// Octaves of the elevation sum, as the paper's loop (`i = 1..9`).
+pub const OCTAVES: usize = 9;
+/// `D`: the default altitude, which fixes the colour bands (it does not follow `altitude`).
+const BAND_ALTITUDE: f32 = 40.0;
+
+/// The ground's elevation and colour as functions of the parameters.
+#[derive(Clone, Debug)]
+pub struct GroundField {
+    altitude: f32,
+    intensity: f32,
+    offset: [f32; 3],
+    sea_level: f32,
+    pole_size: f32,
+}
+
+impl GroundField {
+    pub fn new(params: &Params) -> GroundField {
+        let o = params.noise_offset;
+        let s = seed_offset::<3>(params.seed, 0);
+        GroundField {
+            altitude: params.altitude,
+            intensity: params.surface_intensity,
+            offset: [o + s[0], o + s[1], o + s[2]],
+            sea_level: params.effective_sea_level(),
+            pole_size: params.pole_size,
+        }
+    }
+
+    #[inline(always)]
+    fn octave_point(&self, p: [f32; 3], k: usize) -> ([f32; 3], f32) {
+        let kf = k as f32;
+        let f = self.intensity * kf;
+        let o = self.offset;
+        ([f * p[0] + o[0], f * p[1] + o[1], f * p[2] + o[2]], f)
+    }
+
+    /// `e(p) = A * sum_{k=1..9} (1/k) S3(s k p + o)`.
+    pub fn elevation(&self, p: [f32; 3]) -> f32 {
+        let mut sum = 0.0f32;
+        for k in 1..=OCTAVES {
+            let (x, _) = self.octave_point(p, k);
+            sum += (1.0 / k as f32) * snoise3(x);
+        }
+        self.altitude * sum
+    }
+
+    /// `e(p)` and its gradient `A * sum (1/k) (s k) grad S3(s k p + o)`.
+    pub fn elevation_grad(&self, p: [f32; 3]) -> (f32, [f32; 3]) {
+        let mut sum = 0.0f32;
+        let mut g = [0.0f32; 3];
+        for k in 1..=OCTAVES {
+            let (x, f) = self.octave_point(p, k);
+            let (v, d) = snoise3_grad(x);
+            let w = 1.0 / k as f32;
+            sum += w * v;
+            let wf = w * f;
+            for a in 0..3 {
+                g[a] += wf * d[a];
+            }
+        }
+        let a = self.altitude;
+        (a * sum, g.map(|c| a * c))
+    }
+
+    /// The original's ground colour (sRGB display values) at displaced point `q` with
+    /// elevation `e` and pole coordinate `t` (1 north, 0 south).
+    ///
+    /// The pole rule's `isPole = step(d, P)` is taken as `d < P` (and `notPole` as
+    /// `d >= P`): the two differ only where `d == P`, which for `P > 0` is a line, but for
+    /// `P = 0` is the pole points themselves, where the original's per-pixel rule
+    /// whitened no pixel and a per-vertex rule would whiten the whole pole fan.
+    pub fn color_srgb(&self, q: [f32; 3], e: f32, t: f32) -> [f32; 3] {
+        let c = cnoise3(q);
+        let forest = [
+            0.0,
+            0.3 + 0.2 * cnoise3([0.5 * q[0], 0.5 * q[1], 0.5 * q[2]]),
+            0.0,
+        ];
+        let sand = [0.75, 0.68, 0.39].map(|v| v * (1.0 - 0.2 * c));
+        let rock = [0.3, 0.3, 0.3].map(|v| v * (1.0 - 0.2 * c));
+        let snow = [1.0 - 0.1 * c; 3];
+
+        let d = BAND_ALTITUDE;
+        let o = self.sea_level;
+        let k = 0.1 * d;
+        let band = |a: f32, b: f32| smoothstep(a - k, a, e) - smoothstep(b - k, b, e);
+        let mut w_sand = smoothstep(-0.5 * d, 0.1 * d, e);
+        let mut w_ground = band(0.1 * d + o, 0.6 * d + o);
+        let mut w_rock = band(0.6 * d + o, 0.8 * d + o);
+        let mut w_snow = band(0.8 * d + o, 10.0 * d + o);
+
+        let p = self.pole_size;
+        let pd = smoothstep(0.5 - p, 0.0, (0.5 - t).abs()) + (p / 2.0) * c;
+        let is_pole = if pd < p { 1.0 } else { 0.0 };
+        let not_pole = 1.0 - is_pole;
+        w_sand *= not_pole;
+        w_ground *= not_pole;
+        w_rock *= not_pole;
+        w_snow += is_pole;
+
+        let mut col = rock;
+        col = mix3(col, sand, w_sand);
+        col = mix3(col, forest, w_ground);
+        col = mix3(col, rock, w_rock);
+        col = mix3(col, snow, w_snow);
+        col.map(|v| v.clamp(0.0, 1.0))
+    }
+}
+
+impl RadialField for GroundField {
+    fn radius(&self) -> f32 {
+        PLANET_RADIUS
+    }
+    #[inline]
+    fn sample(&self, p: [f32; 3]) -> Sample {
+        let (e, grad) = self.elevation_grad(p);
+        Sample {
+            d: e,
+            grad,
+            value: e,
+        }
+    }
+    fn has_color(&self) -> bool {
+        true
+    }
+    fn color(&self, q: [f32; 3], e: f32, t: f32) -> [f32; 3] {
+        srgb_to_linear3(self.color_srgb(q, e, t))
+    }
+}
+
+/// The ground shell: `q = p + n e(p)` with exact normals and linear vertex colours.
+pub fn ground(params: &Params, base: &BaseSphere) -> Mesh {
+    displace("ground", base, &GroundField::new(params)).0
+}

@@ -1,0 +1,51 @@
+//! The planet's shells, displaced on the CPU as `ORIGINAL.md` states: each shell is a
+//! field (a pure function of the parameters giving displacement, gradient and colour at a
+//! base point) and a builder that evaluates it over a base sphere in parallel chunks.
+
+mod atmosphere;
+mod clouds;
+mod field;
+mod ground;
+mod sun;
+mod water;
+
+pub use atmosphere::atmosphere;
+pub use clouds::{CloudField, clouds};
+pub use field::{RadialField, Sample, displace, exact_normal};
+pub use ground::{GroundField, ground};
+pub use sun::{SUN_RADIUS, sun};
+pub use water::{WaterField, water};
+
+/// The planet radius `R` of the original.
+pub const PLANET_RADIUS: f32 = 300.0;
+/// The cloud shell's base radius, `R + 50`.
+pub const CLOUD_RADIUS: f32 = PLANET_RADIUS + 50.0;
+/// The original's light position `L` (a white point light, and the sun sphere).
+pub const LIGHT_POSITION: [f32; 3] = [10000.0, 5000.0, 5000.0];
+/// The original's camera position, looking at the origin.
+pub const CAMERA_POSITION: [f32; 3] = [0.0, 0.0, 1000.0];
+/// The original's vertical field of view, in degrees.
+pub const CAMERA_FOV_Y_DEG: f32 = 75.0;
+pub const CAMERA_NEAR: f32 = 1.0;
+pub const CAMERA_FAR: f32 = 100000.0;
+
+/// The noise-space offset a seed adds to a shell's noise input: 0 for seed 0 (the
+/// original), otherwise each component a multiple of 1/64 in [0, 100), from a SplitMix64
+/// hash of the seed and the shell's number. Offsets stay small so the f32 noise keeps its
+/// precision (the reference tolerance grows with |coordinate|).
+pub fn seed_offset<const N: usize>(seed: u32, shell: u64) -> [f32; N] {
+    if seed == 0 {
+        return [0.0; N];
+    }
+    let mut state = (seed as u64) << 8 | shell;
+    let mut out = [0.0; N];
+    for o in &mut out {
+        state = state.wrapping_add(0x9e37_79b9_7f4a_7c15);
+        let mut z = state;
+        z = (z ^ (z >> 30)).wrapping_mul(0xbf58_476d_1ce4_e5b9);
+        z = (z ^ (z >> 27)).wrapping_mul(0x94d0_49bb_1331_11eb);
+        z ^= z >> 31;
+        *o = (z % 6400) as f32 / 64.0;
+    }
+    out
+}

@@ -1,0 +1,60 @@
+//! The water ("ocean") shell: 4D simplex waves on the radius-R sphere, raised by the sea
+//! level.
+
+use super::field::{RadialField, Sample, displace};
+use super::{PLANET_RADIUS, seed_offset};
+use crate::mesh::Mesh;
+use crate::noise::snoise4_grad;
+use crate::params::Params;
+use crate::sphere::BaseSphere;
+
+/// `d(p) = rho S4(k (p, tau)) + O`.
+#[derive(Clone, Debug)]
+pub struct WaterField {
+    roughness: f32,
+    intensity: f32,
+    time: f32,
+    sea_level: f32,
+    offset: [f32; 4],
+}
+
+impl WaterField {
+    pub fn new(params: &Params) -> WaterField {
+        WaterField {
+            roughness: params.ocean_roughness,
+            intensity: params.ocean_intensity,
+            time: params.time,
+            sea_level: params.effective_sea_level(),
+            offset: seed_offset::<4>(params.seed, 1),
+        }
+    }
+}
+
+impl RadialField for WaterField {
+    fn radius(&self) -> f32 {
+        PLANET_RADIUS
+    }
+    #[inline]
+    fn sample(&self, p: [f32; 3]) -> Sample {
+        let k = self.intensity;
+        let o = self.offset;
+        let x = [
+            k * p[0] + o[0],
+            k * p[1] + o[1],
+            k * p[2] + o[2],
+            k * self.time + o[3],
+        ];
+        let (v, g) = snoise4_grad(x);
+        let rk = self.roughness * k;
+        Sample {
+            d: self.roughness * v + self.sea_level,
+            grad: [rk * g[0], rk * g[1], rk * g[2]],
+            value: v,
+        }
+    }
+}
+
+/// The water shell at time `params.time`.
+pub fn water(params: &Params, base: &BaseSphere) -> Mesh {
+    displace("water", base, &WaterField::new(params)).0
+}
