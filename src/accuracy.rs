@@ -6,7 +6,11 @@
 //! octave's features (wavelength about 1 / (9 s) = 11 units at the default s = 0.01, so
 //! the truncation error is about (0.05/11)^2, 2e-5 relative), large against the f32
 //! rounding of the elevation (about 1e-5 units, 2e-4 rad in slope).
-//! Smooth methods are measured at every vertex; flat normals at every triangle's centroid.
+//! The noise jumps slightly across the faces of its simplices (up to about 3e-3 A / k at
+//! octave k: the kernels reach past their simplex), which no normal can follow; a sample
+//! whose difference stencil crosses a face of any octave is therefore left out, and the
+//! share left out is reported. Smooth methods are measured at every vertex, flat normals
+//! at every triangle's centroid.
 
 use crate::mesh::{Mesh, normalize};
 use crate::normals;
@@ -22,7 +26,10 @@ const FD_STEP: f64 = 0.05;
 pub struct Accuracy {
     pub method: NormalMethod,
     pub segments: u32,
+    /// Samples measured.
     pub samples: usize,
+    /// Samples left out because their stencil crosses a simplex face.
+    pub left_out: usize,
     pub mean_deg: f64,
     pub p95_deg: f64,
     pub max_deg: f64,
@@ -48,8 +55,9 @@ fn cross(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
     ]
 }
 
-/// The true unit normal of the ground at unit direction `n`.
-pub fn true_normal(field: &GroundField, n: [f64; 3]) -> [f64; 3] {
+/// The true unit normal of the ground at unit direction `n`, or `None` where the
+/// difference stencil crosses a simplex face of some octave.
+pub fn true_normal(field: &GroundField, n: [f64; 3]) -> Option<[f64; 3]> {
     let n = unit(n);
     let helper = if n[1].abs() < 0.9 {
         [0.0, 1.0, 0.0]
@@ -59,18 +67,24 @@ pub fn true_normal(field: &GroundField, n: [f64; 3]) -> [f64; 3] {
     let t1 = unit(cross(helper, n));
     let t2 = cross(n, t1);
     let h = FD_STEP / PLANET_RADIUS as f64;
-    let at = |t: [f64; 3], s: f64| surface(field, unit([0, 1, 2].map(|k| n[k] + s * h * t[k])));
-    let d = |t| {
-        let (a, b) = (at(t, 1.0), at(t, -1.0));
-        [a[0] - b[0], a[1] - b[1], a[2] - b[2]]
-    };
-    unit(cross(d(t1), d(t2)))
+    let dir = |t: [f64; 3], s: f64| unit([0, 1, 2].map(|k| n[k] + s * h * t[k]));
+    let stencil = [dir(t1, 1.0), dir(t1, -1.0), dir(t2, 1.0), dir(t2, -1.0)];
+    let r = PLANET_RADIUS as f64;
+    let base = |d: [f64; 3]| d.map(|c| (c * r) as f32);
+    let centre = field.simplices(base(n));
+    if stencil.iter().any(|&d| field.simplices(base(d)) != centre) {
+        return None;
+    }
+    let s = stencil.map(|d| surface(field, d));
+    let diff = |a: [f64; 3], b: [f64; 3]| [a[0] - b[0], a[1] - b[1], a[2] - b[2]];
+    Some(unit(cross(diff(s[0], s[1]), diff(s[2], s[3]))))
 }
 
-fn angle_deg(a: [f32; 3], b: [f64; 3]) -> f64 {
+fn angle_deg(a: [f32; 3], b: Option<[f64; 3]>) -> Option<f64> {
+    let b = b?;
     let a = normalize(a);
     let d = a[0] as f64 * b[0] + a[1] as f64 * b[1] + a[2] as f64 * b[2];
-    d.clamp(-1.0, 1.0).acos().to_degrees()
+    Some(d.clamp(-1.0, 1.0).acos().to_degrees())
 }
 
 /// Measures `method` on the ground of `params` at `segments`.
@@ -78,7 +92,7 @@ pub fn measure(params: &Params, segments: u32, method: NormalMethod) -> Accuracy
     let base = BaseSphere::new(params.sphere, segments);
     let field = GroundField::new(params);
     let mut mesh: Mesh = ground(params, &base);
-    let mut errors: Vec<f64> = match method {
+    let errors: Vec<Option<f64>> = match method {
         NormalMethod::Analytic | NormalMethod::Average => {
             if method == NormalMethod::Average {
                 mesh.normals = normals::angle_weighted(&mesh);
@@ -110,12 +124,15 @@ pub fn measure(params: &Params, segments: u32, method: NormalMethod) -> Accuracy
                 .collect()
         }
     };
+    let total = errors.len();
+    let mut errors: Vec<f64> = errors.into_iter().flatten().collect();
     errors.sort_by(|a, b| a.total_cmp(b));
     let n = errors.len();
     Accuracy {
         method,
         segments,
         samples: n,
+        left_out: total - n,
         mean_deg: errors.iter().sum::<f64>() / n as f64,
         p95_deg: errors[((n as f64 * 0.95) as usize).min(n - 1)],
         max_deg: errors[n - 1],
@@ -125,12 +142,18 @@ pub fn measure(params: &Params, segments: u32, method: NormalMethod) -> Accuracy
 /// The Markdown table `planet accuracy` prints.
 pub fn table(rows: &[Accuracy]) -> String {
     let mut s = String::from(
-        "| normals | segments | samples | mean error (deg) | 95th percentile (deg) | max (deg) |\n| --- | --- | --- | --- | --- | --- |\n",
+        "| normals | segments | samples (left out) | mean error (deg) | 95th percentile (deg) | max (deg) |\n| --- | --- | --- | --- | --- | --- |\n",
     );
     for r in rows {
         s.push_str(&format!(
-            "| {} | {} | {} | {:.4} | {:.4} | {:.3} |\n",
-            r.method, r.segments, r.samples, r.mean_deg, r.p95_deg, r.max_deg
+            "| {} | {} | {} ({:.1}%) | {:.4} | {:.4} | {:.3} |\n",
+            r.method,
+            r.segments,
+            r.samples,
+            100.0 * r.left_out as f64 / (r.samples + r.left_out) as f64,
+            r.mean_deg,
+            r.p95_deg,
+            r.max_deg
         ));
     }
     s

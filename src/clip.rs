@@ -4,15 +4,15 @@
 //! plane in value space). Where an edge crosses the limit, the cut point is found on the
 //! base sphere's great-circle arc by the Illinois variant of regula falsi (Dowell and
 //! Jarratt, BIT 11, 1971) on the true field, so the cut lies on the iso-line itself rather
-//! than on a linear guess; `ROOT_STEPS` = 4 brings the level error under 1e-4 for the
-//! cloud noise at 256 segments (the arcs are short, the field smooth). A cut point is made
+//! than on a linear guess. `ROOT_STEPS` = 8 was tuned on the default clouds at 96
+//! segments: 4 steps left level errors up to 5e-3, 6 up to 2e-4, 8 under 3e-6. A cut point is made
 //! once per edge and shared by the triangles on both sides, so the cut shell stays welded.
 //! Unused vertices are dropped, in order.
 
 use crate::mesh::{Mesh, cross, normalize, sub};
 use std::collections::HashMap;
 
-const ROOT_STEPS: usize = 4;
+const ROOT_STEPS: usize = 8;
 
 /// The field a mesh is cut by, evaluated at unit directions of the base sphere.
 pub trait IsoSurface {
@@ -35,7 +35,7 @@ fn root(field: &impl IsoSurface, a: [f32; 3], b: [f32; 3], va: f32, vb: f32, lim
     let mut t = f0 / (f0 - f1);
     for _ in 0..ROOT_STEPS {
         let ft = field.level(normalize(lerp3(a, b, t))) - limit;
-        if ft == 0.0 {
+        if ft.abs() < 1e-7 {
             break;
         }
         if (ft > 0.0) == (f0 > 0.0) {

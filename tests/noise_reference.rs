@@ -223,7 +223,7 @@ fn simplex_of<const N: usize>(p: [f32; N]) -> ([i64; N], Vec<bool>) {
     let (f, g) = if N == 3 {
         (1.0 / 3.0, 1.0 / 6.0)
     } else {
-        (0.309016994374947451, 0.138196601125011)
+        (0.309_016_994_374_947_5, 0.138_196_601_125_011)
     };
     let s = p.iter().map(|&v| v as f64).sum::<f64>() * f;
     let i = p.map(|v| (v as f64 + s).floor());

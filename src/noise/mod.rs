@@ -23,5 +23,5 @@ mod simplex4;
 
 pub use classic3::cnoise3;
 pub use classic4::cnoise4;
-pub use simplex3::{snoise3, snoise3_grad, snoise3_webgl};
+pub use simplex3::{snoise3, snoise3_grad, snoise3_simplex, snoise3_webgl};
 pub use simplex4::{snoise4, snoise4_grad};

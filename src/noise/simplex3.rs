@@ -128,6 +128,23 @@ fn value_grad(c: &Corners) -> (f32, [f32; 3]) {
     )
 }
 
+/// The simplex of the (tie-fixed) lattice that contains `v`: its skewed cell and the
+/// corner order. The noise is smooth inside a simplex and jumps by up to about 3e-3 across
+/// its faces (the kernels reach squared distance 0.6, past the simplex), so a finite
+/// difference is only meaningful between points with the same simplex.
+pub fn snoise3_simplex(v: [f32; 3]) -> ([f32; 3], [f32; 3]) {
+    let s = (v[0] + (v[1] + v[2])) * C_Y;
+    let i = [(v[0] + s).floor(), (v[1] + s).floor(), (v[2] + s).floor()];
+    let t = (i[0] + (i[1] + i[2])) * C_X;
+    let x0 = [v[0] - i[0] + t, v[1] - i[1] + t, v[2] - i[2] + t];
+    let order = [
+        (x0[0] >= x0[1]) as u8 as f32,
+        (x0[1] >= x0[2]) as u8 as f32,
+        (x0[2] > x0[0]) as u8 as f32,
+    ];
+    (i, order)
+}
+
 /// 3D simplex noise in about [-1, 1], continuous everywhere (the tie fix described above).
 #[inline]
 pub fn snoise3(v: [f32; 3]) -> f32 {

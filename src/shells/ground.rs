@@ -4,7 +4,7 @@ use super::field::{RadialField, Sample, displace};
 use super::{PLANET_RADIUS, seed_offset};
 use crate::color::{mix3, smoothstep, srgb_to_linear3};
 use crate::mesh::Mesh;
-use crate::noise::{cnoise3, snoise3, snoise3_grad};
+use crate::noise::{cnoise3, snoise3, snoise3_grad, snoise3_simplex};
 use crate::params::Params;
 use crate::sphere::BaseSphere;
 
@@ -52,6 +52,11 @@ impl GroundField {
             sum += (1.0 / k as f32) * snoise3(x);
         }
         self.altitude * sum
+    }
+
+    /// The simplex of every octave that contains `p` (see `noise::snoise3_simplex`).
+    pub fn simplices(&self, p: [f32; 3]) -> [([f32; 3], [f32; 3]); OCTAVES] {
+        std::array::from_fn(|k| snoise3_simplex(self.octave_point(p, k + 1).0))
     }
 
     /// `e(p)` and its gradient `A * sum (1/k) (s k) grad S3(s k p + o)`.

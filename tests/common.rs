@@ -1,0 +1,37 @@
+//! Helpers shared by the integration tests (included with `mod common;`).
+#![allow(dead_code)]
+
+use little_planet::{Params, Planet};
+use std::path::PathBuf;
+
+/// A small planet that builds in milliseconds but has every feature (clouds, poles).
+pub fn small_params() -> Params {
+    let mut p = Params::default();
+    p.segments = 48;
+    p
+}
+
+pub fn build(params: &Params) -> Planet {
+    params.validate().unwrap();
+    Planet::build(params, |_| {})
+}
+
+/// A fresh empty folder under the target directory for one test.
+pub fn temp_dir(name: &str) -> PathBuf {
+    let dir = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join(name);
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    dir
+}
+
+/// Angle between two vectors in degrees.
+pub fn angle_deg(a: [f32; 3], b: [f32; 3]) -> f32 {
+    let d = a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+    let la = (a[0] * a[0] + a[1] * a[1] + a[2] * a[2]).sqrt();
+    let lb = (b[0] * b[0] + b[1] * b[1] + b[2] * b[2]).sqrt();
+    (d / (la * lb)).clamp(-1.0, 1.0).acos().to_degrees()
+}
+
+pub fn length(v: [f32; 3]) -> f32 {
+    (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt()
+}
