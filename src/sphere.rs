@@ -35,9 +35,10 @@ impl BaseSphere {
     }
 }
 
-/// Three.js `SphereGeometry(1, width, height)`: `(width + 1)(height + 1)` vertices, a
-/// duplicated seam column, a row of coincident vertices at each pole, and no triangles
-/// between coincident pole vertices. Seam and pole vertices are made bit-identical to
+/// Three.js `SphereGeometry(1, width, height)`: a duplicated seam column, a row of
+/// coincident vertices at each pole, and no triangles between coincident pole vertices;
+/// `(width + 1)(height + 1) - 2` vertices (the one vertex of each pole row that no
+/// triangle uses is left out). Seam and pole vertices are made bit-identical to
 /// the vertex they coincide with (Three.js leaves 1e-16-sized differences there).
 pub fn uv_sphere(width: u32, height: u32) -> BaseSphere {
     let (w, h) = (width as usize, height as usize);
@@ -95,10 +96,41 @@ pub fn uv_sphere(width: u32, height: u32) -> BaseSphere {
             }
         }
     }
-    BaseSphere {
+    drop_unused(BaseSphere {
         dirs,
         t,
         uv: Some(uv),
+        indices,
+        weld,
+    })
+}
+
+/// Removes the vertices no triangle uses (Three.js's sphere has one in each pole row),
+/// keeping the order of the rest; each weld class is represented by its first kept vertex.
+fn drop_unused(s: BaseSphere) -> BaseSphere {
+    let mut used = vec![false; s.dirs.len()];
+    for &i in &s.indices {
+        used[i as usize] = true;
+    }
+    let mut remap = vec![u32::MAX; s.dirs.len()];
+    let mut rep: HashMap<u32, u32> = HashMap::new();
+    let (mut dirs, mut t, mut weld) = (Vec::new(), Vec::new(), Vec::new());
+    let mut uv = s.uv.as_ref().map(|_| Vec::new());
+    for old in (0..s.dirs.len()).filter(|&i| used[i]) {
+        let new = dirs.len() as u32;
+        remap[old] = new;
+        dirs.push(s.dirs[old]);
+        t.push(s.t[old]);
+        if let (Some(out), Some(src)) = (uv.as_mut(), s.uv.as_ref()) {
+            out.push(src[old]);
+        }
+        weld.push(*rep.entry(s.weld[old]).or_insert(new));
+    }
+    let indices = s.indices.iter().map(|&i| remap[i as usize]).collect();
+    BaseSphere {
+        dirs,
+        t,
+        uv,
         indices,
         weld,
     }

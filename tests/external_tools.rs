@@ -1,0 +1,177 @@
+//! The exports against the tools users load them with: the Khronos glTF-Validator (npm
+//! `gltf-validator`, installed by tests/run.sh into tests/tools) and Blender's glTF
+//! importer (Debian `blender`, run in background mode).
+
+mod common;
+
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+fn tools_dir() -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("tests/tools")
+}
+
+/// Runs `planet export --format all` with `args` into a fresh folder.
+fn export_all(name: &str, args: &[&str]) -> PathBuf {
+    let dir = common::temp_dir(name);
+    let out = Command::new(env!("CARGO_BIN_EXE_planet"))
+        .args(["export", "--format", "all", "--quiet", "--out"])
+        .arg(&dir)
+        .args(args)
+        .output()
+        .unwrap();
+    assert!(
+        out.status.success(),
+        "export failed: {}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    dir
+}
+
+fn validate(files: &[PathBuf]) {
+    let tools = tools_dir();
+    assert!(
+        tools.join("node_modules/gltf-validator").is_dir(),
+        "glTF-Validator missing: run `npm ci --prefix tests/tools` (bash tests/run.sh does)"
+    );
+    let out = Command::new("node")
+        .arg(tools.join("validate.mjs"))
+        .args(files)
+        .output()
+        .unwrap();
+    let stdout = String::from_utf8_lossy(&out.stdout);
+    let lines: Vec<&str> = stdout.lines().collect();
+    assert_eq!(
+        lines.len(),
+        files.len(),
+        "validator output: {stdout}{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    for line in lines {
+        let v: serde_json::Value = serde_json::from_str(line).unwrap();
+        assert_eq!(v["errors"], 0, "{line}");
+        assert_eq!(v["warnings"], 0, "{line}");
+    }
+    assert!(out.status.success());
+}
+
+fn gltf_files(dir: &Path) -> Vec<PathBuf> {
+    vec![dir.join("planet.glb"), dir.join("planet.gltf")]
+}
+
+#[test]
+fn validator_reports_no_errors_and_no_warnings() {
+    let default = export_all("validator-default", &[]);
+    let ico_flat = export_all(
+        "validator-ico-flat",
+        &["--sphere", "ico", "--normals", "flat", "--segments", "40"],
+    );
+    let average = export_all(
+        "validator-average",
+        &[
+            "--normals",
+            "average",
+            "--segments",
+            "64",
+            "--preset",
+            "poles",
+            "--seed",
+            "7",
+            "--set",
+            "time=12.5",
+        ],
+    );
+    let mut files = gltf_files(&default);
+    files.extend(gltf_files(&ico_flat));
+    files.extend(gltf_files(&average));
+    validate(&files);
+}
+
+#[test]
+fn blender_imports_the_glb_with_names_colours_normals_and_transparency() {
+    let dir = export_all("blender", &["--segments", "64"]);
+    let blender = which("blender")
+        .expect("Blender missing: apt-get install blender python3-numpy (bash tests/run.sh does)");
+    let out = Command::new(blender)
+        .args([
+            "-b",
+            "--factory-startup",
+            "--python-exit-code",
+            "1",
+            "--python",
+        ])
+        .arg(tools_dir().join("blender_import.py"))
+        .arg("--")
+        .arg(dir.join("planet.glb"))
+        .output()
+        .unwrap();
+    let stdout = String::from_utf8_lossy(&out.stdout);
+    assert!(
+        out.status.success(),
+        "blender failed: {stdout}{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let line = stdout
+        .lines()
+        .find_map(|l| l.strip_prefix("LITTLE_PLANET_REPORT "))
+        .unwrap_or_else(|| panic!("no report from Blender: {stdout}"));
+    let r: serde_json::Value = serde_json::from_str(line).unwrap();
+
+    let params = {
+        let mut p = little_planet::Params::default();
+        p.segments = 64;
+        p
+    };
+    let planet = common::build(&params);
+    for mesh in planet.meshes() {
+        let o = &r[mesh.name.as_str()];
+        assert_eq!(o["type"], "MESH", "{}: {o}", mesh.name);
+        assert_eq!(o["polygons"], mesh.triangle_count(), "{}", mesh.name);
+        assert_eq!(
+            o["custom_normals"], true,
+            "{} has custom (smooth) normals",
+            mesh.name
+        );
+        assert_eq!(o["material"], mesh.name.as_str());
+    }
+    for name in ["ground", "water", "atmosphere"] {
+        assert_eq!(r[name]["smooth"], true, "{name} is shaded smooth");
+    }
+    for name in ["water", "clouds", "atmosphere"] {
+        assert_eq!(r[name]["blend_method"], "BLEND", "{name} is transparent");
+    }
+    assert_eq!(r["ground"]["blend_method"], "OPAQUE");
+    let approx = |v: &serde_json::Value, want: [f32; 3], tol: f32| {
+        (0..3).all(|k| (v[k].as_f64().unwrap() as f32 - want[k]).abs() < tol)
+    };
+    assert!(approx(&r["water"]["base_color"], [0.0, 0.0, 1.0], 1e-6));
+    assert!((r["water"]["alpha"].as_f64().unwrap() - 0.6).abs() < 1e-6);
+    // #dddd00 in linear light.
+    assert!(approx(
+        &r["atmosphere"]["base_color"],
+        [0.7231, 0.7231, 0.0],
+        1e-3
+    ));
+    // Blender's ground colours are our linear vertex colours (Blender keeps them per face
+    // corner, so compare means over corners).
+    let colors = planet.ground.colors.as_ref().unwrap();
+    let corners = &planet.ground.indices;
+    let mean = [0, 1, 2].map(|k| {
+        corners.iter().map(|&i| colors[i as usize][k]).sum::<f32>() / corners.len() as f32
+    });
+    assert!(
+        approx(&r["ground"]["color_mean"], mean, 2e-3),
+        "{} vs {mean:?}",
+        r["ground"]["color_mean"]
+    );
+    assert_eq!(r["light"]["light_type"], "SUN");
+    assert!((r["camera"]["lens_unit_fov_deg"].as_f64().unwrap() - 75.0).abs() < 1e-3);
+}
+
+fn which(name: &str) -> Option<PathBuf> {
+    std::env::var_os("PATH")?
+        .to_str()?
+        .split(':')
+        .map(|d| Path::new(d).join(name))
+        .find(|p| p.is_file())
+}
