@@ -16,18 +16,14 @@ pub struct ExportArgs {
     params: ParamArgs,
     /// What to write: glb (planet.glb), gltf (planet.gltf + planet.bin), obj (one .obj and
     /// .mtl per shell), or all. planet.toml is always written beside them.
-    #[arg(long, value_name = "FORMAT", default_value = "glb", value_parser = parse_format)]
-    format: Format,
+    #[arg(long, value_name = "FORMAT", default_value = "glb")]
+    format: String,
     /// Output folder (created if missing).
     #[arg(long, value_name = "DIR", default_value = "out")]
     out: PathBuf,
     /// No progress bar and no summary line.
     #[arg(long, short)]
     quiet: bool,
-}
-
-fn parse_format(s: &str) -> Result<Format, String> {
-    s.parse()
 }
 
 /// A progress bar on stderr, hidden when `quiet` or when stderr is not a terminal.
@@ -47,6 +43,7 @@ pub fn progress(len: u64, quiet: bool) -> ProgressBar {
 pub fn run(args: ExportArgs) -> anyhow::Result<()> {
     let start = Instant::now();
     let params = args.params.resolve()?;
+    let format: Format = args.format.parse().map_err(anyhow::Error::msg)?;
     // Fail on an unusable output folder before any work.
     export::atomic::prepare_dir(&args.out)?;
 
@@ -57,7 +54,7 @@ pub fn run(args: ExportArgs) -> anyhow::Result<()> {
         bar.set_message(format!("{stage} done"));
     });
     bar.set_message("writing");
-    let files = export::write(&planet, &params, args.format, &args.out)?;
+    let files = export::write(&planet, &params, format, &args.out)?;
     bar.finish_and_clear();
 
     if !args.quiet {

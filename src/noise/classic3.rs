@@ -1,7 +1,7 @@
 //! Classic 3D Perlin noise (webgl-noise `classicnoise3D.glsl`, Stefan Gustavson). The
 //! ground's colour detail uses it.
 
-use super::common::{dot3, fade, fract, mix, mod289, permute, step, taylor_inv_sqrt};
+use super::common::{dot3, fade, floor, fract, mix, mod289, permute, step, taylor_inv_sqrt};
 
 const INV_7: f32 = 1.0 / 7.0;
 
@@ -9,7 +9,7 @@ const INV_7: f32 = 1.0 / 7.0;
 #[inline(always)]
 fn gradient(h: f32) -> [f32; 3] {
     let u = h * INV_7;
-    let mut gy = fract(u.floor() * INV_7) - 0.5;
+    let mut gy = fract(floor(u) * INV_7) - 0.5;
     let mut gx = fract(u);
     let gz = 0.5 - gx.abs() - gy.abs();
     let sz = step(gz, 0.0);
@@ -23,7 +23,7 @@ fn gradient(h: f32) -> [f32; 3] {
 /// Classic 3D Perlin noise in about [-1, 1] (scaled by 2.2 as the original).
 #[inline]
 pub fn cnoise3(p: [f32; 3]) -> f32 {
-    let pi0 = p.map(f32::floor);
+    let pi0 = p.map(floor);
     let pi1 = pi0.map(|x| mod289(x + 1.0));
     let pi0 = pi0.map(mod289);
     let pf0 = p.map(fract);

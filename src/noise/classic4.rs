@@ -1,6 +1,6 @@
 //! Classic 4D Perlin noise (webgl-noise `classicnoise4D.glsl`, Stefan Gustavson).
 
-use super::common::{dot4, fade, fract, mix, mod289, permute, step, taylor_inv_sqrt};
+use super::common::{dot4, fade, floor, fract, mix, mod289, permute, step, taylor_inv_sqrt};
 
 const INV_7: f32 = 1.0 / 7.0;
 const INV_6: f32 = 1.0 / 6.0;
@@ -8,8 +8,8 @@ const INV_6: f32 = 1.0 / 6.0;
 #[inline(always)]
 fn gradient(h: f32) -> [f32; 4] {
     let u = h * INV_7;
-    let v = u.floor() * INV_7;
-    let w = v.floor() * INV_6;
+    let v = floor(u) * INV_7;
+    let w = floor(v) * INV_6;
     let mut gx = fract(u) - 0.5;
     let mut gy = fract(v) - 0.5;
     let gz = fract(w) - 0.5;
@@ -25,7 +25,7 @@ fn gradient(h: f32) -> [f32; 4] {
 /// Classic 4D Perlin noise in about [-1, 1] (scaled by 2.2 as the original).
 #[inline]
 pub fn cnoise4(p: [f32; 4]) -> f32 {
-    let pi0 = p.map(f32::floor);
+    let pi0 = p.map(floor);
     let pi1 = pi0.map(|x| mod289(x + 1.0));
     let pi0 = pi0.map(mod289);
     let pf0 = p.map(fract);

@@ -3,10 +3,28 @@
 /// `1/289` rounded to f32, as the GLSL compiler folds `x * (1.0 / 289.0)`.
 const INV_289: f32 = 1.0 / 289.0;
 
+/// `floor(x)`, bit-identical to `f32::floor` for every input (signed zeros, NaN, infinities
+/// included), in plain f32 arithmetic: round to nearest by adding and subtracting 2^23
+/// (exact for |x| < 2^23; larger floats are integers already), then step down where that
+/// rounded up. `f32::floor` is a libm call on x86-64 without SSE4.1, which made it the
+/// kernels' main cost (about 30 calls per 3D sample); this compiles to a few inline
+/// instructions, and vectorises.
+#[inline(always)]
+pub fn floor(x: f32) -> f32 {
+    const TWO_23: f32 = 8_388_608.0;
+    let a = x.abs();
+    let r = if a < TWO_23 {
+        ((a + TWO_23) - TWO_23).copysign(x)
+    } else {
+        x
+    };
+    if r > x { r - 1.0 } else { r }
+}
+
 /// `x - floor(x * (1/289)) * 289`: exact for every integer the kernels hash.
 #[inline(always)]
 pub fn mod289(x: f32) -> f32 {
-    x - (x * INV_289).floor() * 289.0
+    x - floor(x * INV_289) * 289.0
 }
 
 /// The permutation polynomial `mod289((34x + 1) x)`.
@@ -26,7 +44,7 @@ pub fn taylor_inv_sqrt(r: f32) -> f32 {
 /// GLSL `fract`: `x - floor(x)` (may return exactly 1.0 for tiny negative `x`).
 #[inline(always)]
 pub fn fract(x: f32) -> f32 {
-    x - x.floor()
+    x - floor(x)
 }
 
 /// GLSL `step(edge, x)`: 1.0 where `x >= edge`, else 0.0.

@@ -12,7 +12,7 @@
 //! uses to show bit-exactness on every row of `noise_snoise3.csv`; on the exact-integer rows
 //! of that file the fixed function gives the continuous value 0 instead of the file's.
 
-use super::common::{dot3, mod289, permute, taylor_inv_sqrt};
+use super::common::{dot3, floor, mod289, permute, taylor_inv_sqrt};
 
 const C_X: f32 = 1.0 / 6.0;
 const C_Y: f32 = 1.0 / 3.0;
@@ -29,7 +29,7 @@ struct Corners {
 fn corners<const TIE_FIX: bool>(v: [f32; 3]) -> Corners {
     // Skew to the simplex lattice, find the cell and the first corner's offset.
     let s = (v[0] + (v[1] + v[2])) * C_Y;
-    let i = [(v[0] + s).floor(), (v[1] + s).floor(), (v[2] + s).floor()];
+    let i = [floor(v[0] + s), floor(v[1] + s), floor(v[2] + s)];
     let t = (i[0] + (i[1] + i[2])) * C_X;
     let x0 = [v[0] - i[0] + t, v[1] - i[1] + t, v[2] - i[2] + t];
 
@@ -79,15 +79,15 @@ fn corners<const TIE_FIX: bool>(v: [f32; 3]) -> Corners {
 fn gradient(h: f32) -> [f32; 3] {
     let ns_x = N7 * 2.0;
     let ns_y = N7 * 0.5 - 1.0;
-    let j = h - 49.0 * (h * N7 * N7).floor();
-    let xq = (j * N7).floor();
-    let yq = (j - 7.0 * xq).floor();
+    let j = h - 49.0 * floor(h * N7 * N7);
+    let xq = floor(j * N7);
+    let yq = floor(j - 7.0 * xq);
     let mut gx = xq * ns_x + ns_y;
     let mut gy = yq * ns_x + ns_y;
     let gz = 1.0 - gx.abs() - gy.abs();
     let sh = if gz <= 0.0 { -1.0f32 } else { -0.0 };
-    gx += (gx.floor() * 2.0 + 1.0) * sh;
-    gy += (gy.floor() * 2.0 + 1.0) * sh;
+    gx += (floor(gx) * 2.0 + 1.0) * sh;
+    gy += (floor(gy) * 2.0 + 1.0) * sh;
     let g = [gx, gy, gz];
     let norm = taylor_inv_sqrt(dot3(g, g));
     [gx * norm, gy * norm, gz * norm]
@@ -134,7 +134,7 @@ fn value_grad(c: &Corners) -> (f32, [f32; 3]) {
 /// difference is only meaningful between points with the same simplex.
 pub fn snoise3_simplex(v: [f32; 3]) -> ([f32; 3], [f32; 3]) {
     let s = (v[0] + (v[1] + v[2])) * C_Y;
-    let i = [(v[0] + s).floor(), (v[1] + s).floor(), (v[2] + s).floor()];
+    let i = [floor(v[0] + s), floor(v[1] + s), floor(v[2] + s)];
     let t = (i[0] + (i[1] + i[2])) * C_X;
     let x0 = [v[0] - i[0] + t, v[1] - i[1] + t, v[2] - i[2] + t];
     let order = [

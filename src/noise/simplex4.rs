@@ -2,7 +2,7 @@
 //! gradient. The 4D ranking breaks ties with `>=` into distinct ranks, so unlike the 3D
 //! function it needs no fix.
 
-use super::common::{dot4, fract, mod289, permute, taylor_inv_sqrt};
+use super::common::{dot4, floor, fract, mod289, permute, taylor_inv_sqrt};
 
 #[allow(clippy::excessive_precision)]
 const F4: f32 = 0.309016994374947451;
@@ -29,10 +29,10 @@ fn ge(a: f32, b: f32) -> f32 {
 fn corners(v: [f32; 4]) -> Corners {
     let s = (v[0] + (v[1] + (v[2] + v[3]))) * F4;
     let i = [
-        (v[0] + s).floor(),
-        (v[1] + s).floor(),
-        (v[2] + s).floor(),
-        (v[3] + s).floor(),
+        floor(v[0] + s),
+        floor(v[1] + s),
+        floor(v[2] + s),
+        floor(v[3] + s),
     ];
     let t = (i[0] + (i[1] + (i[2] + i[3]))) * G4[0];
     let x0 = [
@@ -89,7 +89,7 @@ fn corners(v: [f32; 4]) -> Corners {
 fn gradient(j: f32) -> [f32; 4] {
     let mut p = [0.0f32; 4];
     for k in 0..3 {
-        p[k] = (fract(j * IP[k]) * 7.0).floor() * IP[2] - 1.0;
+        p[k] = floor(fract(j * IP[k]) * 7.0) * IP[2] - 1.0;
     }
     p[3] = 1.5 - (p[0].abs() + (p[1].abs() + p[2].abs()));
     if p[3] < 0.0 {

@@ -1,0 +1,271 @@
+//! `planet` as a user runs it: defaults, formats, regeneration from planet.toml, and bad
+//! input (one clear message, a non-zero exit, no file written or changed).
+
+mod common;
+
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output};
+
+fn planet(dir: &Path, args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_planet"))
+        .current_dir(dir)
+        .args(args)
+        .output()
+        .unwrap()
+}
+
+fn stderr(o: &Output) -> String {
+    String::from_utf8_lossy(&o.stderr).into_owned()
+}
+
+/// Every file below `dir` with its bytes, to show nothing changed.
+fn snapshot(dir: &Path) -> Vec<(PathBuf, Vec<u8>)> {
+    let mut out = Vec::new();
+    if let Ok(entries) = std::fs::read_dir(dir) {
+        for e in entries.flatten() {
+            let p = e.path();
+            if p.is_dir() {
+                out.extend(snapshot(&p));
+            } else {
+                out.push((p.clone(), std::fs::read(&p).unwrap()));
+            }
+        }
+    }
+    out.sort();
+    out
+}
+
+#[test]
+fn export_with_no_arguments_writes_the_default_planet_to_out() {
+    let dir = common::temp_dir("cli-default");
+    let o = planet(&dir, &["export"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let glb = std::fs::read(dir.join("out/planet.glb")).unwrap();
+    let params = little_planet::Params::default();
+    let want = little_planet::export::gltf::encode_glb(&common::build(&params), &params).unwrap();
+    assert!(glb == want, "out/planet.glb is the default planet");
+    assert!(dir.join("out/planet.toml").is_file());
+    // One summary line naming files, shells and the time taken.
+    let stdout = String::from_utf8_lossy(&o.stdout);
+    assert_eq!(stdout.lines().count(), 1, "{stdout}");
+    for word in [
+        "out/planet.glb",
+        "ground",
+        "water",
+        "clouds",
+        "atmosphere",
+        "sun",
+        " ms",
+    ] {
+        assert!(stdout.contains(word), "summary lacks {word}: {stdout}");
+    }
+    // Not a terminal: no progress bar on stderr.
+    assert!(o.stderr.is_empty(), "{}", stderr(&o));
+}
+
+#[test]
+fn format_all_writes_every_file_and_planet_toml_regenerates_it() {
+    let dir = common::temp_dir("cli-all");
+    let o = planet(
+        &dir,
+        &[
+            "export",
+            "--format",
+            "all",
+            "--segments",
+            "32",
+            "--set",
+            "altitude=55",
+            "--quiet",
+        ],
+    );
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert!(o.stdout.is_empty(), "--quiet prints nothing");
+    let names: Vec<String> = snapshot(&dir.join("out"))
+        .iter()
+        .map(|(p, _)| p.file_name().unwrap().to_string_lossy().into_owned())
+        .collect();
+    let mut want = vec!["planet.glb", "planet.gltf", "planet.bin", "planet.toml"];
+    for s in little_planet::export::OBJ_SHELLS {
+        want.push(Box::leak(format!("{s}.obj").into_boxed_str()));
+        want.push(Box::leak(format!("{s}.mtl").into_boxed_str()));
+    }
+    want.sort();
+    let mut names_sorted = names.clone();
+    names_sorted.sort();
+    assert_eq!(names_sorted, want);
+
+    let first = std::fs::read(dir.join("out/planet.glb")).unwrap();
+    let o = planet(
+        &dir,
+        &[
+            "export",
+            "--config",
+            "out/planet.toml",
+            "--out",
+            "again",
+            "--quiet",
+        ],
+    );
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert!(
+        std::fs::read(dir.join("again/planet.glb")).unwrap() == first,
+        "planet.toml regenerates the export exactly"
+    );
+}
+
+#[test]
+fn params_lists_every_key_with_default_and_range() {
+    let dir = common::temp_dir("cli-params");
+    let o = planet(&dir, &["params"]);
+    assert!(o.status.success());
+    let text = String::from_utf8_lossy(&o.stdout);
+    for spec in little_planet::Params::specs() {
+        assert!(text.contains(spec.key), "{} missing", spec.key);
+        assert!(
+            text.contains(&spec.range_text()),
+            "{} range missing",
+            spec.key
+        );
+    }
+    for key in [
+        "temperature",
+        "humidity",
+        "noise_offset",
+        "segments",
+        "sphere",
+        "time",
+        "seed",
+    ] {
+        assert!(text.contains(key));
+    }
+}
+
+/// Runs a bad command in a folder holding an earlier export, and checks the message, the
+/// exit code and that nothing changed.
+fn rejects(name: &str, args: &[&str], expect: &[&str]) {
+    let dir = common::temp_dir(name);
+    let o = planet(&dir, &["export", "--segments", "16", "--quiet"]);
+    assert!(o.status.success());
+    std::fs::write(dir.join("bad.toml"), "altitude = 50\ncloud_limit = \"x\n").unwrap();
+    std::fs::write(dir.join("afile"), "not a folder").unwrap();
+    let before = snapshot(&dir);
+    let o = planet(&dir, args);
+    assert!(!o.status.success(), "{args:?} succeeded");
+    let err = stderr(&o);
+    assert_eq!(err.trim_end().lines().count(), 1, "one message: {err}");
+    assert!(err.starts_with("error: "), "{err}");
+    for e in expect {
+        assert!(err.contains(e), "{args:?}: message lacks `{e}`: {err}");
+    }
+    assert!(snapshot(&dir) == before, "{args:?} changed files");
+}
+
+#[test]
+fn bad_input_is_refused_with_one_clear_message() {
+    rejects(
+        "bad-key",
+        &["export", "--set", "altitud=3"],
+        &["unknown parameter `altitud`", "altitude"],
+    );
+    rejects(
+        "bad-number",
+        &["export", "--set", "altitude=high"],
+        &["`altitude`", "`high`", "a number"],
+    );
+    rejects(
+        "bad-nan",
+        &["export", "--set", "altitude=NaN"],
+        &["`altitude`", "finite"],
+    );
+    rejects(
+        "bad-inf",
+        &["export", "--set", "cloud_limit=inf"],
+        &["`cloud_limit`", "finite"],
+    );
+    rejects(
+        "bad-range",
+        &["export", "--set", "pole_size=0.7"],
+        &["`pole_size`", "0.7", "0 to 0.5"],
+    );
+    rejects(
+        "bad-min",
+        &["export", "--set", "sea_level=-60"],
+        &["`sea_level`", "-60", "-50 to 1000"],
+    );
+    rejects(
+        "bad-colour",
+        &["export", "--set", "cloud_color=white"],
+        &["`cloud_color`", "#rrggbb"],
+    );
+    rejects(
+        "bad-sphere",
+        &["export", "--sphere", "cube"],
+        &["`sphere`", "uv, ico"],
+    );
+    rejects(
+        "bad-normals",
+        &["export", "--normals", "smooth"],
+        &["`normals`", "analytic, average, flat"],
+    );
+    rejects(
+        "bad-preset",
+        &["export", "--preset", "mars"],
+        &["`mars`", "default, poles, highlands"],
+    );
+    rejects("bad-set", &["export", "--set", "altitude"], &["KEY=VALUE"]);
+    rejects(
+        "bad-toml",
+        &["export", "--config", "bad.toml"],
+        &["bad.toml:2:", "TOML"],
+    );
+    rejects(
+        "missing-config",
+        &["export", "--config", "nope.toml"],
+        &["nope.toml"],
+    );
+    rejects(
+        "too-large",
+        &["export", "--segments", "60000"],
+        &["`segments`", "60000", "GiB", "available", "at most"],
+    );
+    rejects(
+        "out-is-file",
+        &["export", "--out", "afile"],
+        &["afile", "is a file"],
+    );
+    rejects(
+        "out-unwritable",
+        &["export", "--out", "/proc/little-planet"],
+        &["/proc/little-planet", "cannot be created"],
+    );
+    rejects(
+        "bad-format",
+        &["export", "--format", "fbx"],
+        &["fbx", "glb, gltf, obj, all"],
+    );
+}
+
+#[test]
+fn a_failed_write_leaves_the_earlier_export() {
+    // A folder where planet.glb should go: the rename fails after the other files were
+    // written to temporaries; all of them are removed, nothing earlier changes.
+    let dir = common::temp_dir("cli-failed-write");
+    let o = planet(
+        &dir,
+        &["export", "--segments", "16", "--format", "obj", "--quiet"],
+    );
+    assert!(o.status.success());
+    std::fs::create_dir_all(dir.join("out/planet.glb/blocker")).unwrap();
+    let before = snapshot(&dir);
+    let o = planet(
+        &dir,
+        &["export", "--segments", "20", "--format", "all", "--quiet"],
+    );
+    assert!(!o.status.success());
+    assert!(stderr(&o).contains("planet.glb"), "{}", stderr(&o));
+    assert!(
+        snapshot(&dir) == before,
+        "nothing changed, no temporary left"
+    );
+}

@@ -1,0 +1,30 @@
+#!/usr/bin/env bash
+# The project's test command (README.md): installs what the tests need when it is missing,
+# then runs cargo fmt --check, cargo clippy (warnings are errors) and every test.
+# Everything builds in the release profile, the same one `cargo run --release` uses, so
+# one build serves the tests, the exports and the benchmarks.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+missing=()
+command -v blender >/dev/null 2>&1 || missing+=(blender)
+/usr/bin/python3 -c "import numpy" >/dev/null 2>&1 || missing+=(python3-numpy)
+command -v node >/dev/null 2>&1 || missing+=(nodejs)
+command -v npm >/dev/null 2>&1 || missing+=(npm)
+if [ ${#missing[@]} -gt 0 ]; then
+  echo "tests/run.sh: installing ${missing[*]}"
+  export DEBIAN_FRONTEND=noninteractive
+  apt-get update -qq
+  apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
+fi
+for component in rustfmt clippy; do
+  rustup component list --installed 2>/dev/null | grep -q "^$component" || rustup component add "$component"
+done
+if [ ! -d tests/tools/node_modules/gltf-validator ]; then
+  echo "tests/run.sh: installing the glTF-Validator (npm ci --prefix tests/tools)"
+  npm ci --prefix tests/tools --no-audit --no-fund --loglevel=error
+fi
+
+cargo fmt --check
+cargo clippy --release --all-targets -- -D warnings
+cargo test --release
