@@ -2,60 +2,140 @@
 //!
 //! Each triangle is clipped against `value >= limit` (Sutherland-Hodgman against one
 //! plane in value space). Where an edge crosses the limit, the cut point is found on the
-//! base sphere's great-circle arc by the Illinois variant of regula falsi (Dowell and
-//! Jarratt, BIT 11, 1971) on the true field, so the cut lies on the iso-line itself rather
-//! than on a linear guess. `ROOT_STEPS` = 8 was tuned on the default clouds at 96
-//! segments: 4 steps left level errors up to 5e-3, 6 up to 2e-4, 8 under 3e-6. A cut point is made
-//! once per edge and shared by the triangles on both sides, so the cut shell stays welded.
-//! Unused vertices are dropped, in order.
+//! base sphere's arc by the Illinois variant of regula falsi (Dowell and Jarratt, BIT 11,
+//! 1971) on the true field, so the cut lies on the iso-line itself rather than on a linear
+//! guess. `ROOT_STEPS` = 8 was tuned on the default clouds at 96 segments: 4 steps left
+//! level errors up to 5e-3, 6 up to 2e-4, 8 under 3e-6.
+//!
+//! Three passes: find the crossing edges (once per welded edge, in order of first use),
+//! compute their cut points in parallel and in SIMD lanes, then assemble the triangles.
+//! A cut point is shared by the triangles on both sides, so the cut shell stays welded.
+//! Vertices no kept triangle uses are dropped, in order.
 
-use crate::mesh::{Mesh, cross, normalize, sub};
+use crate::mesh::{Mesh, cross, sub};
+use crate::noise::batch::{LaneFn, dispatch};
+use crate::noise::{Lanes, Real};
+use rayon::prelude::*;
 use std::collections::HashMap;
 
 const ROOT_STEPS: usize = 8;
 
-/// The field a mesh is cut by, evaluated at unit directions of the base sphere.
-pub trait IsoSurface {
+/// The field a mesh is cut by, evaluated at unit directions of the base sphere, over any
+/// [`Real`].
+pub trait IsoSurface: Sync {
     /// The scalar the limit applies to.
-    fn level(&self, dir: [f32; 3]) -> f32;
+    fn level<R: Real>(&self, dir: [R; 3]) -> R;
     /// The displaced position and exact normal at a direction.
-    fn point(&self, dir: [f32; 3]) -> ([f32; 3], [f32; 3]);
+    fn point<R: Real>(&self, dir: [R; 3]) -> ([R; 3], [R; 3]);
 }
 
-fn lerp3(a: [f32; 3], b: [f32; 3], t: f32) -> [f32; 3] {
-    [0, 1, 2].map(|k| a[k] + t * (b[k] - a[k]))
+#[inline(always)]
+fn lerp_unit<R: Real>(a: [R; 3], b: [R; 3], t: R) -> [R; 3] {
+    let v = [
+        a[0] + t * (b[0] - a[0]),
+        a[1] + t * (b[1] - a[1]),
+        a[2] + t * (b[2] - a[2]),
+    ];
+    let len = (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt();
+    [v[0].div(len), v[1].div(len), v[2].div(len)]
 }
 
 /// The parameter `t` in [0, 1] along arc `a -> b` where the field reaches `limit`, given
-/// the values `va >= limit > vb` (or the other way round) at the ends.
-fn root(field: &impl IsoSurface, a: [f32; 3], b: [f32; 3], va: f32, vb: f32, limit: f32) -> f32 {
-    let (mut t0, mut t1) = (0.0f32, 1.0f32);
-    let (mut f0, mut f1) = (va - limit, vb - limit);
-    let mut side = 0;
-    let mut t = f0 / (f0 - f1);
+/// the values `fa = va - limit >= 0 > fb` (or the other way round) at the ends. Written
+/// with masks so that lanes converge independently (a lane that has converged keeps its
+/// `t`).
+#[inline(always)]
+fn root<R: Real>(field: &impl IsoSurface, a: [R; 3], b: [R; 3], fa: R, fb: R, limit: R) -> R {
+    let (zero, one, half) = (R::splat(0.0), R::splat(1.0), R::splat(0.5));
+    let (mut t0, mut t1) = (zero, one);
+    let (mut f0, mut f1) = (fa, fb);
+    // side: +1 after the last step replaced t1, -1 after it replaced t0, 0 at first.
+    let mut side = zero;
+    let mut t = f0.div(f0 - f1);
+    let mut done = zero;
     for _ in 0..ROOT_STEPS {
-        let ft = field.level(normalize(lerp3(a, b, t))) - limit;
-        if ft.abs() < 1e-7 {
-            break;
-        }
-        if (ft > 0.0) == (f0 > 0.0) {
-            t0 = t;
-            f0 = ft;
-            if side == -1 {
-                f1 /= 2.0;
-            }
-            side = -1;
-        } else {
-            t1 = t;
-            f1 = ft;
-            if side == 1 {
-                f0 /= 2.0;
-            }
-            side = 1;
-        }
-        t = (f1 * t0 - f0 * t1) / (f1 - f0);
+        let ft = field.level(lerp_unit(a, b, t)) - limit;
+        done = done.max(R::splat(1e-7).gt(ft.abs()));
+        let pos_t = ft.gt(zero);
+        let pos_0 = f0.gt(zero);
+        let same = one - (pos_t - pos_0).abs();
+        // Same sign as f0: replace the t0 end; halve f1 if t0 was also replaced last time.
+        let halve_f1 = same * R::splat(-1.0).ge(side);
+        let halve_f0 = (one - same) * side.ge(one);
+        let nt0 = same.select(t, t0);
+        let nf0 = same.select(ft, halve_f0.select(f0 * half, f0));
+        let nt1 = same.select(t1, t);
+        let nf1 = same.select(halve_f1.select(f1 * half, f1), ft);
+        let nside = same.select(-one, one);
+        let nt = (nf1 * nt0 - nf0 * nt1).div(nf1 - nf0);
+        t0 = done.select(t0, nt0);
+        f0 = done.select(f0, nf0);
+        t1 = done.select(t1, nt1);
+        f1 = done.select(f1, nf1);
+        side = done.select(side, nside);
+        t = done.select(t, nt);
     }
-    t.clamp(0.0, 1.0)
+    t.max(zero).min(one)
+}
+
+/// A crossing edge: from its inside vertex to its outside vertex.
+#[derive(Clone, Copy)]
+struct Crossing {
+    inside: u32,
+    outside: u32,
+}
+
+/// A cut point: position, exact normal and the parameter along its edge.
+#[derive(Clone, Copy, Default)]
+struct Cut {
+    q: [f32; 3],
+    n: [f32; 3],
+    t: f32,
+}
+
+/// Cut points of a run of crossings, in lanes.
+struct CutRun<'a, F> {
+    field: &'a F,
+    dirs: &'a [[f32; 3]],
+    values: &'a [f32],
+    limit: f32,
+    edges: &'a [Crossing],
+    out: &'a mut [Cut],
+}
+
+impl<F: IsoSurface> LaneFn for CutRun<'_, F> {
+    type Output = ();
+    #[inline(always)]
+    fn call<const N: usize>(self) {
+        let n = self.edges.len();
+        let limit = Lanes::<N>::splat(self.limit);
+        let mut i = 0;
+        while i < n {
+            let zero = Lanes::<N>::splat(0.0);
+            let (mut a, mut b) = ([zero; 3], [zero; 3]);
+            let (mut fa, mut fb) = (zero, zero);
+            for l in 0..N {
+                let e = self.edges[(i + l).min(n - 1)];
+                let (di, d_o) = (self.dirs[e.inside as usize], self.dirs[e.outside as usize]);
+                for k in 0..3 {
+                    a[k].0[l] = di[k];
+                    b[k].0[l] = d_o[k];
+                }
+                fa.0[l] = self.values[e.inside as usize] - self.limit;
+                fb.0[l] = self.values[e.outside as usize] - self.limit;
+            }
+            let t = root(self.field, a, b, fa, fb, limit);
+            let (q, nrm) = self.field.point(lerp_unit(a, b, t));
+            for l in 0..N.min(n - i) {
+                self.out[i + l] = Cut {
+                    q: [q[0].0[l], q[1].0[l], q[2].0[l]],
+                    n: [nrm[0].0[l], nrm[1].0[l], nrm[2].0[l]],
+                    t: t.0[l],
+                };
+            }
+            i += N;
+        }
+    }
 }
 
 /// The part of `mesh` where `values[i] >= limit`, cut along `value = limit`. `dirs` are the
@@ -70,7 +150,62 @@ pub fn clip_above(
     exact_normals: bool,
 ) -> Mesh {
     let inside = |i: u32| values[i as usize] >= limit;
-    // Output vertices: `Old(i)` keeps vertex i, `Cut` is a new point.
+    let weld_of = |i: u32| mesh.weld.as_ref().map_or(i, |w| w[i as usize]);
+
+    // Pass 1: the crossing edges, once per welded edge, numbered in order of first use;
+    // for each kept triangle its polygon, as vertex numbers (< n) or cut numbers (>= n).
+    let n = mesh.vertex_count() as u32;
+    let mut crossings: Vec<Crossing> = Vec::new();
+    let mut edge_ids: HashMap<(u32, u32), u32> = HashMap::new();
+    let mut polygons: Vec<[u32; 4]> = Vec::new();
+    const NONE: u32 = u32::MAX;
+    for tri in mesh.indices.chunks_exact(3) {
+        let ins = [inside(tri[0]), inside(tri[1]), inside(tri[2])];
+        if !ins.iter().any(|&b| b) {
+            continue;
+        }
+        let mut poly = [NONE; 4];
+        let mut len = 0;
+        for k in 0..3 {
+            let (a, b) = (tri[k], tri[(k + 1) % 3]);
+            if ins[k] {
+                poly[len] = a;
+                len += 1;
+            }
+            if ins[k] != ins[(k + 1) % 3] {
+                let (wa, wb) = (weld_of(a), weld_of(b));
+                let key = (wa.min(wb), wa.max(wb));
+                let (i, o) = if ins[k] { (a, b) } else { (b, a) };
+                let id = *edge_ids.entry(key).or_insert_with(|| {
+                    crossings.push(Crossing {
+                        inside: i,
+                        outside: o,
+                    });
+                    crossings.len() as u32 - 1
+                });
+                poly[len] = n + id;
+                len += 1;
+            }
+        }
+        polygons.push(poly);
+    }
+
+    // Pass 2: the cut points, in parallel chunks, each in SIMD lanes.
+    let mut cuts = vec![Cut::default(); crossings.len()];
+    cuts.par_chunks_mut(256)
+        .zip(crossings.par_chunks(256))
+        .for_each(|(out, edges)| {
+            dispatch(CutRun {
+                field,
+                dirs,
+                values,
+                limit,
+                edges,
+                out,
+            });
+        });
+
+    // Pass 3: assemble. Kept vertices and cut points get new numbers in order of use.
     let mut out = Mesh {
         name: mesh.name.clone(),
         positions: Vec::new(),
@@ -78,21 +213,20 @@ pub fn clip_above(
         colors: mesh.colors.as_ref().map(|_| Vec::new()),
         texcoords: mesh.texcoords.as_ref().map(|_| Vec::new()),
         indices: Vec::new(),
-        weld: mesh.weld.as_ref().map(|_| Vec::new()),
+        weld: None,
     };
-    // kept[i]: vertex i's new number (NONE until used); origin[new]: its old number.
-    const NONE: u32 = u32::MAX;
-    let mut kept = vec![NONE; mesh.vertex_count()];
+    let mut renumber = vec![NONE; n as usize + crossings.len()];
+    // origin[new]: the old vertex a new one keeps (NONE for cut points).
     let mut origin: Vec<u32> = Vec::new();
-    let mut cuts: HashMap<(u32, u32), u32> = HashMap::new();
-    let weld_of = |i: u32| mesh.weld.as_ref().map_or(i, |w| w[i as usize]);
-
-    let keep = |i: u32, out: &mut Mesh, kept: &mut Vec<u32>, origin: &mut Vec<u32>| -> u32 {
-        let k = i as usize;
-        if kept[k] == NONE {
-            let new = out.positions.len() as u32;
-            kept[k] = new;
-            origin.push(i);
+    let mut vertex = |id: u32, out: &mut Mesh| -> u32 {
+        if renumber[id as usize] != NONE {
+            return renumber[id as usize];
+        }
+        let new = out.positions.len() as u32;
+        renumber[id as usize] = new;
+        if id < n {
+            let k = id as usize;
+            origin.push(id);
             out.positions.push(mesh.positions[k]);
             out.normals.push(mesh.normals[k]);
             if let (Some(o), Some(c)) = (out.colors.as_mut(), mesh.colors.as_ref()) {
@@ -101,78 +235,68 @@ pub fn clip_above(
             if let (Some(o), Some(uv)) = (out.texcoords.as_mut(), mesh.texcoords.as_ref()) {
                 o.push(uv[k]);
             }
+        } else {
+            let e = crossings[(id - n) as usize];
+            let cut = cuts[(id - n) as usize];
+            let (i, o, t) = (e.inside as usize, e.outside as usize, cut.t);
+            let lerp = |a: [f32; 3], b: [f32; 3]| [0, 1, 2].map(|k| a[k] + t * (b[k] - a[k]));
+            origin.push(NONE);
+            out.positions.push(cut.q);
+            out.normals.push(if exact_normals {
+                cut.n
+            } else {
+                crate::mesh::normalize(lerp(mesh.normals[i], mesh.normals[o]))
+            });
+            if let (Some(oc), Some(c)) = (out.colors.as_mut(), mesh.colors.as_ref()) {
+                oc.push(lerp(c[i], c[o]));
+            }
+            if let (Some(ou), Some(uv)) = (out.texcoords.as_mut(), mesh.texcoords.as_ref()) {
+                let (ui, uo) = (uv[i], uv[o]);
+                ou.push([ui[0] + t * (uo[0] - ui[0]), ui[1] + t * (uo[1] - ui[1])]);
+            }
         }
-        kept[k]
+        new
     };
-
-    let mut polygon: Vec<u32> = Vec::with_capacity(4);
-    for tri in mesh.indices.chunks_exact(3) {
-        let ins = [inside(tri[0]), inside(tri[1]), inside(tri[2])];
-        if !ins.iter().any(|&b| b) {
-            continue;
-        }
-        polygon.clear();
-        for k in 0..3 {
-            let (a, b) = (tri[k], tri[(k + 1) % 3]);
-            if ins[k] {
-                polygon.push(keep(a, &mut out, &mut kept, &mut origin));
-            }
-            if ins[k] != ins[(k + 1) % 3] {
-                // One cut per welded edge, whichever triangle reaches it first, computed
-                // from the inside end towards the outside end so both sides agree.
-                let (wa, wb) = (weld_of(a), weld_of(b));
-                let key = (wa.min(wb), wa.max(wb));
-                let (i, o) = if ins[k] { (a, b) } else { (b, a) };
-                let id = *cuts.entry(key).or_insert_with(|| {
-                    let (di, d_o) = (dirs[i as usize], dirs[o as usize]);
-                    let (vi, vo) = (values[i as usize], values[o as usize]);
-                    let t = root(field, di, d_o, vi, vo, limit);
-                    let dir = normalize(lerp3(di, d_o, t));
-                    let (q, n_exact) = field.point(dir);
-                    let n = if exact_normals {
-                        n_exact
-                    } else {
-                        normalize(lerp3(mesh.normals[i as usize], mesh.normals[o as usize], t))
-                    };
-                    let new = out.positions.len() as u32;
-                    out.positions.push(q);
-                    out.normals.push(n);
-                    if let (Some(oc), Some(c)) = (out.colors.as_mut(), mesh.colors.as_ref()) {
-                        oc.push(lerp3(c[i as usize], c[o as usize], t));
-                    }
-                    if let (Some(ou), Some(uv)) = (out.texcoords.as_mut(), mesh.texcoords.as_ref())
-                    {
-                        let (ui, uo) = (uv[i as usize], uv[o as usize]);
-                        ou.push([ui[0] + t * (uo[0] - ui[0]), ui[1] + t * (uo[1] - ui[1])]);
-                    }
-                    origin.push(NONE);
-                    new
-                });
-                polygon.push(id);
-            }
-        }
+    for poly in &polygons {
+        let len = poly.iter().filter(|&&v| v != NONE).count();
         // Fan-triangulate the clipped polygon (3 or 4 corners), skipping slivers of zero
         // area where a cut landed on a corner.
-        for j in 1..polygon.len() - 1 {
-            let t = [polygon[0], polygon[j], polygon[j + 1]];
-            let p = t.map(|v| out.positions[v as usize]);
-            let c = cross(sub(p[1], p[0]), sub(p[2], p[0]));
-            if c != [0.0; 3] {
-                out.indices.extend_from_slice(&t);
+        for j in 1..len - 1 {
+            let corners = [poly[0], poly[j], poly[j + 1]];
+            let p = corners.map(|id| {
+                if id < n {
+                    mesh.positions[id as usize]
+                } else {
+                    cuts[(id - n) as usize].q
+                }
+            });
+            if cross(sub(p[1], p[0]), sub(p[2], p[0])) != [0.0; 3] {
+                for id in corners {
+                    let v = vertex(id, &mut out);
+                    out.indices.push(v);
+                }
             }
         }
     }
     // Weld map: each kept vertex goes to the first kept vertex of its old weld class.
-    if let (Some(w), Some(old)) = (out.weld.as_mut(), mesh.weld.as_ref()) {
-        let mut first: HashMap<u32, u32> = HashMap::new();
-        for (new, &o) in origin.iter().enumerate() {
-            let new = new as u32;
-            w.push(if o == NONE {
-                new
-            } else {
-                *first.entry(old[o as usize]).or_insert(new)
-            });
-        }
+    if let Some(old) = mesh.weld.as_ref() {
+        let mut first = vec![NONE; n as usize];
+        let weld = origin
+            .iter()
+            .enumerate()
+            .map(|(new, &o)| {
+                let new = new as u32;
+                if o == NONE {
+                    return new;
+                }
+                let class = &mut first[old[o as usize] as usize];
+                if *class == NONE {
+                    *class = new;
+                }
+                *class
+            })
+            .collect();
+        out.weld = Some(weld);
     }
     out
 }

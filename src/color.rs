@@ -1,16 +1,19 @@
-//! Colour helpers: GLSL's `smoothstep`, and the sRGB transfer function.
+//! Colour helpers: GLSL's `smoothstep` and `mix` (over any [`Real`]), and the sRGB
+//! transfer function.
+
+use crate::noise::Real;
 
 /// GLSL `smoothstep(e0, e1, x)`: `h^2 (3 - 2h)`, `h = clamp((x - e0) / (e1 - e0), 0, 1)`,
 /// also for `e0 > e1` (a falling edge), as the original's pole rule uses it.
 #[inline(always)]
-pub fn smoothstep(e0: f32, e1: f32, x: f32) -> f32 {
-    let h = ((x - e0) / (e1 - e0)).clamp(0.0, 1.0);
-    h * h * (3.0 - 2.0 * h)
+pub fn smoothstep<R: Real>(e0: R, e1: R, x: R) -> R {
+    let h = (x - e0).div(e1 - e0).max(R::splat(0.0)).min(R::splat(1.0));
+    h * h * (R::splat(3.0) - R::splat(2.0) * h)
 }
 
 /// GLSL `mix(a, b, w) = a + w (b - a)`, per component, `w` not clamped.
 #[inline(always)]
-pub fn mix3(a: [f32; 3], b: [f32; 3], w: f32) -> [f32; 3] {
+pub fn mix3<R: Real>(a: [R; 3], b: [R; 3], w: R) -> [R; 3] {
     [
         a[0] + w * (b[0] - a[0]),
         a[1] + w * (b[1] - a[1]),

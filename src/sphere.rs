@@ -47,7 +47,19 @@ pub fn uv_sphere(width: u32, height: u32) -> BaseSphere {
     let mut t = Vec::with_capacity(n);
     let mut uv = Vec::with_capacity(n);
     let mut weld = Vec::with_capacity(n);
+    // The angles are separable: one sin/cos per column and per row.
+    let phi: Vec<(f64, f64)> = (0..=w)
+        .map(|ix| {
+            let a = if ix == w {
+                0.0
+            } else {
+                ix as f64 / w as f64 * 2.0 * PI
+            };
+            (a.sin(), a.cos())
+        })
+        .collect();
     for iy in 0..=h {
+        let (sin_t, cos_t) = (iy as f64 / h as f64 * PI).sin_cos();
         let v = iy as f64 / h as f64;
         let u_offset = if iy == 0 {
             0.5 / w as f64
@@ -64,12 +76,11 @@ pub fn uv_sphere(width: u32, height: u32) -> BaseSphere {
             } else if iy == h {
                 [0.0, -1.0, 0.0]
             } else {
-                let phi = if ix == w { 0.0 } else { u * 2.0 * PI };
-                let theta = v * PI;
+                let (sin_p, cos_p) = phi[ix];
                 [
-                    (-phi.cos() * theta.sin()) as f32,
-                    theta.cos() as f32,
-                    (phi.sin() * theta.sin()) as f32,
+                    (-cos_p * sin_t) as f32,
+                    cos_t as f32,
+                    (sin_p * sin_t) as f32,
                 ]
             };
             dirs.push(dir);
@@ -113,7 +124,8 @@ fn drop_unused(s: BaseSphere) -> BaseSphere {
         used[i as usize] = true;
     }
     let mut remap = vec![u32::MAX; s.dirs.len()];
-    let mut rep: HashMap<u32, u32> = HashMap::new();
+    // rep[class]: the new number of the first kept vertex of weld class `class`.
+    let mut rep = vec![u32::MAX; s.dirs.len()];
     let (mut dirs, mut t, mut weld) = (Vec::new(), Vec::new(), Vec::new());
     let mut uv = s.uv.as_ref().map(|_| Vec::new());
     for old in (0..s.dirs.len()).filter(|&i| used[i]) {
@@ -124,7 +136,11 @@ fn drop_unused(s: BaseSphere) -> BaseSphere {
         if let (Some(out), Some(src)) = (uv.as_mut(), s.uv.as_ref()) {
             out.push(src[old]);
         }
-        weld.push(*rep.entry(s.weld[old]).or_insert(new));
+        let class = &mut rep[s.weld[old] as usize];
+        if *class == u32::MAX {
+            *class = new;
+        }
+        weld.push(*class);
     }
     let indices = s.indices.iter().map(|&i| remap[i as usize]).collect();
     BaseSphere {

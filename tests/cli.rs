@@ -1,6 +1,8 @@
 //! `planet` as a user runs it: defaults, formats, regeneration from planet.toml, and bad
 //! input (one clear message, a non-zero exit, no file written or changed).
 
+#![allow(clippy::field_reassign_with_default)]
+
 mod common;
 
 use std::path::{Path, PathBuf};
@@ -42,7 +44,8 @@ fn export_with_no_arguments_writes_the_default_planet_to_out() {
     assert!(o.status.success(), "{}", stderr(&o));
     let glb = std::fs::read(dir.join("out/planet.glb")).unwrap();
     let params = little_planet::Params::default();
-    let want = little_planet::export::gltf::encode_glb(&common::build(&params), &params).unwrap();
+    let want =
+        little_planet::export::gltf::encode_glb_vec(&common::build(&params), &params).unwrap();
     assert!(glb == want, "out/planet.glb is the default planet");
     assert!(dir.join("out/planet.toml").is_file());
     // One summary line naming files, shells and the time taken.

@@ -1,6 +1,8 @@
 //! Every file an export writes re-imports: glTF with the `gltf` crate (nodes, counts,
 //! bounds, attributes, materials, light, camera, extras), OBJ with tobj.
 
+#![allow(clippy::field_reassign_with_default)]
+
 mod common;
 
 use common::{build, small_params};
@@ -137,7 +139,7 @@ fn glb_reimports_with_the_same_meshes() {
         params.set("sphere", sphere).unwrap();
         params.set("normals", normals).unwrap();
         let planet = build(&params);
-        let glb = export::gltf::encode_glb(&planet, &params).unwrap();
+        let glb = export::gltf::encode_glb_vec(&planet, &params).unwrap();
         let (doc, buffers, _) = gltf::import_slice(&glb).unwrap();
         check_document(&doc, &buffers, &planet, &params);
     }
@@ -148,7 +150,7 @@ fn large_meshes_use_u32_indices() {
     let mut params = Params::default();
     params.segments = 300; // 90601 vertices
     let planet = build(&params);
-    let glb = export::gltf::encode_glb(&planet, &params).unwrap();
+    let glb = export::gltf::encode_glb_vec(&planet, &params).unwrap();
     let (doc, buffers, _) = gltf::import_slice(&glb).unwrap();
     check_document(&doc, &buffers, &planet, &params);
 }
@@ -245,7 +247,13 @@ fn obj_set_reimports_with_tobj() {
 #[test]
 fn exports_are_deterministic() {
     let params = small_params();
-    let a = export::encode(&build(&params), &params, Format::All).unwrap();
-    let b = export::encode(&build(&params), &params, Format::All).unwrap();
-    assert_eq!(a, b);
+    let (p1, p2) = (build(&params), build(&params));
+    let bytes = |p| {
+        export::encode(p, &params, Format::All)
+            .unwrap()
+            .iter()
+            .map(|f| (f.name.clone(), f.bytes()))
+            .collect::<Vec<_>>()
+    };
+    assert!(bytes(&p1) == bytes(&p2));
 }

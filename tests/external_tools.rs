@@ -2,6 +2,8 @@
 //! `gltf-validator`, installed by tests/run.sh into tests/tools) and Blender's glTF
 //! importer (Debian `blender`, run in background mode).
 
+#![allow(clippy::field_reassign_with_default)]
+
 mod common;
 
 use std::path::{Path, PathBuf};

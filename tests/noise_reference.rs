@@ -2,6 +2,8 @@
 //! row by row, within the tolerances that README states; and the analytic gradients
 //! against central differences.
 
+#![allow(clippy::field_reassign_with_default)]
+
 use little_planet::noise::{
     cnoise3, cnoise4, snoise3, snoise3_grad, snoise3_webgl, snoise4, snoise4_grad,
 };

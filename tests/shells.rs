@@ -1,6 +1,8 @@
 //! The shells lie where ORIGINAL.md's formulas put them, with the normals each method
 //! promises.
 
+#![allow(clippy::field_reassign_with_default)]
+
 mod common;
 
 use common::{angle_deg, build, length, small_params};
@@ -48,7 +50,11 @@ fn uv_sphere_is_three_js_sphere_geometry() {
         .enumerate()
         .filter(|(i, w)| **w as usize != *i)
         .count();
-    assert_eq!(welded, 2 * 16 + (13 - 2));
+    assert_eq!(welded, 2 * (16 - 1) + (13 - 2));
+    // Every vertex is used.
+    let mut used = vec![false; s.vertex_count()];
+    s.indices.iter().for_each(|&i| used[i as usize] = true);
+    assert!(used.iter().all(|&u| u));
 }
 
 #[test]
@@ -301,7 +307,9 @@ fn the_build_is_the_same_for_any_thread_count() {
             .num_threads(threads)
             .build()
             .unwrap()
-            .install(|| little_planet::export::gltf::encode_glb(&build(&params), &params).unwrap())
+            .install(|| {
+                little_planet::export::gltf::encode_glb_vec(&build(&params), &params).unwrap()
+            })
     };
     let one = with(1);
     assert_eq!(one, with(2));

@@ -7,6 +7,7 @@
 //! the whole export of the default planet.
 
 use crate::error::ExportError;
+use std::borrow::Cow;
 use std::fs;
 use std::io::Write;
 use std::path::{Path, PathBuf};
@@ -37,8 +38,9 @@ pub fn prepare_dir(dir: &Path) -> Result<(), ExportError> {
     Ok(())
 }
 
-/// Writes every `(path, bytes)` atomically as a set.
-pub fn write_all(files: &[(PathBuf, &[u8])]) -> Result<(), ExportError> {
+/// Writes every `(path, pieces)` atomically as a set; a file's bytes are its pieces in
+/// order.
+pub fn write_all(files: &[(PathBuf, &[Cow<[u8]>])]) -> Result<(), ExportError> {
     let mut temps: Vec<PathBuf> = Vec::with_capacity(files.len());
     let cleanup = |temps: &[PathBuf]| {
         for t in temps {
@@ -46,11 +48,17 @@ pub fn write_all(files: &[(PathBuf, &[u8])]) -> Result<(), ExportError> {
         }
         PENDING.lock().unwrap_or_else(|e| e.into_inner()).clear();
     };
-    for (path, bytes) in files {
+    for (path, parts) in files {
         let tmp = temp_path(path);
         temps.push(tmp.clone());
         register(&tmp);
-        let result = fs::File::create(&tmp).and_then(|mut f| f.write_all(bytes));
+        let result = fs::File::create(&tmp).and_then(|f| {
+            let mut w = std::io::BufWriter::with_capacity(1 << 20, f);
+            for p in parts.iter() {
+                w.write_all(p)?;
+            }
+            w.flush()
+        });
         if let Err(source) = result {
             cleanup(&temps);
             return Err(ExportError::Write {

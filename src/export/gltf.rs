@@ -16,6 +16,7 @@ use glam::{Quat, Vec3};
 use gltf::json;
 use json::validation::Checked::Valid;
 use json::validation::USize64;
+use std::borrow::Cow;
 use std::collections::BTreeMap;
 
 /// The glTF roughness that gives the look of Phong shininess `n`: Blinn-Phong exponent
@@ -30,30 +31,95 @@ pub fn roughness_from_shininess(n: f32) -> f32 {
 /// its diffuse intensity 1.
 pub const LIGHT_INTENSITY: f32 = std::f32::consts::PI;
 
-struct Builder {
+/// The binary buffer as a list of pieces borrowed from the meshes where their bytes can
+/// be written as they are (f32 arrays on little-endian machines), so an export copies the
+/// mesh data once, into the file.
+#[derive(Default)]
+pub struct Bin<'a> {
+    pub parts: Vec<Cow<'a, [u8]>>,
+    pub len: usize,
+}
+
+impl<'a> Bin<'a> {
+    fn push(&mut self, bytes: Cow<'a, [u8]>) -> usize {
+        let offset = self.len;
+        self.len += bytes.len();
+        self.parts.push(bytes);
+        let pad = self.len.next_multiple_of(4) - self.len;
+        if pad > 0 {
+            self.parts.push(Cow::Borrowed(&[0u8; 3][..pad]));
+            self.len += pad;
+        }
+        offset
+    }
+
+    /// The buffer as one contiguous byte vector.
+    pub fn to_vec(&self) -> Vec<u8> {
+        let mut out = Vec::with_capacity(self.len);
+        for p in &self.parts {
+            out.extend_from_slice(p);
+        }
+        out
+    }
+}
+
+struct Builder<'a> {
     root: json::Root,
-    bin: Vec<u8>,
+    bin: Bin<'a>,
 }
 
 fn raw_extras(value: &serde_json::Value) -> json::Extras {
     Some(serde_json::value::to_raw_value(value).expect("JSON values always serialise"))
 }
 
-impl Builder {
+/// f32 components as little-endian bytes: borrowed where the machine is little-endian.
+pub fn f32_bytes<const N: usize>(data: &[[f32; N]]) -> Cow<'_, [u8]> {
+    if cfg!(target_endian = "little") {
+        Cow::Borrowed(bytemuck::cast_slice(data))
+    } else {
+        Cow::Owned(
+            data.iter()
+                .flatten()
+                .flat_map(|c| c.to_le_bytes())
+                .collect(),
+        )
+    }
+}
+
+/// Indices as u16 where every index fits below u16::MAX (the spec reserves the maximum
+/// value), else u32.
+fn index_bytes(
+    indices: &[u32],
+    vertex_count: usize,
+) -> (Cow<'_, [u8]>, json::accessor::ComponentType) {
+    if vertex_count < u16::MAX as usize {
+        let out = indices
+            .iter()
+            .flat_map(|&i| (i as u16).to_le_bytes())
+            .collect();
+        (Cow::Owned(out), json::accessor::ComponentType::U16)
+    } else if cfg!(target_endian = "little") {
+        (
+            Cow::Borrowed(bytemuck::cast_slice(indices)),
+            json::accessor::ComponentType::U32,
+        )
+    } else {
+        let out = indices.iter().flat_map(|&i| i.to_le_bytes()).collect();
+        (Cow::Owned(out), json::accessor::ComponentType::U32)
+    }
+}
+
+impl<'a> Builder<'a> {
     fn view(
         &mut self,
-        bytes: &[u8],
+        bytes: Cow<'a, [u8]>,
         target: json::buffer::Target,
     ) -> json::Index<json::buffer::View> {
-        debug_assert_eq!(self.bin.len() % 4, 0);
-        let offset = self.bin.len();
-        self.bin.extend_from_slice(bytes);
-        while !self.bin.len().is_multiple_of(4) {
-            self.bin.push(0);
-        }
+        let len = bytes.len();
+        let offset = self.bin.push(bytes);
         self.root.push(json::buffer::View {
             buffer: json::Index::new(0),
-            byte_length: USize64::from(bytes.len()),
+            byte_length: USize64::from(len),
             byte_offset: Some(USize64::from(offset)),
             byte_stride: None,
             extensions: None,
@@ -66,7 +132,7 @@ impl Builder {
     #[allow(clippy::too_many_arguments)]
     fn accessor(
         &mut self,
-        bytes: &[u8],
+        bytes: Cow<'a, [u8]>,
         count: usize,
         component: json::accessor::ComponentType,
         type_: json::accessor::Type,
@@ -93,12 +159,11 @@ impl Builder {
 
     fn floats<const N: usize>(
         &mut self,
-        data: &[[f32; N]],
+        data: &'a [[f32; N]],
         type_: json::accessor::Type,
     ) -> json::Index<json::Accessor> {
-        let bytes = f32_bytes(data);
         self.accessor(
-            &bytes,
+            f32_bytes(data),
             data.len(),
             json::accessor::ComponentType::F32,
             type_,
@@ -110,14 +175,13 @@ impl Builder {
 
     fn mesh(
         &mut self,
-        mesh: &Mesh,
+        mesh: &'a Mesh,
         material: json::Index<json::Material>,
     ) -> json::Index<json::Mesh> {
         use json::accessor::Type;
         let (min, max) = mesh.bounds();
-        let pos_bytes = f32_bytes(&mesh.positions);
         let positions = self.accessor(
-            &pos_bytes,
+            f32_bytes(&mesh.positions),
             mesh.vertex_count(),
             json::accessor::ComponentType::F32,
             Type::Vec3,
@@ -145,7 +209,7 @@ impl Builder {
         }
         let (bytes, component) = index_bytes(&mesh.indices, mesh.vertex_count());
         let indices = self.accessor(
-            &bytes,
+            bytes,
             mesh.indices.len(),
             component,
             Type::Scalar,
@@ -168,35 +232,6 @@ impl Builder {
             }],
             weights: None,
         })
-    }
-}
-
-/// f32 components as little-endian bytes.
-pub fn f32_bytes<const N: usize>(data: &[[f32; N]]) -> Vec<u8> {
-    let mut out = Vec::with_capacity(data.len() * N * 4);
-    for v in data {
-        for c in v {
-            out.extend_from_slice(&c.to_le_bytes());
-        }
-    }
-    out
-}
-
-/// Indices as u16 where every index fits below u16::MAX (the spec reserves the maximum
-/// value), else u32.
-fn index_bytes(indices: &[u32], vertex_count: usize) -> (Vec<u8>, json::accessor::ComponentType) {
-    if vertex_count < u16::MAX as usize {
-        let mut out = Vec::with_capacity(indices.len() * 2);
-        for &i in indices {
-            out.extend_from_slice(&(i as u16).to_le_bytes());
-        }
-        (out, json::accessor::ComponentType::U16)
-    } else {
-        let mut out = Vec::with_capacity(indices.len() * 4);
-        for &i in indices {
-            out.extend_from_slice(&i.to_le_bytes());
-        }
-        (out, json::accessor::ComponentType::U32)
     }
 }
 
@@ -292,10 +327,14 @@ fn looks(params: &Params) -> [Look; 5] {
 
 /// The glTF document and its binary buffer. `bin_uri`: the `.bin` file's name for
 /// `.gltf`, `None` for `.glb` (the buffer is the GLB's BIN chunk).
-pub fn document(planet: &Planet, params: &Params, bin_uri: Option<&str>) -> (json::Root, Vec<u8>) {
+pub fn document<'a>(
+    planet: &'a Planet,
+    params: &Params,
+    bin_uri: Option<&str>,
+) -> (json::Root, Bin<'a>) {
     let mut b = Builder {
         root: json::Root::default(),
-        bin: Vec::new(),
+        bin: Bin::default(),
     };
     b.root.asset = json::Asset {
         copyright: None,
@@ -385,7 +424,7 @@ pub fn document(planet: &Planet, params: &Params, bin_uri: Option<&str>) -> (jso
     });
     b.root.scene = Some(scene);
     b.root.push(json::Buffer {
-        byte_length: USize64::from(b.bin.len()),
+        byte_length: USize64::from(b.bin.len),
         extensions: None,
         extras: None,
         name: None,
@@ -394,12 +433,20 @@ pub fn document(planet: &Planet, params: &Params, bin_uri: Option<&str>) -> (jso
     (b.root, b.bin)
 }
 
-/// The planet as one binary glTF (`.glb`) file. Fails when it would pass GLB's 4 GiB
-/// limit (its lengths are u32).
-pub fn encode_glb(planet: &Planet, params: &Params) -> Result<Vec<u8>, ExportError> {
+/// The planet as one binary glTF (`.glb`) file, as pieces to write in order (see
+/// [`Bin`]). Fails when it would pass GLB's 4 GiB limit (its lengths are u32).
+pub fn encode_glb<'a>(
+    planet: &'a Planet,
+    params: &Params,
+) -> Result<Vec<Cow<'a, [u8]>>, ExportError> {
     let (root, bin) = document(planet, params, None);
-    let json = json::serialize::to_vec(&root).expect("glTF JSON always serialises");
-    let total = 12 + 8 + json.len().next_multiple_of(4) + 8 + bin.len();
+    let mut json = json::serialize::to_vec(&root).expect("glTF JSON always serialises");
+    // GLB: a 12-byte header, then chunks of (length, type, data), each 4-byte aligned;
+    // JSON is padded with spaces, BIN with zeros (already, see `Bin`).
+    while !json.len().is_multiple_of(4) {
+        json.push(b' ');
+    }
+    let total = 12 + 8 + json.len() + 8 + bin.len;
     if total as u64 > u32::MAX as u64 {
         return Err(ExportError::Format(format!(
             "a .glb holds at most 4 GiB, and this planet needs {}; use --format gltf or obj, \
@@ -407,20 +454,27 @@ pub fn encode_glb(planet: &Planet, params: &Params) -> Result<Vec<u8>, ExportErr
             crate::memory::human_bytes(total as u64)
         )));
     }
-    let glb = gltf::binary::Glb {
-        header: gltf::binary::Header {
-            magic: *b"glTF",
-            version: 2,
-            length: 0, // to_vec computes it
-        },
-        json: std::borrow::Cow::Owned(json),
-        bin: Some(std::borrow::Cow::Owned(bin)),
-    };
-    Ok(glb.to_vec().expect("writing to memory cannot fail"))
+    let mut head = Vec::with_capacity(20 + json.len() + 8);
+    head.extend_from_slice(b"glTF");
+    head.extend_from_slice(&2u32.to_le_bytes());
+    head.extend_from_slice(&(total as u32).to_le_bytes());
+    head.extend_from_slice(&(json.len() as u32).to_le_bytes());
+    head.extend_from_slice(b"JSON");
+    head.extend_from_slice(&json);
+    head.extend_from_slice(&(bin.len as u32).to_le_bytes());
+    head.extend_from_slice(b"BIN\0");
+    let mut parts = vec![Cow::Owned(head)];
+    parts.extend(bin.parts);
+    Ok(parts)
+}
+
+/// [`encode_glb`] as one byte vector.
+pub fn encode_glb_vec(planet: &Planet, params: &Params) -> Result<Vec<u8>, ExportError> {
+    Ok(encode_glb(planet, params)?.concat())
 }
 
 /// The planet as a `.gltf` JSON text and its `.bin` buffer named `bin_name`.
-pub fn encode_gltf(planet: &Planet, params: &Params, bin_name: &str) -> (Vec<u8>, Vec<u8>) {
+pub fn encode_gltf<'a>(planet: &'a Planet, params: &Params, bin_name: &str) -> (Vec<u8>, Bin<'a>) {
     let (root, bin) = document(planet, params, Some(bin_name));
     let json = json::serialize::to_vec_pretty(&root).expect("glTF JSON always serialises");
     (json, bin)

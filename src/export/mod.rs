@@ -9,6 +9,7 @@ use crate::color::srgb_to_linear;
 use crate::error::ExportError;
 use crate::params::Params;
 use crate::planet::Planet;
+use std::borrow::Cow;
 use std::fmt;
 use std::path::{Path, PathBuf};
 use std::str::FromStr;
@@ -55,20 +56,47 @@ impl fmt::Display for Format {
 /// The shells an OBJ set holds (the sun is only in glTF, beside its light).
 pub const OBJ_SHELLS: [&str; 4] = ["ground", "water", "clouds", "atmosphere"];
 
-/// Encodes `planet` in `format` into `(file name, bytes)` pairs, `planet.toml` last.
-pub fn encode(
-    planet: &Planet,
+/// One file of an export: its name and its bytes, as pieces written in order (the large
+/// ones borrowed from the meshes).
+pub struct EncodedFile<'a> {
+    pub name: String,
+    pub parts: Vec<Cow<'a, [u8]>>,
+}
+
+impl EncodedFile<'_> {
+    fn owned(name: impl Into<String>, bytes: Vec<u8>) -> EncodedFile<'static> {
+        EncodedFile {
+            name: name.into(),
+            parts: vec![Cow::Owned(bytes)],
+        }
+    }
+
+    /// The file's bytes in one vector.
+    pub fn bytes(&self) -> Vec<u8> {
+        self.parts.concat()
+    }
+}
+
+/// Encodes `planet` in `format`, `planet.toml` last.
+pub fn encode<'a>(
+    planet: &'a Planet,
     params: &Params,
     format: Format,
-) -> Result<Vec<(String, Vec<u8>)>, ExportError> {
+) -> Result<Vec<EncodedFile<'a>>, ExportError> {
     let mut files = Vec::new();
     if matches!(format, Format::Glb | Format::All) {
-        files.push(("planet.glb".to_string(), gltf::encode_glb(planet, params)?));
+        files.push(EncodedFile {
+            name: "planet.glb".into(),
+            parts: gltf::encode_glb(planet, params)?,
+        });
     }
     if matches!(format, Format::Gltf | Format::All) {
         let (json, bin) = gltf::encode_gltf(planet, params, "planet.bin");
-        files.push(("planet.gltf".to_string(), json));
-        files.push(("planet.bin".to_string(), bin));
+        files.push(EncodedFile::owned("planet.gltf", json));
+        files.push(EncodedFile {
+            name: "planet.bin".into(),
+            parts: bin.parts,
+        });
     }
     if matches!(format, Format::Obj | Format::All) {
         for mesh in planet
@@ -82,15 +110,19 @@ pub fn encode(
                 .colors
                 .as_ref()
                 .map(|c| c.iter().map(|c| c.map(linear_to_srgb)).collect());
-            files.push((
+            let obj = obj::encode_obj(mesh, &mtl, srgb.as_deref());
+            files.push(EncodedFile::owned(
                 format!("{}.obj", mesh.name),
-                obj::encode_obj(mesh, &mtl, srgb.as_deref()).into_bytes(),
+                obj.into_bytes(),
             ));
-            files.push((mtl, obj::encode_mtl(mesh, params).into_bytes()));
+            files.push(EncodedFile::owned(
+                mtl,
+                obj::encode_mtl(mesh, params).into_bytes(),
+            ));
         }
     }
-    files.push((
-        "planet.toml".to_string(),
+    files.push(EncodedFile::owned(
+        "planet.toml",
         params.to_toml_string().into_bytes(),
     ));
     Ok(files)
@@ -117,9 +149,9 @@ pub fn write(
 ) -> Result<Vec<PathBuf>, ExportError> {
     atomic::prepare_dir(dir)?;
     let files = encode(planet, params, format)?;
-    let list: Vec<(PathBuf, &[u8])> = files
+    let list: Vec<(PathBuf, &[Cow<[u8]>])> = files
         .iter()
-        .map(|(n, b)| (dir.join(n), b.as_slice()))
+        .map(|f| (dir.join(&f.name), f.parts.as_slice()))
         .collect();
     atomic::write_all(&list)?;
     Ok(list.into_iter().map(|(p, _)| p).collect())

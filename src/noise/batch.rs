@@ -1,10 +1,123 @@
-//! Slice versions of the noise kernels: structure-of-arrays in, one output slice out.
+//! Slice versions of the noise kernels, and the run-time choice of instruction set.
 //!
-//! Each is a plain loop over the scalar kernel; the kernels are branch-free enough for the
-//! compiler to vectorise, and because Rust never contracts `a * b + c` into an FMA, any
-//! vector code gives the same bits as the scalar kernel.
+//! The kernels are generic over [`Real`]; a batch runs them on [`Lanes<N>`] inside a
+//! function compiled for the best instruction set the CPU has (chosen once, at run time):
+//! AVX-512 or AVX2 with 8 lanes on x86-64, else the target's baseline (SSE2 on x86-64,
+//! NEON on aarch64) with 4. Every path computes the same bits as the scalar kernel
+//! (see `lanes`), so exports are identical on every machine; `LITTLE_PLANET_ISA=baseline`
+//! (or `avx2`) forces a lesser path, which the tests use to check exactly that.
 
-use super::{cnoise3, snoise3, snoise3_grad, snoise4, snoise4_grad};
+use super::lanes::{Lanes, Real};
+use super::{classic3::cnoise3_r, simplex3, simplex4};
+use std::sync::OnceLock;
+
+/// An instruction set a batch can run on.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Isa {
+    /// x86-64 AVX-512 (F, VL, DQ, BW), 8 lanes in 32 registers.
+    Avx512,
+    /// x86-64 AVX2, 8 lanes.
+    Avx2,
+    /// The compilation target's baseline vector unit, 4 lanes.
+    Baseline,
+}
+
+impl Isa {
+    pub fn name(self) -> &'static str {
+        match self {
+            Isa::Avx512 => "avx512",
+            Isa::Avx2 => "avx2",
+            Isa::Baseline => "baseline",
+        }
+    }
+    pub fn lanes(self) -> usize {
+        match self {
+            Isa::Avx512 => 8,
+            Isa::Avx2 => 8,
+            Isa::Baseline => 4,
+        }
+    }
+}
+
+fn detect() -> Isa {
+    #[cfg(target_arch = "x86_64")]
+    {
+        let avx512 = std::arch::is_x86_feature_detected!("avx512f")
+            && std::arch::is_x86_feature_detected!("avx512vl")
+            && std::arch::is_x86_feature_detected!("avx512dq")
+            && std::arch::is_x86_feature_detected!("avx512bw");
+        if avx512 {
+            return Isa::Avx512;
+        }
+        if std::arch::is_x86_feature_detected!("avx2") {
+            return Isa::Avx2;
+        }
+    }
+    Isa::Baseline
+}
+
+/// The instruction set batches run on: the best the CPU has, or a lesser one named by
+/// `LITTLE_PLANET_ISA` (`baseline`, `avx2`, `avx512`; never one the CPU lacks).
+pub fn isa() -> Isa {
+    static ISA: OnceLock<Isa> = OnceLock::new();
+    *ISA.get_or_init(|| {
+        let best = detect();
+        let rank = |i: Isa| match i {
+            Isa::Baseline => 0,
+            Isa::Avx2 => 1,
+            Isa::Avx512 => 2,
+        };
+        let wanted = match std::env::var("LITTLE_PLANET_ISA").as_deref() {
+            Ok("baseline") => Isa::Baseline,
+            Ok("avx2") => Isa::Avx2,
+            _ => best,
+        };
+        if rank(wanted) <= rank(best) {
+            wanted
+        } else {
+            best
+        }
+    })
+}
+
+/// A computation written once for any lane count; [`dispatch`] runs it compiled for the
+/// chosen instruction set. Implementations mark `call` `#[inline(always)]` so that it is
+/// compiled inside the instruction set's function.
+pub trait LaneFn {
+    type Output;
+    fn call<const N: usize>(self) -> Self::Output;
+}
+
+/// AVX-512 runs 8 lanes in ymm registers: it has 32 of them (AVX2 has 16), and 16 lanes
+/// measured slower for the 4D kernels (their live state no longer fits in registers).
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx512f,avx512vl,avx512dq,avx512bw,avx2,avx,sse4.1")]
+unsafe fn run_avx512<F: LaneFn>(f: F) -> F::Output {
+    f.call::<8>()
+}
+
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2,avx,sse4.1")]
+unsafe fn run_avx2<F: LaneFn>(f: F) -> F::Output {
+    f.call::<8>()
+}
+
+#[inline(never)]
+fn run_baseline<F: LaneFn>(f: F) -> F::Output {
+    f.call::<4>()
+}
+
+/// Runs `f` on the instruction set of [`isa`].
+pub fn dispatch<F: LaneFn>(f: F) -> F::Output {
+    match isa() {
+        // SAFETY: `isa` only returns an instruction set the CPU was detected to have.
+        #[cfg(target_arch = "x86_64")]
+        Isa::Avx512 => unsafe { run_avx512(f) },
+        #[cfg(target_arch = "x86_64")]
+        Isa::Avx2 => unsafe { run_avx2(f) },
+        _ => run_baseline(f),
+    }
+}
 
 fn check_len(n: usize, lens: &[usize]) {
     assert!(
@@ -13,49 +126,162 @@ fn check_len(n: usize, lens: &[usize]) {
     );
 }
 
-/// `out[i] = snoise3(x[i], y[i], z[i])`.
-pub fn snoise3_batch(x: &[f32], y: &[f32], z: &[f32], out: &mut [f32]) {
-    check_len(out.len(), &[x.len(), y.len(), z.len()]);
-    for i in 0..out.len() {
-        out[i] = snoise3([x[i], y[i], z[i]]);
+/// Applies a lane kernel to structure-of-arrays inputs, writing `OUTS` output slices.
+struct Map<'a, K, const D: usize, const OUTS: usize> {
+    inputs: [&'a [f32]; D],
+    outputs: [&'a mut [f32]; OUTS],
+    kernel: K,
+}
+
+/// A kernel from `D` coordinates to `OUTS` values, for any [`Real`].
+trait Kernel<const D: usize, const OUTS: usize> {
+    fn eval<R: Real>(&self, v: [R; D]) -> [R; OUTS];
+}
+
+impl<K: Kernel<D, OUTS>, const D: usize, const OUTS: usize> LaneFn for Map<'_, K, D, OUTS> {
+    type Output = ();
+    #[inline(always)]
+    fn call<const N: usize>(self) {
+        let Map {
+            inputs,
+            outputs,
+            kernel,
+        } = self;
+        let n = outputs[0].len();
+        let mut i = 0;
+        while i < n {
+            let mut v = [Lanes::<N>::splat(0.0); D];
+            for d in 0..D {
+                v[d] = Lanes::load(inputs[d], i);
+            }
+            let r = kernel.eval(v);
+            for o in 0..OUTS {
+                r[o].store(outputs[o], i);
+            }
+            i += N;
+        }
     }
 }
 
-/// `out[i] = snoise3(...)` and `grad[i] = d snoise3 / dv`.
-pub fn snoise3_grad_batch(x: &[f32], y: &[f32], z: &[f32], out: &mut [f32], grad: &mut [[f32; 3]]) {
-    check_len(out.len(), &[x.len(), y.len(), z.len(), grad.len()]);
-    for i in 0..out.len() {
-        (out[i], grad[i]) = snoise3_grad([x[i], y[i], z[i]]);
+struct S3;
+impl Kernel<3, 1> for S3 {
+    #[inline(always)]
+    fn eval<R: Real>(&self, v: [R; 3]) -> [R; 1] {
+        [simplex3::snoise3_r(v)]
+    }
+}
+struct S3Grad;
+impl Kernel<3, 4> for S3Grad {
+    #[inline(always)]
+    fn eval<R: Real>(&self, v: [R; 3]) -> [R; 4] {
+        let (n, g) = simplex3::snoise3_grad_r(v);
+        [n, g[0], g[1], g[2]]
+    }
+}
+struct S4;
+impl Kernel<4, 1> for S4 {
+    #[inline(always)]
+    fn eval<R: Real>(&self, v: [R; 4]) -> [R; 1] {
+        [simplex4::snoise4_r(v)]
+    }
+}
+struct S4Grad;
+impl Kernel<4, 5> for S4Grad {
+    #[inline(always)]
+    fn eval<R: Real>(&self, v: [R; 4]) -> [R; 5] {
+        let (n, g) = simplex4::snoise4_grad_r(v);
+        [n, g[0], g[1], g[2], g[3]]
+    }
+}
+struct C3;
+impl Kernel<3, 1> for C3 {
+    #[inline(always)]
+    fn eval<R: Real>(&self, v: [R; 3]) -> [R; 1] {
+        [cnoise3_r(v)]
+    }
+}
+
+/// `out[i] = snoise3(x[i], y[i], z[i])`.
+pub fn snoise3_batch(x: &[f32], y: &[f32], z: &[f32], out: &mut [f32]) {
+    check_len(out.len(), &[x.len(), y.len(), z.len()]);
+    if !out.is_empty() {
+        dispatch(Map {
+            inputs: [x, y, z],
+            outputs: [out],
+            kernel: S3,
+        });
+    }
+}
+
+/// `out[i] = snoise3(...)` and `(gx, gy, gz)[i] = d snoise3 / dv`.
+pub fn snoise3_grad_batch(
+    x: &[f32],
+    y: &[f32],
+    z: &[f32],
+    out: &mut [f32],
+    [gx, gy, gz]: [&mut [f32]; 3],
+) {
+    check_len(
+        out.len(),
+        &[x.len(), y.len(), z.len(), gx.len(), gy.len(), gz.len()],
+    );
+    if !out.is_empty() {
+        dispatch(Map {
+            inputs: [x, y, z],
+            outputs: [out, gx, gy, gz],
+            kernel: S3Grad,
+        });
     }
 }
 
 /// `out[i] = snoise4(x[i], y[i], z[i], w[i])`.
 pub fn snoise4_batch(x: &[f32], y: &[f32], z: &[f32], w: &[f32], out: &mut [f32]) {
     check_len(out.len(), &[x.len(), y.len(), z.len(), w.len()]);
-    for i in 0..out.len() {
-        out[i] = snoise4([x[i], y[i], z[i], w[i]]);
+    if !out.is_empty() {
+        dispatch(Map {
+            inputs: [x, y, z, w],
+            outputs: [out],
+            kernel: S4,
+        });
     }
 }
 
-/// `out[i] = snoise4(...)` and `grad[i] = d snoise4 / dv`.
+/// `out[i] = snoise4(...)` and `(gx, gy, gz, gw)[i] = d snoise4 / dv`.
 pub fn snoise4_grad_batch(
-    x: &[f32],
-    y: &[f32],
-    z: &[f32],
-    w: &[f32],
+    [x, y, z, w]: [&[f32]; 4],
     out: &mut [f32],
-    grad: &mut [[f32; 4]],
+    [gx, gy, gz, gw]: [&mut [f32]; 4],
 ) {
-    check_len(out.len(), &[x.len(), y.len(), z.len(), w.len(), grad.len()]);
-    for i in 0..out.len() {
-        (out[i], grad[i]) = snoise4_grad([x[i], y[i], z[i], w[i]]);
+    check_len(
+        out.len(),
+        &[
+            x.len(),
+            y.len(),
+            z.len(),
+            w.len(),
+            gx.len(),
+            gy.len(),
+            gz.len(),
+            gw.len(),
+        ],
+    );
+    if !out.is_empty() {
+        dispatch(Map {
+            inputs: [x, y, z, w],
+            outputs: [out, gx, gy, gz, gw],
+            kernel: S4Grad,
+        });
     }
 }
 
 /// `out[i] = cnoise3(x[i], y[i], z[i])`.
 pub fn cnoise3_batch(x: &[f32], y: &[f32], z: &[f32], out: &mut [f32]) {
     check_len(out.len(), &[x.len(), y.len(), z.len()]);
-    for i in 0..out.len() {
-        out[i] = cnoise3([x[i], y[i], z[i]]);
+    if !out.is_empty() {
+        dispatch(Map {
+            inputs: [x, y, z],
+            outputs: [out],
+            kernel: C3,
+        });
     }
 }

@@ -11,17 +11,23 @@
 //! therefore bit-exact against the reference files, and there is no fused multiply-add
 //! anywhere, so every machine and every batch path produces the same bits.
 //!
-//! Each function is a pure scalar kernel (`snoise3`, `snoise4`, `cnoise3`, `cnoise4`, and
-//! the gradients `snoise3_grad`, `snoise4_grad`); [`batch`] has the slice versions.
+//! Each function is a pure kernel, generic over [`Real`] (`snoise3_r`, ... on `f32` or on
+//! [`Lanes`]), with an `f32` wrapper (`snoise3`, `snoise4`, `cnoise3`, `cnoise4`, and the
+//! gradients `snoise3_grad`, `snoise4_grad`); [`batch`] has the slice versions, run with
+//! SIMD chosen at run time.
 
 pub mod batch;
 mod classic3;
 mod classic4;
 mod common;
+pub mod lanes;
 mod simplex3;
 mod simplex4;
 
-pub use classic3::cnoise3;
-pub use classic4::cnoise4;
-pub use simplex3::{snoise3, snoise3_grad, snoise3_simplex, snoise3_webgl};
-pub use simplex4::{snoise4, snoise4_grad};
+pub use classic3::{cnoise3, cnoise3_r};
+pub use classic4::{cnoise4, cnoise4_r};
+pub use lanes::{Lanes, Real};
+pub use simplex3::{
+    snoise3, snoise3_grad, snoise3_grad_r, snoise3_r, snoise3_simplex, snoise3_webgl,
+};
+pub use simplex4::{snoise4, snoise4_grad, snoise4_grad_r, snoise4_r};

@@ -6,7 +6,7 @@ use super::field::{RadialField, Sample, displace, exact_normal};
 use super::{CLOUD_RADIUS, seed_offset};
 use crate::clip::{IsoSurface, clip_above};
 use crate::mesh::Mesh;
-use crate::noise::snoise4_grad;
+use crate::noise::{Real, snoise4_grad_r};
 use crate::normals::angle_weighted;
 use crate::params::{NormalMethod, Params};
 use crate::sphere::BaseSphere;
@@ -31,17 +31,23 @@ impl CloudField {
     }
 
     /// The cloud noise `f` and its 3D gradient at base point `p`.
-    #[inline]
     pub fn cover_grad(&self, p: [f32; 3]) -> (f32, [f32; 3]) {
-        let cv = self.variation;
-        let o = self.offset;
+        self.cover_grad_r(p)
+    }
+
+    /// [`CloudField::cover_grad`] over any [`Real`].
+    #[inline(always)]
+    pub fn cover_grad_r<R: Real>(&self, p: [R; 3]) -> (R, [R; 3]) {
+        let cv = R::splat(self.variation);
+        let o = self.offset.map(R::splat);
+        let w = R::splat(self.variation * self.w);
         let x = [
             cv * p[0] + o[0],
             cv * p[1] + o[1],
             cv * p[2] + o[2],
-            cv * self.w + o[3],
+            w + o[3],
         ];
-        let (f, g) = snoise4_grad(x);
+        let (f, g) = snoise4_grad_r(x);
         (f, [cv * g[0], cv * g[1], cv * g[2]])
     }
 }
@@ -50,28 +56,34 @@ impl RadialField for CloudField {
     fn radius(&self) -> f32 {
         CLOUD_RADIUS
     }
-    #[inline]
-    fn sample(&self, p: [f32; 3]) -> Sample {
-        let (f, g) = self.cover_grad(p);
-        let h = self.height;
+    #[inline(always)]
+    fn sample<R: Real>(&self, p: [R; 3]) -> Sample<R> {
+        let (f, g) = self.cover_grad_r(p);
+        let h = R::splat(self.height);
         Sample {
             d: f * h,
-            grad: g.map(|c| c * h),
+            grad: [g[0] * h, g[1] * h, g[2] * h],
             value: f,
         }
     }
 }
 
 impl IsoSurface for CloudField {
-    fn level(&self, dir: [f32; 3]) -> f32 {
-        let r = CLOUD_RADIUS;
-        self.cover_grad(dir.map(|c| c * r)).0
+    #[inline(always)]
+    fn level<R: Real>(&self, dir: [R; 3]) -> R {
+        let r = R::splat(CLOUD_RADIUS);
+        self.cover_grad_r([dir[0] * r, dir[1] * r, dir[2] * r]).0
     }
-    fn point(&self, dir: [f32; 3]) -> ([f32; 3], [f32; 3]) {
-        let r = CLOUD_RADIUS;
-        let p = dir.map(|c| c * r);
+    #[inline(always)]
+    fn point<R: Real>(&self, dir: [R; 3]) -> ([R; 3], [R; 3]) {
+        let r = R::splat(CLOUD_RADIUS);
+        let p = [dir[0] * r, dir[1] * r, dir[2] * r];
         let s = self.sample(p);
-        let q = [0, 1, 2].map(|k| p[k] + dir[k] * s.d);
+        let q = [
+            p[0] + dir[0] * s.d,
+            p[1] + dir[1] * s.d,
+            p[2] + dir[2] * s.d,
+        ];
         (q, exact_normal(dir, r, s.d, s.grad))
     }
 }

@@ -3,66 +3,133 @@
 //! A shell is `q = p + n d(p)` for base points `p = r n` on a sphere of radius `r`. With
 //! `X(n) = (r + d(r n)) n`, the normal is `N ~ n - r (g - (g.n) n) / (r + d)` where `g` is
 //! the 3D gradient of `d` at `p`: the tangential gradient of the radius, divided by it.
+//!
+//! [`displace`] evaluates a field over every vertex in one pass: chunks of `CHUNK`
+//! vertices spread over the cores (rayon), each chunk in SIMD lanes (`noise::batch`).
 
-use crate::mesh::{Mesh, normalize};
+use crate::color::srgb_to_linear;
+use crate::mesh::Mesh;
+use crate::noise::batch::{LaneFn, dispatch};
+use crate::noise::{Lanes, Real};
 use crate::sphere::BaseSphere;
 use rayon::prelude::*;
 
-/// A field's value at one base point.
+/// A field's value at one base point (or at N, in lanes).
 #[derive(Clone, Copy, Debug)]
-pub struct Sample {
+pub struct Sample<R = f32> {
     /// Displacement `d(p)` along the base normal.
-    pub d: f32,
+    pub d: R,
     /// The 3D gradient of `d` at `p`.
-    pub grad: [f32; 3],
+    pub grad: [R; 3],
     /// The shell's noise value (ground: the elevation; water: the wave noise; clouds: the
     /// cloud noise `f` that the cloud limit cuts).
-    pub value: f32,
+    pub value: R,
 }
 
-/// A displacement field over a base sphere: what a shell computes per vertex.
+/// A displacement field over a base sphere: what a shell computes per vertex. Methods are
+/// generic over [`Real`] so the same code runs on one point or on SIMD lanes.
 pub trait RadialField: Sync {
     /// The base sphere's radius `r`.
     fn radius(&self) -> f32;
     /// The field at base point `p`.
-    fn sample(&self, p: [f32; 3]) -> Sample;
-    /// Whether the shell has vertex colours ([`RadialField::color`]).
+    fn sample<R: Real>(&self, p: [R; 3]) -> Sample<R>;
+    /// Whether the shell has vertex colours ([`RadialField::color_srgb`]).
     fn has_color(&self) -> bool {
         false
     }
-    /// Linear vertex colour at displaced point `q`, given displacement `d` and pole
-    /// coordinate `t` (only called where [`RadialField::has_color`]).
-    fn color(&self, _q: [f32; 3], _d: f32, _t: f32) -> [f32; 3] {
-        [1.0; 3]
+    /// The vertex colour as sRGB display values in 0..1, at displaced point `q` with
+    /// displacement `d` and pole coordinate `t` (only called where `has_color`).
+    fn color_srgb<R: Real>(&self, _q: [R; 3], _d: R, _t: R) -> [R; 3] {
+        [R::splat(1.0); 3]
     }
 }
 
-/// The exact unit normal of the displaced surface at direction `n`.
-#[inline]
-pub fn exact_normal(n: [f32; 3], r: f32, d: f32, g: [f32; 3]) -> [f32; 3] {
+/// The exact unit normal of the displaced surface at direction `n` (the vector is at
+/// least 1 long along `n`, so it always normalises).
+#[inline(always)]
+pub fn exact_normal<R: Real>(n: [R; 3], r: R, d: R, g: [R; 3]) -> [R; 3] {
     let gn = g[0] * n[0] + g[1] * n[1] + g[2] * n[2];
-    let k = r / (r + d);
-    normalize([
+    let k = r.div(r + d);
+    let v = [
         n[0] - k * (g[0] - gn * n[0]),
         n[1] - k * (g[1] - gn * n[1]),
         n[2] - k * (g[2] - gn * n[2]),
-    ])
+    ];
+    let len = (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt();
+    [v[0].div(len), v[1].div(len), v[2].div(len)]
 }
 
 /// Vertices per parallel chunk: a chunk's outputs (about 64 bytes a vertex) stay in L2.
 const CHUNK: usize = 2048;
 
-/// Displaces `base` by `field`: positions, exact normals, colours if the field has them,
-/// and each vertex's noise value (`Sample::value`). Deterministic for any thread count: every vertex is a
-/// pure function of its base point.
-pub fn displace(name: &str, base: &BaseSphere, field: &impl RadialField) -> (Mesh, Vec<f32>) {
+/// One chunk of [`displace`], run in lanes.
+struct Chunk<'a, F> {
+    field: &'a F,
+    dirs: &'a [[f32; 3]],
+    t: &'a [f32],
+    pos: &'a mut [[f32; 3]],
+    nor: &'a mut [[f32; 3]],
+    val: &'a mut [f32],
+    col: &'a mut [[f32; 3]],
+}
+
+impl<F: RadialField> LaneFn for Chunk<'_, F> {
+    type Output = ();
+    #[inline(always)]
+    fn call<const N: usize>(self) {
+        let n = self.dirs.len();
+        let r = self.field.radius();
+        let rl = Lanes::<N>::splat(r);
+        let has_color = !self.col.is_empty();
+        let mut i = 0;
+        while i < n {
+            // Gather N directions (padding a short tail with the last one).
+            let mut dir = [Lanes::<N>::splat(0.0); 3];
+            let mut t = Lanes::<N>::splat(0.0);
+            for l in 0..N {
+                let k = (i + l).min(n - 1);
+                for a in 0..3 {
+                    dir[a].0[l] = self.dirs[k][a];
+                }
+                t.0[l] = self.t[k];
+            }
+            let p = [dir[0] * rl, dir[1] * rl, dir[2] * rl];
+            let s = self.field.sample(p);
+            let q = [
+                p[0] + dir[0] * s.d,
+                p[1] + dir[1] * s.d,
+                p[2] + dir[2] * s.d,
+            ];
+            let nrm = exact_normal(dir, rl, s.d, s.grad);
+            let col = if has_color {
+                self.field.color_srgb(q, s.d, t)
+            } else {
+                [Lanes::splat(0.0); 3]
+            };
+            for l in 0..N.min(n - i) {
+                let k = i + l;
+                self.pos[k] = [q[0].0[l], q[1].0[l], q[2].0[l]];
+                self.nor[k] = [nrm[0].0[l], nrm[1].0[l], nrm[2].0[l]];
+                self.val[k] = s.value.0[l];
+                if has_color {
+                    self.col[k] = [0, 1, 2].map(|a| srgb_to_linear(col[a].0[l]));
+                }
+            }
+            i += N;
+        }
+    }
+}
+
+/// Displaces `base` by `field`: positions, exact normals, linear colours if the field has
+/// them, and each vertex's noise value (`Sample::value`). Deterministic for any thread
+/// count and instruction set: every vertex is a pure function of its base point.
+pub fn displace<F: RadialField>(name: &str, base: &BaseSphere, field: &F) -> (Mesh, Vec<f32>) {
     let n = base.vertex_count();
-    let r = field.radius();
     let has_color = field.has_color();
     let mut positions = vec![[0.0f32; 3]; n];
     let mut normals = vec![[0.0f32; 3]; n];
     let mut colors = vec![[0.0f32; 3]; if has_color { n } else { 0 }];
-    let mut disp = vec![0.0f32; n];
+    let mut values = vec![0.0f32; n];
     let color_chunks: Vec<&mut [[f32; 3]]> = if has_color {
         colors.chunks_mut(CHUNK).collect()
     } else {
@@ -71,24 +138,20 @@ pub fn displace(name: &str, base: &BaseSphere, field: &impl RadialField) -> (Mes
     positions
         .par_chunks_mut(CHUNK)
         .zip(normals.par_chunks_mut(CHUNK))
-        .zip(disp.par_chunks_mut(CHUNK))
+        .zip(values.par_chunks_mut(CHUNK))
         .zip(color_chunks.into_par_iter())
         .enumerate()
-        .for_each(|(c, (((pos, nor), dis), col))| {
-            let start = c * CHUNK;
-            for i in 0..pos.len() {
-                let dir = base.dirs[start + i];
-                let p = [dir[0] * r, dir[1] * r, dir[2] * r];
-                let s = field.sample(p);
-                let d = s.d;
-                let q = [p[0] + dir[0] * d, p[1] + dir[1] * d, p[2] + dir[2] * d];
-                pos[i] = q;
-                nor[i] = exact_normal(dir, r, d, s.grad);
-                dis[i] = s.value;
-                if has_color {
-                    col[i] = field.color(q, d, base.t[start + i]);
-                }
-            }
+        .for_each(|(c, (((pos, nor), val), col))| {
+            let range = c * CHUNK..c * CHUNK + pos.len();
+            dispatch(Chunk {
+                field,
+                dirs: &base.dirs[range.clone()],
+                t: &base.t[range],
+                pos,
+                nor,
+                val,
+                col,
+            });
         });
     let mesh = Mesh {
         name: name.to_string(),
@@ -99,5 +162,5 @@ pub fn displace(name: &str, base: &BaseSphere, field: &impl RadialField) -> (Mes
         indices: base.indices.clone(),
         weld: Some(base.weld.clone()),
     };
-    (mesh, disp)
+    (mesh, values)
 }

@@ -2,9 +2,9 @@
 
 use super::field::{RadialField, Sample, displace};
 use super::{PLANET_RADIUS, seed_offset};
-use crate::color::{mix3, smoothstep, srgb_to_linear3};
+use crate::color::{mix3, smoothstep};
 use crate::mesh::Mesh;
-use crate::noise::{cnoise3, snoise3, snoise3_grad, snoise3_simplex};
+use crate::noise::{Real, cnoise3_r, snoise3, snoise3_grad_r, snoise3_simplex};
 use crate::params::Params;
 use crate::sphere::BaseSphere;
 
@@ -61,20 +61,29 @@ impl GroundField {
 
     /// `e(p)` and its gradient `A * sum (1/k) (s k) grad S3(s k p + o)`.
     pub fn elevation_grad(&self, p: [f32; 3]) -> (f32, [f32; 3]) {
-        let mut sum = 0.0f32;
-        let mut g = [0.0f32; 3];
+        self.elevation_grad_r(p)
+    }
+
+    /// `e(p)` and its gradient over any [`Real`] (one point, or SIMD lanes).
+    #[inline(always)]
+    pub fn elevation_grad_r<R: Real>(&self, p: [R; 3]) -> (R, [R; 3]) {
+        let zero = R::splat(0.0);
+        let mut sum = zero;
+        let mut g = [zero; 3];
+        let o = self.offset.map(R::splat);
         for k in 1..=OCTAVES {
-            let (x, f) = self.octave_point(p, k);
-            let (v, d) = snoise3_grad(x);
-            let w = 1.0 / k as f32;
-            sum += w * v;
+            let f = R::splat(self.intensity * k as f32);
+            let x = [f * p[0] + o[0], f * p[1] + o[1], f * p[2] + o[2]];
+            let (v, d) = snoise3_grad_r(x);
+            let w = R::splat(1.0 / k as f32);
+            sum = sum + w * v;
             let wf = w * f;
             for a in 0..3 {
-                g[a] += wf * d[a];
+                g[a] = g[a] + wf * d[a];
             }
         }
-        let a = self.altitude;
-        (a * sum, g.map(|c| a * c))
+        let a = R::splat(self.altitude);
+        (a * sum, [a * g[0], a * g[1], a * g[2]])
     }
 
     /// The original's ground colour (sRGB display values) at displaced point `q` with
@@ -85,50 +94,69 @@ impl GroundField {
     /// `P = 0` is the pole points themselves, where the original's per-pixel rule
     /// whitened no pixel and a per-vertex rule would whiten the whole pole fan.
     pub fn color_srgb(&self, q: [f32; 3], e: f32, t: f32) -> [f32; 3] {
-        let c = cnoise3(q);
+        self.color_srgb_r(q, e, t)
+    }
+
+    /// [`GroundField::color_srgb`] over any [`Real`].
+    #[inline(always)]
+    pub fn color_srgb_r<R: Real>(&self, q: [R; 3], e: R, t: R) -> [R; 3] {
+        let k = R::splat;
+        let c = cnoise3_r(q);
+        let half = k(0.5);
         let forest = [
-            0.0,
-            0.3 + 0.2 * cnoise3([0.5 * q[0], 0.5 * q[1], 0.5 * q[2]]),
-            0.0,
+            k(0.0),
+            k(0.3) + k(0.2) * cnoise3_r([half * q[0], half * q[1], half * q[2]]),
+            k(0.0),
         ];
-        let sand = [0.75, 0.68, 0.39].map(|v| v * (1.0 - 0.2 * c));
-        let rock = [0.3, 0.3, 0.3].map(|v| v * (1.0 - 0.2 * c));
-        let snow = [1.0 - 0.1 * c; 3];
+        let dim = k(1.0) - k(0.2) * c;
+        let sand = [k(0.75) * dim, k(0.68) * dim, k(0.39) * dim];
+        let rock = [k(0.3) * dim; 3];
+        let snow = [k(1.0) - k(0.1) * c; 3];
 
         let d = BAND_ALTITUDE;
         let o = self.sea_level;
-        let k = 0.1 * d;
-        let band = |a: f32, b: f32| smoothstep(a - k, a, e) - smoothstep(b - k, b, e);
-        let mut w_sand = smoothstep(-0.5 * d, 0.1 * d, e);
-        let mut w_ground = band(0.1 * d + o, 0.6 * d + o);
-        let mut w_rock = band(0.6 * d + o, 0.8 * d + o);
-        let mut w_snow = band(0.8 * d + o, 10.0 * d + o);
+        let w = 0.1 * d;
+        let mut w_sand = smoothstep(k(-0.5 * d), k(0.1 * d), e);
+        let mut w_ground = band(0.1 * d + o, 0.6 * d + o, w, e);
+        let mut w_rock = band(0.6 * d + o, 0.8 * d + o, w, e);
+        let mut w_snow = band(0.8 * d + o, 10.0 * d + o, w, e);
 
         let p = self.pole_size;
-        let pd = smoothstep(0.5 - p, 0.0, (0.5 - t).abs()) + (p / 2.0) * c;
-        let is_pole = if pd < p { 1.0 } else { 0.0 };
-        let not_pole = 1.0 - is_pole;
-        w_sand *= not_pole;
-        w_ground *= not_pole;
-        w_rock *= not_pole;
-        w_snow += is_pole;
+        let pd = smoothstep(k(0.5 - p), k(0.0), (half - t).abs()) + k(p / 2.0) * c;
+        let is_pole = k(p).gt(pd);
+        let not_pole = k(1.0) - is_pole;
+        w_sand = w_sand * not_pole;
+        w_ground = w_ground * not_pole;
+        w_rock = w_rock * not_pole;
+        w_snow = w_snow + is_pole;
 
         let mut col = rock;
         col = mix3(col, sand, w_sand);
         col = mix3(col, forest, w_ground);
         col = mix3(col, rock, w_rock);
         col = mix3(col, snow, w_snow);
-        col.map(|v| v.clamp(0.0, 1.0))
+        let (zero, one) = (k(0.0), k(1.0));
+        [
+            col[0].max(zero).min(one),
+            col[1].max(zero).min(one),
+            col[2].max(zero).min(one),
+        ]
     }
+}
+
+/// The weight of colour band `[a, b]` with blend width `w` at elevation `e`.
+#[inline(always)]
+fn band<R: Real>(a: f32, b: f32, w: f32, e: R) -> R {
+    smoothstep(R::splat(a - w), R::splat(a), e) - smoothstep(R::splat(b - w), R::splat(b), e)
 }
 
 impl RadialField for GroundField {
     fn radius(&self) -> f32 {
         PLANET_RADIUS
     }
-    #[inline]
-    fn sample(&self, p: [f32; 3]) -> Sample {
-        let (e, grad) = self.elevation_grad(p);
+    #[inline(always)]
+    fn sample<R: Real>(&self, p: [R; 3]) -> Sample<R> {
+        let (e, grad) = self.elevation_grad_r(p);
         Sample {
             d: e,
             grad,
@@ -138,8 +166,9 @@ impl RadialField for GroundField {
     fn has_color(&self) -> bool {
         true
     }
-    fn color(&self, q: [f32; 3], e: f32, t: f32) -> [f32; 3] {
-        srgb_to_linear3(self.color_srgb(q, e, t))
+    #[inline(always)]
+    fn color_srgb<R: Real>(&self, q: [R; 3], e: R, t: R) -> [R; 3] {
+        self.color_srgb_r(q, e, t)
     }
 }
 

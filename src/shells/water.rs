@@ -4,7 +4,7 @@
 use super::field::{RadialField, Sample, displace};
 use super::{PLANET_RADIUS, seed_offset};
 use crate::mesh::Mesh;
-use crate::noise::snoise4_grad;
+use crate::noise::{Real, snoise4_grad_r};
 use crate::params::Params;
 use crate::sphere::BaseSphere;
 
@@ -34,20 +34,17 @@ impl RadialField for WaterField {
     fn radius(&self) -> f32 {
         PLANET_RADIUS
     }
-    #[inline]
-    fn sample(&self, p: [f32; 3]) -> Sample {
-        let k = self.intensity;
-        let o = self.offset;
-        let x = [
-            k * p[0] + o[0],
-            k * p[1] + o[1],
-            k * p[2] + o[2],
-            k * self.time + o[3],
-        ];
-        let (v, g) = snoise4_grad(x);
-        let rk = self.roughness * k;
+    #[inline(always)]
+    fn sample<R: Real>(&self, p: [R; 3]) -> Sample<R> {
+        let k = R::splat(self.intensity);
+        let o = self.offset.map(R::splat);
+        let w = R::splat(self.intensity * self.time);
+        let x = [k * p[0] + o[0], k * p[1] + o[1], k * p[2] + o[2], w + o[3]];
+        let (v, g) = snoise4_grad_r(x);
+        let rho = R::splat(self.roughness);
+        let rk = R::splat(self.roughness * self.intensity);
         Sample {
-            d: self.roughness * v + self.sea_level,
+            d: rho * v + R::splat(self.sea_level),
             grad: [rk * g[0], rk * g[1], rk * g[2]],
             value: v,
         }

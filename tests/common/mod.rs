@@ -1,5 +1,6 @@
 //! Helpers shared by the integration tests (included with `mod common;`).
 #![allow(dead_code)]
+#![allow(clippy::field_reassign_with_default)]
 
 use little_planet::{Params, Planet};
 use std::path::PathBuf;

@@ -1,0 +1,305 @@
+//! The number type the noise kernels are written over: `f32` for one sample, `Lanes<N>`
+//! for N samples at once. `Lanes<N>` is a plain array whose every operation is a loop over
+//! its lanes; inside a function compiled for AVX2 or AVX-512 (see `batch`) the compiler
+//! turns each loop into one vector instruction. Every operation is an IEEE basic operation
+//! (or a bit operation: abs, copysign, compare, select), and Rust never fuses `a * b + c`,
+//! so a lane computes exactly the bits the scalar kernel computes.
+
+use std::ops::{Add, Mul, Neg, Sub};
+
+/// What the kernels need of a number. Comparisons return GLSL-style masks: 1.0 or 0.0.
+pub trait Real:
+    Copy + Add<Output = Self> + Sub<Output = Self> + Mul<Output = Self> + Neg<Output = Self>
+{
+    fn splat(v: f32) -> Self;
+    /// `f32::floor`, bit for bit (see `floor_f32`).
+    fn floor(self) -> Self;
+    fn abs(self) -> Self;
+    /// GLSL `max`/`min` (the kernels never see NaN).
+    fn max(self, o: Self) -> Self;
+    fn min(self, o: Self) -> Self;
+    /// `self / o`, rounded once.
+    fn div(self, o: Self) -> Self;
+    /// Correctly rounded square root.
+    fn sqrt(self) -> Self;
+    /// 1.0 where `self >= o`, else 0.0.
+    fn ge(self, o: Self) -> Self;
+    /// 1.0 where `self > o`, else 0.0.
+    fn gt(self, o: Self) -> Self;
+    /// `a` where `self` (a mask from `ge`/`gt`) is 1.0, else `b`.
+    fn select(self, a: Self, b: Self) -> Self;
+}
+
+/// `floor(x)`, bit-identical to `f32::floor` for every input (signed zeros, NaN, infinities
+/// included), in plain f32 arithmetic: round to nearest by adding and subtracting 2^23
+/// (exact for |x| < 2^23; larger floats are integers already), then step down where that
+/// rounded up. `f32::floor` is a libm call on x86-64 without SSE4.1, which made it the
+/// kernels' main cost (about 30 calls per 3D sample); this is a few inline instructions
+/// that vectorise.
+#[inline(always)]
+pub fn floor_f32(x: f32) -> f32 {
+    const TWO_23: f32 = 8_388_608.0;
+    let a = x.abs();
+    let r = if a < TWO_23 {
+        ((a + TWO_23) - TWO_23).copysign(x)
+    } else {
+        x
+    };
+    if r > x { r - 1.0 } else { r }
+}
+
+impl Real for f32 {
+    #[inline(always)]
+    fn splat(v: f32) -> Self {
+        v
+    }
+    #[inline(always)]
+    fn floor(self) -> Self {
+        floor_f32(self)
+    }
+    #[inline(always)]
+    fn abs(self) -> Self {
+        f32::abs(self)
+    }
+    #[inline(always)]
+    fn max(self, o: Self) -> Self {
+        if self > o { self } else { o }
+    }
+    #[inline(always)]
+    fn min(self, o: Self) -> Self {
+        if self < o { self } else { o }
+    }
+    #[inline(always)]
+    fn div(self, o: Self) -> Self {
+        self / o
+    }
+    #[inline(always)]
+    fn sqrt(self) -> Self {
+        f32::sqrt(self)
+    }
+    #[inline(always)]
+    fn ge(self, o: Self) -> Self {
+        if self >= o { 1.0 } else { 0.0 }
+    }
+    #[inline(always)]
+    fn gt(self, o: Self) -> Self {
+        if self > o { 1.0 } else { 0.0 }
+    }
+    #[inline(always)]
+    fn select(self, a: Self, b: Self) -> Self {
+        if self != 0.0 { a } else { b }
+    }
+}
+
+/// `N` samples, one per lane.
+#[derive(Clone, Copy, Debug, PartialEq)]
+#[repr(align(64))]
+pub struct Lanes<const N: usize>(pub [f32; N]);
+
+macro_rules! unary {
+    ($self:ident, |$a:ident| $e:expr) => {{
+        let mut out = [0.0f32; N];
+        for i in 0..N {
+            let $a = $self.0[i];
+            out[i] = $e;
+        }
+        Lanes(out)
+    }};
+}
+
+macro_rules! lanewise {
+    ($self:ident, $o:ident, |$a:ident, $b:ident| $e:expr) => {{
+        let mut out = [0.0f32; N];
+        for i in 0..N {
+            let ($a, $b) = ($self.0[i], $o.0[i]);
+            out[i] = $e;
+        }
+        Lanes(out)
+    }};
+}
+
+impl<const N: usize> Add for Lanes<N> {
+    type Output = Self;
+    #[inline(always)]
+    fn add(self, o: Self) -> Self {
+        lanewise!(self, o, |a, b| a + b)
+    }
+}
+impl<const N: usize> Sub for Lanes<N> {
+    type Output = Self;
+    #[inline(always)]
+    fn sub(self, o: Self) -> Self {
+        lanewise!(self, o, |a, b| a - b)
+    }
+}
+impl<const N: usize> Mul for Lanes<N> {
+    type Output = Self;
+    #[inline(always)]
+    fn mul(self, o: Self) -> Self {
+        lanewise!(self, o, |a, b| a * b)
+    }
+}
+impl<const N: usize> Neg for Lanes<N> {
+    type Output = Self;
+    #[inline(always)]
+    fn neg(self) -> Self {
+        unary!(self, |a| -a)
+    }
+}
+
+impl<const N: usize> Real for Lanes<N> {
+    #[inline(always)]
+    fn splat(v: f32) -> Self {
+        Lanes([v; N])
+    }
+    /// Wide lanes run only inside the AVX2 / AVX-512 functions of `batch`, where
+    /// `f32::floor` is one instruction (`vroundps`); the 4-lane baseline path may run on
+    /// plain SSE2, which has none, so it uses [`floor_f32`]. Both are exact.
+    #[inline(always)]
+    fn floor(self) -> Self {
+        if N >= 8 {
+            unary!(self, |a| a.floor())
+        } else {
+            unary!(self, |a| floor_f32(a))
+        }
+    }
+    #[inline(always)]
+    fn abs(self) -> Self {
+        unary!(self, |a| a.abs())
+    }
+    #[inline(always)]
+    fn max(self, o: Self) -> Self {
+        lanewise!(self, o, |a, b| if a > b { a } else { b })
+    }
+    #[inline(always)]
+    fn min(self, o: Self) -> Self {
+        lanewise!(self, o, |a, b| if a < b { a } else { b })
+    }
+    #[inline(always)]
+    fn div(self, o: Self) -> Self {
+        lanewise!(self, o, |a, b| a / b)
+    }
+    #[inline(always)]
+    fn sqrt(self) -> Self {
+        unary!(self, |a| a.sqrt())
+    }
+    #[inline(always)]
+    fn ge(self, o: Self) -> Self {
+        lanewise!(self, o, |a, b| if a >= b { 1.0 } else { 0.0 })
+    }
+    #[inline(always)]
+    fn gt(self, o: Self) -> Self {
+        lanewise!(self, o, |a, b| if a > b { 1.0 } else { 0.0 })
+    }
+    #[inline(always)]
+    fn select(self, a: Self, b: Self) -> Self {
+        let mut out = [0.0f32; N];
+        for i in 0..N {
+            out[i] = if self.0[i] != 0.0 { a.0[i] } else { b.0[i] };
+        }
+        Lanes(out)
+    }
+}
+
+impl<const N: usize> Lanes<N> {
+    /// Lanes `start..start + N` of `src`; past its end, the last element again (the batch
+    /// paths pad a short tail so every lane computes something valid).
+    #[inline(always)]
+    pub fn load(src: &[f32], start: usize) -> Self {
+        let mut out = [0.0f32; N];
+        if start + N <= src.len() {
+            out.copy_from_slice(&src[start..start + N]);
+        } else {
+            let last = src.len() - 1;
+            for i in 0..N {
+                out[i] = src[(start + i).min(last)];
+            }
+        }
+        Lanes(out)
+    }
+    /// Writes the lanes that fall inside `dst` from `start` on.
+    #[inline(always)]
+    pub fn store(self, dst: &mut [f32], start: usize) {
+        let n = N.min(dst.len() - start);
+        dst[start..start + n].copy_from_slice(&self.0[..n]);
+    }
+}
+
+/// `[e(0), e(1), ..]` for a literal length: the expression written out once per element.
+/// (`array::map` and closures are not reliably inlined into the instruction-set functions
+/// of `batch`, which would leave the lanes scalar.)
+macro_rules! arr {
+    (2, |$k:ident| $e:expr) => {
+        [
+            {
+                let $k = 0;
+                $e
+            },
+            {
+                let $k = 1;
+                $e
+            },
+        ]
+    };
+    (3, |$k:ident| $e:expr) => {
+        [
+            {
+                let $k = 0;
+                $e
+            },
+            {
+                let $k = 1;
+                $e
+            },
+            {
+                let $k = 2;
+                $e
+            },
+        ]
+    };
+    (4, |$k:ident| $e:expr) => {
+        [
+            {
+                let $k = 0;
+                $e
+            },
+            {
+                let $k = 1;
+                $e
+            },
+            {
+                let $k = 2;
+                $e
+            },
+            {
+                let $k = 3;
+                $e
+            },
+        ]
+    };
+    (5, |$k:ident| $e:expr) => {
+        [
+            {
+                let $k = 0;
+                $e
+            },
+            {
+                let $k = 1;
+                $e
+            },
+            {
+                let $k = 2;
+                $e
+            },
+            {
+                let $k = 3;
+                $e
+            },
+            {
+                let $k = 4;
+                $e
+            },
+        ]
+    };
+}
+pub(crate) use arr;
