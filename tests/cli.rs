@@ -272,3 +272,48 @@ fn a_failed_write_leaves_the_earlier_export() {
         "nothing changed, no temporary left"
     );
 }
+
+#[test]
+fn exports_are_identical_on_every_instruction_set() {
+    let dir = common::temp_dir("cli-isa");
+    let mut outputs = Vec::new();
+    for isa in ["baseline", "avx2", "best"] {
+        let o = Command::new(env!("CARGO_BIN_EXE_planet"))
+            .current_dir(&dir)
+            .env("LITTLE_PLANET_ISA", isa)
+            .args([
+                "export",
+                "--segments",
+                "64",
+                "--format",
+                "all",
+                "--quiet",
+                "--out",
+                isa,
+            ])
+            .output()
+            .unwrap();
+        assert!(o.status.success(), "{}", stderr(&o));
+        let files: Vec<Vec<u8>> = snapshot(&dir.join(isa))
+            .into_iter()
+            .map(|(_, b)| b)
+            .collect();
+        outputs.push(files);
+    }
+    assert!(
+        outputs[0] == outputs[1] && outputs[1] == outputs[2],
+        "exports differ between instruction sets"
+    );
+}
+
+#[test]
+fn readme_documents_every_parameter_as_planet_params_does() {
+    let readme =
+        std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/README.md")).unwrap();
+    assert!(
+        readme.contains(&little_planet::params::params_markdown()),
+        "README.md's parameter table is stale: paste `planet params --markdown`"
+    );
+    assert!(readme.starts_with("# little-planet\n\n```sh\ncargo run --release -- export"));
+    assert!(readme.contains("bash tests/run.sh"));
+}

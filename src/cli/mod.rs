@@ -18,6 +18,11 @@ pub struct Cli {
 #[derive(Subcommand, Debug)]
 enum Command {
     /// Build the planet and write it as glTF and/or OBJ (default: out/planet.glb).
+    ///
+    /// Parameters come from, later ones winning: the defaults, --preset, --config, the
+    /// shorthands (--normals, --segments, --sphere, --seed), then each --set in order.
+    /// Every file is written to a temporary name and renamed into place at the end, so a
+    /// failed export changes nothing. `planet params` lists every parameter.
     Export(export::ExportArgs),
     /// List every parameter with its default, range and effect.
     Params(params::ParamsArgs),

@@ -56,17 +56,50 @@ fn detect() -> Isa {
     Isa::Baseline
 }
 
+fn rank(i: Isa) -> u8 {
+    match i {
+        Isa::Baseline => 0,
+        Isa::Avx2 => 1,
+        Isa::Avx512 => 2,
+    }
+}
+
+/// Every instruction set this CPU can run, best first.
+pub fn available() -> Vec<Isa> {
+    let best = rank(detect());
+    [Isa::Avx512, Isa::Avx2, Isa::Baseline]
+        .into_iter()
+        .filter(|&i| rank(i) <= best)
+        .collect()
+}
+
+thread_local! {
+    static OVERRIDE: std::cell::Cell<Option<Isa>> = const { std::cell::Cell::new(None) };
+}
+
+/// Runs `f` with this thread's batches on `isa` (for tests and benchmarks: work that
+/// rayon spreads to other threads uses [`isa`]). Panics if the CPU lacks `isa`.
+pub fn with_isa<T>(isa: Isa, f: impl FnOnce() -> T) -> T {
+    assert!(
+        available().contains(&isa),
+        "this CPU cannot run {}",
+        isa.name()
+    );
+    let before = OVERRIDE.with(|o| o.replace(Some(isa)));
+    let out = f();
+    OVERRIDE.with(|o| o.set(before));
+    out
+}
+
 /// The instruction set batches run on: the best the CPU has, or a lesser one named by
 /// `LITTLE_PLANET_ISA` (`baseline`, `avx2`, `avx512`; never one the CPU lacks).
 pub fn isa() -> Isa {
+    if let Some(i) = OVERRIDE.with(|o| o.get()) {
+        return i;
+    }
     static ISA: OnceLock<Isa> = OnceLock::new();
     *ISA.get_or_init(|| {
         let best = detect();
-        let rank = |i: Isa| match i {
-            Isa::Baseline => 0,
-            Isa::Avx2 => 1,
-            Isa::Avx512 => 2,
-        };
         let wanted = match std::env::var("LITTLE_PLANET_ISA").as_deref() {
             Ok("baseline") => Isa::Baseline,
             Ok("avx2") => Isa::Avx2,

@@ -1,0 +1,111 @@
+//! Criterion benchmarks: `cargo bench --bench planet` (add `-- NAME` to pick some).
+//!
+//! - `noise/*`: the batch kernels, per 4096 samples, one thread.
+//! - `ground/*`: the ground shell (elevation, analytic normals, colours), all cores.
+//! - `frame/256`: the per-frame update of the animated shells: water and clouds
+//!   displaced, with normals, and the clouds cut, all cores.
+//! - `export/default`: the default planet built and encoded as .glb, and written.
+
+use criterion::{BenchmarkId, Criterion, Throughput, criterion_group, criterion_main};
+use little_planet::noise::batch;
+use little_planet::sphere::BaseSphere;
+use little_planet::{Params, Planet, shells};
+use std::hint::black_box;
+
+fn coords(n: usize, seed: u64, scale: f32) -> Vec<f32> {
+    let mut s = seed;
+    (0..n)
+        .map(|_| {
+            s = s
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            ((s >> 40) as f32 / (1u64 << 24) as f32 * 2.0 - 1.0) * scale
+        })
+        .collect()
+}
+
+fn noise(c: &mut Criterion) {
+    let n = 4096;
+    let [x, y, z, w] = [1, 2, 3, 4].map(|s| coords(n, s, 30.0));
+    let mut out = vec![0.0f32; n];
+    let mut g = vec![vec![0.0f32; n]; 4];
+    let mut group = c.benchmark_group("noise");
+    group.throughput(Throughput::Elements(n as u64));
+    group.bench_function("snoise3", |b| {
+        b.iter(|| batch::snoise3_batch(&x, &y, &z, black_box(&mut out)))
+    });
+    group.bench_function("snoise4", |b| {
+        b.iter(|| batch::snoise4_batch(&x, &y, &z, &w, black_box(&mut out)))
+    });
+    group.bench_function("cnoise3", |b| {
+        b.iter(|| batch::cnoise3_batch(&x, &y, &z, black_box(&mut out)))
+    });
+    group.bench_function("snoise3_grad", |b| {
+        let [gx, gy, gz, _] = &mut g[..] else {
+            unreachable!()
+        };
+        b.iter(|| batch::snoise3_grad_batch(&x, &y, &z, black_box(&mut out), [gx, gy, gz]))
+    });
+    group.bench_function("snoise4_grad", |b| {
+        let [gx, gy, gz, gw] = &mut g[..] else {
+            unreachable!()
+        };
+        b.iter(|| {
+            batch::snoise4_grad_batch([&x, &y, &z, &w], black_box(&mut out), [gx, gy, gz, gw])
+        })
+    });
+    group.finish();
+}
+
+fn ground(c: &mut Criterion) {
+    let mut group = c.benchmark_group("ground");
+    group.sample_size(20);
+    for segments in [256u32, 1024] {
+        let mut params = Params::default();
+        params.segments = segments;
+        let base = BaseSphere::new(params.sphere, segments);
+        group.throughput(Throughput::Elements(base.vertex_count() as u64));
+        group.bench_with_input(BenchmarkId::from_parameter(segments), &base, |b, base| {
+            b.iter(|| shells::ground(&params, base))
+        });
+    }
+    group.finish();
+}
+
+fn frame(c: &mut Criterion) {
+    let mut group = c.benchmark_group("frame");
+    group.sample_size(30);
+    for segments in [256u32, 1024] {
+        let mut params = Params::default();
+        params.segments = segments;
+        let base = BaseSphere::new(params.sphere, segments);
+        let mut tau = 0.0f32;
+        group.throughput(Throughput::Elements(base.vertex_count() as u64));
+        group.bench_with_input(BenchmarkId::from_parameter(segments), &base, |b, base| {
+            b.iter(|| {
+                tau += 0.0667; // one 60 Hz frame at 4 units per second
+                params.time = tau;
+                (shells::water(&params, base), shells::clouds(&params, base))
+            })
+        });
+    }
+    group.finish();
+}
+
+fn export(c: &mut Criterion) {
+    let params = Params::default();
+    let dir = std::env::temp_dir().join("little-planet-bench");
+    let mut group = c.benchmark_group("export");
+    group.sample_size(20);
+    group.bench_function("default", |b| {
+        b.iter(|| {
+            let planet = Planet::build(&params, |_| {});
+            little_planet::export::write(&planet, &params, little_planet::export::Format::Glb, &dir)
+                .unwrap()
+        })
+    });
+    group.finish();
+}
+
+criterion_group!(benches, noise, ground, frame, export);
+criterion_main!(benches);
