@@ -6,6 +6,8 @@
 //!   displaced, with normals, and the clouds cut, all cores.
 //! - `export/default`: the default planet built and encoded as .glb, and written.
 
+#![allow(clippy::field_reassign_with_default)]
+
 use criterion::{BenchmarkId, Criterion, Throughput, criterion_group, criterion_main};
 use little_planet::noise::batch;
 use little_planet::sphere::BaseSphere;
