@@ -24,9 +24,29 @@ pub fn mix3<R: Real>(a: [R; 3], b: [R; 3], w: R) -> [R; 3] {
 /// The sRGB electro-optical transfer function (IEC 61966-2-1): display value to linear.
 /// The original wrote its colours straight to an 8-bit sRGB display; glTF colours are
 /// linear, so this makes Blender show the original's colours.
+///
+/// Evaluated from a 4096-interval table of the exact curve (computed once in f64) with
+/// linear interpolation: the interpolation error is below 3e-8 (the curve's second
+/// derivative is under 3.4), it costs a few nanoseconds instead of a `powf`, and its
+/// result does not depend on the platform's libm (only on f64 `powf` rounding to the same
+/// f32, which it does everywhere in practice).
 #[inline]
 pub fn srgb_to_linear(c: f32) -> f32 {
-    let c = c.clamp(0.0, 1.0);
+    const STEPS: usize = 4096;
+    static TABLE: std::sync::OnceLock<Vec<f32>> = std::sync::OnceLock::new();
+    let table = TABLE.get_or_init(|| {
+        (0..=STEPS)
+            .map(|i| srgb_to_linear_exact(i as f64 / STEPS as f64) as f32)
+            .collect()
+    });
+    let x = c.clamp(0.0, 1.0) * STEPS as f32;
+    let i = (x as usize).min(STEPS - 1);
+    let f = x - i as f32;
+    table[i] + f * (table[i + 1] - table[i])
+}
+
+/// The sRGB curve in f64, from its definition.
+pub fn srgb_to_linear_exact(c: f64) -> f64 {
     if c <= 0.04045 {
         c / 12.92
     } else {

@@ -38,11 +38,22 @@ impl BaseSphere {
 /// Three.js `SphereGeometry(1, width, height)`: a duplicated seam column, a row of
 /// coincident vertices at each pole, and no triangles between coincident pole vertices;
 /// `(width + 1)(height + 1) - 2` vertices (the one vertex of each pole row that no
-/// triangle uses is left out). Seam and pole vertices are made bit-identical to
-/// the vertex they coincide with (Three.js leaves 1e-16-sized differences there).
+/// triangle uses is left out: column `width` of the north row, column 0 of the south).
+/// Seam and pole vertices are made bit-identical to the vertex they coincide with
+/// (Three.js leaves 1e-16-sized differences there).
 pub fn uv_sphere(width: u32, height: u32) -> BaseSphere {
-    let (w, h) = (width as usize, height as usize);
-    let n = (w + 1) * (h + 1);
+    let (w, h) = (width.max(3) as usize, height.max(2) as usize);
+    // Vertex number of grid point (iy, ix) with the two unused pole vertices left out.
+    let id = |iy: usize, ix: usize| -> u32 {
+        (if iy == 0 {
+            ix
+        } else if iy == h {
+            w + (h - 1) * (w + 1) + ix - 1
+        } else {
+            w + (iy - 1) * (w + 1) + ix
+        }) as u32
+    };
+    let n = (w + 1) * (h + 1) - 2;
     let mut dirs = Vec::with_capacity(n);
     let mut t = Vec::with_capacity(n);
     let mut uv = Vec::with_capacity(n);
@@ -59,94 +70,52 @@ pub fn uv_sphere(width: u32, height: u32) -> BaseSphere {
         })
         .collect();
     for iy in 0..=h {
-        let (sin_t, cos_t) = (iy as f64 / h as f64 * PI).sin_cos();
         let v = iy as f64 / h as f64;
-        let u_offset = if iy == 0 {
-            0.5 / w as f64
+        let (sin_t, cos_t) = (v * PI).sin_cos();
+        let (columns, u_offset, pole) = if iy == 0 {
+            (0..w, 0.5 / w as f64, Some([0.0, 1.0, 0.0]))
         } else if iy == h {
-            -0.5 / w as f64
+            (1..w + 1, -0.5 / w as f64, Some([0.0, -1.0, 0.0]))
         } else {
-            0.0
+            (0..w + 1, 0.0, None)
         };
-        let row = iy * (w + 1);
-        for ix in 0..=w {
-            let u = ix as f64 / w as f64;
-            let dir = if iy == 0 {
-                [0.0, 1.0, 0.0]
-            } else if iy == h {
-                [0.0, -1.0, 0.0]
-            } else {
+        let first = id(iy, columns.start);
+        let row_t = (1.0 - v) as f32;
+        for ix in columns {
+            let dir = pole.unwrap_or_else(|| {
                 let (sin_p, cos_p) = phi[ix];
                 [
                     (-cos_p * sin_t) as f32,
                     cos_t as f32,
                     (sin_p * sin_t) as f32,
                 ]
-            };
+            });
             dirs.push(dir);
-            t.push((1.0 - v) as f32);
-            uv.push([(u + u_offset) as f32, (1.0 - v) as f32]);
+            t.push(row_t);
+            uv.push([(ix as f64 / w as f64 + u_offset) as f32, row_t]);
             // The pole rows weld to their first vertex, the seam column to column 0.
-            let pole_or_seam = iy == 0 || iy == h || ix == w;
-            let first = if pole_or_seam { row } else { row + ix };
-            weld.push(first as u32);
+            weld.push(if pole.is_some() || ix == w {
+                first
+            } else {
+                id(iy, ix)
+            });
         }
     }
-    let mut indices = Vec::with_capacity(w * (h.max(2) - 1) * 6);
+    let mut indices = Vec::with_capacity(w * (h - 1) * 6);
     for iy in 0..h {
         for ix in 0..w {
-            let a = (iy * (w + 1) + ix + 1) as u32;
-            let b = (iy * (w + 1) + ix) as u32;
-            let c = ((iy + 1) * (w + 1) + ix) as u32;
-            let d = ((iy + 1) * (w + 1) + ix + 1) as u32;
             if iy != 0 {
-                indices.extend_from_slice(&[a, b, d]);
+                indices.extend_from_slice(&[id(iy, ix + 1), id(iy, ix), id(iy + 1, ix + 1)]);
             }
             if iy != h - 1 {
-                indices.extend_from_slice(&[b, c, d]);
+                indices.extend_from_slice(&[id(iy, ix), id(iy + 1, ix), id(iy + 1, ix + 1)]);
             }
         }
     }
-    drop_unused(BaseSphere {
-        dirs,
-        t,
-        uv: Some(uv),
-        indices,
-        weld,
-    })
-}
-
-/// Removes the vertices no triangle uses (Three.js's sphere has one in each pole row),
-/// keeping the order of the rest; each weld class is represented by its first kept vertex.
-fn drop_unused(s: BaseSphere) -> BaseSphere {
-    let mut used = vec![false; s.dirs.len()];
-    for &i in &s.indices {
-        used[i as usize] = true;
-    }
-    let mut remap = vec![u32::MAX; s.dirs.len()];
-    // rep[class]: the new number of the first kept vertex of weld class `class`.
-    let mut rep = vec![u32::MAX; s.dirs.len()];
-    let (mut dirs, mut t, mut weld) = (Vec::new(), Vec::new(), Vec::new());
-    let mut uv = s.uv.as_ref().map(|_| Vec::new());
-    for old in (0..s.dirs.len()).filter(|&i| used[i]) {
-        let new = dirs.len() as u32;
-        remap[old] = new;
-        dirs.push(s.dirs[old]);
-        t.push(s.t[old]);
-        if let (Some(out), Some(src)) = (uv.as_mut(), s.uv.as_ref()) {
-            out.push(src[old]);
-        }
-        let class = &mut rep[s.weld[old] as usize];
-        if *class == u32::MAX {
-            *class = new;
-        }
-        weld.push(*class);
-    }
-    let indices = s.indices.iter().map(|&i| remap[i as usize]).collect();
     BaseSphere {
         dirs,
         t,
-        uv,
+        uv: Some(uv),
         indices,
         weld,
     }

@@ -1,6 +1,7 @@
 //! The `planet` subcommands.
 
 mod accuracy;
+mod bench;
 mod export;
 mod params;
 
@@ -28,6 +29,8 @@ enum Command {
     Params(params::ParamsArgs),
     /// Measure each normal method's angular error against the true surface normal.
     Accuracy(accuracy::AccuracyArgs),
+    /// Measure this machine: noise per sample, ground, per-frame update, export.
+    Bench(bench::BenchArgs),
 }
 
 pub fn run() -> anyhow::Result<()> {
@@ -35,5 +38,6 @@ pub fn run() -> anyhow::Result<()> {
         Command::Export(a) => export::run(a),
         Command::Params(a) => params::run(a),
         Command::Accuracy(a) => accuracy::run(a),
+        Command::Bench(a) => bench::run(a),
     }
 }

@@ -2,8 +2,8 @@
 //!
 //! The kernels are generic over [`Real`]; a batch runs them on [`Lanes<N>`] inside a
 //! function compiled for the best instruction set the CPU has (chosen once, at run time):
-//! AVX-512 or AVX2 with 8 lanes on x86-64, else the target's baseline (SSE2 on x86-64,
-//! NEON on aarch64) with 4. Every path computes the same bits as the scalar kernel
+//! AVX-512 (16 lanes for 3D work, 8 for 4D) or AVX2 (8 lanes) on x86-64, else the
+//! target's baseline (SSE2 on x86-64, NEON on aarch64) with 4. Every path computes the same bits as the scalar kernel
 //! (see `lanes`), so exports are identical on every machine; `LITTLE_PLANET_ISA=baseline`
 //! (or `avx2`) forces a lesser path, which the tests use to check exactly that.
 
@@ -14,7 +14,7 @@ use std::sync::OnceLock;
 /// An instruction set a batch can run on.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Isa {
-    /// x86-64 AVX-512 (F, VL, DQ, BW), 8 lanes in 32 registers.
+    /// x86-64 AVX-512 (F, VL, DQ, BW): 16 lanes for 3D work, 8 for 4D.
     Avx512,
     /// x86-64 AVX2, 8 lanes.
     Avx2,
@@ -32,7 +32,7 @@ impl Isa {
     }
     pub fn lanes(self) -> usize {
         match self {
-            Isa::Avx512 => 8,
+            Isa::Avx512 => 16,
             Isa::Avx2 => 8,
             Isa::Baseline => 4,
         }
@@ -118,15 +118,23 @@ pub fn isa() -> Isa {
 /// compiled inside the instruction set's function.
 pub trait LaneFn {
     type Output;
+    /// Whether AVX-512 should run 16 lanes (zmm) rather than 8: faster where the live
+    /// state fits in its 32 registers (the 3D kernels), slower where it spills (4D).
+    const WIDE: bool = false;
     fn call<const N: usize>(self) -> Self::Output;
 }
 
-/// AVX-512 runs 8 lanes in ymm registers: it has 32 of them (AVX2 has 16), and 16 lanes
-/// measured slower for the 4D kernels (their live state no longer fits in registers).
+/// AVX-512 runs 16 lanes for [`LaneFn::WIDE`] work, else 8 in ymm registers (32 of them,
+/// where AVX2 has 16): 16 lanes measured 1.4x faster for `snoise3` and 4x slower for
+/// `snoise4`, whose live state then spills.
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx512f,avx512vl,avx512dq,avx512bw,avx2,avx,sse4.1")]
 unsafe fn run_avx512<F: LaneFn>(f: F) -> F::Output {
-    f.call::<8>()
+    if F::WIDE {
+        f.call::<16>()
+    } else {
+        f.call::<8>()
+    }
 }
 
 #[cfg(target_arch = "x86_64")]
@@ -173,6 +181,7 @@ trait Kernel<const D: usize, const OUTS: usize> {
 
 impl<K: Kernel<D, OUTS>, const D: usize, const OUTS: usize> LaneFn for Map<'_, K, D, OUTS> {
     type Output = ();
+    const WIDE: bool = D == 3;
     #[inline(always)]
     fn call<const N: usize>(self) {
         let Map {

@@ -29,6 +29,9 @@ pub struct Sample<R = f32> {
 /// A displacement field over a base sphere: what a shell computes per vertex. Methods are
 /// generic over [`Real`] so the same code runs on one point or on SIMD lanes.
 pub trait RadialField: Sync {
+    /// Whether the field's kernels are light enough for 16 AVX-512 lanes
+    /// (see `LaneFn::WIDE`).
+    const WIDE: bool = false;
     /// The base sphere's radius `r`.
     fn radius(&self) -> f32;
     /// The field at base point `p`.
@@ -75,6 +78,7 @@ struct Chunk<'a, F> {
 
 impl<F: RadialField> LaneFn for Chunk<'_, F> {
     type Output = ();
+    const WIDE: bool = F::WIDE;
     #[inline(always)]
     fn call<const N: usize>(self) {
         let n = self.dirs.len();

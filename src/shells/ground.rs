@@ -4,7 +4,8 @@ use super::field::{RadialField, Sample, displace};
 use super::{PLANET_RADIUS, seed_offset};
 use crate::color::{mix3, smoothstep};
 use crate::mesh::Mesh;
-use crate::noise::{Real, cnoise3_r, snoise3, snoise3_grad_r, snoise3_simplex};
+use crate::noise::batch::{LaneFn, dispatch};
+use crate::noise::{Lanes, Real, cnoise3_r, snoise3_grad_r, snoise3_r, snoise3_simplex};
 use crate::params::Params;
 use crate::sphere::BaseSphere;
 
@@ -46,17 +47,42 @@ impl GroundField {
 
     /// `e(p) = A * sum_{k=1..9} (1/k) S3(s k p + o)`.
     pub fn elevation(&self, p: [f32; 3]) -> f32 {
-        let mut sum = 0.0f32;
-        for k in 1..=OCTAVES {
-            let (x, _) = self.octave_point(p, k);
-            sum += (1.0 / k as f32) * snoise3(x);
-        }
-        self.altitude * sum
+        self.elevation_r(p)
     }
 
     /// The simplex of every octave that contains `p` (see `noise::snoise3_simplex`).
     pub fn simplices(&self, p: [f32; 3]) -> [([f32; 3], [f32; 3]); OCTAVES] {
         std::array::from_fn(|k| snoise3_simplex(self.octave_point(p, k + 1).0))
+    }
+
+    /// `out[i] = e(points[i])`, in SIMD lanes on this thread (the noise alone: what the
+    /// peer comparison benchmark times).
+    pub fn elevation_batch(&self, points: &[[f32; 3]], out: &mut [f32]) {
+        assert_eq!(
+            points.len(),
+            out.len(),
+            "elevation_batch: one output per point"
+        );
+        if !points.is_empty() {
+            dispatch(ElevationRun {
+                field: self,
+                points,
+                out,
+            });
+        }
+    }
+
+    /// `e(p)` over any [`Real`].
+    #[inline(always)]
+    pub fn elevation_r<R: Real>(&self, p: [R; 3]) -> R {
+        let mut sum = R::splat(0.0);
+        let o = self.offset.map(R::splat);
+        for k in 1..=OCTAVES {
+            let f = R::splat(self.intensity * k as f32);
+            let x = [f * p[0] + o[0], f * p[1] + o[1], f * p[2] + o[2]];
+            sum = sum + R::splat(1.0 / k as f32) * snoise3_r(x);
+        }
+        R::splat(self.altitude) * sum
     }
 
     /// `e(p)` and its gradient `A * sum (1/k) (s k) grad S3(s k p + o)`.
@@ -141,6 +167,37 @@ impl GroundField {
             col[1].max(zero).min(one),
             col[2].max(zero).min(one),
         ]
+    }
+}
+
+/// [`GroundField::elevation_batch`] on one chunk, in lanes.
+struct ElevationRun<'a> {
+    field: &'a GroundField,
+    points: &'a [[f32; 3]],
+    out: &'a mut [f32],
+}
+
+impl LaneFn for ElevationRun<'_> {
+    type Output = ();
+    const WIDE: bool = true;
+    #[inline(always)]
+    fn call<const N: usize>(self) {
+        let n = self.points.len();
+        let mut i = 0;
+        while i < n {
+            let mut p = [Lanes::<N>::splat(0.0); 3];
+            for l in 0..N {
+                let k = (i + l).min(n - 1);
+                for a in 0..3 {
+                    p[a].0[l] = self.points[k][a];
+                }
+            }
+            let e = self.field.elevation_r(p);
+            for l in 0..N.min(n - i) {
+                self.out[i + l] = e.0[l];
+            }
+            i += N;
+        }
     }
 }
 
