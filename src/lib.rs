@@ -19,6 +19,7 @@ pub mod noise;
 pub mod normals;
 pub mod params;
 pub mod planet;
+pub mod shading;
 pub mod shells;
 pub mod sphere;
 

@@ -95,6 +95,26 @@ fn check_document(
         water.pbr_metallic_roughness().base_color_factor(),
         [0.0, 0.0, 1.0, 0.6]
     );
+    // The atmosphere's specular colour (#dddd00, linear) and the ground's lack of one ride
+    // on KHR_materials_specular.
+    let atmosphere = doc
+        .materials()
+        .find(|m| m.name() == Some("atmosphere"))
+        .unwrap();
+    let spec = atmosphere
+        .specular()
+        .expect("KHR_materials_specular on the atmosphere");
+    let want = little_planet::color::srgb_to_linear3(params.atmosphere_color.srgb());
+    assert_eq!(spec.specular_color_factor(), want);
+    assert_eq!(
+        atmosphere.pbr_metallic_roughness().base_color_factor(),
+        [1.0, 1.0, 1.0, params.atmosphere_opacity]
+    );
+    let ground = doc
+        .materials()
+        .find(|m| m.name() == Some("ground"))
+        .unwrap();
+    assert_eq!(ground.specular().unwrap().specular_factor(), 0.0);
     let sun = doc.materials().find(|m| m.name() == Some("sun")).unwrap();
     assert_eq!(sun.emissive_factor(), [1.0, 1.0, 1.0]);
 

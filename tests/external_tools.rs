@@ -148,12 +148,13 @@ fn blender_imports_the_glb_with_names_colours_normals_and_transparency() {
     };
     assert!(approx(&r["water"]["base_color"], [0.0, 0.0, 1.0], 1e-6));
     assert!((r["water"]["alpha"].as_f64().unwrap() - 0.6).abs() < 1e-6);
-    // #dddd00 in linear light.
+    // The atmosphere's diffuse colour was white (its colour was its ambient and specular).
     assert!(approx(
         &r["atmosphere"]["base_color"],
-        [0.7231, 0.7231, 0.0],
-        1e-3
+        [1.0, 1.0, 1.0],
+        1e-6
     ));
+    assert!((r["atmosphere"]["alpha"].as_f64().unwrap() - 0.2).abs() < 1e-6);
     // Blender's ground colours are our linear vertex colours (Blender keeps them per face
     // corner, so compare means over corners).
     let colors = planet.ground.colors.as_ref().unwrap();

@@ -11,6 +11,7 @@ use crate::error::ExportError;
 use crate::mesh::Mesh;
 use crate::params::Params;
 use crate::planet::Planet;
+use crate::shading::phong;
 use crate::shells::{CAMERA_FAR, CAMERA_FOV_Y_DEG, CAMERA_NEAR, CAMERA_POSITION, LIGHT_POSITION};
 use glam::{Quat, Vec3};
 use gltf::json;
@@ -235,17 +236,31 @@ impl<'a> Builder<'a> {
     }
 }
 
-/// One material of the Phong look, as far as glTF's metallic-roughness model goes.
-struct Look {
-    name: &'static str,
-    color: [f32; 3],
-    alpha: f32,
-    shininess: Option<f32>,
-    emissive: [f32; 3],
-}
-
-fn material(look: &Look) -> json::Material {
-    let blend = look.alpha < 1.0;
+/// The glTF material carrying a shell's Phong look as far as glTF goes: base colour = the
+/// diffuse colour (linear), alpha = opacity (BLEND where below 1), metallic 0, roughness
+/// from shininess (1 where there was no specular term), the specular colour through
+/// KHR_materials_specular where it is not white (the atmosphere's yellow; 0 for the
+/// ground, which had none), and the unlit sun as emission. Water was blended additively in
+/// the original, which glTF cannot say: BLEND is the closest.
+fn material(name: &str, params: &Params) -> json::Material {
+    let m = phong(name, params);
+    let base = srgb_to_linear3(m.diffuse);
+    let blend = m.opacity < 1.0;
+    let specular = if m.shininess.is_none() && !m.unlit {
+        Some(json::extensions::material::Specular {
+            specular_factor: json::extensions::material::SpecularFactor(0.0),
+            ..Default::default()
+        })
+    } else if m.shininess.is_some() && m.specular != [1.0; 3] {
+        Some(json::extensions::material::Specular {
+            specular_color_factor: json::extensions::material::SpecularColorFactor(
+                srgb_to_linear3(m.specular),
+            ),
+            ..Default::default()
+        })
+    } else {
+        None
+    };
     json::Material {
         alpha_cutoff: None,
         alpha_mode: Valid(if blend {
@@ -254,18 +269,15 @@ fn material(look: &Look) -> json::Material {
             json::material::AlphaMode::Opaque
         }),
         double_sided: false,
-        name: Some(look.name.into()),
+        name: Some(name.into()),
         pbr_metallic_roughness: json::material::PbrMetallicRoughness {
             base_color_factor: json::material::PbrBaseColorFactor([
-                look.color[0],
-                look.color[1],
-                look.color[2],
-                look.alpha,
+                base[0], base[1], base[2], m.opacity,
             ]),
             base_color_texture: None,
             metallic_factor: json::material::StrengthFactor(0.0),
             roughness_factor: json::material::StrengthFactor(
-                look.shininess.map_or(1.0, roughness_from_shininess),
+                m.shininess.map_or(1.0, roughness_from_shininess),
             ),
             metallic_roughness_texture: None,
             extensions: None,
@@ -274,55 +286,10 @@ fn material(look: &Look) -> json::Material {
         normal_texture: None,
         occlusion_texture: None,
         emissive_texture: None,
-        emissive_factor: json::material::EmissiveFactor(look.emissive),
-        extensions: None,
+        emissive_factor: json::material::EmissiveFactor(if m.unlit { base } else { [0.0; 3] }),
+        extensions: specular.map(|s| json::extensions::material::Material { specular: Some(s) }),
         extras: None,
     }
-}
-
-/// The materials of the five shells, from the original's shading constants: the ground's
-/// colour is its COLOR_0 (no specular: roughness 1); water blue at opacity 0.6 (the
-/// original blended it additively, which glTF cannot say: BLEND is the closest), clouds
-/// and atmosphere at their opacities, the sun unlit white (emissive).
-fn looks(params: &Params) -> [Look; 5] {
-    let lin = |c: crate::params::Color| srgb_to_linear3(c.srgb());
-    [
-        Look {
-            name: "ground",
-            color: [1.0; 3],
-            alpha: 1.0,
-            shininess: None,
-            emissive: [0.0; 3],
-        },
-        Look {
-            name: "water",
-            color: [0.0, 0.0, 1.0],
-            alpha: 0.6,
-            shininess: Some(20.0),
-            emissive: [0.0; 3],
-        },
-        Look {
-            name: "clouds",
-            color: lin(params.cloud_color),
-            alpha: params.effective_cloud_density(),
-            shininess: Some(20.0),
-            emissive: [0.0; 3],
-        },
-        Look {
-            name: "atmosphere",
-            color: lin(params.atmosphere_color),
-            alpha: params.atmosphere_opacity,
-            shininess: Some(10.0),
-            emissive: [0.0; 3],
-        },
-        Look {
-            name: "sun",
-            color: [1.0; 3],
-            alpha: 1.0,
-            shininess: None,
-            emissive: [1.0; 3],
-        },
-    ]
 }
 
 /// The glTF document and its binary buffer. `bin_uri`: the `.bin` file's name for
@@ -345,8 +312,8 @@ pub fn document<'a>(
         version: "2.0".into(),
     };
     let mut nodes = Vec::new();
-    for (mesh, look) in planet.meshes().into_iter().zip(looks(params).iter()) {
-        let mat = b.root.push(material(look));
+    for mesh in planet.meshes() {
+        let mat = b.root.push(material(&mesh.name, params));
         let m = b.mesh(mesh, mat);
         let translation = (mesh.name == "sun").then_some(LIGHT_POSITION);
         nodes.push(b.root.push(json::Node {
@@ -378,6 +345,9 @@ pub fn document<'a>(
         }),
     });
     b.root.extensions_used.push("KHR_lights_punctual".into());
+    if b.root.materials.iter().any(|m| m.extensions.is_some()) {
+        b.root.extensions_used.push("KHR_materials_specular".into());
+    }
     let l = Vec3::from(LIGHT_POSITION);
     let rot = Quat::from_rotation_arc(Vec3::NEG_Z, (-l).normalize());
     nodes.push(b.root.push(json::Node {

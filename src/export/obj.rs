@@ -4,71 +4,24 @@
 //! (Ka, Kd, Ks, Ns, and d for opacity).
 
 use crate::mesh::Mesh;
-use crate::params::{Color, Params};
+use crate::params::Params;
+use crate::shading::phong;
 use std::fmt::Write;
-
-/// Phong material of a shell, in the original's terms.
-struct Phong {
-    ka: [f32; 3],
-    kd: [f32; 3],
-    ks: [f32; 3],
-    ns: f32,
-    d: f32,
-}
-
-fn phong(name: &str, params: &Params) -> Phong {
-    let c = |c: Color| c.srgb();
-    match name {
-        "ground" => Phong {
-            ka: [0.1; 3],
-            kd: [1.0; 3],
-            ks: [0.0; 3],
-            ns: 1.0,
-            d: 1.0,
-        },
-        "water" => Phong {
-            ka: [0.0, 0.0, 0.1],
-            kd: [0.0, 0.0, 1.0],
-            ks: [1.0; 3],
-            ns: 20.0,
-            d: 0.6,
-        },
-        "clouds" => {
-            let cc = c(params.cloud_color);
-            Phong {
-                ka: cc.map(|v| 0.05 * v),
-                kd: cc,
-                ks: [1.0; 3],
-                ns: 20.0,
-                d: params.effective_cloud_density(),
-            }
-        }
-        _ => {
-            let ac = c(params.atmosphere_color);
-            Phong {
-                ka: ac.map(|v| 0.05 * v),
-                kd: [1.0; 3],
-                ks: ac,
-                ns: 10.0,
-                d: params.atmosphere_opacity,
-            }
-        }
-    }
-}
 
 /// The `.mtl` text for `mesh`.
 pub fn encode_mtl(mesh: &Mesh, params: &Params) -> String {
     let m = phong(&mesh.name, params);
+    let ns = m.shininess.unwrap_or(1.0);
     let v = |c: [f32; 3]| format!("{} {} {}", c[0], c[1], c[2]);
     format!(
         "# little-planet {} material\nnewmtl {}\nKa {}\nKd {}\nKs {}\nNs {}\nd {}\nillum 2\n",
         mesh.name,
         mesh.name,
-        v(m.ka),
-        v(m.kd),
-        v(m.ks),
-        m.ns,
-        m.d
+        v(m.ambient),
+        v(m.diffuse),
+        v(m.specular),
+        ns,
+        m.opacity
     )
 }
 
