@@ -6,7 +6,9 @@ use crate::params::Params;
 /// Bytes one base-sphere vertex costs at peak, over all shells: the displaced mesh
 /// (position, normal, colour, texcoord, 44 bytes), its share of the indices (2 triangles,
 /// 24 bytes), the scratch of normal computation and the encoded export (about as much
-/// again), for ground, water, clouds and atmosphere.
+/// again), for ground, water, clouds and atmosphere. Deliberately on the safe side: a
+/// `.glb` export measured 290 bytes a vertex at peak (`tests/bench/scaling.sh`, 2048
+/// segments); `--format all` and `--normals flat` need more.
 pub const BYTES_PER_VERTEX: u64 = 4 * 2 * (44 + 24);
 
 /// Vertices of the base sphere for `segments` (the UV sphere's count; ico is close).
