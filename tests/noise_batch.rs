@@ -4,18 +4,6 @@
 use little_planet::noise::batch::{self, Isa, available, with_isa};
 use little_planet::noise::{cnoise3, snoise3, snoise3_grad, snoise4, snoise4_grad};
 
-fn coords(n: usize, seed: u64, scale: f32) -> Vec<f32> {
-    let mut s = seed;
-    (0..n)
-        .map(|_| {
-            s = s
-                .wrapping_mul(6364136223846793005)
-                .wrapping_add(1442695040888963407);
-            ((s >> 40) as f32 / (1u64 << 24) as f32 * 2.0 - 1.0) * scale
-        })
-        .collect()
-}
-
 fn same(a: &[f32], b: &[f32], what: &str, isa: Isa) {
     for (i, (x, y)) in a.iter().zip(b).enumerate() {
         assert_eq!(
@@ -34,7 +22,7 @@ fn batches_match_the_scalar_kernels_bit_for_bit() {
         // Lengths that leave every possible tail, and coordinates from lattice scale to
         // the planet's.
         for (n, scale) in [(1, 3.0), (7, 50.0), (8, 500.0), (1000, 5.0), (4099, 300.0)] {
-            let [x, y, z, w] = [1, 2, 3, 4].map(|s| coords(n, s, scale));
+            let [x, y, z, w] = [1, 2, 3, 4].map(|s| batch::sample_coords(n, s, scale));
             let mut out = vec![0.0; n];
             let mut g = vec![vec![0.0f32; n]; 4];
             with_isa(isa, || {
@@ -104,8 +92,8 @@ fn the_floor_replacement_is_floor() {
     ];
     for x in specials
         .into_iter()
-        .chain(coords(100_000, 9, 1e4))
-        .chain(coords(100_000, 10, 2.0))
+        .chain(batch::sample_coords(100_000, 9, 1e4))
+        .chain(batch::sample_coords(100_000, 10, 2.0))
     {
         assert_eq!(floor_f32(x).to_bits(), x.floor().to_bits(), "floor({x})");
     }

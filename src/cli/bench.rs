@@ -24,21 +24,9 @@ fn best<T>(runs: usize, mut f: impl FnMut() -> T) -> f64 {
         .fold(f64::INFINITY, f64::min)
 }
 
-fn coords(n: usize, seed: u64, scale: f32) -> Vec<f32> {
-    let mut s = seed;
-    (0..n)
-        .map(|_| {
-            s = s
-                .wrapping_mul(6364136223846793005)
-                .wrapping_add(1442695040888963407);
-            ((s >> 40) as f32 / (1u64 << 24) as f32 * 2.0 - 1.0) * scale
-        })
-        .collect()
-}
-
 pub fn run(args: BenchArgs) -> anyhow::Result<()> {
     let n = 1 << 20;
-    let [x, y, z, w] = [1, 2, 3, 4].map(|s| coords(n, s, 30.0));
+    let [x, y, z, w] = [1, 2, 3, 4].map(|s| batch::sample_coords(n, s, 30.0));
     let mut out = vec![0.0f32; n];
     let per_sample = |secs: f64| secs * 1e9 / n as f64;
     let snoise3_ns = per_sample(best(5, || batch::snoise3_batch(&x, &y, &z, &mut out)));

@@ -327,3 +327,17 @@ pub fn cnoise3_batch(x: &[f32], y: &[f32], z: &[f32], out: &mut [f32]) {
         });
     }
 }
+
+/// `n` deterministic pseudo-random coordinates in `[-scale, scale]` (a 64-bit LCG keyed by
+/// `seed`): the inputs of `planet bench`, the benchmarks and the batch tests.
+pub fn sample_coords(n: usize, seed: u64, scale: f32) -> Vec<f32> {
+    let mut s = seed;
+    (0..n)
+        .map(|_| {
+            s = s
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            ((s >> 40) as f32 / (1u64 << 24) as f32 * 2.0 - 1.0) * scale
+        })
+        .collect()
+}

@@ -14,21 +14,9 @@ use little_planet::sphere::BaseSphere;
 use little_planet::{Params, Planet, shells};
 use std::hint::black_box;
 
-fn coords(n: usize, seed: u64, scale: f32) -> Vec<f32> {
-    let mut s = seed;
-    (0..n)
-        .map(|_| {
-            s = s
-                .wrapping_mul(6364136223846793005)
-                .wrapping_add(1442695040888963407);
-            ((s >> 40) as f32 / (1u64 << 24) as f32 * 2.0 - 1.0) * scale
-        })
-        .collect()
-}
-
 fn noise(c: &mut Criterion) {
     let n = 4096;
-    let [x, y, z, w] = [1, 2, 3, 4].map(|s| coords(n, s, 30.0));
+    let [x, y, z, w] = [1, 2, 3, 4].map(|s| batch::sample_coords(n, s, 30.0));
     let mut out = vec![0.0f32; n];
     let mut g = vec![vec![0.0f32; n]; 4];
     let mut group = c.benchmark_group("noise");
