@@ -34,6 +34,14 @@ fn check_document(
             .nodes()
             .find(|n| n.name() == Some(mesh.name.as_str()))
             .unwrap();
+        if mesh.vertex_count() == 0 {
+            assert!(
+                node.mesh().is_none(),
+                "an empty {} has a node but no mesh",
+                mesh.name
+            );
+            continue;
+        }
         let m = node.mesh().unwrap();
         assert_eq!(m.name(), Some(mesh.name.as_str()));
         let prim = m.primitives().next().unwrap();
@@ -163,6 +171,21 @@ fn glb_reimports_with_the_same_meshes() {
         let (doc, buffers, _) = gltf::import_slice(&glb).unwrap();
         check_document(&doc, &buffers, &planet, &params);
     }
+}
+
+#[test]
+fn a_planet_without_clouds_exports_an_empty_clouds_node() {
+    let mut params = small_params();
+    params.cloud_variation = 0.0; // f is one value everywhere, below a limit of 1
+    params.cloud_limit = 1.0;
+    let planet = build(&params);
+    assert_eq!(planet.clouds.vertex_count(), 0);
+    let glb = export::gltf::encode_glb_vec(&planet, &params).unwrap();
+    let (doc, buffers, _) = gltf::import_slice(&glb).unwrap();
+    check_document(&doc, &buffers, &planet, &params);
+    let dir = common::temp_dir("obj-no-clouds");
+    export::write(&planet, &params, Format::Obj, &dir).unwrap();
+    assert!(dir.join("clouds.obj").is_file());
 }
 
 #[test]

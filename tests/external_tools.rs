@@ -83,7 +83,19 @@ fn validator_reports_no_errors_and_no_warnings() {
             "time=12.5",
         ],
     );
+    let no_clouds = export_all(
+        "validator-no-clouds",
+        &[
+            "--segments",
+            "32",
+            "--set",
+            "cloud_variation=0",
+            "--set",
+            "cloud_limit=1",
+        ],
+    );
     let mut files = gltf_files(&default);
+    files.extend(gltf_files(&no_clouds));
     files.extend(gltf_files(&ico_flat));
     files.extend(gltf_files(&average));
     validate(&files);

@@ -313,11 +313,15 @@ pub fn document<'a>(
     };
     let mut nodes = Vec::new();
     for mesh in planet.meshes() {
-        let mat = b.root.push(material(&mesh.name, params));
-        let m = b.mesh(mesh, mat);
+        // A shell can be empty (no cloud reaches a cloud limit of 1): glTF has no empty
+        // accessors, so its node is kept, named, without a mesh.
+        let m = (mesh.vertex_count() > 0).then(|| {
+            let mat = b.root.push(material(&mesh.name, params));
+            b.mesh(mesh, mat)
+        });
         let translation = (mesh.name == "sun").then_some(LIGHT_POSITION);
         nodes.push(b.root.push(json::Node {
-            mesh: Some(m),
+            mesh: m,
             name: Some(mesh.name.clone()),
             translation,
             ..Default::default()
