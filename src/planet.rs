@@ -2,7 +2,7 @@
 
 use crate::mesh::Mesh;
 use crate::normals;
-use crate::params::Params;
+use crate::params::{NormalMethod, Params};
 use crate::shells;
 use crate::sphere::BaseSphere;
 
@@ -32,7 +32,13 @@ impl Planet {
         progress("ground");
         let water = finish(shells::water(params, &base));
         progress("water");
-        let clouds = finish(shells::clouds(params, &base));
+        // The clouds average their normals themselves, over the whole shell before the
+        // cut (see `shells::clouds`); averaging the cut shell again would bend them at the
+        // cut. Only the flat step remains.
+        let mut clouds = shells::clouds(params, &base);
+        if method == NormalMethod::Flat {
+            normals::apply(&mut clouds, method);
+        }
         progress("clouds");
         let atmosphere = finish(shells::atmosphere(params, &base));
         progress("atmosphere");

@@ -341,3 +341,31 @@ fn the_srgb_table_is_the_srgb_curve() {
     assert_eq!(srgb_to_linear(0.0), 0.0);
     assert_eq!(srgb_to_linear(1.0), 1.0);
 }
+
+#[test]
+fn averaged_cloud_normals_are_taken_over_the_whole_shell() {
+    let mut params = Params::default();
+    params.segments = 64;
+    params.normals = NormalMethod::Average;
+    let planet = build(&params);
+    let base = base_for(&params);
+    let (mut shell, _) = little_planet::shells::cloud_shell(&params, &base);
+    shell.normals = little_planet::normals::angle_weighted(&shell);
+    let by_position: std::collections::HashMap<[u32; 3], [f32; 3]> = shell
+        .positions
+        .iter()
+        .zip(&shell.normals)
+        .map(|(p, n)| (p.map(f32::to_bits), *n))
+        .collect();
+    let mut kept = 0;
+    for (p, n) in planet.clouds.positions.iter().zip(&planet.clouds.normals) {
+        if let Some(want) = by_position.get(&p.map(f32::to_bits)) {
+            kept += 1;
+            assert_eq!(
+                n, want,
+                "a kept cloud vertex keeps the whole shell's averaged normal"
+            );
+        }
+    }
+    assert!(kept > 100, "{kept} kept vertices");
+}

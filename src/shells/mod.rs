@@ -10,7 +10,7 @@ mod sun;
 mod water;
 
 pub use atmosphere::atmosphere;
-pub use clouds::{CloudField, clouds};
+pub use clouds::{CloudField, cloud_shell, clouds};
 pub use field::{RadialField, Sample, displace, exact_normal};
 pub use ground::{GroundField, ground};
 pub use sun::{SUN_RADIUS, sun};
