@@ -47,3 +47,16 @@ pub enum ExportError {
     #[error("{0}")]
     Format(String),
 }
+
+/// A render that could not be made.
+#[derive(Debug, thiserror::Error)]
+pub enum RenderError {
+    #[error("no GPU adapter found ({reason}); to render, {hint}")]
+    NoAdapter { reason: String, hint: &'static str },
+    #[error("the GPU device failed: {0}")]
+    Device(String),
+    #[error("image size {width}x{height} is not allowed: expected WxH with each side 16 to {max}")]
+    Size { width: u32, height: u32, max: u32 },
+    #[error("cannot open a window: {0}")]
+    Window(String),
+}

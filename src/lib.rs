@@ -19,11 +19,13 @@ pub mod noise;
 pub mod normals;
 pub mod params;
 pub mod planet;
+pub mod render;
 pub mod shading;
 pub mod shells;
 pub mod sphere;
+pub mod viewer;
 
-pub use error::{ExportError, ParamError};
+pub use error::{ExportError, ParamError, RenderError};
 pub use mesh::Mesh;
 pub use params::{NormalMethod, Params, SphereKind};
 pub use planet::Planet;

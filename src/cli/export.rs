@@ -14,6 +14,9 @@ use std::time::Instant;
 pub struct ExportArgs {
     #[command(flatten)]
     params: ParamArgs,
+    /// Vertex normals: analytic (exact), average (angle-weighted) or flat (faceted).
+    #[arg(long, value_name = "METHOD")]
+    normals: Option<String>,
     /// What to write: glb (planet.glb), gltf (planet.gltf + planet.bin), obj (one .obj and
     /// .mtl per shell), or all. planet.toml is always written beside them.
     #[arg(long, value_name = "FORMAT", default_value = "glb")]
@@ -42,7 +45,7 @@ pub fn progress(len: u64, quiet: bool) -> ProgressBar {
 
 pub fn run(args: ExportArgs) -> anyhow::Result<()> {
     let start = Instant::now();
-    let params = args.params.resolve()?;
+    let params = args.params.resolve_with(&[("normals", &args.normals)])?;
     let format: Format = args.format.parse().map_err(anyhow::Error::msg)?;
     // Fail on an unusable output folder before any work.
     export::atomic::prepare_dir(&args.out)?;

@@ -4,6 +4,8 @@ mod accuracy;
 mod bench;
 mod export;
 mod params;
+mod render;
+mod view;
 
 use clap::{Parser, Subcommand};
 
@@ -31,6 +33,23 @@ enum Command {
     Accuracy(accuracy::AccuracyArgs),
     /// Measure this machine: noise per sample, ground, per-frame update, export.
     Bench(bench::BenchArgs),
+    /// Render the planet to a PNG with the original's shading, without a window
+    /// (default: out/planet.png, the original's camera, 1024x1024).
+    ///
+    /// Runs on any GPU, or on a CPU through a software Vulkan driver (Mesa's lavapipe).
+    /// --normals picks the shading normal: cpu (the mesh's smooth normals), dfdx (the
+    /// paper's screen-space derivative normals) or split (left cpu, right dfdx).
+    Render(render::RenderArgs),
+    /// Render the same view with cpu and dfdx normals side by side, with zoomed insets,
+    /// and print how far each mode's normals are from the exact surface normal and how
+    /// faceted each looks (default: out/compare.png).
+    Compare(render::CompareArgs),
+    /// Open a window: orbit the planet (left drag rotates, right drag pans, the wheel
+    /// zooms), change every parameter in the side panel, animate water and clouds, export.
+    ///
+    /// Keys: F12 saves a screenshot into out/, Space plays or pauses, W toggles the
+    /// wireframe, N cycles the normal mode.
+    View(view::ViewArgs),
 }
 
 pub fn run() -> anyhow::Result<()> {
@@ -39,5 +58,8 @@ pub fn run() -> anyhow::Result<()> {
         Command::Params(a) => params::run(a),
         Command::Accuracy(a) => accuracy::run(a),
         Command::Bench(a) => bench::run(a),
+        Command::Render(a) => render::run_render(a),
+        Command::Compare(a) => render::run_compare(a),
+        Command::View(a) => view::run(a),
     }
 }

@@ -17,9 +17,6 @@ pub struct ParamArgs {
     /// written by an export regenerates that export exactly).
     #[arg(long, value_name = "FILE.toml")]
     pub config: Option<PathBuf>,
-    /// Vertex normals: analytic (exact), average (angle-weighted) or flat (faceted).
-    #[arg(long, value_name = "METHOD")]
-    pub normals: Option<String>,
     /// Segments of the base sphere (default 256).
     #[arg(long, value_name = "N")]
     pub segments: Option<String>,
@@ -37,18 +34,24 @@ pub struct ParamArgs {
 impl ParamArgs {
     /// The validated parameters.
     pub fn resolve(&self) -> anyhow::Result<Params> {
+        self.resolve_with(&[])
+    }
+
+    /// The validated parameters, with a command's own shorthands (`(key, value)`) applied
+    /// after the shared ones and before `--set`.
+    pub fn resolve_with(&self, extra: &[(&str, &Option<String>)]) -> anyhow::Result<Params> {
         let mut p = Params::preset(&self.preset)?;
         if let Some(path) = &self.config {
             let text = std::fs::read_to_string(path)
                 .with_context(|| format!("cannot read config file {}", path.display()))?;
             p.apply_toml(&text, &path.display().to_string())?;
         }
-        for (key, value) in [
-            ("normals", &self.normals),
+        let shared = [
             ("segments", &self.segments),
             ("sphere", &self.sphere),
             ("seed", &self.seed),
-        ] {
+        ];
+        for &(key, value) in shared.iter().chain(extra) {
             if let Some(v) = value {
                 p.set(key, v)?;
             }

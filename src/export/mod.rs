@@ -42,14 +42,23 @@ impl FromStr for Format {
     }
 }
 
-impl fmt::Display for Format {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        f.write_str(match self {
+impl Format {
+    pub const ALL: [Format; 4] = [Format::Glb, Format::Gltf, Format::Obj, Format::All];
+
+    /// The spelling `--format` takes.
+    pub fn name(self) -> &'static str {
+        match self {
             Format::Glb => "glb",
             Format::Gltf => "gltf",
             Format::Obj => "obj",
             Format::All => "all",
-        })
+        }
+    }
+}
+
+impl fmt::Display for Format {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(self.name())
     }
 }
 

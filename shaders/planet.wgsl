@@ -1,0 +1,278 @@
+// The original's shading, shell by shell (`../shared/paper/ORIGINAL.md`), with the shading
+// normal switchable between the mesh's CPU normals and the paper's screen-space derivative
+// normal `normalize(cross(dFdx(q), dFdy(q)))`. Loaded after `noise.wgsl` (cnoise3).
+//
+// Colours are display (sRGB-encoded) values, as in the original's WebGL shaders, and are
+// blended as such; `fb_decode` converts them when the target is an sRGB format so the
+// stored bytes stay the same.
+
+// A shell's Phong material, from the table the exporters use (`src/shading.rs`).
+struct Material {
+    // rgb: ambient term; a: opacity.
+    ambient: vec4<f32>,
+    // rgb: diffuse colour; a: shininess.
+    diffuse: vec4<f32>,
+    // rgb: specular colour.
+    specular: vec4<f32>,
+}
+
+struct Frame {
+    view_proj: mat4x4<f32>,
+    // xyz: camera position.
+    eye: vec4<f32>,
+    // xyz: the point light's position L.
+    light: vec4<f32>,
+    // x: viewport left edge and y: its width (pixels); z: split column (pixels);
+    // w: normal mode (0 cpu, 1 dfdx, 2 split).
+    viewport: vec4<f32>,
+    // x: sea level O; y: pole size P; z: band altitude D; w: 1 if the target is sRGB.
+    ground: vec4<f32>,
+    // rgba: wireframe colour.
+    wire: vec4<f32>,
+    // ground, water, clouds, atmosphere, sun.
+    materials: array<Material, 5>,
+}
+
+@group(0) @binding(0) var<uniform> frame: Frame;
+
+struct VsIn {
+    @location(0) position: vec3<f32>,
+    @location(1) normal: vec3<f32>,
+    // Ground: x = elevation e, y = pole coordinate t (1 north, 0 south). Probe: x = shell id.
+    @location(2) aux: vec2<f32>,
+}
+
+struct VsOut {
+    @builtin(position) clip: vec4<f32>,
+    @location(0) q: vec3<f32>,
+    @location(1) normal: vec3<f32>,
+    @location(2) aux: vec2<f32>,
+}
+
+@vertex
+fn vs_main(v: VsIn) -> VsOut {
+    var out: VsOut;
+    out.clip = frame.view_proj * vec4<f32>(v.position, 1.0);
+    out.q = v.position;
+    out.normal = v.normal;
+    out.aux = v.aux;
+    return out;
+}
+
+// The sun: the mesh is centred on the origin, its node at the light.
+@vertex
+fn vs_sun(v: VsIn) -> VsOut {
+    var out: VsOut;
+    let q = v.position + frame.light.xyz;
+    out.clip = frame.view_proj * vec4<f32>(q, 1.0);
+    out.q = q;
+    out.normal = v.normal;
+    out.aux = v.aux;
+    return out;
+}
+
+// Wireframe lines, pulled 0.1% of the way to the camera so they win the depth test
+// against their own triangles.
+@vertex
+fn vs_wire(v: VsIn) -> VsOut {
+    var out: VsOut;
+    let q = mix(v.position, frame.eye.xyz, 0.001);
+    out.clip = frame.view_proj * vec4<f32>(q, 1.0);
+    out.q = q;
+    out.normal = v.normal;
+    out.aux = v.aux;
+    return out;
+}
+
+// The paper's derivative normal, turned to face the camera: WebGPU's framebuffer y runs
+// down where GL's runs up, which flips the cross product's sign relative to the paper.
+fn dfdx_normal(q: vec3<f32>) -> vec3<f32> {
+    let n = cross(dpdx(q), dpdy(q));
+    let len = length(n);
+    if len == 0.0 {
+        return normalize(frame.eye.xyz - q);
+    }
+    let m = n / len;
+    return select(m, -m, dot(m, frame.eye.xyz - q) < 0.0);
+}
+
+// The shading normal for this pixel under the current mode. Both are computed in uniform
+// control flow (derivatives must be), then one is chosen.
+fn shading_normal(v: VsOut) -> vec3<f32> {
+    let d = dfdx_normal(v.q);
+    let c = normalize(v.normal);
+    let mode = frame.viewport.w;
+    let use_dfdx = mode == 1.0 || (mode == 2.0 && v.clip.x >= frame.viewport.z);
+    return select(c, d, use_dfdx);
+}
+
+fn light_dir(q: vec3<f32>) -> vec3<f32> {
+    return normalize(frame.light.xyz - q);
+}
+
+// Phong with the mirrored light direction and clamped dot products, as water, clouds and
+// the atmosphere used it.
+fn phong(q: vec3<f32>, n: vec3<f32>, m: Material) -> vec4<f32> {
+    let l = light_dir(q);
+    let v = normalize(frame.eye.xyz - q);
+    let r = 2.0 * dot(n, l) * n - l;
+    let kd = max(dot(n, l), 0.0);
+    let ks = pow(max(dot(r, v), 0.0), m.diffuse.a);
+    return output(m.ambient.rgb + kd * m.diffuse.rgb + ks * m.specular.rgb, m.ambient.a);
+}
+
+fn srgb_to_linear(c: vec3<f32>) -> vec3<f32> {
+    let lo = c / 12.92;
+    let hi = pow((c + 0.055) / 1.055, vec3<f32>(2.4));
+    return select(hi, lo, c <= vec3<f32>(0.04045));
+}
+
+fn output(rgb: vec3<f32>, a: f32) -> vec4<f32> {
+    let c = clamp(rgb, vec3<f32>(0.0), vec3<f32>(1.0));
+    if frame.ground.w == 1.0 {
+        return vec4<f32>(srgb_to_linear(c), a);
+    }
+    return vec4<f32>(c, a);
+}
+
+// GLSL smoothstep, defined also for e0 > e1 (the pole rule uses that).
+fn sstep(e0: f32, e1: f32, x: f32) -> f32 {
+    let h = clamp((x - e0) / (e1 - e0), 0.0, 1.0);
+    return h * h * (3.0 - 2.0 * h);
+}
+
+fn band(a: f32, b: f32, w: f32, e: f32) -> f32 {
+    return sstep(a - w, a, e) - sstep(b - w, b, e);
+}
+
+// The original's ground colour at displaced point q with elevation e and pole coordinate t,
+// per pixel: the same formulas as `GroundField::color_srgb` on the CPU.
+fn ground_color(q: vec3<f32>, e: f32, t: f32) -> vec3<f32> {
+    let c = cnoise3(q);
+    let forest = vec3<f32>(0.0, 0.3 + 0.2 * cnoise3(0.5 * q), 0.0);
+    let dim = 1.0 - 0.2 * c;
+    let sand = vec3<f32>(0.75, 0.68, 0.39) * dim;
+    let rock = vec3<f32>(0.3) * dim;
+    let snow = vec3<f32>(1.0 - 0.1 * c);
+
+    let d = frame.ground.z;
+    let o = frame.ground.x;
+    let w = 0.1 * d;
+    var w_sand = sstep(-0.5 * d, 0.1 * d, e);
+    var w_ground = band(0.1 * d + o, 0.6 * d + o, w, e);
+    var w_rock = band(0.6 * d + o, 0.8 * d + o, w, e);
+    var w_snow = band(0.8 * d + o, 10.0 * d + o, w, e);
+
+    let p = frame.ground.y;
+    let pd = sstep(0.5 - p, 0.0, abs(0.5 - t)) + (p / 2.0) * c;
+    let is_pole = select(0.0, 1.0, p > pd);
+    let not_pole = 1.0 - is_pole;
+    w_sand = w_sand * not_pole;
+    w_ground = w_ground * not_pole;
+    w_rock = w_rock * not_pole;
+    w_snow = w_snow + is_pole;
+
+    var col = rock;
+    col = mix(col, sand, w_sand);
+    col = mix(col, forest, w_ground);
+    col = mix(col, rock, w_rock);
+    col = mix(col, snow, w_snow);
+    return clamp(col, vec3<f32>(0.0), vec3<f32>(1.0));
+}
+
+// Ground: the per-pixel colour times ambient 0.1 plus the unclamped diffuse dot(l, n);
+// no specular.
+@fragment
+fn fs_ground(v: VsOut) -> @location(0) vec4<f32> {
+    let n = shading_normal(v);
+    let m = frame.materials[0];
+    let col = ground_color(v.q, v.aux.x, v.aux.y);
+    return output(col * (m.ambient.rgb + m.diffuse.rgb * dot(light_dir(v.q), n)), m.ambient.a);
+}
+
+// Water: blue Phong at opacity 0.6, blended additively by its pipeline.
+@fragment
+fn fs_water(v: VsOut) -> @location(0) vec4<f32> {
+    return phong(v.q, shading_normal(v), frame.materials[1]);
+}
+
+// Clouds: the mesh holds only the cloud (f >= limit, cut along the iso-line), so the
+// opacity is the density wherever it is drawn.
+@fragment
+fn fs_clouds(v: VsOut) -> @location(0) vec4<f32> {
+    return phong(v.q, shading_normal(v), frame.materials[2]);
+}
+
+// Atmosphere: ambient in its colour, white diffuse, specular in its colour.
+@fragment
+fn fs_atmosphere(v: VsOut) -> @location(0) vec4<f32> {
+    return phong(v.q, shading_normal(v), frame.materials[3]);
+}
+
+// The sun: unlit, in its diffuse colour.
+@fragment
+fn fs_sun(v: VsOut) -> @location(0) vec4<f32> {
+    let m = frame.materials[4];
+    return output(m.diffuse.rgb, m.ambient.a);
+}
+
+@fragment
+fn fs_wire(v: VsOut) -> @location(0) vec4<f32> {
+    return output(frame.wire.rgb, frame.wire.a);
+}
+
+// The split view's divider: a 2-pixel column at the split, drawn over everything.
+@vertex
+fn vs_divider(@builtin(vertex_index) i: u32) -> @builtin(position) vec4<f32> {
+    let x0 = (frame.viewport.z - 1.0 - frame.viewport.x) / frame.viewport.y * 2.0 - 1.0;
+    let x1 = (frame.viewport.z + 1.0 - frame.viewport.x) / frame.viewport.y * 2.0 - 1.0;
+    var xs = array<f32, 6>(x0, x1, x0, x0, x1, x1);
+    var ys = array<f32, 6>(-1.0, -1.0, 1.0, 1.0, -1.0, 1.0);
+    return vec4<f32>(xs[i], ys[i], 0.0, 1.0);
+}
+
+@fragment
+fn fs_divider() -> @location(0) vec4<f32> {
+    return output(vec3<f32>(1.0, 1.0, 1.0), 1.0);
+}
+
+// The measurement pass of `planet compare`: per pixel, the shading normal (xyz) and the
+// shell id (w), the interpolated position q (xyz) and the triangle number + 1 (w, exact as
+// an f32 below 2^24 triangles). Drawn without an index buffer, so the triangle is
+// vertex_index / 3. Two Rgba32Float targets: 32 bytes a sample, WebGPU's limit.
+struct ProbeOut {
+    @builtin(position) clip: vec4<f32>,
+    @location(0) q: vec3<f32>,
+    @location(1) normal: vec3<f32>,
+    @location(2) aux: vec2<f32>,
+    @location(3) @interpolate(flat) triangle: u32,
+}
+
+struct ProbeTargets {
+    @location(0) normal: vec4<f32>,
+    @location(1) position: vec4<f32>,
+}
+
+@vertex
+fn vs_probe(v: VsIn, @builtin(vertex_index) i: u32) -> ProbeOut {
+    var out: ProbeOut;
+    out.clip = frame.view_proj * vec4<f32>(v.position, 1.0);
+    out.q = v.position;
+    out.normal = v.normal;
+    out.aux = v.aux;
+    out.triangle = i / 3u + 1u;
+    return out;
+}
+
+@fragment
+fn fs_probe(p: ProbeOut) -> ProbeTargets {
+    var v: VsOut;
+    v.clip = p.clip;
+    v.q = p.q;
+    v.normal = p.normal;
+    v.aux = p.aux;
+    var out: ProbeTargets;
+    out.normal = vec4<f32>(shading_normal(v), p.aux.x);
+    out.position = vec4<f32>(p.q, f32(p.triangle));
+    return out;
+}

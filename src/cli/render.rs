@@ -1,0 +1,268 @@
+//! `planet render` and `planet compare`: pictures without a window.
+
+use super::params::ParamArgs;
+use anyhow::Context;
+use clap::Args;
+use little_planet::render::metrics::{NormalStats, measure};
+use little_planet::render::offscreen::{self, check_size, render_image};
+use little_planet::render::probe::Probe;
+use little_planet::render::{Gpu, Look, NormalMode, OrbitCamera, Renderer, View, compare};
+use little_planet::{Params, Planet};
+use std::path::{Path, PathBuf};
+use std::time::Instant;
+
+/// The camera and image options `render` and `compare` share.
+#[derive(Args, Debug, Clone)]
+pub struct ViewArgs {
+    /// Image size in pixels, WxH.
+    #[arg(long, value_name = "WxH", default_value = "1024x1024")]
+    size: String,
+    /// Time in seconds: water and clouds animate with tau = 4 x T, as in the original.
+    #[arg(long, value_name = "T")]
+    time: Option<f32>,
+    /// Camera rotation about the vertical axis, degrees (0: the original's view).
+    #[arg(
+        long,
+        value_name = "DEG",
+        default_value_t = 0.0,
+        allow_negative_numbers = true
+    )]
+    yaw: f32,
+    /// Camera elevation, degrees, -89.9 to 89.9.
+    #[arg(
+        long,
+        value_name = "DEG",
+        default_value_t = 0.0,
+        allow_negative_numbers = true
+    )]
+    pitch: f32,
+    /// Camera distance from the planet's centre (the original: 1000).
+    #[arg(long, value_name = "D", default_value_t = 1000.0)]
+    distance: f32,
+    /// MSAA samples (1 turns it off; the largest supported up to this is used).
+    #[arg(long, value_name = "N", default_value_t = 4)]
+    msaa: u32,
+}
+
+impl ViewArgs {
+    /// The validated image size.
+    pub fn size(&self) -> anyhow::Result<(u32, u32)> {
+        let bad = || {
+            anyhow::Error::new(little_planet::ParamError::Invalid {
+                key: "--size".into(),
+                value: self.size.clone(),
+                allowed: "WxH, e.g. 1024x1024, each side 16 to 8192".into(),
+            })
+        };
+        let (w, h) = self.size.split_once(['x', 'X']).ok_or_else(bad)?;
+        let (w, h): (u32, u32) = (
+            w.trim().parse().map_err(|_| bad())?,
+            h.trim().parse().map_err(|_| bad())?,
+        );
+        check_size(w, h).map_err(|_| bad())?;
+        Ok((w, h))
+    }
+
+    /// The validated camera.
+    pub fn camera(&self) -> anyhow::Result<OrbitCamera> {
+        let invalid = |key: &str, value: f32, allowed: &str| {
+            anyhow::Error::new(little_planet::ParamError::Invalid {
+                key: key.into(),
+                value: value.to_string(),
+                allowed: allowed.into(),
+            })
+        };
+        if !self.yaw.is_finite() {
+            return Err(invalid("--yaw", self.yaw, "a finite number of degrees"));
+        }
+        if !(self.pitch.is_finite() && self.pitch.abs() <= 89.9) {
+            return Err(invalid("--pitch", self.pitch, "-89.9 to 89.9 degrees"));
+        }
+        if !(self.distance.is_finite() && (2.0..=50_000.0).contains(&self.distance)) {
+            return Err(invalid("--distance", self.distance, "2 to 50000"));
+        }
+        Ok(OrbitCamera {
+            yaw_deg: self.yaw,
+            pitch_deg: self.pitch,
+            distance: self.distance,
+            ..OrbitCamera::default()
+        })
+    }
+
+    /// The parameters with `--time` applied (validated again, as `time` has a range).
+    pub fn params(&self, args: &ParamArgs) -> anyhow::Result<Params> {
+        let mut p = args.resolve()?;
+        if let Some(t) = self.time {
+            p.set("time", &t.to_string())?;
+            p.validate()?;
+        }
+        Ok(p)
+    }
+}
+
+#[derive(Args, Debug)]
+pub struct RenderArgs {
+    #[command(flatten)]
+    params: ParamArgs,
+    /// Shading normals: cpu (the mesh's smooth normals), dfdx (the paper's derivative
+    /// normals, faceted) or split (left cpu, right dfdx).
+    #[arg(long, value_name = "MODE", default_value = "cpu")]
+    normals: String,
+    #[command(flatten)]
+    view: ViewArgs,
+    /// Output PNG.
+    #[arg(long, value_name = "FILE.png", default_value = "out/planet.png")]
+    out: PathBuf,
+    /// No summary line.
+    #[arg(long, short)]
+    quiet: bool,
+}
+
+#[derive(Args, Debug)]
+pub struct CompareArgs {
+    #[command(flatten)]
+    params: ParamArgs,
+    #[command(flatten)]
+    view: ViewArgs,
+    /// Output PNG: cpu left, dfdx right, each with a zoomed inset.
+    #[arg(long, value_name = "FILE.png", default_value = "out/compare.png")]
+    out: PathBuf,
+    /// Also write the numbers as JSON to this file.
+    #[arg(long, value_name = "FILE.json")]
+    json: Option<PathBuf>,
+    /// No table, no summary line.
+    #[arg(long, short)]
+    quiet: bool,
+}
+
+/// Checks that `path` can be written (its folder made) before any work.
+fn prepare_out(path: &Path) -> anyhow::Result<()> {
+    let dir = path
+        .parent()
+        .filter(|d| !d.as_os_str().is_empty())
+        .unwrap_or(Path::new("."));
+    little_planet::export::atomic::prepare_dir(dir)?;
+    Ok(())
+}
+
+/// The GPU, a renderer for offscreen images and the planet uploaded to it.
+fn setup(params: &Params, msaa: u32) -> anyhow::Result<(Gpu, Renderer, Planet)> {
+    let gpu = Gpu::headless()?;
+    let samples = gpu.msaa_samples(offscreen::FORMAT, msaa.max(1));
+    let mut renderer = Renderer::new(&gpu, offscreen::FORMAT, samples);
+    let planet = Planet::build(params, |_| {});
+    renderer.set_planet(&gpu, &planet);
+    Ok((gpu, renderer, planet))
+}
+
+pub fn run_render(args: RenderArgs) -> anyhow::Result<()> {
+    let start = Instant::now();
+    let params = args.view.params(&args.params)?;
+    let mode: NormalMode =
+        args.normals
+            .parse()
+            .map_err(|allowed: String| little_planet::ParamError::Invalid {
+                key: "--normals".into(),
+                value: args.normals.clone(),
+                allowed,
+            })?;
+    let (w, h) = args.view.size()?;
+    let view = View {
+        camera: args.view.camera()?,
+        normals: mode,
+        ..View::default()
+    };
+    prepare_out(&args.out)?;
+    let (gpu, mut renderer, _) = setup(&params, args.view.msaa)?;
+    let img = render_image(&gpu, &mut renderer, w, h, &view, &Look::new(&params))?;
+    img.write_png(&args.out)?;
+    if !args.quiet {
+        println!(
+            "rendered {} ({w}x{h}, {} normals, {}x MSAA, {}) in {:.0} ms",
+            args.out.display(),
+            mode,
+            renderer.samples,
+            gpu.describe(),
+            start.elapsed().as_secs_f64() * 1e3
+        );
+    }
+    Ok(())
+}
+
+pub fn run_compare(args: CompareArgs) -> anyhow::Result<()> {
+    let start = Instant::now();
+    let params = args.view.params(&args.params)?;
+    let (w, h) = args.view.size()?;
+    let camera = args.view.camera()?;
+    prepare_out(&args.out)?;
+    if let Some(j) = &args.json {
+        prepare_out(j)?;
+    }
+    let (gpu, mut renderer, planet) = setup(&params, args.view.msaa)?;
+    let look = Look::new(&params);
+    let probe = Probe::new(&gpu, &renderer, &planet);
+    let mut images = Vec::new();
+    let mut stats: Vec<(NormalMode, NormalStats)> = Vec::new();
+    for mode in NormalMode::ALL {
+        let view = View {
+            camera,
+            normals: mode,
+            ..View::default()
+        };
+        if mode != NormalMode::Split {
+            images.push(render_image(&gpu, &mut renderer, w, h, &view, &look)?);
+        }
+        let buffers = probe.capture(&gpu, &renderer, w, h, &view, &look)?;
+        stats.push((mode, measure(&buffers, &params)));
+    }
+    let picture = compare::side_by_side(&images[0], &images[1], &camera);
+    let json = serde_json::json!({
+        "size": [w, h],
+        "camera": {"yaw": camera.yaw_deg, "pitch": camera.pitch_deg, "distance": camera.distance},
+        "time": params.time,
+        "mesh_normals": params.normals.name(),
+        "adapter": gpu.describe(),
+        "modes": stats.iter().map(|(m, s)| (m.name().to_string(), serde_json::to_value(s).unwrap())).collect::<serde_json::Map<_, _>>(),
+    });
+    let mut files = vec![(args.out.clone(), picture.encode_png()?)];
+    if let Some(j) = &args.json {
+        files.push((j.clone(), serde_json::to_vec_pretty(&json)?));
+    }
+    let parts: Vec<(PathBuf, Vec<std::borrow::Cow<[u8]>>)> = files
+        .into_iter()
+        .map(|(p, b)| (p, vec![std::borrow::Cow::Owned(b)]))
+        .collect();
+    let refs: Vec<(PathBuf, &[std::borrow::Cow<[u8]>])> = parts
+        .iter()
+        .map(|(p, b)| (p.clone(), b.as_slice()))
+        .collect();
+    little_planet::export::atomic::write_all(&refs).context("writing the comparison")?;
+
+    if !args.quiet {
+        println!("normal error against the exact surface normal, over {w}x{h} pixels:");
+        println!("  mode    pixels   mean deg   p95 deg   faceting  (edge share / edge pairs)");
+        for (m, s) in &stats {
+            println!(
+                "  {:<6} {:>8} {:>10.2} {:>9.2} {:>10.3}  ({:.3} / {:.3})",
+                m.name(),
+                s.pixels,
+                s.mean_error_deg,
+                s.p95_error_deg,
+                s.faceting,
+                s.edge_share,
+                s.edge_pair_share
+            );
+        }
+        let json_note = args
+            .json
+            .as_ref()
+            .map(|j| format!(" and {}", j.display()))
+            .unwrap_or_default();
+        println!(
+            "compared cpu and dfdx normals in {}{json_note} in {:.0} ms",
+            args.out.display(),
+            start.elapsed().as_secs_f64() * 1e3
+        );
+    }
+    Ok(())
+}

@@ -1,0 +1,429 @@
+//! The one renderer behind `planet render`, `planet compare` and `planet view`: pipelines
+//! for the original's five shells, their meshes on the GPU, and [`Renderer::encode`],
+//! which draws a frame into any texture view (an offscreen texture or a window's surface
+//! texture) in the original's draw order.
+
+use super::camera::OrbitCamera;
+use super::gpu::Gpu;
+use super::gpu_mesh::{GpuMesh, Vertex, pack};
+use super::{DEPTH_FORMAT, NormalMode, SHADER_SOURCE, Shell, View};
+use crate::params::Params;
+use crate::planet::Planet;
+use crate::shading::{Phong, phong};
+use crate::shells::LIGHT_POSITION;
+use bytemuck::{Pod, Zeroable};
+
+/// `D`, the altitude the ground's colour bands were laid out for (see `shells::ground`).
+const BAND_ALTITUDE: f32 = 40.0;
+/// The wireframe's colour: black, mostly opaque.
+const WIRE_COLOR: [f32; 4] = [0.0, 0.0, 0.0, 0.6];
+
+#[repr(C)]
+#[derive(Clone, Copy, Pod, Zeroable)]
+struct MaterialUniform {
+    ambient: [f32; 4],
+    diffuse: [f32; 4],
+    specular: [f32; 4],
+}
+
+/// `planet.wgsl`'s `Frame`.
+#[repr(C)]
+#[derive(Clone, Copy, Pod, Zeroable)]
+struct FrameUniform {
+    view_proj: [f32; 16],
+    eye: [f32; 4],
+    light: [f32; 4],
+    viewport: [f32; 4],
+    ground: [f32; 4],
+    wire: [f32; 4],
+    materials: [MaterialUniform; 5],
+}
+
+/// What the shading takes from the parameters (everything else is in the meshes).
+#[derive(Clone, Debug, PartialEq)]
+pub struct Look {
+    pub sea_level: f32,
+    pub pole_size: f32,
+    /// The shells' Phong materials, in [`Shell`] order (the exporters' table).
+    pub materials: [Phong; 5],
+}
+
+impl Look {
+    pub fn new(params: &Params) -> Look {
+        Look {
+            sea_level: params.effective_sea_level(),
+            pole_size: params.pole_size,
+            materials: Shell::ALL.map(|s| phong(s.name(), params)),
+        }
+    }
+}
+
+/// Pixels of the target to draw into: `[x, y, width, height]`.
+pub type Viewport = [f32; 4];
+
+/// The size-dependent attachments: the multisampled colour target and the depth buffer.
+struct Targets {
+    size: [u32; 2],
+    msaa: Option<wgpu::TextureView>,
+    depth: wgpu::TextureView,
+}
+
+pub struct Renderer {
+    /// The format of the views [`Renderer::encode`] draws into.
+    pub format: wgpu::TextureFormat,
+    /// MSAA samples per pixel (1: none).
+    pub samples: u32,
+    pub(crate) module: wgpu::ShaderModule,
+    pub(crate) layout: wgpu::PipelineLayout,
+    pub(crate) bind_group: wgpu::BindGroup,
+    pub(crate) uniform: wgpu::Buffer,
+    shells: [wgpu::RenderPipeline; 5],
+    wire: wgpu::RenderPipeline,
+    divider: wgpu::RenderPipeline,
+    meshes: [GpuMesh; 5],
+    targets: Option<Targets>,
+}
+
+fn blend_for(shell: Shell) -> Option<wgpu::BlendState> {
+    use wgpu::{BlendComponent, BlendFactor as F, BlendOperation::Add};
+    let keep_alpha = BlendComponent {
+        src_factor: F::Zero,
+        dst_factor: F::One,
+        operation: Add,
+    };
+    match shell {
+        Shell::Ground | Shell::Sun => None,
+        // Three.js AdditiveBlending: source scaled by its alpha, added to what is behind.
+        Shell::Water => Some(wgpu::BlendState {
+            color: BlendComponent {
+                src_factor: F::SrcAlpha,
+                dst_factor: F::One,
+                operation: Add,
+            },
+            alpha: keep_alpha,
+        }),
+        Shell::Clouds | Shell::Atmosphere => Some(wgpu::BlendState {
+            color: BlendComponent {
+                src_factor: F::SrcAlpha,
+                dst_factor: F::OneMinusSrcAlpha,
+                operation: Add,
+            },
+            alpha: keep_alpha,
+        }),
+    }
+}
+
+impl Renderer {
+    /// Pipelines for views of `format` with `samples` MSAA samples.
+    pub fn new(gpu: &Gpu, format: wgpu::TextureFormat, samples: u32) -> Renderer {
+        let device = &gpu.device;
+        let module = device.create_shader_module(wgpu::ShaderModuleDescriptor {
+            label: Some("planet.wgsl"),
+            source: wgpu::ShaderSource::Wgsl(SHADER_SOURCE.into()),
+        });
+        let bind_layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
+            label: Some("frame"),
+            entries: &[wgpu::BindGroupLayoutEntry {
+                binding: 0,
+                visibility: wgpu::ShaderStages::VERTEX_FRAGMENT,
+                ty: wgpu::BindingType::Buffer {
+                    ty: wgpu::BufferBindingType::Uniform,
+                    has_dynamic_offset: false,
+                    min_binding_size: None,
+                },
+                count: None,
+            }],
+        });
+        let layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
+            label: Some("planet"),
+            bind_group_layouts: &[Some(&bind_layout)],
+            immediate_size: 0,
+        });
+        let uniform = device.create_buffer(&wgpu::BufferDescriptor {
+            label: Some("frame"),
+            size: std::mem::size_of::<FrameUniform>() as u64,
+            usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
+            mapped_at_creation: false,
+        });
+        let bind_group = device.create_bind_group(&wgpu::BindGroupDescriptor {
+            label: Some("frame"),
+            layout: &bind_layout,
+            entries: &[wgpu::BindGroupEntry {
+                binding: 0,
+                resource: uniform.as_entire_binding(),
+            }],
+        });
+
+        let pipeline = |label: &str,
+                        vs: &str,
+                        fs: &str,
+                        topology: wgpu::PrimitiveTopology,
+                        blend: Option<wgpu::BlendState>,
+                        depth_write: bool,
+                        depth_compare: wgpu::CompareFunction,
+                        with_vertices: bool| {
+            let buffers = [Some(Vertex::LAYOUT)];
+            device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
+                label: Some(label),
+                layout: Some(&layout),
+                vertex: wgpu::VertexState {
+                    module: &module,
+                    entry_point: Some(vs),
+                    compilation_options: Default::default(),
+                    buffers: if with_vertices { &buffers } else { &[] },
+                },
+                primitive: wgpu::PrimitiveState {
+                    topology,
+                    cull_mode: (topology == wgpu::PrimitiveTopology::TriangleList)
+                        .then_some(wgpu::Face::Back),
+                    front_face: wgpu::FrontFace::Ccw,
+                    ..Default::default()
+                },
+                depth_stencil: Some(wgpu::DepthStencilState {
+                    format: DEPTH_FORMAT,
+                    depth_write_enabled: Some(depth_write),
+                    depth_compare: Some(depth_compare),
+                    stencil: Default::default(),
+                    bias: Default::default(),
+                }),
+                multisample: wgpu::MultisampleState {
+                    count: samples,
+                    ..Default::default()
+                },
+                fragment: Some(wgpu::FragmentState {
+                    module: &module,
+                    entry_point: Some(fs),
+                    compilation_options: Default::default(),
+                    targets: &[Some(wgpu::ColorTargetState {
+                        format,
+                        blend,
+                        write_mask: wgpu::ColorWrites::ALL,
+                    })],
+                }),
+                multiview_mask: None,
+                cache: None,
+            })
+        };
+        use wgpu::CompareFunction as C;
+        use wgpu::PrimitiveTopology as T;
+        let shells = Shell::ALL.map(|s| {
+            let vs = if s == Shell::Sun { "vs_sun" } else { "vs_main" };
+            let fs = format!("fs_{}", s.name());
+            // Every shell writes depth, as Three.js materials do by default.
+            pipeline(
+                s.name(),
+                vs,
+                &fs,
+                T::TriangleList,
+                blend_for(s),
+                true,
+                C::Less,
+                true,
+            )
+        });
+        let alpha = blend_for(Shell::Clouds);
+        let wire = pipeline(
+            "wire",
+            "vs_wire",
+            "fs_wire",
+            T::LineList,
+            alpha,
+            false,
+            C::LessEqual,
+            true,
+        );
+        let divider = pipeline(
+            "divider",
+            "vs_divider",
+            "fs_divider",
+            T::TriangleList,
+            None,
+            false,
+            C::Always,
+            false,
+        );
+        Renderer {
+            format,
+            samples,
+            module,
+            layout,
+            bind_group,
+            uniform,
+            shells,
+            wire,
+            divider,
+            meshes: Default::default(),
+            targets: None,
+        }
+    }
+
+    /// Uploads one shell's mesh (every frame for the animated water and clouds).
+    pub fn set_shell(&mut self, gpu: &Gpu, shell: Shell, mesh: &crate::Mesh) {
+        let vertices = pack(mesh, shell == Shell::Ground);
+        self.meshes[shell as usize].upload(&gpu.device, &gpu.queue, &vertices, &mesh.indices);
+    }
+
+    /// Uploads every shell of `planet`.
+    pub fn set_planet(&mut self, gpu: &Gpu, planet: &Planet) {
+        for (shell, mesh) in Shell::ALL.into_iter().zip(planet.meshes()) {
+            self.set_shell(gpu, shell, mesh);
+        }
+    }
+
+    /// Writes the frame uniform for `view` and `look` on a target of `size` pixels,
+    /// drawing into `viewport`.
+    pub(crate) fn write_uniform(
+        &self,
+        gpu: &Gpu,
+        view: &View,
+        look: &Look,
+        size: [u32; 2],
+        viewport: Viewport,
+    ) {
+        let [x, _, w, h] = viewport;
+        let cam: &OrbitCamera = &view.camera;
+        let eye = cam.eye();
+        let mode = match view.normals {
+            NormalMode::Cpu => 0.0,
+            NormalMode::Dfdx => 1.0,
+            NormalMode::Split => 2.0,
+        };
+        let srgb_target = if self.format.is_srgb() { 1.0 } else { 0.0 };
+        let material = |p: &Phong| MaterialUniform {
+            ambient: [p.ambient[0], p.ambient[1], p.ambient[2], p.opacity],
+            diffuse: [
+                p.diffuse[0],
+                p.diffuse[1],
+                p.diffuse[2],
+                p.shininess.unwrap_or(1.0),
+            ],
+            specular: [p.specular[0], p.specular[1], p.specular[2], 0.0],
+        };
+        let u = FrameUniform {
+            view_proj: cam.view_proj(w / h).to_cols_array(),
+            eye: [eye.x, eye.y, eye.z, 1.0],
+            light: [LIGHT_POSITION[0], LIGHT_POSITION[1], LIGHT_POSITION[2], 1.0],
+            viewport: [x, w, x + (w / 2.0).round(), mode],
+            ground: [look.sea_level, look.pole_size, BAND_ALTITUDE, srgb_target],
+            wire: WIRE_COLOR,
+            materials: look.materials.each_ref().map(material),
+        };
+        let _ = size;
+        gpu.queue
+            .write_buffer(&self.uniform, 0, bytemuck::bytes_of(&u));
+    }
+
+    fn ensure_targets(&mut self, gpu: &Gpu, size: [u32; 2]) {
+        if self.targets.as_ref().is_some_and(|t| t.size == size) {
+            return;
+        }
+        let texture = |format, label| {
+            gpu.device
+                .create_texture(&wgpu::TextureDescriptor {
+                    label: Some(label),
+                    size: wgpu::Extent3d {
+                        width: size[0],
+                        height: size[1],
+                        depth_or_array_layers: 1,
+                    },
+                    mip_level_count: 1,
+                    sample_count: self.samples,
+                    dimension: wgpu::TextureDimension::D2,
+                    format,
+                    usage: wgpu::TextureUsages::RENDER_ATTACHMENT,
+                    view_formats: &[],
+                })
+                .create_view(&Default::default())
+        };
+        self.targets = Some(Targets {
+            size,
+            msaa: (self.samples > 1).then(|| texture(self.format, "msaa colour")),
+            depth: texture(DEPTH_FORMAT, "depth"),
+        });
+    }
+
+    /// Records a frame of `view` into `output` (a view of a `size` texture in
+    /// [`Renderer::format`]), cleared to the original's black and drawn inside `viewport`:
+    /// the ground and the sun, then water, clouds and atmosphere blended in that order,
+    /// each shell's wireframe after it, and the split view's divider last.
+    pub fn encode(
+        &mut self,
+        gpu: &Gpu,
+        encoder: &mut wgpu::CommandEncoder,
+        output: &wgpu::TextureView,
+        size: [u32; 2],
+        viewport: Viewport,
+        view: &View,
+        look: &Look,
+    ) {
+        self.ensure_targets(gpu, size);
+        self.write_uniform(gpu, view, look, size, viewport);
+        if view.wireframe {
+            for m in &mut self.meshes {
+                m.prepare_lines(&gpu.device, &gpu.queue);
+            }
+        }
+        let targets = self.targets.as_ref().unwrap();
+        let (color, resolve) = match &targets.msaa {
+            Some(msaa) => (msaa, Some(output)),
+            None => (output, None),
+        };
+        let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
+            label: Some("planet"),
+            color_attachments: &[Some(wgpu::RenderPassColorAttachment {
+                view: color,
+                depth_slice: None,
+                resolve_target: resolve,
+                ops: wgpu::Operations {
+                    load: wgpu::LoadOp::Clear(wgpu::Color::BLACK),
+                    store: wgpu::StoreOp::Store,
+                },
+            })],
+            depth_stencil_attachment: Some(wgpu::RenderPassDepthStencilAttachment {
+                view: &targets.depth,
+                depth_ops: Some(wgpu::Operations {
+                    load: wgpu::LoadOp::Clear(1.0),
+                    store: wgpu::StoreOp::Discard,
+                }),
+                stencil_ops: None,
+            }),
+            timestamp_writes: None,
+            occlusion_query_set: None,
+            multiview_mask: None,
+        });
+        let [x, y, w, h] = viewport;
+        pass.set_viewport(x, y, w, h, 0.0, 1.0);
+        pass.set_bind_group(0, &self.bind_group, &[]);
+        const ORDER: [Shell; 5] = [
+            Shell::Ground,
+            Shell::Sun,
+            Shell::Water,
+            Shell::Clouds,
+            Shell::Atmosphere,
+        ];
+        for shell in ORDER {
+            let mesh = &self.meshes[shell as usize];
+            if !view.visible[shell as usize] || mesh.index_count == 0 {
+                continue;
+            }
+            let (Some(vb), Some(ib)) = (mesh.vertex_buffer(), mesh.index_buffer()) else {
+                continue;
+            };
+            pass.set_pipeline(&self.shells[shell as usize]);
+            pass.set_vertex_buffer(0, vb.slice(..));
+            pass.set_index_buffer(ib.slice(..), wgpu::IndexFormat::Uint32);
+            pass.draw_indexed(0..mesh.index_count, 0, 0..1);
+            if view.wireframe && shell != Shell::Sun {
+                if let Some(lb) = mesh.line_buffer() {
+                    pass.set_pipeline(&self.wire);
+                    pass.set_index_buffer(lb.slice(..), wgpu::IndexFormat::Uint32);
+                    pass.draw_indexed(0..mesh.line_count, 0, 0..1);
+                }
+            }
+        }
+        if view.normals == NormalMode::Split {
+            pass.set_pipeline(&self.divider);
+            pass.draw(0..6, 0..1);
+        }
+    }
+}

@@ -1,0 +1,539 @@
+//! The window: winit events, the surface, egui, and the frame loop. Each frame polls the
+//! background builders, asks for the next water and clouds, runs the panel, then draws
+//! the planet with the shared [`Renderer`] into the surface texture and egui over it.
+
+use super::panel::{self, Actions, PanelState, Timings};
+use super::state::{ShellSet, UiState, meshes_changed};
+use super::worker::Latest;
+use crate::error::RenderError;
+use crate::export::{self, Format};
+use crate::mesh::Mesh;
+use crate::params::Params;
+use crate::planet::Planet;
+use crate::render::offscreen::read_texture;
+use crate::render::{Gpu, Look, NormalMode, OrbitCamera, Renderer, RgbaImage, Shell};
+use crate::shells;
+use crate::sphere::BaseSphere;
+use std::path::PathBuf;
+use std::sync::Arc;
+use std::sync::mpsc::{Receiver, channel};
+use std::time::Instant;
+use winit::application::ApplicationHandler;
+use winit::event::WindowEvent;
+use winit::event_loop::{ActiveEventLoop, ControlFlow, EventLoop};
+use winit::window::{Window, WindowId};
+
+/// What `planet view` was asked for.
+#[derive(Clone, Debug)]
+pub struct ViewerOptions {
+    pub params: Params,
+    pub view: crate::render::View,
+    /// Initial window size, physical pixels.
+    pub size: (u32, u32),
+    /// Render this many frames, then exit (with `screenshot`: write the last one).
+    pub frames: Option<u32>,
+    pub screenshot: Option<PathBuf>,
+    /// Where exports and F12 screenshots go.
+    pub out_dir: PathBuf,
+}
+
+/// Shells built off the UI thread, with the time it took.
+struct Built {
+    meshes: Vec<(Shell, Mesh)>,
+    ms: f64,
+}
+
+/// Builds the requested shells of `params` (the sun never changes).
+fn build(params: &Params, set: ShellSet) -> Built {
+    let t = Instant::now();
+    let base = BaseSphere::new(params.sphere, params.segments);
+    let finish = |mut m: Mesh| {
+        crate::normals::apply(&mut m, params.normals);
+        m
+    };
+    let mut meshes = Vec::new();
+    if set.has(Shell::Ground) {
+        meshes.push((Shell::Ground, finish(shells::ground(params, &base))));
+    }
+    if set.has(Shell::Water) {
+        meshes.push((Shell::Water, finish(shells::water(params, &base))));
+    }
+    if set.has(Shell::Clouds) {
+        let mut c = shells::clouds(params, &base);
+        if params.normals == crate::NormalMethod::Flat {
+            crate::normals::apply(&mut c, params.normals);
+        }
+        meshes.push((Shell::Clouds, c));
+    }
+    if set.has(Shell::Atmosphere) {
+        meshes.push((Shell::Atmosphere, shells::atmosphere(params, &base)));
+    }
+    Built {
+        meshes,
+        ms: t.elapsed().as_secs_f64() * 1e3,
+    }
+}
+
+fn merge(a: (Params, ShellSet), b: (Params, ShellSet)) -> (Params, ShellSet) {
+    (b.0, a.1.union(b.1))
+}
+
+/// GPU and window resources; created when the event loop resumes.
+struct Gfx {
+    window: Arc<Window>,
+    surface: wgpu::Surface<'static>,
+    config: wgpu::SurfaceConfiguration,
+    gpu: Gpu,
+    renderer: Renderer,
+    egui_ctx: egui::Context,
+    egui_state: egui_winit::State,
+    egui_renderer: egui_wgpu::Renderer,
+}
+
+struct App {
+    opts: ViewerOptions,
+    state: UiState,
+    panel: PanelState,
+    timings: Timings,
+    gfx: Option<Gfx>,
+    /// The ground and atmosphere (slow at high resolution).
+    statics: Latest<(Params, ShellSet), Built>,
+    /// The water and clouds, every frame while playing.
+    frames_job: Latest<(Params, ShellSet), Built>,
+    /// The parameters the uploaded meshes were built from.
+    shown: Params,
+    export_rx: Option<Receiver<String>>,
+    frame: u32,
+    last: Instant,
+    error: Option<RenderError>,
+}
+
+impl App {
+    fn new(opts: ViewerOptions) -> App {
+        let state = UiState::new(opts.params.clone(), opts.view.clone());
+        App {
+            shown: state.params.clone(),
+            state,
+            panel: PanelState::default(),
+            timings: Timings::default(),
+            gfx: None,
+            statics: Latest::spawn("statics", |(p, s): (Params, ShellSet)| build(&p, s)),
+            frames_job: Latest::spawn("water+clouds", |(p, s): (Params, ShellSet)| build(&p, s)),
+            export_rx: None,
+            frame: 0,
+            last: Instant::now(),
+            error: None,
+            opts,
+        }
+    }
+
+    fn init(&mut self, event_loop: &ActiveEventLoop) -> Result<(), RenderError> {
+        let (w, h) = self.opts.size;
+        let attrs = Window::default_attributes()
+            .with_title("little planet")
+            .with_inner_size(winit::dpi::PhysicalSize::new(w, h));
+        let window = Arc::new(
+            event_loop
+                .create_window(attrs)
+                .map_err(|e| RenderError::Window(e.to_string()))?,
+        );
+        let instance = Gpu::instance();
+        let surface = instance
+            .create_surface(window.clone())
+            .map_err(|e| RenderError::Window(e.to_string()))?;
+        let gpu = Gpu::with_instance(instance, Some(&surface))?;
+        let size = window.inner_size();
+        let mut config = surface
+            .get_default_config(&gpu.adapter, size.width.max(1), size.height.max(1))
+            .ok_or_else(|| {
+                RenderError::Window("the surface is not supported by the adapter".into())
+            })?;
+        // Display values straight to the screen, as the original's canvas did.
+        let caps = surface.get_capabilities(&gpu.adapter);
+        if let Some(f) = caps.formats.iter().find(|f| !f.is_srgb()) {
+            config.format = *f;
+        }
+        config.usage = wgpu::TextureUsages::RENDER_ATTACHMENT;
+        surface.configure(&gpu.device, &config);
+
+        let samples = gpu.msaa_samples(config.format, 4);
+        let mut renderer = Renderer::new(&gpu, config.format, samples);
+        // The first planet is built before the first frame (load time); later ones in
+        // the background.
+        let planet = Planet::build(&self.state.params_now(), |_| {});
+        renderer.set_planet(&gpu, &planet);
+        self.shown = self.state.params.clone();
+
+        let egui_ctx = egui::Context::default();
+        let egui_state = egui_winit::State::new(
+            egui_ctx.clone(),
+            egui::ViewportId::ROOT,
+            &window,
+            Some(window.scale_factor() as f32),
+            None,
+            Some(gpu.device.limits().max_texture_dimension_2d as usize),
+        );
+        let egui_renderer = egui_wgpu::Renderer::new(
+            &gpu.device,
+            config.format,
+            egui_wgpu::RendererOptions::default(),
+        );
+        self.gfx = Some(Gfx {
+            window,
+            surface,
+            config,
+            gpu,
+            renderer,
+            egui_ctx,
+            egui_state,
+            egui_renderer,
+        });
+        Ok(())
+    }
+
+    /// Takes finished builds and uploads them.
+    fn poll_builds(&mut self) {
+        let Some(g) = self.gfx.as_mut() else { return };
+        if let Some(b) = self.statics.poll() {
+            for (s, m) in &b.meshes {
+                g.renderer.set_shell(&g.gpu, *s, m);
+            }
+            if b.meshes.iter().any(|(s, _)| *s == Shell::Ground) {
+                self.timings.ground_ms = b.ms;
+            }
+        }
+        if let Some(b) = self.frames_job.poll() {
+            for (s, m) in &b.meshes {
+                g.renderer.set_shell(&g.gpu, *s, m);
+            }
+            self.timings.cpu_update_ms = b.ms;
+        }
+        if let Some(rx) = &self.export_rx
+            && let Ok(msg) = rx.try_recv()
+        {
+            self.state.status = msg;
+            self.export_rx = None;
+        }
+    }
+
+    /// Sends parameter changes and the animation's next step to the builders.
+    fn request_builds(&mut self) {
+        let changed = meshes_changed(&self.shown, &self.state.params);
+        if !changed.is_empty() {
+            let statics = ShellSet::of(&[Shell::Ground, Shell::Atmosphere]);
+            let s = ShellSet(std::array::from_fn(|i| changed.0[i] && statics.0[i]));
+            if !s.is_empty() {
+                self.statics
+                    .submit_merged((self.state.params.clone(), s), merge);
+            }
+            let animated = ShellSet::of(&[Shell::Water, Shell::Clouds]);
+            let a = ShellSet(std::array::from_fn(|i| changed.0[i] && animated.0[i]));
+            if !a.is_empty() {
+                self.frames_job
+                    .submit_merged((self.state.params_now(), a), merge);
+            }
+            self.shown = self.state.params.clone();
+        }
+        if self.state.playing && !self.frames_job.busy() {
+            let both = ShellSet::of(&[Shell::Water, Shell::Clouds]);
+            self.frames_job.submit((self.state.params_now(), both));
+        }
+    }
+
+    fn start_export(&mut self, format: Format) {
+        let params = self.state.params_now();
+        let dir = self.opts.out_dir.clone();
+        let (tx, rx) = channel();
+        self.state.status = format!("exporting {format} into {} ...", dir.display());
+        std::thread::spawn(move || {
+            let t = Instant::now();
+            let planet = Planet::build(&params, |_| {});
+            let msg = match export::write(&planet, &params, format, &dir) {
+                Ok(files) => format!(
+                    "exported {} in {:.0} ms",
+                    files
+                        .iter()
+                        .map(|p| p.display().to_string())
+                        .collect::<Vec<_>>()
+                        .join(", "),
+                    t.elapsed().as_secs_f64() * 1e3
+                ),
+                Err(e) => format!("export failed: {e}"),
+            };
+            let _ = tx.send(msg);
+        });
+        self.export_rx = Some(rx);
+    }
+
+    /// One frame: UI, then the planet and the UI into the surface (and into `capture`
+    /// when a screenshot is due). Returns the screenshot if one was taken.
+    fn redraw(&mut self, capture: bool) -> Result<Option<RgbaImage>, RenderError> {
+        let now = Instant::now();
+        let dt = now.duration_since(self.last).as_secs_f32();
+        self.last = now;
+        self.timings.frame_ms = self.timings.frame_ms * 0.9 + dt as f64 * 1e3 * 0.1;
+        self.state.tick(dt);
+        self.poll_builds();
+
+        let Some(g) = self.gfx.as_mut() else {
+            return Ok(None);
+        };
+        let raw = g.egui_state.take_egui_input(&g.window);
+        let state = &mut self.state;
+        let panel_state = &mut self.panel;
+        let timings = self.timings;
+        let mut actions = Actions::default();
+        let mut view_rect = egui::Rect::NOTHING;
+        let full = g.egui_ctx.run_ui(raw, |ui| {
+            egui::Panel::left("parameters")
+                .default_size(330.0)
+                .resizable(true)
+                .show(ui, |ui| {
+                    actions = panel::show(ui, state, panel_state, &timings);
+                });
+            let rect = ui.available_rect_before_wrap();
+            view_rect = rect;
+            let resp = ui.allocate_rect(rect, egui::Sense::click_and_drag());
+            let h = rect.height() * ui.ctx().pixels_per_point();
+            let ppp = ui.ctx().pixels_per_point();
+            let d = resp.drag_delta() * ppp;
+            if resp.dragged_by(egui::PointerButton::Primary) {
+                state.view.camera.rotate(d.x, d.y, h);
+            }
+            if resp.dragged_by(egui::PointerButton::Secondary) {
+                state.view.camera.pan(d.x, d.y, h);
+            }
+            if resp.hovered() {
+                let scroll = ui.input(|i| i.smooth_scroll_delta.y);
+                if scroll != 0.0 {
+                    // One wheel notch is about 50 points: one OrbitControls step.
+                    state.view.camera.zoom(scroll / 50.0);
+                }
+            }
+            if !ui.ctx().egui_wants_keyboard_input() {
+                ui.input(|i| {
+                    if i.key_pressed(egui::Key::F12) {
+                        actions.screenshot = true;
+                    }
+                    if i.key_pressed(egui::Key::Space) {
+                        state.playing = !state.playing;
+                    }
+                    if i.key_pressed(egui::Key::W) {
+                        state.view.wireframe = !state.view.wireframe;
+                    }
+                    if i.key_pressed(egui::Key::N) {
+                        let k = state.view.normals as usize;
+                        state.view.normals = NormalMode::ALL[(k + 1) % 3];
+                    }
+                });
+            }
+        });
+        g.egui_state
+            .handle_platform_output(&g.window, full.platform_output.clone());
+        if actions.reset_camera {
+            self.state.view.camera = OrbitCamera::default();
+        }
+        if let Some(f) = actions.export {
+            self.start_export(f);
+        }
+        self.request_builds();
+
+        let g = self.gfx.as_mut().unwrap();
+        let ppp = full.pixels_per_point;
+        let paint = g.egui_ctx.tessellate(full.shapes, ppp);
+        for (id, deltas) in &full.textures_delta.set {
+            for delta in deltas {
+                g.egui_renderer
+                    .update_texture(&g.gpu.device, &g.gpu.queue, *id, delta);
+            }
+        }
+        let size = [g.config.width, g.config.height];
+        let vp = [
+            (view_rect.min.x * ppp).max(0.0),
+            (view_rect.min.y * ppp).max(0.0),
+            (view_rect.width() * ppp).clamp(1.0, size[0] as f32),
+            (view_rect.height() * ppp).clamp(1.0, size[1] as f32),
+        ];
+        let vp = [
+            vp[0].min(size[0] as f32 - 1.0),
+            vp[1].min(size[1] as f32 - 1.0),
+            vp[2].min(size[0] as f32 - vp[0]).max(1.0),
+            vp[3].min(size[1] as f32 - vp[1]).max(1.0),
+        ];
+        let look = Look::new(&self.state.params);
+        let screen = egui_wgpu::ScreenDescriptor {
+            size_in_pixels: size,
+            pixels_per_point: ppp,
+        };
+        let draw = |g: &mut Gfx, target: &wgpu::TextureView| {
+            let mut encoder = g.gpu.device.create_command_encoder(&Default::default());
+            g.renderer.encode(
+                &g.gpu,
+                &mut encoder,
+                target,
+                size,
+                vp,
+                &self.state.view,
+                &look,
+            );
+            let extra = g.egui_renderer.update_buffers(
+                &g.gpu.device,
+                &g.gpu.queue,
+                &mut encoder,
+                &paint,
+                &screen,
+            );
+            {
+                let mut pass = encoder
+                    .begin_render_pass(&wgpu::RenderPassDescriptor {
+                        label: Some("egui"),
+                        color_attachments: &[Some(wgpu::RenderPassColorAttachment {
+                            view: target,
+                            depth_slice: None,
+                            resolve_target: None,
+                            ops: wgpu::Operations {
+                                load: wgpu::LoadOp::Load,
+                                store: wgpu::StoreOp::Store,
+                            },
+                        })],
+                        depth_stencil_attachment: None,
+                        timestamp_writes: None,
+                        occlusion_query_set: None,
+                        multiview_mask: None,
+                    })
+                    .forget_lifetime();
+                g.egui_renderer.render(&mut pass, &paint, &screen);
+            }
+            g.gpu
+                .queue
+                .submit(extra.into_iter().chain([encoder.finish()]));
+        };
+
+        let frame = match g.surface.get_current_texture() {
+            wgpu::CurrentSurfaceTexture::Success(t)
+            | wgpu::CurrentSurfaceTexture::Suboptimal(t) => Some(t),
+            wgpu::CurrentSurfaceTexture::Outdated | wgpu::CurrentSurfaceTexture::Lost => {
+                g.surface.configure(&g.gpu.device, &g.config);
+                None
+            }
+            _ => None,
+        };
+        if let Some(frame) = frame {
+            let view = frame.texture.create_view(&Default::default());
+            draw(g, &view);
+            g.gpu.queue.present(frame);
+        }
+        let mut shot = None;
+        if capture || actions.screenshot {
+            // The same frame again, into a texture that can be read back.
+            let tex = crate::render::offscreen::target_texture(&g.gpu, size, g.config.format);
+            let view = tex.create_view(&Default::default());
+            draw(g, &view);
+            let bytes = read_texture(&g.gpu, &tex, 4)?;
+            let bgra = matches!(
+                g.config.format,
+                wgpu::TextureFormat::Bgra8Unorm | wgpu::TextureFormat::Bgra8UnormSrgb
+            );
+            let pixels = bytes
+                .chunks_exact(4)
+                .map(|c| {
+                    if bgra {
+                        [c[2], c[1], c[0], 255]
+                    } else {
+                        [c[0], c[1], c[2], 255]
+                    }
+                })
+                .collect();
+            let img = RgbaImage {
+                width: size[0],
+                height: size[1],
+                pixels,
+            };
+            if actions.screenshot {
+                let secs = std::time::SystemTime::now()
+                    .duration_since(std::time::UNIX_EPOCH)
+                    .map(|d| d.as_secs())
+                    .unwrap_or(0);
+                let path = self.opts.out_dir.join(format!("screenshot-{secs}.png"));
+                self.state.status = match export::atomic::prepare_dir(&self.opts.out_dir)
+                    .and_then(|_| img.write_png(&path))
+                {
+                    Ok(()) => format!("saved {}", path.display()),
+                    Err(e) => format!("screenshot failed: {e}"),
+                };
+            }
+            shot = Some(img);
+        }
+        for id in &full.textures_delta.free {
+            g.egui_renderer.free_texture(id);
+        }
+        Ok(shot)
+    }
+}
+
+impl ApplicationHandler for App {
+    fn resumed(&mut self, event_loop: &ActiveEventLoop) {
+        if self.gfx.is_none()
+            && let Err(e) = self.init(event_loop)
+        {
+            self.error = Some(e);
+            event_loop.exit();
+        }
+    }
+
+    fn window_event(&mut self, event_loop: &ActiveEventLoop, _: WindowId, event: WindowEvent) {
+        let Some(g) = self.gfx.as_mut() else { return };
+        let _ = g.egui_state.on_window_event(&g.window, &event);
+        match event {
+            WindowEvent::CloseRequested => event_loop.exit(),
+            WindowEvent::Resized(size) if size.width > 0 && size.height > 0 => {
+                g.config.width = size.width;
+                g.config.height = size.height;
+                g.surface.configure(&g.gpu.device, &g.config);
+            }
+            WindowEvent::RedrawRequested => {
+                self.frame += 1;
+                let last = self.opts.frames.is_some_and(|n| self.frame >= n);
+                let capture = last && self.opts.screenshot.is_some();
+                match self.redraw(capture) {
+                    Ok(Some(img)) if capture => {
+                        let path = self.opts.screenshot.clone().unwrap();
+                        if let Err(e) = img.write_png(&path) {
+                            self.error = Some(RenderError::Device(e.to_string()));
+                        }
+                    }
+                    Ok(_) => {}
+                    Err(e) => {
+                        self.error = Some(e);
+                        event_loop.exit();
+                    }
+                }
+                if last {
+                    event_loop.exit();
+                }
+            }
+            _ => {}
+        }
+    }
+
+    fn about_to_wait(&mut self, _: &ActiveEventLoop) {
+        if let Some(g) = &self.gfx {
+            g.window.request_redraw();
+        }
+    }
+}
+
+/// Opens the viewer window and runs until it is closed (or `frames` have been drawn).
+/// Returns the number of frames drawn.
+pub fn run(opts: ViewerOptions) -> Result<u32, RenderError> {
+    let event_loop = EventLoop::new().map_err(|e| RenderError::Window(e.to_string()))?;
+    event_loop.set_control_flow(ControlFlow::Poll);
+    let mut app = App::new(opts);
+    event_loop
+        .run_app(&mut app)
+        .map_err(|e| RenderError::Window(e.to_string()))?;
+    match app.error {
+        Some(e) => Err(e),
+        None => Ok(app.frame),
+    }
+}

@@ -1,0 +1,169 @@
+//! Work off the UI thread, newest request winning: a background thread with a one-slot
+//! mailbox. Submitting replaces any request not yet started (or merges with it), so a
+//! dragged slider never queues up stale rebuilds, and the UI polls for results without
+//! blocking.
+
+use std::sync::mpsc::{Receiver, Sender, channel};
+use std::sync::{Arc, Condvar, Mutex};
+use std::thread::JoinHandle;
+
+struct Mailbox<In> {
+    request: Option<In>,
+    quit: bool,
+}
+
+/// A thread that runs `f` on the newest submitted input.
+pub struct Latest<In, Out> {
+    mailbox: Arc<(Mutex<Mailbox<In>>, Condvar)>,
+    results: Receiver<Out>,
+    thread: Option<JoinHandle<()>>,
+    /// Requests submitted whose result has not been taken yet.
+    in_flight: usize,
+}
+
+impl<In: Send + 'static, Out: Send + 'static> Latest<In, Out> {
+    pub fn spawn(name: &str, f: impl Fn(In) -> Out + Send + 'static) -> Self {
+        let mailbox = Arc::new((
+            Mutex::new(Mailbox {
+                request: None,
+                quit: false,
+            }),
+            Condvar::new(),
+        ));
+        let (tx, results): (Sender<Out>, Receiver<Out>) = channel();
+        let mb = mailbox.clone();
+        let thread = std::thread::Builder::new()
+            .name(name.into())
+            .spawn(move || {
+                loop {
+                    let input = {
+                        let (lock, cv) = &*mb;
+                        let mut m = lock.lock().unwrap();
+                        while m.request.is_none() && !m.quit {
+                            m = cv.wait(m).unwrap();
+                        }
+                        if m.quit {
+                            return;
+                        }
+                        m.request.take().unwrap()
+                    };
+                    if tx.send(f(input)).is_err() {
+                        return;
+                    }
+                }
+            })
+            .expect("spawn worker thread");
+        Latest {
+            mailbox,
+            results,
+            thread: Some(thread),
+            in_flight: 0,
+        }
+    }
+
+    /// Submits `input`, replacing a request that has not started; `merge(old, new)`
+    /// combines them when one is waiting.
+    pub fn submit_merged(&mut self, input: In, merge: impl FnOnce(In, In) -> In) {
+        let (lock, cv) = &*self.mailbox;
+        let mut m = lock.lock().unwrap();
+        match m.request.take() {
+            Some(old) => m.request = Some(merge(old, input)),
+            None => {
+                m.request = Some(input);
+                self.in_flight += 1;
+            }
+        }
+        cv.notify_one();
+    }
+
+    /// Submits `input`, replacing a request that has not started.
+    pub fn submit(&mut self, input: In) {
+        self.submit_merged(input, |_, new| new);
+    }
+
+    /// Whether a submitted request has not delivered its result yet.
+    pub fn busy(&self) -> bool {
+        self.in_flight > 0
+    }
+
+    /// The newest finished result, if any (older ones are dropped).
+    pub fn poll(&mut self) -> Option<Out> {
+        let mut last = None;
+        while let Ok(out) = self.results.try_recv() {
+            self.in_flight = self.in_flight.saturating_sub(1);
+            last = Some(out);
+        }
+        last
+    }
+
+    /// Waits for the result of every request submitted so far; the newest one.
+    pub fn wait(&mut self) -> Option<Out> {
+        let mut last = None;
+        while self.in_flight > 0 {
+            match self.results.recv() {
+                Ok(out) => {
+                    self.in_flight -= 1;
+                    last = Some(out);
+                }
+                Err(_) => break,
+            }
+        }
+        last
+    }
+}
+
+impl<In, Out> Drop for Latest<In, Out> {
+    fn drop(&mut self) {
+        {
+            let (lock, cv) = &*self.mailbox;
+            let mut m = lock.lock().unwrap_or_else(|e| e.into_inner());
+            m.quit = true;
+            cv.notify_all();
+        }
+        if let Some(t) = self.thread.take() {
+            let _ = t.join();
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use std::time::Duration;
+
+    #[test]
+    fn newest_request_wins_and_results_arrive() {
+        let mut w = Latest::spawn("test", |x: u32| {
+            std::thread::sleep(Duration::from_millis(20));
+            x * 2
+        });
+        w.submit(1);
+        std::thread::sleep(Duration::from_millis(5)); // 1 has started
+        for x in 2..10 {
+            w.submit(x); // each replaces the last waiting one
+        }
+        assert!(w.busy());
+        assert_eq!(w.wait(), Some(18));
+        assert!(!w.busy());
+        assert_eq!(w.poll(), None);
+    }
+
+    #[test]
+    fn waiting_requests_merge() {
+        let mut w = Latest::spawn("test", |x: Vec<u32>| {
+            std::thread::sleep(Duration::from_millis(20));
+            x
+        });
+        w.submit(vec![0]);
+        std::thread::sleep(Duration::from_millis(5));
+        w.submit_merged(vec![1], |mut a, b| {
+            a.extend(b);
+            a
+        });
+        w.submit_merged(vec![2], |mut a, b| {
+            a.extend(b);
+            a
+        });
+        assert_eq!(w.wait(), Some(vec![1, 2]));
+    }
+}
