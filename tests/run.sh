@@ -1,6 +1,12 @@
 #!/usr/bin/env bash
 # The project's test command (README.md): installs what the tests need when it is missing,
-# then runs cargo fmt --check, cargo clippy (warnings are errors) and every test.
+# then runs # Mesa's window-system probing wants a runtime folder; give it one when the session has none.
+if [ -z "${XDG_RUNTIME_DIR:-}" ] || [ ! -d "${XDG_RUNTIME_DIR}" ]; then
+  export XDG_RUNTIME_DIR="${TMPDIR:-/tmp}/little-planet-xdg-$(id -u)"
+  mkdir -p -m 700 "$XDG_RUNTIME_DIR"
+fi
+
+cargo fmt --check, cargo clippy (warnings are errors) and every test.
 # Everything builds in the release profile, the same one `cargo run --release` uses, so
 # one build serves the tests, the exports and the benchmarks.
 set -euo pipefail
@@ -11,6 +17,12 @@ command -v blender >/dev/null 2>&1 || missing+=(blender)
 /usr/bin/python3 -c "import numpy" >/dev/null 2>&1 || missing+=(python3-numpy)
 command -v node >/dev/null 2>&1 || missing+=(nodejs)
 command -v npm >/dev/null 2>&1 || missing+=(npm)
+# The renderer's tests: Mesa's software Vulkan (lavapipe) and the Vulkan loader, and Xvfb
+# (with xauth, which xvfb-run needs) for the viewer window.
+ls /usr/share/vulkan/icd.d/lvp_icd*.json >/dev/null 2>&1 || missing+=(mesa-vulkan-drivers)
+[ -e /usr/lib/x86_64-linux-gnu/libvulkan.so.1 ] || ldconfig -p | grep -q libvulkan.so.1 || missing+=(libvulkan1)
+command -v xvfb-run >/dev/null 2>&1 || missing+=(xvfb)
+command -v xauth >/dev/null 2>&1 || missing+=(xauth)
 if [ ${#missing[@]} -gt 0 ]; then
   echo "tests/run.sh: installing ${missing[*]}"
   export DEBIAN_FRONTEND=noninteractive
@@ -23,6 +35,12 @@ done
 if [ ! -d tests/tools/node_modules/gltf-validator ]; then
   echo "tests/run.sh: installing the glTF-Validator (npm ci --prefix tests/tools)"
   npm ci --prefix tests/tools --no-audit --no-fund --loglevel=error
+fi
+
+# Mesa's window-system probing wants a runtime folder; give it one when the session has none.
+if [ -z "${XDG_RUNTIME_DIR:-}" ] || [ ! -d "${XDG_RUNTIME_DIR}" ]; then
+  export XDG_RUNTIME_DIR="${TMPDIR:-/tmp}/little-planet-xdg-$(id -u)"
+  mkdir -p -m 700 "$XDG_RUNTIME_DIR"
 fi
 
 cargo fmt --check

@@ -119,7 +119,7 @@ mod tests {
         assert_eq!((out.width, out.height), (516, 256));
         assert_eq!(out.get(100, 128), [0, 0, 255, 255]);
         assert_eq!(out.get(260 + 100, 128), [0, 255, 0, 255]);
-        assert!(out.pixels.iter().any(|&p| p == TEXT));
-        assert!(out.pixels.iter().any(|&p| p == FRAME));
+        assert!(out.pixels.contains(&TEXT));
+        assert!(out.pixels.contains(&FRAME));
     }
 }

@@ -17,7 +17,7 @@ pub mod renderer;
 pub use camera::OrbitCamera;
 pub use gpu::Gpu;
 pub use image::RgbaImage;
-pub use renderer::{Look, Renderer, Viewport};
+pub use renderer::{Look, Renderer, Target, Viewport};
 
 use std::fmt;
 use std::str::FromStr;

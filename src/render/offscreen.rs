@@ -4,7 +4,7 @@
 use super::View;
 use super::gpu::Gpu;
 use super::image::RgbaImage;
-use super::renderer::{Look, Renderer};
+use super::renderer::{Look, Renderer, Target};
 use crate::error::RenderError;
 
 /// The offscreen colour format: 8-bit display values, as the original's canvas held them.
@@ -109,16 +109,8 @@ pub fn render_image(
     let texture = target_texture(gpu, [width, height], renderer.format);
     let out = texture.create_view(&Default::default());
     let mut encoder = gpu.device.create_command_encoder(&Default::default());
-    let viewport = [0.0, 0.0, width as f32, height as f32];
-    renderer.encode(
-        gpu,
-        &mut encoder,
-        &out,
-        [width, height],
-        viewport,
-        view,
-        look,
-    );
+    let target = Target::full(&out, [width, height]);
+    renderer.encode(gpu, &mut encoder, target, view, look);
     gpu.queue.submit([encoder.finish()]);
     let bytes = read_texture(gpu, &texture, 4)?;
     Ok(RgbaImage {

@@ -137,7 +137,7 @@ impl Probe {
         check_size(width, height)?;
         let size = [width, height];
         let viewport = [0.0, 0.0, width as f32, height as f32];
-        renderer.write_uniform(gpu, view, look, size, viewport);
+        renderer.write_uniform(gpu, view, look, viewport);
         let textures = TARGETS.map(|f| target_texture(gpu, size, f));
         let views = textures
             .each_ref()

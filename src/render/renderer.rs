@@ -61,6 +61,26 @@ impl Look {
 /// Pixels of the target to draw into: `[x, y, width, height]`.
 pub type Viewport = [f32; 4];
 
+/// Where a frame goes: a view of a `size` texture in [`Renderer::format`], drawn inside
+/// `viewport` (the window's area right of the panel, or the whole texture).
+#[derive(Clone, Copy)]
+pub struct Target<'a> {
+    pub view: &'a wgpu::TextureView,
+    pub size: [u32; 2],
+    pub viewport: Viewport,
+}
+
+impl<'a> Target<'a> {
+    /// The whole of a `size` texture.
+    pub fn full(view: &'a wgpu::TextureView, size: [u32; 2]) -> Target<'a> {
+        Target {
+            view,
+            size,
+            viewport: [0.0, 0.0, size[0] as f32, size[1] as f32],
+        }
+    }
+}
+
 /// The size-dependent attachments: the multisampled colour target and the depth buffer.
 struct Targets {
     size: [u32; 2],
@@ -270,16 +290,8 @@ impl Renderer {
         }
     }
 
-    /// Writes the frame uniform for `view` and `look` on a target of `size` pixels,
-    /// drawing into `viewport`.
-    pub(crate) fn write_uniform(
-        &self,
-        gpu: &Gpu,
-        view: &View,
-        look: &Look,
-        size: [u32; 2],
-        viewport: Viewport,
-    ) {
+    /// Writes the frame uniform for `view` and `look`, drawing into `viewport`.
+    pub(crate) fn write_uniform(&self, gpu: &Gpu, view: &View, look: &Look, viewport: Viewport) {
         let [x, _, w, h] = viewport;
         let cam: &OrbitCamera = &view.camera;
         let eye = cam.eye();
@@ -308,7 +320,6 @@ impl Renderer {
             wire: WIRE_COLOR,
             materials: look.materials.each_ref().map(material),
         };
-        let _ = size;
         gpu.queue
             .write_buffer(&self.uniform, 0, bytemuck::bytes_of(&u));
     }
@@ -342,22 +353,20 @@ impl Renderer {
         });
     }
 
-    /// Records a frame of `view` into `output` (a view of a `size` texture in
-    /// [`Renderer::format`]), cleared to the original's black and drawn inside `viewport`:
-    /// the ground and the sun, then water, clouds and atmosphere blended in that order,
-    /// each shell's wireframe after it, and the split view's divider last.
+    /// Records a frame of `view` into `target`, cleared to the original's black: the
+    /// ground and the sun, then water, clouds and atmosphere blended in that order, each
+    /// shell's wireframe after it, and the split view's divider last.
     pub fn encode(
         &mut self,
         gpu: &Gpu,
         encoder: &mut wgpu::CommandEncoder,
-        output: &wgpu::TextureView,
-        size: [u32; 2],
-        viewport: Viewport,
+        target: Target<'_>,
         view: &View,
         look: &Look,
     ) {
-        self.ensure_targets(gpu, size);
-        self.write_uniform(gpu, view, look, size, viewport);
+        let (output, viewport) = (target.view, target.viewport);
+        self.ensure_targets(gpu, target.size);
+        self.write_uniform(gpu, view, look, viewport);
         if view.wireframe {
             for m in &mut self.meshes {
                 m.prepare_lines(&gpu.device, &gpu.queue);
@@ -413,12 +422,13 @@ impl Renderer {
             pass.set_vertex_buffer(0, vb.slice(..));
             pass.set_index_buffer(ib.slice(..), wgpu::IndexFormat::Uint32);
             pass.draw_indexed(0..mesh.index_count, 0, 0..1);
-            if view.wireframe && shell != Shell::Sun {
-                if let Some(lb) = mesh.line_buffer() {
-                    pass.set_pipeline(&self.wire);
-                    pass.set_index_buffer(lb.slice(..), wgpu::IndexFormat::Uint32);
-                    pass.draw_indexed(0..mesh.line_count, 0, 0..1);
-                }
+            if view.wireframe
+                && shell != Shell::Sun
+                && let Some(lb) = mesh.line_buffer()
+            {
+                pass.set_pipeline(&self.wire);
+                pass.set_index_buffer(lb.slice(..), wgpu::IndexFormat::Uint32);
+                pass.draw_indexed(0..mesh.line_count, 0, 0..1);
             }
         }
         if view.normals == NormalMode::Split {

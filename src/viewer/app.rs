@@ -11,7 +11,7 @@ use crate::mesh::Mesh;
 use crate::params::Params;
 use crate::planet::Planet;
 use crate::render::offscreen::read_texture;
-use crate::render::{Gpu, Look, NormalMode, OrbitCamera, Renderer, RgbaImage, Shell};
+use crate::render::{Gpu, Look, NormalMode, OrbitCamera, Renderer, RgbaImage, Shell, Target};
 use crate::shells;
 use crate::sphere::BaseSphere;
 use std::path::PathBuf;
@@ -367,15 +367,13 @@ impl App {
         };
         let draw = |g: &mut Gfx, target: &wgpu::TextureView| {
             let mut encoder = g.gpu.device.create_command_encoder(&Default::default());
-            g.renderer.encode(
-                &g.gpu,
-                &mut encoder,
-                target,
+            let t = Target {
+                view: target,
                 size,
-                vp,
-                &self.state.view,
-                &look,
-            );
+                viewport: vp,
+            };
+            g.renderer
+                .encode(&g.gpu, &mut encoder, t, &self.state.view, &look);
             let extra = g.egui_renderer.update_buffers(
                 &g.gpu.device,
                 &g.gpu.queue,

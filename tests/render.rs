@@ -1,0 +1,308 @@
+//! The renderer on a real adapter: lavapipe (Mesa's software Vulkan) in CI, any GPU
+//! elsewhere. These tests need an adapter; `tests/run.sh` installs lavapipe. They check
+//! properties of the pictures, not golden images: Mesa versions differ in rasterisation
+//! details, so pixel-exact references would break on every driver update.
+
+#![allow(clippy::field_reassign_with_default)]
+
+mod common;
+
+use little_planet::Params;
+use little_planet::render::metrics::measure;
+use little_planet::render::offscreen::{self, render_image};
+use little_planet::render::probe::Probe;
+use little_planet::render::{Gpu, Look, NormalMode, Renderer, RgbaImage, View};
+use std::sync::OnceLock;
+
+fn gpu() -> &'static Gpu {
+    static GPU: OnceLock<Gpu> = OnceLock::new();
+    GPU.get_or_init(|| {
+        Gpu::headless().unwrap_or_else(|e| {
+            panic!("{e} (these tests need an adapter; tests/run.sh installs lavapipe)")
+        })
+    })
+}
+
+fn render(params: &Params, mode: NormalMode, w: u32, h: u32) -> RgbaImage {
+    let gpu = gpu();
+    let samples = gpu.msaa_samples(offscreen::FORMAT, 4);
+    let mut r = Renderer::new(gpu, offscreen::FORMAT, samples);
+    r.set_planet(gpu, &common::build(params));
+    let view = View {
+        normals: mode,
+        ..View::default()
+    };
+    render_image(gpu, &mut r, w, h, &view, &Look::new(params)).unwrap()
+}
+
+/// Pixel radius from the image centre.
+fn radius(x: u32, y: u32, w: u32, h: u32) -> f32 {
+    ((x as f32 + 0.5 - w as f32 / 2.0).powi(2) + (y as f32 + 0.5 - h as f32 / 2.0).powi(2)).sqrt()
+}
+
+/// The projected radius (pixels) of a sphere of radius `r` seen by the original camera in
+/// an image `h` pixels high.
+fn projected(r: f32, h: u32) -> f32 {
+    let half = (r / 1000.0).asin().tan();
+    half / 37.5f32.to_radians().tan() * h as f32 / 2.0
+}
+
+#[test]
+fn default_planet_looks_like_figure_4() {
+    let (w, h) = (512, 512);
+    let img = render(&Params::default(), NormalMode::Cpu, w, h);
+    let ground_max = projected(300.0 + 40.0, h); // most mountains are lower
+    let atmosphere = projected(400.0, h);
+    let (mut water, mut land, mut white, mut disc, mut outside_lit) = (0, 0, 0, 0, 0);
+    for y in 0..h {
+        for x in 0..w {
+            let [r, g, b, a] = img.get(x, y);
+            assert_eq!(a, 255);
+            let (r, g, b) = (r as i32, g as i32, b as i32);
+            let d = radius(x, y, w, h);
+            if d > atmosphere + 3.0 {
+                // Nothing outside the atmosphere but the black of space.
+                assert!(
+                    r + g + b <= 6,
+                    "({x},{y}) outside the atmosphere is {r},{g},{b}"
+                );
+                continue;
+            }
+            if d < ground_max * 0.9 {
+                disc += 1;
+                if b > r + 30 && b > g + 30 {
+                    water += 1;
+                }
+                if g > r + 20 && g > b + 20 {
+                    land += 1;
+                }
+                if r > 170 && g > 170 && b > 170 && (r - b).abs() < 40 {
+                    white += 1;
+                }
+                // The lit half (the light is to the right): no black holes, no NaN.
+                if x as f32 > w as f32 / 2.0 + 10.0 && d < ground_max * 0.6 {
+                    assert!(r + g + b > 15, "black pixel at ({x},{y}) on the lit side");
+                }
+            }
+            // The atmosphere's rim, beyond every cloud and mountain, on the lit side.
+            let cloud_max = projected(350.0 + 16.0, h);
+            if d > cloud_max + 3.0 && d < atmosphere - 3.0 && x as f32 > w as f32 * 0.75 {
+                assert!(r + g + b > 10, "no atmosphere at ({x},{y})");
+                assert!(r >= b && g >= b, "the atmosphere is yellowish: {r},{g},{b}");
+                outside_lit += 1;
+            }
+        }
+    }
+    let share = |n: i32| n as f64 / disc as f64;
+    eprintln!(
+        "water {:.3}, land {:.3}, white {:.3} of {disc} disc pixels; {outside_lit} rim pixels",
+        share(water),
+        share(land),
+        share(white)
+    );
+    assert!(share(water) > 0.05, "blue water");
+    assert!(share(land) > 0.05, "green land");
+    assert!(share(white) > 0.02, "white snow and clouds");
+    assert!(outside_lit > 100, "an atmosphere rim");
+}
+
+#[test]
+fn the_ground_is_where_the_camera_puts_it() {
+    // The ground alone, through the probe pass (which shell each pixel shows; shading
+    // can make a steep slope black, so colour would not tell): its silhouette lies
+    // between the projected radii of its lowest and highest vertex, with no hole.
+    let (w, h) = (256, 256);
+    let gpu = gpu();
+    let params = Params::default();
+    let planet = common::build(&params);
+    let r = Renderer::new(gpu, offscreen::FORMAT, 1);
+    let probe = Probe::new(gpu, &r, &planet);
+    let mut view = View::default();
+    view.visible = [true, false, false, false, false];
+    let b = probe
+        .capture(gpu, &r, w, h, &view, &Look::new(&params))
+        .unwrap();
+    let radii = planet.ground.positions.iter().map(|&q| common::length(q));
+    let (rmin, rmax) = radii.fold((f32::MAX, 0.0f32), |(a, b), r| (a.min(r), b.max(r)));
+    let lo = projected(rmin, h) - 1.0;
+    let hi = projected(rmax, h) + 1.0;
+    let mut inside = 0;
+    for y in 0..h {
+        for x in 0..w {
+            let ground =
+                b.shell((y * w + x) as usize) == Some(little_planet::render::Shell::Ground);
+            let d = radius(x, y, w, h);
+            if d > hi {
+                assert!(!ground, "ground drawn at radius {d} > {hi}");
+            }
+            if d < lo {
+                assert!(ground, "hole at ({x},{y}), radius {d} < {lo}");
+                inside += 1;
+            }
+        }
+    }
+    assert!(inside > 2_000, "{inside} pixels inside the lowest ground");
+}
+
+#[test]
+fn derivative_normals_are_faceted_and_cpu_normals_are_not() {
+    let gpu = gpu();
+    let params = Params::default();
+    let planet = common::build(&params);
+    let mut r = Renderer::new(gpu, offscreen::FORMAT, 1);
+    r.set_planet(gpu, &planet);
+    let probe = Probe::new(gpu, &r, &planet);
+    let look = Look::new(&params);
+    let stats = NormalMode::ALL.map(|mode| {
+        let view = View {
+            normals: mode,
+            ..View::default()
+        };
+        let b = probe.capture(gpu, &r, 512, 512, &view, &look).unwrap();
+        measure(&b, &params)
+    });
+    let [cpu, dfdx, split] = stats;
+    eprintln!("cpu {cpu:?}\ndfdx {dfdx:?}\nsplit {split:?}");
+    assert!(cpu.pixels > 10_000 && cpu.pixels == dfdx.pixels);
+    assert!(
+        cpu.faceting < 0.3,
+        "cpu normals are smooth: {}",
+        cpu.faceting
+    );
+    assert!(
+        dfdx.faceting > 0.8,
+        "dfdx normals are faceted: {}",
+        dfdx.faceting
+    );
+    assert!(
+        split.faceting > cpu.faceting + 0.2 && split.faceting < dfdx.faceting,
+        "split lies between: {}",
+        split.faceting
+    );
+    // The CPU normals are nearer the true surface normal than the facets.
+    assert!(cpu.mean_error_deg < dfdx.mean_error_deg);
+}
+
+#[test]
+fn split_view_has_a_divider_and_two_halves() {
+    let (w, h) = (256, 256);
+    let params = Params::default();
+    let img = render(&params, NormalMode::Split, w, h);
+    // The divider: a white column at the middle, top to bottom (over black space too).
+    for y in [2, h / 2, h - 3] {
+        let p = img.get(w / 2, y);
+        assert!(
+            p[0] > 200 && p[1] > 200 && p[2] > 200,
+            "divider at y={y}: {p:?}"
+        );
+    }
+    // Left of the divider the picture equals the cpu render, right of it the dfdx one
+    // (away from the divider itself).
+    let cpu = render(&params, NormalMode::Cpu, w, h);
+    let dfdx = render(&params, NormalMode::Dfdx, w, h);
+    let diff = |a: &RgbaImage, xs: std::ops::Range<u32>| {
+        let mut n = 0;
+        for y in 0..h {
+            for x in xs.clone() {
+                let (p, q) = (img.get(x, y), a.get(x, y));
+                if (0..3).any(|k| (p[k] as i32 - q[k] as i32).abs() > 2) {
+                    n += 1;
+                }
+            }
+        }
+        n
+    };
+    assert_eq!(diff(&cpu, 0..w / 2 - 3), 0);
+    assert_eq!(diff(&dfdx, w / 2 + 3..w), 0);
+    assert!(diff(&cpu, w / 2 + 3..w) > 100, "the right half is not cpu");
+}
+
+#[test]
+fn wgsl_classic_noise_matches_the_reference() {
+    // The ground's per-pixel colour detail, evaluated by the GPU from the same WGSL the
+    // renderer uses, against the original GLSL's values (reference tolerance 5e-6).
+    use wgpu::util::DeviceExt;
+    let gpu = gpu();
+    let text = std::fs::read_to_string(
+        std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+            .join("../shared/reference/noise_cnoise3.csv"),
+    )
+    .unwrap();
+    let rows: Vec<[f32; 4]> = text
+        .lines()
+        .skip(1)
+        .filter(|l| !l.trim().is_empty())
+        .map(|l| {
+            let v: Vec<f32> = l.split(',').map(|s| s.trim().parse().unwrap()).collect();
+            [v[0], v[1], v[2], v[3]]
+        })
+        .collect();
+    let src = format!(
+        "{}\n@group(0) @binding(0) var<storage, read_write> pts: array<vec4<f32>>;\n\
+         @compute @workgroup_size(64) fn main(@builtin(global_invocation_id) id: vec3<u32>) {{\n\
+         if id.x < arrayLength(&pts) {{ pts[id.x].w = cnoise3(pts[id.x].xyz); }} }}",
+        include_str!("../shaders/noise.wgsl")
+    );
+    let d = &gpu.device;
+    let module = d.create_shader_module(wgpu::ShaderModuleDescriptor {
+        label: None,
+        source: wgpu::ShaderSource::Wgsl(src.into()),
+    });
+    let pipeline = d.create_compute_pipeline(&wgpu::ComputePipelineDescriptor {
+        label: None,
+        layout: None,
+        module: &module,
+        entry_point: Some("main"),
+        compilation_options: Default::default(),
+        cache: None,
+    });
+    let bytes: &[u8] = bytemuck::cast_slice(&rows);
+    let buf = d.create_buffer_init(&wgpu::util::BufferInitDescriptor {
+        label: None,
+        contents: bytes,
+        usage: wgpu::BufferUsages::STORAGE | wgpu::BufferUsages::COPY_SRC,
+    });
+    let read = d.create_buffer(&wgpu::BufferDescriptor {
+        label: None,
+        size: bytes.len() as u64,
+        usage: wgpu::BufferUsages::COPY_DST | wgpu::BufferUsages::MAP_READ,
+        mapped_at_creation: false,
+    });
+    let bg = d.create_bind_group(&wgpu::BindGroupDescriptor {
+        label: None,
+        layout: &pipeline.get_bind_group_layout(0),
+        entries: &[wgpu::BindGroupEntry {
+            binding: 0,
+            resource: buf.as_entire_binding(),
+        }],
+    });
+    let mut enc = d.create_command_encoder(&Default::default());
+    {
+        let mut pass = enc.begin_compute_pass(&Default::default());
+        pass.set_pipeline(&pipeline);
+        pass.set_bind_group(0, &bg, &[]);
+        pass.dispatch_workgroups((rows.len() as u32).div_ceil(64), 1, 1);
+    }
+    enc.copy_buffer_to_buffer(&buf, 0, &read, 0, bytes.len() as u64);
+    gpu.queue.submit([enc.finish()]);
+    read.map_async(wgpu::MapMode::Read, .., |_| {});
+    gpu.wait().unwrap();
+    let got: Vec<[f32; 4]> = bytemuck::pod_collect_to_vec(&read.get_mapped_range(..).unwrap());
+    let mut worst = 0.0f32;
+    for (i, (g, want)) in got.iter().zip(&rows).enumerate() {
+        let err = (g[3] - want[3]).abs();
+        worst = worst.max(err);
+        assert!(
+            err <= 5e-6,
+            "row {}: {:?} gave {}, reference {}",
+            i + 2,
+            &want[..3],
+            g[3],
+            want[3]
+        );
+    }
+    eprintln!(
+        "WGSL cnoise3 worst error {worst:e} over {} rows",
+        rows.len()
+    );
+}
