@@ -17,6 +17,32 @@ use crate::noise::batch::{LaneFn, dispatch};
 use crate::noise::{Lanes, Real};
 use rayon::prelude::*;
 use std::collections::HashMap;
+use std::hash::{BuildHasherDefault, Hasher};
+
+/// A multiplicative hash for the edge map's `(u32, u32)` keys (Fibonacci hashing, Knuth
+/// TAOCP 6.4): the keys are vertex numbers, not attacker-chosen, so SipHash's protection
+/// is not needed and its cost (a fifth of the clip) is.
+#[derive(Default)]
+struct EdgeHasher(u64);
+
+impl Hasher for EdgeHasher {
+    fn finish(&self) -> u64 {
+        self.0
+    }
+    fn write(&mut self, bytes: &[u8]) {
+        for &b in bytes {
+            self.write_u64(b as u64);
+        }
+    }
+    fn write_u32(&mut self, v: u32) {
+        self.write_u64(v as u64);
+    }
+    fn write_u64(&mut self, v: u64) {
+        self.0 = (self.0.rotate_left(32) ^ v).wrapping_mul(0x9e37_79b9_7f4a_7c15);
+    }
+}
+
+type EdgeMap = HashMap<(u32, u32), u32, BuildHasherDefault<EdgeHasher>>;
 
 const ROOT_STEPS: usize = 8;
 
@@ -56,6 +82,11 @@ fn root<R: Real>(field: &impl IsoSurface, a: [R; 3], b: [R; 3], fa: R, fb: R, li
     for _ in 0..ROOT_STEPS {
         let ft = field.level(lerp_unit(a, b, t)) - limit;
         done = done.max(R::splat(1e-7).gt(ft.abs()));
+        // Converged lanes keep their t, so once all have, the remaining steps change
+        // nothing: stopping early gives the same bits.
+        if done.all() {
+            break;
+        }
         let pos_t = ft.gt(zero);
         let pos_0 = f0.gt(zero);
         let same = one - (pos_t - pos_0).abs();
@@ -138,6 +169,19 @@ impl<F: IsoSurface> LaneFn for CutRun<'_, F> {
     }
 }
 
+/// The working buffers of a cut, kept between calls so that cutting the animated clouds
+/// every frame allocates nothing once they have grown.
+#[derive(Default)]
+pub struct ClipScratch {
+    crossings: Vec<Crossing>,
+    edge_ids: EdgeMap,
+    polygons: Vec<[u32; 4]>,
+    cuts: Vec<Cut>,
+    renumber: Vec<u32>,
+    origin: Vec<u32>,
+    first: Vec<u32>,
+}
+
 /// The part of `mesh` where `values[i] >= limit`, cut along `value = limit`. `dirs` are the
 /// base sphere's directions of `mesh`'s vertices. Cut points get the field's exact normal
 /// when `exact_normals`, else the normalised interpolation of the edge's normals.
@@ -149,15 +193,59 @@ pub fn clip_above(
     field: &impl IsoSurface,
     exact_normals: bool,
 ) -> Mesh {
+    let mut out = Mesh {
+        name: mesh.name.clone(),
+        positions: Vec::new(),
+        normals: Vec::new(),
+        colors: None,
+        texcoords: None,
+        indices: Vec::new(),
+        weld: None,
+    };
+    let mut scratch = ClipScratch::default();
+    clip_above_into(
+        mesh,
+        dirs,
+        values,
+        limit,
+        field,
+        exact_normals,
+        &mut scratch,
+        &mut out,
+    );
+    out
+}
+
+/// [`clip_above`] into `out`, reusing its buffers and `scratch`'s.
+#[allow(clippy::too_many_arguments)]
+pub fn clip_above_into(
+    mesh: &Mesh,
+    dirs: &[[f32; 3]],
+    values: &[f32],
+    limit: f32,
+    field: &impl IsoSurface,
+    exact_normals: bool,
+    scratch: &mut ClipScratch,
+    out: &mut Mesh,
+) {
     let inside = |i: u32| values[i as usize] >= limit;
     let weld_of = |i: u32| mesh.weld.as_ref().map_or(i, |w| w[i as usize]);
 
     // Pass 1: the crossing edges, once per welded edge, numbered in order of first use;
     // for each kept triangle its polygon, as vertex numbers (< n) or cut numbers (>= n).
     let n = mesh.vertex_count() as u32;
-    let mut crossings: Vec<Crossing> = Vec::new();
-    let mut edge_ids: HashMap<(u32, u32), u32> = HashMap::new();
-    let mut polygons: Vec<[u32; 4]> = Vec::new();
+    let ClipScratch {
+        crossings,
+        edge_ids,
+        polygons,
+        cuts,
+        renumber,
+        origin,
+        first,
+    } = scratch;
+    crossings.clear();
+    edge_ids.clear();
+    polygons.clear();
     const NONE: u32 = u32::MAX;
     for tri in mesh.indices.chunks_exact(3) {
         let ins = [inside(tri[0]), inside(tri[1]), inside(tri[2])];
@@ -191,7 +279,8 @@ pub fn clip_above(
     }
 
     // Pass 2: the cut points, in parallel chunks, each in SIMD lanes.
-    let mut cuts = vec![Cut::default(); crossings.len()];
+    cuts.clear();
+    cuts.resize(crossings.len(), Cut::default());
     cuts.par_chunks_mut(256)
         .zip(crossings.par_chunks(256))
         .for_each(|(out, edges)| {
@@ -206,18 +295,29 @@ pub fn clip_above(
         });
 
     // Pass 3: assemble. Kept vertices and cut points get new numbers in order of use.
-    let mut out = Mesh {
-        name: mesh.name.clone(),
-        positions: Vec::new(),
-        normals: Vec::new(),
-        colors: mesh.colors.as_ref().map(|_| Vec::new()),
-        texcoords: mesh.texcoords.as_ref().map(|_| Vec::new()),
-        indices: Vec::new(),
-        weld: None,
+    out.name.clone_from(&mesh.name);
+    out.positions.clear();
+    out.normals.clear();
+    out.indices.clear();
+    let reuse = |v: &mut Option<Vec<_>>, keep: bool| match (keep, v.as_mut()) {
+        (true, Some(v)) => v.clear(),
+        (true, None) => *v = Some(Vec::new()),
+        (false, _) => *v = None,
     };
-    let mut renumber = vec![NONE; n as usize + crossings.len()];
+    reuse(&mut out.colors, mesh.colors.is_some());
+    let mut uv = out.texcoords.take();
+    match (mesh.texcoords.is_some(), uv.as_mut()) {
+        (true, Some(v)) => v.clear(),
+        (true, None) => uv = Some(Vec::new()),
+        (false, _) => uv = None,
+    }
+    out.texcoords = uv;
+    renumber.clear();
+    renumber.resize(n as usize + crossings.len(), NONE);
     // origin[new]: the old vertex a new one keeps (NONE for cut points).
-    let mut origin: Vec<u32> = Vec::new();
+    origin.clear();
+    let cuts: &[Cut] = cuts;
+    let crossings: &[Crossing] = crossings;
     let mut vertex = |id: u32, out: &mut Mesh| -> u32 {
         if renumber[id as usize] != NONE {
             return renumber[id as usize];
@@ -257,7 +357,7 @@ pub fn clip_above(
         }
         new
     };
-    for poly in &polygons {
+    for poly in polygons.iter() {
         let len = poly.iter().filter(|&&v| v != NONE).count();
         // Fan-triangulate the clipped polygon (3 or 4 corners), skipping slivers of zero
         // area where a cut landed on a corner.
@@ -272,7 +372,7 @@ pub fn clip_above(
             });
             if cross(sub(p[1], p[0]), sub(p[2], p[0])) != [0.0; 3] {
                 for id in corners {
-                    let v = vertex(id, &mut out);
+                    let v = vertex(id, out);
                     out.indices.push(v);
                 }
             }
@@ -280,23 +380,23 @@ pub fn clip_above(
     }
     // Weld map: each kept vertex goes to the first kept vertex of its old weld class.
     if let Some(old) = mesh.weld.as_ref() {
-        let mut first = vec![NONE; n as usize];
-        let weld = origin
-            .iter()
-            .enumerate()
-            .map(|(new, &o)| {
-                let new = new as u32;
-                if o == NONE {
-                    return new;
-                }
-                let class = &mut first[old[o as usize] as usize];
-                if *class == NONE {
-                    *class = new;
-                }
-                *class
-            })
-            .collect();
+        first.clear();
+        first.resize(n as usize, NONE);
+        let mut weld = out.weld.take().unwrap_or_default();
+        weld.clear();
+        weld.extend(origin.iter().enumerate().map(|(new, &o)| {
+            let new = new as u32;
+            if o == NONE {
+                return new;
+            }
+            let class = &mut first[old[o as usize] as usize];
+            if *class == NONE {
+                *class = new;
+            }
+            *class
+        }));
         out.weld = Some(weld);
+    } else {
+        out.weld = None;
     }
-    out
 }

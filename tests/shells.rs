@@ -369,3 +369,30 @@ fn averaged_cloud_normals_are_taken_over_the_whole_shell() {
     }
     assert!(kept > 100, "{kept} kept vertices");
 }
+
+#[test]
+fn the_animator_gives_the_same_water_and_clouds_as_a_fresh_build() {
+    use little_planet::NormalMethod;
+    for method in [
+        NormalMethod::Analytic,
+        NormalMethod::Average,
+        NormalMethod::Flat,
+    ] {
+        let mut p = common::small_params();
+        p.normals = method;
+        let mut animator = little_planet::shells::Animator::new(&p);
+        // Several frames, so that the reused buffers (grown and shrunk cuts) are checked.
+        for t in [0.0f32, 3.7, 0.4, 11.0] {
+            p.time = t;
+            let planet = common::build(&p);
+            let (water, clouds) = animator.update(&p);
+            assert_eq!(water, &planet.water, "{method:?} water at t={t}");
+            assert_eq!(clouds, &planet.clouds, "{method:?} clouds at t={t}");
+        }
+        // A new base sphere starts over.
+        p.segments = 20;
+        let planet = common::build(&p);
+        let (water, clouds) = animator.update(&p);
+        assert_eq!((water, clouds), (&planet.water, &planet.clouds));
+    }
+}

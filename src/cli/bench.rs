@@ -39,14 +39,12 @@ pub fn run(args: BenchArgs) -> anyhow::Result<()> {
     let base1024 = BaseSphere::new(p1024.sphere, 1024);
     let ground_1024_ms = best(3, || shells::ground(&p1024, &base1024)) * 1e3;
 
+    // The viewer's per-frame update: water and clouds, buffers kept between frames.
     let mut p256 = Params::default();
-    let base256 = BaseSphere::new(p256.sphere, 256);
-    let frame_256_ms = best(10, || {
+    let mut animator = shells::Animator::new(&p256);
+    let frame_256_ms = best(20, || {
         p256.time += 0.0667;
-        (
-            shells::water(&p256, &base256),
-            shells::clouds(&p256, &base256),
-        )
+        animator.update(&p256).1.vertex_count()
     }) * 1e3;
 
     let params = Params::default();

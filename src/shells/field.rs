@@ -128,20 +128,46 @@ impl<F: RadialField> LaneFn for Chunk<'_, F> {
 /// them, and each vertex's noise value (`Sample::value`). Deterministic for any thread
 /// count and instruction set: every vertex is a pure function of its base point.
 pub fn displace<F: RadialField>(name: &str, base: &BaseSphere, field: &F) -> (Mesh, Vec<f32>) {
+    let mut mesh = Mesh {
+        name: name.to_string(),
+        positions: Vec::new(),
+        normals: Vec::new(),
+        colors: None,
+        texcoords: base.uv.clone(),
+        indices: base.indices.clone(),
+        weld: Some(base.weld.clone()),
+    };
+    let mut values = Vec::new();
+    displace_into(base, field, &mut mesh, &mut values);
+    (mesh, values)
+}
+
+/// [`displace`] into an existing mesh made by [`displace`] from the same `base`: only the
+/// vertex attributes are rewritten, in place, so an animated shell allocates nothing per
+/// frame (the index, weld and texture-coordinate buffers are kept).
+pub fn displace_into<F: RadialField>(
+    base: &BaseSphere,
+    field: &F,
+    mesh: &mut Mesh,
+    values: &mut Vec<f32>,
+) {
     let n = base.vertex_count();
     let has_color = field.has_color();
-    let mut positions = vec![[0.0f32; 3]; n];
-    let mut normals = vec![[0.0f32; 3]; n];
-    let mut colors = vec![[0.0f32; 3]; if has_color { n } else { 0 }];
-    let mut values = vec![0.0f32; n];
-    let color_chunks: Vec<&mut [[f32; 3]]> = if has_color {
-        colors.chunks_mut(CHUNK).collect()
+    mesh.positions.resize(n, [0.0; 3]);
+    mesh.normals.resize(n, [0.0; 3]);
+    values.resize(n, 0.0);
+    if has_color {
+        mesh.colors.get_or_insert_with(Vec::new).resize(n, [0.0; 3]);
     } else {
-        (0..n.div_ceil(CHUNK)).map(|_| &mut [][..]).collect()
+        mesh.colors = None;
+    }
+    let color_chunks: Vec<&mut [[f32; 3]]> = match mesh.colors.as_mut() {
+        Some(c) => c.chunks_mut(CHUNK).collect(),
+        None => (0..n.div_ceil(CHUNK)).map(|_| &mut [][..]).collect(),
     };
-    positions
+    mesh.positions
         .par_chunks_mut(CHUNK)
-        .zip(normals.par_chunks_mut(CHUNK))
+        .zip(mesh.normals.par_chunks_mut(CHUNK))
         .zip(values.par_chunks_mut(CHUNK))
         .zip(color_chunks.into_par_iter())
         .enumerate()
@@ -157,14 +183,4 @@ pub fn displace<F: RadialField>(name: &str, base: &BaseSphere, field: &F) -> (Me
                 col,
             });
         });
-    let mesh = Mesh {
-        name: name.to_string(),
-        positions,
-        normals,
-        colors: has_color.then_some(colors),
-        texcoords: base.uv.clone(),
-        indices: base.indices.clone(),
-        weld: Some(base.weld.clone()),
-    };
-    (mesh, values)
 }

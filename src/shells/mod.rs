@@ -2,6 +2,7 @@
 //! field (a pure function of the parameters giving displacement, gradient and colour at a
 //! base point) and a builder that evaluates it over a base sphere in parallel chunks.
 
+mod animate;
 mod atmosphere;
 mod clouds;
 mod field;
@@ -9,9 +10,10 @@ mod ground;
 mod sun;
 mod water;
 
+pub use animate::Animator;
 pub use atmosphere::atmosphere;
 pub use clouds::{CloudField, cloud_shell, clouds};
-pub use field::{RadialField, Sample, displace, exact_normal};
+pub use field::{RadialField, Sample, displace, displace_into, exact_normal};
 pub use ground::{GroundField, ground};
 pub use sun::{SUN_RADIUS, sun};
 pub use water::{WaterField, water};

@@ -22,7 +22,7 @@ pub struct Latest<In, Out> {
 }
 
 impl<In: Send + 'static, Out: Send + 'static> Latest<In, Out> {
-    pub fn spawn(name: &str, f: impl Fn(In) -> Out + Send + 'static) -> Self {
+    pub fn spawn(name: &str, mut f: impl FnMut(In) -> Out + Send + 'static) -> Self {
         let mailbox = Arc::new((
             Mutex::new(Mailbox {
                 request: None,

@@ -70,12 +70,14 @@ fn frame(c: &mut Criterion) {
         params.segments = segments;
         let base = BaseSphere::new(params.sphere, segments);
         let mut tau = 0.0f32;
+        // The viewer's path: buffers kept from frame to frame.
+        let mut animator = shells::Animator::new(&params);
         group.throughput(Throughput::Elements(base.vertex_count() as u64));
-        group.bench_with_input(BenchmarkId::from_parameter(segments), &base, |b, base| {
+        group.bench_function(BenchmarkId::from_parameter(segments), |b| {
             b.iter(|| {
                 tau += 0.0667; // one 60 Hz frame at 4 units per second
                 params.time = tau;
-                (shells::water(&params, base), shells::clouds(&params, base))
+                animator.update(&params).1.vertex_count()
             })
         });
     }
