@@ -98,7 +98,7 @@ struct App {
     gfx: Option<Gfx>,
     /// The ground and atmosphere (slow at high resolution).
     statics: Latest<(Params, ShellSet), Built>,
-    /// The water and clouds, every frame while playing.
+    /// The water and clouds (both, from the animator), every frame while playing.
     frames_job: Latest<(Params, ShellSet), Built>,
     /// The parameters the uploaded meshes were built from.
     shown: Params,
@@ -118,7 +118,23 @@ impl App {
             timings: Timings::default(),
             gfx: None,
             statics: Latest::spawn("statics", |(p, s): (Params, ShellSet)| build(&p, s)),
-            frames_job: Latest::spawn("water+clouds", |(p, s): (Params, ShellSet)| build(&p, s)),
+            frames_job: {
+                // The per-frame update keeps its buffers between frames.
+                let mut animator: Option<shells::Animator> = None;
+                Latest::spawn("water+clouds", move |(p, _): (Params, ShellSet)| {
+                    let t = Instant::now();
+                    let a = animator.get_or_insert_with(|| shells::Animator::new(&p));
+                    let (water, clouds) = a.update(&p);
+                    let meshes = vec![
+                        (Shell::Water, water.clone()),
+                        (Shell::Clouds, clouds.clone()),
+                    ];
+                    Built {
+                        meshes,
+                        ms: t.elapsed().as_secs_f64() * 1e3,
+                    }
+                })
+            },
             export_rx: None,
             frame: 0,
             last: Instant::now(),
