@@ -193,15 +193,7 @@ pub fn clip_above(
     field: &impl IsoSurface,
     exact_normals: bool,
 ) -> Mesh {
-    let mut out = Mesh {
-        name: mesh.name.clone(),
-        positions: Vec::new(),
-        normals: Vec::new(),
-        colors: None,
-        texcoords: None,
-        indices: Vec::new(),
-        weld: None,
-    };
+    let mut out = Mesh::empty(&mesh.name);
     let mut scratch = ClipScratch::default();
     clip_above_into(
         mesh,

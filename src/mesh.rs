@@ -19,6 +19,19 @@ pub struct Mesh {
 }
 
 impl Mesh {
+    /// A mesh with no vertices, named `name`.
+    pub fn empty(name: &str) -> Mesh {
+        Mesh {
+            name: name.to_string(),
+            positions: Vec::new(),
+            normals: Vec::new(),
+            colors: None,
+            texcoords: None,
+            indices: Vec::new(),
+            weld: None,
+        }
+    }
+
     pub fn vertex_count(&self) -> usize {
         self.positions.len()
     }

@@ -7,13 +7,7 @@ use little_planet::render::RgbaImage;
 use std::path::Path;
 use std::process::{Command, Output};
 
-fn planet(dir: &Path, args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_planet"))
-        .current_dir(dir)
-        .args(args)
-        .output()
-        .unwrap()
-}
+use common::planet;
 
 fn text(o: &Output) -> String {
     format!(

@@ -1,12 +1,6 @@
 #!/usr/bin/env bash
 # The project's test command (README.md): installs what the tests need when it is missing,
-# then runs # Mesa's window-system probing wants a runtime folder; give it one when the session has none.
-if [ -z "${XDG_RUNTIME_DIR:-}" ] || [ ! -d "${XDG_RUNTIME_DIR}" ]; then
-  export XDG_RUNTIME_DIR="${TMPDIR:-/tmp}/little-planet-xdg-$(id -u)"
-  mkdir -p -m 700 "$XDG_RUNTIME_DIR"
-fi
-
-cargo fmt --check, cargo clippy (warnings are errors) and every test.
+# then runs cargo fmt --check, cargo clippy (warnings are errors) and every test.
 # Everything builds in the release profile, the same one `cargo run --release` uses, so
 # one build serves the tests, the exports and the benchmarks.
 set -euo pipefail
@@ -20,7 +14,7 @@ command -v npm >/dev/null 2>&1 || missing+=(npm)
 # The renderer's tests: Mesa's software Vulkan (lavapipe) and the Vulkan loader, and Xvfb
 # (with xauth, which xvfb-run needs) for the viewer window.
 ls /usr/share/vulkan/icd.d/lvp_icd*.json >/dev/null 2>&1 || missing+=(mesa-vulkan-drivers)
-[ -e /usr/lib/x86_64-linux-gnu/libvulkan.so.1 ] || ldconfig -p | grep -q libvulkan.so.1 || missing+=(libvulkan1)
+ldconfig -p 2>/dev/null | grep -c libvulkan.so.1 >/dev/null || missing+=(libvulkan1)
 command -v xvfb-run >/dev/null 2>&1 || missing+=(xvfb)
 command -v xauth >/dev/null 2>&1 || missing+=(xauth)
 if [ ${#missing[@]} -gt 0 ]; then

@@ -40,15 +40,7 @@ impl Animator {
             water_values,
             cloud_shell,
             cloud_values,
-            clouds: Mesh {
-                name: "clouds".into(),
-                positions: Vec::new(),
-                normals: Vec::new(),
-                colors: None,
-                texcoords: None,
-                indices: Vec::new(),
-                weld: None,
-            },
+            clouds: Mesh::empty("clouds"),
             scratch: ClipScratch::default(),
             flat: None,
         };

@@ -3,7 +3,17 @@
 #![allow(clippy::field_reassign_with_default)]
 
 use little_planet::{Params, Planet};
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output};
+
+/// Runs the `planet` binary in `dir` with `args`.
+pub fn planet(dir: &Path, args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_planet"))
+        .current_dir(dir)
+        .args(args)
+        .output()
+        .unwrap()
+}
 
 /// A small planet that builds in milliseconds but has every feature (clouds, poles).
 pub fn small_params() -> Params {
