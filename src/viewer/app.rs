@@ -43,27 +43,16 @@ struct Built {
     ms: f64,
 }
 
-/// Builds the requested shells of `params` (the sun never changes).
-fn build(params: &Params, set: ShellSet) -> Built {
+/// Builds the requested static shells of `params`: the ground and the atmosphere (water
+/// and clouds come from the animator; the sun never changes).
+fn build_statics(params: &Params, set: ShellSet) -> Built {
     let t = Instant::now();
     let base = BaseSphere::new(params.sphere, params.segments);
-    let finish = |mut m: Mesh| {
-        crate::normals::apply(&mut m, params.normals);
-        m
-    };
     let mut meshes = Vec::new();
     if set.has(Shell::Ground) {
-        meshes.push((Shell::Ground, finish(shells::ground(params, &base))));
-    }
-    if set.has(Shell::Water) {
-        meshes.push((Shell::Water, finish(shells::water(params, &base))));
-    }
-    if set.has(Shell::Clouds) {
-        let mut c = shells::clouds(params, &base);
-        if params.normals == crate::NormalMethod::Flat {
-            crate::normals::apply(&mut c, params.normals);
-        }
-        meshes.push((Shell::Clouds, c));
+        let mut ground = shells::ground(params, &base);
+        crate::normals::apply(&mut ground, params.normals);
+        meshes.push((Shell::Ground, ground));
     }
     if set.has(Shell::Atmosphere) {
         meshes.push((Shell::Atmosphere, shells::atmosphere(params, &base)));
@@ -117,7 +106,7 @@ impl App {
             panel: PanelState::default(),
             timings: Timings::default(),
             gfx: None,
-            statics: Latest::spawn("statics", |(p, s): (Params, ShellSet)| build(&p, s)),
+            statics: Latest::spawn("statics", |(p, s): (Params, ShellSet)| build_statics(&p, s)),
             frames_job: {
                 // The per-frame update keeps its buffers between frames.
                 let mut animator: Option<shells::Animator> = None;
