@@ -82,11 +82,6 @@ fn root<R: Real>(field: &impl IsoSurface, a: [R; 3], b: [R; 3], fa: R, fb: R, li
     for _ in 0..ROOT_STEPS {
         let ft = field.level(lerp_unit(a, b, t)) - limit;
         done = done.max(R::splat(1e-7).gt(ft.abs()));
-        // Converged lanes keep their t, so once all have, the remaining steps change
-        // nothing: stopping early gives the same bits.
-        if done.all() {
-            break;
-        }
         let pos_t = ft.gt(zero);
         let pos_0 = f0.gt(zero);
         let same = one - (pos_t - pos_0).abs();
@@ -166,6 +161,14 @@ impl<F: IsoSurface> LaneFn for CutRun<'_, F> {
             }
             i += N;
         }
+    }
+}
+
+/// An empty attribute buffer (its allocation kept) where `keep`, else none.
+fn reset<T>(v: &mut Option<Vec<T>>, keep: bool) {
+    match v {
+        Some(v) if keep => v.clear(),
+        _ => *v = keep.then(Vec::new),
     }
 }
 
@@ -291,19 +294,8 @@ pub fn clip_above_into(
     out.positions.clear();
     out.normals.clear();
     out.indices.clear();
-    let reuse = |v: &mut Option<Vec<_>>, keep: bool| match (keep, v.as_mut()) {
-        (true, Some(v)) => v.clear(),
-        (true, None) => *v = Some(Vec::new()),
-        (false, _) => *v = None,
-    };
-    reuse(&mut out.colors, mesh.colors.is_some());
-    let mut uv = out.texcoords.take();
-    match (mesh.texcoords.is_some(), uv.as_mut()) {
-        (true, Some(v)) => v.clear(),
-        (true, None) => uv = Some(Vec::new()),
-        (false, _) => uv = None,
-    }
-    out.texcoords = uv;
+    reset(&mut out.colors, mesh.colors.is_some());
+    reset(&mut out.texcoords, mesh.texcoords.is_some());
     renumber.clear();
     renumber.resize(n as usize + crossings.len(), NONE);
     // origin[new]: the old vertex a new one keeps (NONE for cut points).

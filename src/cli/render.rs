@@ -4,10 +4,10 @@ use super::params::ParamArgs;
 use anyhow::Context;
 use clap::Args;
 use little_planet::render::metrics::{NormalStats, measure};
-use little_planet::render::offscreen::{self, check_size, render_image};
+use little_planet::render::offscreen::{self, render_image};
 use little_planet::render::probe::Probe;
 use little_planet::render::{Gpu, Look, NormalMode, OrbitCamera, Renderer, View, compare};
-use little_planet::{Params, Planet};
+use little_planet::{ParamError, Params, Planet};
 use std::path::{Path, PathBuf};
 use std::time::Instant;
 
@@ -44,23 +44,23 @@ pub struct ViewArgs {
     msaa: u32,
 }
 
+/// `WxH` with each side from `min` to the largest image side, or the `--size` error.
+pub fn parse_size(text: &str, min: u32, example: &str) -> Result<(u32, u32), ParamError> {
+    let max = offscreen::MAX_SIDE;
+    text.split_once(['x', 'X'])
+        .and_then(|(w, h)| Some((w.trim().parse::<u32>().ok()?, h.trim().parse::<u32>().ok()?)))
+        .filter(|&(w, h)| (min..=max).contains(&w) && (min..=max).contains(&h))
+        .ok_or_else(|| ParamError::Invalid {
+            key: "--size".into(),
+            value: text.into(),
+            allowed: format!("WxH, e.g. {example}, each side {min} to {max}"),
+        })
+}
+
 impl ViewArgs {
     /// The validated image size.
     pub fn size(&self) -> anyhow::Result<(u32, u32)> {
-        let bad = || {
-            anyhow::Error::new(little_planet::ParamError::Invalid {
-                key: "--size".into(),
-                value: self.size.clone(),
-                allowed: "WxH, e.g. 1024x1024, each side 16 to 8192".into(),
-            })
-        };
-        let (w, h) = self.size.split_once(['x', 'X']).ok_or_else(bad)?;
-        let (w, h): (u32, u32) = (
-            w.trim().parse().map_err(|_| bad())?,
-            h.trim().parse().map_err(|_| bad())?,
-        );
-        check_size(w, h).map_err(|_| bad())?;
-        Ok((w, h))
+        Ok(parse_size(&self.size, 16, "1024x1024")?)
     }
 
     /// The validated camera.

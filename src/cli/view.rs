@@ -38,18 +38,7 @@ pub fn run(args: ViewArgs) -> anyhow::Result<()> {
         .normals
         .parse()
         .map_err(|a: String| invalid("--normals", &args.normals, &a))?;
-    let size = args
-        .size
-        .split_once(['x', 'X'])
-        .and_then(|(w, h)| Some((w.trim().parse::<u32>().ok()?, h.trim().parse::<u32>().ok()?)))
-        .filter(|&(w, h)| (64..=8192).contains(&w) && (64..=8192).contains(&h))
-        .ok_or_else(|| {
-            invalid(
-                "--size",
-                &args.size,
-                "WxH, e.g. 1280x800, each side 64 to 8192",
-            )
-        })?;
+    let size = super::render::parse_size(&args.size, 64, "1280x800")?;
     if args.frames == Some(0) {
         return Err(invalid("--frames", "0", "at least 1").into());
     }

@@ -28,8 +28,6 @@ pub trait Real:
     fn gt(self, o: Self) -> Self;
     /// `a` where `self` (a mask from `ge`/`gt`) is 1.0, else `b`.
     fn select(self, a: Self, b: Self) -> Self;
-    /// Whether every lane of a mask is 1.0.
-    fn all(self) -> bool;
 }
 
 /// `floor(x)`, bit-identical to `f32::floor` for every input (signed zeros, NaN, infinities
@@ -90,10 +88,6 @@ impl Real for f32 {
     #[inline(always)]
     fn select(self, a: Self, b: Self) -> Self {
         if self != 0.0 { a } else { b }
-    }
-    #[inline(always)]
-    fn all(self) -> bool {
-        self != 0.0
     }
 }
 
@@ -204,10 +198,6 @@ impl<const N: usize> Real for Lanes<N> {
             out[i] = if self.0[i] != 0.0 { a.0[i] } else { b.0[i] };
         }
         Lanes(out)
-    }
-    #[inline(always)]
-    fn all(self) -> bool {
-        self.0.iter().all(|&m| m != 0.0)
     }
 }
 

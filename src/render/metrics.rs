@@ -15,7 +15,7 @@
 use super::Shell;
 use super::probe::ProbeBuffers;
 use crate::params::Params;
-use crate::shells::{CLOUD_RADIUS, PLANET_RADIUS, exact_normal};
+use crate::shells::exact_normal;
 use crate::shells::{CloudField, GroundField, LIGHT_POSITION, RadialField, WaterField};
 use rayon::prelude::*;
 use serde::Serialize;
@@ -63,15 +63,6 @@ impl ExactNormals {
             Shell::Clouds => of(&self.clouds, q),
             Shell::Atmosphere | Shell::Sun => crate::mesh::normalize(q),
         }
-    }
-}
-
-/// The radius each measured shell is displaced from.
-pub fn base_radius(shell: Shell) -> f32 {
-    if shell == Shell::Clouds {
-        CLOUD_RADIUS
-    } else {
-        PLANET_RADIUS
     }
 }
 

@@ -10,11 +10,9 @@ use super::{DEPTH_FORMAT, NormalMode, SHADER_SOURCE, Shell, View};
 use crate::params::Params;
 use crate::planet::Planet;
 use crate::shading::{Phong, phong};
-use crate::shells::LIGHT_POSITION;
+use crate::shells::{BAND_ALTITUDE, LIGHT_POSITION};
 use bytemuck::{Pod, Zeroable};
 
-/// `D`, the altitude the ground's colour bands were laid out for (see `shells::ground`).
-const BAND_ALTITUDE: f32 = 40.0;
 /// The wireframe's colour: black, mostly opaque.
 const WIRE_COLOR: [f32; 4] = [0.0, 0.0, 0.0, 0.6];
 

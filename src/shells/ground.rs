@@ -12,7 +12,7 @@ use crate::sphere::BaseSphere;
 /// Octaves of the elevation sum, as the paper's loop (`i = 1..9`).
 pub const OCTAVES: usize = 9;
 /// `D`: the default altitude, which fixes the colour bands (it does not follow `altitude`).
-const BAND_ALTITUDE: f32 = 40.0;
+pub const BAND_ALTITUDE: f32 = 40.0;
 
 /// The ground's elevation and colour as functions of the parameters.
 #[derive(Clone, Debug)]

@@ -14,7 +14,7 @@ pub use animate::Animator;
 pub use atmosphere::atmosphere;
 pub use clouds::{CloudField, cloud_shell, clouds};
 pub use field::{RadialField, Sample, displace, displace_into, exact_normal};
-pub use ground::{GroundField, ground};
+pub use ground::{BAND_ALTITUDE, GroundField, ground};
 pub use sun::{SUN_RADIUS, sun};
 pub use water::{WaterField, water};
 

@@ -353,17 +353,15 @@ impl App {
             }
         }
         let size = [g.config.width, g.config.height];
+        // The 3D view: the area right of the panel, in pixels, kept inside the surface.
+        let (sw, sh) = (size[0] as f32, size[1] as f32);
+        let x = (view_rect.min.x * ppp).clamp(0.0, sw - 1.0);
+        let y = (view_rect.min.y * ppp).clamp(0.0, sh - 1.0);
         let vp = [
-            (view_rect.min.x * ppp).max(0.0),
-            (view_rect.min.y * ppp).max(0.0),
-            (view_rect.width() * ppp).clamp(1.0, size[0] as f32),
-            (view_rect.height() * ppp).clamp(1.0, size[1] as f32),
-        ];
-        let vp = [
-            vp[0].min(size[0] as f32 - 1.0),
-            vp[1].min(size[1] as f32 - 1.0),
-            vp[2].min(size[0] as f32 - vp[0]).max(1.0),
-            vp[3].min(size[1] as f32 - vp[1]).max(1.0),
+            x,
+            y,
+            (view_rect.width() * ppp).clamp(1.0, sw - x),
+            (view_rect.height() * ppp).clamp(1.0, sh - y),
         ];
         let look = Look::new(&self.state.params);
         let screen = egui_wgpu::ScreenDescriptor {
