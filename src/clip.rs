@@ -14,7 +14,7 @@
 
 use crate::mesh::{Mesh, cross, sub};
 use crate::noise::batch::{LaneFn, dispatch};
-use crate::noise::{Lanes, Real};
+use crate::noise::{Real, Simd};
 use rayon::prelude::*;
 use std::collections::HashMap;
 use std::hash::{BuildHasherDefault, Hasher};
@@ -132,34 +132,39 @@ struct CutRun<'a, F> {
 impl<F: IsoSurface> LaneFn for CutRun<'_, F> {
     type Output = ();
     #[inline(always)]
-    fn call<const N: usize>(self) {
+    fn call<V: Simd>(self) {
         let n = self.edges.len();
-        let limit = Lanes::<N>::splat(self.limit);
+        let limit = V::splat(self.limit);
         let mut i = 0;
         while i < n {
-            let zero = Lanes::<N>::splat(0.0);
-            let (mut a, mut b) = ([zero; 3], [zero; 3]);
-            let (mut fa, mut fb) = (zero, zero);
-            for l in 0..N {
-                let e = self.edges[(i + l).min(n - 1)];
-                let (di, d_o) = (self.dirs[e.inside as usize], self.dirs[e.outside as usize]);
-                for k in 0..3 {
-                    a[k].0[l] = di[k];
-                    b[k].0[l] = d_o[k];
-                }
-                fa.0[l] = self.values[e.inside as usize] - self.limit;
-                fb.0[l] = self.values[e.outside as usize] - self.limit;
-            }
+            let e = |l: usize| self.edges[(i + l).min(n - 1)];
+            let di = |l: usize| self.dirs[e(l).inside as usize];
+            let d_o = |l: usize| self.dirs[e(l).outside as usize];
+            let a: [V; 3] = [
+                V::from_fn(|l| di(l)[0]),
+                V::from_fn(|l| di(l)[1]),
+                V::from_fn(|l| di(l)[2]),
+            ];
+            let b: [V; 3] = [
+                V::from_fn(|l| d_o(l)[0]),
+                V::from_fn(|l| d_o(l)[1]),
+                V::from_fn(|l| d_o(l)[2]),
+            ];
+            let fa = V::from_fn(|l| self.values[e(l).inside as usize] - self.limit);
+            let fb = V::from_fn(|l| self.values[e(l).outside as usize] - self.limit);
             let t = root(self.field, a, b, fa, fb, limit);
             let (q, nrm) = self.field.point(lerp_unit(a, b, t));
-            for l in 0..N.min(n - i) {
+            let q = [q[0].to_array(), q[1].to_array(), q[2].to_array()];
+            let nrm = [nrm[0].to_array(), nrm[1].to_array(), nrm[2].to_array()];
+            let t = t.to_array();
+            for l in 0..V::LANES.min(n - i) {
                 self.out[i + l] = Cut {
-                    q: [q[0].0[l], q[1].0[l], q[2].0[l]],
-                    n: [nrm[0].0[l], nrm[1].0[l], nrm[2].0[l]],
-                    t: t.0[l],
+                    q: [q[0][l], q[1][l], q[2][l]],
+                    n: [nrm[0][l], nrm[1][l], nrm[2][l]],
+                    t: t[l],
                 };
             }
-            i += N;
+            i += V::LANES;
         }
     }
 }

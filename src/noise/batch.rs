@@ -1,22 +1,25 @@
 //! Slice versions of the noise kernels, and the run-time choice of instruction set.
 //!
-//! The kernels are generic over [`Real`]; a batch runs them on [`Lanes<N>`] inside a
+//! The kernels are generic over [`Real`]; a batch runs them on a [`Simd`] vector inside a
 //! function compiled for the best instruction set the CPU has (chosen once, at run time):
-//! AVX-512 (16 lanes for 3D work, 8 for 4D) or AVX2 (8 lanes) on x86-64, else the
-//! target's baseline (SSE2 on x86-64, NEON on aarch64) with 4. Every path computes the same bits as the scalar kernel
+//! on x86-64 explicit AVX-512 vectors of 16 lanes or AVX2 + FMA vectors of 8 (`x86`), else
+//! the portable [`Lanes<4>`], which the compiler turns into the target's baseline vector
+//! unit (SSE2 on x86-64, NEON on aarch64). Every path computes the scalar kernel's bits
 //! (see `lanes`), so exports are identical on every machine; `LITTLE_PLANET_ISA=baseline`
 //! (or `avx2`) forces a lesser path, which the tests use to check exactly that.
 
-use super::lanes::{Lanes, Real};
+use super::lanes::{Lanes, Real, Simd};
+#[cfg(target_arch = "x86_64")]
+use super::x86::{F32x8, F32x16};
 use super::{classic3::cnoise3_r, simplex3, simplex4};
 use std::sync::OnceLock;
 
 /// An instruction set a batch can run on.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Isa {
-    /// x86-64 AVX-512 (F, VL, DQ, BW): 16 lanes for 3D work, 8 for 4D.
+    /// x86-64 AVX-512 (F, VL, DQ, BW): 16 lanes.
     Avx512,
-    /// x86-64 AVX2, 8 lanes.
+    /// x86-64 AVX2 with FMA, 8 lanes.
     Avx2,
     /// The compilation target's baseline vector unit, 4 lanes.
     Baseline,
@@ -49,7 +52,8 @@ fn detect() -> Isa {
         if avx512 {
             return Isa::Avx512;
         }
-        if std::arch::is_x86_feature_detected!("avx2") {
+        if std::arch::is_x86_feature_detected!("avx2") && std::arch::is_x86_feature_detected!("fma")
+        {
             return Isa::Avx2;
         }
     }
@@ -118,34 +122,25 @@ pub fn isa() -> Isa {
 /// compiled inside the instruction set's function.
 pub trait LaneFn {
     type Output;
-    /// Whether AVX-512 should run 16 lanes (zmm) rather than 8: faster where the live
-    /// state fits in its 32 registers (the 3D kernels), slower where it spills (4D).
-    const WIDE: bool = false;
-    fn call<const N: usize>(self) -> Self::Output;
+    fn call<V: Simd>(self) -> Self::Output;
 }
 
-/// AVX-512 runs 16 lanes for [`LaneFn::WIDE`] work, else 8 in ymm registers (32 of them,
-/// where AVX2 has 16): 16 lanes measured 1.4x faster for `snoise3` and 4x slower for
-/// `snoise4`, whose live state then spills.
+/// AVX-512 runs 16 lanes (one zmm register a value).
 #[cfg(target_arch = "x86_64")]
-#[target_feature(enable = "avx512f,avx512vl,avx512dq,avx512bw,avx2,avx,sse4.1")]
+#[target_feature(enable = "avx512f,avx512vl,avx512dq,avx512bw,avx2,fma,avx,sse4.1")]
 unsafe fn run_avx512<F: LaneFn>(f: F) -> F::Output {
-    if F::WIDE {
-        f.call::<16>()
-    } else {
-        f.call::<8>()
-    }
+    f.call::<F32x16>()
 }
 
 #[cfg(target_arch = "x86_64")]
-#[target_feature(enable = "avx2,avx,sse4.1")]
+#[target_feature(enable = "avx2,fma,avx,sse4.1")]
 unsafe fn run_avx2<F: LaneFn>(f: F) -> F::Output {
-    f.call::<8>()
+    f.call::<F32x8>()
 }
 
 #[inline(never)]
 fn run_baseline<F: LaneFn>(f: F) -> F::Output {
-    f.call::<4>()
+    f.call::<Lanes<4>>()
 }
 
 /// Runs `f` on the instruction set of [`isa`].
@@ -181,9 +176,8 @@ trait Kernel<const D: usize, const OUTS: usize> {
 
 impl<K: Kernel<D, OUTS>, const D: usize, const OUTS: usize> LaneFn for Map<'_, K, D, OUTS> {
     type Output = ();
-    const WIDE: bool = D == 3;
     #[inline(always)]
-    fn call<const N: usize>(self) {
+    fn call<V: Simd>(self) {
         let Map {
             inputs,
             outputs,
@@ -192,15 +186,15 @@ impl<K: Kernel<D, OUTS>, const D: usize, const OUTS: usize> LaneFn for Map<'_, K
         let n = outputs[0].len();
         let mut i = 0;
         while i < n {
-            let mut v = [Lanes::<N>::splat(0.0); D];
+            let mut v = [V::splat(0.0); D];
             for d in 0..D {
-                v[d] = Lanes::load(inputs[d], i);
+                v[d] = V::load(inputs[d], i);
             }
             let r = kernel.eval(v);
             for o in 0..OUTS {
                 r[o].store(outputs[o], i);
             }
-            i += N;
+            i += V::LANES;
         }
     }
 }

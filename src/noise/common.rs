@@ -17,9 +17,15 @@ pub fn mod289<R: Real>(x: R) -> R {
 }
 
 /// The permutation polynomial `mod289((34x + 1) x)`.
+///
+/// The hashes feed it integers below 701 in magnitude (sums of two results of `mod289`
+/// and an offset of 0 or 1, for any coordinate below 2^23), where `(34x + 1) x` and
+/// `q * 289` are integers below 2^24: exact, so the fused forms give the unfused bits.
 #[inline(always)]
 pub fn permute<R: Real>(x: R) -> R {
-    mod289((x * c(34.0) + c(1.0)) * x)
+    let p = x.mul_add_exact(c(34.0), c(1.0)) * x;
+    let q = (p * c(INV_289)).floor();
+    q.mul_add_exact(c(-289.0), p)
 }
 
 /// First-order Taylor approximation of `1/sqrt(r)` around `r = 0.7`.

@@ -28,6 +28,13 @@ pub trait Real:
     fn gt(self, o: Self) -> Self;
     /// `a` where `self` (a mask from `ge`/`gt`) is 1.0, else `b`.
     fn select(self, a: Self, b: Self) -> Self;
+    /// `self * a + b` for operands whose product and sum are exact (integers below 2^24,
+    /// as in the hashes): one fused instruction where there is one, and then the same
+    /// bits as the two rounded operations, since neither rounds.
+    #[inline(always)]
+    fn mul_add_exact(self, a: Self, b: Self) -> Self {
+        self * a + b
+    }
 }
 
 /// `floor(x)`, bit-identical to `f32::floor` for every input (signed zeros, NaN, infinities
@@ -201,27 +208,60 @@ impl<const N: usize> Real for Lanes<N> {
     }
 }
 
-impl<const N: usize> Lanes<N> {
-    /// Lanes `start..start + N` of `src`; past its end, the last element again (the batch
-    /// paths pad a short tail so every lane computes something valid).
+/// The most lanes any [`Simd`] type has.
+pub const MAX_LANES: usize = 16;
+
+/// A vector of lanes that the batch paths run the kernels on: [`Lanes`] (portable) or an
+/// explicit x86-64 vector (`noise::x86`). Every implementation computes, lane by lane,
+/// exactly the bits of the `f32` implementation of [`Real`].
+pub trait Simd: Real {
+    /// How many samples one value holds (at most [`MAX_LANES`]).
+    const LANES: usize;
+    /// The vector whose lane `l` is `f(l)`.
+    fn from_fn(f: impl FnMut(usize) -> f32) -> Self;
+    /// The lanes, in the first [`Simd::LANES`] elements.
+    fn to_array(self) -> [f32; MAX_LANES];
+    /// Lanes `start..start + LANES` of `src`; past its end, the last element again (the
+    /// batch paths pad a short tail so every lane computes something valid).
     #[inline(always)]
-    pub fn load(src: &[f32], start: usize) -> Self {
-        let mut out = [0.0f32; N];
-        if start + N <= src.len() {
-            out.copy_from_slice(&src[start..start + N]);
-        } else {
-            let last = src.len() - 1;
-            for i in 0..N {
-                out[i] = src[(start + i).min(last)];
-            }
-        }
-        Lanes(out)
+    fn load(src: &[f32], start: usize) -> Self {
+        let last = src.len() - 1;
+        Self::from_fn(|l| src[(start + l).min(last)])
     }
     /// Writes the lanes that fall inside `dst` from `start` on.
     #[inline(always)]
-    pub fn store(self, dst: &mut [f32], start: usize) {
-        let n = N.min(dst.len() - start);
-        dst[start..start + n].copy_from_slice(&self.0[..n]);
+    fn store(self, dst: &mut [f32], start: usize) {
+        let n = Self::LANES.min(dst.len() - start);
+        dst[start..start + n].copy_from_slice(&self.to_array()[..n]);
+    }
+}
+
+impl<const N: usize> Simd for Lanes<N> {
+    const LANES: usize = N;
+    #[inline(always)]
+    fn from_fn(mut f: impl FnMut(usize) -> f32) -> Self {
+        let mut out = [0.0f32; N];
+        for (l, o) in out.iter_mut().enumerate() {
+            *o = f(l);
+        }
+        Lanes(out)
+    }
+    #[inline(always)]
+    fn to_array(self) -> [f32; MAX_LANES] {
+        let mut out = [0.0f32; MAX_LANES];
+        out[..N].copy_from_slice(&self.0);
+        out
+    }
+    #[inline(always)]
+    fn load(src: &[f32], start: usize) -> Self {
+        if start + N <= src.len() {
+            let mut out = [0.0f32; N];
+            out.copy_from_slice(&src[start..start + N]);
+            Lanes(out)
+        } else {
+            let last = src.len() - 1;
+            Self::from_fn(|l| src[(start + l).min(last)])
+        }
     }
 }
 

@@ -23,10 +23,12 @@ mod common;
 pub mod lanes;
 mod simplex3;
 mod simplex4;
+#[cfg(target_arch = "x86_64")]
+mod x86;
 
 pub use classic3::{cnoise3, cnoise3_r};
 pub use classic4::{cnoise4, cnoise4_r};
-pub use lanes::{Lanes, Real};
+pub use lanes::{Lanes, MAX_LANES, Real, Simd};
 pub use simplex3::{
     snoise3, snoise3_grad, snoise3_grad_r, snoise3_r, snoise3_simplex, snoise3_webgl,
 };

@@ -64,16 +64,30 @@ fn corners<R: Real, const TIE_FIX: bool>(v: [R; 3]) -> Corners<R> {
     let half = c::<R>(0.5);
     let x3 = [x0[0] - half, x0[1] - half, x0[2] - half];
 
-    // Hash the corners.
+    // Hash the corners: permute(permute(permute(i.z + o.z) + i.y + o.y) + i.x + o.x) for
+    // the corner offsets o = 0, i1, i2, 1. The z level has only two distinct inputs, so
+    // corners 1 and 2 pick theirs; adding a zero offset (corner 0) is left out, which
+    // changes no bit (the sums are never -0).
     let ii = [mod289(i[0]), mod289(i[1]), mod289(i[2])];
-    let zero = c::<R>(0.0);
-    let offs = [[zero; 3], i1, i2, [one; 3]];
-    let g = arr!(4, |k| {
-        let o = offs[k];
-        gradient(permute(
-            permute(permute(ii[2] + o[2]) + ii[1] + o[1]) + ii[0] + o[0],
-        ))
-    });
+    let pz = [permute(ii[2]), permute(ii[2] + one)];
+    let hz = [
+        pz[0],
+        i1[2].select(pz[1], pz[0]),
+        i2[2].select(pz[1], pz[0]),
+        pz[1],
+    ];
+    let hy = [
+        permute(hz[0] + ii[1]),
+        permute(hz[1] + ii[1] + i1[1]),
+        permute(hz[2] + ii[1] + i2[1]),
+        permute(hz[3] + ii[1] + one),
+    ];
+    let g = [
+        gradient(permute(hy[0] + ii[0])),
+        gradient(permute(hy[1] + ii[0] + i1[0])),
+        gradient(permute(hy[2] + ii[0] + i2[0])),
+        gradient(permute(hy[3] + ii[0] + one)),
+    ];
     Corners {
         x: [x0, x1, x2, x3],
         g,
@@ -86,16 +100,20 @@ fn gradient<R: Real>(h: R) -> [R; 3] {
     let n7 = c::<R>(N7);
     let ns_x = c::<R>(N7 * 2.0);
     let ns_y = c::<R>(N7 * 0.5 - 1.0);
-    let j = h - c::<R>(49.0) * (h * n7 * n7).floor();
+    // h, j, xq and yq are integers below 2^9: the products and differences among them
+    // are exact (so fused), and the original's floor of the integer yq is left out.
+    let j = (h * n7 * n7).floor().mul_add_exact(c(-49.0), h);
     let xq = (j * n7).floor();
-    let yq = (j - c::<R>(7.0) * xq).floor();
-    let mut gx = xq * ns_x + ns_y;
-    let mut gy = yq * ns_x + ns_y;
+    let yq = xq.mul_add_exact(c(-7.0), j);
+    let gx = xq * ns_x + ns_y;
+    let gy = yq * ns_x + ns_y;
     let gz = c::<R>(1.0) - gx.abs() - gy.abs();
-    // sh = -step(gz, 0): -1 where gz <= 0, else -0.
-    let sh = -c::<R>(0.0).ge(gz);
-    gx = gx + ((gx.floor() * c(2.0) + c(1.0)) * sh);
-    gy = gy + ((gy.floor() * c(2.0) + c(1.0)) * sh);
+    // The original adds (2 floor(g) + 1) * sh, sh = -step(gz, 0): it subtracts
+    // 2 floor(g) + 1 where gz <= 0 and adds -0 (a no-op: g is never -0) elsewhere.
+    let outside = c::<R>(0.0).ge(gz);
+    let fold = |g: R| g - g.floor().mul_add_exact(c(2.0), c(1.0));
+    let gx = outside.select(fold(gx), gx);
+    let gy = outside.select(fold(gy), gy);
     let g = [gx, gy, gz];
     let norm = taylor_inv_sqrt(dot3(g, g));
     [gx * norm, gy * norm, gz * norm]

@@ -38,7 +38,6 @@ fn corners<R: Real>(v: [R; 4]) -> Corners<R> {
         one - is_x[1] + (one - is_yz[0]) + is_yz[2],
         one - is_x[2] + (one - is_yz[1]) + (one - is_yz[2]),
     ];
-    let zero = c::<R>(0.0);
     let i3 = arr!(4, |k| clamp01::<R>(r[k]));
     let i2 = arr!(4, |k| clamp01::<R>(r[k] - one));
     let i1 = arr!(4, |k| clamp01::<R>(r[k] - c(2.0)));
@@ -49,18 +48,40 @@ fn corners<R: Real>(v: [R; 4]) -> Corners<R> {
     let x3 = arr!(4, |a| x0[a] - i3[a] + g2);
     let x4 = arr!(4, |k| x0[k] + c(G4[3]));
 
+    // Hash the corners: permute(permute(permute(permute(i.w + o.w) + i.z + o.z) + i.y
+    // + o.y) + i.x + o.x) for the offsets o = 0, i1, i2, i3, 1. The w level has two
+    // distinct inputs, which corners 1 to 3 pick from; a zero offset (corner 0) is left
+    // out, which changes no bit (the sums are never -0).
     let ii: [R; 4] = arr!(4, |k| mod289(i[k]));
-    let offs = [[zero; 4], i1, i2, i3, [one; 4]];
-    let g = arr!(5, |k| {
-        let o = offs[k];
-        gradient(permute(
-            permute(permute(permute(ii[3] + o[3]) + ii[2] + o[2]) + ii[1] + o[1]) + ii[0] + o[0],
-        ))
-    });
+    let pw = [permute(ii[3]), permute(ii[3] + one)];
+    let hw = [
+        pw[0],
+        i1[3].select(pw[1], pw[0]),
+        i2[3].select(pw[1], pw[0]),
+        i3[3].select(pw[1], pw[0]),
+        pw[1],
+    ];
+    let hz = hash_level(hw, ii[2], [i1[2], i2[2], i3[2]]);
+    let hy = hash_level(hz, ii[1], [i1[1], i2[1], i3[1]]);
+    let hx = hash_level(hy, ii[0], [i1[0], i2[0], i3[0]]);
+    let g = arr!(5, |k| gradient(hx[k]));
     Corners {
         x: [x0, x1, x2, x3, x4],
         g,
     }
+}
+
+/// One level of the corner hash, `permute(h[k] + i + o[k])` for the five corners, whose
+/// offsets are 0 (left out), `o[0..3]` and 1.
+#[inline(always)]
+fn hash_level<R: Real>(h: [R; 5], i: R, o: [R; 3]) -> [R; 5] {
+    [
+        permute(h[0] + i),
+        permute(h[1] + i + o[0]),
+        permute(h[2] + i + o[1]),
+        permute(h[3] + i + o[2]),
+        permute(h[4] + i + c(1.0)),
+    ]
 }
 
 #[inline(always)]
@@ -69,21 +90,29 @@ fn clamp01<R: Real>(x: R) -> R {
 }
 
 /// webgl-noise `grad4`: a point on the surface of a 4D cross-polytope, normalised.
+///
+/// `j` is a hash, an integer in 0..=288, which keeps the original's bits with less work:
+/// `j / 294 < 1`, so its `fract` is itself; and `p.xyz = floor(..) / 7 - 1` is always
+/// negative (the floor is 0..=6), so the original's `p.xyz += (2 s.xyz - 1) s.w` with
+/// `s = p < 0` adds 1 where `p.w < 0` and 0 elsewhere.
 #[inline(always)]
 fn gradient<R: Real>(j: R) -> [R; 4] {
     let one = c::<R>(1.0);
-    let zero = c::<R>(0.0);
-    let mut p = [zero; 4];
-    for k in 0..3 {
-        p[k] = (fract(j * c(IP[k])) * c(7.0)).floor() * c(IP[2]) - one;
-    }
-    p[3] = c::<R>(1.5) - (p[0].abs() + (p[1].abs() + p[2].abs()));
-    // s = p < 0; p.xyz += (s.xyz * 2 - 1) * s.w
-    let sw = one - p[3].ge(zero);
-    for k in 0..3 {
-        let s = one - p[k].ge(zero);
-        p[k] = p[k] + (s * c(2.0) - one) * sw;
-    }
+    let seven = c::<R>(7.0);
+    let cell = |f: R| (f * seven).floor() * c(IP[2]) - one;
+    let p = [
+        cell(j * c(IP[0])),
+        cell(fract(j * c(IP[1]))),
+        cell(fract(j * c(IP[2]))),
+    ];
+    let pw = c::<R>(1.5) - (p[0].abs() + (p[1].abs() + p[2].abs()));
+    let inside = pw.ge(c(0.0));
+    let p = [
+        inside.select(p[0], p[0] + one),
+        inside.select(p[1], p[1] + one),
+        inside.select(p[2], p[2] + one),
+        pw,
+    ];
     let norm = taylor_inv_sqrt(dot4(p, p));
     arr!(4, |k| p[k] * norm)
 }

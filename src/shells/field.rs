@@ -10,7 +10,7 @@
 use crate::color::srgb_to_linear;
 use crate::mesh::Mesh;
 use crate::noise::batch::{LaneFn, dispatch};
-use crate::noise::{Lanes, Real};
+use crate::noise::{Real, Simd};
 use crate::sphere::BaseSphere;
 use rayon::prelude::*;
 
@@ -29,9 +29,6 @@ pub struct Sample<R = f32> {
 /// A displacement field over a base sphere: what a shell computes per vertex. Methods are
 /// generic over [`Real`] so the same code runs on one point or on SIMD lanes.
 pub trait RadialField: Sync {
-    /// Whether the field's kernels are light enough for 16 AVX-512 lanes
-    /// (see `LaneFn::WIDE`).
-    const WIDE: bool = false;
     /// The base sphere's radius `r`.
     fn radius(&self) -> f32;
     /// The field at base point `p`.
@@ -78,25 +75,22 @@ struct Chunk<'a, F> {
 
 impl<F: RadialField> LaneFn for Chunk<'_, F> {
     type Output = ();
-    const WIDE: bool = F::WIDE;
     #[inline(always)]
-    fn call<const N: usize>(self) {
+    fn call<V: Simd>(self) {
         let n = self.dirs.len();
         let r = self.field.radius();
-        let rl = Lanes::<N>::splat(r);
+        let rl = V::splat(r);
         let has_color = !self.col.is_empty();
         let mut i = 0;
         while i < n {
-            // Gather N directions (padding a short tail with the last one).
-            let mut dir = [Lanes::<N>::splat(0.0); 3];
-            let mut t = Lanes::<N>::splat(0.0);
-            for l in 0..N {
-                let k = (i + l).min(n - 1);
-                for a in 0..3 {
-                    dir[a].0[l] = self.dirs[k][a];
-                }
-                t.0[l] = self.t[k];
-            }
+            // Gather the directions (padding a short tail with the last one).
+            let k = |l: usize| (i + l).min(n - 1);
+            let dir: [V; 3] = [
+                V::from_fn(|l| self.dirs[k(l)][0]),
+                V::from_fn(|l| self.dirs[k(l)][1]),
+                V::from_fn(|l| self.dirs[k(l)][2]),
+            ];
+            let t = V::load(self.t, i);
             let p = [dir[0] * rl, dir[1] * rl, dir[2] * rl];
             let s = self.field.sample(p);
             let q = [
@@ -106,20 +100,24 @@ impl<F: RadialField> LaneFn for Chunk<'_, F> {
             ];
             let nrm = exact_normal(dir, rl, s.d, s.grad);
             let col = if has_color {
-                self.field.color_srgb(q, s.d, t)
+                let c = self.field.color_srgb(q, s.d, t);
+                Some([c[0].to_array(), c[1].to_array(), c[2].to_array()])
             } else {
-                [Lanes::splat(0.0); 3]
+                None
             };
-            for l in 0..N.min(n - i) {
+            let q = [q[0].to_array(), q[1].to_array(), q[2].to_array()];
+            let nrm = [nrm[0].to_array(), nrm[1].to_array(), nrm[2].to_array()];
+            let val = s.value.to_array();
+            for l in 0..V::LANES.min(n - i) {
                 let k = i + l;
-                self.pos[k] = [q[0].0[l], q[1].0[l], q[2].0[l]];
-                self.nor[k] = [nrm[0].0[l], nrm[1].0[l], nrm[2].0[l]];
-                self.val[k] = s.value.0[l];
-                if has_color {
-                    self.col[k] = [0, 1, 2].map(|a| srgb_to_linear(col[a].0[l]));
+                self.pos[k] = [q[0][l], q[1][l], q[2][l]];
+                self.nor[k] = [nrm[0][l], nrm[1][l], nrm[2][l]];
+                self.val[k] = val[l];
+                if let Some(col) = &col {
+                    self.col[k] = [0, 1, 2].map(|a| srgb_to_linear(col[a][l]));
                 }
             }
-            i += N;
+            i += V::LANES;
         }
     }
 }

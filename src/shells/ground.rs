@@ -5,7 +5,7 @@ use super::{PLANET_RADIUS, seed_offset};
 use crate::color::{mix3, smoothstep};
 use crate::mesh::Mesh;
 use crate::noise::batch::{LaneFn, dispatch};
-use crate::noise::{Lanes, Real, cnoise3_r, snoise3_grad_r, snoise3_r, snoise3_simplex};
+use crate::noise::{Real, Simd, cnoise3_r, snoise3_grad_r, snoise3_r, snoise3_simplex};
 use crate::params::Params;
 use crate::sphere::BaseSphere;
 
@@ -179,24 +179,19 @@ struct ElevationRun<'a> {
 
 impl LaneFn for ElevationRun<'_> {
     type Output = ();
-    const WIDE: bool = true;
     #[inline(always)]
-    fn call<const N: usize>(self) {
+    fn call<V: Simd>(self) {
         let n = self.points.len();
         let mut i = 0;
         while i < n {
-            let mut p = [Lanes::<N>::splat(0.0); 3];
-            for l in 0..N {
-                let k = (i + l).min(n - 1);
-                for a in 0..3 {
-                    p[a].0[l] = self.points[k][a];
-                }
-            }
-            let e = self.field.elevation_r(p);
-            for l in 0..N.min(n - i) {
-                self.out[i + l] = e.0[l];
-            }
-            i += N;
+            let k = |l: usize| (i + l).min(n - 1);
+            let p: [V; 3] = [
+                V::from_fn(|l| self.points[k(l)][0]),
+                V::from_fn(|l| self.points[k(l)][1]),
+                V::from_fn(|l| self.points[k(l)][2]),
+            ];
+            self.field.elevation_r(p).store(self.out, i);
+            i += V::LANES;
         }
     }
 }

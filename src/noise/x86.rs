@@ -1,0 +1,257 @@
+//! Explicit x86-64 vectors for the batch paths: [`F32x16`] (AVX-512F/DQ, one zmm register)
+//! and [`F32x8`] (AVX, one ymm register), each implementing [`Real`] with one intrinsic
+//! (or a compare and a mask) per operation.
+//!
+//! Each operation is the IEEE basic operation the `f32` implementation of [`Real`]
+//! performs, so a lane computes exactly the scalar kernel's bits: `max`/`min` are
+//! `vmaxps`/`vminps`, which return the second operand unless the first is greater / less,
+//! as `if a > b { a } else { b }` does; floors round toward negative infinity; square
+//! roots and divisions are correctly rounded; nothing is fused unless
+//! [`Real::mul_add_exact`] says the product and the sum are exact.
+//!
+//! Safety: the intrinsics need the CPU features. Values of these types are created only
+//! inside `batch::run_avx512` / `batch::run_avx2`, which run only after the features were
+//! detected, and the types are private to the crate.
+
+use super::lanes::{MAX_LANES, Real, Simd};
+use std::arch::x86_64::*;
+use std::ops::{Add, Mul, Neg, Sub};
+
+/// `_MM_FROUND_TO_NEG_INF | _MM_FROUND_NO_EXC`: floor, without raising exceptions.
+const FLOOR: i32 = 0x09;
+
+/// 16 lanes in a zmm register.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct F32x16(__m512);
+
+/// 8 lanes in a ymm register.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct F32x8(__m256);
+
+macro_rules! arith {
+    ($t:ident, $add:ident, $sub:ident, $mul:ident) => {
+        impl Add for $t {
+            type Output = Self;
+            #[inline(always)]
+            fn add(self, o: Self) -> Self {
+                // SAFETY: see the module docs.
+                $t(unsafe { $add(self.0, o.0) })
+            }
+        }
+        impl Sub for $t {
+            type Output = Self;
+            #[inline(always)]
+            fn sub(self, o: Self) -> Self {
+                // SAFETY: see the module docs.
+                $t(unsafe { $sub(self.0, o.0) })
+            }
+        }
+        impl Mul for $t {
+            type Output = Self;
+            #[inline(always)]
+            fn mul(self, o: Self) -> Self {
+                // SAFETY: see the module docs.
+                $t(unsafe { $mul(self.0, o.0) })
+            }
+        }
+        impl Neg for $t {
+            type Output = Self;
+            #[inline(always)]
+            fn neg(self) -> Self {
+                Self::splat(-0.0) - self
+            }
+        }
+    };
+}
+
+arith!(F32x16, _mm512_add_ps, _mm512_sub_ps, _mm512_mul_ps);
+arith!(F32x8, _mm256_add_ps, _mm256_sub_ps, _mm256_mul_ps);
+
+// SAFETY (every `unsafe` block below): see the module docs.
+impl Real for F32x16 {
+    #[inline(always)]
+    fn splat(v: f32) -> Self {
+        F32x16(unsafe { _mm512_set1_ps(v) })
+    }
+    #[inline(always)]
+    fn floor(self) -> Self {
+        F32x16(unsafe { _mm512_roundscale_ps::<FLOOR>(self.0) })
+    }
+    #[inline(always)]
+    fn abs(self) -> Self {
+        F32x16(unsafe { _mm512_abs_ps(self.0) })
+    }
+    #[inline(always)]
+    fn max(self, o: Self) -> Self {
+        F32x16(unsafe { _mm512_max_ps(self.0, o.0) })
+    }
+    #[inline(always)]
+    fn min(self, o: Self) -> Self {
+        F32x16(unsafe { _mm512_min_ps(self.0, o.0) })
+    }
+    #[inline(always)]
+    fn div(self, o: Self) -> Self {
+        F32x16(unsafe { _mm512_div_ps(self.0, o.0) })
+    }
+    #[inline(always)]
+    fn sqrt(self) -> Self {
+        F32x16(unsafe { _mm512_sqrt_ps(self.0) })
+    }
+    #[inline(always)]
+    fn ge(self, o: Self) -> Self {
+        unsafe {
+            let k = _mm512_cmp_ps_mask::<_CMP_GE_OQ>(self.0, o.0);
+            F32x16(_mm512_maskz_mov_ps(k, _mm512_set1_ps(1.0)))
+        }
+    }
+    #[inline(always)]
+    fn gt(self, o: Self) -> Self {
+        unsafe {
+            let k = _mm512_cmp_ps_mask::<_CMP_GT_OQ>(self.0, o.0);
+            F32x16(_mm512_maskz_mov_ps(k, _mm512_set1_ps(1.0)))
+        }
+    }
+    #[inline(always)]
+    fn select(self, a: Self, b: Self) -> Self {
+        unsafe {
+            let k = _mm512_cmp_ps_mask::<_CMP_NEQ_UQ>(self.0, _mm512_setzero_ps());
+            F32x16(_mm512_mask_blend_ps(k, b.0, a.0))
+        }
+    }
+    #[inline(always)]
+    fn mul_add_exact(self, a: Self, b: Self) -> Self {
+        F32x16(unsafe { _mm512_fmadd_ps(self.0, a.0, b.0) })
+    }
+}
+
+impl Real for F32x8 {
+    #[inline(always)]
+    fn splat(v: f32) -> Self {
+        F32x8(unsafe { _mm256_set1_ps(v) })
+    }
+    #[inline(always)]
+    fn floor(self) -> Self {
+        F32x8(unsafe { _mm256_round_ps::<FLOOR>(self.0) })
+    }
+    #[inline(always)]
+    fn abs(self) -> Self {
+        F32x8(unsafe { _mm256_andnot_ps(_mm256_set1_ps(-0.0), self.0) })
+    }
+    #[inline(always)]
+    fn max(self, o: Self) -> Self {
+        F32x8(unsafe { _mm256_max_ps(self.0, o.0) })
+    }
+    #[inline(always)]
+    fn min(self, o: Self) -> Self {
+        F32x8(unsafe { _mm256_min_ps(self.0, o.0) })
+    }
+    #[inline(always)]
+    fn div(self, o: Self) -> Self {
+        F32x8(unsafe { _mm256_div_ps(self.0, o.0) })
+    }
+    #[inline(always)]
+    fn sqrt(self) -> Self {
+        F32x8(unsafe { _mm256_sqrt_ps(self.0) })
+    }
+    #[inline(always)]
+    fn ge(self, o: Self) -> Self {
+        unsafe {
+            let m = _mm256_cmp_ps::<_CMP_GE_OQ>(self.0, o.0);
+            F32x8(_mm256_and_ps(m, _mm256_set1_ps(1.0)))
+        }
+    }
+    #[inline(always)]
+    fn gt(self, o: Self) -> Self {
+        unsafe {
+            let m = _mm256_cmp_ps::<_CMP_GT_OQ>(self.0, o.0);
+            F32x8(_mm256_and_ps(m, _mm256_set1_ps(1.0)))
+        }
+    }
+    #[inline(always)]
+    fn select(self, a: Self, b: Self) -> Self {
+        unsafe {
+            let m = _mm256_cmp_ps::<_CMP_NEQ_UQ>(self.0, _mm256_setzero_ps());
+            F32x8(_mm256_blendv_ps(b.0, a.0, m))
+        }
+    }
+    #[inline(always)]
+    fn mul_add_exact(self, a: Self, b: Self) -> Self {
+        F32x8(unsafe { _mm256_fmadd_ps(self.0, a.0, b.0) })
+    }
+}
+
+impl Simd for F32x16 {
+    const LANES: usize = 16;
+    #[inline(always)]
+    fn from_fn(mut f: impl FnMut(usize) -> f32) -> Self {
+        let mut a = [0.0f32; 16];
+        for (l, v) in a.iter_mut().enumerate() {
+            *v = f(l);
+        }
+        F32x16(unsafe { _mm512_loadu_ps(a.as_ptr()) })
+    }
+    #[inline(always)]
+    fn to_array(self) -> [f32; MAX_LANES] {
+        let mut a = [0.0f32; MAX_LANES];
+        unsafe { _mm512_storeu_ps(a.as_mut_ptr(), self.0) };
+        a
+    }
+    #[inline(always)]
+    fn load(src: &[f32], start: usize) -> Self {
+        if start + 16 <= src.len() {
+            // SAFETY: the 16 elements from `start` are inside `src`.
+            F32x16(unsafe { _mm512_loadu_ps(src.as_ptr().add(start)) })
+        } else {
+            let last = src.len() - 1;
+            Self::from_fn(|l| src[(start + l).min(last)])
+        }
+    }
+    #[inline(always)]
+    fn store(self, dst: &mut [f32], start: usize) {
+        if start + 16 <= dst.len() {
+            // SAFETY: the 16 elements from `start` are inside `dst`.
+            unsafe { _mm512_storeu_ps(dst.as_mut_ptr().add(start), self.0) }
+        } else {
+            let n = dst.len() - start;
+            dst[start..].copy_from_slice(&self.to_array()[..n]);
+        }
+    }
+}
+
+impl Simd for F32x8 {
+    const LANES: usize = 8;
+    #[inline(always)]
+    fn from_fn(mut f: impl FnMut(usize) -> f32) -> Self {
+        let mut a = [0.0f32; 8];
+        for (l, v) in a.iter_mut().enumerate() {
+            *v = f(l);
+        }
+        F32x8(unsafe { _mm256_loadu_ps(a.as_ptr()) })
+    }
+    #[inline(always)]
+    fn to_array(self) -> [f32; MAX_LANES] {
+        let mut a = [0.0f32; MAX_LANES];
+        unsafe { _mm256_storeu_ps(a.as_mut_ptr(), self.0) };
+        a
+    }
+    #[inline(always)]
+    fn load(src: &[f32], start: usize) -> Self {
+        if start + 8 <= src.len() {
+            // SAFETY: the 8 elements from `start` are inside `src`.
+            F32x8(unsafe { _mm256_loadu_ps(src.as_ptr().add(start)) })
+        } else {
+            let last = src.len() - 1;
+            Self::from_fn(|l| src[(start + l).min(last)])
+        }
+    }
+    #[inline(always)]
+    fn store(self, dst: &mut [f32], start: usize) {
+        if start + 8 <= dst.len() {
+            // SAFETY: the 8 elements from `start` are inside `dst`.
+            unsafe { _mm256_storeu_ps(dst.as_mut_ptr().add(start), self.0) }
+        } else {
+            let n = dst.len() - start;
+            dst[start..].copy_from_slice(&self.to_array()[..n]);
+        }
+    }
+}
