@@ -181,6 +181,8 @@ fn reset<T>(v: &mut Option<Vec<T>>, keep: bool) {
 /// every frame allocates nothing once they have grown.
 #[derive(Default)]
 pub struct ClipScratch {
+    chunks: Vec<EdgeChunk>,
+    remap: Vec<u32>,
     crossings: Vec<Crossing>,
     edge_ids: EdgeMap,
     polygons: Vec<[u32; 4]>,
@@ -188,6 +190,69 @@ pub struct ClipScratch {
     renumber: Vec<u32>,
     origin: Vec<u32>,
     first: Vec<u32>,
+}
+
+/// Triangles per chunk of pass 1.
+const TRIANGLE_CHUNK: usize = 8192;
+
+/// No vertex: the unused corners of a polygon, and vertices not (yet) renumbered.
+const NONE: u32 = u32::MAX;
+
+/// Pass 1 over one chunk of triangles: its crossing edges in order of first use in the
+/// chunk, with their weld keys, and its kept polygons, whose cut numbers (>= n) are the
+/// chunk's own.
+#[derive(Default)]
+struct EdgeChunk {
+    keys: Vec<(u32, u32)>,
+    crossings: Vec<Crossing>,
+    polygons: Vec<[u32; 4]>,
+    ids: EdgeMap,
+}
+
+impl EdgeChunk {
+    fn find(
+        &mut self,
+        indices: &[u32],
+        n: u32,
+        inside: impl Fn(u32) -> bool,
+        weld_of: impl Fn(u32) -> u32,
+    ) {
+        self.keys.clear();
+        self.crossings.clear();
+        self.polygons.clear();
+        self.ids.clear();
+        for tri in indices.chunks_exact(3) {
+            let ins = [inside(tri[0]), inside(tri[1]), inside(tri[2])];
+            if !ins.iter().any(|&b| b) {
+                continue;
+            }
+            let mut poly = [NONE; 4];
+            let mut len = 0;
+            for k in 0..3 {
+                let (a, b) = (tri[k], tri[(k + 1) % 3]);
+                if ins[k] {
+                    poly[len] = a;
+                    len += 1;
+                }
+                if ins[k] != ins[(k + 1) % 3] {
+                    let (wa, wb) = (weld_of(a), weld_of(b));
+                    let key = (wa.min(wb), wa.max(wb));
+                    let (i, o) = if ins[k] { (a, b) } else { (b, a) };
+                    let id = *self.ids.entry(key).or_insert_with(|| {
+                        self.keys.push(key);
+                        self.crossings.push(Crossing {
+                            inside: i,
+                            outside: o,
+                        });
+                        self.crossings.len() as u32 - 1
+                    });
+                    poly[len] = n + id;
+                    len += 1;
+                }
+            }
+            self.polygons.push(poly);
+        }
+    }
 }
 
 /// The part of `mesh` where `values[i] >= limit`, cut along `value = limit`. `dirs` are the
@@ -233,8 +298,12 @@ pub fn clip_above_into(
 
     // Pass 1: the crossing edges, once per welded edge, numbered in order of first use;
     // for each kept triangle its polygon, as vertex numbers (< n) or cut numbers (>= n).
+    // Chunks of triangles in parallel, then, in chunk order, the chunks' edges get their
+    // numbers: first use in the earliest chunk is first use overall.
     let n = mesh.vertex_count() as u32;
     let ClipScratch {
+        chunks,
+        remap,
         crossings,
         edge_ids,
         polygons,
@@ -243,39 +312,36 @@ pub fn clip_above_into(
         origin,
         first,
     } = scratch;
+    chunks.resize_with(
+        mesh.indices.len().div_ceil(3 * TRIANGLE_CHUNK),
+        Default::default,
+    );
+    chunks
+        .par_iter_mut()
+        .zip(mesh.indices.par_chunks(3 * TRIANGLE_CHUNK))
+        .for_each(|(chunk, indices)| chunk.find(indices, n, inside, weld_of));
     crossings.clear();
     edge_ids.clear();
     polygons.clear();
-    const NONE: u32 = u32::MAX;
-    for tri in mesh.indices.chunks_exact(3) {
-        let ins = [inside(tri[0]), inside(tri[1]), inside(tri[2])];
-        if !ins.iter().any(|&b| b) {
-            continue;
+    for chunk in chunks.iter() {
+        remap.clear();
+        for (key, crossing) in chunk.keys.iter().zip(&chunk.crossings) {
+            let id = *edge_ids.entry(*key).or_insert_with(|| {
+                crossings.push(*crossing);
+                crossings.len() as u32 - 1
+            });
+            remap.push(id);
         }
-        let mut poly = [NONE; 4];
-        let mut len = 0;
-        for k in 0..3 {
-            let (a, b) = (tri[k], tri[(k + 1) % 3]);
-            if ins[k] {
-                poly[len] = a;
-                len += 1;
-            }
-            if ins[k] != ins[(k + 1) % 3] {
-                let (wa, wb) = (weld_of(a), weld_of(b));
-                let key = (wa.min(wb), wa.max(wb));
-                let (i, o) = if ins[k] { (a, b) } else { (b, a) };
-                let id = *edge_ids.entry(key).or_insert_with(|| {
-                    crossings.push(Crossing {
-                        inside: i,
-                        outside: o,
-                    });
-                    crossings.len() as u32 - 1
-                });
-                poly[len] = n + id;
-                len += 1;
-            }
-        }
-        polygons.push(poly);
+        let remap: &[u32] = remap;
+        polygons.extend(chunk.polygons.iter().map(|poly| {
+            poly.map(|v| {
+                if v != NONE && v >= n {
+                    n + remap[(v - n) as usize]
+                } else {
+                    v
+                }
+            })
+        }));
     }
 
     // Pass 2: the cut points, in parallel chunks, each in SIMD lanes.

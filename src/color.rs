@@ -2,6 +2,7 @@
 //! transfer function.
 
 use crate::noise::Real;
+use std::sync::LazyLock;
 
 /// GLSL `smoothstep(e0, e1, x)`: `h^2 (3 - 2h)`, `h = clamp((x - e0) / (e1 - e0), 0, 1)`,
 /// also for `e0 > e1` (a falling edge), as the original's pole rule uses it.
@@ -32,17 +33,25 @@ pub fn mix3<R: Real>(a: [R; 3], b: [R; 3], w: R) -> [R; 3] {
 /// f32, which it does everywhere in practice).
 #[inline]
 pub fn srgb_to_linear(c: f32) -> f32 {
-    const STEPS: usize = 4096;
-    static TABLE: std::sync::OnceLock<Vec<f32>> = std::sync::OnceLock::new();
-    let table = TABLE.get_or_init(|| {
-        (0..=STEPS)
-            .map(|i| srgb_to_linear_exact(i as f64 / STEPS as f64) as f32)
-            .collect()
-    });
-    let x = c.clamp(0.0, 1.0) * STEPS as f32;
-    let i = (x as usize).min(STEPS - 1);
-    let f = x - i as f32;
-    table[i] + f * (table[i + 1] - table[i])
+    srgb_to_linear_r(c)
+}
+
+/// Intervals of the [`srgb_to_linear`] table.
+const STEPS: usize = 4096;
+
+/// Entry `i`: the exact curve at the ends of interval `i`.
+static SRGB_TABLE: LazyLock<Vec<[f32; 4]>> = LazyLock::new(|| {
+    let at = |i: usize| srgb_to_linear_exact(i as f64 / STEPS as f64) as f32;
+    (0..STEPS).map(|i| [at(i), at(i + 1), 0.0, 0.0]).collect()
+});
+
+/// [`srgb_to_linear`] over any [`Real`] (SIMD lanes read the table with a gather).
+#[inline(always)]
+pub fn srgb_to_linear_r<R: Real>(c: R) -> R {
+    let x = c.max(R::splat(0.0)).min(R::splat(1.0)) * R::splat(STEPS as f32);
+    let i = x.floor().min(R::splat((STEPS - 1) as f32));
+    let [a, b] = i.lookup(&SRGB_TABLE);
+    a + (x - i) * (b - a)
 }
 
 /// The sRGB curve in f64, from its definition.

@@ -1,10 +1,16 @@
 //! Classic 3D Perlin noise (webgl-noise `classicnoise3D.glsl`, Stefan Gustavson). The
 //! ground's colour detail uses it.
 
-use super::common::{c, dot3, fade, fract, mix, mod289, permute, step, taylor_inv_sqrt};
+use super::common::{
+    c, dot3, fade, fract, hash_table, mix, mod289, permute, step, taylor_inv_sqrt,
+};
 use super::lanes::{Real, arr};
+use std::sync::LazyLock;
 
 const INV_7: f32 = 1.0 / 7.0;
+
+/// The corner gradients by last hash input (see `common::hash_table`).
+static GRADIENTS: LazyLock<Vec<[f32; 4]>> = LazyLock::new(|| hash_table(gradient::<f32>));
 
 /// Gradient of hash `h`, webgl-noise's 7x7 mapping, normalised.
 #[inline(always)]
@@ -38,11 +44,13 @@ pub fn cnoise3_r<R: Real>(p: [R; 3]) -> R {
     let ixy: [R; 4] = arr!(4, |k| permute(permute(ix[k]) + iy[k]));
 
     // n[z][k]: lane k is corner (x, y) = (k & 1, k >> 1), z = 0 / 1.
-    let iz = [pi0[2], pi1[2]];
-    let n: [[R; 4]; 2] = arr!(2, |z| arr!(4, |k| permute(ixy[k] + iz[z])));
+    // The last level, permute(ixy + iz) and its gradient, is a table read at index
+    // ixy + (iz + 1) (exact integers: the order of the sums changes nothing).
+    let t = &*GRADIENTS;
+    let iz = [pi0[2] + one, pi1[2] + one];
     let n: [[R; 4]; 2] = arr!(2, |z| {
         arr!(4, |k| {
-            let g = gradient(n[z][k]);
+            let g: [R; 3] = (ixy[k] + iz[z]).lookup(t);
             let f = [
                 if k & 1 == 1 { pf1[0] } else { pf0[0] },
                 if k & 2 == 2 { pf1[1] } else { pf0[1] },

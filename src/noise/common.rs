@@ -16,6 +16,26 @@ pub fn mod289<R: Real>(x: R) -> R {
     x - (x * c(INV_289)).floor() * c(289.0)
 }
 
+/// How many inputs the last level of a hash can see: `-1..=578` (a `permute` result,
+/// 0..=288, plus a `mod289` result, -1..=289, plus an offset of 0 or 1, for coordinates
+/// below 2^22 in magnitude). Gradient tables hold one entry for each, input `x` at index
+/// `x + 1`.
+pub const HASH_INPUTS: usize = 580;
+
+/// `table[k]` = the first components of `f(permute(k - 1))`, for the [`HASH_INPUTS`]: the
+/// gradient tables, built with the kernels' own `f32` code, so that a read gives the
+/// bits the computation gives.
+pub fn hash_table<const K: usize>(f: impl Fn(f32) -> [f32; K]) -> Vec<[f32; 4]> {
+    (0..HASH_INPUTS)
+        .map(|k| {
+            let g = f(permute(k as f32 - 1.0));
+            let mut e = [0.0; 4];
+            e[..K].copy_from_slice(&g);
+            e
+        })
+        .collect()
+}
+
 /// The permutation polynomial `mod289((34x + 1) x)`.
 ///
 /// The hashes feed it integers below 701 in magnitude (sums of two results of `mod289`

@@ -35,6 +35,16 @@ pub trait Real:
     fn mul_add_exact(self, a: Self, b: Self) -> Self {
         self * a + b
     }
+    /// Lane by lane, the first `K` components of entry `self` of `table`, for `self` an
+    /// integer; anything else is clamped into the table first (NaN to entry 0), so every
+    /// input reads inside it and every implementation reads the same entry.
+    fn lookup<const K: usize>(self, table: &[[f32; 4]]) -> [Self; K];
+}
+
+/// The table index `x` stands for: `x` clamped to `0..=last` (NaN to 0), truncated.
+#[inline(always)]
+pub fn table_index(x: f32, last: usize) -> usize {
+    Real::min(Real::max(x, 0.0), last as f32) as usize
 }
 
 /// `floor(x)`, bit-identical to `f32::floor` for every input (signed zeros, NaN, infinities
@@ -95,6 +105,13 @@ impl Real for f32 {
     #[inline(always)]
     fn select(self, a: Self, b: Self) -> Self {
         if self != 0.0 { a } else { b }
+    }
+    #[inline(always)]
+    fn lookup<const K: usize>(self, table: &[[f32; 4]]) -> [Self; K] {
+        let e = table[table_index(self, table.len() - 1)];
+        let mut out = [0.0; K];
+        out.copy_from_slice(&e[..K]);
+        out
     }
 }
 
@@ -205,6 +222,17 @@ impl<const N: usize> Real for Lanes<N> {
             out[i] = if self.0[i] != 0.0 { a.0[i] } else { b.0[i] };
         }
         Lanes(out)
+    }
+    #[inline(always)]
+    fn lookup<const K: usize>(self, table: &[[f32; 4]]) -> [Self; K] {
+        let mut out = [Lanes([0.0; N]); K];
+        for l in 0..N {
+            let e = table[table_index(self.0[l], table.len() - 1)];
+            for k in 0..K {
+                out[k].0[l] = e[k];
+            }
+        }
+        out
     }
 }
 

@@ -13,13 +13,17 @@
 //! exact-integer rows (its only rows in the tie set) the fixed function gives the
 //! continuous value instead of the file's.
 
-use super::common::{c, dot3, mod289, permute, taylor_inv_sqrt};
+use super::common::{c, dot3, hash_table, mod289, permute, taylor_inv_sqrt};
 use super::lanes::{Real, arr};
+use std::sync::LazyLock;
 
 const C_X: f32 = 1.0 / 6.0;
 const C_Y: f32 = 1.0 / 3.0;
 #[allow(clippy::excessive_precision)]
 const N7: f32 = 0.142857142857;
+
+/// The corner gradients by last hash input (see `common::hash_table`).
+static GRADIENTS: LazyLock<Vec<[f32; 4]>> = LazyLock::new(|| hash_table(gradient::<f32>));
 
 /// Offsets from the four simplex corners and the corners' normalised gradients.
 struct Corners<R> {
@@ -82,11 +86,15 @@ fn corners<R: Real, const TIE_FIX: bool>(v: [R; 3]) -> Corners<R> {
         permute(hz[2] + ii[1] + i2[1]),
         permute(hz[3] + ii[1] + one),
     ];
+    // The last level, permute(h + i.x + o.x) and its gradient, is a table read at
+    // index h + (i.x + 1) + o.x (exact integers: the order of the sums changes nothing).
+    let t = &*GRADIENTS;
+    let ix = ii[0] + one;
     let g = [
-        gradient(permute(hy[0] + ii[0])),
-        gradient(permute(hy[1] + ii[0] + i1[0])),
-        gradient(permute(hy[2] + ii[0] + i2[0])),
-        gradient(permute(hy[3] + ii[0] + one)),
+        (hy[0] + ix).lookup(t),
+        (hy[1] + ix + i1[0]).lookup(t),
+        (hy[2] + ix + i2[0]).lookup(t),
+        (hy[3] + ix + one).lookup(t),
     ];
     Corners {
         x: [x0, x1, x2, x3],

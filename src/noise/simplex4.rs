@@ -2,8 +2,9 @@
 //! gradient. The 4D ranking breaks ties with `>=` into distinct ranks, so unlike the 3D
 //! function it needs no fix.
 
-use super::common::{c, dot4, fract, mod289, permute, taylor_inv_sqrt};
+use super::common::{c, dot4, fract, hash_table, mod289, permute, taylor_inv_sqrt};
 use super::lanes::{Real, arr};
+use std::sync::LazyLock;
 
 #[allow(clippy::excessive_precision)]
 const F4: f32 = 0.309016994374947451;
@@ -15,6 +16,9 @@ const G4: [f32; 4] = [
     -0.447213595499958,
 ];
 const IP: [f32; 3] = [1.0 / 294.0, 1.0 / 49.0, 1.0 / 7.0];
+
+/// The corner gradients by last hash input (see `common::hash_table`).
+static GRADIENTS: LazyLock<Vec<[f32; 4]>> = LazyLock::new(|| hash_table(gradient::<f32>));
 
 struct Corners<R> {
     x: [[R; 4]; 5],
@@ -63,8 +67,17 @@ fn corners<R: Real>(v: [R; 4]) -> Corners<R> {
     ];
     let hz = hash_level(hw, ii[2], [i1[2], i2[2], i3[2]]);
     let hy = hash_level(hz, ii[1], [i1[1], i2[1], i3[1]]);
-    let hx = hash_level(hy, ii[0], [i1[0], i2[0], i3[0]]);
-    let g = arr!(5, |k| gradient(hx[k]));
+    // The last level, permute(h + i.x + o.x) and its gradient, is a table read at
+    // index h + (i.x + 1) + o.x (exact integers: the order of the sums changes nothing).
+    let t = &*GRADIENTS;
+    let ix = ii[0] + one;
+    let g = [
+        (hy[0] + ix).lookup(t),
+        (hy[1] + ix + i1[0]).lookup(t),
+        (hy[2] + ix + i2[0]).lookup(t),
+        (hy[3] + ix + i3[0]).lookup(t),
+        (hy[4] + ix + one).lookup(t),
+    ];
     Corners {
         x: [x0, x1, x2, x3, x4],
         g,

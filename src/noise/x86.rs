@@ -122,6 +122,23 @@ impl Real for F32x16 {
     fn mul_add_exact(self, a: Self, b: Self) -> Self {
         F32x16(unsafe { _mm512_fmadd_ps(self.0, a.0, b.0) })
     }
+    #[inline(always)]
+    fn lookup<const K: usize>(self, table: &[[f32; 4]]) -> [Self; K] {
+        const { assert!(K <= 4) };
+        let last = Self::splat((table.len() - 1) as f32);
+        let x = self.max(Self::splat(0.0)).min(last);
+        let mut out = [Self::splat(0.0); K];
+        unsafe {
+            // Entry offsets in f32 units: 4 per entry.
+            let idx = _mm512_slli_epi32::<2>(_mm512_cvttps_epi32(x.0));
+            let base = table.as_ptr().cast::<f32>();
+            for (k, o) in out.iter_mut().enumerate() {
+                // SAFETY: idx is at most 4 (len - 1), and k < K <= 4.
+                o.0 = _mm512_i32gather_ps::<4>(idx, base.add(k));
+            }
+        }
+        out
+    }
 }
 
 impl Real for F32x8 {
@@ -177,6 +194,23 @@ impl Real for F32x8 {
     #[inline(always)]
     fn mul_add_exact(self, a: Self, b: Self) -> Self {
         F32x8(unsafe { _mm256_fmadd_ps(self.0, a.0, b.0) })
+    }
+    #[inline(always)]
+    fn lookup<const K: usize>(self, table: &[[f32; 4]]) -> [Self; K] {
+        const { assert!(K <= 4) };
+        let last = Self::splat((table.len() - 1) as f32);
+        let x = self.max(Self::splat(0.0)).min(last);
+        let mut out = [Self::splat(0.0); K];
+        unsafe {
+            // Entry offsets in f32 units: 4 per entry.
+            let idx = _mm256_slli_epi32::<2>(_mm256_cvttps_epi32(x.0));
+            let base = table.as_ptr().cast::<f32>();
+            for (k, o) in out.iter_mut().enumerate() {
+                // SAFETY: idx is at most 4 (len - 1), and k < K <= 4.
+                o.0 = _mm256_i32gather_ps::<4>(base.add(k), idx);
+            }
+        }
+        out
     }
 }
 

@@ -60,24 +60,32 @@ impl Animator {
         let base = &self.base;
         let (water, water_values) = (&mut self.water, &mut self.water_values);
         let (shell, values) = (&mut self.cloud_shell, &mut self.cloud_values);
-        // The two shells in parallel.
+        let (clouds, scratch) = (&mut self.clouds, &mut self.scratch);
+        // Water beside clouds: the water's chunks fill the cores while the cut's serial
+        // passes run.
         rayon::join(
-            || displace_into(base, &WaterField::new(params), water, water_values),
-            || displace_into(base, &cloud_field, shell, values),
-        );
-        if method == NormalMethod::Average {
-            self.water.normals = angle_weighted(&self.water);
-            self.cloud_shell.normals = angle_weighted(&self.cloud_shell);
-        }
-        clip_above_into(
-            &self.cloud_shell,
-            &self.base.dirs,
-            &self.cloud_values,
-            params.cloud_limit,
-            &cloud_field,
-            method != NormalMethod::Average,
-            &mut self.scratch,
-            &mut self.clouds,
+            || {
+                displace_into(base, &WaterField::new(params), water, water_values);
+                if method == NormalMethod::Average {
+                    water.normals = angle_weighted(water);
+                }
+            },
+            || {
+                displace_into(base, &cloud_field, shell, values);
+                if method == NormalMethod::Average {
+                    shell.normals = angle_weighted(shell);
+                }
+                clip_above_into(
+                    shell,
+                    &base.dirs,
+                    values,
+                    params.cloud_limit,
+                    &cloud_field,
+                    method != NormalMethod::Average,
+                    scratch,
+                    clouds,
+                );
+            },
         );
         self.flat = (method == NormalMethod::Flat).then(|| (flat(&self.water), flat(&self.clouds)));
         self.meshes()

@@ -6,7 +6,7 @@ use super::field::{RadialField, Sample, displace, exact_normal};
 use super::{CLOUD_RADIUS, seed_offset};
 use crate::clip::{IsoSurface, clip_above};
 use crate::mesh::Mesh;
-use crate::noise::{Real, snoise4_grad_r};
+use crate::noise::{Real, snoise4_grad_r, snoise4_r};
 use crate::normals::angle_weighted;
 use crate::params::{NormalMethod, Params};
 use crate::sphere::BaseSphere;
@@ -35,20 +35,33 @@ impl CloudField {
         self.cover_grad_r(p)
     }
 
-    /// [`CloudField::cover_grad`] over any [`Real`].
+    /// The 4D noise input of base point `p`.
     #[inline(always)]
-    pub fn cover_grad_r<R: Real>(&self, p: [R; 3]) -> (R, [R; 3]) {
+    fn input<R: Real>(&self, p: [R; 3]) -> [R; 4] {
         let cv = R::splat(self.variation);
         let o = self.offset.map(R::splat);
         let w = R::splat(self.variation * self.w);
-        let x = [
+        [
             cv * p[0] + o[0],
             cv * p[1] + o[1],
             cv * p[2] + o[2],
             w + o[3],
-        ];
-        let (f, g) = snoise4_grad_r(x);
+        ]
+    }
+
+    /// [`CloudField::cover_grad`] over any [`Real`].
+    #[inline(always)]
+    pub fn cover_grad_r<R: Real>(&self, p: [R; 3]) -> (R, [R; 3]) {
+        let cv = R::splat(self.variation);
+        let (f, g) = snoise4_grad_r(self.input(p));
         (f, [cv * g[0], cv * g[1], cv * g[2]])
+    }
+
+    /// The cloud noise `f` alone (the value [`CloudField::cover_grad_r`] gives, bit for
+    /// bit, without the gradient's work).
+    #[inline(always)]
+    pub fn cover_r<R: Real>(&self, p: [R; 3]) -> R {
+        snoise4_r(self.input(p))
     }
 }
 
@@ -72,7 +85,7 @@ impl IsoSurface for CloudField {
     #[inline(always)]
     fn level<R: Real>(&self, dir: [R; 3]) -> R {
         let r = R::splat(CLOUD_RADIUS);
-        self.cover_grad_r([dir[0] * r, dir[1] * r, dir[2] * r]).0
+        self.cover_r([dir[0] * r, dir[1] * r, dir[2] * r])
     }
     #[inline(always)]
     fn point<R: Real>(&self, dir: [R; 3]) -> ([R; 3], [R; 3]) {

@@ -7,7 +7,7 @@
 //! [`displace`] evaluates a field over every vertex in one pass: chunks of `CHUNK`
 //! vertices spread over the cores (rayon), each chunk in SIMD lanes (`noise::batch`).
 
-use crate::color::srgb_to_linear;
+use crate::color::srgb_to_linear_r;
 use crate::mesh::Mesh;
 use crate::noise::batch::{LaneFn, dispatch};
 use crate::noise::{Real, Simd};
@@ -101,6 +101,11 @@ impl<F: RadialField> LaneFn for Chunk<'_, F> {
             let nrm = exact_normal(dir, rl, s.d, s.grad);
             let col = if has_color {
                 let c = self.field.color_srgb(q, s.d, t);
+                let c = [
+                    srgb_to_linear_r(c[0]),
+                    srgb_to_linear_r(c[1]),
+                    srgb_to_linear_r(c[2]),
+                ];
                 Some([c[0].to_array(), c[1].to_array(), c[2].to_array()])
             } else {
                 None
@@ -114,7 +119,7 @@ impl<F: RadialField> LaneFn for Chunk<'_, F> {
                 self.nor[k] = [nrm[0][l], nrm[1][l], nrm[2][l]];
                 self.val[k] = val[l];
                 if let Some(col) = &col {
-                    self.col[k] = [0, 1, 2].map(|a| srgb_to_linear(col[a][l]));
+                    self.col[k] = [col[0][l], col[1][l], col[2][l]];
                 }
             }
             i += V::LANES;
