@@ -12,12 +12,13 @@
 //! A cut point is shared by the triangles on both sides, so the cut shell stays welded.
 //! Vertices no kept triangle uses are dropped, in order.
 
-use crate::mesh::{Mesh, cross, sub};
+use crate::mesh::{Mesh, Shared, cross, sub};
 use crate::noise::batch::{LaneFn, dispatch};
 use crate::noise::{Real, Simd};
 use rayon::prelude::*;
 use std::collections::HashMap;
 use std::hash::{BuildHasherDefault, Hasher};
+use std::sync::Arc;
 
 /// A multiplicative hash for the edge map's `(u32, u32)` keys (Fibonacci hashing, Knuth
 /// TAOCP 6.4): the keys are vertex numbers, not attacker-chosen, so SipHash's protection
@@ -175,6 +176,14 @@ fn reset<T>(v: &mut Option<Vec<T>>, keep: bool) {
         Some(v) if keep => v.clear(),
         _ => *v = keep.then(Vec::new),
     }
+}
+
+/// The buffer of `v` to write anew: its allocation where `v` holds the only reference,
+/// else a new one.
+fn take_shared<T>(v: Shared<T>) -> Vec<T> {
+    let mut v = Arc::try_unwrap(v).unwrap_or_default();
+    v.clear();
+    v
 }
 
 /// The working buffers of a cut, kept between calls so that cutting the animated clouds
@@ -364,9 +373,13 @@ pub fn clip_above_into(
     out.name.clone_from(&mesh.name);
     out.positions.clear();
     out.normals.clear();
-    out.indices.clear();
+    let mut indices = take_shared(std::mem::take(&mut out.indices));
     reset(&mut out.colors, mesh.colors.is_some());
-    reset(&mut out.texcoords, mesh.texcoords.is_some());
+    let old_texcoords = out.texcoords.take();
+    let mut texcoords = mesh
+        .texcoords
+        .is_some()
+        .then(|| old_texcoords.map(take_shared).unwrap_or_default());
     renumber.clear();
     renumber.resize(n as usize + crossings.len(), NONE);
     // origin[new]: the old vertex a new one keeps (NONE for cut points).
@@ -387,7 +400,7 @@ pub fn clip_above_into(
             if let (Some(o), Some(c)) = (out.colors.as_mut(), mesh.colors.as_ref()) {
                 o.push(c[k]);
             }
-            if let (Some(o), Some(uv)) = (out.texcoords.as_mut(), mesh.texcoords.as_ref()) {
+            if let (Some(o), Some(uv)) = (texcoords.as_mut(), mesh.texcoords.as_ref()) {
                 o.push(uv[k]);
             }
         } else {
@@ -405,7 +418,7 @@ pub fn clip_above_into(
             if let (Some(oc), Some(c)) = (out.colors.as_mut(), mesh.colors.as_ref()) {
                 oc.push(lerp(c[i], c[o]));
             }
-            if let (Some(ou), Some(uv)) = (out.texcoords.as_mut(), mesh.texcoords.as_ref()) {
+            if let (Some(ou), Some(uv)) = (texcoords.as_mut(), mesh.texcoords.as_ref()) {
                 let (ui, uo) = (uv[i], uv[o]);
                 ou.push([ui[0] + t * (uo[0] - ui[0]), ui[1] + t * (uo[1] - ui[1])]);
             }
@@ -428,17 +441,18 @@ pub fn clip_above_into(
             if cross(sub(p[1], p[0]), sub(p[2], p[0])) != [0.0; 3] {
                 for id in corners {
                     let v = vertex(id, out);
-                    out.indices.push(v);
+                    indices.push(v);
                 }
             }
         }
     }
+    out.indices = Arc::new(indices);
+    out.texcoords = texcoords.map(Arc::new);
     // Weld map: each kept vertex goes to the first kept vertex of its old weld class.
     if let Some(old) = mesh.weld.as_ref() {
         first.clear();
         first.resize(n as usize, NONE);
-        let mut weld = out.weld.take().unwrap_or_default();
-        weld.clear();
+        let mut weld = out.weld.take().map(take_shared).unwrap_or_default();
         weld.extend(origin.iter().enumerate().map(|(new, &o)| {
             let new = new as u32;
             if o == NONE {
@@ -450,7 +464,7 @@ pub fn clip_above_into(
             }
             *class
         }));
-        out.weld = Some(weld);
+        out.weld = Some(Arc::new(weld));
     } else {
         out.weld = None;
     }

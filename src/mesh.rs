@@ -1,5 +1,12 @@
 //! The mesh every shell is built into and every exporter writes.
 
+use std::sync::Arc;
+
+/// A buffer that meshes share with their base sphere (the triangles, texture coordinates
+/// and weld map of the displaced shells are the sphere's own): cloning it is free, and
+/// `Arc::make_mut` gives a mesh that builds its own (the cloud cut) a buffer to write.
+pub type Shared<T> = Arc<Vec<T>>;
+
 /// An indexed triangle mesh with per-vertex attributes.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Mesh {
@@ -11,11 +18,11 @@ pub struct Mesh {
     /// Linear RGB vertex colours, where the shell has them (the ground).
     pub colors: Option<Vec<[f32; 3]>>,
     /// TEXCOORD_0, where the base sphere has them (the UV sphere).
-    pub texcoords: Option<Vec<[f32; 2]>>,
+    pub texcoords: Option<Shared<[f32; 2]>>,
     /// Counter-clockwise triangles.
-    pub indices: Vec<u32>,
+    pub indices: Shared<u32>,
     /// For each vertex, the first vertex at the same position (`None`: all distinct).
-    pub weld: Option<Vec<u32>>,
+    pub weld: Option<Shared<u32>>,
 }
 
 impl Mesh {
@@ -27,7 +34,7 @@ impl Mesh {
             normals: Vec::new(),
             colors: None,
             texcoords: None,
-            indices: Vec::new(),
+            indices: Shared::default(),
             weld: None,
         }
     }

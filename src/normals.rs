@@ -10,6 +10,7 @@
 
 use crate::mesh::{Mesh, cross, dot, normalize, sub};
 use crate::params::NormalMethod;
+use std::sync::Arc;
 
 /// Replaces `mesh`'s normals as `method` says. `Analytic` keeps the normals the field
 /// gave; `Flat` unwelds the mesh (three vertices per triangle).
@@ -71,8 +72,8 @@ pub fn flat(mesh: &Mesh) -> Mesh {
         texcoords: mesh
             .texcoords
             .as_ref()
-            .map(|uv| idx.iter().map(|&i| uv[i as usize]).collect()),
-        indices: (0..idx.len() as u32).collect(),
+            .map(|uv| Arc::new(idx.iter().map(|&i| uv[i as usize]).collect())),
+        indices: Arc::new((0..idx.len() as u32).collect()),
         weld: None,
     }
 }

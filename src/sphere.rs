@@ -2,9 +2,11 @@
 //! (icosahedral) sphere. Both come with a weld map: for each vertex, the first vertex at the
 //! same position, so that normals can be smoothed across the UV seam and the pole rows.
 
+use crate::mesh::Shared;
 use crate::params::SphereKind;
 use std::collections::HashMap;
 use std::f64::consts::PI;
+use std::sync::Arc;
 
 /// A unit sphere mesh: directions `n`, the pole coordinate `t`, texcoords and triangles.
 #[derive(Clone, Debug)]
@@ -14,11 +16,11 @@ pub struct BaseSphere {
     /// The original's texture coordinate `t`: 1 at the north pole (+Y), 0 at the south.
     pub t: Vec<f32>,
     /// TEXCOORD_0 (`u`, `t`); `None` for the ico sphere, which has no seam to put one on.
-    pub uv: Option<Vec<[f32; 2]>>,
+    pub uv: Option<Shared<[f32; 2]>>,
     /// Counter-clockwise triangles (outward facing).
-    pub indices: Vec<u32>,
+    pub indices: Shared<u32>,
     /// `weld[i]`: the lowest-numbered vertex at exactly the same position as vertex `i`.
-    pub weld: Vec<u32>,
+    pub weld: Shared<u32>,
 }
 
 impl BaseSphere {
@@ -115,9 +117,9 @@ pub fn uv_sphere(width: u32, height: u32) -> BaseSphere {
     BaseSphere {
         dirs,
         t,
-        uv: Some(uv),
-        indices,
-        weld,
+        uv: Some(uv.into()),
+        indices: indices.into(),
+        weld: weld.into(),
     }
 }
 
@@ -227,7 +229,7 @@ pub fn ico_sphere(frequency: u32) -> BaseSphere {
         dirs,
         t,
         uv: None,
-        indices,
-        weld,
+        indices: indices.into(),
+        weld: Arc::new(weld),
     }
 }

@@ -51,7 +51,7 @@ fn check_document(
         let normals: Vec<[f32; 3]> = reader.read_normals().unwrap().collect();
         assert_eq!(normals, mesh.normals, "{} normals", mesh.name);
         let indices: Vec<u32> = reader.read_indices().unwrap().into_u32().collect();
-        assert_eq!(indices, mesh.indices, "{} indices", mesh.name);
+        assert_eq!(indices, *mesh.indices, "{} indices", mesh.name);
         let bounds = prim.bounding_box();
         assert_eq!(
             (bounds.min, bounds.max),
@@ -73,7 +73,7 @@ fn check_document(
             .map(|t| t.into_f32().collect::<Vec<_>>());
         assert_eq!(
             uv.as_ref(),
-            mesh.texcoords.as_ref(),
+            mesh.texcoords.as_deref(),
             "{} TEXCOORD_0",
             mesh.name
         );

@@ -50,7 +50,7 @@ pub fn encode_obj(mesh: &Mesh, mtl_name: &str, srgb_colors: Option<&[[f32; 3]]>)
         }
     }
     if let Some(uv) = &mesh.texcoords {
-        for t in uv {
+        for t in uv.iter() {
             let _ = writeln!(s, "vt {} {}", t[0], t[1]);
         }
     }
