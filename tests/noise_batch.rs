@@ -20,9 +20,29 @@ fn batches_match_the_scalar_kernels_bit_for_bit() {
     assert!(available().contains(&Isa::Baseline));
     for isa in available() {
         // Lengths that leave every possible tail, and coordinates from lattice scale to
-        // the planet's.
-        for (n, scale) in [(1, 3.0), (7, 50.0), (8, 500.0), (1000, 5.0), (4099, 300.0)] {
-            let [x, y, z, w] = [1, 2, 3, 4].map(|s| batch::sample_coords(n, s, scale));
+        // the planet's, up to the 2^22 below which the hashes are exact (noise::common).
+        let lattice = |s: usize| -> Vec<f32> {
+            // Lattice points, halves and thirds, where ties and simplex faces are.
+            (0..600)
+                .map(|i| ((i * (s + 3)) % 41) as f32 / 6.0 - 3.0)
+                .collect()
+        };
+        for (n, scale) in [
+            (1, 3.0),
+            (7, 50.0),
+            (8, 500.0),
+            (1000, 5.0),
+            (4099, 300.0),
+            (2000, 4.0e6),
+            (600, 0.0),
+        ] {
+            let [x, y, z, w] = [1, 2, 3, 4].map(|s| {
+                if scale == 0.0 {
+                    lattice(s)
+                } else {
+                    batch::sample_coords(n, s as u64, scale)
+                }
+            });
             let mut out = vec![0.0; n];
             let mut g = vec![vec![0.0f32; n]; 4];
             with_isa(isa, || {

@@ -2,13 +2,13 @@
 //!
 //! The kernels are generic over [`Real`]; a batch runs them on a [`Simd`] vector inside a
 //! function compiled for the best instruction set the CPU has (chosen once, at run time):
-//! on x86-64 explicit AVX-512 vectors of 16 lanes or AVX2 + FMA vectors of 8 (`x86`), else
+//! on x86-64 explicit AVX-512 or AVX2 + FMA vectors (`x86`), run in pairs, else
 //! the portable [`Lanes<4>`], which the compiler turns into the target's baseline vector
 //! unit (SSE2 on x86-64, NEON on aarch64). Every path computes the scalar kernel's bits
 //! (see `lanes`), so exports are identical on every machine; `LITTLE_PLANET_ISA=baseline`
 //! (or `avx2`) forces a lesser path, which the tests use to check exactly that.
 
-use super::lanes::{Lanes, Real, Simd};
+use super::lanes::{Lanes, Pair, Real, Simd};
 #[cfg(target_arch = "x86_64")]
 use super::x86::{F32x8, F32x16};
 use super::{classic3::cnoise3_r, simplex3, simplex4};
@@ -17,9 +17,9 @@ use std::sync::OnceLock;
 /// An instruction set a batch can run on.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Isa {
-    /// x86-64 AVX-512 (F, VL, DQ, BW): 16 lanes.
+    /// x86-64 AVX-512 (F, VL, DQ, BW): two zmm registers, 32 lanes.
     Avx512,
-    /// x86-64 AVX2 with FMA, 8 lanes.
+    /// x86-64 AVX2 with FMA: two ymm registers, 16 lanes.
     Avx2,
     /// The compilation target's baseline vector unit, 4 lanes.
     Baseline,
@@ -35,8 +35,8 @@ impl Isa {
     }
     pub fn lanes(self) -> usize {
         match self {
-            Isa::Avx512 => 16,
-            Isa::Avx2 => 8,
+            Isa::Avx512 => 32,
+            Isa::Avx2 => 16,
             Isa::Baseline => 4,
         }
     }
@@ -125,17 +125,21 @@ pub trait LaneFn {
     fn call<V: Simd>(self) -> Self::Output;
 }
 
-/// AVX-512 runs 16 lanes (one zmm register a value).
+/// AVX-512 runs 32 lanes, a [`Pair`] of zmm registers a value: the kernels' chains of
+/// dependent operations are long (a hash level is six in a row), and two independent
+/// halves keep the vector units busier than one (measured 10-20% faster; the pair
+/// spills more registers, which costs less).
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx512f,avx512vl,avx512dq,avx512bw,avx2,fma,avx,sse4.1")]
 unsafe fn run_avx512<F: LaneFn>(f: F) -> F::Output {
-    f.call::<F32x16>()
+    f.call::<Pair<F32x16>>()
 }
 
 #[cfg(target_arch = "x86_64")]
+/// AVX2 runs 16 lanes, a [`Pair`] of ymm registers a value (as AVX-512 does).
 #[target_feature(enable = "avx2,fma,avx,sse4.1")]
 unsafe fn run_avx2<F: LaneFn>(f: F) -> F::Output {
-    f.call::<F32x8>()
+    f.call::<Pair<F32x8>>()
 }
 
 #[inline(never)]

@@ -91,3 +91,32 @@ pub fn dot3<R: Real>(a: [R; 3], b: [R; 3]) -> R {
 pub fn dot4<R: Real>(a: [R; 4], b: [R; 4]) -> R {
     a[0] * b[0] + (a[1] * b[1] + (a[2] * b[2] + a[3] * b[3]))
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The facts the fused hash and the gradient tables rest on.
+    #[test]
+    fn hash_inputs_stay_where_the_hash_is_exact() {
+        // mod289 of every integer below 2^23 in magnitude (the skewed cell of any
+        // coordinate below 2^22) lies in -1..=289 (in fact 0..=289).
+        let mut i = -(1i32 << 23);
+        while i < 1 << 23 {
+            let m = mod289(i as f32);
+            assert!((-1.0..=289.0).contains(&m), "mod289({i}) = {m}");
+            i += 1;
+        }
+        // So a hash input, permute result + mod289 result + 0 or 1, is in -1..=578:
+        // (34x + 1) x stays below 2^24 (exact) and permute stays in 0..=288.
+        for x in -1..HASH_INPUTS as i32 - 1 {
+            let x = x as f32;
+            let p = (x * 34.0 + 1.0) * x;
+            assert!(p < (1 << 24) as f32, "(34x + 1)x at {x}");
+            let h = permute(x);
+            assert!((0.0..=288.0).contains(&h), "permute({x}) = {h}");
+            assert_eq!(h.fract(), 0.0);
+        }
+        assert_eq!(HASH_INPUTS as f32 - 2.0, 288.0 + 289.0 + 1.0);
+    }
+}

@@ -237,7 +237,7 @@ impl<const N: usize> Real for Lanes<N> {
 }
 
 /// The most lanes any [`Simd`] type has.
-pub const MAX_LANES: usize = 16;
+pub const MAX_LANES: usize = 32;
 
 /// A vector of lanes that the batch paths run the kernels on: [`Lanes`] (portable) or an
 /// explicit x86-64 vector (`noise::x86`). Every implementation computes, lane by lane,
@@ -371,3 +371,114 @@ macro_rules! arr {
     };
 }
 pub(crate) use arr;
+
+/// Two vectors run as one: every operation on both halves, one after the other, so that
+/// the two halves' dependency chains interleave.
+#[derive(Clone, Copy, Debug)]
+pub struct Pair<V>(pub V, pub V);
+
+impl<V: Real> Add for Pair<V> {
+    type Output = Self;
+    #[inline(always)]
+    fn add(self, o: Self) -> Self {
+        Pair(self.0 + o.0, self.1 + o.1)
+    }
+}
+impl<V: Real> Sub for Pair<V> {
+    type Output = Self;
+    #[inline(always)]
+    fn sub(self, o: Self) -> Self {
+        Pair(self.0 - o.0, self.1 - o.1)
+    }
+}
+impl<V: Real> Mul for Pair<V> {
+    type Output = Self;
+    #[inline(always)]
+    fn mul(self, o: Self) -> Self {
+        Pair(self.0 * o.0, self.1 * o.1)
+    }
+}
+impl<V: Real> Neg for Pair<V> {
+    type Output = Self;
+    #[inline(always)]
+    fn neg(self) -> Self {
+        Pair(-self.0, -self.1)
+    }
+}
+
+macro_rules! pair_unary {
+    ($($f:ident),*) => {$(
+        #[inline(always)]
+        fn $f(self) -> Self {
+            Pair(self.0.$f(), self.1.$f())
+        }
+    )*};
+}
+macro_rules! pair_binary {
+    ($($f:ident),*) => {$(
+        #[inline(always)]
+        fn $f(self, o: Self) -> Self {
+            Pair(self.0.$f(o.0), self.1.$f(o.1))
+        }
+    )*};
+}
+
+impl<V: Real> Real for Pair<V> {
+    #[inline(always)]
+    fn splat(v: f32) -> Self {
+        Pair(V::splat(v), V::splat(v))
+    }
+    pair_unary!(floor, abs, sqrt);
+    pair_binary!(max, min, div, ge, gt);
+    #[inline(always)]
+    fn select(self, a: Self, b: Self) -> Self {
+        Pair(self.0.select(a.0, b.0), self.1.select(a.1, b.1))
+    }
+    #[inline(always)]
+    fn mul_add_exact(self, a: Self, b: Self) -> Self {
+        Pair(
+            self.0.mul_add_exact(a.0, b.0),
+            self.1.mul_add_exact(a.1, b.1),
+        )
+    }
+    #[inline(always)]
+    fn lookup<const K: usize>(self, table: &[[f32; 4]]) -> [Self; K] {
+        let a: [V; K] = self.0.lookup(table);
+        let b: [V; K] = self.1.lookup(table);
+        let mut out = [Self::splat(0.0); K];
+        for k in 0..K {
+            out[k] = Pair(a[k], b[k]);
+        }
+        out
+    }
+}
+
+impl<V: Simd> Simd for Pair<V> {
+    const LANES: usize = 2 * V::LANES;
+    #[inline(always)]
+    fn from_fn(mut f: impl FnMut(usize) -> f32) -> Self {
+        let a = V::from_fn(&mut f);
+        Pair(a, V::from_fn(|l| f(V::LANES + l)))
+    }
+    #[inline(always)]
+    fn to_array(self) -> [f32; MAX_LANES] {
+        const { assert!(2 * V::LANES <= MAX_LANES) };
+        let mut out = self.0.to_array();
+        out[V::LANES..2 * V::LANES].copy_from_slice(&self.1.to_array()[..V::LANES]);
+        out
+    }
+    #[inline(always)]
+    fn load(src: &[f32], start: usize) -> Self {
+        Pair(
+            V::load(src, start),
+            V::load(src, (start + V::LANES).min(src.len() - 1)),
+        )
+    }
+    #[inline(always)]
+    fn store(self, dst: &mut [f32], start: usize) {
+        self.0.store(dst, start);
+        if start + V::LANES < dst.len() {
+            self.1.store(dst, start + V::LANES);
+        }
+    }
+}
