@@ -25,12 +25,13 @@ fn best<T>(runs: usize, mut f: impl FnMut() -> T) -> f64 {
 }
 
 pub fn run(args: BenchArgs) -> anyhow::Result<()> {
-    let n = 1 << 20;
+    // The kernels on 65 536 samples (1 MiB of inputs and outputs, in cache), one thread.
+    let n = 1 << 16;
     let [x, y, z, w] = [1, 2, 3, 4].map(|s| batch::sample_coords(n, s, 30.0));
     let mut out = vec![0.0f32; n];
     let per_sample = |secs: f64| secs * 1e9 / n as f64;
-    let snoise3_ns = per_sample(best(5, || batch::snoise3_batch(&x, &y, &z, &mut out)));
-    let snoise4_ns = per_sample(best(5, || batch::snoise4_batch(&x, &y, &z, &w, &mut out)));
+    let snoise3_ns = per_sample(best(40, || batch::snoise3_batch(&x, &y, &z, &mut out)));
+    let snoise4_ns = per_sample(best(40, || batch::snoise4_batch(&x, &y, &z, &w, &mut out)));
 
     let p1024 = Params {
         segments: 1024,

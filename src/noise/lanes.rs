@@ -1,9 +1,11 @@
-//! The number type the noise kernels are written over: `f32` for one sample, `Lanes<N>`
-//! for N samples at once. `Lanes<N>` is a plain array whose every operation is a loop over
-//! its lanes; inside a function compiled for AVX2 or AVX-512 (see `batch`) the compiler
-//! turns each loop into one vector instruction. Every operation is an IEEE basic operation
-//! (or a bit operation: abs, copysign, compare, select), and Rust never fuses `a * b + c`,
-//! so a lane computes exactly the bits the scalar kernel computes.
+//! The number type the noise kernels are written over: `f32` for one sample, a [`Simd`]
+//! vector for many at once. [`Lanes<N>`] is the portable vector, a plain array whose every
+//! operation is a loop over its lanes (the compiler vectorises it for the target's
+//! baseline: SSE2, NEON); `noise::x86` has the explicit AVX-512 and AVX2 vectors, and
+//! [`Pair`] runs two vectors as one. Every operation is an IEEE basic operation (or a bit
+//! operation: abs, compare, select, a table read), and nothing is fused except in
+//! [`Real::mul_add_exact`], whose operands make the fused and the unfused result the same
+//! exact number, so a lane computes exactly the bits the scalar kernel computes.
 
 use std::ops::{Add, Mul, Neg, Sub};
 

@@ -8,8 +8,10 @@
 //! Every operation is written in the order Mesa's llvmpipe evaluated the GLSL (see
 //! `../shared/reference/README.md`): `dot(a, b) = a0*b0 + (a1*b1 + (a2*b2 + a3*b3))`, and
 //! divisions by constants are multiplications by their f32 reciprocals. The ports are
-//! therefore bit-exact against the reference files, and there is no fused multiply-add
-//! anywhere, so every machine and every batch path produces the same bits.
+//! therefore bit-exact against the reference files. A multiply-add is fused only where its
+//! result is an exact integer (the hash: see `common::permute`), and the last hash level
+//! with its gradient is a table built by the same code (`common::hash_table`), so every
+//! machine and every batch path produces the same bits.
 //!
 //! Each function is a pure kernel, generic over [`Real`] (`snoise3_r`, ... on `f32` or on
 //! [`Lanes`]), with an `f32` wrapper (`snoise3`, `snoise4`, `cnoise3`, `cnoise4`, and the

@@ -214,78 +214,47 @@ impl Real for F32x8 {
     }
 }
 
-impl Simd for F32x16 {
-    const LANES: usize = 16;
-    #[inline(always)]
-    fn from_fn(mut f: impl FnMut(usize) -> f32) -> Self {
-        let mut a = [0.0f32; 16];
-        for (l, v) in a.iter_mut().enumerate() {
-            *v = f(l);
+macro_rules! simd_io {
+    ($t:ident, $n:literal, $loadu:ident, $storeu:ident) => {
+        impl Simd for $t {
+            const LANES: usize = $n;
+            #[inline(always)]
+            fn from_fn(mut f: impl FnMut(usize) -> f32) -> Self {
+                let mut a = [0.0f32; $n];
+                for (l, v) in a.iter_mut().enumerate() {
+                    *v = f(l);
+                }
+                $t(unsafe { $loadu(a.as_ptr()) })
+            }
+            #[inline(always)]
+            fn to_array(self) -> [f32; MAX_LANES] {
+                let mut a = [0.0f32; MAX_LANES];
+                unsafe { $storeu(a.as_mut_ptr(), self.0) };
+                a
+            }
+            #[inline(always)]
+            fn load(src: &[f32], start: usize) -> Self {
+                if start + $n <= src.len() {
+                    // SAFETY: the lanes from `start` are inside `src`.
+                    $t(unsafe { $loadu(src.as_ptr().add(start)) })
+                } else {
+                    let last = src.len() - 1;
+                    Self::from_fn(|l| src[(start + l).min(last)])
+                }
+            }
+            #[inline(always)]
+            fn store(self, dst: &mut [f32], start: usize) {
+                if start + $n <= dst.len() {
+                    // SAFETY: the lanes from `start` are inside `dst`.
+                    unsafe { $storeu(dst.as_mut_ptr().add(start), self.0) }
+                } else {
+                    let n = dst.len() - start;
+                    dst[start..].copy_from_slice(&self.to_array()[..n]);
+                }
+            }
         }
-        F32x16(unsafe { _mm512_loadu_ps(a.as_ptr()) })
-    }
-    #[inline(always)]
-    fn to_array(self) -> [f32; MAX_LANES] {
-        let mut a = [0.0f32; MAX_LANES];
-        unsafe { _mm512_storeu_ps(a.as_mut_ptr(), self.0) };
-        a
-    }
-    #[inline(always)]
-    fn load(src: &[f32], start: usize) -> Self {
-        if start + 16 <= src.len() {
-            // SAFETY: the 16 elements from `start` are inside `src`.
-            F32x16(unsafe { _mm512_loadu_ps(src.as_ptr().add(start)) })
-        } else {
-            let last = src.len() - 1;
-            Self::from_fn(|l| src[(start + l).min(last)])
-        }
-    }
-    #[inline(always)]
-    fn store(self, dst: &mut [f32], start: usize) {
-        if start + 16 <= dst.len() {
-            // SAFETY: the 16 elements from `start` are inside `dst`.
-            unsafe { _mm512_storeu_ps(dst.as_mut_ptr().add(start), self.0) }
-        } else {
-            let n = dst.len() - start;
-            dst[start..].copy_from_slice(&self.to_array()[..n]);
-        }
-    }
+    };
 }
 
-impl Simd for F32x8 {
-    const LANES: usize = 8;
-    #[inline(always)]
-    fn from_fn(mut f: impl FnMut(usize) -> f32) -> Self {
-        let mut a = [0.0f32; 8];
-        for (l, v) in a.iter_mut().enumerate() {
-            *v = f(l);
-        }
-        F32x8(unsafe { _mm256_loadu_ps(a.as_ptr()) })
-    }
-    #[inline(always)]
-    fn to_array(self) -> [f32; MAX_LANES] {
-        let mut a = [0.0f32; MAX_LANES];
-        unsafe { _mm256_storeu_ps(a.as_mut_ptr(), self.0) };
-        a
-    }
-    #[inline(always)]
-    fn load(src: &[f32], start: usize) -> Self {
-        if start + 8 <= src.len() {
-            // SAFETY: the 8 elements from `start` are inside `src`.
-            F32x8(unsafe { _mm256_loadu_ps(src.as_ptr().add(start)) })
-        } else {
-            let last = src.len() - 1;
-            Self::from_fn(|l| src[(start + l).min(last)])
-        }
-    }
-    #[inline(always)]
-    fn store(self, dst: &mut [f32], start: usize) {
-        if start + 8 <= dst.len() {
-            // SAFETY: the 8 elements from `start` are inside `dst`.
-            unsafe { _mm256_storeu_ps(dst.as_mut_ptr().add(start), self.0) }
-        } else {
-            let n = dst.len() - start;
-            dst[start..].copy_from_slice(&self.to_array()[..n]);
-        }
-    }
-}
+simd_io!(F32x16, 16, _mm512_loadu_ps, _mm512_storeu_ps);
+simd_io!(F32x8, 8, _mm256_loadu_ps, _mm256_storeu_ps);
