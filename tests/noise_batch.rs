@@ -2,7 +2,7 @@
 //! CPU has, for any slice length.
 
 use little_planet::noise::batch::{self, Isa, available, with_isa};
-use little_planet::noise::{cnoise3, snoise3, snoise3_grad, snoise4, snoise4_grad};
+use little_planet::noise::{cnoise3, cnoise4, snoise3, snoise3_grad, snoise4, snoise4_grad};
 
 fn same(a: &[f32], b: &[f32], what: &str, isa: Isa) {
     for (i, (x, y)) in a.iter().zip(b).enumerate() {
@@ -57,6 +57,10 @@ fn batches_match_the_scalar_kernels_bit_for_bit() {
                 batch::cnoise3_batch(&x, &y, &z, &mut out);
                 let want: Vec<f32> = (0..n).map(|i| cnoise3([x[i], y[i], z[i]])).collect();
                 same(&out, &want, "cnoise3", isa);
+
+                batch::cnoise4_batch(&x, &y, &z, &w, &mut out);
+                let want: Vec<f32> = (0..n).map(|i| cnoise4([x[i], y[i], z[i], w[i]])).collect();
+                same(&out, &want, "cnoise4", isa);
 
                 let [gx, gy, gz, gw] = &mut g[..] else {
                     unreachable!()

@@ -2,16 +2,16 @@
 //!
 //! The kernels are generic over [`Real`]; a batch runs them on a [`Simd`] vector inside a
 //! function compiled for the best instruction set the CPU has (chosen once, at run time):
-//! on x86-64 explicit AVX-512 or AVX2 + FMA vectors (`x86`), run in pairs, else
-//! the portable [`Lanes<4>`], which the compiler turns into the target's baseline vector
-//! unit (SSE2 on x86-64, NEON on aarch64). Every path computes the scalar kernel's bits
+//! on x86-64 explicit AVX-512 or AVX2 + FMA vectors (`x86`), on aarch64 explicit NEON
+//! vectors (`neon`), each run in pairs, else the portable [`Lanes<4>`](super::lanes::Lanes) (SSE2 on x86-64
+//! without AVX2, by the compiler). Every path computes the scalar kernel's bits
 //! (see `lanes`), so exports are identical on every machine; `LITTLE_PLANET_ISA=baseline`
 //! (or `avx2`) forces a lesser path, which the tests use to check exactly that.
 
-use super::lanes::{Lanes, Pair, Real, Simd};
+use super::lanes::{Pair, Real, Simd};
 #[cfg(target_arch = "x86_64")]
 use super::x86::{F32x8, F32x16};
-use super::{classic3::cnoise3_r, simplex3, simplex4};
+use super::{classic3::cnoise3_r, classic4::cnoise4_r, simplex3, simplex4};
 use std::sync::OnceLock;
 
 /// An instruction set a batch can run on.
@@ -21,7 +21,8 @@ pub enum Isa {
     Avx512,
     /// x86-64 AVX2 with FMA: two ymm registers, 16 lanes.
     Avx2,
-    /// The compilation target's baseline vector unit, 4 lanes.
+    /// The compilation target's baseline: NEON on aarch64 (two registers, 8 lanes), the
+    /// portable 4 lanes elsewhere (SSE2 on x86-64).
     Baseline,
 }
 
@@ -30,14 +31,16 @@ impl Isa {
         match self {
             Isa::Avx512 => "avx512",
             Isa::Avx2 => "avx2",
+            Isa::Baseline if cfg!(target_arch = "aarch64") => "neon",
             Isa::Baseline => "baseline",
         }
     }
+    /// Samples per vector on this instruction set.
     pub fn lanes(self) -> usize {
         match self {
             Isa::Avx512 => 32,
             Isa::Avx2 => 16,
-            Isa::Baseline => 4,
+            Isa::Baseline => Baseline::LANES,
         }
     }
 }
@@ -142,9 +145,16 @@ unsafe fn run_avx2<F: LaneFn>(f: F) -> F::Output {
     f.call::<Pair<F32x8>>()
 }
 
+/// The baseline vector: explicit NEON on aarch64 (in pairs, as on x86-64), else the
+/// portable [`Lanes<4>`](super::lanes::Lanes).
+#[cfg(target_arch = "aarch64")]
+type Baseline = Pair<super::neon::F32x4>;
+#[cfg(not(target_arch = "aarch64"))]
+type Baseline = super::lanes::Lanes<4>;
+
 #[inline(never)]
 fn run_baseline<F: LaneFn>(f: F) -> F::Output {
-    f.call::<Lanes<4>>()
+    f.call::<Baseline>()
 }
 
 /// Runs `f` on the instruction set of [`isa`].
@@ -310,6 +320,26 @@ pub fn snoise4_grad_batch(
             inputs: [x, y, z, w],
             outputs: [out, gx, gy, gz, gw],
             kernel: S4Grad,
+        });
+    }
+}
+
+struct C4;
+impl Kernel<4, 1> for C4 {
+    #[inline(always)]
+    fn eval<R: Real>(&self, v: [R; 4]) -> [R; 1] {
+        [cnoise4_r(v)]
+    }
+}
+
+/// `out[i] = cnoise4(x[i], y[i], z[i], w[i])`.
+pub fn cnoise4_batch(x: &[f32], y: &[f32], z: &[f32], w: &[f32], out: &mut [f32]) {
+    check_len(out.len(), &[x.len(), y.len(), z.len(), w.len()]);
+    if !out.is_empty() {
+        dispatch(Map {
+            inputs: [x, y, z, w],
+            outputs: [out],
+            kernel: C4,
         });
     }
 }

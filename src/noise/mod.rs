@@ -23,6 +23,8 @@ mod classic3;
 mod classic4;
 mod common;
 pub mod lanes;
+#[cfg(target_arch = "aarch64")]
+mod neon;
 mod simplex3;
 mod simplex4;
 #[cfg(target_arch = "x86_64")]

@@ -30,6 +30,9 @@ fn noise(c: &mut Criterion) {
     group.bench_function("cnoise3", |b| {
         b.iter(|| batch::cnoise3_batch(&x, &y, &z, black_box(&mut out)))
     });
+    group.bench_function("cnoise4", |b| {
+        b.iter(|| batch::cnoise4_batch(&x, &y, &z, &w, black_box(&mut out)))
+    });
     group.bench_function("snoise3_grad", |b| {
         let [gx, gy, gz, _] = &mut g[..] else {
             unreachable!()

@@ -1,0 +1,151 @@
+//! The explicit aarch64 vector for the batch paths: [`F32x4`], one NEON register,
+//! implementing [`Real`] with one intrinsic (or a compare and a bit select) per operation.
+//!
+//! As for the x86 vectors (`noise::x86`), each operation is the IEEE basic operation the
+//! `f32` implementation performs, so a lane computes exactly the scalar kernel's bits.
+//! NEON's own `fmax`/`fmin` order +0 above -0, where `if a > b { a } else { b }` returns
+//! the second operand, so `max`/`min` are a compare and a bit select. The table read has
+//! no gather instruction and reads lane by lane.
+//!
+//! NEON is part of every aarch64 target Rust supports, so no detection is needed.
+
+use super::lanes::{MAX_LANES, Real, Simd, table_index};
+use std::arch::aarch64::*;
+use std::ops::{Add, Mul, Neg, Sub};
+
+/// 4 lanes in a NEON register.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct F32x4(float32x4_t);
+
+// SAFETY (every `unsafe` block in this file): NEON is a baseline feature of aarch64, and
+// the loads and stores stay inside the arrays and slices they are given.
+impl Add for F32x4 {
+    type Output = Self;
+    #[inline(always)]
+    fn add(self, o: Self) -> Self {
+        F32x4(unsafe { vaddq_f32(self.0, o.0) })
+    }
+}
+impl Sub for F32x4 {
+    type Output = Self;
+    #[inline(always)]
+    fn sub(self, o: Self) -> Self {
+        F32x4(unsafe { vsubq_f32(self.0, o.0) })
+    }
+}
+impl Mul for F32x4 {
+    type Output = Self;
+    #[inline(always)]
+    fn mul(self, o: Self) -> Self {
+        F32x4(unsafe { vmulq_f32(self.0, o.0) })
+    }
+}
+impl Neg for F32x4 {
+    type Output = Self;
+    #[inline(always)]
+    fn neg(self) -> Self {
+        F32x4(unsafe { vnegq_f32(self.0) })
+    }
+}
+
+impl F32x4 {
+    /// 1.0 where `mask`, else 0.0.
+    #[inline(always)]
+    fn ones(mask: uint32x4_t) -> Self {
+        unsafe {
+            let one = vreinterpretq_u32_f32(vdupq_n_f32(1.0));
+            F32x4(vreinterpretq_f32_u32(vandq_u32(mask, one)))
+        }
+    }
+}
+
+impl Real for F32x4 {
+    #[inline(always)]
+    fn splat(v: f32) -> Self {
+        F32x4(unsafe { vdupq_n_f32(v) })
+    }
+    #[inline(always)]
+    fn floor(self) -> Self {
+        F32x4(unsafe { vrndmq_f32(self.0) })
+    }
+    #[inline(always)]
+    fn abs(self) -> Self {
+        F32x4(unsafe { vabsq_f32(self.0) })
+    }
+    #[inline(always)]
+    fn max(self, o: Self) -> Self {
+        F32x4(unsafe { vbslq_f32(vcgtq_f32(self.0, o.0), self.0, o.0) })
+    }
+    #[inline(always)]
+    fn min(self, o: Self) -> Self {
+        F32x4(unsafe { vbslq_f32(vcltq_f32(self.0, o.0), self.0, o.0) })
+    }
+    #[inline(always)]
+    fn div(self, o: Self) -> Self {
+        F32x4(unsafe { vdivq_f32(self.0, o.0) })
+    }
+    #[inline(always)]
+    fn sqrt(self) -> Self {
+        F32x4(unsafe { vsqrtq_f32(self.0) })
+    }
+    #[inline(always)]
+    fn ge(self, o: Self) -> Self {
+        Self::ones(unsafe { vcgeq_f32(self.0, o.0) })
+    }
+    #[inline(always)]
+    fn gt(self, o: Self) -> Self {
+        Self::ones(unsafe { vcgtq_f32(self.0, o.0) })
+    }
+    #[inline(always)]
+    fn select(self, a: Self, b: Self) -> Self {
+        // `self != 0.0` (true for NaN, as in Rust) is "not equal to zero".
+        F32x4(unsafe { vbslq_f32(vceqq_f32(self.0, vdupq_n_f32(0.0)), b.0, a.0) })
+    }
+    #[inline(always)]
+    fn mul_add_exact(self, a: Self, b: Self) -> Self {
+        F32x4(unsafe { vfmaq_f32(b.0, self.0, a.0) })
+    }
+    #[inline(always)]
+    fn lookup<const K: usize>(self, table: &[[f32; 4]]) -> [Self; K] {
+        let x = self.to_array();
+        let e: [[f32; 4]; 4] = [0, 1, 2, 3].map(|l| table[table_index(x[l], table.len() - 1)]);
+        let mut out = [Self::splat(0.0); K];
+        for (k, o) in out.iter_mut().enumerate() {
+            *o = Self::from_fn(|l| e[l][k]);
+        }
+        out
+    }
+}
+
+impl Simd for F32x4 {
+    const LANES: usize = 4;
+    #[inline(always)]
+    fn from_fn(mut f: impl FnMut(usize) -> f32) -> Self {
+        let a = [f(0), f(1), f(2), f(3)];
+        F32x4(unsafe { vld1q_f32(a.as_ptr()) })
+    }
+    #[inline(always)]
+    fn to_array(self) -> [f32; MAX_LANES] {
+        let mut a = [0.0f32; MAX_LANES];
+        unsafe { vst1q_f32(a.as_mut_ptr(), self.0) };
+        a
+    }
+    #[inline(always)]
+    fn load(src: &[f32], start: usize) -> Self {
+        if start + 4 <= src.len() {
+            F32x4(unsafe { vld1q_f32(src.as_ptr().add(start)) })
+        } else {
+            let last = src.len() - 1;
+            Self::from_fn(|l| src[(start + l).min(last)])
+        }
+    }
+    #[inline(always)]
+    fn store(self, dst: &mut [f32], start: usize) {
+        if start + 4 <= dst.len() {
+            unsafe { vst1q_f32(dst.as_mut_ptr().add(start), self.0) }
+        } else {
+            let n = dst.len() - start;
+            dst[start..].copy_from_slice(&self.to_array()[..n]);
+        }
+    }
+}
