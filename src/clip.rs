@@ -375,11 +375,10 @@ pub fn clip_above_into(
     out.normals.clear();
     let mut indices = take_shared(std::mem::take(&mut out.indices));
     reset(&mut out.colors, mesh.colors.is_some());
-    let old_texcoords = out.texcoords.take();
     let mut texcoords = mesh
         .texcoords
-        .is_some()
-        .then(|| old_texcoords.map(take_shared).unwrap_or_default());
+        .as_ref()
+        .map(|_| out.texcoords.take().map(take_shared).unwrap_or_default());
     renumber.clear();
     renumber.resize(n as usize + crossings.len(), NONE);
     // origin[new]: the old vertex a new one keeps (NONE for cut points).

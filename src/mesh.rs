@@ -3,8 +3,9 @@
 use std::sync::Arc;
 
 /// A buffer that meshes share with their base sphere (the triangles, texture coordinates
-/// and weld map of the displaced shells are the sphere's own): cloning it is free, and
-/// `Arc::make_mut` gives a mesh that builds its own (the cloud cut) a buffer to write.
+/// and weld map of the displaced shells are the sphere's own): cloning it is free, and a
+/// mesh that builds its own (the cloud cut) takes its buffer back with `Arc::try_unwrap`
+/// when no one else holds it.
 pub type Shared<T> = Arc<Vec<T>>;
 
 /// An indexed triangle mesh with per-vertex attributes.

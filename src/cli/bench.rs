@@ -25,7 +25,7 @@ fn best<T>(runs: usize, mut f: impl FnMut() -> T) -> f64 {
 }
 
 pub fn run(args: BenchArgs) -> anyhow::Result<()> {
-    // The kernels on 65 536 samples (1 MiB of inputs and outputs, in cache), one thread.
+    // The kernels on 65 536 samples (1-1.25 MiB of inputs and outputs, in L2), one thread.
     let n = 1 << 16;
     let [x, y, z, w] = [1, 2, 3, 4].map(|s| batch::sample_coords(n, s, 30.0));
     let mut out = vec![0.0f32; n];

@@ -35,14 +35,6 @@ impl Isa {
             Isa::Baseline => "baseline",
         }
     }
-    /// Samples per vector on this instruction set.
-    pub fn lanes(self) -> usize {
-        match self {
-            Isa::Avx512 => 32,
-            Isa::Avx2 => 16,
-            Isa::Baseline => Baseline::LANES,
-        }
-    }
 }
 
 fn detect() -> Isa {
@@ -129,9 +121,9 @@ pub trait LaneFn {
 }
 
 /// AVX-512 runs 32 lanes, a [`Pair`] of zmm registers a value: the kernels' chains of
-/// dependent operations are long (a hash level is six in a row), and two independent
-/// halves keep the vector units busier than one (measured 10-20% faster; the pair
-/// spills more registers, which costs less).
+/// dependent operations are long (a hash level is five in a row), and two independent
+/// halves keep the vector units busier than one (measured 5-20% faster on the kernels;
+/// the pair spills more registers, which costs less).
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx512f,avx512vl,avx512dq,avx512bw,avx2,fma,avx,sse4.1")]
 unsafe fn run_avx512<F: LaneFn>(f: F) -> F::Output {

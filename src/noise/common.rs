@@ -38,9 +38,9 @@ pub fn hash_table<const K: usize>(f: impl Fn(f32) -> [f32; K]) -> Vec<[f32; 4]> 
 
 /// The permutation polynomial `mod289((34x + 1) x)`.
 ///
-/// The hashes feed it integers below 701 in magnitude (sums of two results of `mod289`
-/// and an offset of 0 or 1, for any coordinate below 2^23), where `(34x + 1) x` and
-/// `q * 289` are integers below 2^24: exact, so the fused forms give the unfused bits.
+/// The hashes feed it integers in `-1..=578` (see [`HASH_INPUTS`]), and up to 701
+/// `(34x + 1) x` and `q * 289` are integers below 2^24: exact, so the fused forms give the
+/// unfused bits.
 #[inline(always)]
 pub fn permute<R: Real>(x: R) -> R {
     let p = x.mul_add_exact(c(34.0), c(1.0)) * x;

@@ -1,8 +1,8 @@
 //! The number type the noise kernels are written over: `f32` for one sample, a [`Simd`]
 //! vector for many at once. [`Lanes<N>`] is the portable vector, a plain array whose every
-//! operation is a loop over its lanes (the compiler vectorises it for the target's
-//! baseline: SSE2, NEON); `noise::x86` has the explicit AVX-512 and AVX2 vectors, and
-//! [`Pair`] runs two vectors as one. Every operation is an IEEE basic operation (or a bit
+//! operation is a loop over its lanes (the compiler vectorises it: SSE2 on x86-64 CPUs
+//! without AVX2); `noise::x86` has the explicit AVX-512 and AVX2 vectors, `noise::neon`
+//! the aarch64 one, and [`Pair`] runs two vectors as one. Every operation is an IEEE basic operation (or a bit
 //! operation: abs, compare, select, a table read), and nothing is fused except in
 //! [`Real::mul_add_exact`], whose operands make the fused and the unfused result the same
 //! exact number, so a lane computes exactly the bits the scalar kernel computes.
@@ -241,57 +241,69 @@ impl<const N: usize> Real for Lanes<N> {
 /// The most lanes any [`Simd`] type has.
 pub const MAX_LANES: usize = 32;
 
-/// A vector of lanes that the batch paths run the kernels on: [`Lanes`] (portable) or an
-/// explicit x86-64 vector (`noise::x86`). Every implementation computes, lane by lane,
-/// exactly the bits of the `f32` implementation of [`Real`].
+/// A vector of lanes that the batch paths run the kernels on: [`Lanes`] (portable), an
+/// explicit vector (`noise::x86`, `noise::neon`) or a [`Pair`]. Every implementation
+/// computes, lane by lane, exactly the bits of the `f32` implementation of [`Real`].
+/// Implementations give the full-width load and store; the padded forms for a slice's
+/// tail are built on them here.
 pub trait Simd: Real {
     /// How many samples one value holds (at most [`MAX_LANES`]).
     const LANES: usize;
+    /// The vector of `src`, which holds exactly [`Simd::LANES`] elements.
+    fn from_slice(src: &[f32]) -> Self;
+    /// Writes the lanes to `dst`, which holds exactly [`Simd::LANES`] elements.
+    fn write_to(self, dst: &mut [f32]);
     /// The vector whose lane `l` is `f(l)`.
-    fn from_fn(f: impl FnMut(usize) -> f32) -> Self;
+    #[inline(always)]
+    fn from_fn(mut f: impl FnMut(usize) -> f32) -> Self {
+        let mut a = [0.0f32; MAX_LANES];
+        for (l, v) in a[..Self::LANES].iter_mut().enumerate() {
+            *v = f(l);
+        }
+        Self::from_slice(&a[..Self::LANES])
+    }
     /// The lanes, in the first [`Simd::LANES`] elements.
-    fn to_array(self) -> [f32; MAX_LANES];
+    #[inline(always)]
+    fn to_array(self) -> [f32; MAX_LANES] {
+        let mut a = [0.0f32; MAX_LANES];
+        self.write_to(&mut a[..Self::LANES]);
+        a
+    }
     /// Lanes `start..start + LANES` of `src`; past its end, the last element again (the
     /// batch paths pad a short tail so every lane computes something valid).
     #[inline(always)]
     fn load(src: &[f32], start: usize) -> Self {
-        let last = src.len() - 1;
-        Self::from_fn(|l| src[(start + l).min(last)])
+        match src.get(start..start + Self::LANES) {
+            Some(full) => Self::from_slice(full),
+            None => {
+                let last = src.len() - 1;
+                Self::from_fn(|l| src[(start + l).min(last)])
+            }
+        }
     }
     /// Writes the lanes that fall inside `dst` from `start` on.
     #[inline(always)]
     fn store(self, dst: &mut [f32], start: usize) {
         let n = Self::LANES.min(dst.len() - start);
-        dst[start..start + n].copy_from_slice(&self.to_array()[..n]);
+        if n == Self::LANES {
+            self.write_to(&mut dst[start..start + n]);
+        } else {
+            dst[start..start + n].copy_from_slice(&self.to_array()[..n]);
+        }
     }
 }
 
 impl<const N: usize> Simd for Lanes<N> {
     const LANES: usize = N;
     #[inline(always)]
-    fn from_fn(mut f: impl FnMut(usize) -> f32) -> Self {
+    fn from_slice(src: &[f32]) -> Self {
         let mut out = [0.0f32; N];
-        for (l, o) in out.iter_mut().enumerate() {
-            *o = f(l);
-        }
+        out.copy_from_slice(src);
         Lanes(out)
     }
     #[inline(always)]
-    fn to_array(self) -> [f32; MAX_LANES] {
-        let mut out = [0.0f32; MAX_LANES];
-        out[..N].copy_from_slice(&self.0);
-        out
-    }
-    #[inline(always)]
-    fn load(src: &[f32], start: usize) -> Self {
-        if start + N <= src.len() {
-            let mut out = [0.0f32; N];
-            out.copy_from_slice(&src[start..start + N]);
-            Lanes(out)
-        } else {
-            let last = src.len() - 1;
-            Self::from_fn(|l| src[(start + l).min(last)])
-        }
+    fn write_to(self, dst: &mut [f32]) {
+        dst.copy_from_slice(&self.0);
     }
 }
 
@@ -458,29 +470,15 @@ impl<V: Real> Real for Pair<V> {
 impl<V: Simd> Simd for Pair<V> {
     const LANES: usize = 2 * V::LANES;
     #[inline(always)]
-    fn from_fn(mut f: impl FnMut(usize) -> f32) -> Self {
-        let a = V::from_fn(&mut f);
-        Pair(a, V::from_fn(|l| f(V::LANES + l)))
-    }
-    #[inline(always)]
-    fn to_array(self) -> [f32; MAX_LANES] {
+    fn from_slice(src: &[f32]) -> Self {
         const { assert!(2 * V::LANES <= MAX_LANES) };
-        let mut out = self.0.to_array();
-        out[V::LANES..2 * V::LANES].copy_from_slice(&self.1.to_array()[..V::LANES]);
-        out
+        let (a, b) = src.split_at(V::LANES);
+        Pair(V::from_slice(a), V::from_slice(b))
     }
     #[inline(always)]
-    fn load(src: &[f32], start: usize) -> Self {
-        Pair(
-            V::load(src, start),
-            V::load(src, (start + V::LANES).min(src.len() - 1)),
-        )
-    }
-    #[inline(always)]
-    fn store(self, dst: &mut [f32], start: usize) {
-        self.0.store(dst, start);
-        if start + V::LANES < dst.len() {
-            self.1.store(dst, start + V::LANES);
-        }
+    fn write_to(self, dst: &mut [f32]) {
+        let (a, b) = dst.split_at_mut(V::LANES);
+        self.0.write_to(a);
+        self.1.write_to(b);
     }
 }

@@ -9,7 +9,7 @@
 //!
 //! NEON is part of every aarch64 target Rust supports, so no detection is needed.
 
-use super::lanes::{MAX_LANES, Real, Simd, table_index};
+use super::lanes::{Real, Simd, table_index};
 use std::arch::aarch64::*;
 use std::ops::{Add, Mul, Neg, Sub};
 
@@ -120,32 +120,13 @@ impl Real for F32x4 {
 impl Simd for F32x4 {
     const LANES: usize = 4;
     #[inline(always)]
-    fn from_fn(mut f: impl FnMut(usize) -> f32) -> Self {
-        let a = [f(0), f(1), f(2), f(3)];
-        F32x4(unsafe { vld1q_f32(a.as_ptr()) })
+    fn from_slice(src: &[f32]) -> Self {
+        let src: &[f32; 4] = src.try_into().unwrap();
+        F32x4(unsafe { vld1q_f32(src.as_ptr()) })
     }
     #[inline(always)]
-    fn to_array(self) -> [f32; MAX_LANES] {
-        let mut a = [0.0f32; MAX_LANES];
-        unsafe { vst1q_f32(a.as_mut_ptr(), self.0) };
-        a
-    }
-    #[inline(always)]
-    fn load(src: &[f32], start: usize) -> Self {
-        if start + 4 <= src.len() {
-            F32x4(unsafe { vld1q_f32(src.as_ptr().add(start)) })
-        } else {
-            let last = src.len() - 1;
-            Self::from_fn(|l| src[(start + l).min(last)])
-        }
-    }
-    #[inline(always)]
-    fn store(self, dst: &mut [f32], start: usize) {
-        if start + 4 <= dst.len() {
-            unsafe { vst1q_f32(dst.as_mut_ptr().add(start), self.0) }
-        } else {
-            let n = dst.len() - start;
-            dst[start..].copy_from_slice(&self.to_array()[..n]);
-        }
+    fn write_to(self, dst: &mut [f32]) {
+        let dst: &mut [f32; 4] = dst.try_into().unwrap();
+        unsafe { vst1q_f32(dst.as_mut_ptr(), self.0) }
     }
 }

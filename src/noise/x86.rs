@@ -13,7 +13,7 @@
 //! inside `batch::run_avx512` / `batch::run_avx2`, which run only after the features were
 //! detected, and the types are private to the crate.
 
-use super::lanes::{MAX_LANES, Real, Simd};
+use super::lanes::{Real, Simd};
 use std::arch::x86_64::*;
 use std::ops::{Add, Mul, Neg, Sub};
 
@@ -219,38 +219,16 @@ macro_rules! simd_io {
         impl Simd for $t {
             const LANES: usize = $n;
             #[inline(always)]
-            fn from_fn(mut f: impl FnMut(usize) -> f32) -> Self {
-                let mut a = [0.0f32; $n];
-                for (l, v) in a.iter_mut().enumerate() {
-                    *v = f(l);
-                }
-                $t(unsafe { $loadu(a.as_ptr()) })
+            fn from_slice(src: &[f32]) -> Self {
+                let src: &[f32; $n] = src.try_into().unwrap();
+                // SAFETY: `src` holds the vector's elements.
+                $t(unsafe { $loadu(src.as_ptr()) })
             }
             #[inline(always)]
-            fn to_array(self) -> [f32; MAX_LANES] {
-                let mut a = [0.0f32; MAX_LANES];
-                unsafe { $storeu(a.as_mut_ptr(), self.0) };
-                a
-            }
-            #[inline(always)]
-            fn load(src: &[f32], start: usize) -> Self {
-                if start + $n <= src.len() {
-                    // SAFETY: the lanes from `start` are inside `src`.
-                    $t(unsafe { $loadu(src.as_ptr().add(start)) })
-                } else {
-                    let last = src.len() - 1;
-                    Self::from_fn(|l| src[(start + l).min(last)])
-                }
-            }
-            #[inline(always)]
-            fn store(self, dst: &mut [f32], start: usize) {
-                if start + $n <= dst.len() {
-                    // SAFETY: the lanes from `start` are inside `dst`.
-                    unsafe { $storeu(dst.as_mut_ptr().add(start), self.0) }
-                } else {
-                    let n = dst.len() - start;
-                    dst[start..].copy_from_slice(&self.to_array()[..n]);
-                }
+            fn write_to(self, dst: &mut [f32]) {
+                let dst: &mut [f32; $n] = dst.try_into().unwrap();
+                // SAFETY: `dst` holds the vector's elements.
+                unsafe { $storeu(dst.as_mut_ptr(), self.0) }
             }
         }
     };
