@@ -22,11 +22,12 @@ struct Frame {
     eye: vec4<f32>,
     // xyz: the point light's position L.
     light: vec4<f32>,
-    // x: viewport left edge and y: its width (pixels); z: split column (pixels);
-    // w: normal mode (0 cpu, 1 dfdx, 2 split).
+    // x: viewport left edge and y: its width (pixels); z: split column (pixels).
     viewport: vec4<f32>,
-    // x: sea level O; y: pole size P; z: band altitude D; w: 1 if the target is sRGB.
+    // x: sea level O; y: pole size P; z: band altitude D.
     ground: vec4<f32>,
+    // x: shading mode (SHADING_CPU, SHADING_DFDX, SHADING_SPLIT); y: 1 if the target is sRGB.
+    modes: vec4<u32>,
     // rgba: wireframe colour.
     wire: vec4<f32>,
     // ground, water, clouds, atmosphere, sun.
@@ -34,6 +35,11 @@ struct Frame {
 }
 
 @group(0) @binding(0) var<uniform> frame: Frame;
+
+// `Shading::code` of the Rust side.
+const SHADING_CPU: u32 = 0u;
+const SHADING_DFDX: u32 = 1u;
+const SHADING_SPLIT: u32 = 2u;
 
 struct VsIn {
     @location(0) position: vec3<f32>,
@@ -101,8 +107,8 @@ fn dfdx_normal(q: vec3<f32>) -> vec3<f32> {
 fn shading_normal(v: VsOut) -> vec3<f32> {
     let d = dfdx_normal(v.q);
     let c = normalize(v.normal);
-    let mode = frame.viewport.w;
-    let use_dfdx = mode == 1.0 || (mode == 2.0 && v.clip.x >= frame.viewport.z);
+    let mode = frame.modes.x;
+    let use_dfdx = mode == SHADING_DFDX || (mode == SHADING_SPLIT && v.clip.x >= frame.viewport.z);
     return select(c, d, use_dfdx);
 }
 
@@ -129,7 +135,7 @@ fn srgb_to_linear(c: vec3<f32>) -> vec3<f32> {
 
 fn output(rgb: vec3<f32>, a: f32) -> vec4<f32> {
     let c = clamp(rgb, vec3<f32>(0.0), vec3<f32>(1.0));
-    if frame.ground.w == 1.0 {
+    if frame.modes.y == 1u {
         return vec4<f32>(srgb_to_linear(c), a);
     }
     return vec4<f32>(c, a);

@@ -15,7 +15,9 @@
 use crate::mesh::{Mesh, normalize};
 use crate::normals;
 use crate::params::{NormalMethod, Params};
-use crate::shells::{GroundField, PLANET_RADIUS, ground};
+use crate::shell::Shell;
+use crate::shells::{GroundField, PLANET_RADIUS, displace};
+use glam::DVec3;
 use crate::sphere::BaseSphere;
 use rayon::prelude::*;
 
@@ -42,42 +44,24 @@ fn surface(field: &GroundField, n: [f64; 3]) -> [f64; 3] {
     n.map(|c| c * (r + e))
 }
 
-fn unit(v: [f64; 3]) -> [f64; 3] {
-    let l = (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt();
-    v.map(|c| c / l)
-}
-
-fn cross(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
-    [
-        a[1] * b[2] - a[2] * b[1],
-        a[2] * b[0] - a[0] * b[2],
-        a[0] * b[1] - a[1] * b[0],
-    ]
-}
-
 /// The true unit normal of the ground at unit direction `n`, or `None` where the
 /// difference stencil crosses a simplex face of some octave.
 pub fn true_normal(field: &GroundField, n: [f64; 3]) -> Option<[f64; 3]> {
-    let n = unit(n);
-    let helper = if n[1].abs() < 0.9 {
-        [0.0, 1.0, 0.0]
-    } else {
-        [1.0, 0.0, 0.0]
-    };
-    let t1 = unit(cross(helper, n));
-    let t2 = cross(n, t1);
+    let n = DVec3::from(n).normalize();
+    let helper = if n.y.abs() < 0.9 { DVec3::Y } else { DVec3::X };
+    let t1 = helper.cross(n).normalize();
+    let t2 = n.cross(t1);
     let h = FD_STEP / PLANET_RADIUS as f64;
-    let dir = |t: [f64; 3], s: f64| unit([0, 1, 2].map(|k| n[k] + s * h * t[k]));
+    let dir = |t: DVec3, s: f64| (n + s * h * t).normalize().to_array();
     let stencil = [dir(t1, 1.0), dir(t1, -1.0), dir(t2, 1.0), dir(t2, -1.0)];
     let r = PLANET_RADIUS as f64;
     let base = |d: [f64; 3]| d.map(|c| (c * r) as f32);
-    let centre = field.simplices(base(n));
+    let centre = field.simplices(base(n.to_array()));
     if stencil.iter().any(|&d| field.simplices(base(d)) != centre) {
         return None;
     }
-    let s = stencil.map(|d| surface(field, d));
-    let diff = |a: [f64; 3], b: [f64; 3]| [a[0] - b[0], a[1] - b[1], a[2] - b[2]];
-    Some(unit(cross(diff(s[0], s[1]), diff(s[2], s[3]))))
+    let s = stencil.map(|d| DVec3::from(surface(field, d)));
+    Some((s[0] - s[1]).cross(s[2] - s[3]).normalize().to_array())
 }
 
 fn angle_deg(a: [f32; 3], b: Option<[f64; 3]>) -> Option<f64> {
@@ -91,7 +75,7 @@ fn angle_deg(a: [f32; 3], b: Option<[f64; 3]>) -> Option<f64> {
 pub fn measure(params: &Params, segments: u32, method: NormalMethod) -> Accuracy {
     let base = BaseSphere::new(params.sphere, segments);
     let field = GroundField::new(params);
-    let mut mesh: Mesh = ground(params, &base);
+    let mut mesh: Mesh = displace(Shell::Ground, &base, &field).0;
     let errors: Vec<Option<f64>> = match method {
         NormalMethod::Analytic | NormalMethod::Average => {
             if method == NormalMethod::Average {
@@ -126,7 +110,6 @@ pub fn measure(params: &Params, segments: u32, method: NormalMethod) -> Accuracy
     };
     let total = errors.len();
     let mut errors: Vec<f64> = errors.into_iter().flatten().collect();
-    errors.sort_by(|a, b| a.total_cmp(b));
     let n = errors.len();
     Accuracy {
         method,
@@ -134,8 +117,8 @@ pub fn measure(params: &Params, segments: u32, method: NormalMethod) -> Accuracy
         samples: n,
         left_out: total - n,
         mean_deg: errors.iter().sum::<f64>() / n as f64,
-        p95_deg: errors[((n as f64 * 0.95) as usize).min(n - 1)],
-        max_deg: errors[n - 1],
+        max_deg: errors.iter().copied().fold(0.0, f64::max),
+        p95_deg: percentile(&mut errors, 0.95),
     }
 }
 
@@ -157,4 +140,14 @@ pub fn table(rows: &[Accuracy]) -> String {
         ));
     }
     s
+}
+
+/// The `q`-quantile of `values` by the nearest-rank rule: the smallest value with at least
+/// `q` of them at or below it (0 for no values). Reorders `values`.
+pub fn percentile(values: &mut [f64], q: f64) -> f64 {
+    if values.is_empty() {
+        return 0.0;
+    }
+    let k = ((values.len() as f64 * q).ceil() as usize).clamp(1, values.len()) - 1;
+    *values.select_nth_unstable_by(k, |a, b| a.total_cmp(b)).1
 }

@@ -12,9 +12,9 @@
 //! A cut point is shared by the triangles on both sides, so the cut shell stays welded.
 //! Vertices no kept triangle uses are dropped, in order.
 
-use crate::mesh::{Mesh, Shared, cross, sub};
-use crate::noise::batch::{LaneFn, dispatch};
-use crate::noise::{Real, Simd};
+use crate::mesh::{Mesh, Shared};
+use glam::Vec3;
+use crate::simd::{LaneFn, Real, Simd, dispatch, gather3_by};
 use rayon::prelude::*;
 use std::collections::HashMap;
 use std::hash::{BuildHasherDefault, Hasher};
@@ -114,7 +114,7 @@ struct Crossing {
 
 /// A cut point: position, exact normal and the parameter along its edge.
 #[derive(Clone, Copy, Default)]
-struct Cut {
+struct CutPoint {
     q: [f32; 3],
     n: [f32; 3],
     t: f32,
@@ -127,7 +127,7 @@ struct CutRun<'a, F> {
     values: &'a [f32],
     limit: f32,
     edges: &'a [Crossing],
-    out: &'a mut [Cut],
+    out: &'a mut [CutPoint],
 }
 
 impl<F: IsoSurface> LaneFn for CutRun<'_, F> {
@@ -139,18 +139,8 @@ impl<F: IsoSurface> LaneFn for CutRun<'_, F> {
         let mut i = 0;
         while i < n {
             let e = |l: usize| self.edges[(i + l).min(n - 1)];
-            let di = |l: usize| self.dirs[e(l).inside as usize];
-            let d_o = |l: usize| self.dirs[e(l).outside as usize];
-            let a: [V; 3] = [
-                V::from_fn(|l| di(l)[0]),
-                V::from_fn(|l| di(l)[1]),
-                V::from_fn(|l| di(l)[2]),
-            ];
-            let b: [V; 3] = [
-                V::from_fn(|l| d_o(l)[0]),
-                V::from_fn(|l| d_o(l)[1]),
-                V::from_fn(|l| d_o(l)[2]),
-            ];
+            let a: [V; 3] = gather3_by(self.dirs, |l| e(l).inside);
+            let b: [V; 3] = gather3_by(self.dirs, |l| e(l).outside);
             let fa = V::from_fn(|l| self.values[e(l).inside as usize] - self.limit);
             let fb = V::from_fn(|l| self.values[e(l).outside as usize] - self.limit);
             let t = root(self.field, a, b, fa, fb, limit);
@@ -159,7 +149,7 @@ impl<F: IsoSurface> LaneFn for CutRun<'_, F> {
             let nrm = [nrm[0].to_array(), nrm[1].to_array(), nrm[2].to_array()];
             let t = t.to_array();
             for l in 0..V::LANES.min(n - i) {
-                self.out[i + l] = Cut {
+                self.out[i + l] = CutPoint {
                     q: [q[0][l], q[1][l], q[2][l]],
                     n: [nrm[0][l], nrm[1][l], nrm[2][l]],
                     t: t[l],
@@ -195,7 +185,7 @@ pub struct ClipScratch {
     crossings: Vec<Crossing>,
     edge_ids: EdgeMap,
     polygons: Vec<[u32; 4]>,
-    cuts: Vec<Cut>,
+    cuts: Vec<CutPoint>,
     renumber: Vec<u32>,
     origin: Vec<u32>,
     first: Vec<u32>,
@@ -264,193 +254,224 @@ impl EdgeChunk {
     }
 }
 
-/// The part of `mesh` where `values[i] >= limit`, cut along `value = limit`. `dirs` are the
-/// base sphere's directions of `mesh`'s vertices. Cut points get the field's exact normal
-/// when `exact_normals`, else the normalised interpolation of the edge's normals.
-pub fn clip_above(
-    mesh: &Mesh,
-    dirs: &[[f32; 3]],
-    values: &[f32],
-    limit: f32,
-    field: &impl IsoSurface,
-    exact_normals: bool,
-) -> Mesh {
-    let mut out = Mesh::empty(&mesh.name);
-    let mut scratch = ClipScratch::default();
-    clip_above_into(
-        mesh,
-        dirs,
-        values,
-        limit,
-        field,
-        exact_normals,
-        &mut scratch,
-        &mut out,
-    );
-    out
+/// A cut of `mesh` along `value = limit`, keeping the part where `values[i] >= limit`.
+pub struct Cut<'a, F> {
+    pub mesh: &'a Mesh,
+    /// The base sphere's directions of `mesh`'s vertices.
+    pub dirs: &'a [[f32; 3]],
+    /// The field's value at each vertex.
+    pub values: &'a [f32],
+    pub limit: f32,
+    pub field: &'a F,
+    /// Cut points get the field's exact normal when set, else the normalised
+    /// interpolation of their edge's normals.
+    pub exact_normals: bool,
 }
 
-/// [`clip_above`] into `out`, reusing its buffers and `scratch`'s.
-#[allow(clippy::too_many_arguments)]
-pub fn clip_above_into(
-    mesh: &Mesh,
-    dirs: &[[f32; 3]],
-    values: &[f32],
-    limit: f32,
-    field: &impl IsoSurface,
-    exact_normals: bool,
-    scratch: &mut ClipScratch,
-    out: &mut Mesh,
-) {
-    let inside = |i: u32| values[i as usize] >= limit;
-    let weld_of = |i: u32| mesh.weld.as_ref().map_or(i, |w| w[i as usize]);
-
-    // Pass 1: the crossing edges, once per welded edge, numbered in order of first use;
-    // for each kept triangle its polygon, as vertex numbers (< n) or cut numbers (>= n).
-    // Chunks of triangles in parallel, then, in chunk order, the chunks' edges get their
-    // numbers: first use in the earliest chunk is first use overall.
-    let n = mesh.vertex_count() as u32;
-    let ClipScratch {
-        chunks,
-        remap,
-        crossings,
-        edge_ids,
-        polygons,
-        cuts,
-        renumber,
-        origin,
-        first,
-    } = scratch;
-    chunks.resize_with(
-        mesh.indices.len().div_ceil(3 * TRIANGLE_CHUNK),
-        Default::default,
-    );
-    chunks
-        .par_iter_mut()
-        .zip(mesh.indices.par_chunks(3 * TRIANGLE_CHUNK))
-        .for_each(|(chunk, indices)| chunk.find(indices, n, inside, weld_of));
-    crossings.clear();
-    edge_ids.clear();
-    polygons.clear();
-    for chunk in chunks.iter() {
-        remap.clear();
-        for (key, crossing) in chunk.keys.iter().zip(&chunk.crossings) {
-            let id = *edge_ids.entry(*key).or_insert_with(|| {
-                crossings.push(*crossing);
-                crossings.len() as u32 - 1
-            });
-            remap.push(id);
-        }
-        let remap: &[u32] = remap;
-        polygons.extend(chunk.polygons.iter().map(|poly| {
-            poly.map(|v| {
-                if v != NONE && v >= n {
-                    n + remap[(v - n) as usize]
-                } else {
-                    v
-                }
-            })
-        }));
+impl<F: IsoSurface> Cut<'_, F> {
+    /// The cut mesh.
+    pub fn clip(&self) -> Mesh {
+        let mut out = Mesh::empty(&self.mesh.name);
+        self.clip_into(&mut ClipScratch::default(), &mut out);
+        out
     }
 
-    // Pass 2: the cut points, in parallel chunks, each in SIMD lanes.
-    cuts.clear();
-    cuts.resize(crossings.len(), Cut::default());
-    cuts.par_chunks_mut(256)
-        .zip(crossings.par_chunks(256))
-        .for_each(|(out, edges)| {
-            dispatch(CutRun {
-                field,
-                dirs,
-                values,
-                limit,
-                edges,
-                out,
-            });
-        });
+    /// [`Cut::clip`] into `out`, reusing its buffers and `scratch`'s.
+    pub fn clip_into(&self, scratch: &mut ClipScratch, out: &mut Mesh) {
+        self.find_crossings(scratch);
+        self.cut_points(scratch);
+        self.assemble(scratch, out);
+        self.weld_map(scratch, out);
+    }
 
-    // Pass 3: assemble. Kept vertices and cut points get new numbers in order of use.
-    out.name.clone_from(&mesh.name);
-    out.positions.clear();
-    out.normals.clear();
-    let mut indices = take_shared(std::mem::take(&mut out.indices));
-    reset(&mut out.colors, mesh.colors.is_some());
-    let mut texcoords = mesh
-        .texcoords
-        .as_ref()
-        .map(|_| out.texcoords.take().map(take_shared).unwrap_or_default());
-    renumber.clear();
-    renumber.resize(n as usize + crossings.len(), NONE);
-    // origin[new]: the old vertex a new one keeps (NONE for cut points).
-    origin.clear();
-    let cuts: &[Cut] = cuts;
-    let crossings: &[Crossing] = crossings;
-    let mut vertex = |id: u32, out: &mut Mesh| -> u32 {
-        if renumber[id as usize] != NONE {
-            return renumber[id as usize];
+    fn inside(&self, i: u32) -> bool {
+        self.values[i as usize] >= self.limit
+    }
+
+    fn weld_of(&self, i: u32) -> u32 {
+        self.mesh.weld.as_ref().map_or(i, |w| w[i as usize])
+    }
+
+    /// Pass 1: the crossing edges, once per welded edge, numbered in order of first use;
+    /// for each kept triangle its polygon, as vertex numbers (< n) or cut numbers (>= n).
+    /// Chunks of triangles in parallel, then, in chunk order, the chunks' edges get their
+    /// numbers: first use in the earliest chunk is first use overall.
+    fn find_crossings(&self, scratch: &mut ClipScratch) {
+        let n = self.mesh.vertex_count() as u32;
+        let ClipScratch {
+            chunks,
+            remap,
+            crossings,
+            edge_ids,
+            polygons,
+            ..
+        } = scratch;
+        let indices = &self.mesh.indices;
+        chunks.resize_with(indices.len().div_ceil(3 * TRIANGLE_CHUNK), Default::default);
+        chunks
+            .par_iter_mut()
+            .zip(indices.par_chunks(3 * TRIANGLE_CHUNK))
+            .for_each(|(chunk, indices)| {
+                chunk.find(indices, n, |i| self.inside(i), |i| self.weld_of(i))
+            });
+        crossings.clear();
+        edge_ids.clear();
+        polygons.clear();
+        for chunk in chunks.iter() {
+            remap.clear();
+            for (key, crossing) in chunk.keys.iter().zip(&chunk.crossings) {
+                let id = *edge_ids.entry(*key).or_insert_with(|| {
+                    crossings.push(*crossing);
+                    crossings.len() as u32 - 1
+                });
+                remap.push(id);
+            }
+            let remap: &[u32] = remap;
+            polygons.extend(chunk.polygons.iter().map(|poly| {
+                poly.map(|v| {
+                    if v != NONE && v >= n {
+                        n + remap[(v - n) as usize]
+                    } else {
+                        v
+                    }
+                })
+            }));
         }
-        let new = out.positions.len() as u32;
-        renumber[id as usize] = new;
-        if id < n {
-            let k = id as usize;
-            origin.push(id);
-            out.positions.push(mesh.positions[k]);
-            out.normals.push(mesh.normals[k]);
-            if let (Some(o), Some(c)) = (out.colors.as_mut(), mesh.colors.as_ref()) {
-                o.push(c[k]);
-            }
-            if let (Some(o), Some(uv)) = (texcoords.as_mut(), mesh.texcoords.as_ref()) {
-                o.push(uv[k]);
-            }
-        } else {
-            let e = crossings[(id - n) as usize];
-            let cut = cuts[(id - n) as usize];
-            let (i, o, t) = (e.inside as usize, e.outside as usize, cut.t);
-            let lerp = |a: [f32; 3], b: [f32; 3]| [0, 1, 2].map(|k| a[k] + t * (b[k] - a[k]));
-            origin.push(NONE);
-            out.positions.push(cut.q);
-            out.normals.push(if exact_normals {
-                cut.n
+    }
+
+    /// Pass 2: the cut points, in parallel chunks, each in SIMD lanes.
+    fn cut_points(&self, scratch: &mut ClipScratch) {
+        let (cuts, crossings) = (&mut scratch.cuts, &scratch.crossings);
+        cuts.clear();
+        cuts.resize(crossings.len(), CutPoint::default());
+        cuts.par_chunks_mut(256)
+            .zip(crossings.par_chunks(256))
+            .for_each(|(out, edges)| {
+                dispatch(CutRun {
+                    field: self.field,
+                    dirs: self.dirs,
+                    values: self.values,
+                    limit: self.limit,
+                    edges,
+                    out,
+                });
+            });
+    }
+
+    /// Pass 3: the kept triangles, fan-triangulated from the polygons, skipping slivers of
+    /// zero area where a cut landed on a corner. Kept vertices and cut points get new
+    /// numbers in order of use.
+    fn assemble(&self, scratch: &mut ClipScratch, out: &mut Mesh) {
+        let mesh = self.mesh;
+        let n = mesh.vertex_count() as u32;
+        out.name.clone_from(&mesh.name);
+        out.positions.clear();
+        out.normals.clear();
+        let mut indices = take_shared(std::mem::take(&mut out.indices));
+        reset(&mut out.colors, mesh.colors.is_some());
+        let mut texcoords = mesh
+            .texcoords
+            .as_ref()
+            .map(|_| out.texcoords.take().map(take_shared).unwrap_or_default());
+        let ClipScratch {
+            renumber,
+            origin,
+            cuts,
+            crossings,
+            polygons,
+            ..
+        } = scratch;
+        renumber.clear();
+        renumber.resize(n as usize + crossings.len(), NONE);
+        origin.clear();
+        let corner = |id: u32| {
+            if id < n {
+                mesh.positions[id as usize]
             } else {
-                crate::mesh::normalize(lerp(mesh.normals[i], mesh.normals[o]))
-            });
-            if let (Some(oc), Some(c)) = (out.colors.as_mut(), mesh.colors.as_ref()) {
-                oc.push(lerp(c[i], c[o]));
+                cuts[(id - n) as usize].q
             }
-            if let (Some(ou), Some(uv)) = (texcoords.as_mut(), mesh.texcoords.as_ref()) {
-                let (ui, uo) = (uv[i], uv[o]);
-                ou.push([ui[0] + t * (uo[0] - ui[0]), ui[1] + t * (uo[1] - ui[1])]);
+        };
+        for poly in polygons.iter() {
+            let len = poly.iter().filter(|&&v| v != NONE).count();
+            for j in 1..len - 1 {
+                let corners = [poly[0], poly[j], poly[j + 1]];
+                let [a, b, c] = corners.map(|id| Vec3::from(corner(id)));
+                if (b - a).cross(c - a) == Vec3::ZERO {
+                    continue;
+                }
+                for id in corners {
+                    if renumber[id as usize] == NONE {
+                        renumber[id as usize] = out.positions.len() as u32;
+                        // origin[new]: the old vertex a new one keeps (NONE for cut points).
+                        origin.push(if id < n { id } else { NONE });
+                        match id.checked_sub(n) {
+                            None => self.keep_vertex(id as usize, out, texcoords.as_mut()),
+                            Some(c) => self.push_cut(
+                                crossings[c as usize],
+                                cuts[c as usize],
+                                out,
+                                texcoords.as_mut(),
+                            ),
+                        }
+                    }
+                    indices.push(renumber[id as usize]);
+                }
             }
         }
-        new
-    };
-    for poly in polygons.iter() {
-        let len = poly.iter().filter(|&&v| v != NONE).count();
-        // Fan-triangulate the clipped polygon (3 or 4 corners), skipping slivers of zero
-        // area where a cut landed on a corner.
-        for j in 1..len - 1 {
-            let corners = [poly[0], poly[j], poly[j + 1]];
-            let p = corners.map(|id| {
-                if id < n {
-                    mesh.positions[id as usize]
-                } else {
-                    cuts[(id - n) as usize].q
-                }
-            });
-            if cross(sub(p[1], p[0]), sub(p[2], p[0])) != [0.0; 3] {
-                for id in corners {
-                    let v = vertex(id, out);
-                    indices.push(v);
-                }
-            }
+        out.indices = Arc::new(indices);
+        out.texcoords = texcoords.map(Arc::new);
+    }
+
+    /// Appends kept vertex `k` of the mesh to `out`.
+    fn keep_vertex(&self, k: usize, out: &mut Mesh, texcoords: Option<&mut Vec<[f32; 2]>>) {
+        let mesh = self.mesh;
+        out.positions.push(mesh.positions[k]);
+        out.normals.push(mesh.normals[k]);
+        if let (Some(o), Some(c)) = (out.colors.as_mut(), mesh.colors.as_ref()) {
+            o.push(c[k]);
+        }
+        if let (Some(o), Some(uv)) = (texcoords, mesh.texcoords.as_ref()) {
+            o.push(uv[k]);
         }
     }
-    out.indices = Arc::new(indices);
-    out.texcoords = texcoords.map(Arc::new);
-    // Weld map: each kept vertex goes to the first kept vertex of its old weld class.
-    if let Some(old) = mesh.weld.as_ref() {
+
+    /// Appends the cut point of edge `e` to `out`, its attributes interpolated along the
+    /// edge.
+    fn push_cut(
+        &self,
+        e: Crossing,
+        cut: CutPoint,
+        out: &mut Mesh,
+        texcoords: Option<&mut Vec<[f32; 2]>>,
+    ) {
+        let mesh = self.mesh;
+        let (i, o, t) = (e.inside as usize, e.outside as usize, cut.t);
+        let lerp = |a: [f32; 3], b: [f32; 3]| [0, 1, 2].map(|k| a[k] + t * (b[k] - a[k]));
+        out.positions.push(cut.q);
+        out.normals.push(if self.exact_normals {
+            cut.n
+        } else {
+            crate::mesh::normalize(lerp(mesh.normals[i], mesh.normals[o]))
+        });
+        if let (Some(oc), Some(c)) = (out.colors.as_mut(), mesh.colors.as_ref()) {
+            oc.push(lerp(c[i], c[o]));
+        }
+        if let (Some(ou), Some(uv)) = (texcoords, mesh.texcoords.as_ref()) {
+            let (ui, uo) = (uv[i], uv[o]);
+            ou.push([ui[0] + t * (uo[0] - ui[0]), ui[1] + t * (uo[1] - ui[1])]);
+        }
+    }
+
+    /// The cut mesh's weld map: each kept vertex goes to the first kept vertex of its old
+    /// weld class; cut points are their own (they are shared already).
+    fn weld_map(&self, scratch: &mut ClipScratch, out: &mut Mesh) {
+        let Some(old) = self.mesh.weld.as_ref() else {
+            out.weld = None;
+            return;
+        };
+        let (first, origin) = (&mut scratch.first, &scratch.origin);
         first.clear();
-        first.resize(n as usize, NONE);
+        first.resize(self.mesh.vertex_count(), NONE);
         let mut weld = out.weld.take().map(take_shared).unwrap_or_default();
         weld.extend(origin.iter().enumerate().map(|(new, &o)| {
             let new = new as u32;
@@ -464,7 +485,5 @@ pub fn clip_above_into(
             *class
         }));
         out.weld = Some(Arc::new(weld));
-    } else {
-        out.weld = None;
     }
 }

@@ -1,7 +1,7 @@
 //! Colour helpers: GLSL's `smoothstep` and `mix` (over any [`Real`]), and the sRGB
 //! transfer function.
 
-use crate::noise::Real;
+use crate::simd::Real;
 use std::sync::LazyLock;
 
 /// GLSL `smoothstep(e0, e1, x)`: `h^2 (3 - 2h)`, `h = clamp((x - e0) / (e1 - e0), 0, 1)`,
@@ -66,4 +66,16 @@ pub fn srgb_to_linear_exact(c: f64) -> f64 {
 /// [`srgb_to_linear`] per component.
 pub fn srgb_to_linear3(c: [f32; 3]) -> [f32; 3] {
     c.map(srgb_to_linear)
+}
+
+/// The inverse of [`srgb_to_linear`] (linear to display value), to within f32 rounding.
+pub fn linear_to_srgb(c: f32) -> f32 {
+    let c = c.clamp(0.0, 1.0);
+    let s = if c <= 0.0031308 {
+        c * 12.92
+    } else {
+        1.055 * c.powf(1.0 / 2.4) - 0.055
+    };
+    debug_assert!((srgb_to_linear(s) - c).abs() < 1e-4);
+    s
 }

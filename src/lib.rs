@@ -3,12 +3,14 @@
 //!
 //! Settings are plain data ([`Params`]); every shell is a pure function of them
 //! ([`shells`]), built into a [`Mesh`] whose normals come from [`normals`] or the
-//! shells' exact fields, and written by [`export`].
+//! shells' exact fields, and written by [`export`]. ARCHITECTURE.md describes the layers;
+//! the renderer and the viewer ([`render`], [`viewer`]) are the feature `gpu`.
 
 // Index loops over small fixed arrays read like the formulas they implement.
 #![allow(clippy::needless_range_loop)]
 
 pub mod accuracy;
+pub mod atomic;
 pub mod clip;
 pub mod color;
 pub mod error;
@@ -16,16 +18,22 @@ pub mod export;
 pub mod memory;
 pub mod mesh;
 pub mod noise;
+pub mod simd;
 pub mod normals;
 pub mod params;
 pub mod planet;
+#[cfg(feature = "gpu")]
 pub mod render;
+pub mod scene;
+pub mod shell;
 pub mod shading;
 pub mod shells;
 pub mod sphere;
+#[cfg(feature = "gpu")]
 pub mod viewer;
 
 pub use error::{ExportError, ParamError, RenderError};
 pub use mesh::Mesh;
 pub use params::{NormalMethod, Params, SphereKind};
 pub use planet::Planet;
+pub use shell::Shell;

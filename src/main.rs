@@ -8,7 +8,7 @@ use std::process::ExitCode;
 fn main() -> ExitCode {
     // An interrupted export removes its temporary files: no partial file is left.
     let _ = ctrlc::set_handler(|| {
-        little_planet::export::atomic::remove_pending();
+        little_planet::atomic::remove_pending();
         std::process::exit(130);
     });
     match cli::run() {

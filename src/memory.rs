@@ -42,8 +42,11 @@ pub fn human_bytes(b: u64) -> String {
     }
 }
 
-/// Fails when the meshes for `params.segments` would not fit in available memory.
-pub fn check_segments(params: &Params) -> Result<(), ParamError> {
+/// Fails when the meshes for `params.segments` would not fit in the memory available now:
+/// asked where a build is requested (the command line before any work, the viewer when
+/// the base sphere changes), not by [`Params::validate`], so a `planet.toml` is valid or
+/// not whatever machine reads it.
+pub fn check(params: &Params) -> Result<(), ParamError> {
     let Some(available) = available_bytes() else {
         return Ok(());
     };

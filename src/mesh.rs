@@ -1,5 +1,6 @@
 //! The mesh every shell is built into and every exporter writes.
 
+use glam::Vec3;
 use std::sync::Arc;
 
 /// A buffer that meshes share with their base sphere (the triangles, texture coordinates
@@ -9,7 +10,7 @@ use std::sync::Arc;
 pub type Shared<T> = Arc<Vec<T>>;
 
 /// An indexed triangle mesh with per-vertex attributes.
-#[derive(Clone, Debug, PartialEq)]
+#[derive(Clone, Debug, Default, PartialEq)]
 pub struct Mesh {
     /// The shell's name: the glTF node and mesh name, the OBJ file's stem.
     pub name: String,
@@ -66,30 +67,11 @@ impl Mesh {
 /// for a zero vector.
 #[inline]
 pub fn normalize(v: [f32; 3]) -> [f32; 3] {
-    let (x, y, z) = (v[0] as f64, v[1] as f64, v[2] as f64);
-    let len = (x * x + y * y + z * z).sqrt();
+    let v = Vec3::from(v).as_dvec3();
+    let len = v.length();
     if len > 0.0 && len.is_finite() {
-        [(x / len) as f32, (y / len) as f32, (z / len) as f32]
+        (v / len).as_vec3().to_array()
     } else {
         [0.0, 1.0, 0.0]
     }
-}
-
-#[inline]
-pub fn sub(a: [f32; 3], b: [f32; 3]) -> [f32; 3] {
-    [a[0] - b[0], a[1] - b[1], a[2] - b[2]]
-}
-
-#[inline]
-pub fn cross(a: [f32; 3], b: [f32; 3]) -> [f32; 3] {
-    [
-        a[1] * b[2] - a[2] * b[1],
-        a[2] * b[0] - a[0] * b[2],
-        a[0] * b[1] - a[1] * b[0],
-    ]
-}
-
-#[inline]
-pub fn dot(a: [f32; 3], b: [f32; 3]) -> f32 {
-    a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
 }

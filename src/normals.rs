@@ -1,6 +1,6 @@
 //! Vertex normals from the mesh alone: angle-weighted averages over welded positions, and
 //! flat (faceted) normals. The exact normals come from the shells' fields
-//! (`shells::field::exact_normal`).
+//! (`shells::exact_normal`); which shell gets which is `shells::build`'s rule.
 //!
 //! Averaging: G. Thürmer and C. A. Wüthrich, "Computing vertex normals from polygonal
 //! facets" (Journal of Graphics Tools 3(1), 1998): each face contributes its unit normal
@@ -8,19 +8,9 @@
 //! surface is triangulated. Weld first, then smooth: coincident vertices (the UV seam, the
 //! pole rows) accumulate into one vertex and share its normal, so no seam shows.
 
-use crate::mesh::{Mesh, cross, dot, normalize, sub};
-use crate::params::NormalMethod;
+use crate::mesh::{Mesh, normalize};
+use glam::Vec3;
 use std::sync::Arc;
-
-/// Replaces `mesh`'s normals as `method` says. `Analytic` keeps the normals the field
-/// gave; `Flat` unwelds the mesh (three vertices per triangle).
-pub fn apply(mesh: &mut Mesh, method: NormalMethod) {
-    match method {
-        NormalMethod::Analytic => {}
-        NormalMethod::Average => mesh.normals = angle_weighted(mesh),
-        NormalMethod::Flat => *mesh = flat(mesh),
-    }
-}
 
 /// Angle-weighted vertex normals over welded positions.
 pub fn angle_weighted(mesh: &Mesh) -> Vec<[f32; 3]> {
@@ -28,12 +18,12 @@ pub fn angle_weighted(mesh: &Mesh) -> Vec<[f32; 3]> {
     let weld = |i: u32| mesh.weld.as_ref().map_or(i, |w| w[i as usize]) as usize;
     let mut acc = vec![[0.0f64; 3]; n];
     for tri in mesh.indices.chunks_exact(3) {
-        let p = [0, 1, 2].map(|k| mesh.positions[tri[k] as usize]);
-        let face = normalize(cross(sub(p[1], p[0]), sub(p[2], p[0])));
+        let p = [0, 1, 2].map(|k| Vec3::from(mesh.positions[tri[k] as usize]));
+        let face = normalize((p[1] - p[0]).cross(p[2] - p[0]).to_array());
         for k in 0..3 {
-            let e1 = normalize(sub(p[(k + 1) % 3], p[k]));
-            let e2 = normalize(sub(p[(k + 2) % 3], p[k]));
-            let angle = (dot(e1, e2) as f64).clamp(-1.0, 1.0).acos();
+            let e1 = Vec3::from(normalize((p[(k + 1) % 3] - p[k]).to_array()));
+            let e2 = Vec3::from(normalize((p[(k + 2) % 3] - p[k]).to_array()));
+            let angle = (e1.dot(e2) as f64).clamp(-1.0, 1.0).acos();
             let a = &mut acc[weld(tri[k])];
             for c in 0..3 {
                 a[c] += face[c] as f64 * angle;
@@ -53,8 +43,8 @@ pub fn face_normals(mesh: &Mesh) -> Vec<[f32; 3]> {
     mesh.indices
         .chunks_exact(3)
         .map(|t| {
-            let p = [0, 1, 2].map(|k| mesh.positions[t[k] as usize]);
-            normalize(cross(sub(p[1], p[0]), sub(p[2], p[0])))
+            let p = [0, 1, 2].map(|k| Vec3::from(mesh.positions[t[k] as usize]));
+            normalize((p[1] - p[0]).cross(p[2] - p[0]).to_array())
         })
         .collect()
 }

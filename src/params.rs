@@ -7,6 +7,7 @@
 //! [`Params::validate`]; generators are pure functions of a validated `Params`.
 
 use crate::error::ParamError;
+use crate::shell::{Shell, ShellSet};
 use std::fmt;
 use std::str::FromStr;
 
@@ -91,8 +92,22 @@ macro_rules! keyword_enum {
 keyword_enum!(SphereKind { Uv = "uv", Ico = "ico" });
 keyword_enum!(NormalMethod { Analytic = "analytic", Average = "average", Flat = "flat" });
 
+/// What kind of value a parameter holds: how it is parsed, checked and edited.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum ParamKind {
+    /// A finite number (f32), with a range.
+    Number,
+    /// A whole number (u32), with a range.
+    Integer,
+    /// A colour `"#rrggbb"`.
+    Color,
+    /// One of these names.
+    Keyword(&'static [&'static str]),
+}
+
 /// A value type a parameter can hold.
 pub trait ParamValue: Sized + fmt::Display {
+    const KIND: ParamKind;
     /// Parses a command-line or config value; the error says what is allowed.
     fn parse_value(s: &str) -> Result<Self, String>;
     /// The value as a number, for range checks (`None` for colours and keywords).
@@ -102,6 +117,7 @@ pub trait ParamValue: Sized + fmt::Display {
 }
 
 impl ParamValue for f32 {
+    const KIND: ParamKind = ParamKind::Number;
     fn parse_value(s: &str) -> Result<Self, String> {
         match s.trim().parse::<f32>() {
             Ok(v) if v.is_finite() => Ok(v),
@@ -118,28 +134,25 @@ impl ParamValue for f32 {
     }
 }
 
-macro_rules! integer_param {
-    ($t:ty) => {
-        impl ParamValue for $t {
-            fn parse_value(s: &str) -> Result<Self, String> {
-                s.trim()
-                    .parse::<$t>()
-                    .map_err(|_| "a whole number".to_string())
-            }
-            fn as_number(&self) -> Option<f64> {
-                Some(*self as f64)
-            }
-            fn to_toml(&self) -> toml::Value {
-                toml::Value::Integer(*self as i64)
-            }
-        }
-    };
+impl ParamValue for u32 {
+    const KIND: ParamKind = ParamKind::Integer;
+    fn parse_value(s: &str) -> Result<Self, String> {
+        s.trim()
+            .parse::<u32>()
+            .map_err(|_| "a whole number".to_string())
+    }
+    fn as_number(&self) -> Option<f64> {
+        Some(*self as f64)
+    }
+    fn to_toml(&self) -> toml::Value {
+        toml::Value::Integer(*self as i64)
+    }
 }
-integer_param!(u32);
 
 macro_rules! text_param {
-    ($t:ty) => {
+    ($t:ty, $kind:expr) => {
         impl ParamValue for $t {
+            const KIND: ParamKind = $kind;
             fn parse_value(s: &str) -> Result<Self, String> {
                 s.trim().parse()
             }
@@ -152,32 +165,52 @@ macro_rules! text_param {
         }
     };
 }
-text_param!(Color);
-text_param!(SphereKind);
-text_param!(NormalMethod);
+text_param!(Color, ParamKind::Color);
+text_param!(SphereKind, ParamKind::Keyword(SphereKind::NAMES));
+text_param!(NormalMethod, ParamKind::Keyword(NormalMethod::NAMES));
 
-/// One parameter's documentation: what `planet params` prints and README.md shows.
+/// How the viewer's panel shows a parameter.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Panel {
+    /// A control for its kind: a slider over its range, a number field, a colour
+    /// button or a list of names.
+    Edit,
+    /// As `Edit`, but at most this much in the viewer (the command line allows more).
+    EditUpTo(f64),
+    /// Driven by the viewer's animation clock, not edited.
+    Clock,
+}
+
+/// One parameter's row of the table: what `planet params`, README.md, the viewer's panel,
+/// the validation and the viewer's rebuilds read.
 #[derive(Clone, Debug)]
 pub struct ParamSpec {
     pub key: &'static str,
     /// The original's panel group (Weather, Planet, Space!, Advanced) or "Mesh".
     pub group: &'static str,
+    pub kind: ParamKind,
     pub default: String,
-    pub min: Option<f64>,
-    pub max: Option<f64>,
-    /// What is allowed, in words, for values without a numeric range.
-    pub allowed: &'static str,
+    /// Inclusive range of a number.
+    pub range: Option<(f64, f64)>,
+    /// The meshes a change rebuilds. Colours, opacities, the cloud density and the
+    /// ground's colour bands are shading inputs (uniforms), so changing them rebuilds
+    /// nothing; the sea level moves the water and, through the uniforms, the ground's bands.
+    pub rebuilds: ShellSet,
+    /// Whether a change makes a new base sphere (its memory is checked).
+    pub base_sphere: bool,
+    pub panel: Panel,
     pub effect: &'static str,
 }
 
 impl ParamSpec {
-    /// The range in words, as error messages and `planet params` state it.
+    /// What is allowed, in words, as error messages and `planet params` state it.
     pub fn range_text(&self) -> String {
-        match (self.min, self.max) {
-            (Some(a), Some(b)) => format!("{a} to {b}"),
-            (Some(a), None) => format!("at least {a}"),
-            (None, Some(b)) => format!("at most {b}"),
-            (None, None) => self.allowed.to_string(),
+        match (self.kind, self.range) {
+            (_, Some((a, b))) => format!("{a} to {b}"),
+            (ParamKind::Keyword(names), None) => format!("one of {}", names.join(", ")),
+            (ParamKind::Color, None) => "a colour \"#rrggbb\"".into(),
+            (ParamKind::Number, None) => "a finite number".into(),
+            (ParamKind::Integer, None) => "a whole number".into(),
         }
     }
 }
@@ -185,7 +218,8 @@ impl ParamSpec {
 macro_rules! define_params {
     ($( $group:literal { $(
         $(#[doc = $doc:literal])+
-        $field:ident : $ty:ty = $default:expr, $min:expr, $max:expr, $allowed:literal;
+        $field:ident : $ty:ty = $default:expr, range: $range:expr, rebuilds: [$($shell:ident),*]
+            $(, base_sphere: $base:literal)? $(, panel: $panel:expr)?;
     )* } )*) => {
         /// Every parameter of the planet. `Default` is the paper's default planet.
         #[derive(Clone, Debug, PartialEq)]
@@ -199,59 +233,58 @@ macro_rules! define_params {
             }
         }
 
+        /// Every parameter's row, in panel order.
+        static SPECS: std::sync::LazyLock<Vec<ParamSpec>> = std::sync::LazyLock::new(|| {
+            let d = Params::default();
+            vec![$($( ParamSpec {
+                key: stringify!($field),
+                group: $group,
+                kind: <$ty as ParamValue>::KIND,
+                default: d.$field.to_string(),
+                range: $range,
+                rebuilds: ShellSet::of(&[$(Shell::$shell),*]),
+                base_sphere: false $(|| $base)?,
+                panel: define_params!(@panel $($panel)?),
+                effect: concat!($($doc),+).trim(),
+            }, )*)*]
+        });
+
         impl Params {
-            /// Every parameter's key, group, default, range and effect, in panel order.
-            pub fn specs() -> Vec<ParamSpec> {
-                let d = Params::default();
-                vec![$($( ParamSpec {
-                    key: stringify!($field),
-                    group: $group,
-                    default: d.$field.to_string(),
-                    min: $min,
-                    max: $max,
-                    allowed: $allowed,
-                    effect: concat!($($doc),+).trim(),
-                }, )*)*]
+            /// Every parameter's key, group, kind, default, range, rebuilds and effect, in
+            /// panel order.
+            pub fn specs() -> &'static [ParamSpec] {
+                &SPECS
             }
 
             /// Sets one parameter from its text form (`--set key=value`, a TOML value).
             /// Checks the type here; ranges are checked by [`Params::validate`].
             pub fn set(&mut self, key: &str, value: &str) -> Result<(), ParamError> {
+                let invalid = |allowed: String| ParamError::Invalid {
+                    key: key.into(),
+                    value: value.into(),
+                    allowed,
+                };
                 match key {
                     $($( stringify!($field) => {
-                        self.$field = <$ty as ParamValue>::parse_value(value).map_err(|allowed| {
-                            ParamError::Invalid { key: key.into(), value: value.into(), allowed }
-                        })?;
+                        self.$field = <$ty as ParamValue>::parse_value(value).map_err(invalid)?;
                     } )*)*
-                    _ => return Err(ParamError::UnknownKey {
-                        key: key.into(),
-                        known: Self::specs().iter().map(|s| s.key).collect::<Vec<_>>().join(", "),
-                    }),
+                    _ => return Err(unknown_key(key)),
                 }
                 Ok(())
             }
 
-            /// Checks every value against its range, once, where parameters enter.
-            pub fn validate(&self) -> Result<(), ParamError> {
-                let specs = Self::specs();
-                let mut i = 0;
-                $($(
-                    let spec = &specs[i];
-                    i += 1;
-                    if let Some(v) = ParamValue::as_number(&self.$field) {
-                        let below = spec.min.is_some_and(|m| v < m);
-                        let above = spec.max.is_some_and(|m| v > m);
-                        if below || above {
-                            return Err(ParamError::Invalid {
-                                key: spec.key.into(),
-                                value: self.$field.to_string(),
-                                allowed: spec.range_text(),
-                            });
-                        }
-                    }
-                )*)*
-                let _ = i;
-                crate::memory::check_segments(self)
+            /// Each parameter's value as a number (`None` for colours and keywords), in
+            /// panel order.
+            fn numbers(&self) -> [Option<f64>; define_params!(@count $($($field)*)*)] {
+                [$($( ParamValue::as_number(&self.$field), )*)*]
+            }
+
+            /// Parameter `key`'s value as text (`--set` and `planet params` spell it so).
+            fn value_text(&self, key: &str) -> String {
+                match key {
+                    $($( stringify!($field) => self.$field.to_string(), )*)*
+                    _ => String::new(),
+                }
             }
 
             /// Every parameter as a TOML table, in panel order (`planet.toml`).
@@ -262,71 +295,137 @@ macro_rules! define_params {
             }
         }
     };
+    (@panel) => { Panel::Edit };
+    (@panel $p:expr) => { $p };
+    (@count) => { 0 };
+    (@count $head:ident $($tail:ident)*) => { 1 + define_params!(@count $($tail)*) };
+}
+
+fn unknown_key(key: &str) -> ParamError {
+    ParamError::UnknownKey {
+        key: key.into(),
+        known: Params::specs()
+            .iter()
+            .map(|s| s.key)
+            .collect::<Vec<_>>()
+            .join(", "),
+    }
 }
 
 define_params! {
     "Weather" {
         /// Average temperature in degrees C. Raising it raises the sea level by the same
         /// amount (sea level used = sea_level + temperature - 18).
-        temperature: f32 = 18.0, Some(-100.0), Some(100.0), "";
+        temperature: f32 = 18.0, range: Some((-100.0, 100.0)), rebuilds: [Water];
         /// Humidity in percent. Raising it raises the cloud density by the same amount / 100,
         /// clamped to 0..1 (density used = cloud_density + (humidity - 80) / 100).
-        humidity: f32 = 80.0, Some(0.0), Some(100.0), "";
+        humidity: f32 = 80.0, range: Some((0.0, 100.0)), rebuilds: [];
     }
     "Planet" {
         /// Mountain altitude A: the elevation is A times the nine-octave noise sum.
-        altitude: f32 = 40.0, Some(0.0), Some(1000.0), "";
+        altitude: f32 = 40.0, range: Some((0.0, 1000.0)), rebuilds: [Ground];
         /// Pole size P: how far the polar snow caps reach towards the equator (0 = none).
-        pole_size: f32 = 0.0, Some(0.0), Some(0.5), "";
+        pole_size: f32 = 0.0, range: Some((0.0, 0.5)), rebuilds: [];
         /// Sea level O: offsets the water shell and shifts the ground colour bands.
-        sea_level: f32 = 0.0, Some(-50.0), Some(1000.0), "";
+        sea_level: f32 = 0.0, range: Some((-50.0, 1000.0)), rebuilds: [Water];
     }
     "Space!" {
         /// Atmosphere colour: its ambient and specular colour.
-        atmosphere_color: Color = Color([0xdd, 0xdd, 0x00]), None, None, "a colour \"#rrggbb\"";
+        atmosphere_color: Color = Color([0xdd, 0xdd, 0x00]), range: None, rebuilds: [];
         /// Atmosphere altitude above the radius-300 ground sphere (default radius 400).
-        atmosphere_altitude: f32 = 100.0, Some(0.0), Some(500.0), "";
+        atmosphere_altitude: f32 = 100.0, range: Some((0.0, 500.0)), rebuilds: [Atmosphere];
     }
     "Advanced" {
         /// Atmosphere opacity (alpha of the atmosphere shell).
-        atmosphere_opacity: f32 = 0.2, Some(0.0), Some(1.0), "";
+        atmosphere_opacity: f32 = 0.2, range: Some((0.0, 1.0)), rebuilds: [];
         /// Cloud animation ca: how fast the clouds change with time.
-        cloud_animation: f32 = 0.5, Some(0.0), Some(50.0), "";
+        cloud_animation: f32 = 0.5, range: Some((0.0, 50.0)), rebuilds: [Clouds];
         /// Cloud colour (diffuse and ambient colour of the clouds).
-        cloud_color: Color = Color([0xff, 0xff, 0xff]), None, None, "a colour \"#rrggbb\"";
+        cloud_color: Color = Color([0xff, 0xff, 0xff]), range: None, rebuilds: [];
         /// Cloud density: the clouds' opacity.
-        cloud_density: f32 = 0.8, Some(0.0), Some(1.0), "";
+        cloud_density: f32 = 0.8, range: Some((0.0, 1.0)), rebuilds: [];
         /// Cloud height ch: how far the cloud noise pushes the cloud shell in and out.
-        cloud_height: f32 = 16.0, Some(0.0), Some(1000.0), "";
+        cloud_height: f32 = 16.0, range: Some((0.0, 1000.0)), rebuilds: [Clouds];
         /// Cloud limit: a cloud is wherever the cloud noise f >= this limit (higher = fewer).
-        cloud_limit: f32 = 0.25, Some(-1.0), Some(1.0), "";
+        cloud_limit: f32 = 0.25, range: Some((-1.0, 1.0)), rebuilds: [Clouds];
         /// Cloud variation cv: spatial frequency of the cloud noise (higher = smaller clouds).
-        cloud_variation: f32 = 0.007, Some(0.0), Some(0.02), "";
+        cloud_variation: f32 = 0.007, range: Some((0.0, 0.02)), rebuilds: [Clouds];
         /// Ocean roughness rho: height of the waves on the water shell.
-        ocean_roughness: f32 = 1.5, Some(0.0), Some(5.0), "";
+        ocean_roughness: f32 = 1.5, range: Some((0.0, 5.0)), rebuilds: [Water];
         /// Ocean intensity k: spatial and temporal frequency of the waves.
-        ocean_intensity: f32 = 0.15, Some(0.0), Some(1.0), "";
+        ocean_intensity: f32 = 0.15, range: Some((0.0, 1.0)), rebuilds: [Water];
         /// Surface intensity s: spatial frequency of the ground noise (lower = broader
         /// continents and mountains).
-        surface_intensity: f32 = 0.01, Some(0.0), Some(0.1), "";
+        surface_intensity: f32 = 0.01, range: Some((0.0, 0.1)), rebuilds: [Ground];
         /// Surface noise offset o: added to every ground noise coordinate; moves the
         /// continents.
-        noise_offset: f32 = 0.0, Some(0.0), Some(10000.0), "";
+        noise_offset: f32 = 0.0, range: Some((0.0, 10000.0)), rebuilds: [Ground];
     }
     "Mesh" {
         /// Segments of the base sphere: a UV sphere has segments x segments quads,
         /// (segments + 1)^2 vertices; an ico sphere about as many vertices.
-        segments: u32 = 256, Some(3.0), Some(65000.0), "";
+        segments: u32 = 256, range: Some((3.0, 65000.0)),
+            rebuilds: [Ground, Water, Clouds, Atmosphere], base_sphere: true,
+            panel: Panel::EditUpTo(2048.0);
         /// Base sphere: uv (the original's, with poles and a seam) or ico (geodesic, none).
-        sphere: SphereKind = SphereKind::Uv, None, None, "uv or ico";
+        sphere: SphereKind = SphereKind::Uv, range: None,
+            rebuilds: [Ground, Water, Clouds, Atmosphere], base_sphere: true;
         /// Vertex normals: analytic (exact, from the noise gradient), average
         /// (angle-weighted face normals) or flat (one per triangle, the original's look).
-        normals: NormalMethod = NormalMethod::Analytic, None, None, "analytic, average or flat";
+        normals: NormalMethod = NormalMethod::Analytic, range: None,
+            rebuilds: [Ground, Water, Clouds, Atmosphere];
         /// Time tau of the water and cloud noise (the original advanced it by 4 per second).
-        time: f32 = 0.0, Some(-1.0e6), Some(1.0e6), "";
+        time: f32 = 0.0, range: Some((-1.0e6, 1.0e6)), rebuilds: [Water, Clouds],
+            panel: Panel::Clock;
         /// Seed: 0 is the original planet; any other value shifts the noise offsets of the
         /// ground, water and clouds by amounts derived from it, giving another planet.
-        seed: u32 = 0, Some(0.0), Some(4294967295.0), "";
+        seed: u32 = 0, range: Some((0.0, 4294967295.0)), rebuilds: [Ground, Water, Clouds];
+    }
+}
+
+impl Params {
+    /// The row of parameter `key`.
+    pub fn spec(key: &str) -> Result<&'static ParamSpec, ParamError> {
+        Self::specs()
+            .iter()
+            .find(|s| s.key == key)
+            .ok_or_else(|| unknown_key(key))
+    }
+
+    /// Checks every value against its range, once, where parameters enter. A pure
+    /// function of the values: whether the machine has the memory for the meshes is
+    /// [`crate::memory::check`]'s question, asked where a build is requested.
+    pub fn validate(&self) -> Result<(), ParamError> {
+        for (spec, v) in Self::specs().iter().zip(self.numbers()) {
+            if let (Some(v), Some((lo, hi))) = (v, spec.range)
+                && !(lo..=hi).contains(&v)
+            {
+                return Err(ParamError::Invalid {
+                    key: spec.key.into(),
+                    value: self.value_text(spec.key),
+                    allowed: spec.range_text(),
+                });
+            }
+        }
+        Ok(())
+    }
+
+    /// The keys whose values differ between `self` and `other`.
+    pub fn changed_keys(&self, other: &Params) -> Vec<&'static str> {
+        let (a, b) = (self.to_toml_table(), other.to_toml_table());
+        Self::specs()
+            .iter()
+            .map(|s| s.key)
+            .filter(|k| a.get(*k) != b.get(*k))
+            .collect()
+    }
+
+    /// The meshes to rebuild when the parameters go from `self` to `other`.
+    pub fn rebuilds(&self, other: &Params) -> ShellSet {
+        self.changed_keys(other)
+            .into_iter()
+            .filter_map(|k| Self::spec(k).ok())
+            .fold(ShellSet::NONE, |s, spec| s.union(spec.rebuilds))
     }
 }
 
@@ -377,6 +476,7 @@ impl Params {
             }
         })?;
         for (key, value) in &table {
+            Self::spec(key)?;
             let text = match value {
                 toml::Value::String(s) => s.clone(),
                 toml::Value::Integer(i) => i.to_string(),

@@ -2,6 +2,7 @@
 //! exporters read, so glTF and OBJ materials carry the same look.
 
 use crate::params::Params;
+use crate::shell::Shell;
 
 /// A shell's Phong material, in the original's terms. Colours are sRGB display values, as
 /// the original's shaders used them.
@@ -21,14 +22,11 @@ pub struct Phong {
     pub unlit: bool,
 }
 
-/// The shells in export order.
-pub const SHELLS: [&str; 5] = ["ground", "water", "clouds", "atmosphere", "sun"];
-
-/// The Phong material of `shell` (one of [`SHELLS`]) for `params`.
-pub fn phong(shell: &str, params: &Params) -> Phong {
+/// The Phong material of `shell` for `params`.
+pub fn phong(shell: Shell, params: &Params) -> Phong {
     let scale = |c: [f32; 3], k: f32| c.map(|v| v * k);
     match shell {
-        "ground" => Phong {
+        Shell::Ground => Phong {
             ambient: [0.1; 3],
             diffuse: [1.0; 3],
             specular: [0.0; 3],
@@ -36,7 +34,7 @@ pub fn phong(shell: &str, params: &Params) -> Phong {
             opacity: 1.0,
             unlit: false,
         },
-        "water" => Phong {
+        Shell::Water => Phong {
             ambient: [0.0, 0.0, 0.1],
             diffuse: [0.0, 0.0, 1.0],
             specular: [1.0; 3],
@@ -44,7 +42,7 @@ pub fn phong(shell: &str, params: &Params) -> Phong {
             opacity: 0.6,
             unlit: false,
         },
-        "clouds" => {
+        Shell::Clouds => {
             let c = params.cloud_color.srgb();
             Phong {
                 ambient: scale(c, 0.05),
@@ -55,7 +53,7 @@ pub fn phong(shell: &str, params: &Params) -> Phong {
                 unlit: false,
             }
         }
-        "atmosphere" => {
+        Shell::Atmosphere => {
             let c = params.atmosphere_color.srgb();
             Phong {
                 ambient: scale(c, 0.05),
@@ -66,7 +64,7 @@ pub fn phong(shell: &str, params: &Params) -> Phong {
                 unlit: false,
             }
         }
-        "sun" => Phong {
+        Shell::Sun => Phong {
             ambient: [0.0; 3],
             diffuse: [1.0; 3],
             specular: [0.0; 3],
@@ -74,6 +72,5 @@ pub fn phong(shell: &str, params: &Params) -> Phong {
             opacity: 1.0,
             unlit: true,
         },
-        _ => panic!("unknown shell `{shell}`; shells: {}", SHELLS.join(", ")),
     }
 }

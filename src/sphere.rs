@@ -13,8 +13,9 @@ use std::sync::Arc;
 pub struct BaseSphere {
     /// Unit vertex directions; a vertex of the radius-`r` shell starts at `r * dir`.
     pub dirs: Vec<[f32; 3]>,
-    /// The original's texture coordinate `t`: 1 at the north pole (+Y), 0 at the south.
-    pub t: Vec<f32>,
+    /// The pole coordinate: the original's texture coordinate `t` (its `vUv.y`), 1 at the
+    /// north pole (+Y), 0 at the south. The ground's pole caps are a function of it.
+    pub pole_t: Vec<f32>,
     /// TEXCOORD_0 (`u`, `t`); `None` for the ico sphere, which has no seam to put one on.
     pub uv: Option<Shared<[f32; 2]>>,
     /// Counter-clockwise triangles (outward facing).
@@ -116,7 +117,7 @@ pub fn uv_sphere(width: u32, height: u32) -> BaseSphere {
     }
     BaseSphere {
         dirs,
-        t,
+        pole_t: t,
         uv: Some(uv.into()),
         indices: indices.into(),
         weld: weld.into(),
@@ -227,7 +228,7 @@ pub fn ico_sphere(frequency: u32) -> BaseSphere {
     let weld = (0..dirs.len() as u32).collect();
     BaseSphere {
         dirs,
-        t,
+        pole_t: t,
         uv: None,
         indices: indices.into(),
         weld: Arc::new(weld),

@@ -135,7 +135,7 @@ fn check_document(
     // Aimed from the light position at the planet: local -Z is the direction L -> 0.
     let (_, rot, _) = light_node.transform().decomposed();
     let dir = glam::Quat::from_array(rot) * glam::Vec3::NEG_Z;
-    let want = -glam::Vec3::from(little_planet::shells::LIGHT_POSITION).normalize();
+    let want = -glam::Vec3::from(little_planet::scene::LIGHT_POSITION).normalize();
     assert!(dir.angle_between(want) < 1e-4);
 
     let cam_node = doc.nodes().find(|n| n.name() == Some("camera")).unwrap();

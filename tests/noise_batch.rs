@@ -1,7 +1,8 @@
 //! The batch (SIMD) kernels give the scalar kernels' bits on every instruction set this
 //! CPU has, for any slice length.
 
-use little_planet::noise::batch::{self, Isa, available, with_isa};
+use little_planet::noise::batch;
+use little_planet::simd::{Isa, available, with_isa};
 use little_planet::noise::{cnoise3, cnoise4, snoise3, snoise3_grad, snoise4, snoise4_grad};
 
 fn same(a: &[f32], b: &[f32], what: &str, isa: Isa) {
@@ -92,7 +93,7 @@ fn batches_match_the_scalar_kernels_bit_for_bit() {
 
 #[test]
 fn the_floor_replacement_is_floor() {
-    use little_planet::noise::lanes::floor_f32;
+    use little_planet::simd::floor_f32;
     let specials = [
         0.0f32,
         -0.0,

@@ -36,8 +36,8 @@ fn uv_sphere_is_three_js_sphere_geometry() {
     for (i, d) in s.dirs.iter().enumerate() {
         assert!((length(*d) - 1.0).abs() < 1e-6);
         // t runs from 1 at the north pole (+Y) to 0 at the south pole.
-        assert!((uv[i][1] - s.t[i]).abs() < 1e-7);
-        assert!(((2.0 * s.t[i] - 1.0) - (d[1].asin() / std::f32::consts::FRAC_PI_2)).abs() < 1e-5);
+        assert!((uv[i][1] - s.pole_t[i]).abs() < 1e-7);
+        assert!(((2.0 * s.pole_t[i] - 1.0) - (d[1].asin() / std::f32::consts::FRAC_PI_2)).abs() < 1e-5);
         // Welded vertices are bit-identical to their representative.
         let w = s.weld[i] as usize;
         assert_eq!(s.dirs[w], *d, "vertex {i} and its weld target {w} differ");

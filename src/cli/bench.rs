@@ -2,6 +2,7 @@
 
 use clap::Args;
 use little_planet::noise::batch;
+use little_planet::shell::Shell;
 use little_planet::sphere::BaseSphere;
 use little_planet::{Params, Planet, shells};
 use std::time::Instant;
@@ -38,7 +39,7 @@ pub fn run(args: BenchArgs) -> anyhow::Result<()> {
         ..Params::default()
     };
     let base1024 = BaseSphere::new(p1024.sphere, 1024);
-    let ground_1024_ms = best(3, || shells::ground(&p1024, &base1024)) * 1e3;
+    let ground_1024_ms = best(3, || shells::build(Shell::Ground, &p1024, &base1024)) * 1e3;
 
     // The viewer's per-frame update: water and clouds, buffers kept between frames.
     let mut p256 = Params::default();
@@ -56,7 +57,7 @@ pub fn run(args: BenchArgs) -> anyhow::Result<()> {
     }) * 1e3;
     let _ = std::fs::remove_dir_all(&dir);
 
-    let isa = batch::isa().name();
+    let isa = little_planet::simd::isa().name();
     let threads = rayon::current_num_threads();
     if args.json {
         println!(

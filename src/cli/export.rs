@@ -1,11 +1,11 @@
 //! `planet export`.
 
-use super::params::ParamArgs;
+use super::params::{NormalsArg, ParamArgs};
 use clap::Args;
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 use little_planet::Planet;
 use little_planet::export::{self, Format};
-use little_planet::planet::BUILD_STAGES;
+use little_planet::shell::Shell;
 use std::io::IsTerminal;
 use std::path::PathBuf;
 use std::time::Instant;
@@ -14,9 +14,8 @@ use std::time::Instant;
 pub struct ExportArgs {
     #[command(flatten)]
     params: ParamArgs,
-    /// Vertex normals: analytic (exact), average (angle-weighted) or flat (faceted).
-    #[arg(long, value_name = "METHOD")]
-    normals: Option<String>,
+    #[command(flatten)]
+    normals: NormalsArg,
     /// What to write: glb (planet.glb), gltf (planet.gltf + planet.bin), obj (one .obj and
     /// .mtl per shell), or all. planet.toml is always written beside them.
     #[arg(long, value_name = "FORMAT", default_value = "glb")]
@@ -45,16 +44,18 @@ pub fn progress(len: u64, quiet: bool) -> ProgressBar {
 
 pub fn run(args: ExportArgs) -> anyhow::Result<()> {
     let start = Instant::now();
-    let params = args.params.resolve_with(&[("normals", &args.normals)])?;
+    let params = args
+        .params
+        .resolve_with(&[("normals", &args.normals.normals)])?;
     let format: Format = args.format.parse().map_err(anyhow::Error::msg)?;
     // Fail on an unusable output folder before any work.
-    export::atomic::prepare_dir(&args.out)?;
+    little_planet::atomic::prepare_dir(&args.out)?;
 
-    let bar = progress(BUILD_STAGES.len() as u64 + 1, args.quiet);
-    bar.set_message("ground");
-    let planet = Planet::build(&params, |stage| {
+    let bar = progress(Shell::ALL.len() as u64 + 1, args.quiet);
+    bar.set_message(Shell::ALL[0].name());
+    let planet = Planet::build(&params, |shell| {
         bar.inc(1);
-        bar.set_message(format!("{stage} done"));
+        bar.set_message(format!("{shell} done"));
     });
     bar.set_message("writing");
     let files = export::write(&planet, &params, format, &args.out)?;
@@ -63,9 +64,8 @@ pub fn run(args: ExportArgs) -> anyhow::Result<()> {
     if !args.quiet {
         let names: Vec<String> = files.iter().map(|p| p.display().to_string()).collect();
         let shells: Vec<String> = planet
-            .meshes()
             .iter()
-            .map(|m| format!("{} {}v/{}t", m.name, m.vertex_count(), m.triangle_count()))
+            .map(|(s, m)| format!("{s} {}v/{}t", m.vertex_count(), m.triangle_count()))
             .collect();
         println!(
             "exported {} ({}) in {:.0} ms",

@@ -4,7 +4,9 @@ mod accuracy;
 mod bench;
 mod export;
 mod params;
+#[cfg(feature = "gpu")]
 mod render;
+#[cfg(feature = "gpu")]
 mod view;
 
 use clap::{Parser, Subcommand};
@@ -37,18 +39,22 @@ enum Command {
     /// (default: out/planet.png, the original's camera, 1024x1024).
     ///
     /// Runs on any GPU, or on a CPU through a software Vulkan driver (Mesa's lavapipe).
-    /// --normals picks the shading normal: cpu (the mesh's smooth normals), dfdx (the
-    /// paper's screen-space derivative normals) or split (left cpu, right dfdx).
+    /// --shading picks the shading normal: cpu (the mesh's normals), dfdx (the paper's
+    /// screen-space derivative normals) or split (left cpu, right dfdx); --normals picks
+    /// the mesh's normals (analytic, average, flat), as on export.
+    #[cfg(feature = "gpu")]
     Render(render::RenderArgs),
     /// Render the same view with cpu and dfdx normals side by side, with zoomed insets,
     /// and print how far each mode's normals are from the exact surface normal and how
     /// faceted each looks (default: out/compare.png).
+    #[cfg(feature = "gpu")]
     Compare(render::CompareArgs),
     /// Open a window: orbit the planet (left drag rotates, right drag pans, the wheel
     /// zooms), change every parameter in the side panel, animate water and clouds, export.
     ///
     /// Keys: F12 saves a screenshot into out/, Space plays or pauses, W toggles the
-    /// wireframe, N cycles the normal mode.
+    /// wireframe, N cycles the shading mode.
+    #[cfg(feature = "gpu")]
     View(view::ViewArgs),
 }
 
@@ -58,8 +64,11 @@ pub fn run() -> anyhow::Result<()> {
         Command::Params(a) => params::run(a),
         Command::Accuracy(a) => accuracy::run(a),
         Command::Bench(a) => bench::run(a),
+        #[cfg(feature = "gpu")]
         Command::Render(a) => render::run_render(a),
+        #[cfg(feature = "gpu")]
         Command::Compare(a) => render::run_compare(a),
+        #[cfg(feature = "gpu")]
         Command::View(a) => view::run(a),
     }
 }

@@ -31,6 +31,16 @@ pub struct ParamArgs {
     pub set: Vec<String>,
 }
 
+/// `--normals`: the mesh normals (the parameter `normals`), on the commands that build
+/// meshes to write or draw.
+#[derive(Args, Debug, Clone, Default)]
+pub struct NormalsArg {
+    /// Vertex normals of the meshes: analytic (exact, from the noise gradient), average
+    /// (angle-weighted) or flat (faceted). Shorthand for --set normals=METHOD.
+    #[arg(long, value_name = "METHOD")]
+    pub normals: Option<String>,
+}
+
 impl ParamArgs {
     /// The validated parameters.
     pub fn resolve(&self) -> anyhow::Result<Params> {
@@ -68,6 +78,7 @@ impl ParamArgs {
             p.set(k.trim(), v.trim())?;
         }
         p.validate()?;
+        little_planet::memory::check(&p)?;
         Ok(p)
     }
 }

@@ -1,19 +1,20 @@
 //! `planet render` and `planet compare`: pictures without a window.
 
-use super::params::ParamArgs;
+use super::params::{NormalsArg, ParamArgs};
 use anyhow::Context;
 use clap::Args;
 use little_planet::render::metrics::{NormalStats, measure};
 use little_planet::render::offscreen::{self, render_image};
 use little_planet::render::probe::Probe;
-use little_planet::render::{Gpu, Look, NormalMode, OrbitCamera, Renderer, View, compare};
+use little_planet::render::{Gpu, Look, Renderer, Shading, View, compare};
+use little_planet::scene::{MAX_DISTANCE, MAX_PITCH_DEG, MIN_DISTANCE, OrbitCamera, TAU_PER_SECOND};
 use little_planet::{ParamError, Params, Planet};
 use std::path::{Path, PathBuf};
 use std::time::Instant;
 
 /// The camera and image options `render` and `compare` share.
 #[derive(Args, Debug, Clone)]
-pub struct ViewArgs {
+pub struct CameraArgs {
     /// Image size in pixels, WxH.
     #[arg(long, value_name = "WxH", default_value = "1024x1024")]
     size: String,
@@ -28,7 +29,7 @@ pub struct ViewArgs {
         allow_negative_numbers = true
     )]
     yaw: f32,
-    /// Camera elevation, degrees, -89.9 to 89.9.
+    /// Camera elevation, degrees, -89.9 to 89.9 (the orbit controls' limit).
     #[arg(
         long,
         value_name = "DEG",
@@ -57,7 +58,7 @@ pub fn parse_size(text: &str, min: u32, example: &str) -> Result<(u32, u32), Par
         })
 }
 
-impl ViewArgs {
+impl CameraArgs {
     /// The validated image size.
     pub fn size(&self) -> anyhow::Result<(u32, u32)> {
         Ok(parse_size(&self.size, 16, "1024x1024")?)
@@ -75,11 +76,14 @@ impl ViewArgs {
         if !self.yaw.is_finite() {
             return Err(invalid("--yaw", self.yaw, "a finite number of degrees"));
         }
-        if !(self.pitch.is_finite() && self.pitch.abs() <= 89.9) {
-            return Err(invalid("--pitch", self.pitch, "-89.9 to 89.9 degrees"));
+        if !(self.pitch.is_finite() && self.pitch.abs() <= MAX_PITCH_DEG) {
+            let allowed = format!("-{MAX_PITCH_DEG} to {MAX_PITCH_DEG} degrees");
+            return Err(invalid("--pitch", self.pitch, &allowed));
         }
-        if !(self.distance.is_finite() && (2.0..=50_000.0).contains(&self.distance)) {
-            return Err(invalid("--distance", self.distance, "2 to 50000"));
+        if !(self.distance.is_finite() && (MIN_DISTANCE..=MAX_DISTANCE).contains(&self.distance))
+        {
+            let allowed = format!("{MIN_DISTANCE} to {MAX_DISTANCE}");
+            return Err(invalid("--distance", self.distance, &allowed));
         }
         Ok(OrbitCamera {
             yaw_deg: self.yaw,
@@ -89,14 +93,48 @@ impl ViewArgs {
         })
     }
 
-    /// The parameters with `--time` applied (validated again, as `time` has a range).
-    pub fn params(&self, args: &ParamArgs) -> anyhow::Result<Params> {
-        let mut p = args.resolve()?;
-        if let Some(t) = self.time {
-            p.set("time", &t.to_string())?;
-            p.validate()?;
+    /// The parameters with `--normals` and `--time` applied (`time` = tau = 4 x T).
+    pub fn params(&self, args: &ParamArgs, normals: &Option<String>) -> anyhow::Result<Params> {
+        let tau = self.time.map(|t| (t * TAU_PER_SECOND).to_string());
+        args.resolve_with(&[("normals", normals), ("time", &tau)])
+    }
+}
+
+/// `--shading`, and the old spelling `--normals cpu|dfdx|split`.
+#[derive(Args, Debug, Clone)]
+pub struct ShadingArgs {
+    /// Shading normal: cpu (the mesh's normals, as --normals made them), dfdx (the paper's
+    /// screen-space derivative normals, faceted) or split (left cpu, right dfdx).
+    #[arg(long, value_name = "MODE", default_value = "cpu")]
+    shading: String,
+    #[command(flatten)]
+    normals: NormalsArg,
+}
+
+impl ShadingArgs {
+    /// The shading mode and the mesh normals' `--normals` value. `--normals cpu`, `dfdx`
+    /// or `split` is the spelling of earlier releases (when --normals named the shading
+    /// here): it still works, with a warning, for one release.
+    pub fn resolve(&self) -> anyhow::Result<(Shading, Option<String>)> {
+        let invalid = |key: &str, value: &str, allowed: String| ParamError::Invalid {
+            key: key.into(),
+            value: value.into(),
+            allowed,
+        };
+        let mut shading = self.shading.clone();
+        let mut normals = self.normals.normals.clone();
+        if let Some(old) = normals.as_deref().filter(|v| v.parse::<Shading>().is_ok()) {
+            eprintln!(
+                "warning: `--normals {old}` is deprecated: --normals now picks the mesh \
+                 normals (analytic, average, flat); use `--shading {old}`"
+            );
+            shading = old.to_string();
+            normals = None;
         }
-        Ok(p)
+        let mode = shading
+            .parse()
+            .map_err(|allowed| invalid("--shading", &shading, allowed))?;
+        Ok((mode, normals))
     }
 }
 
@@ -104,12 +142,10 @@ impl ViewArgs {
 pub struct RenderArgs {
     #[command(flatten)]
     params: ParamArgs,
-    /// Shading normals: cpu (the mesh's smooth normals), dfdx (the paper's derivative
-    /// normals, faceted) or split (left cpu, right dfdx).
-    #[arg(long, value_name = "MODE", default_value = "cpu")]
-    normals: String,
     #[command(flatten)]
-    view: ViewArgs,
+    shading: ShadingArgs,
+    #[command(flatten)]
+    camera: CameraArgs,
     /// Output PNG.
     #[arg(long, value_name = "FILE.png", default_value = "out/planet.png")]
     out: PathBuf,
@@ -123,7 +159,9 @@ pub struct CompareArgs {
     #[command(flatten)]
     params: ParamArgs,
     #[command(flatten)]
-    view: ViewArgs,
+    normals: NormalsArg,
+    #[command(flatten)]
+    camera: CameraArgs,
     /// Output PNG: cpu left, dfdx right, each with a zoomed inset.
     #[arg(long, value_name = "FILE.png", default_value = "out/compare.png")]
     out: PathBuf,
@@ -137,12 +175,7 @@ pub struct CompareArgs {
 
 /// Checks that `path` can be written (its folder made) before any work.
 fn prepare_out(path: &Path) -> anyhow::Result<()> {
-    let dir = path
-        .parent()
-        .filter(|d| !d.as_os_str().is_empty())
-        .unwrap_or(Path::new("."));
-    little_planet::export::atomic::prepare_dir(dir)?;
-    Ok(())
+    Ok(little_planet::atomic::prepare_file(path)?)
 }
 
 /// The GPU, a renderer for offscreen images and the planet uploaded to it.
@@ -157,30 +190,24 @@ fn setup(params: &Params, msaa: u32) -> anyhow::Result<(Gpu, Renderer, Planet)> 
 
 pub fn run_render(args: RenderArgs) -> anyhow::Result<()> {
     let start = Instant::now();
-    let params = args.view.params(&args.params)?;
-    let mode: NormalMode =
-        args.normals
-            .parse()
-            .map_err(|allowed: String| little_planet::ParamError::Invalid {
-                key: "--normals".into(),
-                value: args.normals.clone(),
-                allowed,
-            })?;
-    let (w, h) = args.view.size()?;
+    let (mode, normals) = args.shading.resolve()?;
+    let params = args.camera.params(&args.params, &normals)?;
+    let (w, h) = args.camera.size()?;
     let view = View {
-        camera: args.view.camera()?,
-        normals: mode,
+        camera: args.camera.camera()?,
+        shading: mode,
         ..View::default()
     };
     prepare_out(&args.out)?;
-    let (gpu, mut renderer, _) = setup(&params, args.view.msaa)?;
+    let (gpu, mut renderer, _) = setup(&params, args.camera.msaa)?;
     let img = render_image(&gpu, &mut renderer, w, h, &view, &Look::new(&params))?;
     img.write_png(&args.out)?;
     if !args.quiet {
         println!(
-            "rendered {} ({w}x{h}, {} normals, {}x MSAA, {}) in {:.0} ms",
+            "rendered {} ({w}x{h}, {} shading, {} normals, {}x MSAA, {}) in {:.0} ms",
             args.out.display(),
             mode,
+            params.normals,
             renderer.samples,
             gpu.describe(),
             start.elapsed().as_secs_f64() * 1e3
@@ -191,25 +218,25 @@ pub fn run_render(args: RenderArgs) -> anyhow::Result<()> {
 
 pub fn run_compare(args: CompareArgs) -> anyhow::Result<()> {
     let start = Instant::now();
-    let params = args.view.params(&args.params)?;
-    let (w, h) = args.view.size()?;
-    let camera = args.view.camera()?;
+    let params = args.camera.params(&args.params, &args.normals.normals)?;
+    let (w, h) = args.camera.size()?;
+    let camera = args.camera.camera()?;
     prepare_out(&args.out)?;
     if let Some(j) = &args.json {
         prepare_out(j)?;
     }
-    let (gpu, mut renderer, planet) = setup(&params, args.view.msaa)?;
+    let (gpu, mut renderer, planet) = setup(&params, args.camera.msaa)?;
     let look = Look::new(&params);
     let probe = Probe::new(&gpu, &renderer, &planet);
     let mut images = Vec::new();
-    let mut stats: Vec<(NormalMode, NormalStats)> = Vec::new();
-    for mode in NormalMode::ALL {
+    let mut stats: Vec<(Shading, NormalStats)> = Vec::new();
+    for mode in Shading::ALL {
         let view = View {
             camera,
-            normals: mode,
+            shading: mode,
             ..View::default()
         };
-        if mode != NormalMode::Split {
+        if mode != Shading::Split {
             images.push(render_image(&gpu, &mut renderer, w, h, &view, &look)?);
         }
         let buffers = probe.capture(&gpu, &renderer, w, h, &view, &look)?;
@@ -228,15 +255,15 @@ pub fn run_compare(args: CompareArgs) -> anyhow::Result<()> {
     if let Some(j) = &args.json {
         files.push((j.clone(), serde_json::to_vec_pretty(&json)?));
     }
-    let parts: Vec<(PathBuf, Vec<std::borrow::Cow<[u8]>>)> = files
+    let parts: Vec<(PathBuf, [std::borrow::Cow<[u8]>; 1])> = files
         .into_iter()
-        .map(|(p, b)| (p, vec![std::borrow::Cow::Owned(b)]))
+        .map(|(p, b)| (p, [std::borrow::Cow::Owned(b)]))
         .collect();
-    let refs: Vec<(PathBuf, &[std::borrow::Cow<[u8]>])> = parts
+    let set: Vec<little_planet::atomic::SetFile> = parts
         .iter()
         .map(|(p, b)| (p.clone(), b.as_slice()))
         .collect();
-    little_planet::export::atomic::write_all(&refs).context("writing the comparison")?;
+    little_planet::atomic::write_set(&set).context("writing the comparison")?;
 
     if !args.quiet {
         println!("normal error against the exact surface normal, over {w}x{h} pixels:");

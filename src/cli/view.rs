@@ -1,8 +1,9 @@
 //! `planet view`: the interactive window.
 
 use super::params::ParamArgs;
+use super::render::ShadingArgs;
 use clap::Args;
-use little_planet::render::{NormalMode, View};
+use little_planet::render::View;
 use little_planet::viewer::{self, ViewerOptions};
 use std::path::PathBuf;
 
@@ -10,9 +11,8 @@ use std::path::PathBuf;
 pub struct ViewArgs {
     #[command(flatten)]
     params: ParamArgs,
-    /// Shading normals to start with: cpu, dfdx or split (N cycles them).
-    #[arg(long, value_name = "MODE", default_value = "cpu")]
-    normals: String,
+    #[command(flatten)]
+    shading: ShadingArgs,
     /// Window size in pixels, WxH.
     #[arg(long, value_name = "WxH", default_value = "1280x800")]
     size: String,
@@ -28,29 +28,25 @@ pub struct ViewArgs {
 }
 
 pub fn run(args: ViewArgs) -> anyhow::Result<()> {
-    let params = args.params.resolve()?;
+    let (shading, normals) = args.shading.resolve()?;
+    let params = args.params.resolve_with(&[("normals", &normals)])?;
     let invalid = |key: &str, value: &str, allowed: &str| little_planet::ParamError::Invalid {
         key: key.into(),
         value: value.into(),
         allowed: allowed.into(),
     };
-    let normals: NormalMode = args
-        .normals
-        .parse()
-        .map_err(|a: String| invalid("--normals", &args.normals, &a))?;
     let size = super::render::parse_size(&args.size, 64, "1280x800")?;
     if args.frames == Some(0) {
         return Err(invalid("--frames", "0", "at least 1").into());
     }
     if let Some(path) = &args.screenshot {
-        let dir = path.parent().filter(|d| !d.as_os_str().is_empty());
-        little_planet::export::atomic::prepare_dir(dir.unwrap_or(std::path::Path::new(".")))?;
+        little_planet::atomic::prepare_file(path)?;
     }
     let start = std::time::Instant::now();
     let frames = viewer::run(ViewerOptions {
         params,
         view: View {
-            normals,
+            shading,
             ..View::default()
         },
         size,

@@ -12,7 +12,8 @@ use crate::mesh::Mesh;
 use crate::params::Params;
 use crate::planet::Planet;
 use crate::shading::phong;
-use crate::shells::{CAMERA_FAR, CAMERA_FOV_Y_DEG, CAMERA_NEAR, CAMERA_POSITION, LIGHT_POSITION};
+use crate::shell::Shell;
+use crate::scene::{CAMERA_FAR, CAMERA_FOV_Y_DEG, CAMERA_NEAR, CAMERA_POSITION, LIGHT_POSITION};
 use glam::{Quat, Vec3};
 use gltf::json;
 use json::validation::Checked::Valid;
@@ -54,14 +55,6 @@ impl<'a> Bin<'a> {
         offset
     }
 
-    /// The buffer as one contiguous byte vector.
-    pub fn to_vec(&self) -> Vec<u8> {
-        let mut out = Vec::with_capacity(self.len);
-        for p in &self.parts {
-            out.extend_from_slice(p);
-        }
-        out
-    }
 }
 
 struct Builder<'a> {
@@ -242,8 +235,8 @@ impl<'a> Builder<'a> {
 /// KHR_materials_specular where it is not white (the atmosphere's yellow; 0 for the
 /// ground, which had none), and the unlit sun as emission. Water was blended additively in
 /// the original, which glTF cannot say: BLEND is the closest.
-fn material(name: &str, params: &Params) -> json::Material {
-    let m = phong(name, params);
+fn material(shell: Shell, params: &Params) -> json::Material {
+    let m = phong(shell, params);
     let base = srgb_to_linear3(m.diffuse);
     let blend = m.opacity < 1.0;
     let specular = if m.shininess.is_none() && !m.unlit {
@@ -269,7 +262,7 @@ fn material(name: &str, params: &Params) -> json::Material {
             json::material::AlphaMode::Opaque
         }),
         double_sided: false,
-        name: Some(name.into()),
+        name: Some(shell.name().into()),
         pbr_metallic_roughness: json::material::PbrMetallicRoughness {
             base_color_factor: json::material::PbrBaseColorFactor([
                 base[0], base[1], base[2], m.opacity,
@@ -312,14 +305,14 @@ pub fn document<'a>(
         version: "2.0".into(),
     };
     let mut nodes = Vec::new();
-    for mesh in planet.meshes() {
+    for (shell, mesh) in planet.iter() {
         // A shell can be empty (no cloud reaches a cloud limit of 1): glTF has no empty
         // accessors, so its node is kept, named, without a mesh.
         let m = (mesh.vertex_count() > 0).then(|| {
-            let mat = b.root.push(material(&mesh.name, params));
+            let mat = b.root.push(material(shell, params));
             b.mesh(mesh, mat)
         });
-        let translation = (mesh.name == "sun").then_some(LIGHT_POSITION);
+        let translation = shell.at_light().then_some(LIGHT_POSITION);
         nodes.push(b.root.push(json::Node {
             mesh: m,
             name: Some(mesh.name.clone()),

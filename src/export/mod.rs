@@ -1,11 +1,11 @@
 //! Exporters: glTF 2.0 (`.glb`, `.gltf` + `.bin`) and OBJ (+ MTL), written atomically, and
 //! `planet.toml` beside them so any export can be regenerated exactly.
 
-pub mod atomic;
 pub mod gltf;
 pub mod obj;
 
-use crate::color::srgb_to_linear;
+use crate::atomic;
+use crate::color::linear_to_srgb;
 use crate::error::ExportError;
 use crate::params::Params;
 use crate::planet::Planet;
@@ -62,9 +62,6 @@ impl fmt::Display for Format {
     }
 }
 
-/// The shells an OBJ set holds (the sun is only in glTF, beside its light).
-pub const OBJ_SHELLS: [&str; 4] = ["ground", "water", "clouds", "atmosphere"];
-
 /// One file of an export: its name and its bytes, as pieces written in order (the large
 /// ones borrowed from the meshes).
 pub struct EncodedFile<'a> {
@@ -108,25 +105,18 @@ pub fn encode<'a>(
         });
     }
     if matches!(format, Format::Obj | Format::All) {
-        for mesh in planet
-            .meshes()
-            .into_iter()
-            .filter(|m| OBJ_SHELLS.contains(&m.name.as_str()))
-        {
-            let mtl = format!("{}.mtl", mesh.name);
+        for (shell, mesh) in planet.iter().filter(|(s, _)| s.in_obj()) {
+            let mtl = format!("{shell}.mtl");
             // Back to display values: the mesh holds linear colours for glTF.
             let srgb: Option<Vec<[f32; 3]>> = mesh
                 .colors
                 .as_ref()
                 .map(|c| c.iter().map(|c| c.map(linear_to_srgb)).collect());
             let obj = obj::encode_obj(mesh, &mtl, srgb.as_deref());
-            files.push(EncodedFile::owned(
-                format!("{}.obj", mesh.name),
-                obj.into_bytes(),
-            ));
+            files.push(EncodedFile::owned(format!("{shell}.obj"), obj.into_bytes()));
             files.push(EncodedFile::owned(
                 mtl,
-                obj::encode_mtl(mesh, params).into_bytes(),
+                obj::encode_mtl(shell, params).into_bytes(),
             ));
         }
     }
@@ -135,18 +125,6 @@ pub fn encode<'a>(
         params.to_toml_string().into_bytes(),
     ));
     Ok(files)
-}
-
-/// The inverse of [`srgb_to_linear`], to within f32 rounding.
-pub fn linear_to_srgb(c: f32) -> f32 {
-    let c = c.clamp(0.0, 1.0);
-    let s = if c <= 0.0031308 {
-        c * 12.92
-    } else {
-        1.055 * c.powf(1.0 / 2.4) - 0.055
-    };
-    debug_assert!((srgb_to_linear(s) - c).abs() < 1e-4);
-    s
 }
 
 /// Encodes and writes `planet` into `dir`, all files or none. Returns the paths written.
@@ -158,10 +136,10 @@ pub fn write(
 ) -> Result<Vec<PathBuf>, ExportError> {
     atomic::prepare_dir(dir)?;
     let files = encode(planet, params, format)?;
-    let list: Vec<(PathBuf, &[Cow<[u8]>])> = files
+    let list: Vec<atomic::SetFile> = files
         .iter()
         .map(|f| (dir.join(&f.name), f.parts.as_slice()))
         .collect();
-    atomic::write_all(&list)?;
+    atomic::write_set(&list)?;
     Ok(list.into_iter().map(|(p, _)| p).collect())
 }

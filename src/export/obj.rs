@@ -6,17 +6,18 @@
 use crate::mesh::Mesh;
 use crate::params::Params;
 use crate::shading::phong;
+use crate::shell::Shell;
 use std::fmt::Write;
 
-/// The `.mtl` text for `mesh`.
-pub fn encode_mtl(mesh: &Mesh, params: &Params) -> String {
-    let m = phong(&mesh.name, params);
+/// The `.mtl` text for `shell`.
+pub fn encode_mtl(shell: Shell, params: &Params) -> String {
+    let m = phong(shell, params);
     let ns = m.shininess.unwrap_or(1.0);
     let v = |c: [f32; 3]| format!("{} {} {}", c[0], c[1], c[2]);
     format!(
         "# little-planet {} material\nnewmtl {}\nKa {}\nKd {}\nKs {}\nNs {}\nd {}\nillum 2\n",
-        mesh.name,
-        mesh.name,
+        shell,
+        shell,
         v(m.ambient),
         v(m.diffuse),
         v(m.specular),

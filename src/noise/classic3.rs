@@ -4,7 +4,7 @@
 use super::common::{
     c, dot3, fade, fract, hash_table, mix, mod289, permute, step, taylor_inv_sqrt,
 };
-use super::lanes::{Real, arr};
+use crate::simd::{Real, lanes::arr};
 use std::sync::LazyLock;
 
 const INV_7: f32 = 1.0 / 7.0;

@@ -1,7 +1,7 @@
 //! Classic 4D Perlin noise (webgl-noise `classicnoise4D.glsl`, Stefan Gustavson).
 
 use super::common::{c, dot4, fade, fract, mix, mod289, permute, step, taylor_inv_sqrt};
-use super::lanes::{Real, arr};
+use crate::simd::{Real, lanes::arr};
 
 const INV_7: f32 = 1.0 / 7.0;
 const INV_6: f32 = 1.0 / 6.0;

@@ -1,6 +1,6 @@
 //! Helpers shared by the noise kernels, with GLSL's semantics, over any [`Real`].
 
-use super::lanes::Real;
+use crate::simd::Real;
 
 /// `1/289` rounded to f32, as the GLSL compiler folds `x * (1.0 / 289.0)`.
 const INV_289: f32 = 1.0 / 289.0;

@@ -13,8 +13,8 @@
 //! with its gradient is a table built by the same code (`common::hash_table`), so every
 //! machine and every batch path produces the same bits.
 //!
-//! Each function is a pure kernel, generic over [`Real`] (`snoise3_r`, ... on `f32` or on
-//! [`Lanes`]), with an `f32` wrapper (`snoise3`, `snoise4`, `cnoise3`, `cnoise4`, and the
+//! Each function is a pure kernel, generic over [`Real`](crate::simd::Real) (`snoise3_r`,
+//! ... on `f32` or on SIMD lanes, [`crate::simd`]), with an `f32` wrapper (`snoise3`, `snoise4`, `cnoise3`, `cnoise4`, and the
 //! gradients `snoise3_grad`, `snoise4_grad`); [`batch`] has the slice versions, run with
 //! SIMD chosen at run time.
 
@@ -22,17 +22,11 @@ pub mod batch;
 mod classic3;
 mod classic4;
 mod common;
-pub mod lanes;
-#[cfg(target_arch = "aarch64")]
-mod neon;
 mod simplex3;
 mod simplex4;
-#[cfg(target_arch = "x86_64")]
-mod x86;
 
 pub use classic3::{cnoise3, cnoise3_r};
 pub use classic4::{cnoise4, cnoise4_r};
-pub use lanes::{Lanes, MAX_LANES, Real, Simd};
 pub use simplex3::{
     snoise3, snoise3_grad, snoise3_grad_r, snoise3_r, snoise3_simplex, snoise3_webgl,
 };

@@ -14,7 +14,7 @@
 //! continuous value instead of the file's.
 
 use super::common::{c, dot3, hash_table, mod289, permute, taylor_inv_sqrt};
-use super::lanes::{Real, arr};
+use crate::simd::{Real, lanes::arr};
 use std::sync::LazyLock;
 
 const C_X: f32 = 1.0 / 6.0;

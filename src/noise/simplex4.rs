@@ -3,7 +3,7 @@
 //! function it needs no fix.
 
 use super::common::{c, dot4, fract, hash_table, mod289, permute, taylor_inv_sqrt};
-use super::lanes::{Real, arr};
+use crate::simd::{Real, lanes::arr};
 use std::sync::LazyLock;
 
 #[allow(clippy::excessive_precision)]

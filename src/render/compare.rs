@@ -2,9 +2,10 @@
 //! normals (right), each labelled and with a zoomed inset of the same region, as Figure 5
 //! of the paper zooms in on the facets.
 
-use super::camera::OrbitCamera;
+use crate::scene::OrbitCamera;
 use super::image::RgbaImage;
-use crate::shells::{LIGHT_POSITION, PLANET_RADIUS};
+use crate::scene::LIGHT_POSITION;
+use crate::shells::PLANET_RADIUS;
 use glam::Vec3;
 
 /// How many times the inset enlarges its region.

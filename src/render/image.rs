@@ -1,7 +1,6 @@
 //! An 8-bit RGBA image in memory, and writing it as PNG (atomically, as exports are).
 
 use crate::error::ExportError;
-use std::borrow::Cow;
 use std::path::Path;
 
 /// Row-major RGBA pixels, top row first.
@@ -92,7 +91,7 @@ impl RgbaImage {
     /// any earlier file unchanged.
     pub fn write_png(&self, path: &Path) -> Result<(), ExportError> {
         let bytes = self.encode_png()?;
-        crate::export::atomic::write_all(&[(path.to_path_buf(), &[Cow::Owned(bytes)])])
+        crate::atomic::write_file(path, bytes)
     }
 
     /// Reads a PNG file (8-bit RGB or RGBA).
@@ -118,11 +117,6 @@ impl RgbaImage {
             pixels,
         })
     }
-}
-
-/// Rec. 709 luma of display values, 0..1.
-pub fn luma(c: [u8; 4]) -> f32 {
-    (0.2126 * c[0] as f32 + 0.7152 * c[1] as f32 + 0.0722 * c[2] as f32) / 255.0
 }
 
 #[cfg(test)]

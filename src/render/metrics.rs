@@ -12,11 +12,13 @@
 //!   0 when edges carry no more variation than their share of pairs (smooth shading),
 //!   1 when all of it jumps at edges and triangles are flat inside (the paper's facets).
 
-use super::Shell;
+use crate::shell::Shell;
 use super::probe::ProbeBuffers;
 use crate::params::Params;
 use crate::shells::exact_normal;
-use crate::shells::{CloudField, GroundField, LIGHT_POSITION, RadialField, WaterField};
+use glam::Vec3;
+use crate::scene::LIGHT_POSITION;
+use crate::shells::{CloudField, GroundField, RadialField, WaterField};
 use rayon::prelude::*;
 use serde::Serialize;
 
@@ -89,8 +91,8 @@ pub fn measure(probe: &ProbeBuffers, params: &Params) -> NormalStats {
                 probe.position[i][1],
                 probe.position[i][2],
             ];
-            let l = crate::mesh::normalize(crate::mesh::sub(light, q));
-            let lambert = crate::mesh::dot(ns, l);
+            let l = crate::mesh::normalize((Vec3::from(light) - Vec3::from(q)).to_array());
+            let lambert = Vec3::from(ns).dot(Vec3::from(l));
             Some((shell, lambert, angle_deg(ns, exact.at(shell, q))))
         })
         .collect();
@@ -130,12 +132,7 @@ pub fn measure(probe: &ProbeBuffers, params: &Params) -> NormalStats {
     } else {
         0.0
     };
-    let p95 = if pixels > 0 {
-        let k = ((pixels as f64 * 0.95).ceil() as usize).clamp(1, pixels) - 1;
-        *errors.select_nth_unstable_by(k, |a, b| a.total_cmp(b)).1
-    } else {
-        0.0
-    };
+    let p95 = crate::accuracy::percentile(&mut errors, 0.95);
     let edge_share = if all_d > 0.0 { edge_d / all_d } else { 0.0 };
     let edge_pair_share = if pairs > 0 {
         edge_pairs as f64 / pairs as f64

@@ -4,7 +4,6 @@
 //! `planet render` and `planet compare` ([`offscreen`]), a window's surface for
 //! `planet view`.
 
-pub mod camera;
 pub mod compare;
 pub mod gpu;
 pub mod gpu_mesh;
@@ -14,7 +13,8 @@ pub mod offscreen;
 pub mod probe;
 pub mod renderer;
 
-pub use camera::OrbitCamera;
+use crate::scene::OrbitCamera;
+use crate::shell::ShellSet;
 pub use gpu::Gpu;
 pub use image::RgbaImage;
 pub use renderer::{Look, Renderer, Target, Viewport};
@@ -32,33 +32,10 @@ pub const SHADER_SOURCE: &str = concat!(
 /// The depth buffer's format.
 pub const DEPTH_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Depth32Float;
 
-/// The shells, in the order of `Planet::meshes` and of the shader's material table.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
-pub enum Shell {
-    Ground = 0,
-    Water = 1,
-    Clouds = 2,
-    Atmosphere = 3,
-    Sun = 4,
-}
-
-impl Shell {
-    pub const ALL: [Shell; 5] = [
-        Shell::Ground,
-        Shell::Water,
-        Shell::Clouds,
-        Shell::Atmosphere,
-        Shell::Sun,
-    ];
-
-    pub fn name(self) -> &'static str {
-        crate::shading::SHELLS[self as usize]
-    }
-}
-
-/// Where the shading normal comes from.
+/// Where the shading normal comes from (`--shading`): the mesh's normals, or the paper's
+/// screen-space derivatives. Which normals the mesh holds is the parameter `normals`.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
-pub enum NormalMode {
+pub enum Shading {
     /// The mesh's smooth vertex normals, computed on the CPU.
     #[default]
     Cpu,
@@ -68,16 +45,29 @@ pub enum NormalMode {
     Split,
 }
 
-impl NormalMode {
-    pub const NAMES: [&'static str; 3] = ["cpu", "dfdx", "split"];
-    pub const ALL: [NormalMode; 3] = [NormalMode::Cpu, NormalMode::Dfdx, NormalMode::Split];
+impl Shading {
+    pub const ALL: [Shading; 3] = [Shading::Cpu, Shading::Dfdx, Shading::Split];
 
     pub fn name(self) -> &'static str {
-        Self::NAMES[self as usize]
+        match self {
+            Shading::Cpu => "cpu",
+            Shading::Dfdx => "dfdx",
+            Shading::Split => "split",
+        }
+    }
+
+    /// The shader's code for the mode (`Frame.modes.x`).
+    pub fn code(self) -> u32 {
+        self as u32
+    }
+
+    /// The next mode (the viewer's N key).
+    pub fn next(self) -> Shading {
+        Shading::ALL[(self as usize + 1) % Shading::ALL.len()]
     }
 }
 
-impl FromStr for NormalMode {
+impl FromStr for Shading {
     type Err = String;
     fn from_str(s: &str) -> Result<Self, String> {
         Self::ALL
@@ -87,7 +77,7 @@ impl FromStr for NormalMode {
     }
 }
 
-impl fmt::Display for NormalMode {
+impl fmt::Display for Shading {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         f.write_str(self.name())
     }
@@ -97,10 +87,10 @@ impl fmt::Display for NormalMode {
 #[derive(Clone, Debug, PartialEq)]
 pub struct View {
     pub camera: OrbitCamera,
-    pub normals: NormalMode,
+    pub shading: Shading,
     pub wireframe: bool,
-    /// Per shell, in [`Shell`] order.
-    pub visible: [bool; 5],
+    /// The shells drawn.
+    pub visible: ShellSet,
 }
 
 impl Default for View {
@@ -108,9 +98,9 @@ impl Default for View {
     fn default() -> Self {
         View {
             camera: OrbitCamera::default(),
-            normals: NormalMode::Cpu,
+            shading: Shading::Cpu,
             wireframe: false,
-            visible: [true; 5],
+            visible: ShellSet::ALL,
         }
     }
 }

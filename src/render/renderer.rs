@@ -3,14 +3,16 @@
 //! which draws a frame into any texture view (an offscreen texture or a window's surface
 //! texture) in the original's draw order.
 
-use super::camera::OrbitCamera;
+use crate::scene::OrbitCamera;
 use super::gpu::Gpu;
 use super::gpu_mesh::{GpuMesh, Vertex, pack};
-use super::{DEPTH_FORMAT, NormalMode, SHADER_SOURCE, Shell, View};
+use super::{DEPTH_FORMAT, SHADER_SOURCE, Shading, View};
+use crate::shell::{PerShell, Shell};
 use crate::params::Params;
 use crate::planet::Planet;
 use crate::shading::{Phong, phong};
-use crate::shells::{BAND_ALTITUDE, LIGHT_POSITION};
+use crate::scene::LIGHT_POSITION;
+use crate::shells::BAND_ALTITUDE;
 use bytemuck::{Pod, Zeroable};
 
 /// The wireframe's colour: black, mostly opaque.
@@ -18,21 +20,25 @@ const WIRE_COLOR: [f32; 4] = [0.0, 0.0, 0.0, 0.6];
 
 #[repr(C)]
 #[derive(Clone, Copy, Pod, Zeroable)]
-struct MaterialUniform {
+pub struct MaterialUniform {
     ambient: [f32; 4],
     diffuse: [f32; 4],
     specular: [f32; 4],
 }
 
-/// `planet.wgsl`'s `Frame`.
+/// `planet.wgsl`'s `Frame` (a test checks the sizes agree).
 #[repr(C)]
 #[derive(Clone, Copy, Pod, Zeroable)]
-struct FrameUniform {
+pub struct FrameUniform {
     view_proj: [f32; 16],
     eye: [f32; 4],
     light: [f32; 4],
+    /// x: viewport left edge, y: its width, z: the split column (pixels).
     viewport: [f32; 4],
+    /// x: sea level, y: pole size, z: band altitude.
     ground: [f32; 4],
+    /// x: the shading mode ([`Shading::code`]), y: 1 if the target is sRGB.
+    modes: [u32; 4],
     wire: [f32; 4],
     materials: [MaterialUniform; 5],
 }
@@ -51,7 +57,7 @@ impl Look {
         Look {
             sea_level: params.effective_sea_level(),
             pole_size: params.pole_size,
-            materials: Shell::ALL.map(|s| phong(s.name(), params)),
+            materials: Shell::ALL.map(|s| phong(s, params)),
         }
     }
 }
@@ -98,7 +104,7 @@ pub struct Renderer {
     shells: [wgpu::RenderPipeline; 5],
     wire: wgpu::RenderPipeline,
     divider: wgpu::RenderPipeline,
-    meshes: [GpuMesh; 5],
+    meshes: PerShell<GpuMesh>,
     targets: Option<Targets>,
 }
 
@@ -128,6 +134,63 @@ fn blend_for(shell: Shell) -> Option<wgpu::BlendState> {
             },
             alpha: keep_alpha,
         }),
+    }
+}
+
+/// What differs between the renderer's pipelines.
+struct PipelineDesc {
+    label: &'static str,
+    vertex: &'static str,
+    fragment: String,
+    topology: wgpu::PrimitiveTopology,
+    blend: Option<wgpu::BlendState>,
+    depth_write: bool,
+    depth_compare: wgpu::CompareFunction,
+    /// Whether it reads the mesh's vertex buffer (the divider makes its own corners).
+    with_vertices: bool,
+}
+
+impl PipelineDesc {
+    /// A shell's triangles. Every shell writes depth, as Three.js materials do by default.
+    fn shell(s: Shell) -> PipelineDesc {
+        PipelineDesc {
+            label: s.name(),
+            vertex: if s.at_light() { "vs_sun" } else { "vs_main" },
+            fragment: format!("fs_{}", s.name()),
+            topology: wgpu::PrimitiveTopology::TriangleList,
+            blend: blend_for(s),
+            depth_write: true,
+            depth_compare: wgpu::CompareFunction::Less,
+            with_vertices: true,
+        }
+    }
+
+    /// A shell's wireframe, blended over it.
+    fn wire() -> PipelineDesc {
+        PipelineDesc {
+            label: "wire",
+            vertex: "vs_wire",
+            fragment: "fs_wire".into(),
+            topology: wgpu::PrimitiveTopology::LineList,
+            blend: blend_for(Shell::Clouds),
+            depth_write: false,
+            depth_compare: wgpu::CompareFunction::LessEqual,
+            with_vertices: true,
+        }
+    }
+
+    /// The split view's divider: a full-height strip over everything.
+    fn divider() -> PipelineDesc {
+        PipelineDesc {
+            label: "divider",
+            vertex: "vs_divider",
+            fragment: "fs_divider".into(),
+            topology: wgpu::PrimitiveTopology::TriangleList,
+            blend: None,
+            depth_write: false,
+            depth_compare: wgpu::CompareFunction::Always,
+            with_vertices: false,
+        }
     }
 }
 
@@ -172,35 +235,28 @@ impl Renderer {
             }],
         });
 
-        let pipeline = |label: &str,
-                        vs: &str,
-                        fs: &str,
-                        topology: wgpu::PrimitiveTopology,
-                        blend: Option<wgpu::BlendState>,
-                        depth_write: bool,
-                        depth_compare: wgpu::CompareFunction,
-                        with_vertices: bool| {
+        let pipeline = |d: PipelineDesc| {
             let buffers = [Some(Vertex::LAYOUT)];
             device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
-                label: Some(label),
+                label: Some(d.label),
                 layout: Some(&layout),
                 vertex: wgpu::VertexState {
                     module: &module,
-                    entry_point: Some(vs),
+                    entry_point: Some(d.vertex),
                     compilation_options: Default::default(),
-                    buffers: if with_vertices { &buffers } else { &[] },
+                    buffers: if d.with_vertices { &buffers } else { &[] },
                 },
                 primitive: wgpu::PrimitiveState {
-                    topology,
-                    cull_mode: (topology == wgpu::PrimitiveTopology::TriangleList)
+                    topology: d.topology,
+                    cull_mode: (d.topology == wgpu::PrimitiveTopology::TriangleList)
                         .then_some(wgpu::Face::Back),
                     front_face: wgpu::FrontFace::Ccw,
                     ..Default::default()
                 },
                 depth_stencil: Some(wgpu::DepthStencilState {
                     format: DEPTH_FORMAT,
-                    depth_write_enabled: Some(depth_write),
-                    depth_compare: Some(depth_compare),
+                    depth_write_enabled: Some(d.depth_write),
+                    depth_compare: Some(d.depth_compare),
                     stencil: Default::default(),
                     bias: Default::default(),
                 }),
@@ -210,11 +266,11 @@ impl Renderer {
                 },
                 fragment: Some(wgpu::FragmentState {
                     module: &module,
-                    entry_point: Some(fs),
+                    entry_point: Some(&d.fragment),
                     compilation_options: Default::default(),
                     targets: &[Some(wgpu::ColorTargetState {
                         format,
-                        blend,
+                        blend: d.blend,
                         write_mask: wgpu::ColorWrites::ALL,
                     })],
                 }),
@@ -222,44 +278,9 @@ impl Renderer {
                 cache: None,
             })
         };
-        use wgpu::CompareFunction as C;
-        use wgpu::PrimitiveTopology as T;
-        let shells = Shell::ALL.map(|s| {
-            let vs = if s == Shell::Sun { "vs_sun" } else { "vs_main" };
-            let fs = format!("fs_{}", s.name());
-            // Every shell writes depth, as Three.js materials do by default.
-            pipeline(
-                s.name(),
-                vs,
-                &fs,
-                T::TriangleList,
-                blend_for(s),
-                true,
-                C::Less,
-                true,
-            )
-        });
-        let alpha = blend_for(Shell::Clouds);
-        let wire = pipeline(
-            "wire",
-            "vs_wire",
-            "fs_wire",
-            T::LineList,
-            alpha,
-            false,
-            C::LessEqual,
-            true,
-        );
-        let divider = pipeline(
-            "divider",
-            "vs_divider",
-            "fs_divider",
-            T::TriangleList,
-            None,
-            false,
-            C::Always,
-            false,
-        );
+        let shells = Shell::ALL.map(|s| pipeline(PipelineDesc::shell(s)));
+        let wire = pipeline(PipelineDesc::wire());
+        let divider = pipeline(PipelineDesc::divider());
         Renderer {
             format,
             samples,
@@ -278,12 +299,12 @@ impl Renderer {
     /// Uploads one shell's mesh (every frame for the animated water and clouds).
     pub fn set_shell(&mut self, gpu: &Gpu, shell: Shell, mesh: &crate::Mesh) {
         let vertices = pack(mesh, shell == Shell::Ground);
-        self.meshes[shell as usize].upload(&gpu.device, &gpu.queue, &vertices, &mesh.indices);
+        self.meshes[shell].upload(&gpu.device, &gpu.queue, &vertices, &mesh.indices);
     }
 
     /// Uploads every shell of `planet`.
     pub fn set_planet(&mut self, gpu: &Gpu, planet: &Planet) {
-        for (shell, mesh) in Shell::ALL.into_iter().zip(planet.meshes()) {
+        for (shell, mesh) in planet.iter() {
             self.set_shell(gpu, shell, mesh);
         }
     }
@@ -293,12 +314,7 @@ impl Renderer {
         let [x, _, w, h] = viewport;
         let cam: &OrbitCamera = &view.camera;
         let eye = cam.eye();
-        let mode = match view.normals {
-            NormalMode::Cpu => 0.0,
-            NormalMode::Dfdx => 1.0,
-            NormalMode::Split => 2.0,
-        };
-        let srgb_target = if self.format.is_srgb() { 1.0 } else { 0.0 };
+
         let material = |p: &Phong| MaterialUniform {
             ambient: [p.ambient[0], p.ambient[1], p.ambient[2], p.opacity],
             diffuse: [
@@ -313,8 +329,9 @@ impl Renderer {
             view_proj: cam.view_proj(w / h).to_cols_array(),
             eye: [eye.x, eye.y, eye.z, 1.0],
             light: [LIGHT_POSITION[0], LIGHT_POSITION[1], LIGHT_POSITION[2], 1.0],
-            viewport: [x, w, x + (w / 2.0).round(), mode],
-            ground: [look.sea_level, look.pole_size, BAND_ALTITUDE, srgb_target],
+            viewport: [x, w, x + (w / 2.0).round(), 0.0],
+            ground: [look.sea_level, look.pole_size, BAND_ALTITUDE, 0.0],
+            modes: [view.shading.code(), self.format.is_srgb() as u32, 0, 0],
             wire: WIRE_COLOR,
             materials: look.materials.each_ref().map(material),
         };
@@ -409,19 +426,19 @@ impl Renderer {
             Shell::Atmosphere,
         ];
         for shell in ORDER {
-            let mesh = &self.meshes[shell as usize];
-            if !view.visible[shell as usize] || mesh.index_count == 0 {
+            let mesh = &self.meshes[shell];
+            if !view.visible.has(shell) || mesh.index_count == 0 {
                 continue;
             }
             let (Some(vb), Some(ib)) = (mesh.vertex_buffer(), mesh.index_buffer()) else {
                 continue;
             };
-            pass.set_pipeline(&self.shells[shell as usize]);
+            pass.set_pipeline(&self.shells[shell.index()]);
             pass.set_vertex_buffer(0, vb.slice(..));
             pass.set_index_buffer(ib.slice(..), wgpu::IndexFormat::Uint32);
             pass.draw_indexed(0..mesh.index_count, 0, 0..1);
             if view.wireframe
-                && shell != Shell::Sun
+                && !shell.at_light()
                 && let Some(lb) = mesh.line_buffer()
             {
                 pass.set_pipeline(&self.wire);
@@ -429,7 +446,7 @@ impl Renderer {
                 pass.draw_indexed(0..mesh.line_count, 0, 0..1);
             }
         }
-        if view.normals == NormalMode::Split {
+        if view.shading == Shading::Split {
             pass.set_pipeline(&self.divider);
             pass.draw(0..6, 0..1);
         }

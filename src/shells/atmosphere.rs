@@ -4,12 +4,14 @@
 use super::PLANET_RADIUS;
 use crate::mesh::Mesh;
 use crate::params::Params;
+use crate::shell::Shell;
 use crate::sphere::BaseSphere;
 
+/// The atmosphere shell (normals: the sphere's; `build` applies the normal rule).
 pub fn atmosphere(params: &Params, base: &BaseSphere) -> Mesh {
     let r = PLANET_RADIUS + params.atmosphere_altitude;
     Mesh {
-        name: "atmosphere".into(),
+        name: Shell::Atmosphere.name().into(),
         positions: base.dirs.iter().map(|d| d.map(|c| c * r)).collect(),
         normals: base.dirs.clone(),
         colors: None,

@@ -1,15 +1,13 @@
 //! The cloud shell: 4D simplex noise `f` on the radius-(R + 50) sphere, pushed out by
 //! `f * cloud_height`, kept only where `f >= cloud_limit` and cut cleanly along the
-//! iso-line `f = cloud_limit` (see `clip`).
+//! iso-line `f = cloud_limit` (see `clip`; the cut is made in `build`).
 
-use super::field::{RadialField, Sample, displace, exact_normal};
+use super::field::{RadialField, Sample, exact_normal};
 use super::{CLOUD_RADIUS, seed_offset};
-use crate::clip::{IsoSurface, clip_above};
-use crate::mesh::Mesh;
-use crate::noise::{Real, snoise4_grad_r, snoise4_r};
-use crate::normals::angle_weighted;
-use crate::params::{NormalMethod, Params};
-use crate::sphere::BaseSphere;
+use crate::clip::IsoSurface;
+use crate::noise::{snoise4_grad_r, snoise4_r};
+use crate::simd::Real;
+use crate::params::Params;
 
 /// `f(p) = S4(cv (p, tau ca))`, displacement `f ch`.
 #[derive(Clone, Debug)]
@@ -99,22 +97,4 @@ impl IsoSurface for CloudField {
         ];
         (q, exact_normal(dir, r, s.d, s.grad))
     }
-}
-
-/// The full (unclipped) cloud shell and each vertex's cloud noise `f`.
-pub fn cloud_shell(params: &Params, base: &BaseSphere) -> (Mesh, Vec<f32>) {
-    displace("clouds", base, &CloudField::new(params))
-}
-
-/// The clouds: the cloud shell where `f >= cloud_limit`, cut along `f = cloud_limit`.
-/// With `NormalMethod::Average` the normals are averaged over the whole shell before the
-/// cut, so the cut does not bend them; cut points get the exact normal otherwise.
-pub fn clouds(params: &Params, base: &BaseSphere) -> Mesh {
-    let field = CloudField::new(params);
-    let (mut shell, f) = cloud_shell(params, base);
-    let exact = params.normals != NormalMethod::Average;
-    if !exact {
-        shell.normals = angle_weighted(&shell);
-    }
-    clip_above(&shell, &base.dirs, &f, params.cloud_limit, &field, exact)
 }

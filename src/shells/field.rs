@@ -9,8 +9,8 @@
 
 use crate::color::srgb_to_linear_r;
 use crate::mesh::Mesh;
-use crate::noise::batch::{LaneFn, dispatch};
-use crate::noise::{Real, Simd};
+use crate::simd::{LaneFn, Real, Simd, dispatch, gather3};
+use crate::shell::Shell;
 use crate::sphere::BaseSphere;
 use rayon::prelude::*;
 
@@ -66,7 +66,7 @@ const CHUNK: usize = 2048;
 struct Chunk<'a, F> {
     field: &'a F,
     dirs: &'a [[f32; 3]],
-    t: &'a [f32],
+    pole_t: &'a [f32],
     pos: &'a mut [[f32; 3]],
     nor: &'a mut [[f32; 3]],
     val: &'a mut [f32],
@@ -83,14 +83,8 @@ impl<F: RadialField> LaneFn for Chunk<'_, F> {
         let has_color = !self.col.is_empty();
         let mut i = 0;
         while i < n {
-            // Gather the directions (padding a short tail with the last one).
-            let k = |l: usize| (i + l).min(n - 1);
-            let dir: [V; 3] = [
-                V::from_fn(|l| self.dirs[k(l)][0]),
-                V::from_fn(|l| self.dirs[k(l)][1]),
-                V::from_fn(|l| self.dirs[k(l)][2]),
-            ];
-            let t = V::load(self.t, i);
+            let dir: [V; 3] = gather3(self.dirs, i);
+            let t = V::load(self.pole_t, i);
             let p = [dir[0] * rl, dir[1] * rl, dir[2] * rl];
             let s = self.field.sample(p);
             let q = [
@@ -130,9 +124,9 @@ impl<F: RadialField> LaneFn for Chunk<'_, F> {
 /// Displaces `base` by `field`: positions, exact normals, linear colours if the field has
 /// them, and each vertex's noise value (`Sample::value`). Deterministic for any thread
 /// count and instruction set: every vertex is a pure function of its base point.
-pub fn displace<F: RadialField>(name: &str, base: &BaseSphere, field: &F) -> (Mesh, Vec<f32>) {
+pub fn displace<F: RadialField>(shell: Shell, base: &BaseSphere, field: &F) -> (Mesh, Vec<f32>) {
     let mut mesh = Mesh {
-        name: name.to_string(),
+        name: shell.name().to_string(),
         positions: Vec::new(),
         normals: Vec::new(),
         colors: None,
@@ -179,7 +173,7 @@ pub fn displace_into<F: RadialField>(
             dispatch(Chunk {
                 field,
                 dirs: &base.dirs[range.clone()],
-                t: &base.t[range],
+                pole_t: &base.pole_t[range],
                 pos,
                 nor,
                 val,

@@ -1,13 +1,11 @@
 //! The ground ("surface") shell: nine octaves of 3D simplex noise, biome and pole colours.
 
-use super::field::{RadialField, Sample, displace};
+use super::field::{RadialField, Sample};
 use super::{PLANET_RADIUS, seed_offset};
 use crate::color::{mix3, smoothstep};
-use crate::mesh::Mesh;
-use crate::noise::batch::{LaneFn, dispatch};
-use crate::noise::{Real, Simd, cnoise3_r, snoise3_grad_r, snoise3_r, snoise3_simplex};
+use crate::simd::{LaneFn, Real, Simd, dispatch, gather3};
+use crate::noise::{cnoise3_r, snoise3_grad_r, snoise3_r, snoise3_simplex};
 use crate::params::Params;
-use crate::sphere::BaseSphere;
 
 /// Octaves of the elevation sum, as the paper's loop (`i = 1..9`).
 pub const OCTAVES: usize = 9;
@@ -184,12 +182,7 @@ impl LaneFn for ElevationRun<'_> {
         let n = self.points.len();
         let mut i = 0;
         while i < n {
-            let k = |l: usize| (i + l).min(n - 1);
-            let p: [V; 3] = [
-                V::from_fn(|l| self.points[k(l)][0]),
-                V::from_fn(|l| self.points[k(l)][1]),
-                V::from_fn(|l| self.points[k(l)][2]),
-            ];
+            let p: [V; 3] = gather3(self.points, i);
             self.field.elevation_r(p).store(self.out, i);
             i += V::LANES;
         }
@@ -222,9 +215,4 @@ impl RadialField for GroundField {
     fn color_srgb<R: Real>(&self, q: [R; 3], e: R, t: R) -> [R; 3] {
         self.color_srgb_r(q, e, t)
     }
-}
-
-/// The ground shell: `q = p + n e(p)` with exact normals and linear vertex colours.
-pub fn ground(params: &Params, base: &BaseSphere) -> Mesh {
-    displace("ground", base, &GroundField::new(params)).0
 }

@@ -1,9 +1,12 @@
 //! The planet's shells, displaced on the CPU as `ORIGINAL.md` states: each shell is a
 //! field (a pure function of the parameters giving displacement, gradient and colour at a
-//! base point) and a builder that evaluates it over a base sphere in parallel chunks.
+//! base point, one file each), evaluated over a base sphere in parallel chunks
+//! ([`displace`]) and given its normals by [`build`], the one place each shell's normal
+//! rule is written.
 
 mod animate;
 mod atmosphere;
+mod build;
 mod clouds;
 mod field;
 mod ground;
@@ -11,26 +14,17 @@ mod sun;
 mod water;
 
 pub use animate::Animator;
-pub use atmosphere::atmosphere;
-pub use clouds::{CloudField, cloud_shell, clouds};
+pub use build::{ShellBuffers, build, build_into};
+pub use clouds::CloudField;
 pub use field::{RadialField, Sample, displace, displace_into, exact_normal};
-pub use ground::{BAND_ALTITUDE, GroundField, ground};
-pub use sun::{SUN_RADIUS, sun};
-pub use water::{WaterField, water};
+pub use ground::{BAND_ALTITUDE, GroundField};
+pub use sun::SUN_RADIUS;
+pub use water::WaterField;
 
 /// The planet radius `R` of the original.
 pub const PLANET_RADIUS: f32 = 300.0;
 /// The cloud shell's base radius, `R + 50`.
 pub const CLOUD_RADIUS: f32 = PLANET_RADIUS + 50.0;
-/// The original's light position `L` (a white point light, and the sun sphere).
-pub const LIGHT_POSITION: [f32; 3] = [10000.0, 5000.0, 5000.0];
-/// The original's camera position, looking at the origin.
-pub const CAMERA_POSITION: [f32; 3] = [0.0, 0.0, 1000.0];
-/// The original's vertical field of view, in degrees.
-pub const CAMERA_FOV_Y_DEG: f32 = 75.0;
-pub const CAMERA_NEAR: f32 = 1.0;
-pub const CAMERA_FAR: f32 = 100000.0;
-
 /// The noise-space offset a seed adds to a shell's noise input: 0 for seed 0 (the
 /// original), otherwise each component a multiple of 1/64 in [0, 100), from a SplitMix64
 /// hash of the seed and the shell's number. Offsets stay small so the f32 noise keeps its

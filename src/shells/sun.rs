@@ -1,6 +1,7 @@
 //! The sun: the original's small unlit white sphere at the light position.
 
 use crate::mesh::Mesh;
+use crate::shell::Shell;
 use crate::sphere::uv_sphere;
 
 /// The sun sphere's radius.
@@ -10,7 +11,7 @@ pub const SUN_RADIUS: f32 = 20.0;
 pub fn sun() -> Mesh {
     let base = uv_sphere(10, 10);
     Mesh {
-        name: "sun".into(),
+        name: Shell::Sun.name().into(),
         positions: base
             .dirs
             .iter()

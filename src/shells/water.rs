@@ -1,12 +1,11 @@
 //! The water ("ocean") shell: 4D simplex waves on the radius-R sphere, raised by the sea
 //! level.
 
-use super::field::{RadialField, Sample, displace};
+use super::field::{RadialField, Sample};
 use super::{PLANET_RADIUS, seed_offset};
-use crate::mesh::Mesh;
-use crate::noise::{Real, snoise4_grad_r};
+use crate::noise::snoise4_grad_r;
+use crate::simd::Real;
 use crate::params::Params;
-use crate::sphere::BaseSphere;
 
 /// `d(p) = rho S4(k (p, tau)) + O`.
 #[derive(Clone, Debug)]
@@ -49,9 +48,4 @@ impl RadialField for WaterField {
             value: v,
         }
     }
-}
-
-/// The water shell at time `params.time`.
-pub fn water(params: &Params, base: &BaseSphere) -> Mesh {
-    displace("water", base, &WaterField::new(params)).0
 }

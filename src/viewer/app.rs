@@ -1,9 +1,12 @@
-//! The window: winit events, the surface, egui, and the frame loop. Each frame polls the
-//! background builders, asks for the next water and clouds, runs the panel, then draws
-//! the planet with the shared [`Renderer`] into the surface texture and egui over it.
+//! The window: winit events, the surface, egui, and the frame loop. [`App::init`] makes
+//! the window and GPU resources, a resize reconfigures the surface, and each frame
+//! [`App::redraw`] updates (polls the background builders, runs the panel and the
+//! controls, asks for the next water and clouds), then renders the planet with the
+//! shared [`Renderer`] into the surface texture and egui over it, and reads the frame
+//! back when a screenshot is due.
 
 use super::panel::{self, Actions, PanelState, Timings};
-use super::state::{ShellSet, UiState, meshes_changed};
+use super::state::UiState;
 use super::worker::Latest;
 use crate::error::RenderError;
 use crate::export::{self, Format};
@@ -11,7 +14,9 @@ use crate::mesh::Mesh;
 use crate::params::Params;
 use crate::planet::Planet;
 use crate::render::offscreen::read_texture;
-use crate::render::{Gpu, Look, NormalMode, OrbitCamera, Renderer, RgbaImage, Shell, Target};
+use crate::render::{Gpu, Look, Renderer, RgbaImage, Target};
+use crate::scene::OrbitCamera;
+use crate::shell::{Shell, ShellSet};
 use crate::shells;
 use crate::sphere::BaseSphere;
 use std::path::PathBuf;
@@ -43,20 +48,21 @@ struct Built {
     ms: f64,
 }
 
-/// Builds the requested static shells of `params`: the ground and the atmosphere (water
-/// and clouds come from the animator; the sun never changes).
+/// The shells the static builder makes: the ground and the atmosphere (water and clouds
+/// come from the animator; the sun never changes).
+const STATICS: ShellSet = ShellSet::of(&[Shell::Ground, Shell::Atmosphere]);
+/// The shells the animator makes, every frame while playing.
+const ANIMATED: ShellSet = ShellSet::of(&[Shell::Water, Shell::Clouds]);
+
+/// Builds the requested static shells of `params`.
 fn build_statics(params: &Params, set: ShellSet) -> Built {
     let t = Instant::now();
     let base = BaseSphere::new(params.sphere, params.segments);
-    let mut meshes = Vec::new();
-    if set.has(Shell::Ground) {
-        let mut ground = shells::ground(params, &base);
-        crate::normals::apply(&mut ground, params.normals);
-        meshes.push((Shell::Ground, ground));
-    }
-    if set.has(Shell::Atmosphere) {
-        meshes.push((Shell::Atmosphere, shells::atmosphere(params, &base)));
-    }
+    let meshes = set
+        .intersection(STATICS)
+        .iter()
+        .map(|s| (s, shells::build(s, params, &base)))
+        .collect();
     Built {
         meshes,
         ms: t.elapsed().as_secs_f64() * 1e3,
@@ -77,6 +83,17 @@ struct Gfx {
     egui_ctx: egui::Context,
     egui_state: egui_winit::State,
     egui_renderer: egui_wgpu::Renderer,
+}
+
+impl Gfx {
+    /// Reconfigures the surface for a new window size (a minimised window has none).
+    fn resize(&mut self, size: winit::dpi::PhysicalSize<u32>) {
+        if size.width > 0 && size.height > 0 {
+            self.config.width = size.width;
+            self.config.height = size.height;
+            self.surface.configure(&self.gpu.device, &self.config);
+        }
+    }
 }
 
 struct App {
@@ -223,16 +240,14 @@ impl App {
 
     /// Sends parameter changes and the animation's next step to the builders.
     fn request_builds(&mut self) {
-        let changed = meshes_changed(&self.shown, &self.state.params);
+        let changed = self.shown.rebuilds(&self.state.params);
         if !changed.is_empty() {
-            let statics = ShellSet::of(&[Shell::Ground, Shell::Atmosphere]);
-            let s = ShellSet(std::array::from_fn(|i| changed.0[i] && statics.0[i]));
+            let s = changed.intersection(STATICS);
             if !s.is_empty() {
                 self.statics
                     .submit_merged((self.state.params.clone(), s), merge);
             }
-            let animated = ShellSet::of(&[Shell::Water, Shell::Clouds]);
-            let a = ShellSet(std::array::from_fn(|i| changed.0[i] && animated.0[i]));
+            let a = changed.intersection(ANIMATED);
             if !a.is_empty() {
                 self.frames_job
                     .submit_merged((self.state.params_now(), a), merge);
@@ -240,8 +255,7 @@ impl App {
             self.shown = self.state.params.clone();
         }
         if self.state.playing && !self.frames_job.busy() {
-            let both = ShellSet::of(&[Shell::Water, Shell::Clouds]);
-            self.frames_job.submit((self.state.params_now(), both));
+            self.frames_job.submit((self.state.params_now(), ANIMATED));
         }
     }
 
@@ -270,7 +284,7 @@ impl App {
         self.export_rx = Some(rx);
     }
 
-    /// One frame: UI, then the planet and the UI into the surface (and into `capture`
+    /// One frame: update, then render into the surface (and into a read-back texture
     /// when a screenshot is due). Returns the screenshot if one was taken.
     fn redraw(&mut self, capture: bool) -> Result<Option<RgbaImage>, RenderError> {
         let now = Instant::now();
@@ -279,197 +293,248 @@ impl App {
         self.timings.frame_ms = self.timings.frame_ms * 0.9 + dt as f64 * 1e3 * 0.1;
         self.state.tick(dt);
         self.poll_builds();
-
-        let Some(g) = self.gfx.as_mut() else {
+        let Some(ui) = self.update_ui() else {
             return Ok(None);
         };
+        if ui.actions.reset_camera {
+            self.state.view.camera = OrbitCamera::default();
+        }
+        if let Some(f) = ui.actions.export {
+            self.start_export(f);
+        }
+        self.request_builds();
+        self.render(&ui)?;
+        let shot = if capture || ui.actions.screenshot {
+            let img = self.read_back(&ui)?;
+            if ui.actions.screenshot {
+                self.state.status = self.save_screenshot(&img);
+            }
+            Some(img)
+        } else {
+            None
+        };
+        let g = self.gfx.as_mut().unwrap();
+        for id in &ui.output.textures_delta.free {
+            g.egui_renderer.free_texture(id);
+        }
+        Ok(shot)
+    }
+
+    /// Runs the panel and the mouse and key controls on this frame's input.
+    fn update_ui(&mut self) -> Option<FrameUi> {
+        let g = self.gfx.as_mut()?;
         let raw = g.egui_state.take_egui_input(&g.window);
         let state = &mut self.state;
         let panel_state = &mut self.panel;
         let timings = self.timings;
         let mut actions = Actions::default();
         let mut view_rect = egui::Rect::NOTHING;
-        let full = g.egui_ctx.run_ui(raw, |ui| {
+        let output = g.egui_ctx.run_ui(raw, |ui| {
             egui::Panel::left("parameters")
                 .default_size(330.0)
                 .resizable(true)
                 .show(ui, |ui| {
                     actions = panel::show(ui, state, panel_state, &timings);
                 });
-            let rect = ui.available_rect_before_wrap();
-            view_rect = rect;
-            let resp = ui.allocate_rect(rect, egui::Sense::click_and_drag());
-            let h = rect.height() * ui.ctx().pixels_per_point();
-            let ppp = ui.ctx().pixels_per_point();
-            let d = resp.drag_delta() * ppp;
-            if resp.dragged_by(egui::PointerButton::Primary) {
-                state.view.camera.rotate(d.x, d.y, h);
-            }
-            if resp.dragged_by(egui::PointerButton::Secondary) {
-                state.view.camera.pan(d.x, d.y, h);
-            }
-            if resp.hovered() {
-                let scroll = ui.input(|i| i.smooth_scroll_delta.y);
-                if scroll != 0.0 {
-                    // One wheel notch is about 50 points: one OrbitControls step.
-                    state.view.camera.zoom(scroll / 50.0);
-                }
-            }
-            if !ui.ctx().egui_wants_keyboard_input() {
-                ui.input(|i| {
-                    if i.key_pressed(egui::Key::F12) {
-                        actions.screenshot = true;
-                    }
-                    if i.key_pressed(egui::Key::Space) {
-                        state.playing = !state.playing;
-                    }
-                    if i.key_pressed(egui::Key::W) {
-                        state.view.wireframe = !state.view.wireframe;
-                    }
-                    if i.key_pressed(egui::Key::N) {
-                        let k = state.view.normals as usize;
-                        state.view.normals = NormalMode::ALL[(k + 1) % 3];
-                    }
-                });
-            }
+            view_rect = ui.available_rect_before_wrap();
+            orbit_controls(ui, view_rect, state);
+            keys(ui, state, &mut actions);
         });
         g.egui_state
-            .handle_platform_output(&g.window, full.platform_output.clone());
-        if actions.reset_camera {
-            self.state.view.camera = OrbitCamera::default();
-        }
-        if let Some(f) = actions.export {
-            self.start_export(f);
-        }
-        self.request_builds();
-
-        let g = self.gfx.as_mut().unwrap();
-        let ppp = full.pixels_per_point;
-        let paint = g.egui_ctx.tessellate(full.shapes, ppp);
-        for (id, deltas) in &full.textures_delta.set {
+            .handle_platform_output(&g.window, output.platform_output.clone());
+        let ppp = output.pixels_per_point;
+        let paint = g.egui_ctx.tessellate(output.shapes.clone(), ppp);
+        for (id, deltas) in &output.textures_delta.set {
             for delta in deltas {
                 g.egui_renderer
                     .update_texture(&g.gpu.device, &g.gpu.queue, *id, delta);
             }
         }
         let size = [g.config.width, g.config.height];
-        // The 3D view: the area right of the panel, in pixels, kept inside the surface.
-        let (sw, sh) = (size[0] as f32, size[1] as f32);
-        let x = (view_rect.min.x * ppp).clamp(0.0, sw - 1.0);
-        let y = (view_rect.min.y * ppp).clamp(0.0, sh - 1.0);
-        let vp = [
-            x,
-            y,
-            (view_rect.width() * ppp).clamp(1.0, sw - x),
-            (view_rect.height() * ppp).clamp(1.0, sh - y),
-        ];
-        let look = Look::new(&self.state.params);
-        let screen = egui_wgpu::ScreenDescriptor {
-            size_in_pixels: size,
-            pixels_per_point: ppp,
-        };
-        let draw = |g: &mut Gfx, target: &wgpu::TextureView| {
-            let mut encoder = g.gpu.device.create_command_encoder(&Default::default());
-            let t = Target {
-                view: target,
-                size,
-                viewport: vp,
-            };
-            g.renderer
-                .encode(&g.gpu, &mut encoder, t, &self.state.view, &look);
-            let extra = g.egui_renderer.update_buffers(
-                &g.gpu.device,
-                &g.gpu.queue,
-                &mut encoder,
-                &paint,
-                &screen,
-            );
-            {
-                let mut pass = encoder
-                    .begin_render_pass(&wgpu::RenderPassDescriptor {
-                        label: Some("egui"),
-                        color_attachments: &[Some(wgpu::RenderPassColorAttachment {
-                            view: target,
-                            depth_slice: None,
-                            resolve_target: None,
-                            ops: wgpu::Operations {
-                                load: wgpu::LoadOp::Load,
-                                store: wgpu::StoreOp::Store,
-                            },
-                        })],
-                        depth_stencil_attachment: None,
-                        timestamp_writes: None,
-                        occlusion_query_set: None,
-                        multiview_mask: None,
-                    })
-                    .forget_lifetime();
-                g.egui_renderer.render(&mut pass, &paint, &screen);
-            }
-            g.gpu
-                .queue
-                .submit(extra.into_iter().chain([encoder.finish()]));
-        };
+        Some(FrameUi {
+            viewport: viewport_pixels(view_rect, ppp, size),
+            screen: egui_wgpu::ScreenDescriptor {
+                size_in_pixels: size,
+                pixels_per_point: ppp,
+            },
+            actions,
+            paint,
+            output,
+        })
+    }
 
+    /// Draws the planet and the UI into `target`.
+    fn draw(&mut self, ui: &FrameUi, target: &wgpu::TextureView) {
+        let look = Look::new(&self.state.params);
+        let g = self.gfx.as_mut().unwrap();
+        let mut encoder = g.gpu.device.create_command_encoder(&Default::default());
+        let t = Target {
+            view: target,
+            size: ui.screen.size_in_pixels,
+            viewport: ui.viewport,
+        };
+        g.renderer
+            .encode(&g.gpu, &mut encoder, t, &self.state.view, &look);
+        let extra = g.egui_renderer.update_buffers(
+            &g.gpu.device,
+            &g.gpu.queue,
+            &mut encoder,
+            &ui.paint,
+            &ui.screen,
+        );
+        {
+            let mut pass = encoder
+                .begin_render_pass(&wgpu::RenderPassDescriptor {
+                    label: Some("egui"),
+                    color_attachments: &[Some(wgpu::RenderPassColorAttachment {
+                        view: target,
+                        depth_slice: None,
+                        resolve_target: None,
+                        ops: wgpu::Operations {
+                            load: wgpu::LoadOp::Load,
+                            store: wgpu::StoreOp::Store,
+                        },
+                    })],
+                    depth_stencil_attachment: None,
+                    timestamp_writes: None,
+                    occlusion_query_set: None,
+                    multiview_mask: None,
+                })
+                .forget_lifetime();
+            g.egui_renderer.render(&mut pass, &ui.paint, &ui.screen);
+        }
+        g.gpu
+            .queue
+            .submit(extra.into_iter().chain([encoder.finish()]));
+    }
+
+    /// Renders the frame into the window's surface and presents it.
+    fn render(&mut self, ui: &FrameUi) -> Result<(), RenderError> {
+        let g = self.gfx.as_mut().unwrap();
         let frame = match g.surface.get_current_texture() {
             wgpu::CurrentSurfaceTexture::Success(t)
-            | wgpu::CurrentSurfaceTexture::Suboptimal(t) => Some(t),
+            | wgpu::CurrentSurfaceTexture::Suboptimal(t) => t,
             wgpu::CurrentSurfaceTexture::Outdated | wgpu::CurrentSurfaceTexture::Lost => {
                 g.surface.configure(&g.gpu.device, &g.config);
-                None
+                return Ok(());
             }
-            _ => None,
+            _ => return Ok(()),
         };
-        if let Some(frame) = frame {
-            let view = frame.texture.create_view(&Default::default());
-            draw(g, &view);
-            g.gpu.queue.present(frame);
-        }
-        let mut shot = None;
-        if capture || actions.screenshot {
-            // The same frame again, into a texture that can be read back.
-            let tex = crate::render::offscreen::target_texture(&g.gpu, size, g.config.format);
-            let view = tex.create_view(&Default::default());
-            draw(g, &view);
-            let bytes = read_texture(&g.gpu, &tex, 4)?;
-            let bgra = matches!(
-                g.config.format,
-                wgpu::TextureFormat::Bgra8Unorm | wgpu::TextureFormat::Bgra8UnormSrgb
-            );
-            let pixels = bytes
-                .chunks_exact(4)
-                .map(|c| {
-                    if bgra {
-                        [c[2], c[1], c[0], 255]
-                    } else {
-                        [c[0], c[1], c[2], 255]
-                    }
-                })
-                .collect();
-            let img = RgbaImage {
-                width: size[0],
-                height: size[1],
-                pixels,
-            };
-            if actions.screenshot {
-                let secs = std::time::SystemTime::now()
-                    .duration_since(std::time::UNIX_EPOCH)
-                    .map(|d| d.as_secs())
-                    .unwrap_or(0);
-                let path = self.opts.out_dir.join(format!("screenshot-{secs}.png"));
-                self.state.status = match export::atomic::prepare_dir(&self.opts.out_dir)
-                    .and_then(|_| img.write_png(&path))
-                {
-                    Ok(()) => format!("saved {}", path.display()),
-                    Err(e) => format!("screenshot failed: {e}"),
-                };
-            }
-            shot = Some(img);
-        }
-        for id in &full.textures_delta.free {
-            g.egui_renderer.free_texture(id);
-        }
-        Ok(shot)
+        let view = frame.texture.create_view(&Default::default());
+        self.draw(ui, &view);
+        self.gfx.as_ref().unwrap().gpu.queue.present(frame);
+        Ok(())
     }
+
+    /// The same frame again, into a texture that can be read back.
+    fn read_back(&mut self, ui: &FrameUi) -> Result<RgbaImage, RenderError> {
+        let size = ui.screen.size_in_pixels;
+        let format = self.gfx.as_ref().unwrap().config.format;
+        let tex = {
+            let gpu = &self.gfx.as_ref().unwrap().gpu;
+            crate::render::offscreen::target_texture(gpu, size, format)
+        };
+        let view = tex.create_view(&Default::default());
+        self.draw(ui, &view);
+        let bytes = read_texture(&self.gfx.as_ref().unwrap().gpu, &tex, 4)?;
+        let bgra = matches!(
+            format,
+            wgpu::TextureFormat::Bgra8Unorm | wgpu::TextureFormat::Bgra8UnormSrgb
+        );
+        let pixels = bytes
+            .chunks_exact(4)
+            .map(|c| {
+                if bgra {
+                    [c[2], c[1], c[0], 255]
+                } else {
+                    [c[0], c[1], c[2], 255]
+                }
+            })
+            .collect();
+        Ok(RgbaImage {
+            width: size[0],
+            height: size[1],
+            pixels,
+        })
+    }
+
+    /// Saves an F12 screenshot into the output folder; the status line to show.
+    fn save_screenshot(&self, img: &RgbaImage) -> String {
+        let secs = std::time::SystemTime::now()
+            .duration_since(std::time::UNIX_EPOCH)
+            .map(|d| d.as_secs())
+            .unwrap_or(0);
+        let path = self.opts.out_dir.join(format!("screenshot-{secs}.png"));
+        match crate::atomic::prepare_dir(&self.opts.out_dir).and_then(|_| img.write_png(&path)) {
+            Ok(()) => format!("saved {}", path.display()),
+            Err(e) => format!("screenshot failed: {e}"),
+        }
+    }
+}
+
+/// What one frame's UI produced: the egui output to paint and the panel's requests.
+struct FrameUi {
+    output: egui::FullOutput,
+    paint: Vec<egui::ClippedPrimitive>,
+    screen: egui_wgpu::ScreenDescriptor,
+    /// The 3D view's area, in pixels.
+    viewport: crate::render::Viewport,
+    actions: Actions,
+}
+
+/// The 3D view: the area right of the panel, in pixels, kept inside the surface.
+fn viewport_pixels(rect: egui::Rect, ppp: f32, size: [u32; 2]) -> crate::render::Viewport {
+    let (sw, sh) = (size[0] as f32, size[1] as f32);
+    let x = (rect.min.x * ppp).clamp(0.0, sw - 1.0);
+    let y = (rect.min.y * ppp).clamp(0.0, sh - 1.0);
+    [
+        x,
+        y,
+        (rect.width() * ppp).clamp(1.0, sw - x),
+        (rect.height() * ppp).clamp(1.0, sh - y),
+    ]
+}
+
+/// OrbitControls over the 3D view: left drag rotates, right drag pans, the wheel zooms.
+fn orbit_controls(ui: &mut egui::Ui, rect: egui::Rect, state: &mut UiState) {
+    let resp = ui.allocate_rect(rect, egui::Sense::click_and_drag());
+    let ppp = ui.ctx().pixels_per_point();
+    let h = rect.height() * ppp;
+    let d = resp.drag_delta() * ppp;
+    if resp.dragged_by(egui::PointerButton::Primary) {
+        state.view.camera.rotate(d.x, d.y, h);
+    }
+    if resp.dragged_by(egui::PointerButton::Secondary) {
+        state.view.camera.pan(d.x, d.y, h);
+    }
+    if resp.hovered() {
+        let scroll = ui.input(|i| i.smooth_scroll_delta.y);
+        if scroll != 0.0 {
+            // One wheel notch is about 50 points: one OrbitControls step.
+            state.view.camera.zoom(scroll / 50.0);
+        }
+    }
+}
+
+/// The keys: F12 screenshot, Space play/pause, W wireframe, N next shading mode.
+fn keys(ui: &mut egui::Ui, state: &mut UiState, actions: &mut Actions) {
+    if ui.ctx().egui_wants_keyboard_input() {
+        return;
+    }
+    ui.input(|i| {
+        if i.key_pressed(egui::Key::F12) {
+            actions.screenshot = true;
+        }
+        if i.key_pressed(egui::Key::Space) {
+            state.playing = !state.playing;
+        }
+        if i.key_pressed(egui::Key::W) {
+            state.view.wireframe = !state.view.wireframe;
+        }
+        if i.key_pressed(egui::Key::N) {
+            state.view.shading = state.view.shading.next();
+        }
+    });
 }
 
 impl ApplicationHandler for App {
@@ -487,11 +552,7 @@ impl ApplicationHandler for App {
         let _ = g.egui_state.on_window_event(&g.window, &event);
         match event {
             WindowEvent::CloseRequested => event_loop.exit(),
-            WindowEvent::Resized(size) if size.width > 0 && size.height > 0 => {
-                g.config.width = size.width;
-                g.config.height = size.height;
-                g.surface.configure(&g.gpu.device, &g.config);
-            }
+            WindowEvent::Resized(size) => g.resize(size),
             WindowEvent::RedrawRequested => {
                 self.frame += 1;
                 let last = self.opts.frames.is_some_and(|n| self.frame >= n);

@@ -6,11 +6,9 @@
 
 use super::state::UiState;
 use crate::export::Format;
-use crate::params::{Color, NormalMethod, ParamSpec, Params, SphereKind};
-use crate::render::{NormalMode, Shell};
-
-/// The largest segment count the panel offers (the command line allows more).
-pub const MAX_VIEW_SEGMENTS: u32 = 2048;
+use crate::params::{Color, Panel, ParamKind, ParamSpec, Params};
+use crate::render::Shading;
+use crate::shell::Shell;
 
 /// What the panel asks the window to do this frame.
 #[derive(Clone, Debug, Default, PartialEq)]
@@ -42,82 +40,78 @@ impl Default for PanelState {
     }
 }
 
-fn toml_text(v: &toml::Value) -> String {
-    match v {
-        toml::Value::String(s) => s.clone(),
-        other => other.to_string(),
-    }
-}
-
-/// Applies one edit, keeping the parameters valid; a rejected value becomes the status.
-fn apply(state: &mut UiState, key: &str, value: &str) {
+/// Applies one edit, keeping the parameters valid (and, for a new base sphere, within
+/// memory); a rejected value becomes the status.
+fn apply(state: &mut UiState, spec: &ParamSpec, value: &str) {
     let mut p = state.params.clone();
-    match p.set(key, value).and_then(|_| p.validate()) {
+    let checked = p.set(spec.key, value).and_then(|_| p.validate()).and_then(|_| {
+        if spec.base_sphere {
+            crate::memory::check(&p)
+        } else {
+            Ok(())
+        }
+    });
+    match checked {
         Ok(()) => state.params = p,
         Err(e) => state.status = e.to_string(),
     }
 }
 
-/// One parameter's control.
+/// One parameter's control, chosen by its kind and range.
 fn param_row(ui: &mut egui::Ui, state: &mut UiState, spec: &ParamSpec, current: &toml::Value) {
-    let key = spec.key;
-    let label = key.replace('_', " ");
+    let label = spec.key.replace('_', " ");
+    let cap = match spec.panel {
+        Panel::EditUpTo(max) => max,
+        Panel::Edit | Panel::Clock => f64::INFINITY,
+    };
+    let (lo, hi) = spec.range.unwrap_or((f64::MIN, f64::MAX));
+    let hi = hi.min(cap);
     ui.horizontal(|ui| {
         ui.label(&label).on_hover_text(spec.effect);
-        match current {
-            toml::Value::Float(v) => {
+        let edited = match (spec.kind, current) {
+            (ParamKind::Number, toml::Value::Float(v)) => {
                 let mut x = *v as f32;
-                let resp = match (spec.min, spec.max) {
-                    (Some(a), Some(b)) if b - a <= 1.0e4 => {
-                        ui.add(egui::Slider::new(&mut x, a as f32..=b as f32))
-                    }
-                    _ => ui.add(egui::DragValue::new(&mut x).speed(0.1)),
-                };
-                if resp.on_hover_text(spec.effect).changed() {
-                    apply(state, key, &x.to_string());
-                }
-            }
-            toml::Value::Integer(v) => {
-                let mut x = *v as u32;
-                let max = if key == "segments" {
-                    MAX_VIEW_SEGMENTS
+                let resp = if hi - lo <= 1.0e4 {
+                    ui.add(egui::Slider::new(&mut x, lo as f32..=hi as f32))
                 } else {
-                    spec.max.unwrap_or(u32::MAX as f64) as u32
+                    ui.add(egui::DragValue::new(&mut x).speed(0.1))
                 };
-                let min = spec.min.unwrap_or(0.0) as u32;
-                let resp = ui.add(egui::DragValue::new(&mut x).range(min..=max));
-                if resp.on_hover_text(spec.effect).changed() {
-                    apply(state, key, &x.to_string());
-                }
+                resp.on_hover_text(spec.effect)
+                    .changed()
+                    .then(|| x.to_string())
             }
-            toml::Value::String(s) if s.starts_with('#') => {
-                if let Ok(Color(mut rgb)) = s.parse::<Color>()
-                    && ui.color_edit_button_srgb(&mut rgb).changed()
-                {
-                    apply(state, key, &Color(rgb).to_string());
-                }
+            (ParamKind::Integer, toml::Value::Integer(v)) => {
+                let mut x = *v as u32;
+                let range = lo.max(0.0) as u32..=hi.min(u32::MAX as f64) as u32;
+                let resp = ui.add(egui::DragValue::new(&mut x).range(range));
+                resp.on_hover_text(spec.effect)
+                    .changed()
+                    .then(|| x.to_string())
             }
-            toml::Value::String(s) => {
-                let names: &[&str] = match key {
-                    "sphere" => SphereKind::NAMES,
-                    "normals" => NormalMethod::NAMES,
-                    _ => &[],
-                };
+            (ParamKind::Color, toml::Value::String(s)) => {
+                let mut rgb = s.parse::<Color>().map(|c| c.0).unwrap_or_default();
+                ui.color_edit_button_srgb(&mut rgb)
+                    .changed()
+                    .then(|| Color(rgb).to_string())
+            }
+            (ParamKind::Keyword(names), toml::Value::String(s)) => {
                 let mut chosen = s.clone();
-                egui::ComboBox::from_id_salt(key)
+                egui::ComboBox::from_id_salt(spec.key)
                     .selected_text(&chosen)
                     .show_ui(ui, |ui| {
                         for n in names {
                             ui.selectable_value(&mut chosen, n.to_string(), *n);
                         }
                     });
-                if &chosen != s {
-                    apply(state, key, &chosen);
-                }
+                (&chosen != s).then_some(chosen)
             }
-            other => {
-                ui.label(toml_text(other));
+            (_, other) => {
+                ui.label(other.to_string());
+                None
             }
+        };
+        if let Some(value) = edited {
+            apply(state, spec, &value);
         }
     });
 }
@@ -150,11 +144,8 @@ pub fn show(
             egui::CollapsingHeader::new(group)
                 .default_open(group != "Mesh")
                 .show(ui, |ui| {
-                    for spec in specs.iter().filter(|s| s.group == group) {
-                        // Time is the animation clock below.
-                        if spec.key == "time" {
-                            continue;
-                        }
+                    let edited = |s: &&ParamSpec| s.group == group && s.panel != Panel::Clock;
+                    for spec in specs.iter().filter(edited) {
                         if let Some(v) = table.get(spec.key) {
                             param_row(ui, state, spec, v);
                         }
@@ -166,15 +157,15 @@ pub fn show(
             .default_open(true)
             .show(ui, |ui| {
                 ui.horizontal(|ui| {
-                    ui.label("normals");
-                    for m in NormalMode::ALL {
-                        ui.radio_value(&mut state.view.normals, m, m.name());
+                    ui.label("shading");
+                    for m in Shading::ALL {
+                        ui.radio_value(&mut state.view.shading, m, m.name());
                     }
                 });
                 ui.checkbox(&mut state.view.wireframe, "wireframe (W)");
                 ui.horizontal_wrapped(|ui| {
                     for s in Shell::ALL {
-                        ui.checkbox(&mut state.view.visible[s as usize], s.name());
+                        ui.checkbox(state.view.visible.flag_mut(s), s.name());
                     }
                 });
                 if ui.button("reset camera").clicked() {
@@ -190,11 +181,7 @@ pub fn show(
                     if ui.button(label).on_hover_text("Space").clicked() {
                         state.playing = !state.playing;
                     }
-                    ui.label(format!(
-                        "t = {:.2} s (tau {:.1})",
-                        state.time_s,
-                        state.time_s * 4.0
-                    ));
+                    ui.label(format!("t = {:.2} s (tau {:.1})", state.time_s, state.tau()));
                 });
                 ui.add(egui::Slider::new(&mut state.speed, 0.0..=8.0).text("speed"));
             });

@@ -2,74 +2,8 @@
 //! window code turns it into frames; the panel edits it.
 
 use crate::params::Params;
-use crate::render::{Shell, View};
-
-/// A set of shells, indexed by [`Shell`].
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
-pub struct ShellSet(pub [bool; 5]);
-
-impl ShellSet {
-    pub const NONE: ShellSet = ShellSet([false; 5]);
-    pub const ALL: ShellSet = ShellSet([true; 5]);
-
-    pub fn of(shells: &[Shell]) -> ShellSet {
-        let mut s = ShellSet::NONE;
-        for &x in shells {
-            s.0[x as usize] = true;
-        }
-        s
-    }
-    pub fn has(self, s: Shell) -> bool {
-        self.0[s as usize]
-    }
-    pub fn union(self, o: ShellSet) -> ShellSet {
-        ShellSet(std::array::from_fn(|i| self.0[i] || o.0[i]))
-    }
-    pub fn is_empty(self) -> bool {
-        !self.0.iter().any(|&b| b)
-    }
-}
-
-/// The meshes a parameter changes. Colours, opacities, the cloud density and the ground's
-/// colour bands are shading inputs (uniforms), so changing them rebuilds nothing; the sea
-/// level moves the water and, through the uniforms, the ground's bands.
-pub fn meshes_of(key: &str) -> ShellSet {
-    use Shell::*;
-    match key {
-        "altitude" | "surface_intensity" | "noise_offset" => ShellSet::of(&[Ground]),
-        "temperature" | "sea_level" | "ocean_roughness" | "ocean_intensity" => {
-            ShellSet::of(&[Water])
-        }
-        "cloud_animation" | "cloud_height" | "cloud_limit" | "cloud_variation" => {
-            ShellSet::of(&[Clouds])
-        }
-        "time" => ShellSet::of(&[Water, Clouds]),
-        "atmosphere_altitude" => ShellSet::of(&[Atmosphere]),
-        "seed" | "normals" => ShellSet::of(&[Ground, Water, Clouds]),
-        "segments" | "sphere" => ShellSet::of(&[Ground, Water, Clouds, Atmosphere]),
-        "humidity" | "pole_size" | "atmosphere_color" | "atmosphere_opacity" | "cloud_color"
-        | "cloud_density" => ShellSet::NONE,
-        // A parameter this table does not know yet: rebuild everything (a test keeps the
-        // table complete).
-        _ => ShellSet::ALL,
-    }
-}
-
-/// The parameter keys whose values differ between `a` and `b`.
-pub fn changed_keys(a: &Params, b: &Params) -> Vec<String> {
-    let (ta, tb) = (a.to_toml_table(), b.to_toml_table());
-    ta.iter()
-        .filter(|(k, v)| tb.get(*k) != Some(*v))
-        .map(|(k, _)| k.clone())
-        .collect()
-}
-
-/// The meshes to rebuild when the parameters go from `a` to `b`.
-pub fn meshes_changed(a: &Params, b: &Params) -> ShellSet {
-    changed_keys(a, b)
-        .iter()
-        .fold(ShellSet::NONE, |s, k| s.union(meshes_of(k)))
-}
+use crate::render::View;
+use crate::scene::TAU_PER_SECOND;
 
 /// Everything the panel and the controls change.
 #[derive(Clone, Debug, PartialEq)]
@@ -90,7 +24,7 @@ pub struct UiState {
 impl UiState {
     pub fn new(params: Params, view: View) -> UiState {
         UiState {
-            time_s: params.time / 4.0,
+            time_s: params.time / TAU_PER_SECOND,
             params,
             view,
             playing: true,
@@ -106,10 +40,19 @@ impl UiState {
         }
     }
 
-    /// The parameters at the current animation time (`time` = tau = 4 x seconds).
+    /// The original's time tau at the animation clock.
+    pub fn tau(&self) -> f32 {
+        self.time_s * TAU_PER_SECOND
+    }
+
+    /// The parameters at the current animation time (`time` = tau), kept in its range.
     pub fn params_now(&self) -> Params {
         let mut p = self.params.clone();
-        p.time = (self.time_s * 4.0).clamp(-1.0e6, 1.0e6);
+        let (lo, hi) = Params::spec("time")
+            .ok()
+            .and_then(|s| s.range)
+            .unwrap_or((f64::MIN, f64::MAX));
+        p.time = self.tau().clamp(lo as f32, hi as f32);
         p
     }
 }
@@ -119,29 +62,20 @@ mod tests {
     use super::*;
 
     #[test]
-    fn every_parameter_is_in_the_rebuild_table() {
-        for spec in Params::specs() {
-            assert_ne!(
-                meshes_of(spec.key),
-                ShellSet::ALL,
-                "`{}` missing from meshes_of",
-                spec.key
-            );
-        }
-    }
-
-    #[test]
     fn changes_rebuild_only_their_shells() {
+        use crate::shell::{Shell, ShellSet};
         let a = Params::default();
         let mut b = a.clone();
         b.altitude = 60.0;
-        assert_eq!(meshes_changed(&a, &b), ShellSet::of(&[Shell::Ground]));
+        assert_eq!(a.rebuilds(&b), ShellSet::of(&[Shell::Ground]));
         b.cloud_color = crate::params::Color([1, 2, 3]);
-        assert_eq!(meshes_changed(&a, &b), ShellSet::of(&[Shell::Ground]));
+        assert_eq!(a.rebuilds(&b), ShellSet::of(&[Shell::Ground]));
         let mut c = a.clone();
         c.pole_size = 0.3;
-        assert!(meshes_changed(&a, &c).is_empty());
-        assert!(meshes_changed(&a, &a).is_empty());
+        assert!(a.rebuilds(&c).is_empty());
+        assert!(a.rebuilds(&a).is_empty());
+        c.segments = 64;
+        assert_eq!(a.rebuilds(&c), ShellSet::filter(|s| s != Shell::Sun));
     }
 
     #[test]

@@ -129,41 +129,51 @@ impl<In, Out> Drop for Latest<In, Out> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use std::time::Duration;
+
+    /// A worker that reports each input it starts on and then waits to be let go, so a
+    /// test decides what is running when (no sleeps).
+    fn gated<T: Send + Clone + 'static>() -> (Latest<T, T>, Receiver<T>, Sender<()>) {
+        let (started_tx, started) = channel();
+        let (go, go_rx) = channel::<()>();
+        let w = Latest::spawn("test", move |x: T| {
+            started_tx.send(x.clone()).unwrap();
+            go_rx.recv().unwrap();
+            x
+        });
+        (w, started, go)
+    }
 
     #[test]
     fn newest_request_wins_and_results_arrive() {
-        let mut w = Latest::spawn("test", |x: u32| {
-            std::thread::sleep(Duration::from_millis(20));
-            x * 2
-        });
+        let (mut w, started, go) = gated::<u32>();
         w.submit(1);
-        std::thread::sleep(Duration::from_millis(5)); // 1 has started
+        assert_eq!(started.recv().unwrap(), 1);
         for x in 2..10 {
             w.submit(x); // each replaces the last waiting one
         }
         assert!(w.busy());
-        assert_eq!(w.wait(), Some(18));
+        go.send(()).unwrap();
+        assert_eq!(started.recv().unwrap(), 9, "only the newest waiting request runs");
+        go.send(()).unwrap();
+        assert_eq!(w.wait(), Some(9));
         assert!(!w.busy());
         assert_eq!(w.poll(), None);
     }
 
     #[test]
     fn waiting_requests_merge() {
-        let mut w = Latest::spawn("test", |x: Vec<u32>| {
-            std::thread::sleep(Duration::from_millis(20));
-            x
-        });
+        let (mut w, started, go) = gated::<Vec<u32>>();
         w.submit(vec![0]);
-        std::thread::sleep(Duration::from_millis(5));
-        w.submit_merged(vec![1], |mut a, b| {
+        assert_eq!(started.recv().unwrap(), vec![0]);
+        let merge = |mut a: Vec<u32>, b: Vec<u32>| {
             a.extend(b);
             a
-        });
-        w.submit_merged(vec![2], |mut a, b| {
-            a.extend(b);
-            a
-        });
+        };
+        w.submit_merged(vec![1], merge);
+        w.submit_merged(vec![2], merge);
+        go.send(()).unwrap();
+        assert_eq!(started.recv().unwrap(), vec![1, 2]);
+        go.send(()).unwrap();
         assert_eq!(w.wait(), Some(vec![1, 2]));
     }
 }

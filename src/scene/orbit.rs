@@ -3,20 +3,14 @@
 
 use glam::{Mat4, Vec3};
 
-use crate::shells::{CAMERA_FAR, CAMERA_FOV_Y_DEG, CAMERA_NEAR, CAMERA_POSITION};
+use super::{
+    CAMERA_DISTANCE, CAMERA_FAR as FAR, CAMERA_FOV_Y_DEG as FOV_Y_DEG, CAMERA_NEAR as NEAR,
+    MAX_DISTANCE, MAX_PITCH_DEG, MIN_DISTANCE,
+};
 
-/// Vertical field of view, degrees.
-pub const FOV_Y_DEG: f32 = CAMERA_FOV_Y_DEG;
-/// Near and far planes.
-pub const NEAR: f32 = CAMERA_NEAR;
-pub const FAR: f32 = CAMERA_FAR;
-/// The original camera's distance from the origin (it sat at (0, 0, 1000)).
-pub const DEFAULT_DISTANCE: f32 = CAMERA_POSITION[2];
 /// OrbitControls' zoom speed in the original: each wheel step scales the distance by
 /// `0.95^ZOOM_SPEED`.
 pub const ZOOM_SPEED: f32 = 0.1;
-/// OrbitControls' limits on the polar angle keep the camera off the poles.
-const MAX_PITCH_DEG: f32 = 89.9;
 
 /// An orbit camera: a target point, a distance from it and two angles.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -37,7 +31,7 @@ impl Default for OrbitCamera {
         OrbitCamera {
             yaw_deg: 0.0,
             pitch_deg: 0.0,
-            distance: DEFAULT_DISTANCE,
+            distance: CAMERA_DISTANCE,
             target: Vec3::ZERO,
         }
     }
@@ -86,7 +80,7 @@ impl OrbitCamera {
     /// `steps` wheel steps (positive: towards the target), at the original's zoom speed.
     pub fn zoom(&mut self, steps: f32) {
         let scale = 0.95f32.powf(ZOOM_SPEED);
-        self.distance = (self.distance * scale.powf(steps)).clamp(NEAR * 2.0, FAR / 2.0);
+        self.distance = (self.distance * scale.powf(steps)).clamp(MIN_DISTANCE, MAX_DISTANCE);
     }
 
     /// Where world point `p` lands, in pixels from the top-left of a `width x height`

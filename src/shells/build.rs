@@ -1,0 +1,161 @@
+//! One function per shell that builds it with its normal rule: [`build`] for a mesh of its
+//! own, [`build_into`] into buffers kept between builds (the animated water and clouds,
+//! every frame). The planet, the animator and the viewer all build through here, so each
+//! shell's rule is written once:
+//!
+//! | shell | analytic | average | flat |
+//! | --- | --- | --- | --- |
+//! | ground, water | the field's exact normal | angle-weighted over the mesh | unwelded, one per face |
+//! | clouds | exact, also at the cut | averaged over the whole shell before the cut (averaging the cut shell would bend them at the cut); cut points interpolate | the cut shell unwelded |
+//! | atmosphere | the sphere's normal | angle-weighted | unwelded |
+//! | sun | the sphere's normal, whatever the method | | |
+
+use super::atmosphere::atmosphere;
+use super::clouds::CloudField;
+use super::field::displace_into;
+use super::ground::GroundField;
+use super::sun::sun;
+use super::water::WaterField;
+use crate::clip::{ClipScratch, Cut};
+use crate::mesh::Mesh;
+use crate::normals::{angle_weighted, flat};
+use crate::params::{NormalMethod, Params};
+use crate::shell::Shell;
+use crate::sphere::BaseSphere;
+use std::sync::Arc;
+
+/// Which of a [`ShellBuffers`]' meshes is the shell.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+enum Result {
+    #[default]
+    Displaced,
+    Cut,
+    Flat,
+}
+
+/// The buffers of one shell, kept between builds so that a rebuild over the same base
+/// sphere allocates nothing (fresh buffers cost page faults, about a fifth of a frame at
+/// 256 segments): the displaced mesh, each vertex's noise value, the cloud cut and its
+/// scratch, and the flat copy.
+#[derive(Default)]
+pub struct ShellBuffers {
+    displaced: Mesh,
+    values: Vec<f32>,
+    cut: Mesh,
+    scratch: ClipScratch,
+    flat: Mesh,
+    result: Result,
+}
+
+impl ShellBuffers {
+    /// The shell as last built.
+    pub fn mesh(&self) -> &Mesh {
+        match self.result {
+            Result::Displaced => &self.displaced,
+            Result::Cut => &self.cut,
+            Result::Flat => &self.flat,
+        }
+    }
+
+    /// The shell as last built, taken out of the buffers.
+    pub fn into_mesh(self) -> Mesh {
+        match self.result {
+            Result::Displaced => self.displaced,
+            Result::Cut => self.cut,
+            Result::Flat => self.flat,
+        }
+    }
+
+    /// Applies a displaced shell's normal rule to `source`'s mesh.
+    fn finish(&mut self, method: NormalMethod, source: Result) {
+        self.result = source;
+        match method {
+            NormalMethod::Analytic => {}
+            NormalMethod::Average => {
+                let m = match source {
+                    Result::Cut => &mut self.cut,
+                    _ => &mut self.displaced,
+                };
+                m.normals = angle_weighted(m);
+            }
+            NormalMethod::Flat => {
+                self.flat = flat(self.mesh());
+                self.result = Result::Flat;
+            }
+        }
+    }
+}
+
+/// Makes `m` a displaced mesh over `base`, named for `shell`, unless it is one: its shared
+/// buffers (triangles, texture coordinates, weld map) are `base`'s own.
+fn displaced_over<'a>(m: &'a mut Mesh, shell: Shell, base: &BaseSphere) -> &'a mut Mesh {
+    if !Arc::ptr_eq(&m.indices, &base.indices) {
+        *m = Mesh {
+            texcoords: base.uv.clone(),
+            indices: base.indices.clone(),
+            weld: Some(base.weld.clone()),
+            ..Mesh::empty(shell.name())
+        };
+    }
+    m
+}
+
+/// `shell` for `params` over `base`, with its normal rule (`params.normals`).
+pub fn build(shell: Shell, params: &Params, base: &BaseSphere) -> Mesh {
+    let mut buffers = ShellBuffers::default();
+    build_into(shell, params, base, &mut buffers);
+    buffers.into_mesh()
+}
+
+/// [`build`] into `buffers`, reusing them; returns the shell.
+pub fn build_into<'a>(
+    shell: Shell,
+    params: &Params,
+    base: &BaseSphere,
+    buffers: &'a mut ShellBuffers,
+) -> &'a Mesh {
+    let method = params.normals;
+    match shell {
+        Shell::Ground | Shell::Water => {
+            let mesh = displaced_over(&mut buffers.displaced, shell, base);
+            let values = &mut buffers.values;
+            match shell {
+                Shell::Ground => displace_into(base, &GroundField::new(params), mesh, values),
+                _ => displace_into(base, &WaterField::new(params), mesh, values),
+            }
+            buffers.finish(method, Result::Displaced);
+        }
+        Shell::Clouds => {
+            let field = CloudField::new(params);
+            let shell_mesh = displaced_over(&mut buffers.displaced, shell, base);
+            displace_into(base, &field, shell_mesh, &mut buffers.values);
+            if method == NormalMethod::Average {
+                shell_mesh.normals = angle_weighted(shell_mesh);
+            }
+            Cut {
+                mesh: shell_mesh,
+                dirs: &base.dirs,
+                values: &buffers.values,
+                limit: params.cloud_limit,
+                field: &field,
+                exact_normals: method != NormalMethod::Average,
+            }
+            .clip_into(&mut buffers.scratch, &mut buffers.cut);
+            // Averaged before the cut: only the flat step remains.
+            let after_cut = match method {
+                NormalMethod::Average => NormalMethod::Analytic,
+                m => m,
+            };
+            buffers.finish(after_cut, Result::Cut);
+        }
+        Shell::Atmosphere => {
+            buffers.displaced = atmosphere(params, base);
+            buffers.finish(method, Result::Displaced);
+        }
+        Shell::Sun => {
+            buffers.displaced = sun();
+            buffers.result = Result::Displaced;
+        }
+    }
+    buffers.mesh()
+}

@@ -1,0 +1,189 @@
+//! The SIMD layer every per-vertex computation runs on: the [`Real`] number trait (one
+//! point, or N lanes), the [`Simd`] vectors, and the run-time choice of instruction set.
+//!
+//! Kernels are generic over [`Real`]; [`dispatch`] runs a [`LaneFn`] on a [`Simd`] vector
+//! inside a function compiled for the best instruction set the CPU has (chosen once, at
+//! run time): on x86-64 explicit AVX-512 or AVX2 + FMA vectors (`x86`), on aarch64
+//! explicit NEON vectors (`neon`), each run in pairs, else the portable [`Lanes<4>`]
+//! (SSE2 on x86-64 without AVX2, by the compiler). Every path computes the scalar
+//! kernel's bits (see [`lanes`]), so exports are identical on every machine;
+//! `LITTLE_PLANET_ISA=baseline` (or `avx2`) forces a lesser path, which the tests use to
+//! check exactly that. The noise, the colours, the shells' fields and the cloud cut all
+//! run on it.
+
+pub mod lanes;
+#[cfg(target_arch = "aarch64")]
+mod neon;
+#[cfg(target_arch = "x86_64")]
+mod x86;
+
+pub use lanes::{Lanes, MAX_LANES, Pair, Real, Simd, floor_f32};
+#[cfg(target_arch = "x86_64")]
+use x86::{F32x8, F32x16};
+use std::sync::OnceLock;
+
+/// An instruction set a batch can run on.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Isa {
+    /// x86-64 AVX-512 (F, VL, DQ, BW): two zmm registers, 32 lanes.
+    Avx512,
+    /// x86-64 AVX2 with FMA: two ymm registers, 16 lanes.
+    Avx2,
+    /// The compilation target's baseline: NEON on aarch64 (two registers, 8 lanes), the
+    /// portable 4 lanes elsewhere (SSE2 on x86-64).
+    Baseline,
+}
+
+impl Isa {
+    pub fn name(self) -> &'static str {
+        match self {
+            Isa::Avx512 => "avx512",
+            Isa::Avx2 => "avx2",
+            Isa::Baseline if cfg!(target_arch = "aarch64") => "neon",
+            Isa::Baseline => "baseline",
+        }
+    }
+}
+
+fn detect() -> Isa {
+    #[cfg(target_arch = "x86_64")]
+    {
+        let avx512 = std::arch::is_x86_feature_detected!("avx512f")
+            && std::arch::is_x86_feature_detected!("avx512vl")
+            && std::arch::is_x86_feature_detected!("avx512dq")
+            && std::arch::is_x86_feature_detected!("avx512bw");
+        if avx512 {
+            return Isa::Avx512;
+        }
+        if std::arch::is_x86_feature_detected!("avx2") && std::arch::is_x86_feature_detected!("fma")
+        {
+            return Isa::Avx2;
+        }
+    }
+    Isa::Baseline
+}
+
+fn rank(i: Isa) -> u8 {
+    match i {
+        Isa::Baseline => 0,
+        Isa::Avx2 => 1,
+        Isa::Avx512 => 2,
+    }
+}
+
+/// Every instruction set this CPU can run, best first.
+pub fn available() -> Vec<Isa> {
+    let best = rank(detect());
+    [Isa::Avx512, Isa::Avx2, Isa::Baseline]
+        .into_iter()
+        .filter(|&i| rank(i) <= best)
+        .collect()
+}
+
+thread_local! {
+    static OVERRIDE: std::cell::Cell<Option<Isa>> = const { std::cell::Cell::new(None) };
+}
+
+/// Runs `f` with this thread's batches on `isa` (for tests and benchmarks: work that
+/// rayon spreads to other threads uses [`isa`]). Panics if the CPU lacks `isa`.
+pub fn with_isa<T>(isa: Isa, f: impl FnOnce() -> T) -> T {
+    assert!(
+        available().contains(&isa),
+        "this CPU cannot run {}",
+        isa.name()
+    );
+    let before = OVERRIDE.with(|o| o.replace(Some(isa)));
+    let out = f();
+    OVERRIDE.with(|o| o.set(before));
+    out
+}
+
+/// The instruction set batches run on: the best the CPU has, or a lesser one named by
+/// `LITTLE_PLANET_ISA` (`baseline`, `avx2`, `avx512`; never one the CPU lacks).
+pub fn isa() -> Isa {
+    if let Some(i) = OVERRIDE.with(|o| o.get()) {
+        return i;
+    }
+    static ISA: OnceLock<Isa> = OnceLock::new();
+    *ISA.get_or_init(|| {
+        let best = detect();
+        let wanted = match std::env::var("LITTLE_PLANET_ISA").as_deref() {
+            Ok("baseline") => Isa::Baseline,
+            Ok("avx2") => Isa::Avx2,
+            _ => best,
+        };
+        if rank(wanted) <= rank(best) {
+            wanted
+        } else {
+            best
+        }
+    })
+}
+
+/// A computation written once for any lane count; [`dispatch`] runs it compiled for the
+/// chosen instruction set. Implementations mark `call` `#[inline(always)]` so that it is
+/// compiled inside the instruction set's function.
+pub trait LaneFn {
+    type Output;
+    fn call<V: Simd>(self) -> Self::Output;
+}
+
+/// AVX-512 runs 32 lanes, a [`Pair`] of zmm registers a value: the kernels' chains of
+/// dependent operations are long (a hash level is five in a row), and two independent
+/// halves keep the vector units busier than one (measured 5-20% faster on the kernels;
+/// the pair spills more registers, which costs less).
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx512f,avx512vl,avx512dq,avx512bw,avx2,fma,avx,sse4.1")]
+unsafe fn run_avx512<F: LaneFn>(f: F) -> F::Output {
+    f.call::<Pair<F32x16>>()
+}
+
+#[cfg(target_arch = "x86_64")]
+/// AVX2 runs 16 lanes, a [`Pair`] of ymm registers a value (as AVX-512 does).
+#[target_feature(enable = "avx2,fma,avx,sse4.1")]
+unsafe fn run_avx2<F: LaneFn>(f: F) -> F::Output {
+    f.call::<Pair<F32x8>>()
+}
+
+/// The baseline vector: explicit NEON on aarch64 (in pairs, as on x86-64), else the
+/// portable [`Lanes<4>`].
+#[cfg(target_arch = "aarch64")]
+type Baseline = Pair<neon::F32x4>;
+#[cfg(not(target_arch = "aarch64"))]
+type Baseline = lanes::Lanes<4>;
+
+#[inline(never)]
+fn run_baseline<F: LaneFn>(f: F) -> F::Output {
+    f.call::<Baseline>()
+}
+
+/// Runs `f` on the instruction set of [`isa`].
+pub fn dispatch<F: LaneFn>(f: F) -> F::Output {
+    match isa() {
+        // SAFETY: `isa` only returns an instruction set the CPU was detected to have.
+        #[cfg(target_arch = "x86_64")]
+        Isa::Avx512 => unsafe { run_avx512(f) },
+        #[cfg(target_arch = "x86_64")]
+        Isa::Avx2 => unsafe { run_avx2(f) },
+        _ => run_baseline(f),
+    }
+}
+
+/// Gathers `V::LANES` 3-component points from `points`, starting at `i` (the last point
+/// repeated past the end): structure of arrays from an array of structures.
+#[inline(always)]
+pub fn gather3<V: Simd>(points: &[[f32; 3]], i: usize) -> [V; 3] {
+    let last = points.len() - 1;
+    gather3_by(points, |l| (i + l).min(last) as u32)
+}
+
+/// Gathers the 3-component points `points[index(l)]` for each lane `l`.
+#[inline(always)]
+pub fn gather3_by<V: Simd>(points: &[[f32; 3]], index: impl Fn(usize) -> u32) -> [V; 3] {
+    let at = |l: usize| points[index(l) as usize];
+    [
+        V::from_fn(|l| at(l)[0]),
+        V::from_fn(|l| at(l)[1]),
+        V::from_fn(|l| at(l)[2]),
+    ]
+}
