@@ -17,8 +17,8 @@ use crate::normals;
 use crate::params::{NormalMethod, Params};
 use crate::shell::Shell;
 use crate::shells::{GroundField, PLANET_RADIUS, displace};
-use glam::DVec3;
 use crate::sphere::BaseSphere;
+use glam::DVec3;
 use rayon::prelude::*;
 
 const FD_STEP: f64 = 0.05;

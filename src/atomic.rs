@@ -110,18 +110,12 @@ pub fn write_set(files: &[SetFile<'_>]) -> Result<(), ExportError> {
         }
         checkpoint();
     }
-    for (path, _) in files {
-        if path.is_dir() {
-            let e = io::Error::new(io::ErrorKind::IsADirectory, "a folder is in the way");
-            return Err(fail(path, e, &temps));
-        }
-    }
     let mut dirs: Vec<&Path> = files.iter().map(|(p, _)| folder_of(p)).collect();
     dirs.dedup();
     // 2. Backups of the files being replaced.
     let mut backups: Vec<Option<PathBuf>> = Vec::with_capacity(files.len());
     for (path, _) in files {
-        let backup = if path.exists() {
+        let backup = if path.is_file() {
             let b = backup_path(path);
             let _ = fs::remove_file(&b);
             if let Err(e) = fs::hard_link(path, &b).or_else(|_| fs::copy(path, &b).map(|_| ())) {
@@ -231,7 +225,9 @@ fn stray(name: &str) -> Option<(Stray, u32)> {
         return Some((Stray::Journal, pid));
     }
     let (rest, tag) = name.strip_prefix('.')?.rsplit_once('.')?;
-    let pid = tag.strip_prefix("tmp").or_else(|| tag.strip_prefix("old"))?;
+    let pid = tag
+        .strip_prefix("tmp")
+        .or_else(|| tag.strip_prefix("old"))?;
     let pid = pid.parse().ok().filter(|_| !rest.is_empty())?;
     Some((Stray::File, pid))
 }
@@ -331,11 +327,92 @@ pub fn remove_pending() {
 mod tests {
     use super::*;
 
+    fn scratch(name: &str) -> PathBuf {
+        let d = std::env::temp_dir().join(format!("lp-atomic-{name}-{}", std::process::id()));
+        let _ = fs::remove_dir_all(&d);
+        fs::create_dir_all(&d).unwrap();
+        d
+    }
+
+    fn names(dir: &Path) -> Vec<String> {
+        let mut n: Vec<String> = fs::read_dir(dir)
+            .unwrap()
+            .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+            .collect();
+        n.sort();
+        n
+    }
+
+    #[test]
+    fn a_failed_rename_restores_the_set() {
+        let d = scratch("rollback");
+        fs::write(d.join("a"), "old a").unwrap();
+        fs::create_dir(d.join("b")).unwrap(); // a folder where the set's second file goes
+        let new = [Cow::Borrowed(&b"new"[..])];
+        let set: Vec<SetFile> = vec![(d.join("a"), &new), (d.join("b"), &new)];
+        let err = write_set(&set).unwrap_err();
+        assert!(err.to_string().contains("/b"), "{err}");
+        assert_eq!(fs::read_to_string(d.join("a")).unwrap(), "old a");
+        assert_eq!(
+            names(&d),
+            ["a", "b"],
+            "no temporary, backup or journal is left"
+        );
+        // A new file of a failed set is removed again.
+        let set: Vec<SetFile> = vec![(d.join("c"), &new), (d.join("b"), &new)];
+        write_set(&set).unwrap_err();
+        assert_eq!(names(&d), ["a", "b"]);
+        fs::remove_dir_all(&d).unwrap();
+    }
+
+    #[test]
+    fn a_set_replaces_and_tidies_up() {
+        let d = scratch("replace");
+        fs::write(d.join("a"), "old a").unwrap();
+        let (x, y) = (
+            [Cow::Borrowed(&b"new a"[..])],
+            [Cow::Borrowed(&b"new b"[..])],
+        );
+        write_set(&[(d.join("a"), &x), (d.join("b"), &y)]).unwrap();
+        assert_eq!(fs::read_to_string(d.join("a")).unwrap(), "new a");
+        assert_eq!(fs::read_to_string(d.join("b")).unwrap(), "new b");
+        assert_eq!(names(&d), ["a", "b"]);
+        fs::remove_dir_all(&d).unwrap();
+    }
+
+    #[test]
+    fn recovery_completes_a_journalled_commit() {
+        let d = scratch("recover");
+        // What a process (id 4000000000, not running) left after its commit point: one
+        // rename done, one to do, a backup and a stray temporary of another set.
+        fs::write(d.join("a"), "new a").unwrap();
+        fs::write(d.join(".b.tmp4000000000"), "new b").unwrap();
+        fs::write(d.join("b"), "old b").unwrap();
+        fs::write(d.join(".b.old4000000000"), "old b").unwrap();
+        fs::write(d.join(".c.tmp4000000001"), "half").unwrap();
+        let journal = format!(
+            "{}\t{}\n{}\t{}\n",
+            absolute(&d.join(".a.tmp4000000000")).display(),
+            absolute(&d.join("a")).display(),
+            absolute(&d.join(".b.tmp4000000000")).display(),
+            absolute(&d.join("b")).display()
+        );
+        fs::write(d.join(".little-planet-commit.4000000000"), journal).unwrap();
+        prepare_dir(&d).unwrap();
+        assert_eq!(fs::read_to_string(d.join("a")).unwrap(), "new a");
+        assert_eq!(fs::read_to_string(d.join("b")).unwrap(), "new b");
+        assert_eq!(names(&d), ["a", "b"]);
+        fs::remove_dir_all(&d).unwrap();
+    }
+
     #[test]
     fn stray_names() {
         assert_eq!(stray(".planet.glb.tmp123"), Some((Stray::File, 123)));
         assert_eq!(stray(".planet.glb.old9"), Some((Stray::File, 9)));
-        assert_eq!(stray(".little-planet-commit.42"), Some((Stray::Journal, 42)));
+        assert_eq!(
+            stray(".little-planet-commit.42"),
+            Some((Stray::Journal, 42))
+        );
         assert_eq!(
             stray(".little-planet-commit.42.tmp42"),
             Some((Stray::File, 42))

@@ -13,8 +13,8 @@
 //! Vertices no kept triangle uses are dropped, in order.
 
 use crate::mesh::{Mesh, Shared};
-use glam::Vec3;
 use crate::simd::{LaneFn, Real, Simd, dispatch, gather3_by};
+use glam::Vec3;
 use rayon::prelude::*;
 use std::collections::HashMap;
 use std::hash::{BuildHasherDefault, Hasher};

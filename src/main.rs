@@ -6,6 +6,7 @@ mod cli;
 use std::process::ExitCode;
 
 fn main() -> ExitCode {
+    quiet_headless_wayland();
     // An interrupted export removes its temporary files: no partial file is left.
     let _ = ctrlc::set_handler(|| {
         little_planet::atomic::remove_pending();
@@ -21,6 +22,30 @@ fn main() -> ExitCode {
             } else {
                 ExitCode::from(1)
             }
+        }
+    }
+}
+
+/// Without a session runtime folder (a headless machine, CI), the Vulkan loader's
+/// Wayland probe prints "error: XDG_RUNTIME_DIR is invalid or not set" once per adapter
+/// query, on every `planet render`. A private empty folder in its place makes the probe
+/// find no compositor, silently; X11 and headless rendering are unaffected.
+fn quiet_headless_wayland() {
+    #[cfg(all(unix, feature = "gpu"))]
+    {
+        use std::os::unix::fs::DirBuilderExt;
+        let valid =
+            std::env::var_os("XDG_RUNTIME_DIR").is_some_and(|d| std::path::Path::new(&d).is_dir());
+        if valid {
+            return;
+        }
+        // SAFETY: getuid(2) has no preconditions.
+        let uid = unsafe { libc::getuid() };
+        let dir = std::env::temp_dir().join(format!("little-planet-runtime-{uid}"));
+        let made = std::fs::DirBuilder::new().mode(0o700).create(&dir);
+        if made.is_ok() || dir.is_dir() {
+            // SAFETY: called first thing in `main`, before any other thread exists.
+            unsafe { std::env::set_var("XDG_RUNTIME_DIR", &dir) };
         }
     }
 }

@@ -6,6 +6,7 @@
 mod common;
 
 use common::{build, small_params};
+use little_planet::Shell;
 use little_planet::export::{self, Format};
 use little_planet::{Params, Planet};
 
@@ -29,7 +30,7 @@ fn check_document(
             "camera"
         ]
     );
-    for mesh in planet.meshes() {
+    for mesh in planet.iter().map(|(_, m)| m) {
         let node = doc
             .nodes()
             .find(|n| n.name() == Some(mesh.name.as_str()))
@@ -179,7 +180,7 @@ fn a_planet_without_clouds_exports_an_empty_clouds_node() {
     params.cloud_variation = 0.0; // f is one value everywhere, below a limit of 1
     params.cloud_limit = 1.0;
     let planet = build(&params);
-    assert_eq!(planet.clouds.vertex_count(), 0);
+    assert_eq!(planet[Shell::Clouds].vertex_count(), 0);
     let glb = export::gltf::encode_glb_vec(&planet, &params).unwrap();
     let (doc, buffers, _) = gltf::import_slice(&glb).unwrap();
     check_document(&doc, &buffers, &planet, &params);
@@ -219,8 +220,8 @@ fn obj_set_reimports_with_tobj() {
     let planet = build(&params);
     let dir = common::temp_dir("obj-reimport");
     export::write(&planet, &params, Format::Obj, &dir).unwrap();
-    for mesh in planet.meshes().into_iter().filter(|m| m.name != "sun") {
-        let path = dir.join(format!("{}.obj", mesh.name));
+    for (shell, mesh) in planet.iter().filter(|(s, _)| s.in_obj()) {
+        let path = dir.join(format!("{shell}.obj"));
         let (models, materials) = tobj::load_obj(
             &path,
             &tobj::LoadOptions {

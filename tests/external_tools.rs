@@ -6,6 +6,7 @@
 
 mod common;
 
+use little_planet::Shell;
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
@@ -137,7 +138,7 @@ fn blender_imports_the_glb_with_names_colours_normals_and_transparency() {
         p
     };
     let planet = common::build(&params);
-    for mesh in planet.meshes() {
+    for mesh in planet.iter().map(|(_, m)| m) {
         let o = &r[mesh.name.as_str()];
         assert_eq!(o["type"], "MESH", "{}: {o}", mesh.name);
         assert_eq!(o["polygons"], mesh.triangle_count(), "{}", mesh.name);
@@ -169,8 +170,8 @@ fn blender_imports_the_glb_with_names_colours_normals_and_transparency() {
     assert!((r["atmosphere"]["alpha"].as_f64().unwrap() - 0.2).abs() < 1e-6);
     // Blender's ground colours are our linear vertex colours (Blender keeps them per face
     // corner, so compare means over corners).
-    let colors = planet.ground.colors.as_ref().unwrap();
-    let corners = &planet.ground.indices;
+    let colors = planet[Shell::Ground].colors.as_ref().unwrap();
+    let corners = &planet[Shell::Ground].indices;
     let mean = [0, 1, 2].map(|k| {
         corners.iter().map(|&i| colors[i as usize][k]).sum::<f32>() / corners.len() as f32
     });

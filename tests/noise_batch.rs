@@ -2,8 +2,8 @@
 //! CPU has, for any slice length.
 
 use little_planet::noise::batch;
-use little_planet::simd::{Isa, available, with_isa};
 use little_planet::noise::{cnoise3, cnoise4, snoise3, snoise3_grad, snoise4, snoise4_grad};
+use little_planet::simd::{Isa, available, with_isa};
 
 fn same(a: &[f32], b: &[f32], what: &str, isa: Isa) {
     for (i, (x, y)) in a.iter().zip(b).enumerate() {

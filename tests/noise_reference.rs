@@ -1,6 +1,6 @@
-//! The noise against the reference values of the original GLSL (`../shared/reference/`),
-//! row by row, within the tolerances that README states; and the analytic gradients
-//! against central differences.
+//! The noise against the reference values of the original GLSL (`tests/data/`, a copy of
+//! the project's reference files with their README), row by row and bit for bit, as
+//! README.md claims; and the analytic gradients against central differences.
 
 #![allow(clippy::field_reassign_with_default)]
 
@@ -10,15 +10,7 @@ use little_planet::noise::{
 use std::path::PathBuf;
 
 fn reference_dir() -> PathBuf {
-    let dir = std::env::var_os("LITTLE_PLANET_REFERENCE")
-        .map(PathBuf::from)
-        .unwrap_or_else(|| PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../shared/reference"));
-    assert!(
-        dir.join("README.md").is_file(),
-        "reference data not found at {} (set LITTLE_PLANET_REFERENCE)",
-        dir.display()
-    );
-    dir
+    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("tests/data")
 }
 
 /// Rows of a reference CSV, each coordinate parsed to f32 as the README asks.
@@ -42,30 +34,26 @@ fn simplex_tol(p: &[f32]) -> f32 {
     1e-6 * (1.0 + p.iter().fold(0.0f32, |m, v| m.max(v.abs())))
 }
 
-/// Checks `f` against every row; returns the largest error as a fraction of tolerance.
-fn check(name: &str, dims: usize, tol: impl Fn(&[f32]) -> f32, f: impl Fn(&[f32]) -> f32) -> f32 {
-    let mut worst = 0.0f32;
+/// Checks `f` against every row of `name`, bit for bit (which is within every tolerance
+/// the reference README states, and more).
+fn check(name: &str, dims: usize, f: impl Fn(&[f32]) -> f32) {
     for (i, r) in rows(name).iter().enumerate() {
         let (p, want) = (&r[..dims], r[dims]);
         let got = f(p);
-        let t = tol(p);
-        let err = (got - want).abs();
-        assert!(
-            err <= t,
-            "{name} row {}: {p:?} gave {got}, file {want}, tol {t}",
+        assert_eq!(
+            got.to_bits(),
+            want.to_bits(),
+            "{name} row {}: {p:?} gave {got}, file {want}",
             i + 2
         );
-        worst = worst.max(err / t);
     }
-    worst
 }
 
 #[test]
 fn snoise3_webgl_matches_every_row() {
-    let worst = check("noise_snoise3.csv", 3, simplex_tol, |p| {
+    check("noise_snoise3.csv", 3, |p| {
         snoise3_webgl([p[0], p[1], p[2]])
     });
-    eprintln!("snoise3 (original) worst error: {worst:.3} x tol");
 }
 
 /// Mean of `f` over points `1e-4` away from `p` in six directions that leave the tie set:
@@ -156,45 +144,30 @@ fn snoise3_is_continuous_on_the_diagonal() {
 
 #[test]
 fn snoise4_matches_every_row() {
-    let worst = check("noise_snoise4.csv", 4, simplex_tol, |p| {
+    check("noise_snoise4.csv", 4, |p| {
         snoise4([p[0], p[1], p[2], p[3]])
     });
-    eprintln!("snoise4 worst error: {worst:.3} x tol");
 }
 
 #[test]
 fn cnoise3_matches_every_row() {
-    let worst = check(
-        "noise_cnoise3.csv",
-        3,
-        |_| 5e-6,
-        |p| cnoise3([p[0], p[1], p[2]]),
-    );
-    eprintln!("cnoise3 worst error: {worst:.3} x tol");
+    check("noise_cnoise3.csv", 3, |p| cnoise3([p[0], p[1], p[2]]));
 }
 
 #[test]
 fn cnoise4_matches_every_row() {
-    let worst = check(
-        "noise_cnoise4.csv",
-        4,
-        |_| 5e-6,
-        |p| cnoise4([p[0], p[1], p[2], p[3]]),
-    );
-    eprintln!("cnoise4 worst error: {worst:.3} x tol");
+    check("noise_cnoise4.csv", 4, |p| {
+        cnoise4([p[0], p[1], p[2], p[3]])
+    });
 }
 
 #[test]
 fn ground_elevation_matches_every_row() {
     let params = little_planet::Params::default();
     let ground = little_planet::shells::GroundField::new(&params);
-    let worst = check(
-        "ground_elevation.csv",
-        3,
-        |_| 5e-4,
-        |p| ground.elevation([p[0], p[1], p[2]]),
-    );
-    eprintln!("ground elevation worst error: {worst:.3} x tol");
+    check("ground_elevation.csv", 3, |p| {
+        ground.elevation([p[0], p[1], p[2]])
+    });
 }
 
 /// Central difference of `f` along `axis` with step `h`, in f64 of the f32 values.

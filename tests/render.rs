@@ -3,15 +3,17 @@
 //! properties of the pictures, not golden images: Mesa versions differ in rasterisation
 //! details, so pixel-exact references would break on every driver update.
 
+#![cfg(feature = "gpu")]
 #![allow(clippy::field_reassign_with_default)]
 
 mod common;
 
 use little_planet::Params;
+use little_planet::Shell;
 use little_planet::render::metrics::measure;
 use little_planet::render::offscreen::{self, render_image};
 use little_planet::render::probe::Probe;
-use little_planet::render::{Gpu, Look, NormalMode, Renderer, RgbaImage, View};
+use little_planet::render::{Gpu, Look, Renderer, RgbaImage, Shading, View};
 use std::sync::OnceLock;
 
 fn gpu() -> &'static Gpu {
@@ -23,13 +25,13 @@ fn gpu() -> &'static Gpu {
     })
 }
 
-fn render(params: &Params, mode: NormalMode, w: u32, h: u32) -> RgbaImage {
+fn render(params: &Params, mode: Shading, w: u32, h: u32) -> RgbaImage {
     let gpu = gpu();
     let samples = gpu.msaa_samples(offscreen::FORMAT, 4);
     let mut r = Renderer::new(gpu, offscreen::FORMAT, samples);
     r.set_planet(gpu, &common::build(params));
     let view = View {
-        normals: mode,
+        shading: mode,
         ..View::default()
     };
     render_image(gpu, &mut r, w, h, &view, &Look::new(params)).unwrap()
@@ -50,7 +52,7 @@ fn projected(r: f32, h: u32) -> f32 {
 #[test]
 fn default_planet_looks_like_figure_4() {
     let (w, h) = (512, 512);
-    let img = render(&Params::default(), NormalMode::Cpu, w, h);
+    let img = render(&Params::default(), Shading::Cpu, w, h);
     let ground_max = projected(300.0 + 40.0, h); // most mountains are lower
     let atmosphere = projected(400.0, h);
     let (mut water, mut land, mut white, mut disc, mut outside_lit) = (0, 0, 0, 0, 0);
@@ -118,19 +120,21 @@ fn the_ground_is_where_the_camera_puts_it() {
     let r = Renderer::new(gpu, offscreen::FORMAT, 1);
     let probe = Probe::new(gpu, &r, &planet);
     let mut view = View::default();
-    view.visible = [true, false, false, false, false];
+    view.visible = little_planet::shell::ShellSet::of(&[Shell::Ground]);
     let b = probe
         .capture(gpu, &r, w, h, &view, &Look::new(&params))
         .unwrap();
-    let radii = planet.ground.positions.iter().map(|&q| common::length(q));
+    let radii = planet[Shell::Ground]
+        .positions
+        .iter()
+        .map(|&q| common::length(q));
     let (rmin, rmax) = radii.fold((f32::MAX, 0.0f32), |(a, b), r| (a.min(r), b.max(r)));
     let lo = projected(rmin, h) - 1.0;
     let hi = projected(rmax, h) + 1.0;
     let mut inside = 0;
     for y in 0..h {
         for x in 0..w {
-            let ground =
-                b.shell((y * w + x) as usize) == Some(little_planet::render::Shell::Ground);
+            let ground = b.shell((y * w + x) as usize) == Some(little_planet::Shell::Ground);
             let d = radius(x, y, w, h);
             if d > hi {
                 assert!(!ground, "ground drawn at radius {d} > {hi}");
@@ -153,9 +157,9 @@ fn derivative_normals_are_faceted_and_cpu_normals_are_not() {
     r.set_planet(gpu, &planet);
     let probe = Probe::new(gpu, &r, &planet);
     let look = Look::new(&params);
-    let stats = NormalMode::ALL.map(|mode| {
+    let stats = Shading::ALL.map(|mode| {
         let view = View {
-            normals: mode,
+            shading: mode,
             ..View::default()
         };
         let b = probe.capture(gpu, &r, 512, 512, &view, &look).unwrap();
@@ -187,7 +191,7 @@ fn derivative_normals_are_faceted_and_cpu_normals_are_not() {
 fn split_view_has_a_divider_and_two_halves() {
     let (w, h) = (256, 256);
     let params = Params::default();
-    let img = render(&params, NormalMode::Split, w, h);
+    let img = render(&params, Shading::Split, w, h);
     // The divider: a white column at the middle, top to bottom (over black space too).
     for y in [2, h / 2, h - 3] {
         let p = img.get(w / 2, y);
@@ -198,8 +202,8 @@ fn split_view_has_a_divider_and_two_halves() {
     }
     // Left of the divider the picture equals the cpu render, right of it the dfdx one
     // (away from the divider itself).
-    let cpu = render(&params, NormalMode::Cpu, w, h);
-    let dfdx = render(&params, NormalMode::Dfdx, w, h);
+    let cpu = render(&params, Shading::Cpu, w, h);
+    let dfdx = render(&params, Shading::Dfdx, w, h);
     let diff = |a: &RgbaImage, xs: std::ops::Range<u32>| {
         let mut n = 0;
         for y in 0..h {
@@ -217,32 +221,12 @@ fn split_view_has_a_divider_and_two_halves() {
     assert!(diff(&cpu, w / 2 + 3..w) > 100, "the right half is not cpu");
 }
 
-#[test]
-fn wgsl_classic_noise_matches_the_reference() {
-    // The ground's per-pixel colour detail, evaluated by the GPU from the same WGSL the
-    // renderer uses, against the original GLSL's values (reference tolerance 5e-6).
+/// Runs compute shader `src` (entry `main`, one invocation per element of `data`,
+/// `@group(0) @binding(1) var<storage, read_write> pts: array<vec4<f32>>`) with `uniform`
+/// at binding 0 when given; returns `pts` after the run.
+fn run_compute(src: &str, uniform: Option<&[u8]>, data: &[[f32; 4]], per: u32) -> Vec<[f32; 4]> {
     use wgpu::util::DeviceExt;
     let gpu = gpu();
-    let text = std::fs::read_to_string(
-        std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
-            .join("../shared/reference/noise_cnoise3.csv"),
-    )
-    .unwrap();
-    let rows: Vec<[f32; 4]> = text
-        .lines()
-        .skip(1)
-        .filter(|l| !l.trim().is_empty())
-        .map(|l| {
-            let v: Vec<f32> = l.split(',').map(|s| s.trim().parse().unwrap()).collect();
-            [v[0], v[1], v[2], v[3]]
-        })
-        .collect();
-    let src = format!(
-        "{}\n@group(0) @binding(0) var<storage, read_write> pts: array<vec4<f32>>;\n\
-         @compute @workgroup_size(64) fn main(@builtin(global_invocation_id) id: vec3<u32>) {{\n\
-         if id.x < arrayLength(&pts) {{ pts[id.x].w = cnoise3(pts[id.x].xyz); }} }}",
-        include_str!("../shaders/noise.wgsl")
-    );
     let d = &gpu.device;
     let module = d.create_shader_module(wgpu::ShaderModuleDescriptor {
         label: None,
@@ -256,11 +240,18 @@ fn wgsl_classic_noise_matches_the_reference() {
         compilation_options: Default::default(),
         cache: None,
     });
-    let bytes: &[u8] = bytemuck::cast_slice(&rows);
+    let bytes: &[u8] = bytemuck::cast_slice(data);
     let buf = d.create_buffer_init(&wgpu::util::BufferInitDescriptor {
         label: None,
         contents: bytes,
         usage: wgpu::BufferUsages::STORAGE | wgpu::BufferUsages::COPY_SRC,
+    });
+    let ubuf = uniform.map(|u| {
+        d.create_buffer_init(&wgpu::util::BufferInitDescriptor {
+            label: None,
+            contents: u,
+            usage: wgpu::BufferUsages::UNIFORM,
+        })
     });
     let read = d.create_buffer(&wgpu::BufferDescriptor {
         label: None,
@@ -268,26 +259,59 @@ fn wgsl_classic_noise_matches_the_reference() {
         usage: wgpu::BufferUsages::COPY_DST | wgpu::BufferUsages::MAP_READ,
         mapped_at_creation: false,
     });
+    let mut entries = vec![wgpu::BindGroupEntry {
+        binding: 1,
+        resource: buf.as_entire_binding(),
+    }];
+    if let Some(u) = &ubuf {
+        entries.push(wgpu::BindGroupEntry {
+            binding: 0,
+            resource: u.as_entire_binding(),
+        });
+    }
     let bg = d.create_bind_group(&wgpu::BindGroupDescriptor {
         label: None,
         layout: &pipeline.get_bind_group_layout(0),
-        entries: &[wgpu::BindGroupEntry {
-            binding: 0,
-            resource: buf.as_entire_binding(),
-        }],
+        entries: &entries,
     });
     let mut enc = d.create_command_encoder(&Default::default());
     {
         let mut pass = enc.begin_compute_pass(&Default::default());
         pass.set_pipeline(&pipeline);
         pass.set_bind_group(0, &bg, &[]);
-        pass.dispatch_workgroups((rows.len() as u32).div_ceil(64), 1, 1);
+        pass.dispatch_workgroups((data.len() as u32 / per).div_ceil(64), 1, 1);
     }
     enc.copy_buffer_to_buffer(&buf, 0, &read, 0, bytes.len() as u64);
     gpu.queue.submit([enc.finish()]);
     read.map_async(wgpu::MapMode::Read, .., |_| {});
     gpu.wait().unwrap();
-    let got: Vec<[f32; 4]> = bytemuck::pod_collect_to_vec(&read.get_mapped_range(..).unwrap());
+    bytemuck::pod_collect_to_vec(&read.get_mapped_range(..).unwrap())
+}
+
+#[test]
+fn wgsl_classic_noise_matches_the_reference() {
+    // The ground's per-pixel colour detail, evaluated by the GPU from the same WGSL the
+    // renderer uses, against the original GLSL's values (reference tolerance 5e-6).
+    let text = std::fs::read_to_string(
+        std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/data/noise_cnoise3.csv"),
+    )
+    .unwrap();
+    let rows: Vec<[f32; 4]> = text
+        .lines()
+        .skip(1)
+        .filter(|l| !l.trim().is_empty())
+        .map(|l| {
+            let v: Vec<f32> = l.split(',').map(|s| s.trim().parse().unwrap()).collect();
+            [v[0], v[1], v[2], v[3]]
+        })
+        .collect();
+    let src = format!(
+        "{}\n@group(0) @binding(1) var<storage, read_write> pts: array<vec4<f32>>;\n\
+         @compute @workgroup_size(64) fn main(@builtin(global_invocation_id) id: vec3<u32>) {{\n\
+         if id.x < arrayLength(&pts) {{ pts[id.x].w = cnoise3(pts[id.x].xyz); }} }}",
+        include_str!("../shaders/noise.wgsl")
+    );
+    let got = run_compute(&src, None, &rows, 1);
     let mut worst = 0.0f32;
     for (i, (g, want)) in got.iter().zip(&rows).enumerate() {
         let err = (g[3] - want[3]).abs();
@@ -304,5 +328,65 @@ fn wgsl_classic_noise_matches_the_reference() {
     eprintln!(
         "WGSL cnoise3 worst error {worst:e} over {} rows",
         rows.len()
+    );
+}
+
+/// The renderer's per-pixel ground colour (WGSL `ground_color`) equals the CPU's
+/// (`GroundField::color_srgb`, the exported vertex colours) at the ground's vertices, with
+/// snow caps and a moved sea level so every band and the pole rule are exercised.
+#[test]
+fn wgsl_ground_colour_matches_the_cpu() {
+    use little_planet::shells::{GroundField, PLANET_RADIUS};
+    let mut params = Params::default();
+    params.segments = 48;
+    params.pole_size = 0.3;
+    params.sea_level = 8.0;
+    params.altitude = 60.0;
+    let field = GroundField::new(&params);
+    let base = little_planet::sphere::BaseSphere::new(params.sphere, params.segments);
+    let mut data = Vec::new();
+    let mut want = Vec::new();
+    for (d, &t) in base.dirs.iter().zip(&base.pole_t) {
+        let p = d.map(|c| c * PLANET_RADIUS);
+        let e = field.elevation(p);
+        let q = [0, 1, 2].map(|k| p[k] + d[k] * e);
+        data.push([q[0], q[1], q[2], e]);
+        data.push([t, 0.0, 0.0, 0.0]);
+        want.push(field.color_srgb(q, e, t));
+    }
+    let renderer = Renderer::new(gpu(), offscreen::FORMAT, 1);
+    let uniform =
+        renderer.frame_uniform(&View::default(), &Look::new(&params), [0.0, 0.0, 1.0, 1.0]);
+    let src = format!(
+        "{}\n@group(0) @binding(1) var<storage, read_write> pts: array<vec4<f32>>;\n\
+         @compute @workgroup_size(64) fn main(@builtin(global_invocation_id) id: vec3<u32>) {{\n\
+         if 2u * id.x < arrayLength(&pts) {{ let a = pts[2u * id.x]; let t = pts[2u * id.x + 1u].x;\n\
+         pts[2u * id.x + 1u] = vec4<f32>(ground_color(a.xyz, a.w, t), 0.0); }} }}",
+        little_planet::render::SHADER_SOURCE
+    );
+    let got = run_compute(&src, Some(bytemuck::bytes_of(&uniform)), &data, 2);
+    let (mut worst, mut off, mut snow) = (0.0f32, 0, 0);
+    for (i, w) in want.iter().enumerate() {
+        let g = got[2 * i + 1];
+        let err = (0..3).map(|k| (g[k] - w[k]).abs()).fold(0.0, f32::max);
+        worst = worst.max(err);
+        off += (err > 1e-4) as usize;
+        snow += (w[1] > 0.85) as usize;
+    }
+    eprintln!(
+        "WGSL ground colour: worst {worst:e}, {off} of {} over 1e-4",
+        want.len()
+    );
+    assert!(
+        snow * 20 > want.len() && snow * 20 < want.len() * 19,
+        "{snow} of {} vertices snow: the test misses a band or the poles",
+        want.len()
+    );
+    // The pole rule is a step of a noise value: a vertex within a few ulps of it may fall
+    // on the other side on the GPU.
+    assert!(
+        off * 1000 <= want.len(),
+        "{off} of {} vertices differ",
+        want.len()
     );
 }

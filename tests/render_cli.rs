@@ -1,6 +1,8 @@
 //! `planet render`, `planet compare` and `planet view` as a user runs them: on lavapipe in
 //! CI (tests/run.sh installs it and Xvfb), any GPU elsewhere.
 
+#![cfg(feature = "gpu")]
+
 mod common;
 
 use little_planet::render::RgbaImage;
@@ -20,9 +22,26 @@ fn text(o: &Output) -> String {
 #[test]
 fn render_writes_a_png_of_the_requested_size() {
     let dir = common::temp_dir("render-size");
-    let o = planet(&dir, &["render", "--size", "320x200", "--normals", "split"]);
+    // Without a session runtime folder, as on a headless machine: Mesa's Wayland probe
+    // must not complain.
+    let o = std::process::Command::new(env!("CARGO_BIN_EXE_planet"))
+        .current_dir(&dir)
+        .args(["render", "--size", "320x200", "--shading", "split"])
+        .env_remove("XDG_RUNTIME_DIR")
+        .output()
+        .unwrap();
+    assert!(
+        o.stderr.is_empty(),
+        "render printed to stderr: {}",
+        String::from_utf8_lossy(&o.stderr)
+    );
     assert!(o.status.success(), "{}", text(&o));
-    assert!(text(&o).contains("rendered out/planet.png (320x200, split normals"));
+    assert!(
+        text(&o).contains("rendered out/planet.png (320x200, split shading, analytic normals"),
+        "{}",
+        text(&o)
+    );
+    assert!(!text(&o).contains("warning"), "{}", text(&o));
     let img = RgbaImage::read_png(&dir.join("out/planet.png")).unwrap();
     assert_eq!((img.width, img.height), (320, 200));
     // The planet is in the middle, space in the corner.
@@ -31,13 +50,67 @@ fn render_writes_a_png_of_the_requested_size() {
     assert_eq!(&img.get(2, 2)[..3], &[0, 0, 0]);
 }
 
+/// `--normals cpu|dfdx|split`, the shading's old spelling, still works for one release,
+/// with a warning; `--normals` otherwise picks the mesh normals, as on export.
+#[test]
+fn render_takes_the_old_spelling_with_a_warning() {
+    let dir = common::temp_dir("render-old-spelling");
+    let o = planet(
+        &dir,
+        &[
+            "render",
+            "--size",
+            "64x64",
+            "--segments",
+            "32",
+            "--normals",
+            "dfdx",
+        ],
+    );
+    assert!(o.status.success(), "{}", text(&o));
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert!(
+        err.contains("warning: `--normals dfdx` is deprecated"),
+        "{err}"
+    );
+    assert!(err.contains("use `--shading dfdx`"), "{err}");
+    assert!(
+        text(&o).contains("dfdx shading, analytic normals"),
+        "{}",
+        text(&o)
+    );
+    let o = planet(
+        &dir,
+        &[
+            "render",
+            "--size",
+            "64x64",
+            "--segments",
+            "32",
+            "--normals",
+            "flat",
+        ],
+    );
+    assert!(o.status.success(), "{}", text(&o));
+    assert!(
+        text(&o).contains("cpu shading, flat normals"),
+        "{}",
+        text(&o)
+    );
+    assert!(!text(&o).contains("warning"), "{}", text(&o));
+}
+
 #[test]
 fn render_rejects_bad_options_and_writes_nothing() {
     let dir = common::temp_dir("render-bad");
     for (args, needle) in [
         (
+            vec!["--shading", "phong"],
+            "`--shading` = `phong` is not allowed: expected cpu, dfdx or split",
+        ),
+        (
             vec!["--normals", "phong"],
-            "`--normals` = `phong` is not allowed: expected cpu, dfdx or split",
+            "`normals` = `phong` is not allowed: expected one of analytic, average, flat",
         ),
         (
             vec!["--size", "10x10"],
@@ -144,7 +217,8 @@ fn viewer_renders_animates_and_writes_a_screenshot_under_xvfb() {
 fn view_rejects_bad_options() {
     let dir = common::temp_dir("view-bad");
     for (args, needle) in [
-        (vec!["--normals", "x"], "`--normals` = `x` is not allowed"),
+        (vec!["--shading", "x"], "`--shading` = `x` is not allowed"),
+        (vec!["--normals", "x"], "`normals` = `x` is not allowed"),
         (vec!["--size", "1x1"], "`--size` = `1x1` is not allowed"),
         (
             vec!["--frames", "0"],

@@ -1,6 +1,9 @@
 //! The WGSL the renderer loads, parsed and validated by naga: no GPU needed.
 
-use little_planet::render::SHADER_SOURCE;
+#![cfg(feature = "gpu")]
+
+use little_planet::render::renderer::{FrameUniform, MaterialUniform};
+use little_planet::render::{SHADER_SOURCE, Shading};
 
 fn validate(source: &str) -> naga::Module {
     let module = naga::front::wgsl::parse_str(source)
@@ -52,16 +55,47 @@ fn the_noise_file_validates_on_its_own() {
     validate(&src);
 }
 
-#[test]
-fn the_frame_uniform_matches_the_shader() {
-    // The Rust side's layout is checked by wgpu at bind time; here the WGSL struct size.
-    let module = validate(SHADER_SOURCE);
-    let frame = module
+/// The size naga gives the WGSL struct `name`.
+fn wgsl_size(module: &naga::Module, name: &str) -> u32 {
+    let (_, ty) = module
         .types
         .iter()
-        .find(|(_, t)| t.name.as_deref() == Some("Frame"))
-        .expect("struct Frame");
-    let size = frame.1.inner.size(module.to_ctx());
-    // mat4x4 (64) + 5 vec4 (80) + 5 materials of 3 vec4 (240).
-    assert_eq!(size, 64 + 80 + 240);
+        .find(|(_, t)| t.name.as_deref() == Some(name))
+        .unwrap_or_else(|| panic!("struct {name}"));
+    ty.inner.size(module.to_ctx())
+}
+
+#[test]
+fn the_uniforms_match_the_rust_structs() {
+    let module = validate(SHADER_SOURCE);
+    assert_eq!(
+        wgsl_size(&module, "Frame") as usize,
+        std::mem::size_of::<FrameUniform>()
+    );
+    assert_eq!(
+        wgsl_size(&module, "Material") as usize,
+        std::mem::size_of::<MaterialUniform>()
+    );
+}
+
+#[test]
+fn the_shading_codes_match_the_shader() {
+    let module = validate(SHADER_SOURCE);
+    for (name, mode) in [
+        ("SHADING_CPU", Shading::Cpu),
+        ("SHADING_DFDX", Shading::Dfdx),
+        ("SHADING_SPLIT", Shading::Split),
+    ] {
+        let (_, c) = module
+            .constants
+            .iter()
+            .find(|(_, c)| c.name.as_deref() == Some(name))
+            .unwrap_or_else(|| panic!("const {name}"));
+        match module.global_expressions[c.init] {
+            naga::Expression::Literal(naga::Literal::U32(v)) => {
+                assert_eq!(v, mode.code(), "{name}")
+            }
+            ref e => panic!("{name} = {e:?}"),
+        }
+    }
 }

@@ -6,7 +6,8 @@
 mod common;
 
 use common::{angle_deg, build, length, small_params};
-use little_planet::mesh::{cross, dot, sub};
+use glam::Vec3;
+use little_planet::Shell;
 use little_planet::shells::{
     CLOUD_RADIUS, CloudField, GroundField, PLANET_RADIUS, WaterField, exact_normal,
 };
@@ -15,11 +16,10 @@ use little_planet::{Mesh, NormalMethod, Params, Planet, SphereKind};
 
 fn assert_outward(mesh_dirs: &[[f32; 3]], indices: &[u32]) {
     for t in indices.chunks_exact(3) {
-        let p = [0, 1, 2].map(|k| mesh_dirs[t[k] as usize]);
-        let n = cross(sub(p[1], p[0]), sub(p[2], p[0]));
-        let c = [0, 1, 2].map(|k| p[0][k] + p[1][k] + p[2][k]);
+        let p = [0, 1, 2].map(|k| Vec3::from(mesh_dirs[t[k] as usize]));
+        let n = (p[1] - p[0]).cross(p[2] - p[0]);
         assert!(
-            dot(n, c) > 0.0,
+            n.dot(p[0] + p[1] + p[2]) > 0.0,
             "triangle {t:?} faces inwards or is degenerate"
         );
     }
@@ -37,7 +37,9 @@ fn uv_sphere_is_three_js_sphere_geometry() {
         assert!((length(*d) - 1.0).abs() < 1e-6);
         // t runs from 1 at the north pole (+Y) to 0 at the south pole.
         assert!((uv[i][1] - s.pole_t[i]).abs() < 1e-7);
-        assert!(((2.0 * s.pole_t[i] - 1.0) - (d[1].asin() / std::f32::consts::FRAC_PI_2)).abs() < 1e-5);
+        assert!(
+            ((2.0 * s.pole_t[i] - 1.0) - (d[1].asin() / std::f32::consts::FRAC_PI_2)).abs() < 1e-5
+        );
         // Welded vertices are bit-identical to their representative.
         let w = s.weld[i] as usize;
         assert_eq!(s.dirs[w], *d, "vertex {i} and its weld target {w} differ");
@@ -100,7 +102,7 @@ fn ground_vertices_lie_at_p_plus_n_times_elevation() {
         let base = base_for(&params);
         let planet = build(&params);
         let field = GroundField::new(&params);
-        for (i, q) in planet.ground.positions.iter().enumerate() {
+        for (i, q) in planet[Shell::Ground].positions.iter().enumerate() {
             let n = base.dirs[i];
             let p = n.map(|c| c * PLANET_RADIUS);
             let e = field.elevation(p);
@@ -134,14 +136,14 @@ fn water_and_atmosphere_lie_at_their_radii() {
     let planet = build(&params);
     let field = WaterField::new(&params);
     use little_planet::shells::RadialField;
-    for (i, q) in planet.water.positions.iter().enumerate() {
+    for (i, q) in planet[Shell::Water].positions.iter().enumerate() {
         let p = base.dirs[i].map(|c| c * PLANET_RADIUS);
         let s = field.sample(p);
         let r = PLANET_RADIUS + s.d;
         assert!((length(*q) - r).abs() < 1e-3, "water vertex {i}");
         assert!((s.d - (1.5 * s.value + 3.0)).abs() < 1e-5, "d = rho S4 + O");
     }
-    for q in &planet.atmosphere.positions {
+    for q in &planet[Shell::Atmosphere].positions {
         assert!((length(*q) - 400.0).abs() < 1e-3);
     }
 }
@@ -152,7 +154,7 @@ fn clouds_are_cut_along_the_cloud_limit() {
     params.segments = 96;
     let planet = build(&params);
     let field = CloudField::new(&params);
-    let clouds = &planet.clouds;
+    let clouds = &planet[Shell::Clouds];
     assert!(clouds.triangle_count() > 100);
     let (mut on_cut, mut inside) = (0, 0);
     for (i, q) in clouds.positions.iter().enumerate() {
@@ -217,7 +219,11 @@ fn coincident_vertices_share_one_normal() {
         let mut params = small_params();
         params.normals = method;
         let planet = build(&params);
-        for mesh in [&planet.ground, &planet.water, &planet.atmosphere] {
+        for mesh in [
+            &planet[Shell::Ground],
+            &planet[Shell::Water],
+            &planet[Shell::Atmosphere],
+        ] {
             check_welded_normals_agree(mesh);
             for n in &mesh.normals {
                 assert!((length(*n) - 1.0).abs() < 1e-6, "normals are unit length");
@@ -248,7 +254,7 @@ fn analytic_normals_are_the_surface_normals() {
     // And the ground's exported normals are exactly the field's exact normals.
     let base = base_for(&params);
     let field = GroundField::new(&params);
-    for (i, n) in planet.ground.normals.iter().enumerate() {
+    for (i, n) in planet[Shell::Ground].normals.iter().enumerate() {
         let dir = base.dirs[i];
         let (e, g) = field.elevation_grad(dir.map(|c| c * PLANET_RADIUS));
         assert_eq!(*n, exact_normal(dir, PLANET_RADIUS, e, g));
@@ -260,13 +266,13 @@ fn flat_normals_are_one_per_triangle() {
     let mut params = small_params();
     params.normals = NormalMethod::Flat;
     let planet = build(&params);
-    let g = &planet.ground;
+    let g = &planet[Shell::Ground];
     assert_eq!(g.vertex_count(), g.indices.len());
     for t in g.indices.chunks_exact(3) {
         let n = [0, 1, 2].map(|k| g.normals[t[k] as usize]);
         assert!(n[0] == n[1] && n[1] == n[2]);
-        let p = [0, 1, 2].map(|k| g.positions[t[k] as usize]);
-        let face = cross(sub(p[1], p[0]), sub(p[2], p[0]));
+        let p = [0, 1, 2].map(|k| Vec3::from(g.positions[t[k] as usize]));
+        let face = (p[1] - p[0]).cross(p[2] - p[0]).to_array();
         assert!(angle_deg(face, n[0]) < 0.1);
     }
 }
@@ -323,11 +329,20 @@ fn seeds_make_other_planets_and_seed_0_is_the_original() {
     let mut p1 = params.clone();
     p1.seed = 1;
     let other = build(&p1);
-    assert_ne!(original.ground.positions, other.ground.positions);
-    assert_ne!(original.water.positions, other.water.positions);
-    assert_ne!(original.clouds.positions, other.clouds.positions);
+    assert_ne!(
+        original[Shell::Ground].positions,
+        other[Shell::Ground].positions
+    );
+    assert_ne!(
+        original[Shell::Water].positions,
+        other[Shell::Water].positions
+    );
+    assert_ne!(
+        original[Shell::Clouds].positions,
+        other[Shell::Clouds].positions
+    );
     let again: Planet = build(&params);
-    assert_eq!(original.ground, again.ground);
+    assert_eq!(original[Shell::Ground], again[Shell::Ground]);
 }
 
 #[test]
@@ -349,7 +364,8 @@ fn averaged_cloud_normals_are_taken_over_the_whole_shell() {
     params.normals = NormalMethod::Average;
     let planet = build(&params);
     let base = base_for(&params);
-    let (mut shell, _) = little_planet::shells::cloud_shell(&params, &base);
+    let field = little_planet::shells::CloudField::new(&params);
+    let (mut shell, _) = little_planet::shells::displace(Shell::Clouds, &base, &field);
     shell.normals = little_planet::normals::angle_weighted(&shell);
     let by_position: std::collections::HashMap<[u32; 3], [f32; 3]> = shell
         .positions
@@ -358,7 +374,11 @@ fn averaged_cloud_normals_are_taken_over_the_whole_shell() {
         .map(|(p, n)| (p.map(f32::to_bits), *n))
         .collect();
     let mut kept = 0;
-    for (p, n) in planet.clouds.positions.iter().zip(&planet.clouds.normals) {
+    for (p, n) in planet[Shell::Clouds]
+        .positions
+        .iter()
+        .zip(&planet[Shell::Clouds].normals)
+    {
         if let Some(want) = by_position.get(&p.map(f32::to_bits)) {
             kept += 1;
             assert_eq!(
@@ -386,13 +406,16 @@ fn the_animator_gives_the_same_water_and_clouds_as_a_fresh_build() {
             p.time = t;
             let planet = common::build(&p);
             let (water, clouds) = animator.update(&p);
-            assert_eq!(water, &planet.water, "{method:?} water at t={t}");
-            assert_eq!(clouds, &planet.clouds, "{method:?} clouds at t={t}");
+            assert_eq!(water, &planet[Shell::Water], "{method:?} water at t={t}");
+            assert_eq!(clouds, &planet[Shell::Clouds], "{method:?} clouds at t={t}");
         }
         // A new base sphere starts over.
         p.segments = 20;
         let planet = common::build(&p);
         let (water, clouds) = animator.update(&p);
-        assert_eq!((water, clouds), (&planet.water, &planet.clouds));
+        assert_eq!(
+            (water, clouds),
+            (&planet[Shell::Water], &planet[Shell::Clouds])
+        );
     }
 }

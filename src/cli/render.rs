@@ -7,7 +7,9 @@ use little_planet::render::metrics::{NormalStats, measure};
 use little_planet::render::offscreen::{self, render_image};
 use little_planet::render::probe::Probe;
 use little_planet::render::{Gpu, Look, Renderer, Shading, View, compare};
-use little_planet::scene::{MAX_DISTANCE, MAX_PITCH_DEG, MIN_DISTANCE, OrbitCamera, TAU_PER_SECOND};
+use little_planet::scene::{
+    MAX_DISTANCE, MAX_PITCH_DEG, MIN_DISTANCE, OrbitCamera, TAU_PER_SECOND,
+};
 use little_planet::{ParamError, Params, Planet};
 use std::path::{Path, PathBuf};
 use std::time::Instant;
@@ -80,8 +82,7 @@ impl CameraArgs {
             let allowed = format!("-{MAX_PITCH_DEG} to {MAX_PITCH_DEG} degrees");
             return Err(invalid("--pitch", self.pitch, &allowed));
         }
-        if !(self.distance.is_finite() && (MIN_DISTANCE..=MAX_DISTANCE).contains(&self.distance))
-        {
+        if !(self.distance.is_finite() && (MIN_DISTANCE..=MAX_DISTANCE).contains(&self.distance)) {
             let allowed = format!("{MIN_DISTANCE} to {MAX_DISTANCE}");
             return Err(invalid("--distance", self.distance, &allowed));
         }

@@ -11,9 +11,9 @@ use crate::error::ExportError;
 use crate::mesh::Mesh;
 use crate::params::Params;
 use crate::planet::Planet;
+use crate::scene::{CAMERA_FAR, CAMERA_FOV_Y_DEG, CAMERA_NEAR, CAMERA_POSITION, LIGHT_POSITION};
 use crate::shading::phong;
 use crate::shell::Shell;
-use crate::scene::{CAMERA_FAR, CAMERA_FOV_Y_DEG, CAMERA_NEAR, CAMERA_POSITION, LIGHT_POSITION};
 use glam::{Quat, Vec3};
 use gltf::json;
 use json::validation::Checked::Valid;
@@ -54,7 +54,6 @@ impl<'a> Bin<'a> {
         }
         offset
     }
-
 }
 
 struct Builder<'a> {

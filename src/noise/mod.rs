@@ -6,7 +6,7 @@
 //! (permutation polynomial `(34x + 1)x mod 289`, Taylor inverse square root).
 //!
 //! Every operation is written in the order Mesa's llvmpipe evaluated the GLSL (see
-//! `../shared/reference/README.md`): `dot(a, b) = a0*b0 + (a1*b1 + (a2*b2 + a3*b3))`, and
+//! `tests/data/README.md`, the reference files' README): `dot(a, b) = a0*b0 + (a1*b1 + (a2*b2 + a3*b3))`, and
 //! divisions by constants are multiplications by their f32 reciprocals. The ports are
 //! therefore bit-exact against the reference files. A multiply-add is fused only where its
 //! result is an exact integer (the hash: see `common::permute`), and the last hash level

@@ -2,9 +2,9 @@
 //! normals (right), each labelled and with a zoomed inset of the same region, as Figure 5
 //! of the paper zooms in on the facets.
 
-use crate::scene::OrbitCamera;
 use super::image::RgbaImage;
 use crate::scene::LIGHT_POSITION;
+use crate::scene::OrbitCamera;
 use crate::shells::PLANET_RADIUS;
 use glam::Vec3;
 

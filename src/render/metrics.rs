@@ -12,13 +12,13 @@
 //!   0 when edges carry no more variation than their share of pairs (smooth shading),
 //!   1 when all of it jumps at edges and triangles are flat inside (the paper's facets).
 
-use crate::shell::Shell;
 use super::probe::ProbeBuffers;
 use crate::params::Params;
-use crate::shells::exact_normal;
-use glam::Vec3;
 use crate::scene::LIGHT_POSITION;
+use crate::shell::Shell;
+use crate::shells::exact_normal;
 use crate::shells::{CloudField, GroundField, RadialField, WaterField};
+use glam::Vec3;
 use rayon::prelude::*;
 use serde::Serialize;
 

@@ -8,10 +8,10 @@ use super::gpu_mesh::Vertex;
 use super::offscreen::{check_size, read_texture, target_texture};
 use super::renderer::Renderer;
 use super::{DEPTH_FORMAT, View};
-use crate::shell::Shell;
 use crate::error::RenderError;
 use crate::mesh::Mesh;
 use crate::planet::Planet;
+use crate::shell::Shell;
 use wgpu::util::DeviceExt;
 
 /// The shells the probe measures: the displaced ones (the atmosphere is a plain sphere in
@@ -107,11 +107,10 @@ impl Probe {
                 multiview_mask: None,
                 cache: None,
             });
-        let meshes = planet.meshes();
         let shells = MEASURED
             .iter()
             .map(|&s| {
-                let v = unindexed(meshes[s as usize], s);
+                let v = unindexed(&planet[s], s);
                 let buf = gpu
                     .device
                     .create_buffer_init(&wgpu::util::BufferInitDescriptor {
@@ -187,7 +186,7 @@ impl Probe {
             pass.set_pipeline(&self.pipeline);
             pass.set_bind_group(0, &renderer.bind_group, &[]);
             for (shell, (buf, count)) in MEASURED.iter().zip(&self.shells) {
-                if view.visible[*shell as usize] && *count > 0 {
+                if view.visible.has(*shell) && *count > 0 {
                     pass.set_vertex_buffer(0, buf.slice(..));
                     pass.draw(0..*count, 0..1);
                 }

@@ -3,15 +3,15 @@
 //! which draws a frame into any texture view (an offscreen texture or a window's surface
 //! texture) in the original's draw order.
 
-use crate::scene::OrbitCamera;
 use super::gpu::Gpu;
 use super::gpu_mesh::{GpuMesh, Vertex, pack};
 use super::{DEPTH_FORMAT, SHADER_SOURCE, Shading, View};
-use crate::shell::{PerShell, Shell};
 use crate::params::Params;
 use crate::planet::Planet;
-use crate::shading::{Phong, phong};
 use crate::scene::LIGHT_POSITION;
+use crate::scene::OrbitCamera;
+use crate::shading::{Phong, phong};
+use crate::shell::{PerShell, Shell};
 use crate::shells::BAND_ALTITUDE;
 use bytemuck::{Pod, Zeroable};
 
@@ -309,12 +309,11 @@ impl Renderer {
         }
     }
 
-    /// Writes the frame uniform for `view` and `look`, drawing into `viewport`.
-    pub(crate) fn write_uniform(&self, gpu: &Gpu, view: &View, look: &Look, viewport: Viewport) {
+    /// The frame uniform for `view` and `look`, drawing into `viewport`.
+    pub fn frame_uniform(&self, view: &View, look: &Look, viewport: Viewport) -> FrameUniform {
         let [x, _, w, h] = viewport;
         let cam: &OrbitCamera = &view.camera;
         let eye = cam.eye();
-
         let material = |p: &Phong| MaterialUniform {
             ambient: [p.ambient[0], p.ambient[1], p.ambient[2], p.opacity],
             diffuse: [
@@ -325,7 +324,7 @@ impl Renderer {
             ],
             specular: [p.specular[0], p.specular[1], p.specular[2], 0.0],
         };
-        let u = FrameUniform {
+        FrameUniform {
             view_proj: cam.view_proj(w / h).to_cols_array(),
             eye: [eye.x, eye.y, eye.z, 1.0],
             light: [LIGHT_POSITION[0], LIGHT_POSITION[1], LIGHT_POSITION[2], 1.0],
@@ -334,7 +333,12 @@ impl Renderer {
             modes: [view.shading.code(), self.format.is_srgb() as u32, 0, 0],
             wire: WIRE_COLOR,
             materials: look.materials.each_ref().map(material),
-        };
+        }
+    }
+
+    /// Writes the frame uniform for `view` and `look`, drawing into `viewport`.
+    pub(crate) fn write_uniform(&self, gpu: &Gpu, view: &View, look: &Look, viewport: Viewport) {
+        let u = self.frame_uniform(view, look, viewport);
         gpu.queue
             .write_buffer(&self.uniform, 0, bytemuck::bytes_of(&u));
     }
@@ -383,7 +387,7 @@ impl Renderer {
         self.ensure_targets(gpu, target.size);
         self.write_uniform(gpu, view, look, viewport);
         if view.wireframe {
-            for m in &mut self.meshes {
+            for m in &mut self.meshes.0 {
                 m.prepare_lines(&gpu.device, &gpu.queue);
             }
         }

@@ -6,8 +6,8 @@ use super::field::{RadialField, Sample, exact_normal};
 use super::{CLOUD_RADIUS, seed_offset};
 use crate::clip::IsoSurface;
 use crate::noise::{snoise4_grad_r, snoise4_r};
-use crate::simd::Real;
 use crate::params::Params;
+use crate::simd::Real;
 
 /// `f(p) = S4(cv (p, tau ca))`, displacement `f ch`.
 #[derive(Clone, Debug)]

@@ -9,8 +9,8 @@
 
 use crate::color::srgb_to_linear_r;
 use crate::mesh::Mesh;
-use crate::simd::{LaneFn, Real, Simd, dispatch, gather3};
 use crate::shell::Shell;
+use crate::simd::{LaneFn, Real, Simd, dispatch, gather3};
 use crate::sphere::BaseSphere;
 use rayon::prelude::*;
 

@@ -3,9 +3,9 @@
 use super::field::{RadialField, Sample};
 use super::{PLANET_RADIUS, seed_offset};
 use crate::color::{mix3, smoothstep};
-use crate::simd::{LaneFn, Real, Simd, dispatch, gather3};
 use crate::noise::{cnoise3_r, snoise3_grad_r, snoise3_r, snoise3_simplex};
 use crate::params::Params;
+use crate::simd::{LaneFn, Real, Simd, dispatch, gather3};
 
 /// Octaves of the elevation sum, as the paper's loop (`i = 1..9`).
 pub const OCTAVES: usize = 9;

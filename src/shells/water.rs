@@ -4,8 +4,8 @@
 use super::field::{RadialField, Sample};
 use super::{PLANET_RADIUS, seed_offset};
 use crate::noise::snoise4_grad_r;
-use crate::simd::Real;
 use crate::params::Params;
+use crate::simd::Real;
 
 /// `d(p) = rho S4(k (p, tau)) + O`.
 #[derive(Clone, Debug)]

@@ -18,9 +18,9 @@ mod neon;
 mod x86;
 
 pub use lanes::{Lanes, MAX_LANES, Pair, Real, Simd, floor_f32};
+use std::sync::OnceLock;
 #[cfg(target_arch = "x86_64")]
 use x86::{F32x8, F32x16};
-use std::sync::OnceLock;
 
 /// An instruction set a batch can run on.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]

@@ -44,13 +44,16 @@ impl Default for PanelState {
 /// memory); a rejected value becomes the status.
 fn apply(state: &mut UiState, spec: &ParamSpec, value: &str) {
     let mut p = state.params.clone();
-    let checked = p.set(spec.key, value).and_then(|_| p.validate()).and_then(|_| {
-        if spec.base_sphere {
-            crate::memory::check(&p)
-        } else {
-            Ok(())
-        }
-    });
+    let checked = p
+        .set(spec.key, value)
+        .and_then(|_| p.validate())
+        .and_then(|_| {
+            if spec.base_sphere {
+                crate::memory::check(&p)
+            } else {
+                Ok(())
+            }
+        });
     match checked {
         Ok(()) => state.params = p,
         Err(e) => state.status = e.to_string(),
@@ -135,7 +138,7 @@ pub fn show(
         let specs = Params::specs();
         let table = state.params.to_toml_table();
         let mut groups: Vec<&str> = Vec::new();
-        for s in &specs {
+        for s in specs {
             if !groups.contains(&s.group) {
                 groups.push(s.group);
             }
@@ -181,7 +184,11 @@ pub fn show(
                     if ui.button(label).on_hover_text("Space").clicked() {
                         state.playing = !state.playing;
                     }
-                    ui.label(format!("t = {:.2} s (tau {:.1})", state.time_s, state.tau()));
+                    ui.label(format!(
+                        "t = {:.2} s (tau {:.1})",
+                        state.time_s,
+                        state.tau()
+                    ));
                 });
                 ui.add(egui::Slider::new(&mut state.speed, 0.0..=8.0).text("speed"));
             });

@@ -153,7 +153,11 @@ mod tests {
         }
         assert!(w.busy());
         go.send(()).unwrap();
-        assert_eq!(started.recv().unwrap(), 9, "only the newest waiting request runs");
+        assert_eq!(
+            started.recv().unwrap(),
+            9,
+            "only the newest waiting request runs"
+        );
         go.send(()).unwrap();
         assert_eq!(w.wait(), Some(9));
         assert!(!w.busy());

@@ -11,7 +11,7 @@
 use criterion::{BenchmarkId, Criterion, Throughput, criterion_group, criterion_main};
 use little_planet::noise::batch;
 use little_planet::sphere::BaseSphere;
-use little_planet::{Params, Planet, shells};
+use little_planet::{Params, Planet, Shell, shells};
 use std::hint::black_box;
 
 fn noise(c: &mut Criterion) {
@@ -59,7 +59,7 @@ fn ground(c: &mut Criterion) {
         let base = BaseSphere::new(params.sphere, segments);
         group.throughput(Throughput::Elements(base.vertex_count() as u64));
         group.bench_with_input(BenchmarkId::from_parameter(segments), &base, |b, base| {
-            b.iter(|| shells::ground(&params, base))
+            b.iter(|| shells::build(Shell::Ground, &params, base))
         });
     }
     group.finish();

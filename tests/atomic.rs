@@ -1,0 +1,97 @@
+//! An export killed with SIGKILL at every step of its commit leaves, once the folder is
+//! next prepared (as every `planet` command writing there does), either the old set whole
+//! or the new set complete, and no hidden file behind (`src/atomic.rs`).
+
+mod common;
+
+use std::collections::BTreeMap;
+use std::os::unix::process::ExitStatusExt;
+use std::path::Path;
+use std::process::Command;
+
+/// Every file in `dir` by name, with its bytes.
+fn files(dir: &Path) -> BTreeMap<String, Vec<u8>> {
+    std::fs::read_dir(dir)
+        .unwrap()
+        .map(|e| {
+            let e = e.unwrap();
+            (
+                e.file_name().to_string_lossy().into_owned(),
+                std::fs::read(e.path()).unwrap(),
+            )
+        })
+        .collect()
+}
+
+/// `planet export --format all` of a small planet with `seed` into `dir`; `kill_at` makes
+/// it kill itself at that step of the commit.
+fn export(dir: &Path, seed: &str, kill_at: Option<usize>) -> std::process::ExitStatus {
+    let mut cmd = Command::new(env!("CARGO_BIN_EXE_planet"));
+    cmd.args([
+        "export",
+        "--format",
+        "all",
+        "--segments",
+        "24",
+        "-q",
+        "--seed",
+        seed,
+    ])
+    .arg("--out")
+    .arg(dir);
+    if let Some(k) = kill_at {
+        cmd.env("LITTLE_PLANET_KILL_AT", k.to_string());
+    }
+    cmd.status().unwrap()
+}
+
+#[test]
+fn a_killed_export_leaves_the_old_set_or_the_new_one() {
+    let root = common::temp_dir("atomic-kill");
+    let (old_dir, new_dir) = (root.join("old"), root.join("new"));
+    assert!(export(&old_dir, "0", None).success());
+    assert!(export(&new_dir, "5", None).success());
+    let (old, new) = (files(&old_dir), files(&new_dir));
+    assert_eq!(
+        old.keys().collect::<Vec<_>>(),
+        new.keys().collect::<Vec<_>>()
+    );
+    assert_ne!(old, new);
+
+    let (mut saw_old, mut saw_new) = (0, 0);
+    let mut step = 1;
+    loop {
+        let dir = root.join(format!("kill-{step}"));
+        std::fs::create_dir_all(&dir).unwrap();
+        for (name, bytes) in &old {
+            std::fs::write(dir.join(name), bytes).unwrap();
+        }
+        let status = export(&dir, "5", Some(step));
+        if status.success() {
+            // Past the last step: the commit ran to the end.
+            assert_eq!(files(&dir), new);
+            break;
+        }
+        assert_eq!(
+            status.signal(),
+            Some(9),
+            "step {step}: not killed: {status}"
+        );
+        little_planet::atomic::prepare_dir(&dir).unwrap();
+        let after = files(&dir);
+        if after == old {
+            saw_old += 1;
+        } else {
+            assert_eq!(after, new, "step {step}: a mix of the two sets");
+            saw_new += 1;
+        }
+        step += 1;
+        assert!(step < 200, "the commit never finished");
+    }
+    // 12 files: a temporary and a backup each, the journal, 12 renames, the tidy-up.
+    assert!(
+        saw_old >= 24 && saw_new >= 12,
+        "old {saw_old}, new {saw_new}"
+    );
+    let _ = std::fs::remove_dir_all(&root);
+}
