@@ -113,22 +113,10 @@ pub fn write_set(files: &[SetFile<'_>]) -> Result<(), ExportError> {
     let mut dirs: Vec<&Path> = files.iter().map(|(p, _)| folder_of(p)).collect();
     dirs.dedup();
     // 2. Backups of the files being replaced.
-    let mut backups: Vec<Option<PathBuf>> = Vec::with_capacity(files.len());
-    for (path, _) in files {
-        let backup = if path.is_file() {
-            let b = backup_path(path);
-            let _ = fs::remove_file(&b);
-            if let Err(e) = fs::hard_link(path, &b).or_else(|_| fs::copy(path, &b).map(|_| ())) {
-                remove_all(backups.iter().flatten());
-                return Err(fail(path, e, &temps));
-            }
-            Some(b)
-        } else {
-            None
-        };
-        backups.push(backup);
-        checkpoint();
-    }
+    let backups = match backup_all(files) {
+        Ok(b) => b,
+        Err((path, e)) => return Err(fail(&path, e, &temps)),
+    };
     // 3. The journal: the commit point.
     let journal = folder_of(&files[0].0).join(format!("{JOURNAL}{}", std::process::id()));
     let entries: Vec<(PathBuf, PathBuf)> = files
@@ -144,20 +132,11 @@ pub fn write_set(files: &[SetFile<'_>]) -> Result<(), ExportError> {
     clear_pending();
     checkpoint();
     // 4. The renames; undone from the backups if one fails.
-    for (k, ((path, _), tmp)) in files.iter().zip(&temps).enumerate() {
-        if let Err(e) = fs::rename(tmp, path) {
-            for ((done, _), backup) in files[..k].iter().zip(&backups) {
-                let _ = match backup {
-                    Some(b) => fs::rename(b, done),
-                    None => fs::remove_file(done),
-                };
-            }
-            remove_all(backups.iter().flatten());
-            let _ = fs::remove_file(&journal);
-            let _ = sync_dirs(&dirs);
-            return Err(fail(path, e, &temps));
-        }
-        checkpoint();
+    if let Err((path, e)) = rename_all(files, &temps, &backups) {
+        remove_all(backups.iter().flatten());
+        let _ = fs::remove_file(&journal);
+        let _ = sync_dirs(&dirs);
+        return Err(fail(&path, e, &temps));
     }
     let finish = sync_dirs(&dirs)
         .and_then(|_| fs::remove_file(&journal))
@@ -169,6 +148,50 @@ pub fn write_set(files: &[SetFile<'_>]) -> Result<(), ExportError> {
         path: journal,
         source,
     })
+}
+
+/// Hard-links each file of `files` that exists to its backup name; on a failure removes
+/// the backups made and names the file.
+fn backup_all(files: &[SetFile<'_>]) -> Result<Vec<Option<PathBuf>>, (PathBuf, io::Error)> {
+    let mut backups: Vec<Option<PathBuf>> = Vec::with_capacity(files.len());
+    for (path, _) in files {
+        let backup = if path.is_file() {
+            let b = backup_path(path);
+            let _ = fs::remove_file(&b);
+            if let Err(e) = fs::hard_link(path, &b).or_else(|_| fs::copy(path, &b).map(|_| ())) {
+                remove_all(backups.iter().flatten());
+                return Err((path.clone(), e));
+            }
+            Some(b)
+        } else {
+            None
+        };
+        backups.push(backup);
+        checkpoint();
+    }
+    Ok(backups)
+}
+
+/// Renames each temporary over its file. If one fails, the renames done are undone (the
+/// old file back from its backup, a new one removed) and the failing file is named.
+fn rename_all(
+    files: &[SetFile<'_>],
+    temps: &[PathBuf],
+    backups: &[Option<PathBuf>],
+) -> Result<(), (PathBuf, io::Error)> {
+    for (k, ((path, _), tmp)) in files.iter().zip(temps).enumerate() {
+        if let Err(e) = fs::rename(tmp, path) {
+            for ((done, _), backup) in files[..k].iter().zip(backups) {
+                let _ = match backup {
+                    Some(b) => fs::rename(b, done),
+                    None => fs::remove_file(done),
+                };
+            }
+            return Err((path.clone(), e));
+        }
+        checkpoint();
+    }
+    Ok(())
 }
 
 /// Completes the commits that killed processes left in `dir` (every rename their journal

@@ -394,7 +394,7 @@ impl Params {
 
     /// Checks every value against its range, once, where parameters enter. A pure
     /// function of the values: whether the machine has the memory for the meshes is
-    /// [`crate::memory::check`]'s question, asked where a build is requested.
+    /// `memory::check`'s question, asked where a build is requested.
     pub fn validate(&self) -> Result<(), ParamError> {
         for (spec, v) in Self::specs().iter().zip(self.numbers()) {
             if let (Some(v), Some((lo, hi))) = (v, spec.range)

@@ -133,12 +133,8 @@ pub fn ico_frequency(segments: u32) -> u32 {
         .max(1.0) as u32
 }
 
-/// A geodesic sphere: every face of an icosahedron cut into `f^2` triangles, the points
-/// pushed onto the unit sphere. Shared edge and corner points are one vertex each (a point
-/// is keyed by its integer barycentric weights on the icosahedron's corners), so the mesh
-/// has no seam and needs no weld.
-pub fn ico_sphere(frequency: u32) -> BaseSphere {
-    let f = frequency.max(1) as usize;
+/// The icosahedron: its 12 corners (not unit length) and 20 outward faces.
+fn icosahedron() -> ([[f64; 3]; 12], [[usize; 3]; 20]) {
     let g = (1.0 + 5f64.sqrt()) / 2.0;
     let corners: [[f64; 3]; 12] = [
         [-1.0, g, 0.0],
@@ -176,6 +172,16 @@ pub fn ico_sphere(frequency: u32) -> BaseSphere {
         [8, 6, 7],
         [9, 8, 1],
     ];
+    (corners, faces)
+}
+
+/// A geodesic sphere: every face of an icosahedron cut into `f^2` triangles, the points
+/// pushed onto the unit sphere. Shared edge and corner points are one vertex each (a point
+/// is keyed by its integer barycentric weights on the icosahedron's corners), so the mesh
+/// has no seam and needs no weld.
+pub fn ico_sphere(frequency: u32) -> BaseSphere {
+    let f = frequency.max(1) as usize;
+    let (corners, faces) = icosahedron();
     let mut index: HashMap<[(u16, u32); 3], u32> = HashMap::new();
     let mut dirs = Vec::with_capacity(10 * f * f + 2);
     let mut indices = Vec::with_capacity(60 * f * f);

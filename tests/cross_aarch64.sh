@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # The NEON path on this x86-64 machine: builds the noise and shell tests and the planet
 # binary for aarch64, runs them under qemu-user, and checks that the default export is
-# byte-identical to the native one. Not part of tests/run.sh (a second full build of the
-# dependencies, about 15 minutes on 2 cores); run it after changing the noise kernels:
+# byte-identical to the native one. It builds the core only (--no-default-features: no
+# wgpu, winit or egui). Not part of tests/run.sh (a second build of the core's
+# dependencies for aarch64); run it after changing the noise kernels:
 #   bash tests/cross_aarch64.sh
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -20,8 +21,8 @@ rustup target list --installed | grep -qx "$target" || rustup target add "$targe
 
 export CARGO_TARGET_AARCH64_UNKNOWN_LINUX_GNU_LINKER=aarch64-linux-gnu-gcc
 export CARGO_TARGET_AARCH64_UNKNOWN_LINUX_GNU_RUNNER="qemu-aarch64-static -L /usr/aarch64-linux-gnu"
-cargo test --release --target "$target" --test noise_batch --test noise_reference --test shells
-cargo build --release --target "$target" --bin planet
+cargo test --release --no-default-features --target "$target" --test noise_batch --test noise_reference --test shells
+cargo build --release --no-default-features --target "$target" --bin planet
 cargo build --release --bin planet
 
 out=$(mktemp -d)

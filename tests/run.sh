@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # The project's test command (README.md): installs what the tests need when it is missing,
-# then runs cargo fmt --check, cargo clippy (warnings are errors) and every test.
+# then runs cargo fmt --check, cargo clippy (warnings are errors), the core's tests without
+# the GPU stack (--no-default-features), and every test.
 # Everything builds in the release profile, the same one `cargo run --release` uses, so
 # one build serves the tests, the exports and the benchmarks.
 set -euo pipefail
@@ -39,4 +40,6 @@ fi
 
 cargo fmt --check
 cargo clippy --release --all-targets -- -D warnings
+# The core alone, without the GPU stack: it must build and pass on its own.
+cargo test --release --no-default-features
 cargo test --release

@@ -320,67 +320,8 @@ pub fn document<'a>(
         }));
     }
 
-    // The original's light was a point light without falloff: every surface got the same
-    // intensity, from the direction of L. A glTF point light falls off with the square of
-    // the distance (from 10000 away the planet would be lit 1e-8 as bright, and unevenly),
-    // so a directional light along L -> origin matches the original better.
-    use json::extensions::scene::khr_lights_punctual as klp;
-    let light = klp::Light {
-        color: [1.0, 1.0, 1.0],
-        extensions: None,
-        extras: None,
-        intensity: LIGHT_INTENSITY,
-        name: Some("light".into()),
-        range: None,
-        spot: None,
-        type_: Valid(klp::Type::Directional),
-    };
-    b.root.extensions = Some(json::extensions::root::Root {
-        khr_lights_punctual: Some(json::extensions::root::KhrLightsPunctual {
-            lights: vec![light],
-        }),
-    });
-    b.root.extensions_used.push("KHR_lights_punctual".into());
-    if b.root.materials.iter().any(|m| m.extensions.is_some()) {
-        b.root.extensions_used.push("KHR_materials_specular".into());
-    }
-    let l = Vec3::from(LIGHT_POSITION);
-    let rot = Quat::from_rotation_arc(Vec3::NEG_Z, (-l).normalize());
-    nodes.push(b.root.push(json::Node {
-        name: Some("light".into()),
-        translation: Some(LIGHT_POSITION),
-        rotation: Some(json::scene::UnitQuaternion(rot.to_array())),
-        extensions: Some(json::extensions::scene::Node {
-            khr_lights_punctual: Some(klp::KhrLightsPunctual {
-                light: json::Index::new(0),
-            }),
-        }),
-        ..Default::default()
-    }));
-
-    // The original's camera at (0, 0, 1000) looking at the origin: along -Z, as glTF's
-    // cameras look, so it needs no rotation.
-    let camera = b.root.push(json::Camera {
-        name: Some("camera".into()),
-        orthographic: None,
-        perspective: Some(json::camera::Perspective {
-            aspect_ratio: None,
-            yfov: CAMERA_FOV_Y_DEG.to_radians(),
-            zfar: Some(CAMERA_FAR),
-            znear: CAMERA_NEAR,
-            extensions: None,
-            extras: None,
-        }),
-        type_: Valid(json::camera::Type::Perspective),
-        extensions: None,
-        extras: None,
-    });
-    nodes.push(b.root.push(json::Node {
-        camera: Some(camera),
-        name: Some("camera".into()),
-        translation: Some(CAMERA_POSITION),
-        ..Default::default()
-    }));
+    nodes.push(b.light_node());
+    nodes.push(b.camera_node());
 
     let scene = b.root.push(json::Scene {
         extensions: None,
@@ -397,6 +338,79 @@ pub fn document<'a>(
         uri: bin_uri.map(Into::into),
     });
     (b.root, b.bin)
+}
+
+impl Builder<'_> {
+    /// The light, as the KHR_lights_punctual extension declares it, and its node; the
+    /// extensions the document uses.
+    fn light_node(&mut self) -> json::Index<json::Node> {
+        // The original's light was a point light without falloff: every surface got the same
+        // intensity, from the direction of L. A glTF point light falls off with the square of
+        // the distance (from 10000 away the planet would be lit 1e-8 as bright, and unevenly),
+        // so a directional light along L -> origin matches the original better.
+        use json::extensions::scene::khr_lights_punctual as klp;
+        let light = klp::Light {
+            color: [1.0, 1.0, 1.0],
+            extensions: None,
+            extras: None,
+            intensity: LIGHT_INTENSITY,
+            name: Some("light".into()),
+            range: None,
+            spot: None,
+            type_: Valid(klp::Type::Directional),
+        };
+        self.root.extensions = Some(json::extensions::root::Root {
+            khr_lights_punctual: Some(json::extensions::root::KhrLightsPunctual {
+                lights: vec![light],
+            }),
+        });
+        self.root.extensions_used.push("KHR_lights_punctual".into());
+        if self.root.materials.iter().any(|m| m.extensions.is_some()) {
+            self.root
+                .extensions_used
+                .push("KHR_materials_specular".into());
+        }
+        let l = Vec3::from(LIGHT_POSITION);
+        let rot = Quat::from_rotation_arc(Vec3::NEG_Z, (-l).normalize());
+        self.root.push(json::Node {
+            name: Some("light".into()),
+            translation: Some(LIGHT_POSITION),
+            rotation: Some(json::scene::UnitQuaternion(rot.to_array())),
+            extensions: Some(json::extensions::scene::Node {
+                khr_lights_punctual: Some(klp::KhrLightsPunctual {
+                    light: json::Index::new(0),
+                }),
+            }),
+            ..Default::default()
+        })
+    }
+
+    /// The original's camera and its node.
+    fn camera_node(&mut self) -> json::Index<json::Node> {
+        // The original's camera at (0, 0, 1000) looking at the origin: along -Z, as glTF's
+        // cameras look, so it needs no rotation.
+        let camera = self.root.push(json::Camera {
+            name: Some("camera".into()),
+            orthographic: None,
+            perspective: Some(json::camera::Perspective {
+                aspect_ratio: None,
+                yfov: CAMERA_FOV_Y_DEG.to_radians(),
+                zfar: Some(CAMERA_FAR),
+                znear: CAMERA_NEAR,
+                extensions: None,
+                extras: None,
+            }),
+            type_: Valid(json::camera::Type::Perspective),
+            extensions: None,
+            extras: None,
+        });
+        self.root.push(json::Node {
+            camera: Some(camera),
+            name: Some("camera".into()),
+            translation: Some(CAMERA_POSITION),
+            ..Default::default()
+        })
+    }
 }
 
 /// The planet as one binary glTF (`.glb`) file, as pieces to write in order (see

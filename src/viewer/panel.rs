@@ -119,7 +119,8 @@ fn param_row(ui: &mut egui::Ui, state: &mut UiState, spec: &ParamSpec, current: 
     });
 }
 
-/// The whole panel.
+/// The whole panel: the timings, then the parameters and the view, animation and output
+/// controls in a scrolling column.
 pub fn show(
     ui: &mut egui::Ui,
     state: &mut UiState,
@@ -133,89 +134,105 @@ pub fn show(
         timings.frame_ms, timings.cpu_update_ms, timings.ground_ms
     ));
     ui.separator();
-
     egui::ScrollArea::vertical().show(ui, |ui| {
-        let specs = Params::specs();
-        let table = state.params.to_toml_table();
-        let mut groups: Vec<&str> = Vec::new();
-        for s in specs {
-            if !groups.contains(&s.group) {
-                groups.push(s.group);
-            }
-        }
-        for group in groups {
-            egui::CollapsingHeader::new(group)
-                .default_open(group != "Mesh")
-                .show(ui, |ui| {
-                    let edited = |s: &&ParamSpec| s.group == group && s.panel != Panel::Clock;
-                    for spec in specs.iter().filter(edited) {
-                        if let Some(v) = table.get(spec.key) {
-                            param_row(ui, state, spec, v);
-                        }
-                    }
-                });
-        }
-
-        egui::CollapsingHeader::new("View")
-            .default_open(true)
-            .show(ui, |ui| {
-                ui.horizontal(|ui| {
-                    ui.label("shading");
-                    for m in Shading::ALL {
-                        ui.radio_value(&mut state.view.shading, m, m.name());
-                    }
-                });
-                ui.checkbox(&mut state.view.wireframe, "wireframe (W)");
-                ui.horizontal_wrapped(|ui| {
-                    for s in Shell::ALL {
-                        ui.checkbox(state.view.visible.flag_mut(s), s.name());
-                    }
-                });
-                if ui.button("reset camera").clicked() {
-                    actions.reset_camera = true;
-                }
-            });
-
-        egui::CollapsingHeader::new("Animation")
-            .default_open(true)
-            .show(ui, |ui| {
-                ui.horizontal(|ui| {
-                    let label = if state.playing { "pause" } else { "play" };
-                    if ui.button(label).on_hover_text("Space").clicked() {
-                        state.playing = !state.playing;
-                    }
-                    ui.label(format!(
-                        "t = {:.2} s (tau {:.1})",
-                        state.time_s,
-                        state.tau()
-                    ));
-                });
-                ui.add(egui::Slider::new(&mut state.speed, 0.0..=8.0).text("speed"));
-            });
-
-        egui::CollapsingHeader::new("Output")
-            .default_open(true)
-            .show(ui, |ui| {
-                ui.horizontal(|ui| {
-                    egui::ComboBox::from_id_salt("format")
-                        .selected_text(panel.export_format.name())
-                        .show_ui(ui, |ui| {
-                            for f in Format::ALL {
-                                ui.selectable_value(&mut panel.export_format, f, f.name());
-                            }
-                        });
-                    if ui.button("export to out/").clicked() {
-                        actions.export = Some(panel.export_format);
-                    }
-                });
-                if ui.button("screenshot (F12)").clicked() {
-                    actions.screenshot = true;
-                }
-            });
+        parameters(ui, state);
+        view_controls(ui, state, &mut actions);
+        animation_controls(ui, state);
+        output_controls(ui, panel, &mut actions);
         if !state.status.is_empty() {
             ui.separator();
             ui.label(&state.status);
         }
     });
     actions
+}
+
+/// Every edited parameter, in its panel group, in table order.
+fn parameters(ui: &mut egui::Ui, state: &mut UiState) {
+    let specs = Params::specs();
+    let table = state.params.to_toml_table();
+    let mut groups: Vec<&str> = Vec::new();
+    for s in specs {
+        if !groups.contains(&s.group) {
+            groups.push(s.group);
+        }
+    }
+    for group in groups {
+        egui::CollapsingHeader::new(group)
+            .default_open(group != "Mesh")
+            .show(ui, |ui| {
+                let edited = |s: &&ParamSpec| s.group == group && s.panel != Panel::Clock;
+                for spec in specs.iter().filter(edited) {
+                    if let Some(v) = table.get(spec.key) {
+                        param_row(ui, state, spec, v);
+                    }
+                }
+            });
+    }
+}
+
+/// The shading mode, the wireframe, the shells drawn, the camera.
+fn view_controls(ui: &mut egui::Ui, state: &mut UiState, actions: &mut Actions) {
+    egui::CollapsingHeader::new("View")
+        .default_open(true)
+        .show(ui, |ui| {
+            ui.horizontal(|ui| {
+                ui.label("shading");
+                for m in Shading::ALL {
+                    ui.radio_value(&mut state.view.shading, m, m.name());
+                }
+            });
+            ui.checkbox(&mut state.view.wireframe, "wireframe (W)");
+            ui.horizontal_wrapped(|ui| {
+                for s in Shell::ALL {
+                    ui.checkbox(state.view.visible.flag_mut(s), s.name());
+                }
+            });
+            if ui.button("reset camera").clicked() {
+                actions.reset_camera = true;
+            }
+        });
+}
+
+/// Play / pause and the animation speed.
+fn animation_controls(ui: &mut egui::Ui, state: &mut UiState) {
+    egui::CollapsingHeader::new("Animation")
+        .default_open(true)
+        .show(ui, |ui| {
+            ui.horizontal(|ui| {
+                let label = if state.playing { "pause" } else { "play" };
+                if ui.button(label).on_hover_text("Space").clicked() {
+                    state.playing = !state.playing;
+                }
+                ui.label(format!(
+                    "t = {:.2} s (tau {:.1})",
+                    state.time_s,
+                    state.tau()
+                ));
+            });
+            ui.add(egui::Slider::new(&mut state.speed, 0.0..=8.0).text("speed"));
+        });
+}
+
+/// Export and screenshot.
+fn output_controls(ui: &mut egui::Ui, panel: &mut PanelState, actions: &mut Actions) {
+    egui::CollapsingHeader::new("Output")
+        .default_open(true)
+        .show(ui, |ui| {
+            ui.horizontal(|ui| {
+                egui::ComboBox::from_id_salt("format")
+                    .selected_text(panel.export_format.name())
+                    .show_ui(ui, |ui| {
+                        for f in Format::ALL {
+                            ui.selectable_value(&mut panel.export_format, f, f.name());
+                        }
+                    });
+                if ui.button("export to out/").clicked() {
+                    actions.export = Some(panel.export_format);
+                }
+            });
+            if ui.button("screenshot (F12)").clicked() {
+                actions.screenshot = true;
+            }
+        });
 }
