@@ -169,6 +169,50 @@ text_param!(Color, ParamKind::Color);
 text_param!(SphereKind, ParamKind::Keyword(SphereKind::NAMES));
 text_param!(NormalMethod, ParamKind::Keyword(NormalMethod::NAMES));
 
+/// A group of parameters: the original's panel groups, then this re-make's own.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Group {
+    Weather,
+    Planet,
+    Space,
+    Advanced,
+    /// This re-make's keys: the base sphere, the normals, time and seed.
+    Mesh,
+}
+
+impl Group {
+    /// Every group, in the panel's order.
+    pub const ALL: [Group; 5] = [
+        Group::Weather,
+        Group::Planet,
+        Group::Space,
+        Group::Advanced,
+        Group::Mesh,
+    ];
+
+    /// The group's heading, as the original's panel spelled it.
+    pub fn name(self) -> &'static str {
+        match self {
+            Group::Weather => "Weather",
+            Group::Planet => "Planet",
+            Group::Space => "Space!",
+            Group::Advanced => "Advanced",
+            Group::Mesh => "Mesh",
+        }
+    }
+
+    /// Whether the original's panel had the group (the viewer opens those at start).
+    pub fn is_original(self) -> bool {
+        !matches!(self, Group::Mesh)
+    }
+}
+
+impl fmt::Display for Group {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(self.name())
+    }
+}
+
 /// How the viewer's panel shows a parameter.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum Panel {
@@ -186,8 +230,7 @@ pub enum Panel {
 #[derive(Clone, Debug)]
 pub struct ParamSpec {
     pub key: &'static str,
-    /// The original's panel group (Weather, Planet, Space!, Advanced) or "Mesh".
-    pub group: &'static str,
+    pub group: Group,
     pub kind: ParamKind,
     pub default: String,
     /// Inclusive range of a number.
@@ -216,7 +259,7 @@ impl ParamSpec {
 }
 
 macro_rules! define_params {
-    ($( $group:literal { $(
+    ($( $group:ident { $(
         $(#[doc = $doc:literal])+
         $field:ident : $ty:ty = $default:expr, range: $range:expr, rebuilds: [$($shell:ident),*]
             $(, base_sphere: $base:literal)? $(, panel: $panel:expr)?;
@@ -238,7 +281,7 @@ macro_rules! define_params {
             let d = Params::default();
             vec![$($( ParamSpec {
                 key: stringify!($field),
-                group: $group,
+                group: Group::$group,
                 kind: <$ty as ParamValue>::KIND,
                 default: d.$field.to_string(),
                 range: $range,
@@ -313,7 +356,7 @@ fn unknown_key(key: &str) -> ParamError {
 }
 
 define_params! {
-    "Weather" {
+    Weather {
         /// Average temperature in degrees C. Raising it raises the sea level by the same
         /// amount (sea level used = sea_level + temperature - 18).
         temperature: f32 = 18.0, range: Some((-100.0, 100.0)), rebuilds: [Water];
@@ -321,7 +364,7 @@ define_params! {
         /// clamped to 0..1 (density used = cloud_density + (humidity - 80) / 100).
         humidity: f32 = 80.0, range: Some((0.0, 100.0)), rebuilds: [];
     }
-    "Planet" {
+    Planet {
         /// Mountain altitude A: the elevation is A times the nine-octave noise sum.
         altitude: f32 = 40.0, range: Some((0.0, 1000.0)), rebuilds: [Ground];
         /// Pole size P: how far the polar snow caps reach towards the equator (0 = none).
@@ -329,13 +372,13 @@ define_params! {
         /// Sea level O: offsets the water shell and shifts the ground colour bands.
         sea_level: f32 = 0.0, range: Some((-50.0, 1000.0)), rebuilds: [Water];
     }
-    "Space!" {
+    Space {
         /// Atmosphere colour: its ambient and specular colour.
         atmosphere_color: Color = Color([0xdd, 0xdd, 0x00]), range: None, rebuilds: [];
         /// Atmosphere altitude above the radius-300 ground sphere (default radius 400).
         atmosphere_altitude: f32 = 100.0, range: Some((0.0, 500.0)), rebuilds: [Atmosphere];
     }
-    "Advanced" {
+    Advanced {
         /// Atmosphere opacity (alpha of the atmosphere shell).
         atmosphere_opacity: f32 = 0.2, range: Some((0.0, 1.0)), rebuilds: [];
         /// Cloud animation ca: how fast the clouds change with time.
@@ -361,7 +404,7 @@ define_params! {
         /// continents.
         noise_offset: f32 = 0.0, range: Some((0.0, 10000.0)), rebuilds: [Ground];
     }
-    "Mesh" {
+    Mesh {
         /// Segments of the base sphere: a UV sphere has segments x segments quads,
         /// (segments + 1)^2 vertices; an ico sphere about as many vertices.
         segments: u32 = 256, range: Some((3.0, 65000.0)),
@@ -523,11 +566,11 @@ fn line_col(text: &str, offset: usize) -> (usize, usize) {
 /// `planet params`: every key with its default, range and effect, grouped as the panel.
 pub fn params_table() -> String {
     let mut out = String::new();
-    let mut group = "";
+    let mut group = None;
     for s in Params::specs() {
-        if s.group != group {
-            group = s.group;
-            out.push_str(&format!("\n[{group}]\n"));
+        if group != Some(s.group) {
+            group = Some(s.group);
+            out.push_str(&format!("\n[{}]\n", s.group));
         }
         out.push_str(&format!(
             "  {:<20} default {:<10} range {}\n      {}\n",

@@ -55,49 +55,22 @@ fn render_writes_a_png_of_the_requested_size() {
 #[test]
 fn render_takes_the_old_spelling_with_a_warning() {
     let dir = common::temp_dir("render-old-spelling");
-    let o = planet(
-        &dir,
-        &[
-            "render",
-            "--size",
-            "64x64",
-            "--segments",
-            "32",
-            "--normals",
-            "dfdx",
-        ],
-    );
-    assert!(o.status.success(), "{}", text(&o));
-    let err = String::from_utf8_lossy(&o.stderr);
-    assert!(
-        err.contains("warning: `--normals dfdx` is deprecated"),
-        "{err}"
-    );
-    assert!(err.contains("use `--shading dfdx`"), "{err}");
-    assert!(
-        text(&o).contains("dfdx shading, analytic normals"),
-        "{}",
-        text(&o)
-    );
-    let o = planet(
-        &dir,
-        &[
-            "render",
-            "--size",
-            "64x64",
-            "--segments",
-            "32",
-            "--normals",
-            "flat",
-        ],
-    );
-    assert!(o.status.success(), "{}", text(&o));
-    assert!(
-        text(&o).contains("cpu shading, flat normals"),
-        "{}",
-        text(&o)
-    );
-    assert!(!text(&o).contains("warning"), "{}", text(&o));
+    let small = ["render", "--size", "64x64", "--segments", "32", "--normals"];
+    for (normals, summary, warning) in [
+        ("dfdx", "dfdx shading, analytic normals", true),
+        ("flat", "cpu shading, flat normals", false),
+    ] {
+        let o = planet(&dir, &[&small[..], &[normals]].concat());
+        assert!(o.status.success(), "{}", text(&o));
+        assert!(text(&o).contains(summary), "{}", text(&o));
+        let err = String::from_utf8_lossy(&o.stderr);
+        let deprecated = format!(
+            "warning: `--normals {normals}` is deprecated: --normals now picks the mesh \
+             normals (analytic, average, flat); use `--shading {normals}`"
+        );
+        assert_eq!(err.contains(&deprecated), warning, "{err}");
+        assert_eq!(err.contains("warning"), warning, "{err}");
+    }
 }
 
 #[test]

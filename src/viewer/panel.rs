@@ -6,7 +6,7 @@
 
 use super::state::UiState;
 use crate::export::Format;
-use crate::params::{Color, Panel, ParamKind, ParamSpec, Params};
+use crate::params::{Color, Group, Panel, ParamKind, ParamSpec, Params};
 use crate::render::Shading;
 use crate::shell::Shell;
 
@@ -151,15 +151,9 @@ pub fn show(
 fn parameters(ui: &mut egui::Ui, state: &mut UiState) {
     let specs = Params::specs();
     let table = state.params.to_toml_table();
-    let mut groups: Vec<&str> = Vec::new();
-    for s in specs {
-        if !groups.contains(&s.group) {
-            groups.push(s.group);
-        }
-    }
-    for group in groups {
-        egui::CollapsingHeader::new(group)
-            .default_open(group != "Mesh")
+    for group in Group::ALL {
+        egui::CollapsingHeader::new(group.name())
+            .default_open(group.is_original())
             .show(ui, |ui| {
                 let edited = |s: &&ParamSpec| s.group == group && s.panel != Panel::Clock;
                 for spec in specs.iter().filter(edited) {
