@@ -34,6 +34,6 @@ pub mod viewer;
 
 pub use error::{ExportError, ParamError, RenderError};
 pub use mesh::Mesh;
-pub use params::{NormalMethod, Params, SphereKind};
+pub use params::{NormalMethod, Octaves, Params, SphereKind};
 pub use planet::Planet;
 pub use shell::Shell;

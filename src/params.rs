@@ -89,7 +89,20 @@ macro_rules! keyword_enum {
         }
     };
 }
+/// Which octave loop of the original shapes the ground (`ORIGINAL.md`, ground).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Octaves {
+    /// `sum_k (1/k) S3((s/k) p + o)`: the loop as it was when the paper's figures were
+    /// made (before commit 9913e5f of the original): octaves get broader, the continents
+    /// smooth, as every figure shows.
+    Figures,
+    /// `sum_k (1/k) S3(s k p + o)`: the loop printed in the paper (Kod 1) and the final
+    /// shader: octaves get finer, the ground rugged.
+    Listing,
+}
+
 keyword_enum!(SphereKind { Uv = "uv", Ico = "ico" });
+keyword_enum!(Octaves { Figures = "figures", Listing = "listing" });
 keyword_enum!(NormalMethod { Analytic = "analytic", Average = "average", Flat = "flat" });
 
 /// What kind of value a parameter holds: how it is parsed, checked and edited.
@@ -168,6 +181,7 @@ macro_rules! text_param {
 text_param!(Color, ParamKind::Color);
 text_param!(SphereKind, ParamKind::Keyword(SphereKind::NAMES));
 text_param!(NormalMethod, ParamKind::Keyword(NormalMethod::NAMES));
+text_param!(Octaves, ParamKind::Keyword(Octaves::NAMES));
 
 /// A group of parameters: the original's panel groups, then this re-make's own.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -371,6 +385,10 @@ define_params! {
         pole_size: f32 = 0.0, range: Some((0.0, 0.5)), rebuilds: [];
         /// Sea level O: offsets the water shell and shifts the ground colour bands.
         sea_level: f32 = 0.0, range: Some((-50.0, 1000.0)), rebuilds: [Water];
+        /// Octave loop of the ground: figures (octave k at frequency s/k: broad, smooth
+        /// continents, as the paper's figures show; the original's shader when they were
+        /// made) or listing (s k: rugged, as the paper's Kod 1 and the final shader).
+        octaves: Octaves = Octaves::Figures, range: None, rebuilds: [Ground];
     }
     Space {
         /// Atmosphere colour: its ambient and specular colour.

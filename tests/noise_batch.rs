@@ -124,3 +124,81 @@ fn the_floor_replacement_is_floor() {
     }
     assert!(floor_f32(f32::NAN).is_nan());
 }
+
+/// `x0`, the offset from the first corner of the skewed cell, as the kernel computes it.
+fn x0(v: [f32; 3]) -> [f32; 3] {
+    let s = (v[0] + (v[1] + v[2])) * (1.0f32 / 3.0);
+    let i = v.map(|c| (c + s).floor());
+    let t = (i[0] + (i[1] + i[2])) * (1.0f32 / 6.0);
+    [0, 1, 2].map(|k| v[k] - i[k] + t)
+}
+
+/// Points with two equal coordinates and the third different: there `x0` has two equal
+/// components (the same float operations on equal inputs), a pairwise tie on a simplex
+/// face. Through many lattice cells, from unit scale to 4e6. Points where the third
+/// component rounds to the same value (a triple tie after all) are left out.
+fn pairwise_ties() -> Vec<[f32; 3]> {
+    let mut pts = Vec::new();
+    for (k, scale) in [1.0f32, 7.0, 50.0, 300.0, 5000.0, 4.0e6]
+        .into_iter()
+        .enumerate()
+    {
+        let a = batch::sample_coords(700, 10 + k as u64, scale);
+        let b = batch::sample_coords(700, 20 + k as u64, scale);
+        for (&a, &b) in a.iter().zip(&b) {
+            // Also lattice-aligned values, where the cell boundaries are.
+            for (a, b) in [(a, b), (a.round(), b), (a, b.round() + 0.5)] {
+                for p in [[a, a, b], [b, a, a], [a, b, a]] {
+                    let x = x0(p);
+                    if !(x[0] == x[1] && x[1] == x[2]) {
+                        pts.push(p);
+                    }
+                }
+            }
+        }
+    }
+    pts
+}
+
+/// On pairwise ties the planet's `snoise3` (value and gradient, scalar and every batch
+/// path) is the unmodified original: only the triple tie `x0.x = x0.y = x0.z` differs.
+#[test]
+fn pairwise_ties_keep_the_originals_value_on_every_path() {
+    use little_planet::noise::snoise3_webgl;
+    let pts = pairwise_ties();
+    assert!(pts.len() > 10_000);
+    let want: Vec<f32> = pts.iter().map(|&p| snoise3_webgl(p)).collect();
+    let scalar: Vec<f32> = pts.iter().map(|&p| snoise3(p)).collect();
+
+    same(
+        &scalar,
+        &want,
+        "snoise3 (scalar) against the original",
+        Isa::Baseline,
+    );
+    let grad_value: Vec<f32> = pts.iter().map(|&p| snoise3_grad(p).0).collect();
+    same(
+        &grad_value,
+        &want,
+        "snoise3_grad (scalar) against the original",
+        Isa::Baseline,
+    );
+    let [x, y, z] = [0, 1, 2].map(|k| pts.iter().map(|p| p[k]).collect::<Vec<f32>>());
+    let n = pts.len();
+    for isa in available() {
+        with_isa(isa, || {
+            let mut out = vec![0.0; n];
+            batch::snoise3_batch(&x, &y, &z, &mut out);
+            same(&out, &want, "snoise3 batch against the original", isa);
+            let mut g = [vec![0.0; n], vec![0.0; n], vec![0.0; n]];
+            let [gx, gy, gz] = &mut g;
+            batch::snoise3_grad_batch(&x, &y, &z, &mut out, [gx, gy, gz]);
+            same(&out, &want, "snoise3_grad batch against the original", isa);
+        });
+    }
+    // And the triple tie does differ (the defect the fix removes): the origin.
+    assert_ne!(
+        snoise3([0.0; 3]).to_bits(),
+        snoise3_webgl([0.0; 3]).to_bits()
+    );
+}

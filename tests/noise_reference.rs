@@ -163,11 +163,52 @@ fn cnoise4_matches_every_row() {
 
 #[test]
 fn ground_elevation_matches_every_row() {
-    let params = little_planet::Params::default();
+    // The loop the paper prints and the final shader ran: octave k at s k.
+    let mut params = little_planet::Params::default();
+    params.octaves = little_planet::Octaves::Listing;
     let ground = little_planet::shells::GroundField::new(&params);
     check("ground_elevation.csv", 3, |p| {
         ground.elevation([p[0], p[1], p[2]])
     });
+}
+
+/// The figures' terrain (octave k at s / k, the default) against the reference's three
+/// parameter sets, bit for bit.
+#[test]
+fn figures_elevation_matches_every_row() {
+    let text =
+        std::fs::read_to_string(reference_dir().join("ground_elevation_figures.csv")).unwrap();
+    let mut sets = std::collections::BTreeSet::new();
+    let mut n = 0;
+    for (i, line) in text
+        .lines()
+        .skip(1)
+        .filter(|l| !l.trim().is_empty())
+        .enumerate()
+    {
+        let r: Vec<f32> = line.split(',').map(|v| v.trim().parse().unwrap()).collect();
+        let mut params = little_planet::Params::default();
+        assert_eq!(
+            params.octaves,
+            little_planet::Octaves::Figures,
+            "the default"
+        );
+        params.altitude = r[3];
+        params.surface_intensity = r[4];
+        params.noise_offset = r[5];
+        sets.insert([r[3], r[4], r[5]].map(f32::to_bits));
+        let got = little_planet::shells::GroundField::new(&params).elevation([r[0], r[1], r[2]]);
+        assert_eq!(
+            got.to_bits(),
+            r[6].to_bits(),
+            "row {}: {:?} gave {got}, file {}",
+            i + 2,
+            &r[..6],
+            r[6]
+        );
+        n += 1;
+    }
+    assert_eq!((n, sets.len()), (6000, 3));
 }
 
 /// Central difference of `f` along `axis` with step `h`, in f64 of the f32 values.

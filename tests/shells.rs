@@ -112,6 +112,54 @@ fn ground_vertices_lie_at_p_plus_n_times_elevation() {
     }
 }
 
+/// The elevation of the original program at `p`, written out from `ORIGINAL.md` with the
+/// unmodified original noise (`snoise3_webgl`): `A sum_k (1/k) S3(f_k p + o)`, `f_k` the
+/// float32 `s / k` (figures) or `s k` (listing).
+fn original_elevation(params: &Params, p: [f32; 3]) -> f32 {
+    let mut sum = 0.0f32;
+    for k in 1..=9 {
+        let (s, kf) = (params.surface_intensity, k as f32);
+        let f = match params.octaves {
+            little_planet::Octaves::Figures => s / kf,
+            little_planet::Octaves::Listing => s * kf,
+        };
+        let o = params.noise_offset;
+        let x = p.map(|c| f * c + o);
+        sum += (1.0 / kf) * little_planet::noise::snoise3_webgl(x);
+    }
+    params.altitude * sum
+}
+
+/// A UV sphere puts two whole meridians on simplex faces (every vertex with x = z has
+/// x0.x = x0.z at every octave, with no noise offset): there the exported ground is the
+/// original's, bit for bit, for both octave loops (only the triple tie, the poles, may
+/// differ).
+#[test]
+fn the_x_equals_z_meridians_get_the_originals_elevation() {
+    for octaves in [
+        little_planet::Octaves::Figures,
+        little_planet::Octaves::Listing,
+    ] {
+        let mut params = Params::default();
+        params.octaves = octaves;
+        let base = base_for(&params);
+        let planet = build(&params);
+        let mut on_meridians = 0;
+        for (i, q) in planet[Shell::Ground].positions.iter().enumerate() {
+            let n = base.dirs[i];
+            if n[0] != n[2] || n[0] == 0.0 {
+                continue;
+            }
+            on_meridians += 1;
+            let p = n.map(|c| c * PLANET_RADIUS);
+            let e = original_elevation(&params, p);
+            let want = [0, 1, 2].map(|k| p[k] + n[k] * e);
+            assert_eq!(*q, want, "{octaves:?}: ground vertex {i} at {n:?}");
+        }
+        assert!(on_meridians > 400, "{on_meridians} vertices with x = z");
+    }
+}
+
 #[test]
 fn the_poles_have_no_spike() {
     // The original's snoise3 tie defect put -22 (north) and +21 (south) at the poles.

@@ -5,13 +5,15 @@
 //! parallel to (1,1,1) through a lattice point, so every lattice point and the main
 //! diagonal; stegu/webgl-noise#13). There all three `>=` comparisons hold and the simplex
 //! picked is not one containing the point, so the value jumps (up to about 0.73; on the
-//! planet a spike at both poles). [`snoise3`] breaks the tie consistently by making the
-//! third comparison strict (`x0.z > x0.x`), so the corner order is a total order with ties
-//! going x before y before z, and the noise is continuous. Off the tie set it is
-//! bit-identical to [`snoise3_webgl`], the unmodified original, which the reference test
-//! uses to show bit-exactness on every row of `noise_snoise3.csv`; on the file's
-//! exact-integer rows (its only rows in the tie set) the fixed function gives the
-//! continuous value instead of the file's.
+//! planet a spike at both poles). [`snoise3`] breaks that triple tie, and only it: where
+//! all three comparisons hold it takes the third as false (`x0.z > x0.x`), so the corner
+//! order is x before y before z and the noise is continuous there. Everywhere else,
+//! pairwise ties included (two components equal: a point on a simplex face, where this
+//! noise jumps, and where a UV sphere puts whole meridians), it is bit-identical to
+//! [`snoise3_webgl`], the unmodified original, which the reference test uses to show
+//! bit-exactness on every row of `noise_snoise3.csv`; on the file's exact-integer rows
+//! (its only rows in the tie set) the fixed function gives the continuous value instead of
+//! the file's.
 
 use super::common::{c, dot3, hash_table, mod289, permute, taylor_inv_sqrt};
 use crate::simd::{Real, lanes::arr};
@@ -41,15 +43,18 @@ fn cell<R: Real>(v: [R; 3]) -> ([R; 3], [R; 3]) {
     (i, x0)
 }
 
-/// `g = step(x0.yzx, x0.xyz)`, with the third comparison strict when `TIE_FIX`.
+/// `g = step(x0.yzx, x0.xyz)`; with `TIE_FIX`, the third comparison false on the triple
+/// tie. All three hold only there (`x >= y >= z >= x`), so `gz (1 - gx gy)` changes `gz`
+/// on the triple tie and nowhere else (the products of 0s and 1s are exact).
 #[inline(always)]
 fn rank<R: Real, const TIE_FIX: bool>(x0: [R; 3]) -> [R; 3] {
+    let (gx, gy, gz) = (x0[0].ge(x0[1]), x0[1].ge(x0[2]), x0[2].ge(x0[0]));
     let gz = if TIE_FIX {
-        x0[2].gt(x0[0])
+        gz * (c::<R>(1.0) - gx * gy)
     } else {
-        x0[2].ge(x0[0])
+        gz
     };
-    [x0[0].ge(x0[1]), x0[1].ge(x0[2]), gz]
+    [gx, gy, gz]
 }
 
 #[inline(always)]

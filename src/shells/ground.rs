@@ -1,10 +1,12 @@
 //! The ground ("surface") shell: nine octaves of 3D simplex noise, biome and pole colours.
+//! The octaves follow either loop of the original (`Params::octaves`): `s / k`, as the
+//! paper's figures were made (the default), or `s k`, as the paper prints it.
 
 use super::field::{RadialField, Sample};
 use super::{PLANET_RADIUS, seed_offset};
 use crate::color::{mix3, smoothstep};
 use crate::noise::{cnoise3_r, snoise3_grad_r, snoise3_r, snoise3_simplex};
-use crate::params::Params;
+use crate::params::{Octaves, Params};
 use crate::simd::{LaneFn, Real, Simd, dispatch, gather3};
 
 /// Octaves of the elevation sum, as the paper's loop (`i = 1..9`).
@@ -16,7 +18,9 @@ pub const BAND_ALTITUDE: f32 = 40.0;
 #[derive(Clone, Debug)]
 pub struct GroundField {
     altitude: f32,
-    intensity: f32,
+    /// Each octave's frequency: `s / k` (figures) or `s k` (listing), in f32 as the GLSL
+    /// computed it.
+    frequencies: [f32; OCTAVES],
     offset: [f32; 3],
     sea_level: f32,
     pole_size: f32,
@@ -28,7 +32,13 @@ impl GroundField {
         let s = seed_offset::<3>(params.seed, 0);
         GroundField {
             altitude: params.altitude,
-            intensity: params.surface_intensity,
+            frequencies: std::array::from_fn(|i| {
+                let (s, k) = (params.surface_intensity, (i + 1) as f32);
+                match params.octaves {
+                    Octaves::Figures => s / k,
+                    Octaves::Listing => s * k,
+                }
+            }),
             offset: [o + s[0], o + s[1], o + s[2]],
             sea_level: params.effective_sea_level(),
             pole_size: params.pole_size,
@@ -36,21 +46,21 @@ impl GroundField {
     }
 
     #[inline(always)]
-    fn octave_point(&self, p: [f32; 3], k: usize) -> ([f32; 3], f32) {
-        let kf = k as f32;
-        let f = self.intensity * kf;
+    fn octave_point(&self, p: [f32; 3], k: usize) -> [f32; 3] {
+        let f = self.frequencies[k - 1];
         let o = self.offset;
-        ([f * p[0] + o[0], f * p[1] + o[1], f * p[2] + o[2]], f)
+        [f * p[0] + o[0], f * p[1] + o[1], f * p[2] + o[2]]
     }
 
-    /// `e(p) = A * sum_{k=1..9} (1/k) S3(s k p + o)`.
+    /// `e(p) = A * sum_{k=1..9} (1/k) S3(f_k p + o)`, `f_k` = `s / k` or `s k`
+    /// (`Params::octaves`).
     pub fn elevation(&self, p: [f32; 3]) -> f32 {
         self.elevation_r(p)
     }
 
     /// The simplex of every octave that contains `p` (see `noise::snoise3_simplex`).
     pub fn simplices(&self, p: [f32; 3]) -> [([f32; 3], [f32; 3]); OCTAVES] {
-        std::array::from_fn(|k| snoise3_simplex(self.octave_point(p, k + 1).0))
+        std::array::from_fn(|k| snoise3_simplex(self.octave_point(p, k + 1)))
     }
 
     /// `out[i] = e(points[i])`, in SIMD lanes on this thread (the noise alone: what the
@@ -76,14 +86,14 @@ impl GroundField {
         let mut sum = R::splat(0.0);
         let o = self.offset.map(R::splat);
         for k in 1..=OCTAVES {
-            let f = R::splat(self.intensity * k as f32);
+            let f = R::splat(self.frequencies[k - 1]);
             let x = [f * p[0] + o[0], f * p[1] + o[1], f * p[2] + o[2]];
             sum = sum + R::splat(1.0 / k as f32) * snoise3_r(x);
         }
         R::splat(self.altitude) * sum
     }
 
-    /// `e(p)` and its gradient `A * sum (1/k) (s k) grad S3(s k p + o)`.
+    /// `e(p)` and its gradient `A * sum (1/k) f_k grad S3(f_k p + o)`.
     pub fn elevation_grad(&self, p: [f32; 3]) -> (f32, [f32; 3]) {
         self.elevation_grad_r(p)
     }
@@ -96,7 +106,7 @@ impl GroundField {
         let mut g = [zero; 3];
         let o = self.offset.map(R::splat);
         for k in 1..=OCTAVES {
-            let f = R::splat(self.intensity * k as f32);
+            let f = R::splat(self.frequencies[k - 1]);
             let x = [f * p[0] + o[0], f * p[1] + o[1], f * p[2] + o[2]];
             let (v, d) = snoise3_grad_r(x);
             let w = R::splat(1.0 / k as f32);
