@@ -16,6 +16,20 @@ struct Material {
     specular: vec4<f32>,
 }
 
+// The shells' fields, for the `pixel` mode (`FieldsUniform`).
+struct Fields {
+    // The ground's octave frequencies f_1..f_9 (x, y, z, w of each; three unused).
+    frequencies: array<vec4<f32>, 3>,
+    // xyz: the ground's noise offset; w: its altitude A.
+    ground: vec4<f32>,
+    // x: rho, y: k, z: k tau, w: the sea level O.
+    water: vec4<f32>,
+    water_offset: vec4<f32>,
+    // x: cv, y: cv tau ca, z: ch.
+    clouds: vec4<f32>,
+    cloud_offset: vec4<f32>,
+}
+
 struct Frame {
     view_proj: mat4x4<f32>,
     // xyz: camera position.
@@ -32,6 +46,7 @@ struct Frame {
     wire: vec4<f32>,
     // ground, water, clouds, atmosphere, sun.
     materials: array<Material, 5>,
+    fields: Fields,
 }
 
 @group(0) @binding(0) var<uniform> frame: Frame;
@@ -40,6 +55,17 @@ struct Frame {
 const SHADING_CPU: u32 = 0u;
 const SHADING_DFDX: u32 = 1u;
 const SHADING_SPLIT: u32 = 2u;
+const SHADING_PIXEL: u32 = 3u;
+
+// `Shell::index` of the Rust side.
+const SHELL_GROUND: u32 = 0u;
+const SHELL_WATER: u32 = 1u;
+const SHELL_CLOUDS: u32 = 2u;
+const SHELL_ATMOSPHERE: u32 = 3u;
+
+// `PLANET_RADIUS` and `CLOUD_RADIUS`.
+const PLANET_RADIUS: f32 = 300.0;
+const CLOUD_RADIUS: f32 = 350.0;
 
 struct VsIn {
     @location(0) position: vec3<f32>,
@@ -102,12 +128,61 @@ fn dfdx_normal(q: vec3<f32>) -> vec3<f32> {
     return select(m, -m, dot(m, frame.eye.xyz - q) < 0.0);
 }
 
-// The shading normal for this pixel under the current mode. Both are computed in uniform
-// control flow (derivatives must be), then one is chosen.
-fn shading_normal(v: VsOut) -> vec3<f32> {
+// The exact unit normal of the shell `q = p + n d(p)` over the radius-r sphere at
+// direction n, with g the 3D gradient of d at p = r n (`shells::exact_normal`).
+fn exact_normal(n: vec3<f32>, r: f32, d: f32, g: vec3<f32>) -> vec3<f32> {
+    return normalize(n - (r / (r + d)) * (g - dot(g, n) * n));
+}
+
+// The `pixel` mode's normal: the shell's field and its analytic gradient evaluated at the
+// fragment's direction, as `GroundField`, `WaterField` and `CloudField` do on the CPU.
+// The atmosphere and the sun keep `fallback`, their (exact) sphere normal.
+fn pixel_normal(q: vec3<f32>, shell: u32, fallback: vec3<f32>) -> vec3<f32> {
+    let n = normalize(q);
+    let f = frame.fields;
+    switch shell {
+        case SHELL_GROUND: {
+            let p = n * PLANET_RADIUS;
+            var e = 0.0;
+            var g = vec3<f32>(0.0);
+            for (var k = 0u; k < 9u; k++) {
+                let fk = f.frequencies[k / 4u][k % 4u];
+                let s = snoise3_grad(fk * p + f.ground.xyz);
+                let w = 1.0 / f32(k + 1u);
+                e += w * s.x;
+                g += (w * fk) * s.yzw;
+            }
+            return exact_normal(n, PLANET_RADIUS, f.ground.w * e, f.ground.w * g);
+        }
+        case SHELL_WATER: {
+            let p = n * PLANET_RADIUS;
+            let k = f.water.y;
+            let s = snoise4_grad(vec4<f32>(k * p, f.water.z) + f.water_offset);
+            let d = f.water.x * s.value + f.water.w;
+            return exact_normal(n, PLANET_RADIUS, d, (f.water.x * k) * s.grad.xyz);
+        }
+        case SHELL_CLOUDS: {
+            let p = n * CLOUD_RADIUS;
+            let cv = f.clouds.x;
+            let s = snoise4_grad(vec4<f32>(cv * p, f.clouds.y) + f.cloud_offset);
+            let h = f.clouds.z;
+            return exact_normal(n, CLOUD_RADIUS, s.value * h, (cv * h) * s.grad.xyz);
+        }
+        default: {
+            return fallback;
+        }
+    }
+}
+
+// The shading normal of this pixel of `shell` under the current mode. The derivative
+// normal is computed in uniform control flow (derivatives must be), then one is chosen.
+fn shading_normal(v: VsOut, shell: u32) -> vec3<f32> {
     let d = dfdx_normal(v.q);
     let c = normalize(v.normal);
     let mode = frame.modes.x;
+    if mode == SHADING_PIXEL {
+        return pixel_normal(v.q, shell, c);
+    }
     let use_dfdx = mode == SHADING_DFDX || (mode == SHADING_SPLIT && v.clip.x >= frame.viewport.z);
     return select(c, d, use_dfdx);
 }
@@ -190,7 +265,7 @@ fn ground_color(q: vec3<f32>, e: f32, t: f32) -> vec3<f32> {
 // no specular.
 @fragment
 fn fs_ground(v: VsOut) -> @location(0) vec4<f32> {
-    let n = shading_normal(v);
+    let n = shading_normal(v, SHELL_GROUND);
     let m = frame.materials[0];
     let col = ground_color(v.q, v.aux.x, v.aux.y);
     return output(col * (m.ambient.rgb + m.diffuse.rgb * dot(light_dir(v.q), n)), m.ambient.a);
@@ -199,20 +274,20 @@ fn fs_ground(v: VsOut) -> @location(0) vec4<f32> {
 // Water: blue Phong at opacity 0.6, blended additively by its pipeline.
 @fragment
 fn fs_water(v: VsOut) -> @location(0) vec4<f32> {
-    return phong(v.q, shading_normal(v), frame.materials[1]);
+    return phong(v.q, shading_normal(v, SHELL_WATER), frame.materials[1]);
 }
 
 // Clouds: the mesh holds only the cloud (f >= limit, cut along the iso-line), so the
 // opacity is the density wherever it is drawn.
 @fragment
 fn fs_clouds(v: VsOut) -> @location(0) vec4<f32> {
-    return phong(v.q, shading_normal(v), frame.materials[2]);
+    return phong(v.q, shading_normal(v, SHELL_CLOUDS), frame.materials[2]);
 }
 
 // Atmosphere: ambient in its colour, white diffuse, specular in its colour.
 @fragment
 fn fs_atmosphere(v: VsOut) -> @location(0) vec4<f32> {
-    return phong(v.q, shading_normal(v), frame.materials[3]);
+    return phong(v.q, shading_normal(v, SHELL_ATMOSPHERE), frame.materials[3]);
 }
 
 // The sun: unlit, in its diffuse colour.
@@ -278,7 +353,8 @@ fn fs_probe(p: ProbeOut) -> ProbeTargets {
     v.normal = p.normal;
     v.aux = p.aux;
     var out: ProbeTargets;
-    out.normal = vec4<f32>(shading_normal(v), p.aux.x);
+    // aux.x is the shell's index + 1 (`probe::unindexed`), interpolated: rounded back.
+    out.normal = vec4<f32>(shading_normal(v, u32(round(p.aux.x)) - 1u), p.aux.x);
     out.position = vec4<f32>(p.q, f32(p.triangle));
     return out;
 }

@@ -165,8 +165,8 @@ fn derivative_normals_are_faceted_and_cpu_normals_are_not() {
         let b = probe.capture(gpu, &r, 512, 512, &view, &look).unwrap();
         measure(&b, &params)
     });
-    let [cpu, dfdx, split] = stats;
-    eprintln!("cpu {cpu:?}\ndfdx {dfdx:?}\nsplit {split:?}");
+    let [cpu, dfdx, split, pixel] = stats;
+    eprintln!("cpu {cpu:?}\ndfdx {dfdx:?}\nsplit {split:?}\npixel {pixel:?}");
     assert!(cpu.pixels > 10_000 && cpu.pixels == dfdx.pixels);
     assert!(
         cpu.faceting < 0.3,
@@ -185,6 +185,14 @@ fn derivative_normals_are_faceted_and_cpu_normals_are_not() {
     );
     // The CPU normals are nearer the true surface normal than the facets.
     assert!(cpu.mean_error_deg < dfdx.mean_error_deg);
+    // The per-pixel normal is the exact one, to float32 rounding, and not faceted.
+    assert!(pixel.pixels == cpu.pixels);
+    assert!(
+        pixel.mean_error_deg < 0.05,
+        "pixel error {}",
+        pixel.mean_error_deg
+    );
+    assert!(pixel.faceting < 0.05, "pixel faceting {}", pixel.faceting);
 }
 
 #[test]
@@ -389,4 +397,102 @@ fn wgsl_ground_colour_matches_the_cpu() {
         "{off} of {} vertices differ",
         want.len()
     );
+}
+
+/// Rows of a reference CSV of `dims` coordinates, as `[coords..., value]` padded to 8.
+fn reference_rows(name: &str, dims: usize) -> Vec<[f32; 8]> {
+    let text = std::fs::read_to_string(
+        std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+            .join("tests/data")
+            .join(name),
+    )
+    .unwrap();
+    text.lines()
+        .skip(1)
+        .filter(|l| !l.trim().is_empty())
+        .map(|l| {
+            let v: Vec<f32> = l.split(',').map(|s| s.trim().parse().unwrap()).collect();
+            let mut r = [0.0; 8];
+            r[..=dims].copy_from_slice(&v[..=dims]);
+            r
+        })
+        .collect()
+}
+
+/// The `pixel` mode's WGSL simplex noise (`shaders/simplex.wgsl`), run on the GPU: its
+/// values against the original GLSL's reference values within the reference's tolerance
+/// (snoise3's triple-tie rows against the fixed, continuous value, as on the CPU), and its
+/// analytic gradients against the CPU's.
+#[test]
+fn wgsl_simplex_noise_and_gradients_match() {
+    use little_planet::noise::{snoise3, snoise3_grad, snoise4_grad};
+    for (name, dims) in [("noise_snoise3.csv", 3), ("noise_snoise4.csv", 4)] {
+        let rows = reference_rows(name, dims);
+        // Two vec4 per row: the point in, then (value, gradient) out.
+        let data: Vec<[f32; 4]> = rows
+            .iter()
+            .flat_map(|r| [[r[0], r[1], r[2], r[3]], [0.0; 4]])
+            .collect();
+        let call = if dims == 3 {
+            "let r = snoise3_grad(a.xyz); pts[2u * id.x + 1u] = r; let w = r.x;"
+        } else {
+            "let r = snoise4_grad(a); pts[2u * id.x + 1u] = vec4<f32>(r.value, r.grad.xyz); \
+             let w = r.grad.w;"
+        };
+        let src = format!(
+            "{}\n{}\n@group(0) @binding(1) var<storage, read_write> pts: array<vec4<f32>>;\n\
+             @compute @workgroup_size(64) fn main(@builtin(global_invocation_id) id: vec3<u32>) {{\n\
+             if 2u * id.x < arrayLength(&pts) {{ let a = pts[2u * id.x]; {call} pts[2u * id.x].w = w; }} }}",
+            include_str!("../shaders/noise.wgsl"),
+            include_str!("../shaders/simplex.wgsl")
+        );
+        let got = run_compute(&src, None, &data, 2);
+        let (mut worst_v, mut worst_g) = (0.0f32, 0.0f32);
+        for (i, r) in rows.iter().enumerate() {
+            let p = &r[..dims];
+            let scale = 1.0 + p.iter().fold(0.0f32, |m, v| m.max(v.abs()));
+            let out = got[2 * i + 1];
+            let (want, grad): (f32, Vec<f32>) = if dims == 3 {
+                let (_, g) = snoise3_grad([p[0], p[1], p[2]]);
+                // The file's value off the triple tie (there the CPU's is the continuous one).
+                let file = if p.iter().all(|c| c.fract() == 0.0) {
+                    snoise3([p[0], p[1], p[2]])
+                } else {
+                    r[3]
+                };
+                (file, g.to_vec())
+            } else {
+                let (_, g) = snoise4_grad([p[0], p[1], p[2], p[3]]);
+                (r[4], g.to_vec())
+            };
+            let gpu_grad: Vec<f32> = if dims == 3 {
+                vec![out[1], out[2], out[3]]
+            } else {
+                vec![out[1], out[2], out[3], got[2 * i][3]]
+            };
+            let ev = (out[0] - want).abs() / (1e-6 * scale);
+            let eg = grad
+                .iter()
+                .zip(&gpu_grad)
+                .map(|(a, b)| (a - b).abs())
+                .fold(0.0, f32::max)
+                / (1e-4 * scale);
+            worst_v = worst_v.max(ev);
+            worst_g = worst_g.max(eg);
+            assert!(
+                ev <= 1.0,
+                "{name} row {}: {p:?} gave {}, want {want}",
+                i + 2,
+                out[0]
+            );
+            assert!(
+                eg <= 1.0,
+                "{name} row {}: {p:?} gradient {gpu_grad:?}, CPU {grad:?}",
+                i + 2
+            );
+        }
+        eprintln!(
+            "WGSL {name}: worst value error {worst_v:.3} x tol, gradient {worst_g:.3} x 1e-4 (1 + |p|)"
+        );
+    }
 }

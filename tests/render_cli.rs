@@ -79,7 +79,7 @@ fn render_rejects_bad_options_and_writes_nothing() {
     for (args, needle) in [
         (
             vec!["--shading", "phong"],
-            "`--shading` = `phong` is not allowed: expected cpu, dfdx or split",
+            "`--shading` = `phong` is not allowed: expected cpu, dfdx, split or pixel",
         ),
         (
             vec!["--normals", "phong"],
@@ -117,9 +117,9 @@ fn compare_prints_and_writes_the_numbers() {
     );
     assert!(o.status.success(), "{}", text(&o));
     let out = text(&o);
-    assert!(out.contains("faceting") && out.contains("compared cpu and dfdx normals"));
+    assert!(out.contains("faceting") && out.contains("compared cpu, dfdx and pixel normals"));
     let img = RgbaImage::read_png(&dir.join("out/compare.png")).unwrap();
-    assert_eq!((img.width, img.height), (384 * 2 + 4, 384));
+    assert_eq!((img.width, img.height), (384 * 3 + 8, 384));
     let j: serde_json::Value =
         serde_json::from_slice(&std::fs::read(dir.join("out/compare.json")).unwrap()).unwrap();
     let f = |m: &str| j["modes"][m]["faceting"].as_f64().unwrap();

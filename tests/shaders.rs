@@ -78,24 +78,51 @@ fn the_uniforms_match_the_rust_structs() {
     );
 }
 
+/// The value of WGSL constant `name`.
+fn wgsl_const(module: &naga::Module, name: &str) -> naga::Literal {
+    let (_, c) = module
+        .constants
+        .iter()
+        .find(|(_, c)| c.name.as_deref() == Some(name))
+        .unwrap_or_else(|| panic!("const {name}"));
+    match module.global_expressions[c.init] {
+        naga::Expression::Literal(l) => l,
+        ref e => panic!("{name} = {e:?}"),
+    }
+}
+
 #[test]
-fn the_shading_codes_match_the_shader() {
+fn the_shaders_constants_match_the_rust_side() {
+    use little_planet::Shell;
+    use little_planet::shells::{CLOUD_RADIUS, PLANET_RADIUS};
     let module = validate(SHADER_SOURCE);
     for (name, mode) in [
         ("SHADING_CPU", Shading::Cpu),
         ("SHADING_DFDX", Shading::Dfdx),
         ("SHADING_SPLIT", Shading::Split),
+        ("SHADING_PIXEL", Shading::Pixel),
     ] {
-        let (_, c) = module
-            .constants
-            .iter()
-            .find(|(_, c)| c.name.as_deref() == Some(name))
-            .unwrap_or_else(|| panic!("const {name}"));
-        match module.global_expressions[c.init] {
-            naga::Expression::Literal(naga::Literal::U32(v)) => {
-                assert_eq!(v, mode.code(), "{name}")
-            }
-            ref e => panic!("{name} = {e:?}"),
-        }
+        assert_eq!(
+            wgsl_const(&module, name),
+            naga::Literal::U32(mode.code()),
+            "{name}"
+        );
     }
+    for (name, shell) in [
+        ("SHELL_GROUND", Shell::Ground),
+        ("SHELL_WATER", Shell::Water),
+        ("SHELL_CLOUDS", Shell::Clouds),
+        ("SHELL_ATMOSPHERE", Shell::Atmosphere),
+    ] {
+        let want = naga::Literal::U32(shell.index() as u32);
+        assert_eq!(wgsl_const(&module, name), want, "{name}");
+    }
+    assert_eq!(
+        wgsl_const(&module, "PLANET_RADIUS"),
+        naga::Literal::F32(PLANET_RADIUS)
+    );
+    assert_eq!(
+        wgsl_const(&module, "CLOUD_RADIUS"),
+        naga::Literal::F32(CLOUD_RADIUS)
+    );
 }

@@ -40,13 +40,14 @@ enum Command {
     ///
     /// Runs on any GPU, or on a CPU through a software Vulkan driver (Mesa's lavapipe).
     /// --shading picks the shading normal: cpu (the mesh's normals), dfdx (the paper's
-    /// screen-space derivative normals) or split (left cpu, right dfdx); --normals picks
+    /// screen-space derivative normals), split (left cpu, right dfdx) or pixel (the exact
+    /// normal evaluated per fragment, the paper's third method); --normals picks
     /// the mesh's normals (analytic, average, flat), as on export.
     #[cfg(feature = "gpu")]
     Render(render::RenderArgs),
-    /// Render the same view with cpu and dfdx normals side by side, with zoomed insets,
-    /// and print how far each mode's normals are from the exact surface normal and how
-    /// faceted each looks (default: out/compare.png).
+    /// Render the same view with cpu, dfdx and pixel shading side by side, with zoomed
+    /// insets, and print how far each mode's normals are from the exact surface normal and
+    /// how faceted each looks (default: out/compare.png).
     #[cfg(feature = "gpu")]
     Compare(render::CompareArgs),
     /// Open a window: orbit the planet (left drag rotates, right drag pans, the wheel

@@ -6,7 +6,7 @@ use clap::Args;
 use little_planet::render::metrics::{NormalStats, measure};
 use little_planet::render::offscreen::{self, render_image};
 use little_planet::render::probe::Probe;
-use little_planet::render::{Gpu, Look, Renderer, Shading, View, compare};
+use little_planet::render::{Gpu, Look, Renderer, RgbaImage, Shading, View, compare};
 use little_planet::scene::{
     MAX_DISTANCE, MAX_PITCH_DEG, MIN_DISTANCE, OrbitCamera, TAU_PER_SECOND,
 };
@@ -105,7 +105,8 @@ impl CameraArgs {
 #[derive(Args, Debug, Clone)]
 pub struct ShadingArgs {
     /// Shading normal: cpu (the mesh's normals, as --normals made them), dfdx (the paper's
-    /// screen-space derivative normals, faceted) or split (left cpu, right dfdx).
+    /// screen-space derivative normals, faceted), split (left cpu, right dfdx) or pixel
+    /// (the exact shell normal evaluated per fragment).
     #[arg(long, value_name = "MODE", default_value = "cpu")]
     shading: String,
     #[command(flatten)]
@@ -163,7 +164,7 @@ pub struct CompareArgs {
     normals: NormalsArg,
     #[command(flatten)]
     camera: CameraArgs,
-    /// Output PNG: cpu left, dfdx right, each with a zoomed inset.
+    /// Output PNG: cpu, dfdx and pixel shading left to right, each with a zoomed inset.
     #[arg(long, value_name = "FILE.png", default_value = "out/compare.png")]
     out: PathBuf,
     /// Also write the numbers as JSON to this file.
@@ -243,7 +244,9 @@ pub fn run_compare(args: CompareArgs) -> anyhow::Result<()> {
         let buffers = probe.capture(&gpu, &renderer, w, h, &view, &look)?;
         stats.push((mode, measure(&buffers, &params)));
     }
-    let picture = compare::side_by_side(&images[0], &images[1], &camera);
+    let labels = ["CPU NORMALS", "DFDX NORMALS", "PIXEL NORMALS"];
+    let panels: Vec<(&RgbaImage, &str)> = images.iter().zip(labels).collect();
+    let picture = compare::side_by_side(&panels, &camera);
     let json = serde_json::json!({
         "size": [w, h],
         "camera": {"yaw": camera.yaw_deg, "pitch": camera.pitch_deg, "distance": camera.distance},
@@ -287,7 +290,7 @@ pub fn run_compare(args: CompareArgs) -> anyhow::Result<()> {
             .map(|j| format!(" and {}", j.display()))
             .unwrap_or_default();
         println!(
-            "compared cpu and dfdx normals in {}{json_note} in {:.0} ms",
+            "compared cpu, dfdx and pixel normals in {}{json_note} in {:.0} ms",
             args.out.display(),
             start.elapsed().as_secs_f64() * 1e3
         );

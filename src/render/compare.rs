@@ -1,6 +1,6 @@
-//! The picture of `planet compare`: the same view with CPU normals (left) and derivative
-//! normals (right), each labelled and with a zoomed inset of the same region, as Figure 5
-//! of the paper zooms in on the facets.
+//! The picture of `planet compare`: the same view in each shading mode side by side (CPU
+//! normals, derivative normals, per-pixel normals), each labelled and with a zoomed inset
+//! of the same region, as Figure 5 of the paper zooms in on the facets.
 
 use super::image::RgbaImage;
 use crate::scene::LIGHT_POSITION;
@@ -42,17 +42,21 @@ fn with_inset(img: &RgbaImage, region: (u32, u32, u32)) -> RgbaImage {
     out
 }
 
-/// The two renders side by side with their labels and insets.
-pub fn side_by_side(cpu: &RgbaImage, dfdx: &RgbaImage, camera: &OrbitCamera) -> RgbaImage {
-    assert_eq!((cpu.width, cpu.height), (dfdx.width, dfdx.height));
-    let region = inset_region(camera, cpu.width, cpu.height);
-    let mut out = RgbaImage::new(cpu.width * 2 + 4, cpu.height, [255, 255, 255, 255]);
-    out.blit(&with_inset(cpu, region), 0, 0);
-    out.blit(&with_inset(dfdx, region), cpu.width + 4, 0);
-    let scale = (cpu.height / 256).max(1);
-    let m = cpu.height / 64;
-    draw_text(&mut out, "CPU NORMALS", m, m, scale, TEXT);
-    draw_text(&mut out, "DFDX NORMALS", cpu.width + 4 + m, m, scale, TEXT);
+/// The renders side by side, left to right, each with its label and inset; 4 white
+/// pixels between them.
+pub fn side_by_side(panels: &[(&RgbaImage, &str)], camera: &OrbitCamera) -> RgbaImage {
+    let (w, h) = (panels[0].0.width, panels[0].0.height);
+    assert!(panels.iter().all(|(p, _)| (p.width, p.height) == (w, h)));
+    let region = inset_region(camera, w, h);
+    let n = panels.len() as u32;
+    let mut out = RgbaImage::new(w * n + 4 * (n - 1), h, [255, 255, 255, 255]);
+    let scale = (h / 256).max(1);
+    let m = h / 64;
+    for (k, (img, label)) in panels.iter().enumerate() {
+        let x = k as u32 * (w + 4);
+        out.blit(&with_inset(img, region), x, 0);
+        draw_text(&mut out, label, x + m, m, scale, TEXT);
+    }
     out
 }
 
@@ -63,7 +67,9 @@ fn glyph(c: char) -> [u8; 7] {
         'A' => [14, 17, 17, 31, 17, 17, 17],
         'C' => [14, 17, 16, 16, 16, 17, 14],
         'D' => [30, 17, 17, 17, 17, 17, 30],
+        'E' => [31, 16, 16, 30, 16, 16, 31],
         'F' => [31, 16, 16, 30, 16, 16, 16],
+        'I' => [14, 4, 4, 4, 4, 4, 14],
         'L' => [16, 16, 16, 16, 16, 16, 31],
         'M' => [17, 27, 21, 21, 17, 17, 17],
         'N' => [17, 25, 21, 19, 17, 17, 17],
@@ -113,13 +119,16 @@ mod tests {
     }
 
     #[test]
-    fn side_by_side_has_both_halves_and_labels() {
+    fn side_by_side_has_every_panel_and_labels() {
         let cpu = RgbaImage::new(256, 256, [0, 0, 255, 255]);
         let dfdx = RgbaImage::new(256, 256, [0, 255, 0, 255]);
-        let out = side_by_side(&cpu, &dfdx, &OrbitCamera::default());
-        assert_eq!((out.width, out.height), (516, 256));
+        let pixel = RgbaImage::new(256, 256, [255, 0, 0, 255]);
+        let panels = [(&cpu, "CPU"), (&dfdx, "DFDX"), (&pixel, "PIXEL")];
+        let out = side_by_side(&panels, &OrbitCamera::default());
+        assert_eq!((out.width, out.height), (3 * 256 + 8, 256));
         assert_eq!(out.get(100, 128), [0, 0, 255, 255]);
         assert_eq!(out.get(260 + 100, 128), [0, 255, 0, 255]);
+        assert_eq!(out.get(520 + 100, 128), [255, 0, 0, 255]);
         assert!(out.pixels.contains(&TEXT));
         assert!(out.pixels.contains(&FRAME));
     }

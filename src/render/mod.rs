@@ -22,9 +22,12 @@ pub use renderer::{Look, Renderer, Target, Viewport};
 use std::fmt;
 use std::str::FromStr;
 
-/// The WGSL the renderer compiles: the classic noise, then the shells' shaders.
+/// The WGSL the renderer compiles: the classic noise, the simplex noise with gradients
+/// (the `pixel` mode), then the shells' shaders.
 pub const SHADER_SOURCE: &str = concat!(
     include_str!("../../shaders/noise.wgsl"),
+    "\n",
+    include_str!("../../shaders/simplex.wgsl"),
     "\n",
     include_str!("../../shaders/planet.wgsl")
 );
@@ -43,16 +46,21 @@ pub enum Shading {
     Dfdx,
     /// Left half cpu, right half dfdx, with a thin divider.
     Split,
+    /// The exact shell normal per fragment: the shell's noise and its analytic gradient
+    /// evaluated in the fragment shader at the fragment's direction (the paper's third
+    /// method). The atmosphere and the sun, plain spheres, keep their mesh normals.
+    Pixel,
 }
 
 impl Shading {
-    pub const ALL: [Shading; 3] = [Shading::Cpu, Shading::Dfdx, Shading::Split];
+    pub const ALL: [Shading; 4] = [Shading::Cpu, Shading::Dfdx, Shading::Split, Shading::Pixel];
 
     pub fn name(self) -> &'static str {
         match self {
             Shading::Cpu => "cpu",
             Shading::Dfdx => "dfdx",
             Shading::Split => "split",
+            Shading::Pixel => "pixel",
         }
     }
 
@@ -73,7 +81,7 @@ impl FromStr for Shading {
         Self::ALL
             .into_iter()
             .find(|m| m.name() == s)
-            .ok_or_else(|| "cpu, dfdx or split".to_string())
+            .ok_or_else(|| "cpu, dfdx, split or pixel".to_string())
     }
 }
 

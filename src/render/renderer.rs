@@ -12,7 +12,7 @@ use crate::scene::LIGHT_POSITION;
 use crate::scene::OrbitCamera;
 use crate::shading::{Phong, phong};
 use crate::shell::{PerShell, Shell};
-use crate::shells::BAND_ALTITUDE;
+use crate::shells::{BAND_ALTITUDE, CloudField, GroundField, WaterField};
 use bytemuck::{Pod, Zeroable};
 
 /// The wireframe's colour: black, mostly opaque.
@@ -41,23 +41,60 @@ pub struct FrameUniform {
     modes: [u32; 4],
     wire: [f32; 4],
     materials: [MaterialUniform; 5],
+    fields: FieldsUniform,
 }
 
-/// What the shading takes from the parameters (everything else is in the meshes).
-#[derive(Clone, Debug, PartialEq)]
+/// What the shading takes from the parameters (everything else is in the meshes): the
+/// materials, and the fields the `pixel` mode evaluates per fragment.
+#[derive(Clone, Debug)]
 pub struct Look {
-    pub sea_level: f32,
-    pub pole_size: f32,
     /// The shells' Phong materials, in [`Shell`] order (the exporters' table).
     pub materials: [Phong; 5],
+    pub ground: GroundField,
+    pub water: WaterField,
+    pub clouds: CloudField,
 }
 
 impl Look {
     pub fn new(params: &Params) -> Look {
         Look {
-            sea_level: params.effective_sea_level(),
-            pole_size: params.pole_size,
             materials: Shell::ALL.map(|s| phong(s, params)),
+            ground: GroundField::new(params),
+            water: WaterField::new(params),
+            clouds: CloudField::new(params),
+        }
+    }
+}
+
+/// `planet.wgsl`'s `Fields`: the shells' fields, for the per-fragment normal of the
+/// `pixel` mode, computed as the CPU's fields compute them.
+#[repr(C)]
+#[derive(Clone, Copy, Pod, Zeroable)]
+pub struct FieldsUniform {
+    /// The ground's nine octave frequencies (three unused).
+    frequencies: [f32; 12],
+    /// xyz: the ground's noise offset; w: its altitude A.
+    ground: [f32; 4],
+    /// x: rho, y: k, z: k tau, w: the sea level.
+    water: [f32; 4],
+    water_offset: [f32; 4],
+    /// x: cv, y: cv tau ca, z: ch.
+    clouds: [f32; 4],
+    cloud_offset: [f32; 4],
+}
+
+impl FieldsUniform {
+    fn new(look: &Look) -> FieldsUniform {
+        let (g, w, c) = (&look.ground, &look.water, &look.clouds);
+        let mut frequencies = [0.0; 12];
+        frequencies[..9].copy_from_slice(&g.frequencies);
+        FieldsUniform {
+            frequencies,
+            ground: [g.offset[0], g.offset[1], g.offset[2], g.altitude],
+            water: [w.roughness, w.intensity, w.intensity * w.time, w.sea_level],
+            water_offset: w.offset,
+            clouds: [c.variation, c.variation * c.w, c.height, 0.0],
+            cloud_offset: c.offset,
         }
     }
 }
@@ -344,10 +381,16 @@ impl Renderer {
             eye: [eye.x, eye.y, eye.z, 1.0],
             light: [LIGHT_POSITION[0], LIGHT_POSITION[1], LIGHT_POSITION[2], 1.0],
             viewport: [x, w, x + (w / 2.0).round(), 0.0],
-            ground: [look.sea_level, look.pole_size, BAND_ALTITUDE, 0.0],
+            ground: [
+                look.ground.sea_level,
+                look.ground.pole_size,
+                BAND_ALTITUDE,
+                0.0,
+            ],
             modes: [view.shading.code(), self.format.is_srgb() as u32, 0, 0],
             wire: WIRE_COLOR,
             materials: look.materials.each_ref().map(material),
+            fields: FieldsUniform::new(look),
         }
     }
 

@@ -12,10 +12,14 @@ use crate::simd::Real;
 /// `f(p) = S4(cv (p, tau ca))`, displacement `f ch`.
 #[derive(Clone, Debug)]
 pub struct CloudField {
-    variation: f32,
-    w: f32,
-    height: f32,
-    offset: [f32; 4],
+    /// `cv`, the cloud noise's spatial frequency.
+    pub variation: f32,
+    /// `tau ca`, the noise's fourth coordinate before the `cv` scale.
+    pub w: f32,
+    /// `ch`, how far `f` pushes the shell out.
+    pub height: f32,
+    /// The seed's offset of the 4D noise input.
+    pub offset: [f32; 4],
 }
 
 impl CloudField {

@@ -17,13 +17,16 @@ pub const BAND_ALTITUDE: f32 = 40.0;
 /// The ground's elevation and colour as functions of the parameters.
 #[derive(Clone, Debug)]
 pub struct GroundField {
-    altitude: f32,
+    /// `A`, which multiplies the octave sum.
+    pub altitude: f32,
     /// Each octave's frequency: `s / k` (figures) or `s k` (listing), in f32 as the GLSL
     /// computed it.
-    frequencies: [f32; OCTAVES],
-    offset: [f32; 3],
-    sea_level: f32,
-    pole_size: f32,
+    pub frequencies: [f32; OCTAVES],
+    /// `o` (plus the seed's offset), added to every octave's noise input.
+    pub offset: [f32; 3],
+    /// The sea level the colour bands follow (`Params::effective_sea_level`).
+    pub sea_level: f32,
+    pub pole_size: f32,
 }
 
 impl GroundField {

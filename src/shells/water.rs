@@ -10,11 +10,16 @@ use crate::simd::Real;
 /// `d(p) = rho S4(k (p, tau)) + O`.
 #[derive(Clone, Debug)]
 pub struct WaterField {
-    roughness: f32,
-    intensity: f32,
-    time: f32,
-    sea_level: f32,
-    offset: [f32; 4],
+    /// `rho`, the waves' height.
+    pub roughness: f32,
+    /// `k`, the waves' spatial and temporal frequency.
+    pub intensity: f32,
+    /// `tau`.
+    pub time: f32,
+    /// `O`, the effective sea level.
+    pub sea_level: f32,
+    /// The seed's offset of the 4D noise input.
+    pub offset: [f32; 4],
 }
 
 impl WaterField {
