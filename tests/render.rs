@@ -185,14 +185,25 @@ fn derivative_normals_are_faceted_and_cpu_normals_are_not() {
     );
     // The CPU normals are nearer the true surface normal than the facets.
     assert!(cpu.mean_error_deg < dfdx.mean_error_deg);
-    // The per-pixel normal is the exact one, to float32 rounding, and not faceted.
+    // The per-pixel normal is the exact one, to float32 rounding, and not faceted: its
+    // faceting is the measure's floor (triangle edges are denser where the lighting varies
+    // most, near the rim), below the smooth CPU normals'.
     assert!(pixel.pixels == cpu.pixels);
     assert!(
         pixel.mean_error_deg < 0.05,
         "pixel error {}",
         pixel.mean_error_deg
     );
-    assert!(pixel.faceting < 0.05, "pixel faceting {}", pixel.faceting);
+    assert!(
+        pixel.p95_error_deg < 0.1,
+        "pixel p95 error {}",
+        pixel.p95_error_deg
+    );
+    assert!(
+        pixel.faceting < 0.1 && pixel.faceting < cpu.faceting,
+        "pixel faceting {}",
+        pixel.faceting
+    );
 }
 
 #[test]
