@@ -205,3 +205,42 @@ fn view_rejects_bad_options() {
         assert!(text(&o).contains(needle), "{args:?}: {}", text(&o));
     }
 }
+
+/// `planet render --figure N`: the figure's frame and size, into out/figure-N.png; a bad
+/// figure number or scale is refused with nothing written.
+#[test]
+fn render_figure_writes_the_figures_frame() {
+    let dir = common::temp_dir("render-figure");
+    let o = planet(&dir, &["render", "--figure", "4", "--scale", "0.25"]);
+    assert!(o.status.success(), "{}", text(&o));
+    assert!(
+        text(&o).contains("rendered Figure 4 (the default settings)"),
+        "{}",
+        text(&o)
+    );
+    let img = RgbaImage::read_png(&dir.join("out/figure-4.png")).unwrap();
+    let f = little_planet::render::figures::figure(4).unwrap();
+    let want = (
+        (f.size.0 as f32 * 0.25).round() as u32,
+        (f.size.1 as f32 * 0.25).round() as u32,
+    );
+    assert_eq!((img.width, img.height), want);
+    for (args, needle) in [
+        (
+            vec!["--figure", "6"],
+            "`--figure` = `6` is not allowed: expected 1 to 5",
+        ),
+        (
+            vec!["--figure", "2", "--scale", "9"],
+            "`--scale` = `9` is not allowed: expected 0.1 to 2",
+        ),
+    ] {
+        let mut a = vec!["render"];
+        a.extend(&args);
+        a.extend(["--out", "bad.png"]);
+        let o = planet(&dir, &a);
+        assert_eq!(o.status.code(), Some(2), "{args:?}: {}", text(&o));
+        assert!(text(&o).contains(needle), "{args:?}: {}", text(&o));
+        assert!(!dir.join("bad.png").exists());
+    }
+}

@@ -6,7 +6,7 @@ use clap::Args;
 use little_planet::render::metrics::{NormalStats, measure};
 use little_planet::render::offscreen::{self, render_image};
 use little_planet::render::probe::Probe;
-use little_planet::render::{Gpu, Look, Renderer, RgbaImage, Shading, View, compare};
+use little_planet::render::{Gpu, Look, Renderer, RgbaImage, Shading, View, compare, figures};
 use little_planet::scene::{
     MAX_DISTANCE, MAX_PITCH_DEG, MIN_DISTANCE, OrbitCamera, TAU_PER_SECOND,
 };
@@ -148,9 +148,18 @@ pub struct RenderArgs {
     shading: ShadingArgs,
     #[command(flatten)]
     camera: CameraArgs,
-    /// Output PNG.
-    #[arg(long, value_name = "FILE.png", default_value = "out/planet.png")]
-    out: PathBuf,
+    /// Render the view of the paper's Figure N (1 to 5) with the parameters it shows: its
+    /// preset, its camera (found by matching the figure's land and sea), the derivative
+    /// shading the original had, in the figure's frame and size (times --scale); --set and
+    /// --normals still apply. Default output: out/figure-N.png.
+    #[arg(long, value_name = "N")]
+    figure: Option<u32>,
+    /// With --figure: the output's size as a multiple of the figure's, 0.1 to 2.
+    #[arg(long, value_name = "K", default_value_t = 1.0, requires = "figure")]
+    scale: f32,
+    /// Output PNG (default: out/planet.png).
+    #[arg(long, value_name = "FILE.png")]
+    out: Option<PathBuf>,
     /// No summary line.
     #[arg(long, short)]
     quiet: bool,
@@ -191,7 +200,14 @@ fn setup(params: &Params, msaa: u32) -> anyhow::Result<(Gpu, Renderer, Planet)> 
 }
 
 pub fn run_render(args: RenderArgs) -> anyhow::Result<()> {
+    if let Some(n) = args.figure {
+        return run_figure(n, &args);
+    }
     let start = Instant::now();
+    let out = args
+        .out
+        .clone()
+        .unwrap_or_else(|| PathBuf::from("out/planet.png"));
     let (mode, normals) = args.shading.resolve()?;
     let params = args.camera.params(&args.params, &normals)?;
     let (w, h) = args.camera.size()?;
@@ -200,18 +216,73 @@ pub fn run_render(args: RenderArgs) -> anyhow::Result<()> {
         shading: mode,
         ..View::default()
     };
-    prepare_out(&args.out)?;
+    prepare_out(&out)?;
     let (gpu, mut renderer, _) = setup(&params, args.camera.msaa)?;
     let img = render_image(&gpu, &mut renderer, w, h, &view, &Look::new(&params))?;
-    img.write_png(&args.out)?;
+    img.write_png(&out)?;
     if !args.quiet {
         println!(
             "rendered {} ({w}x{h}, {} shading, {} normals, {}x MSAA, {}) in {:.0} ms",
-            args.out.display(),
+            out.display(),
             mode,
             params.normals,
             renderer.samples,
             gpu.describe(),
+            start.elapsed().as_secs_f64() * 1e3
+        );
+    }
+    Ok(())
+}
+
+/// `planet render --figure N`.
+fn run_figure(n: u32, args: &RenderArgs) -> anyhow::Result<()> {
+    let start = Instant::now();
+    let invalid = |key: &str, value: String, allowed: &str| ParamError::Invalid {
+        key: key.into(),
+        value,
+        allowed: allowed.into(),
+    };
+    let fig = figures::figure(n).ok_or_else(|| invalid("--figure", n.to_string(), "1 to 5"))?;
+    if !(args.scale.is_finite() && (0.1..=2.0).contains(&args.scale)) {
+        return Err(invalid("--scale", args.scale.to_string(), "0.1 to 2").into());
+    }
+    let out = args
+        .out
+        .clone()
+        .unwrap_or_else(|| PathBuf::from(format!("out/figure-{n}.png")));
+    let (_, normals) = args.shading.resolve()?;
+    let mut sources = args.params.clone();
+    sources.preset = fig.preset.into();
+    let params = args.camera.params(&sources, &normals)?;
+    let framing = fig.framing(
+        figures::atmosphere_radius(params.atmosphere_altitude),
+        args.scale,
+    );
+    let (cw, ch) = framing.canvas;
+    if cw > offscreen::MAX_SIDE || ch > offscreen::MAX_SIDE {
+        let allowed = format!("a smaller --scale: the frame needs {cw}x{ch} pixels");
+        return Err(invalid("--scale", args.scale.to_string(), &allowed).into());
+    }
+    prepare_out(&out)?;
+    let (gpu, mut renderer, _) = setup(&params, args.camera.msaa)?;
+    let view = View {
+        camera: fig.camera,
+        shading: fig.shading,
+        ..View::default()
+    };
+    let canvas = render_image(&gpu, &mut renderer, cw, ch, &view, &Look::new(&params))?;
+    figures::crop(&canvas, &framing).write_png(&out)?;
+    if !args.quiet {
+        let (w, h) = framing.size;
+        println!(
+            "rendered Figure {n} ({}) as {} ({w}x{h}, preset {}, yaw {} pitch {} distance {}, {} shading) in {:.0} ms",
+            fig.caption,
+            out.display(),
+            fig.preset,
+            fig.camera.yaw_deg,
+            fig.camera.pitch_deg,
+            fig.camera.distance,
+            fig.shading,
             start.elapsed().as_secs_f64() * 1e3
         );
     }

@@ -55,6 +55,28 @@ impl RgbaImage {
         out
     }
 
+    /// The image `k` times smaller, each pixel the mean of a `k x k` block.
+    pub fn shrink(&self, k: u32) -> RgbaImage {
+        let k = k.max(1);
+        let (w, h) = (self.width / k, self.height / k);
+        let mut out = RgbaImage::new(w.max(1), h.max(1), [0, 0, 0, 255]);
+        for y in 0..h {
+            for x in 0..w {
+                let mut sum = [0u32; 4];
+                for dy in 0..k {
+                    for dx in 0..k {
+                        let c = self.get(x * k + dx, y * k + dy);
+                        for i in 0..4 {
+                            sum[i] += c[i] as u32;
+                        }
+                    }
+                }
+                out.put(x, y, sum.map(|s| (s / (k * k)) as u8));
+            }
+        }
+        out
+    }
+
     /// A `thickness`-pixel rectangle outline.
     pub fn outline(&mut self, x: u32, y: u32, w: u32, h: u32, thickness: u32, c: [u8; 4]) {
         for t in 0..thickness {

@@ -5,6 +5,7 @@
 //! `planet view`.
 
 pub mod compare;
+pub mod figures;
 pub mod gpu;
 pub mod gpu_mesh;
 pub mod image;
