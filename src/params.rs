@@ -1,8 +1,8 @@
 //! The planet's parameters: plain data with named defaults, ranges and documented effects.
 //!
-//! Every key of the original's panel (the project's `ORIGINAL.md`, the paper's program as math) with the original's
-//! default and range, plus the keys of this re-make (`segments`, `sphere`, `normals`,
-//! `time`, `seed`). Parameters enter through [`Params::set`] (one `key=value`), a TOML
+//! Every key of the original's panel (as `ORIGINAL.md`, the paper's program stated as
+//! math, gives them) with the original's default and range, plus the keys of this re-make
+//! (`octaves`, `segments`, `sphere`, `normals`, `time`, `seed`). Parameters enter through [`Params::set`] (one `key=value`), a TOML
 //! table ([`Params::apply_toml`]) or a preset, and are checked once by
 //! [`Params::validate`]; generators are pure functions of a validated `Params`.
 
