@@ -412,7 +412,8 @@ mod tests {
         assert_eq!(classify([30, 40, 200, 255]), Class::Sea);
         assert_eq!(classify([20, 120, 20, 255]), Class::Land);
         assert_eq!(classify([190, 170, 100, 255]), Class::Land);
-        assert_eq!(classify([230, 230, 230, 255]), Class::Other);
+        assert_eq!(classify([230, 230, 230, 255]), Class::White);
+        assert_eq!(classify([90, 90, 90, 255]), Class::Other);
         assert_eq!(classify([5, 5, 5, 255]), Class::Other);
     }
 }
