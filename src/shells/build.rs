@@ -26,7 +26,7 @@ use std::sync::Arc;
 
 /// Which of a [`ShellBuffers`]' meshes is the shell.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
-enum Result {
+enum Which {
     #[default]
     Displaced,
     Cut,
@@ -44,43 +44,43 @@ pub struct ShellBuffers {
     cut: Mesh,
     scratch: ClipScratch,
     flat: Mesh,
-    result: Result,
+    result: Which,
 }
 
 impl ShellBuffers {
     /// The shell as last built.
     pub fn mesh(&self) -> &Mesh {
         match self.result {
-            Result::Displaced => &self.displaced,
-            Result::Cut => &self.cut,
-            Result::Flat => &self.flat,
+            Which::Displaced => &self.displaced,
+            Which::Cut => &self.cut,
+            Which::Flat => &self.flat,
         }
     }
 
     /// The shell as last built, taken out of the buffers.
     pub fn into_mesh(self) -> Mesh {
         match self.result {
-            Result::Displaced => self.displaced,
-            Result::Cut => self.cut,
-            Result::Flat => self.flat,
+            Which::Displaced => self.displaced,
+            Which::Cut => self.cut,
+            Which::Flat => self.flat,
         }
     }
 
     /// Applies a displaced shell's normal rule to `source`'s mesh.
-    fn finish(&mut self, method: NormalMethod, source: Result) {
+    fn finish(&mut self, method: NormalMethod, source: Which) {
         self.result = source;
         match method {
             NormalMethod::Analytic => {}
             NormalMethod::Average => {
                 let m = match source {
-                    Result::Cut => &mut self.cut,
+                    Which::Cut => &mut self.cut,
                     _ => &mut self.displaced,
                 };
                 m.normals = angle_weighted(m);
             }
             NormalMethod::Flat => {
                 self.flat = flat(self.mesh());
-                self.result = Result::Flat;
+                self.result = Which::Flat;
             }
         }
     }
@@ -123,7 +123,7 @@ pub fn build_into<'a>(
                 Shell::Ground => displace_into(base, &GroundField::new(params), mesh, values),
                 _ => displace_into(base, &WaterField::new(params), mesh, values),
             }
-            buffers.finish(method, Result::Displaced);
+            buffers.finish(method, Which::Displaced);
         }
         Shell::Clouds => {
             let field = CloudField::new(params);
@@ -146,15 +146,15 @@ pub fn build_into<'a>(
                 NormalMethod::Average => NormalMethod::Analytic,
                 m => m,
             };
-            buffers.finish(after_cut, Result::Cut);
+            buffers.finish(after_cut, Which::Cut);
         }
         Shell::Atmosphere => {
             buffers.displaced = atmosphere(params, base);
-            buffers.finish(method, Result::Displaced);
+            buffers.finish(method, Which::Displaced);
         }
         Shell::Sun => {
             buffers.displaced = sun();
-            buffers.result = Result::Displaced;
+            buffers.result = Which::Displaced;
         }
     }
     buffers.mesh()
