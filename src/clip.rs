@@ -269,14 +269,7 @@ pub struct Cut<'a, F> {
 }
 
 impl<F: IsoSurface> Cut<'_, F> {
-    /// The cut mesh.
-    pub fn clip(&self) -> Mesh {
-        let mut out = Mesh::empty(&self.mesh.name);
-        self.clip_into(&mut ClipScratch::default(), &mut out);
-        out
-    }
-
-    /// [`Cut::clip`] into `out`, reusing its buffers and `scratch`'s.
+    /// The cut mesh, into `out`, reusing its buffers and `scratch`'s.
     pub fn clip_into(&self, scratch: &mut ClipScratch, out: &mut Mesh) {
         self.find_crossings(scratch);
         self.cut_points(scratch);

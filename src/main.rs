@@ -3,16 +3,20 @@
 
 mod cli;
 
+use clap::Parser;
 use std::process::ExitCode;
 
 fn main() -> ExitCode {
-    quiet_headless_wayland();
+    let cli = cli::Cli::parse();
+    if cli.uses_gpu() {
+        quiet_headless_wayland();
+    }
     // An interrupted export removes its temporary files: no partial file is left.
     let _ = ctrlc::set_handler(|| {
         little_planet::atomic::remove_pending();
         std::process::exit(130);
     });
-    match cli::run() {
+    match cli::run(cli) {
         Ok(()) => ExitCode::SUCCESS,
         Err(e) => {
             eprintln!("error: {e:#}");
@@ -44,7 +48,8 @@ fn quiet_headless_wayland() {
         let dir = std::env::temp_dir().join(format!("little-planet-runtime-{uid}"));
         let made = std::fs::DirBuilder::new().mode(0o700).create(&dir);
         if made.is_ok() || dir.is_dir() {
-            // SAFETY: called first thing in `main`, before any other thread exists.
+            // SAFETY: called from `main` before the interrupt handler's thread or any other
+            // thread exists.
             unsafe { std::env::set_var("XDG_RUNTIME_DIR", &dir) };
         }
     }

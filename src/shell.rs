@@ -91,11 +91,6 @@ impl<T> PerShell<T> {
     pub fn iter(&self) -> impl Iterator<Item = (Shell, &T)> {
         Shell::ALL.into_iter().zip(self.0.iter())
     }
-
-    /// Each value mapped by `f`.
-    pub fn map<U>(&self, mut f: impl FnMut(Shell, &T) -> U) -> PerShell<U> {
-        PerShell::from_fn(|s| f(s, &self[s]))
-    }
 }
 
 impl<T> Index<Shell> for PerShell<T> {
@@ -137,10 +132,6 @@ impl ShellSet {
 
     pub fn has(self, s: Shell) -> bool {
         self.0[s]
-    }
-
-    pub fn set(&mut self, s: Shell, on: bool) {
-        self.0[s] = on;
     }
 
     /// A mutable flag per shell (for a checkbox).

@@ -187,7 +187,8 @@ fn a_figure_frame_puts_the_disc_where_the_figure_has_it() {
     let f = &FIGURES[3];
     let params = Params::preset(f.preset).unwrap();
     let framing = f.framing(atmosphere_radius(params.atmosphere_altitude), 0.5);
-    assert_eq!(framing.size, (f.size.0 / 2 + f.size.0 % 2, f.size.1 / 2));
+    let (w, h) = (f.canvas.2 as f32 * 0.5, f.canvas.3 as f32 * 0.5);
+    assert_eq!(framing.size, (w.round() as u32, h.round() as u32));
     let mut scene = Scene::new(&params);
     let view = View {
         camera: f.camera,

@@ -221,8 +221,8 @@ fn render_figure_writes_the_figures_frame() {
     let img = RgbaImage::read_png(&dir.join("out/figure-4.png")).unwrap();
     let f = little_planet::render::figures::figure(4).unwrap();
     let want = (
-        (f.size.0 as f32 * 0.25).round() as u32,
-        (f.size.1 as f32 * 0.25).round() as u32,
+        (f.canvas.2 as f32 * 0.25).round() as u32,
+        (f.canvas.3 as f32 * 0.25).round() as u32,
     );
     assert_eq!((img.width, img.height), want);
     for (args, needle) in [

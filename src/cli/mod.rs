@@ -59,8 +59,21 @@ enum Command {
     View(view::ViewArgs),
 }
 
-pub fn run() -> anyhow::Result<()> {
-    match Cli::parse().command {
+impl Cli {
+    /// Whether the command opens a GPU adapter (render, compare, view).
+    pub fn uses_gpu(&self) -> bool {
+        match self.command {
+            Command::Export(_) | Command::Params(_) | Command::Accuracy(_) | Command::Bench(_) => {
+                false
+            }
+            #[cfg(feature = "gpu")]
+            Command::Render(_) | Command::Compare(_) | Command::View(_) => true,
+        }
+    }
+}
+
+pub fn run(cli: Cli) -> anyhow::Result<()> {
+    match cli.command {
         Command::Export(a) => export::run(a),
         Command::Params(a) => params::run(a),
         Command::Accuracy(a) => accuracy::run(a),

@@ -215,8 +215,6 @@ pub struct Figure {
     pub caption: &'static str,
     pub camera: OrbitCamera,
     pub shading: Shading,
-    /// The figure's size in pixels.
-    pub size: (u32, u32),
     /// The part of the figure that is the original's canvas, `(x, y, width, height)` (Figure
     /// 1 is a screenshot of the whole browser window).
     pub canvas: (u32, u32, u32, u32),
@@ -245,7 +243,6 @@ pub const FIGURES: [Figure; 5] = [
         caption: "the app at its default settings",
         camera: camera(87.5, -30.0, 1080.0),
         shading: Shading::Dfdx,
-        size: (1960, 1767),
         canvas: (680, 215, 1180, 1438),
         disc: Some(Disc {
             cx: 533.6,
@@ -261,7 +258,6 @@ pub const FIGURES: [Figure; 5] = [
         caption: "larger poles and a lower sea",
         camera: camera(-1.5, -28.5, 680.0),
         shading: Shading::Dfdx,
-        size: (2516, 1036),
         canvas: (0, 0, 2516, 1036),
         disc: Some(Disc {
             cx: 1252.2,
@@ -277,7 +273,6 @@ pub const FIGURES: [Figure; 5] = [
         caption: "less surface variation and higher mountains",
         camera: camera(315.0, -62.5, 880.0),
         shading: Shading::Dfdx,
-        size: (1174, 1162),
         canvas: (0, 0, 1174, 1162),
         disc: Some(Disc {
             cx: 576.1,
@@ -293,7 +288,6 @@ pub const FIGURES: [Figure; 5] = [
         caption: "the default settings",
         camera: camera(0.0, 0.0, 1000.0),
         shading: Shading::Dfdx,
-        size: (1170, 1166),
         canvas: (0, 0, 1170, 1166),
         disc: Some(Disc {
             cx: 586.1,
@@ -309,7 +303,6 @@ pub const FIGURES: [Figure; 5] = [
         caption: "the polygons that derivative normals show",
         camera: camera(20.0, 10.0, 335.0),
         shading: Shading::Dfdx,
-        size: (1242, 1060),
         canvas: (0, 0, 1242, 1060),
         disc: None,
         agreement: 0.0,
@@ -332,7 +325,7 @@ pub struct Framing {
 }
 
 impl Figure {
-    /// The frame of this figure, `scale` times its size, for a planet whose atmosphere has
+    /// The frame of this figure, `scale` times its canvas, for a planet whose atmosphere has
     /// `radius`: the canvas's height makes the projected atmosphere disc as large as the
     /// figure's (the original's 75-degree field of view is fixed), and its centre lands on
     /// the figure's disc centre.

@@ -66,17 +66,15 @@ impl ShellBuffers {
         }
     }
 
-    /// Applies a displaced shell's normal rule to `source`'s mesh.
+    /// Makes `source`'s mesh the shell, with `method`'s normals. Averaging is only asked
+    /// of the displaced mesh (the clouds average theirs before the cut).
     fn finish(&mut self, method: NormalMethod, source: Which) {
         self.result = source;
         match method {
             NormalMethod::Analytic => {}
             NormalMethod::Average => {
-                let m = match source {
-                    Which::Cut => &mut self.cut,
-                    _ => &mut self.displaced,
-                };
-                m.normals = angle_weighted(m);
+                debug_assert_eq!(source, Which::Displaced);
+                self.displaced.normals = angle_weighted(&self.displaced);
             }
             NormalMethod::Flat => {
                 self.flat = flat(self.mesh());

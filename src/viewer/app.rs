@@ -48,18 +48,22 @@ struct Built {
     ms: f64,
 }
 
-/// The shells the static builder makes: the ground and the atmosphere (water and clouds
-/// come from the animator; the sun never changes).
-const STATICS: ShellSet = ShellSet::of(&[Shell::Ground, Shell::Atmosphere]);
-/// The shells the animator makes, every frame while playing.
-const ANIMATED: ShellSet = ShellSet::of(&[Shell::Water, Shell::Clouds]);
+/// The shells the animator makes, every frame while playing: the animated ones.
+fn animated() -> ShellSet {
+    ShellSet::filter(Shell::is_animated)
+}
+
+/// The shells the static builder makes: the others but the sun, which never changes.
+fn statics() -> ShellSet {
+    ShellSet::filter(|s| !s.is_animated() && !s.at_light())
+}
 
 /// Builds the requested static shells of `params`.
 fn build_statics(params: &Params, set: ShellSet) -> Built {
     let t = Instant::now();
     let base = BaseSphere::new(params.sphere, params.segments);
     let meshes = set
-        .intersection(STATICS)
+        .intersection(statics())
         .iter()
         .map(|s| (s, shells::build(s, params, &base)))
         .collect();
@@ -242,12 +246,12 @@ impl App {
     fn request_builds(&mut self) {
         let changed = self.shown.rebuilds(&self.state.params);
         if !changed.is_empty() {
-            let s = changed.intersection(STATICS);
+            let s = changed.intersection(statics());
             if !s.is_empty() {
                 self.statics
                     .submit_merged((self.state.params.clone(), s), merge);
             }
-            let a = changed.intersection(ANIMATED);
+            let a = changed.intersection(animated());
             if !a.is_empty() {
                 self.frames_job
                     .submit_merged((self.state.params_now(), a), merge);
@@ -255,7 +259,8 @@ impl App {
             self.shown = self.state.params.clone();
         }
         if self.state.playing && !self.frames_job.busy() {
-            self.frames_job.submit((self.state.params_now(), ANIMATED));
+            self.frames_job
+                .submit((self.state.params_now(), animated()));
         }
     }
 
