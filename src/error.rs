@@ -46,6 +46,9 @@ pub enum ExportError {
     },
     #[error("{0}")]
     Format(String),
+    /// Blender, for `--format blend`: missing, or it failed.
+    #[error("{0}")]
+    Blender(String),
 }
 
 /// A render that could not be made.

@@ -501,19 +501,21 @@ pub const PRESETS: &[(&str, &str)] = &[
 ];
 
 impl Params {
-    /// A preset by name. The figure presets were read off the paper's screenshots: the
-    /// paper does not state their slider values.
+    /// A preset by name. The paper does not state the figures' slider values: the presets
+    /// `poles` and `highlands` are the best of a search over the two parameters each
+    /// caption names, with the camera, against Figures 2 and 3 (`tests/figures.rs`,
+    /// `presets`; README.md gives the scores).
     pub fn preset(name: &str) -> Result<Params, ParamError> {
         let mut p = Params::default();
         match name {
             "default" => {}
             "poles" => {
-                p.pole_size = 0.35;
-                p.sea_level = -15.0;
+                p.pole_size = 0.25;
+                p.sea_level = -30.0;
             }
             "highlands" => {
-                p.surface_intensity = 0.005;
-                p.altitude = 70.0;
+                p.surface_intensity = 0.007;
+                p.altitude = 80.0;
             }
             _ => {
                 return Err(ParamError::UnknownPreset {

@@ -237,3 +237,136 @@ fn figure_images() {
         out.write_png(&path).unwrap();
     }
 }
+
+/// The share of dark pixels (nothing above 40 of 255) in the inner disc (0.75 of the
+/// radius, where the ground is) of `disc` in `img`.
+fn dark_share(img: &RgbaImage, disc: Disc) -> f64 {
+    let (mut dark, mut n) = (0usize, 0usize);
+    for y in 0..img.height {
+        for x in 0..img.width {
+            let (dx, dy) = (x as f32 - disc.cx, y as f32 - disc.cy);
+            if dx * dx + dy * dy < (0.75 * disc.r).powi(2) {
+                let c = img.get(x, y);
+                dark += (c[0].max(c[1]).max(c[2]) < 40) as usize;
+                n += 1;
+            }
+        }
+    }
+    dark as f64 / n.max(1) as f64
+}
+
+/// The search for the presets of Figures 2 and 3: for each candidate of the two parameters
+/// the caption names, the best camera by the mean of the look agreement (land, sea, snow,
+/// light) and the land / sea agreement, over at least 500 compared pixels, among the views
+/// that show as much night side as the figure.
+/// `FIGURE=2 cargo test --release --test figures -- --ignored --nocapture presets`
+#[test]
+#[ignore = "the search for the presets of Figures 2 and 3 (minutes on lavapipe)"]
+fn presets() {
+    use little_planet::render::figures::look_agreement;
+    let only: Option<u32> = std::env::var("FIGURE").ok().and_then(|v| v.parse().ok());
+    type Set = fn(&mut Params, f32, f32);
+    /// A figure, its two parameters with their candidates, and how to set them.
+    type Search = (u32, &'static str, [f32; 5], &'static str, [f32; 5], Set);
+    let searches: [Search; 2] = [
+        (
+            2,
+            "pole_size",
+            [0.25, 0.3, 0.35, 0.4, 0.45],
+            "sea_level",
+            [-40.0, -30.0, -20.0, -10.0, 0.0],
+            |p, a, b| {
+                p.pole_size = a;
+                p.sea_level = b;
+            },
+        ),
+        (
+            3,
+            "surface_intensity",
+            [0.003, 0.004, 0.005, 0.007, 0.01],
+            "altitude",
+            [40.0, 60.0, 80.0, 100.0, 120.0],
+            |p, a, b| {
+                p.surface_intensity = a;
+                p.altitude = b;
+            },
+        ),
+    ];
+    for (number, ka, va, kb, vb, set) in searches {
+        if only.is_some_and(|n| n != number) {
+            continue;
+        }
+        let f = &FIGURES[number as usize - 1];
+        let fig = load(f);
+        let fd = fit_disc(&fig, 0).unwrap();
+        let step = ((fig.width * fig.height) as f32 / 40_000.0).sqrt().max(1.0) as u32;
+        // The figure's night side: a candidate view must show as much of it (within 0.1).
+        let fig_dark = dark_share(&fig, fd);
+        let mut results = Vec::new();
+        for &a in &va {
+            for &b in &vb {
+                let mut params = Params::default();
+                set(&mut params, a, b);
+                let mut scene = Scene::new(&params);
+                // The mean of the look and the land / sea agreements, so that neither a
+                // view of snow and cloud alone nor one of the night side wins.
+                let score = |c: OrbitCamera, scene: &mut Scene| {
+                    let (img, rd) = scene.render(c, 192);
+                    let ls = agreement(&fig, fd, &img, rd, step);
+                    if ls.pixels < 500 || (dark_share(&img, rd) - fig_dark).abs() > 0.1 {
+                        return 0.0;
+                    }
+                    (look_agreement(&fig, fd, &img, rd, step, 0.75) + ls.score) / 2.0
+                };
+                let mut best = (f.camera, score(f.camera, &mut scene));
+                for yaw in (0..360).step_by(30) {
+                    for pitch in (-75..=75).step_by(15) {
+                        let c = cam(yaw as f32, pitch as f32, f.camera.distance);
+                        let s = score(c, &mut scene);
+                        if s > best.1 {
+                            best = (c, s);
+                        }
+                    }
+                }
+                for span in [10.0f32, 5.0, 2.0] {
+                    let b0 = best.0;
+                    for dy in [-span, 0.0, span] {
+                        for dp in [-span, 0.0, span] {
+                            for dd in [-4.0 * span, 0.0, 4.0 * span] {
+                                let c = cam(
+                                    b0.yaw_deg + dy,
+                                    (b0.pitch_deg + dp).clamp(-89.0, 89.0),
+                                    (b0.distance + dd).clamp(500.0, 1500.0),
+                                );
+                                let s = score(c, &mut scene);
+                                if s > best.1 {
+                                    best = (c, s);
+                                }
+                            }
+                        }
+                    }
+                }
+                let (img, rd) = scene.render(best.0, 256);
+                let ls = agreement(&fig, fd, &img, rd, step);
+                eprintln!(
+                    "figure {number}: {ka} {a} {kb} {b}: score {:.3} at yaw {} pitch {} \
+                     distance {}; land/sea {:.3} over {} pixels",
+                    best.1, best.0.yaw_deg, best.0.pitch_deg, best.0.distance, ls.score, ls.pixels
+                );
+                results.push((best.1, a, b, best.0, ls));
+            }
+        }
+        results.sort_by(|x, y| y.0.total_cmp(&x.0));
+        let mut looks: Vec<f64> = results.iter().map(|r| r.0).collect();
+        looks.sort_by(f64::total_cmp);
+        let (s, a, b, c, ls) = results[0];
+        eprintln!(
+            "figure {number}: best {ka} {a} {kb} {b}, camera yaw {} pitch {} distance {}: \
+             score {s:.3} (median candidate {:.3}), land/sea {ls:?}",
+            c.yaw_deg,
+            c.pitch_deg,
+            c.distance,
+            looks[looks.len() / 2]
+        );
+    }
+}

@@ -38,6 +38,9 @@ if [ -z "${XDG_RUNTIME_DIR:-}" ] || [ ! -d "${XDG_RUNTIME_DIR}" ]; then
   mkdir -p -m 700 "$XDG_RUNTIME_DIR"
 fi
 
+# tests/blender.rs runs Blender (installed above): here it must not skip.
+export LITTLE_PLANET_REQUIRE_BLENDER=1
+
 cargo fmt --check
 cargo clippy --release --all-targets -- -D warnings
 # The core alone, without the GPU stack: it must build and pass on its own.

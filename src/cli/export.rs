@@ -4,7 +4,7 @@ use super::params::{NormalsArg, ParamArgs};
 use clap::Args;
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 use little_planet::Planet;
-use little_planet::export::{self, Format};
+use little_planet::export::{self, BlendOptions, Format};
 use little_planet::shell::Shell;
 use std::io::IsTerminal;
 use std::path::PathBuf;
@@ -17,9 +17,19 @@ pub struct ExportArgs {
     #[command(flatten)]
     normals: NormalsArg,
     /// What to write: glb (planet.glb), gltf (planet.gltf + planet.bin), obj (one .obj and
-    /// .mtl per shell), or all. planet.toml is always written beside them.
+    /// .mtl per shell), all (those three), or blend (planet.blend: a ready Blender scene,
+    /// built by your Blender from the .glb). planet.toml is always written beside them.
     #[arg(long, value_name = "FORMAT", default_value = "glb")]
     format: String,
+    /// With --format blend: the Blender to run (default: `blender` on PATH).
+    #[arg(long, value_name = "PATH")]
+    blender: Option<PathBuf>,
+    /// With --format blend: the scene's render size, WxH.
+    #[arg(long, value_name = "WxH", default_value = "1024x1024")]
+    size: String,
+    /// With --format blend: the scene's Cycles samples per pixel, 1 to 65536.
+    #[arg(long, value_name = "N", default_value_t = export::blend::DEFAULT_SAMPLES)]
+    samples: u32,
     /// Output folder (created if missing).
     #[arg(long, value_name = "DIR", default_value = "out")]
     out: PathBuf,
@@ -48,6 +58,7 @@ pub fn run(args: ExportArgs) -> anyhow::Result<()> {
         .params
         .resolve_with(&[("normals", &args.normals.normals)])?;
     let format: Format = args.format.parse().map_err(anyhow::Error::msg)?;
+    let blend = blend_options(&args, format)?;
     // Fail on an unusable output folder before any work.
     little_planet::atomic::prepare_dir(&args.out)?;
 
@@ -57,8 +68,12 @@ pub fn run(args: ExportArgs) -> anyhow::Result<()> {
         bar.inc(1);
         bar.set_message(format!("{shell} done"));
     });
-    bar.set_message("writing");
-    let files = export::write(&planet, &params, format, &args.out)?;
+    bar.set_message(if blend.is_some() {
+        "Blender is building planet.blend"
+    } else {
+        "writing"
+    });
+    let files = export::write_with(&planet, &params, format, &args.out, blend.as_ref())?;
     bar.finish_and_clear();
 
     if !args.quiet {
@@ -75,4 +90,26 @@ pub fn run(args: ExportArgs) -> anyhow::Result<()> {
         );
     }
     Ok(())
+}
+
+/// The Blender options for `--format blend` (found and checked before any work), or `None`
+/// for the other formats, which ignore them.
+fn blend_options(args: &ExportArgs, format: Format) -> anyhow::Result<Option<BlendOptions>> {
+    if format != Format::Blend {
+        return Ok(None);
+    }
+    let size = super::params::parse_size(&args.size, 16, "1024x1024")?;
+    if !(1..=65536).contains(&args.samples) {
+        return Err(little_planet::ParamError::Invalid {
+            key: "--samples".into(),
+            value: args.samples.to_string(),
+            allowed: "a whole number from 1 to 65536".into(),
+        }
+        .into());
+    }
+    Ok(Some(BlendOptions {
+        blender: export::blend::find_blender(args.blender.as_deref())?,
+        size,
+        samples: args.samples,
+    }))
 }

@@ -103,3 +103,20 @@ pub fn run(args: ParamsArgs) -> anyhow::Result<()> {
     }
     Ok(())
 }
+
+/// `WxH` with each side from `min` to the largest image side, or the `--size` error.
+pub fn parse_size(
+    text: &str,
+    min: u32,
+    example: &str,
+) -> Result<(u32, u32), little_planet::ParamError> {
+    let max = little_planet::scene::MAX_IMAGE_SIDE;
+    text.split_once(['x', 'X'])
+        .and_then(|(w, h)| Some((w.trim().parse::<u32>().ok()?, h.trim().parse::<u32>().ok()?)))
+        .filter(|&(w, h)| (min..=max).contains(&w) && (min..=max).contains(&h))
+        .ok_or_else(|| little_planet::ParamError::Invalid {
+            key: "--size".into(),
+            value: text.into(),
+            allowed: format!("WxH, e.g. {example}, each side {min} to {max}"),
+        })
+}

@@ -1,6 +1,6 @@
 //! `planet render` and `planet compare`: pictures without a window.
 
-use super::params::{NormalsArg, ParamArgs};
+use super::params::{NormalsArg, ParamArgs, parse_size};
 use anyhow::Context;
 use clap::Args;
 use little_planet::render::metrics::{NormalStats, measure};
@@ -45,19 +45,6 @@ pub struct CameraArgs {
     /// MSAA samples (1 turns it off; the largest supported up to this is used).
     #[arg(long, value_name = "N", default_value_t = 4)]
     msaa: u32,
-}
-
-/// `WxH` with each side from `min` to the largest image side, or the `--size` error.
-pub fn parse_size(text: &str, min: u32, example: &str) -> Result<(u32, u32), ParamError> {
-    let max = offscreen::MAX_SIDE;
-    text.split_once(['x', 'X'])
-        .and_then(|(w, h)| Some((w.trim().parse::<u32>().ok()?, h.trim().parse::<u32>().ok()?)))
-        .filter(|&(w, h)| (min..=max).contains(&w) && (min..=max).contains(&h))
-        .ok_or_else(|| ParamError::Invalid {
-            key: "--size".into(),
-            value: text.into(),
-            allowed: format!("WxH, e.g. {example}, each side {min} to {max}"),
-        })
 }
 
 impl CameraArgs {

@@ -35,7 +35,7 @@ pub fn run(args: ViewArgs) -> anyhow::Result<()> {
         value: value.into(),
         allowed: allowed.into(),
     };
-    let size = super::render::parse_size(&args.size, 64, "1280x800")?;
+    let size = super::params::parse_size(&args.size, 64, "1280x800")?;
     if args.frames == Some(0) {
         return Err(invalid("--frames", "0", "at least 1").into());
     }

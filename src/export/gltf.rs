@@ -28,10 +28,17 @@ pub fn roughness_from_shininess(n: f32) -> f32 {
     (2.0 / (n + 2.0)).powf(0.25)
 }
 
-/// Illuminance of the directional light. A Lambertian surface of albedo `a` under
-/// illuminance `E` reflects `a E / pi`; `E = pi` gives the original's `a * dot(n, l)` with
-/// its diffuse intensity 1.
-pub const LIGHT_INTENSITY: f32 = std::f32::consts::PI;
+/// Illuminance of the directional light, lux, in Blender's convention. The original's
+/// diffuse term is `albedo * dot(n, l)`; a Lambertian surface under a sun of strength `E`
+/// W/m² reflects `albedo * E / pi`, so the sun needs strength pi. Blender's glTF importer
+/// (3.4 and 4.x, lighting mode "Standard") divides lux by 683 lm/W to get W/m², hence
+/// pi * 683 lux. Viewers that take the number as it is (three.js, the Khronos sample
+/// viewer: there intensity pi gives the original's diffuse term) show the planet 683 times
+/// too bright: set the light to pi, or the exposure down by log2(683) = 9.4 stops.
+pub const LIGHT_INTENSITY: f32 = std::f32::consts::PI * BLENDER_LUMENS_PER_WATT;
+
+/// Blender's glTF importer's conversion of lux to W/m² (`PBR_WATTS_TO_LUMENS`).
+pub const BLENDER_LUMENS_PER_WATT: f32 = 683.0;
 
 /// The binary buffer as a list of pieces borrowed from the meshes where their bytes can
 /// be written as they are (f32 arrays on little-endian machines), so an export copies the

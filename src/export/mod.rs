@@ -1,8 +1,12 @@
-//! Exporters: glTF 2.0 (`.glb`, `.gltf` + `.bin`) and OBJ (+ MTL), written atomically, and
-//! `planet.toml` beside them so any export can be regenerated exactly.
+//! Exporters: glTF 2.0 (`.glb`, `.gltf` + `.bin`), OBJ (+ MTL) and a Blender scene
+//! (`.blend`, made by the user's Blender), written atomically, and `planet.toml` beside
+//! them so any export can be regenerated exactly.
 
+pub mod blend;
 pub mod gltf;
 pub mod obj;
+
+pub use blend::BlendOptions;
 
 use crate::atomic;
 use crate::color::linear_to_srgb;
@@ -23,8 +27,10 @@ pub enum Format {
     Gltf,
     /// `ground.obj`, `water.obj`, `clouds.obj`, `atmosphere.obj`, each with its `.mtl`.
     Obj,
-    /// All of the above.
+    /// glb, gltf and obj: every format that needs no other program.
     All,
+    /// `planet.blend`: a ready Blender scene, made by the user's Blender from the `.glb`.
+    Blend,
 }
 
 impl FromStr for Format {
@@ -35,14 +41,16 @@ impl FromStr for Format {
             "gltf" => Ok(Format::Gltf),
             "obj" => Ok(Format::Obj),
             "all" => Ok(Format::All),
+            "blend" => Ok(Format::Blend),
             _ => Err(format!(
-                "unknown format `{s}`; allowed: glb, gltf, obj, all"
+                "unknown format `{s}`; allowed: glb, gltf, obj, all, blend"
             )),
         }
     }
 }
 
 impl Format {
+    /// The formats that need no other program (the viewer's export menu).
     pub const ALL: [Format; 4] = [Format::Glb, Format::Gltf, Format::Obj, Format::All];
 
     /// The spelling `--format` takes.
@@ -52,6 +60,7 @@ impl Format {
             Format::Gltf => "gltf",
             Format::Obj => "obj",
             Format::All => "all",
+            Format::Blend => "blend",
         }
     }
 }
@@ -83,13 +92,32 @@ impl EncodedFile<'_> {
     }
 }
 
-/// Encodes `planet` in `format`, `planet.toml` last.
+/// Encodes `planet` in `format`, `planet.toml` last. `Format::Blend` needs Blender: see
+/// [`encode_with`].
 pub fn encode<'a>(
     planet: &'a Planet,
     params: &Params,
     format: Format,
 ) -> Result<Vec<EncodedFile<'a>>, ExportError> {
+    encode_with(planet, params, format, None)
+}
+
+/// [`encode`], with the Blender that makes `Format::Blend`.
+pub fn encode_with<'a>(
+    planet: &'a Planet,
+    params: &Params,
+    format: Format,
+    blend: Option<&BlendOptions>,
+) -> Result<Vec<EncodedFile<'a>>, ExportError> {
     let mut files = Vec::new();
+    if format == Format::Blend {
+        let opts = blend
+            .ok_or_else(|| ExportError::Blender("--format blend needs a Blender to run".into()))?;
+        files.push(EncodedFile::owned(
+            "planet.blend",
+            blend::encode_blend(planet, params, opts)?,
+        ));
+    }
     if matches!(format, Format::Glb | Format::All) {
         files.push(EncodedFile {
             name: "planet.glb".into(),
@@ -134,8 +162,19 @@ pub fn write(
     format: Format,
     dir: &Path,
 ) -> Result<Vec<PathBuf>, ExportError> {
+    write_with(planet, params, format, dir, None)
+}
+
+/// [`write`], with the Blender that makes `Format::Blend`.
+pub fn write_with(
+    planet: &Planet,
+    params: &Params,
+    format: Format,
+    dir: &Path,
+    blend: Option<&BlendOptions>,
+) -> Result<Vec<PathBuf>, ExportError> {
     atomic::prepare_dir(dir)?;
-    let files = encode(planet, params, format)?;
+    let files = encode_with(planet, params, format, blend)?;
     let list: Vec<atomic::SetFile> = files
         .iter()
         .map(|f| (dir.join(&f.name), f.parts.as_slice()))

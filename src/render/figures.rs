@@ -30,7 +30,9 @@ pub enum Class {
     Sea,
     /// Snow (and clouds: white too, which move with time).
     White,
-    /// Space, rock, shadow: left out.
+    /// Space and the night side: nothing brighter than 40 of 255.
+    Dark,
+    /// Rock, grey shadow, the atmosphere's haze: left out.
     Other,
 }
 
@@ -41,7 +43,7 @@ pub fn classify(c: [u8; 4]) -> Class {
     let [r, g, b] = [c[0] as i32, c[1] as i32, c[2] as i32];
     let max = r.max(g).max(b);
     if max < 40 {
-        return Class::Other;
+        return Class::Dark;
     }
     let min = r.min(g).min(b);
     if min > 150 && max - min < 40 {
@@ -203,6 +205,49 @@ pub fn agreement(
     }
 }
 
+/// The look agreement of `render` with `figure`: over the inner disc (within `inner` of the
+/// disc radius, where the ground is), the share of pixels on which both show the same of
+/// land, sea, white and dark, counting the pixels that both classify. Unlike
+/// [`agreement`] it sees the light (a view of the night side scores low against a lit
+/// figure) and the snow, so it is the measure for parameters such as the pole size; the
+/// clouds, which move with time, add the same noise to every candidate.
+pub fn look_agreement(
+    figure: &RgbaImage,
+    fd: Disc,
+    render: &RgbaImage,
+    rd: Disc,
+    step: u32,
+    inner: f32,
+) -> f64 {
+    let k = rd.r / fd.r;
+    let (mut same, mut n) = (0usize, 0usize);
+    let counted = |c: Class| !matches!(c, Class::Other);
+    for y in (0..figure.height).step_by(step.max(1) as usize) {
+        for x in (0..figure.width).step_by(step.max(1) as usize) {
+            let (dx, dy) = (x as f32 - fd.cx, y as f32 - fd.cy);
+            if dx * dx + dy * dy > (inner * fd.r).powi(2) {
+                continue;
+            }
+            let a = classify(figure.get(x, y));
+            let (rx, ry) = (rd.cx + dx * k, rd.cy + dy * k);
+            if !counted(a)
+                || rx < 0.0
+                || ry < 0.0
+                || rx >= render.width as f32
+                || ry >= render.height as f32
+            {
+                continue;
+            }
+            let b = classify(render.get(rx as u32, ry as u32));
+            if counted(b) {
+                n += 1;
+                same += (a == b) as usize;
+            }
+        }
+    }
+    if n > 0 { same as f64 / n as f64 } else { 0.0 }
+}
+
 /// One of the paper's figures and how to re-render it.
 #[derive(Clone, Copy, Debug)]
 pub struct Figure {
@@ -256,7 +301,7 @@ pub const FIGURES: [Figure; 5] = [
         file: "fig2-poles-lower-sea.png",
         preset: "poles",
         caption: "larger poles and a lower sea",
-        camera: camera(-1.5, -28.5, 680.0),
+        camera: camera(10.0, 18.0, 692.0),
         shading: Shading::Dfdx,
         canvas: (0, 0, 2516, 1036),
         disc: Some(Disc {
@@ -264,14 +309,14 @@ pub const FIGURES: [Figure; 5] = [
             cy: 1131.2,
             r: 1023.8,
         }),
-        agreement: 0.768,
+        agreement: 0.963,
     },
     Figure {
         number: 3,
         file: "fig3-flatter-higher-mountains.png",
         preset: "highlands",
         caption: "less surface variation and higher mountains",
-        camera: camera(315.0, -62.5, 880.0),
+        camera: camera(15.0, 60.0, 900.0),
         shading: Shading::Dfdx,
         canvas: (0, 0, 1174, 1162),
         disc: Some(Disc {
@@ -279,7 +324,7 @@ pub const FIGURES: [Figure; 5] = [
             cy: 581.3,
             r: 556.8,
         }),
-        agreement: 0.934,
+        agreement: 0.907,
     },
     Figure {
         number: 4,
@@ -407,6 +452,6 @@ mod tests {
         assert_eq!(classify([190, 170, 100, 255]), Class::Land);
         assert_eq!(classify([230, 230, 230, 255]), Class::White);
         assert_eq!(classify([90, 90, 90, 255]), Class::Other);
-        assert_eq!(classify([5, 5, 5, 255]), Class::Other);
+        assert_eq!(classify([5, 5, 5, 255]), Class::Dark);
     }
 }

@@ -10,7 +10,7 @@ use crate::error::RenderError;
 /// The offscreen colour format: 8-bit display values, as the original's canvas held them.
 pub const FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba8Unorm;
 /// The largest image side accepted.
-pub const MAX_SIDE: u32 = 8192;
+pub const MAX_SIDE: u32 = crate::scene::MAX_IMAGE_SIDE;
 
 /// Checks an image size where it enters.
 pub fn check_size(width: u32, height: u32) -> Result<(), RenderError> {

@@ -28,6 +28,9 @@ pub const MAX_DISTANCE: f32 = CAMERA_FAR / 2.0;
 /// poles); `--pitch` allows the same.
 pub const MAX_PITCH_DEG: f32 = 89.9;
 
+/// The largest image side accepted anywhere (renders, the `.blend`'s render size).
+pub const MAX_IMAGE_SIDE: u32 = 8192;
+
 /// How fast the original's time `tau` runs: 4 per second of wall time (its render loop
 /// added 0.0625 at 64 frames a second).
 pub const TAU_PER_SECOND: f32 = 4.0;

@@ -1,0 +1,174 @@
+//! `planet.blend`: the planet as a ready Blender scene, made by the user's Blender from the
+//! same `.glb` the glTF export writes. Blender runs in the background with the embedded
+//! script `blender_scene.py` (what it builds, and why, is at its top); this side finds
+//! Blender, hands it the `.glb` and a `scene.json`, and returns the `.blend`'s bytes, so
+//! that the export writes it atomically with the other files.
+
+use super::gltf::encode_glb;
+use crate::error::ExportError;
+use crate::params::Params;
+use crate::planet::Planet;
+use crate::scene::CAMERA_FOV_Y_DEG;
+use crate::shading::phong;
+use crate::shell::Shell;
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+/// The script Blender runs (`src/export/blender_scene.py`).
+pub const SCRIPT: &str = include_str!("blender_scene.py");
+
+/// What the scene is rendered with when the user presses F12.
+#[derive(Clone, Debug, PartialEq)]
+pub struct BlendOptions {
+    /// The Blender executable (see [`find_blender`]).
+    pub blender: PathBuf,
+    /// The render size, pixels.
+    pub size: (u32, u32),
+    /// Cycles samples per pixel.
+    pub samples: u32,
+}
+
+/// The default render size of the scene: the original's canvas on a square screen.
+pub const DEFAULT_SIZE: (u32, u32) = (1024, 1024);
+/// The default Cycles samples: enough for the transparent shells' edges at 1024 x 1024.
+pub const DEFAULT_SAMPLES: u32 = 64;
+
+const INSTALL_HINT: &str = "--format blend runs Blender (3.4 or later) in the background: \
+    install it (Debian/Ubuntu: apt-get install blender; others: blender.org) and put \
+    `blender` on PATH, or pass --blender PATH; the formats glb, gltf and obj need no Blender";
+
+/// The Blender to run: `explicit` (`--blender PATH`) if given, else `blender` on `PATH`.
+/// Fails with what to install when there is none.
+pub fn find_blender(explicit: Option<&Path>) -> Result<PathBuf, ExportError> {
+    let missing = |what: String| ExportError::Blender(format!("{what}; {INSTALL_HINT}"));
+    if let Some(p) = explicit {
+        return if p.is_file() {
+            Ok(p.to_path_buf())
+        } else {
+            Err(missing(format!("no Blender at {}", p.display())))
+        };
+    }
+    std::env::var_os("PATH")
+        .iter()
+        .flat_map(std::env::split_paths)
+        .map(|dir| dir.join("blender"))
+        .find(|p| p.is_file())
+        .ok_or_else(|| missing("no `blender` on PATH".into()))
+}
+
+/// The `scene.json` the script reads: render settings, the shells' Phong constants and
+/// the parameters.
+pub fn scene_json(params: &Params, opts: &BlendOptions) -> serde_json::Value {
+    let materials: serde_json::Map<String, serde_json::Value> = Shell::ALL
+        .iter()
+        .map(|&s| {
+            let m = phong(s, params);
+            let v = serde_json::json!({
+                "ambient": m.ambient,
+                "diffuse": m.diffuse,
+                "specular": m.specular,
+                "shininess": m.shininess,
+                "opacity": m.opacity,
+                "unlit": m.unlit,
+            });
+            (s.name().to_string(), v)
+        })
+        .collect();
+    serde_json::json!({
+        "size": [opts.size.0, opts.size.1],
+        "samples": opts.samples,
+        "fov_y_deg": CAMERA_FOV_Y_DEG,
+        "materials": materials,
+        "params": params.to_toml_table(),
+    })
+}
+
+/// A folder of our own under the system's temporary folder, removed when dropped.
+struct TempDir(PathBuf);
+
+impl TempDir {
+    fn new() -> Result<TempDir, ExportError> {
+        let nanos = std::time::SystemTime::now()
+            .duration_since(std::time::UNIX_EPOCH)
+            .map_or(0, |d| d.subsec_nanos());
+        let path = std::env::temp_dir().join(format!(
+            "little-planet-blend-{}-{nanos}",
+            std::process::id()
+        ));
+        std::fs::create_dir_all(&path).map_err(|source| ExportError::Write {
+            path: path.clone(),
+            source,
+        })?;
+        Ok(TempDir(path))
+    }
+}
+
+impl Drop for TempDir {
+    fn drop(&mut self) {
+        let _ = std::fs::remove_dir_all(&self.0);
+    }
+}
+
+/// The last `n` lines of a process's output, for an error message.
+fn tail(bytes: &[u8], n: usize) -> String {
+    let text = String::from_utf8_lossy(bytes);
+    let lines: Vec<&str> = text.lines().filter(|l| !l.trim().is_empty()).collect();
+    lines[lines.len().saturating_sub(n)..].join("\n  ")
+}
+
+/// Builds `planet.blend` in Blender and returns its bytes. Nothing is written outside a
+/// temporary folder, which is removed.
+pub fn encode_blend(
+    planet: &Planet,
+    params: &Params,
+    opts: &BlendOptions,
+) -> Result<Vec<u8>, ExportError> {
+    let tmp = TempDir::new()?;
+    let write = |name: &str, bytes: &[u8]| {
+        let path = tmp.0.join(name);
+        std::fs::write(&path, bytes).map_err(|source| ExportError::Write { path, source })
+    };
+    write("planet.glb", &encode_glb(planet, params)?.concat())?;
+    write(
+        "scene.json",
+        serde_json::to_string(&scene_json(params, opts))
+            .expect("plain data serialises")
+            .as_bytes(),
+    )?;
+    write("blender_scene.py", SCRIPT.as_bytes())?;
+    let blend = tmp.0.join("planet.blend");
+    let out = Command::new(&opts.blender)
+        .args([
+            "--background",
+            "--factory-startup",
+            "--python-exit-code",
+            "1",
+        ])
+        .arg("--python")
+        .arg(tmp.0.join("blender_scene.py"))
+        .arg("--")
+        .args([
+            tmp.0.join("planet.glb"),
+            blend.clone(),
+            tmp.0.join("scene.json"),
+        ])
+        .output()
+        .map_err(|e| {
+            ExportError::Blender(format!(
+                "cannot run {}: {e}; {INSTALL_HINT}",
+                opts.blender.display()
+            ))
+        })?;
+    if !out.status.success() || !blend.is_file() {
+        return Err(ExportError::Blender(format!(
+            "{} failed ({}) building planet.blend; its last lines:\n  {}",
+            opts.blender.display(),
+            out.status,
+            tail(&[out.stdout, out.stderr].concat(), 8)
+        )));
+    }
+    std::fs::read(&blend).map_err(|source| ExportError::Write {
+        path: blend,
+        source,
+    })
+}

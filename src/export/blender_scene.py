@@ -1,0 +1,243 @@
+"""Builds a ready Blender scene (`planet.blend`) from little-planet's `planet.glb`.
+
+`planet export --format blend` embeds this file and runs it in the user's Blender (3.4 or
+later) in the background:
+
+    blender --background --factory-startup --python-exit-code 1 \
+        --python blender_scene.py -- PLANET.glb OUT.blend SCENE.json
+
+SCENE.json (written by `src/export/blend.rs`) holds the render size, the samples, the
+shells' Phong constants (`src/shading.rs`) and the parameters. The script imports the
+glTF as File > Import would, then turns it into the original's picture:
+
+- Colour: the original lit in display space, `(ambient + dot(n, l)) * colour` on 8-bit
+  display values. Blender lights in linear space and its view transforms (Filmic, AgX,
+  Standard) re-encode the result, which brightens every mid-tone. So the view transform is
+  Raw (the render is the shader's value as it is) and every colour in the node trees is a
+  display value: the vertex colours (linear in glTF) go back through the sRGB curve.
+- Light: the glTF's sun arrives at strength pi (the file says pi * 683 lux, and Blender
+  divides by 683); a white Lambertian surface under a sun of strength pi renders at
+  dot(n, l), the original's diffuse term. The materials are lit by Blender's lights: move
+  or add a light and the planet follows. Only the ambient terms are emission.
+- Specular: the original's Phong lobe (r.v)^n becomes a Glossy BSDF of the roughness glTF
+  uses for the same shininess, scaled by SPECULAR_SCALE so that the highlight's energy
+  matches: the Phong lobe holds 2 pi / (n + 1) of radiance over the sphere, a normalized
+  GGX lobe under a sun of strength pi about pi.
+- Transparency: water is added onto what is behind it (additive blending, opacity 0.6),
+  clouds and atmosphere are alpha-blended, and the transparent shells show front faces only
+  (a Backfacing switch for Cycles, backface culling for Eevee). No shell casts shadows and
+  light does not bounce: the original had neither.
+- Scene: the imported camera is the scene camera, the background is black, the render size
+  and samples are SCENE.json's, the parameters are the scene's custom property
+  `little_planet`.
+"""
+
+import json
+import math
+import sys
+
+import bpy
+
+SHELLS = ("ground", "water", "clouds", "atmosphere", "sun")
+
+
+def specular_scale(shininess):
+    """The Glossy colour that gives the Phong highlight's energy: 2 pi / (n + 1) over pi."""
+    return 2.0 / (shininess + 1.0)
+
+
+def roughness_from_shininess(n):
+    """As `src/export/gltf.rs`: alpha^2 = 2 / (n + 2), roughness = sqrt(alpha)."""
+    return (2.0 / (n + 2.0)) ** 0.25
+
+
+def import_gltf(path):
+    # Blender 3.4's importer uses numpy.bool, gone from numpy 1.24 to 1.26
+    # (KhronosGroup/glTF-Blender-IO#1844, fixed in Blender 3.5).
+    import numpy
+
+    if "bool" not in numpy.__dict__:
+        numpy.bool = bool
+    bpy.ops.import_scene.gltf(filepath=path)
+
+
+class Tree:
+    """A material's node tree, built left to right."""
+
+    def __init__(self, material):
+        material.use_nodes = True
+        self.nodes = material.node_tree.nodes
+        self.links = material.node_tree.links
+        self.nodes.clear()
+        self.x = 0
+
+    def node(self, kind, **inputs):
+        n = self.nodes.new(kind)
+        n.location = (self.x, 0)
+        self.x += 200
+        for name, value in inputs.items():
+            self.set(n, name, value)
+        return n
+
+    def set(self, n, name, value):
+        if hasattr(value, "outputs"):
+            self.links.new(value.outputs[0], n.inputs[name])
+        else:
+            n.inputs[name].default_value = value
+
+    def add(self, a, b):
+        n = self.node("ShaderNodeAddShader")
+        self.links.new(a.outputs[0], n.inputs[0])
+        self.links.new(b.outputs[0], n.inputs[1])
+        return n
+
+    def output(self, shader):
+        out = self.node("ShaderNodeOutputMaterial")
+        self.links.new(shader.outputs[0], out.inputs["Surface"])
+
+
+def rgba(c, k=1.0):
+    return (c[0] * k, c[1] * k, c[2] * k, 1.0)
+
+
+def display_vertex_colour(t, mesh):
+    """The mesh's vertex colour back on the display scale: the sRGB curve,
+    1.055 v^(1/2.4) - 0.055 (its linear toe, below 0.0031, differs by under 0.0003)."""
+    attr = t.node("ShaderNodeVertexColor")
+    attr.layer_name = mesh.color_attributes[0].name
+    gamma = t.node("ShaderNodeGamma", Gamma=1.0 / 2.4)
+    t.links.new(attr.outputs["Color"], gamma.inputs["Color"])
+    scale = t.node("ShaderNodeVectorMath")
+    scale.operation = "MULTIPLY_ADD"
+    t.links.new(gamma.outputs[0], scale.inputs[0])
+    scale.inputs[1].default_value = (1.055, 1.055, 1.055)
+    scale.inputs[2].default_value = (-0.055, -0.055, -0.055)
+    clamp = t.node("ShaderNodeVectorMath")
+    clamp.operation = "MAXIMUM"
+    t.links.new(scale.outputs[0], clamp.inputs[0])
+    clamp.inputs[1].default_value = (0.0, 0.0, 0.0)
+    return clamp
+
+
+def scaled(t, colour_node, k):
+    """`colour_node` times `k`, as a colour socket source."""
+    m = t.node("ShaderNodeVectorMath")
+    m.operation = "SCALE"
+    t.links.new(colour_node.outputs[0], m.inputs[0])
+    m.inputs["Scale"].default_value = k
+    return m
+
+
+def phong(t, m, k, colour=None):
+    """Ambient (emission) + diffuse + specular of Phong constants `m`, all times `k`;
+    `colour` (a node) multiplies the ambient and diffuse terms (the ground's colours)."""
+    if colour is not None:
+        amb = t.node("ShaderNodeEmission", Color=scaled(t, colour, m["ambient"][0] * k))
+        dif = t.node("ShaderNodeBsdfDiffuse", Color=scaled(t, colour, k))
+    else:
+        amb = t.node("ShaderNodeEmission", Color=rgba(m["ambient"], k))
+        dif = t.node("ShaderNodeBsdfDiffuse", Color=rgba(m["diffuse"], k))
+    shader = t.add(amb, dif)
+    if m["shininess"] is not None:
+        n = m["shininess"]
+        spec = t.node(
+            "ShaderNodeBsdfGlossy",
+            Color=rgba(m["specular"], k * specular_scale(n)),
+            Roughness=roughness_from_shininess(n),
+        )
+        spec.distribution = "GGX"
+        shader = t.add(shader, spec)
+    return shader
+
+
+def front_only(t, shader):
+    """`shader` on front faces, nothing on back faces (the original culled them)."""
+    geo = t.node("ShaderNodeNewGeometry")
+    clear = t.node("ShaderNodeBsdfTransparent")
+    mix = t.node("ShaderNodeMixShader")
+    t.links.new(geo.outputs["Backfacing"], mix.inputs[0])
+    t.links.new(shader.outputs[0], mix.inputs[1])
+    t.links.new(clear.outputs[0], mix.inputs[2])
+    return mix
+
+
+def material(shell, m, mesh):
+    mat = bpy.data.materials.new(shell)
+    t = Tree(mat)
+    if m["unlit"]:
+        shader = t.node("ShaderNodeEmission", Color=rgba(m["diffuse"]))
+    elif shell == "ground":
+        shader = phong(t, m, 1.0, display_vertex_colour(t, mesh))
+    elif shell == "water":
+        # Additive: what is behind, plus the lit water times its opacity.
+        shader = t.add(t.node("ShaderNodeBsdfTransparent"), phong(t, m, m["opacity"]))
+    else:
+        lit = phong(t, m, 1.0)
+        clear = t.node("ShaderNodeBsdfTransparent")
+        shader = t.node("ShaderNodeMixShader", Fac=m["opacity"])
+        t.links.new(clear.outputs[0], shader.inputs[1])
+        t.links.new(lit.outputs[0], shader.inputs[2])
+    if m["opacity"] < 1.0:
+        shader = front_only(t, shader)
+        mat.blend_method = "BLEND"
+        mat.use_backface_culling = True
+        mat.show_transparent_back = False
+        if hasattr(mat, "shadow_method"):
+            mat.shadow_method = "NONE"
+    t.output(shader)
+    return mat
+
+
+def setup_render(scene, cfg):
+    scene.render.engine = "CYCLES"
+    scene.cycles.device = "CPU"
+    scene.cycles.samples = cfg["samples"]
+    scene.cycles.use_denoising = False
+    # Direct light only, as the original; transparency needs its own bounces.
+    scene.cycles.max_bounces = 64
+    for kind in ("diffuse", "glossy", "transmission", "volume"):
+        setattr(scene.cycles, kind + "_bounces", 0)
+    scene.cycles.transparent_max_bounces = 64
+    scene.render.resolution_x, scene.render.resolution_y = cfg["size"]
+    scene.render.resolution_percentage = 100
+    scene.render.film_transparent = False
+    scene.view_settings.view_transform = "Raw"
+    scene.view_settings.look = "None"
+    scene.view_settings.exposure = 0.0
+    scene.view_settings.gamma = 1.0
+    scene.display_settings.display_device = "sRGB"
+    world = bpy.data.worlds.new("space")
+    world.use_nodes = False
+    world.color = (0.0, 0.0, 0.0)
+    scene.world = world
+
+
+def main():
+    glb, blend, cfg_path = sys.argv[sys.argv.index("--") + 1 :][:3]
+    with open(cfg_path, encoding="utf-8") as f:
+        cfg = json.load(f)
+    bpy.ops.wm.read_factory_settings(use_empty=True)
+    import_gltf(glb)
+    scene = bpy.context.scene
+    for obj in scene.objects:
+        if obj.type == "CAMERA":
+            scene.camera = obj
+            obj.data.sensor_fit = "VERTICAL"
+            obj.data.angle_y = math.radians(cfg["fov_y_deg"])
+        elif obj.type == "LIGHT":
+            obj.data.energy = math.pi
+        elif obj.type == "MESH" and obj.name in SHELLS:
+            m = cfg["materials"][obj.name]
+            obj.data.materials.clear()
+            obj.data.materials.append(material(obj.name, m, obj.data))
+            if obj.name != "ground":
+                if hasattr(obj, "visible_shadow"):
+                    obj.visible_shadow = False
+                else:
+                    obj.cycles_visibility.shadow = False
+    setup_render(scene, cfg)
+    scene["little_planet"] = cfg["params"]
+    bpy.ops.wm.save_as_mainfile(filepath=blend, compress=True)
+
+
+main()
