@@ -11,6 +11,7 @@
 
 pub mod accuracy;
 pub mod atomic;
+pub mod bake;
 pub mod clip;
 pub mod color;
 pub mod error;

@@ -38,6 +38,24 @@ impl BaseSphere {
     }
 }
 
+/// The triangles of grid cell (`row`, `column`) of [`uv_sphere`]`(width, height)`, as
+/// triangle numbers (index / 3): `[upper, lower]`, where `upper` has the cell's corners
+/// (row, column + 1), (row, column), (row + 1, column + 1) and `lower` (row, column),
+/// (row + 1, column), (row + 1, column + 1). The first row has no upper triangle (its top
+/// corners are the pole), the last no lower one.
+pub fn uv_cell_triangles(width: u32, height: u32, row: u32, column: u32) -> [Option<u32>; 2] {
+    let (w, h) = (width.max(3), height.max(2));
+    debug_assert!(row < h && column < w);
+    if row == 0 {
+        [None, Some(column)]
+    } else if row == h - 1 {
+        [Some(w + (h - 2) * 2 * w + column), None]
+    } else {
+        let first = w + (row - 1) * 2 * w + 2 * column;
+        [Some(first), Some(first + 1)]
+    }
+}
+
 /// Three.js `SphereGeometry(1, width, height)`: a duplicated seam column, a row of
 /// coincident vertices at each pole, and no triangles between coincident pole vertices;
 /// `(width + 1)(height + 1) - 2` vertices (the one vertex of each pole row that no

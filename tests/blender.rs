@@ -395,3 +395,67 @@ fn eevee() {
     );
     eprintln!("Eevee against planet render: disc {all:.4}, inner {inner:.4}, ring {ring:.4}");
 }
+
+/// README.md's texture picture and numbers: the ground alone in Cycles, a 64-segment
+/// export, the same with `--texture 4096`, and a 1024-segment export without textures;
+/// the mean |diff| of the first two against the third over the ground's disc (the
+/// measure of the module doc, 4 x 4 blocks).
+/// `cargo test --release --test blender -- --ignored --nocapture texture_images`
+#[test]
+#[ignore = "writes tests/images/blender-textures.png (a few minutes)"]
+fn texture_images() {
+    let Some(blender) = blender() else { return };
+    let side = 384u32;
+    let size = format!("{side}x{side}");
+    let cases: [(&str, &[&str]); 3] = [
+        ("64", &["--segments", "64"]),
+        ("64-texture", &["--segments", "64", "--texture", "4096"]),
+        ("1024", &["--segments", "1024"]),
+    ];
+    let mut pics = Vec::new();
+    for (name, args) in cases {
+        let dir = tmp(&format!("tex-{name}"));
+        let d = dir.to_str().unwrap();
+        let mut all = vec![
+            "export", "--format", "blend", "--out", d, "--size", &size, "--quiet",
+        ];
+        all.extend_from_slice(args);
+        let out = planet(&all);
+        assert!(
+            out.status.success(),
+            "{}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+        let png = dir.join("ground.png");
+        run_blender(
+            &blender,
+            Some(&dir.join("planet.blend")),
+            &format!(
+                "import bpy; s = bpy.context.scene; \
+                 [setattr(o, 'hide_render', o.name not in ('ground', 'light', 'camera')) \
+                  for o in s.objects]; \
+                 s.render.filepath = {png:?}; bpy.ops.render.render(write_still=True)"
+            ),
+        );
+        pics.push(RgbaImage::read_png(&png).unwrap());
+        std::fs::remove_dir_all(&dir).unwrap();
+    }
+    let mut out = RgbaImage::new(3 * side + 8, side, [255, 255, 255, 255]);
+    for (i, p) in pics.iter().enumerate() {
+        out.blit(p, i as u32 * (side + 4), 0);
+    }
+    out.write_png(&Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/images/blender-textures.png"))
+        .unwrap();
+    // The ground's disc: radius 300 + the highest mountains, inside the atmosphere's.
+    let params = Params {
+        atmosphere_altitude: 40.0,
+        ..Params::default()
+    };
+    for (i, name) in ["64 segments", "64 segments + --texture 4096"]
+        .iter()
+        .enumerate()
+    {
+        let (all, _, _) = difference(&pics[i], &pics[2], &params);
+        eprintln!("{name} against 1024 segments, the ground alone: mean |diff| {all:.4}");
+    }
+}

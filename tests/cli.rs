@@ -213,6 +213,32 @@ fn bad_input_is_refused_with_one_clear_message() {
         &["`mars`", "default, poles, highlands"],
     );
     rejects("bad-set", &["export", "--set", "altitude"], &["KEY=VALUE"]);
+    for (name, n) in [
+        ("texture-0", "0"),
+        ("texture-huge", "100000"),
+        ("texture-odd", "1025"),
+    ] {
+        rejects(
+            name,
+            &["export", "--texture", n],
+            &["`--texture`", n, "an even width from 16 to 16384"],
+        );
+    }
+    rejects(
+        "texture-ico",
+        &["export", "--texture", "1024", "--sphere", "ico"],
+        &["`--texture`", "UV sphere", "--sphere uv"],
+    );
+    rejects(
+        "texture-flat",
+        &["export", "--texture", "1024", "--normals", "flat"],
+        &["`--texture`", "smooth mesh normals"],
+    );
+    rejects(
+        "blend-samples",
+        &["export", "--format", "blend", "--samples", "0"],
+        &["`--samples`", "1 to 65536"],
+    );
     rejects(
         "bad-toml",
         &["export", "--config", "bad.toml"],

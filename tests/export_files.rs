@@ -69,15 +69,15 @@ fn check_document(
             "{} COLOR_0",
             mesh.name
         );
+        // glTF's v runs down the image: TEXCOORD_0 is (u, 1 - t).
         let uv = reader
             .read_tex_coords(0)
             .map(|t| t.into_f32().collect::<Vec<_>>());
-        assert_eq!(
-            uv.as_ref(),
-            mesh.texcoords.as_deref(),
-            "{} TEXCOORD_0",
-            mesh.name
-        );
+        let want: Option<Vec<[f32; 2]>> = mesh
+            .texcoords
+            .as_ref()
+            .map(|t| t.iter().map(|&[u, t]| [u, 1.0 - t]).collect());
+        assert_eq!(uv, want, "{} TEXCOORD_0", mesh.name);
         // u16 indices where they fit, u32 where they do not.
         let want = if mesh.vertex_count() < 65535 {
             gltf::accessor::DataType::U16

@@ -105,32 +105,7 @@ fn validator_reports_no_errors_and_no_warnings() {
 #[test]
 fn blender_imports_the_glb_with_names_colours_normals_and_transparency() {
     let dir = export_all("blender", &["--segments", "64"]);
-    let blender = which("blender")
-        .expect("Blender missing: apt-get install blender python3-numpy (bash tests/run.sh does)");
-    let out = Command::new(blender)
-        .args([
-            "-b",
-            "--factory-startup",
-            "--python-exit-code",
-            "1",
-            "--python",
-        ])
-        .arg(tools_dir().join("blender_import.py"))
-        .arg("--")
-        .arg(dir.join("planet.glb"))
-        .output()
-        .unwrap();
-    let stdout = String::from_utf8_lossy(&out.stdout);
-    assert!(
-        out.status.success(),
-        "blender failed: {stdout}{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    let line = stdout
-        .lines()
-        .find_map(|l| l.strip_prefix("LITTLE_PLANET_REPORT "))
-        .unwrap_or_else(|| panic!("no report from Blender: {stdout}"));
-    let r: serde_json::Value = serde_json::from_str(line).unwrap();
+    let r = blender_report(&dir.join("planet.glb"));
 
     let params = {
         let mut p = little_planet::Params::default();
@@ -182,6 +157,97 @@ fn blender_imports_the_glb_with_names_colours_normals_and_transparency() {
     );
     assert_eq!(r["light"]["light_type"], "SUN");
     assert!((r["camera"]["lens_unit_fov_deg"].as_f64().unwrap() - 75.0).abs() < 1e-3);
+}
+
+/// What Blender's glTF importer makes of `glb` (`tests/tools/blender_import.py`).
+fn blender_report(glb: &Path) -> serde_json::Value {
+    let blender = which("blender")
+        .expect("Blender missing: apt-get install blender python3-numpy (bash tests/run.sh does)");
+    let out = Command::new(blender)
+        .args([
+            "-b",
+            "--factory-startup",
+            "--python-exit-code",
+            "1",
+            "--python",
+        ])
+        .arg(tools_dir().join("blender_import.py"))
+        .arg("--")
+        .arg(glb)
+        .output()
+        .unwrap();
+    let stdout = String::from_utf8_lossy(&out.stdout);
+    assert!(
+        out.status.success(),
+        "blender failed: {stdout}{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let line = stdout
+        .lines()
+        .find_map(|l| l.strip_prefix("LITTLE_PLANET_REPORT "))
+        .unwrap_or_else(|| panic!("no report from Blender: {stdout}"));
+    serde_json::from_str(line).unwrap()
+}
+
+/// `--texture`: the maps pass the validator, re-import in the gltf crate and in Blender
+/// with their textures, land in the OBJ set's .mtl, and the export stays deterministic.
+#[test]
+fn textured_exports_validate_reimport_and_stay_deterministic() {
+    let args = ["--segments", "48", "--texture", "256"];
+    let dir = export_all("textured", &args);
+    validate(&gltf_files(&dir));
+    let again = export_all("textured-again", &args);
+    for f in [
+        "planet.glb",
+        "planet.bin",
+        "ground_color.png",
+        "ground_normal.png",
+    ] {
+        assert!(
+            std::fs::read(dir.join(f)).unwrap() == std::fs::read(again.join(f)).unwrap(),
+            "{f} differs between two runs"
+        );
+    }
+    // The gltf crate: two 256 x 128 images, the ground's material uses both, its
+    // primitive has TANGENT and no COLOR_0 (glTF would multiply it into the texture).
+    let (doc, _, images) = gltf::import(dir.join("planet.glb")).unwrap();
+    assert_eq!(images.len(), 2);
+    for im in &images {
+        assert_eq!((im.width, im.height), (256, 128));
+    }
+    let ground = doc.meshes().find(|m| m.name() == Some("ground")).unwrap();
+    let prim = ground.primitives().next().unwrap();
+    let mat = prim.material();
+    let pbr = mat.pbr_metallic_roughness();
+    assert!(pbr.base_color_texture().is_some() && mat.normal_texture().is_some());
+    assert!(prim.get(&gltf::Semantic::Tangents).is_some());
+    assert!(prim.get(&gltf::Semantic::Colors(0)).is_none());
+    // Blender: the images arrive, the ground's material samples both.
+    if which("blender").is_some() {
+        let r = blender_report(&dir.join("planet.glb"));
+        assert_eq!(
+            r["images"]["ground_color"],
+            serde_json::json!([256, 128]),
+            "{r}"
+        );
+        assert_eq!(
+            r["images"]["ground_normal"],
+            serde_json::json!([256, 128]),
+            "{r}"
+        );
+        assert_eq!(r["ground"]["normal_map_nodes"], 1, "{r}");
+        // (Blender 3.4 adds a "Specular Tint" image of its own for KHR_materials_specular.)
+        let nodes = r["ground"]["image_nodes"].as_array().unwrap();
+        for name in ["ground_color", "ground_normal"] {
+            assert!(nodes.iter().any(|n| n == name), "{name}: {r}");
+        }
+    }
+    // OBJ: the .mtl names the maps, which tobj reads as the diffuse and normal textures.
+    let (_, mtls) = tobj::load_obj(dir.join("ground.obj"), &tobj::LoadOptions::default()).unwrap();
+    let m = &mtls.unwrap()[0];
+    assert_eq!(m.diffuse_texture.as_deref(), Some("ground_color.png"));
+    assert_eq!(m.normal_texture.as_deref(), Some("ground_normal.png"));
+    assert!(dir.join("ground_color.png").is_file() && dir.join("ground_normal.png").is_file());
 }
 
 fn which(name: &str) -> Option<PathBuf> {

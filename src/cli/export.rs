@@ -4,7 +4,7 @@ use super::params::{NormalsArg, ParamArgs};
 use clap::Args;
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 use little_planet::Planet;
-use little_planet::export::{self, BlendOptions, Format};
+use little_planet::export::{self, BlendOptions, ExportOptions, Format};
 use little_planet::shell::Shell;
 use std::io::IsTerminal;
 use std::path::PathBuf;
@@ -21,6 +21,12 @@ pub struct ExportArgs {
     /// built by your Blender from the .glb). planet.toml is always written beside them.
     #[arg(long, value_name = "FORMAT", default_value = "glb")]
     format: String,
+    /// Bake the ground's colour and tangent-space normal map, N x N/2 (e.g. 2048 or
+    /// 4096), into every format: glTF (baseColorTexture, normalTexture, TANGENT), OBJ
+    /// (ground_color.png, ground_normal.png in the .mtl) and blend. A coarse mesh then
+    /// shades like the exact surface. UV sphere only.
+    #[arg(long, value_name = "N")]
+    texture: Option<u32>,
     /// With --format blend: the Blender to run (default: `blender` on PATH).
     #[arg(long, value_name = "PATH")]
     blender: Option<PathBuf>,
@@ -59,6 +65,9 @@ pub fn run(args: ExportArgs) -> anyhow::Result<()> {
         .resolve_with(&[("normals", &args.normals.normals)])?;
     let format: Format = args.format.parse().map_err(anyhow::Error::msg)?;
     let blend = blend_options(&args, format)?;
+    if let Some(n) = args.texture {
+        little_planet::bake::check_texture(n, &params)?;
+    }
     // Fail on an unusable output folder before any work.
     little_planet::atomic::prepare_dir(&args.out)?;
 
@@ -68,12 +77,16 @@ pub fn run(args: ExportArgs) -> anyhow::Result<()> {
         bar.inc(1);
         bar.set_message(format!("{shell} done"));
     });
-    bar.set_message(if blend.is_some() {
-        "Blender is building planet.blend"
-    } else {
-        "writing"
+    bar.set_message(match (&blend, args.texture) {
+        (Some(_), _) => "Blender is building planet.blend".to_string(),
+        (None, Some(n)) => format!("baking {n}x{} textures, writing", n / 2),
+        (None, None) => "writing".to_string(),
     });
-    let files = export::write_with(&planet, &params, format, &args.out, blend.as_ref())?;
+    let opts = ExportOptions {
+        blend,
+        texture: args.texture,
+    };
+    let files = export::write_with(&planet, &params, format, &args.out, &opts)?;
     bar.finish_and_clear();
 
     if !args.quiet {

@@ -5,6 +5,7 @@
 //! that the export writes it atomically with the other files.
 
 use super::gltf::encode_glb;
+use crate::bake::GroundTextures;
 use crate::error::ExportError;
 use crate::params::Params;
 use crate::planet::Planet;
@@ -122,13 +123,17 @@ pub fn encode_blend(
     planet: &Planet,
     params: &Params,
     opts: &BlendOptions,
+    textures: Option<&GroundTextures>,
 ) -> Result<Vec<u8>, ExportError> {
     let tmp = TempDir::new()?;
     let write = |name: &str, bytes: &[u8]| {
         let path = tmp.0.join(name);
         std::fs::write(&path, bytes).map_err(|source| ExportError::Write { path, source })
     };
-    write("planet.glb", &encode_glb(planet, params)?.concat())?;
+    write(
+        "planet.glb",
+        &encode_glb(planet, params, textures)?.concat(),
+    )?;
     write(
         "scene.json",
         serde_json::to_string(&scene_json(params, opts))

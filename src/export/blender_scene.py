@@ -27,6 +27,8 @@ glTF as File > Import would, then turns it into the original's picture:
   clouds and atmosphere are alpha-blended, and the transparent shells show front faces only
   (a Backfacing switch for Cycles, backface culling for Eevee). No shell casts shadows and
   light does not bounce: the original had neither.
+- Textures (`--texture`): the baked colour map replaces the vertex colours, the normal
+  map feeds the ground's Diffuse BSDF through a tangent-space Normal Map node.
 - Scene: the imported camera is the scene camera, the background is black, the render size
   and samples are SCENE.json's, the parameters are the scene's custom property
   `little_planet`.
@@ -100,13 +102,21 @@ def rgba(c, k=1.0):
     return (c[0] * k, c[1] * k, c[2] * k, 1.0)
 
 
-def display_vertex_colour(t, mesh):
-    """The mesh's vertex colour back on the display scale: the sRGB curve,
-    1.055 v^(1/2.4) - 0.055 (its linear toe, below 0.0031, differs by under 0.0003)."""
-    attr = t.node("ShaderNodeVertexColor")
-    attr.layer_name = mesh.color_attributes[0].name
+def ground_colour(t, mesh):
+    """The ground's colour on the display scale: the baked map (`--texture`) if the import
+    brought one, else the vertex colours. Both are linear in Blender (the map is an sRGB
+    image), so both go back through the sRGB curve, 1.055 v^(1/2.4) - 0.055 (its linear
+    toe, below 0.0031, differs by under 0.0003)."""
+    image = bpy.data.images.get("ground_color")
+    if image is not None:
+        source = t.node("ShaderNodeTexImage")
+        source.image = image
+        source.interpolation = "Linear"
+    else:
+        source = t.node("ShaderNodeVertexColor")
+        source.layer_name = mesh.color_attributes[0].name
     gamma = t.node("ShaderNodeGamma", Gamma=1.0 / 2.4)
-    t.links.new(attr.outputs["Color"], gamma.inputs["Color"])
+    t.links.new(source.outputs["Color"], gamma.inputs["Color"])
     scale = t.node("ShaderNodeVectorMath")
     scale.operation = "MULTIPLY_ADD"
     t.links.new(gamma.outputs[0], scale.inputs[0])
@@ -119,6 +129,23 @@ def display_vertex_colour(t, mesh):
     return clamp
 
 
+def ground_normal(t, mesh):
+    """The baked tangent-space normal map (`--texture`) as a Normal Map node over the
+    mesh's UVs (Blender's MikkTSpace tangents, as the map was baked against), or None."""
+    image = bpy.data.images.get("ground_normal")
+    if image is None or not mesh.uv_layers:
+        return None
+    image.colorspace_settings.name = "Non-Color"
+    source = t.node("ShaderNodeTexImage")
+    source.image = image
+    source.interpolation = "Linear"
+    normal = t.node("ShaderNodeNormalMap")
+    normal.space = "TANGENT"
+    normal.uv_map = mesh.uv_layers[0].name
+    t.links.new(source.outputs["Color"], normal.inputs["Color"])
+    return normal
+
+
 def scaled(t, colour_node, k):
     """`colour_node` times `k`, as a colour socket source."""
     m = t.node("ShaderNodeVectorMath")
@@ -128,15 +155,18 @@ def scaled(t, colour_node, k):
     return m
 
 
-def phong(t, m, k, colour=None):
+def phong(t, m, k, colour=None, normal=None):
     """Ambient (emission) + diffuse + specular of Phong constants `m`, all times `k`;
-    `colour` (a node) multiplies the ambient and diffuse terms (the ground's colours)."""
+    `colour` (a node) multiplies the ambient and diffuse terms (the ground's colours),
+    `normal` (a node) is the shading normal."""
     if colour is not None:
         amb = t.node("ShaderNodeEmission", Color=scaled(t, colour, m["ambient"][0] * k))
         dif = t.node("ShaderNodeBsdfDiffuse", Color=scaled(t, colour, k))
     else:
         amb = t.node("ShaderNodeEmission", Color=rgba(m["ambient"], k))
         dif = t.node("ShaderNodeBsdfDiffuse", Color=rgba(m["diffuse"], k))
+    if normal is not None:
+        t.links.new(normal.outputs["Normal"], dif.inputs["Normal"])
     shader = t.add(amb, dif)
     if m["shininess"] is not None:
         n = m["shininess"]
@@ -167,7 +197,7 @@ def material(shell, m, mesh):
     if m["unlit"]:
         shader = t.node("ShaderNodeEmission", Color=rgba(m["diffuse"]))
     elif shell == "ground":
-        shader = phong(t, m, 1.0, display_vertex_colour(t, mesh))
+        shader = phong(t, m, 1.0, ground_colour(t, mesh), ground_normal(t, mesh))
     elif shell == "water":
         # Additive: what is behind, plus the lit water times its opacity.
         shader = t.add(t.node("ShaderNodeBsdfTransparent"), phong(t, m, m["opacity"]))

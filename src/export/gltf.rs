@@ -6,6 +6,7 @@
 //! `light` (KHR_lights_punctual) and the camera `camera`, all as the original placed them.
 //! The full parameter set is the asset's `extras.little_planet`.
 
+use crate::bake::GroundTextures;
 use crate::color::srgb_to_linear3;
 use crate::error::ExportError;
 use crate::mesh::Mesh;
@@ -113,7 +114,7 @@ impl<'a> Builder<'a> {
     fn view(
         &mut self,
         bytes: Cow<'a, [u8]>,
-        target: json::buffer::Target,
+        target: Option<json::buffer::Target>,
     ) -> json::Index<json::buffer::View> {
         let len = bytes.len();
         let offset = self.bin.push(bytes);
@@ -125,7 +126,7 @@ impl<'a> Builder<'a> {
             extensions: None,
             extras: None,
             name: None,
-            target: Some(Valid(target)),
+            target: target.map(Valid),
         })
     }
 
@@ -140,7 +141,7 @@ impl<'a> Builder<'a> {
         min: Option<serde_json::Value>,
         max: Option<serde_json::Value>,
     ) -> json::Index<json::Accessor> {
-        let view = self.view(bytes, target);
+        let view = self.view(bytes, Some(target));
         self.root.push(json::Accessor {
             buffer_view: Some(view),
             byte_offset: None,
@@ -173,10 +174,13 @@ impl<'a> Builder<'a> {
         )
     }
 
+    /// `tangents`: the TANGENT attribute of a textured mesh, which then carries its colour
+    /// in the texture rather than in COLOR_0 (glTF multiplies the two).
     fn mesh(
         &mut self,
         mesh: &'a Mesh,
         material: json::Index<json::Material>,
+        tangents: Option<&[[f32; 4]]>,
     ) -> json::Index<json::Mesh> {
         use json::accessor::Type;
         let (min, max) = mesh.bounds();
@@ -195,16 +199,42 @@ impl<'a> Builder<'a> {
             Valid(json::mesh::Semantic::Normals),
             self.floats(&mesh.normals, Type::Vec3),
         );
-        if let Some(c) = &mesh.colors {
+        if let (Some(c), None) = (&mesh.colors, tangents) {
             attributes.insert(
                 Valid(json::mesh::Semantic::Colors(0)),
                 self.floats(c, Type::Vec3),
             );
         }
+        if let Some(t) = tangents {
+            let unit: Vec<[f32; 4]> = t.iter().map(|&t| unit_tangent(t)).collect();
+            attributes.insert(
+                Valid(json::mesh::Semantic::Tangents),
+                self.accessor(
+                    Cow::Owned(f32_bytes(&unit).into_owned()),
+                    unit.len(),
+                    json::accessor::ComponentType::F32,
+                    Type::Vec4,
+                    json::buffer::Target::ArrayBuffer,
+                    None,
+                    None,
+                ),
+            );
+        }
         if let Some(uv) = &mesh.texcoords {
+            // glTF's v runs down the image: v = 1 - t, so that row 0 of an
+            // equirectangular map (the baked ones) is the north pole.
+            let flipped: Vec<[f32; 2]> = uv.iter().map(|&[u, t]| [u, 1.0 - t]).collect();
             attributes.insert(
                 Valid(json::mesh::Semantic::TexCoords(0)),
-                self.floats(uv, Type::Vec2),
+                self.accessor(
+                    Cow::Owned(f32_bytes(&flipped).into_owned()),
+                    flipped.len(),
+                    json::accessor::ComponentType::F32,
+                    Type::Vec2,
+                    json::buffer::Target::ArrayBuffer,
+                    None,
+                    None,
+                ),
             );
         }
         let (bytes, component) = index_bytes(&mesh.indices, mesh.vertex_count());
@@ -235,13 +265,24 @@ impl<'a> Builder<'a> {
     }
 }
 
+/// A MikkTSpace tangent as glTF requires it: xyz unit, w exactly +-1.
+fn unit_tangent(t: [f32; 4]) -> [f32; 4] {
+    let v = Vec3::new(t[0], t[1], t[2]).normalize_or(Vec3::X);
+    [v.x, v.y, v.z, if t[3] < 0.0 { -1.0 } else { 1.0 }]
+}
+
 /// The glTF material carrying a shell's Phong look as far as glTF goes: base colour = the
 /// diffuse colour (linear), alpha = opacity (BLEND where below 1), metallic 0, roughness
 /// from shininess (1 where there was no specular term), the specular colour through
 /// KHR_materials_specular where it is not white (the atmosphere's yellow; 0 for the
 /// ground, which had none), and the unlit sun as emission. Water was blended additively in
 /// the original, which glTF cannot say: BLEND is the closest.
-fn material(shell: Shell, params: &Params) -> json::Material {
+/// `maps`: the ground's (colour, normal) textures.
+fn material(
+    shell: Shell,
+    params: &Params,
+    maps: Option<(json::Index<json::Texture>, json::Index<json::Texture>)>,
+) -> json::Material {
     let m = phong(shell, params);
     let base = srgb_to_linear3(m.diffuse);
     let blend = m.opacity < 1.0;
@@ -273,7 +314,12 @@ fn material(shell: Shell, params: &Params) -> json::Material {
             base_color_factor: json::material::PbrBaseColorFactor([
                 base[0], base[1], base[2], m.opacity,
             ]),
-            base_color_texture: None,
+            base_color_texture: maps.map(|(c, _)| json::texture::Info {
+                index: c,
+                tex_coord: 0,
+                extensions: None,
+                extras: None,
+            }),
             metallic_factor: json::material::StrengthFactor(0.0),
             roughness_factor: json::material::StrengthFactor(
                 m.shininess.map_or(1.0, roughness_from_shininess),
@@ -282,7 +328,13 @@ fn material(shell: Shell, params: &Params) -> json::Material {
             extensions: None,
             extras: None,
         },
-        normal_texture: None,
+        normal_texture: maps.map(|(_, n)| json::material::NormalTexture {
+            index: n,
+            scale: 1.0,
+            tex_coord: 0,
+            extensions: None,
+            extras: None,
+        }),
         occlusion_texture: None,
         emissive_texture: None,
         emissive_factor: json::material::EmissiveFactor(if m.unlit { base } else { [0.0; 3] }),
@@ -297,6 +349,7 @@ pub fn document<'a>(
     planet: &'a Planet,
     params: &Params,
     bin_uri: Option<&str>,
+    textures: Option<&GroundTextures>,
 ) -> (json::Root, Bin<'a>) {
     let mut b = Builder {
         root: json::Root::default(),
@@ -310,13 +363,18 @@ pub fn document<'a>(
         min_version: None,
         version: "2.0".into(),
     };
+    let maps = textures.map(|t| b.textures(t));
     let mut nodes = Vec::new();
     for (shell, mesh) in planet.iter() {
         // A shell can be empty (no cloud reaches a cloud limit of 1): glTF has no empty
         // accessors, so its node is kept, named, without a mesh.
         let m = (mesh.vertex_count() > 0).then(|| {
-            let mat = b.root.push(material(shell, params));
-            b.mesh(mesh, mat)
+            let ground = shell == Shell::Ground;
+            let mat = b
+                .root
+                .push(material(shell, params, maps.filter(|_| ground)));
+            let tangents = textures.filter(|_| ground).map(|t| t.tangents.as_slice());
+            b.mesh(mesh, mat, tangents)
         });
         let translation = shell.at_light().then_some(LIGHT_POSITION);
         nodes.push(b.root.push(json::Node {
@@ -392,6 +450,46 @@ impl Builder<'_> {
         })
     }
 
+    /// The ground's colour and normal maps: PNG images in the buffer, one sampler
+    /// (trilinear, repeating around, clamped at the poles).
+    fn textures(
+        &mut self,
+        t: &GroundTextures,
+    ) -> (json::Index<json::Texture>, json::Index<json::Texture>) {
+        use json::texture::{MagFilter, MinFilter, WrappingMode};
+        let sampler = self.root.push(json::texture::Sampler {
+            mag_filter: Some(Valid(MagFilter::Linear)),
+            min_filter: Some(Valid(MinFilter::LinearMipmapLinear)),
+            wrap_s: Valid(WrappingMode::Repeat),
+            wrap_t: Valid(WrappingMode::ClampToEdge),
+            name: None,
+            extensions: None,
+            extras: None,
+        });
+        let mut texture = |name: &str, png: Vec<u8>| {
+            let view = self.view(Cow::Owned(png), None);
+            let image = self.root.push(json::Image {
+                buffer_view: Some(view),
+                mime_type: Some(json::image::MimeType("image/png".into())),
+                name: Some(name.into()),
+                uri: None,
+                extensions: None,
+                extras: None,
+            });
+            self.root.push(json::Texture {
+                name: Some(name.into()),
+                sampler: Some(sampler),
+                source: image,
+                extensions: None,
+                extras: None,
+            })
+        };
+        (
+            texture("ground_color", t.color_png.clone()),
+            texture("ground_normal", t.normal_png.clone()),
+        )
+    }
+
     /// The original's camera and its node.
     fn camera_node(&mut self) -> json::Index<json::Node> {
         // The original's camera at (0, 0, 1000) looking at the origin: along -Z, as glTF's
@@ -425,8 +523,9 @@ impl Builder<'_> {
 pub fn encode_glb<'a>(
     planet: &'a Planet,
     params: &Params,
+    textures: Option<&GroundTextures>,
 ) -> Result<Vec<Cow<'a, [u8]>>, ExportError> {
-    let (root, bin) = document(planet, params, None);
+    let (root, bin) = document(planet, params, None, textures);
     let mut json = json::serialize::to_vec(&root).expect("glTF JSON always serialises");
     // GLB: a 12-byte header, then chunks of (length, type, data), each 4-byte aligned;
     // JSON is padded with spaces, BIN with zeros (already, see `Bin`).
@@ -457,12 +556,17 @@ pub fn encode_glb<'a>(
 
 /// [`encode_glb`] as one byte vector.
 pub fn encode_glb_vec(planet: &Planet, params: &Params) -> Result<Vec<u8>, ExportError> {
-    Ok(encode_glb(planet, params)?.concat())
+    Ok(encode_glb(planet, params, None)?.concat())
 }
 
 /// The planet as a `.gltf` JSON text and its `.bin` buffer named `bin_name`.
-pub fn encode_gltf<'a>(planet: &'a Planet, params: &Params, bin_name: &str) -> (Vec<u8>, Bin<'a>) {
-    let (root, bin) = document(planet, params, Some(bin_name));
+pub fn encode_gltf<'a>(
+    planet: &'a Planet,
+    params: &Params,
+    bin_name: &str,
+    textures: Option<&GroundTextures>,
+) -> (Vec<u8>, Bin<'a>) {
+    let (root, bin) = document(planet, params, Some(bin_name), textures);
     let json = json::serialize::to_vec_pretty(&root).expect("glTF JSON always serialises");
     (json, bin)
 }

@@ -8,6 +8,19 @@ pub mod obj;
 
 pub use blend::BlendOptions;
 
+/// The OBJ set's texture files (the glTF formats embed the same PNGs in their buffer).
+pub const TEXTURE_FILES: [&str; 2] = ["ground_color.png", "ground_normal.png"];
+
+/// What an export needs beyond the planet and the format.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct ExportOptions {
+    /// The Blender that makes `Format::Blend`.
+    pub blend: Option<BlendOptions>,
+    /// `--texture N`: bake the ground's colour and normal maps, N x N/2 (checked with
+    /// `bake::check_texture`), into every format that carries them.
+    pub texture: Option<u32>,
+}
+
 use crate::atomic;
 use crate::color::linear_to_srgb;
 use crate::error::ExportError;
@@ -99,33 +112,39 @@ pub fn encode<'a>(
     params: &Params,
     format: Format,
 ) -> Result<Vec<EncodedFile<'a>>, ExportError> {
-    encode_with(planet, params, format, None)
+    encode_with(planet, params, format, &ExportOptions::default())
 }
 
-/// [`encode`], with the Blender that makes `Format::Blend`.
+/// [`encode`], with the options: the Blender that makes `Format::Blend`, baked textures.
 pub fn encode_with<'a>(
     planet: &'a Planet,
     params: &Params,
     format: Format,
-    blend: Option<&BlendOptions>,
+    opts: &ExportOptions,
 ) -> Result<Vec<EncodedFile<'a>>, ExportError> {
     let mut files = Vec::new();
+    let textures = opts
+        .texture
+        .map(|n| crate::bake::bake_ground(params, &planet[crate::shell::Shell::Ground], n));
+    let textures = textures.as_ref();
     if format == Format::Blend {
-        let opts = blend
+        let blend = opts
+            .blend
+            .as_ref()
             .ok_or_else(|| ExportError::Blender("--format blend needs a Blender to run".into()))?;
         files.push(EncodedFile::owned(
             "planet.blend",
-            blend::encode_blend(planet, params, opts)?,
+            blend::encode_blend(planet, params, blend, textures)?,
         ));
     }
     if matches!(format, Format::Glb | Format::All) {
         files.push(EncodedFile {
             name: "planet.glb".into(),
-            parts: gltf::encode_glb(planet, params)?,
+            parts: gltf::encode_glb(planet, params, textures)?,
         });
     }
     if matches!(format, Format::Gltf | Format::All) {
-        let (json, bin) = gltf::encode_gltf(planet, params, "planet.bin");
+        let (json, bin) = gltf::encode_gltf(planet, params, "planet.bin", textures);
         files.push(EncodedFile::owned("planet.gltf", json));
         files.push(EncodedFile {
             name: "planet.bin".into(),
@@ -142,10 +161,16 @@ pub fn encode_with<'a>(
                 .map(|c| c.iter().map(|c| c.map(linear_to_srgb)).collect());
             let obj = obj::encode_obj(mesh, &mtl, srgb.as_deref());
             files.push(EncodedFile::owned(format!("{shell}.obj"), obj.into_bytes()));
+            let maps = (shell == crate::shell::Shell::Ground && textures.is_some())
+                .then_some((TEXTURE_FILES[0], TEXTURE_FILES[1]));
             files.push(EncodedFile::owned(
                 mtl,
-                obj::encode_mtl(shell, params).into_bytes(),
+                obj::encode_mtl_with_maps(shell, params, maps).into_bytes(),
             ));
+        }
+        if let Some(t) = textures {
+            files.push(EncodedFile::owned(TEXTURE_FILES[0], t.color_png.clone()));
+            files.push(EncodedFile::owned(TEXTURE_FILES[1], t.normal_png.clone()));
         }
     }
     files.push(EncodedFile::owned(
@@ -162,19 +187,19 @@ pub fn write(
     format: Format,
     dir: &Path,
 ) -> Result<Vec<PathBuf>, ExportError> {
-    write_with(planet, params, format, dir, None)
+    write_with(planet, params, format, dir, &ExportOptions::default())
 }
 
-/// [`write`], with the Blender that makes `Format::Blend`.
+/// [`write`], with the options of [`encode_with`].
 pub fn write_with(
     planet: &Planet,
     params: &Params,
     format: Format,
     dir: &Path,
-    blend: Option<&BlendOptions>,
+    opts: &ExportOptions,
 ) -> Result<Vec<PathBuf>, ExportError> {
     atomic::prepare_dir(dir)?;
-    let files = encode_with(planet, params, format, blend)?;
+    let files = encode_with(planet, params, format, opts)?;
     let list: Vec<atomic::SetFile> = files
         .iter()
         .map(|f| (dir.join(&f.name), f.parts.as_slice()))

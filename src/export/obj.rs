@@ -11,10 +11,16 @@ use std::fmt::Write;
 
 /// The `.mtl` text for `shell`.
 pub fn encode_mtl(shell: Shell, params: &Params) -> String {
+    encode_mtl_with_maps(shell, params, None)
+}
+
+/// [`encode_mtl`] with texture maps `(colour, normal)`: `map_Kd` and `map_Bump` (which
+/// Blender's and tobj's OBJ readers take as the normal map).
+pub fn encode_mtl_with_maps(shell: Shell, params: &Params, maps: Option<(&str, &str)>) -> String {
     let m = phong(shell, params);
     let ns = m.shininess.unwrap_or(1.0);
     let v = |c: [f32; 3]| format!("{} {} {}", c[0], c[1], c[2]);
-    format!(
+    let mut out = format!(
         "# little-planet {} material\nnewmtl {}\nKa {}\nKd {}\nKs {}\nNs {}\nd {}\nillum 2\n",
         shell,
         shell,
@@ -23,7 +29,11 @@ pub fn encode_mtl(shell: Shell, params: &Params) -> String {
         v(m.specular),
         ns,
         m.opacity
-    )
+    );
+    if let Some((color, normal)) = maps {
+        out.push_str(&format!("map_Kd {color}\nmap_Bump {normal}\n"));
+    }
+    out
 }
 
 /// The `.obj` text for `mesh`, referring to `mtl_name`. `srgb_colors`: the vertex colours

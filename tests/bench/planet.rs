@@ -5,6 +5,8 @@
 //! - `frame/256`: the per-frame update of the animated shells: water and clouds
 //!   displaced, with normals, and the clouds cut, all cores.
 //! - `export/default`: the default planet built and encoded as .glb, and written.
+//! - `bake/*`: `--texture N`: the ground's colour and normal maps baked (and PNG-encoded)
+//!   for the 64-segment ground, all cores.
 
 #![allow(clippy::field_reassign_with_default)]
 
@@ -102,5 +104,21 @@ fn export(c: &mut Criterion) {
     group.finish();
 }
 
-criterion_group!(benches, noise, ground, frame, export);
+fn bake(c: &mut Criterion) {
+    let mut params = Params::default();
+    params.segments = 64;
+    let base = BaseSphere::new(params.sphere, params.segments);
+    let ground = shells::build(Shell::Ground, &params, &base);
+    let mut group = c.benchmark_group("bake");
+    group.sample_size(10);
+    for n in [1024u32, 4096] {
+        group.throughput(Throughput::Elements(n as u64 * n as u64 / 2));
+        group.bench_with_input(BenchmarkId::from_parameter(n), &n, |b, &n| {
+            b.iter(|| little_planet::bake::bake_ground(&params, black_box(&ground), n))
+        });
+    }
+    group.finish();
+}
+
+criterion_group!(benches, noise, ground, frame, export, bake);
 criterion_main!(benches);

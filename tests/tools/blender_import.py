@@ -42,10 +42,15 @@ for obj in bpy.data.objects:
                 entry["base_color"] = list(bsdf.inputs["Base Color"].default_value)[:3]
                 entry["alpha"] = bsdf.inputs["Alpha"].default_value
                 entry["roughness"] = bsdf.inputs["Roughness"].default_value
+            entry["image_nodes"] = sorted(
+                n.image.name for n in mat.node_tree.nodes if n.type == "TEX_IMAGE" and n.image
+            )
+            entry["normal_map_nodes"] = sum(n.type == "NORMAL_MAP" for n in mat.node_tree.nodes)
     elif obj.type == "LIGHT":
         entry["light_type"] = obj.data.type
     elif obj.type == "CAMERA":
         entry["lens_unit_fov_deg"] = obj.data.angle_y * 180.0 / 3.141592653589793
     report[obj.name] = entry
 
+report["images"] = {im.name: list(im.size) for im in bpy.data.images if im.size[0] > 0}
 print("LITTLE_PLANET_REPORT " + json.dumps(report))
