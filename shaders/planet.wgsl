@@ -28,6 +28,22 @@ struct Fields {
     // x: cv, y: cv tau ca, z: ch.
     clouds: vec4<f32>,
     cloud_offset: vec4<f32>,
+    // A loop's cross-fade (`shells::Fade`): x, y: the weights a, b of the two time windows
+    // (1, 0 without a loop; then water.z and clouds.y are the first window's); z: k tau_b;
+    // w: cv tau_b ca.
+    fade: vec4<f32>,
+}
+
+// The 4D noise with gradient at `x` (time coordinate `x.w`), cross-faded with the second
+// window (time coordinate `w_b`) where the loop asks for it.
+fn faded_noise4(x: vec4<f32>, w_b: f32) -> Noise4 {
+    let a = snoise4_grad(x);
+    let fd = frame.fields.fade;
+    if (fd.y == 0.0) {
+        return a;
+    }
+    let b = snoise4_grad(vec4<f32>(x.xyz, w_b));
+    return Noise4(fd.x * a.value + fd.y * b.value, fd.x * a.grad + fd.y * b.grad);
 }
 
 struct Frame {
@@ -157,14 +173,16 @@ fn pixel_normal(q: vec3<f32>, shell: u32, fallback: vec3<f32>) -> vec3<f32> {
         case SHELL_WATER: {
             let p = n * PLANET_RADIUS;
             let k = f.water.y;
-            let s = snoise4_grad(vec4<f32>(k * p, f.water.z) + f.water_offset);
+            let x = vec4<f32>(k * p, f.water.z) + f.water_offset;
+            let s = faded_noise4(x, f.fade.z + f.water_offset.w);
             let d = f.water.x * s.value + f.water.w;
             return exact_normal(n, PLANET_RADIUS, d, (f.water.x * k) * s.grad.xyz);
         }
         case SHELL_CLOUDS: {
             let p = n * CLOUD_RADIUS;
             let cv = f.clouds.x;
-            let s = snoise4_grad(vec4<f32>(cv * p, f.clouds.y) + f.cloud_offset);
+            let x = vec4<f32>(cv * p, f.clouds.y) + f.cloud_offset;
+            let s = faded_noise4(x, f.fade.w + f.cloud_offset.w);
             let h = f.clouds.z;
             return exact_normal(n, CLOUD_RADIUS, s.value * h, (cv * h) * s.grad.xyz);
         }

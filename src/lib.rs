@@ -10,6 +10,7 @@
 #![allow(clippy::needless_range_loop)]
 
 pub mod accuracy;
+pub mod animation;
 pub mod atomic;
 pub mod bake;
 pub mod clip;

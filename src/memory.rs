@@ -63,3 +63,29 @@ pub fn check(params: &Params) -> Result<(), ParamError> {
         max_segments,
     })
 }
+
+/// Free disk bytes for writing into `dir` (or its nearest existing ancestor, for a folder
+/// an export would create); `None` where the system cannot say.
+pub fn free_disk_bytes(dir: &std::path::Path) -> Option<u64> {
+    let mut d = dir;
+    while !d.exists() {
+        d = d.parent()?;
+    }
+    #[cfg(unix)]
+    {
+        use std::os::unix::ffi::OsStrExt;
+        let path = if d.as_os_str().is_empty() {
+            std::ffi::CString::new(".").ok()?
+        } else {
+            std::ffi::CString::new(d.as_os_str().as_bytes()).ok()?
+        };
+        let mut st: libc::statvfs = unsafe { std::mem::zeroed() };
+        // SAFETY: `path` is a NUL-terminated string and `st` a valid out-pointer.
+        let rc = unsafe { libc::statvfs(path.as_ptr(), &mut st) };
+        (rc == 0).then(|| st.f_bavail as u64 * st.f_frsize as u64)
+    }
+    #[cfg(not(unix))]
+    {
+        None
+    }
+}

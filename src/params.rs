@@ -438,6 +438,11 @@ define_params! {
         /// Time tau of the water and cloud noise (the original advanced it by 4 per second).
         time: f32 = 0.0, range: Some((-1.0e6, 1.0e6)), rebuilds: [Water, Clouds],
             panel: Panel::Clock;
+        /// Loop period, in tau (4 per second; 0: no loop, the original's motion). Above 0
+        /// the water and cloud noise repeat with this period: a cross-fade of two time
+        /// windows one period apart (variance kept), so time + period looks as time.
+        /// `planet export --animate S --loop` sets it to 4 S.
+        loop_period: f32 = 0.0, range: Some((0.0, 1.0e6)), rebuilds: [Water, Clouds];
         /// Seed: 0 is the original planet; any other value shifts the noise offsets of the
         /// ground, water and clouds by amounts derived from it, giving another planet.
         seed: u32 = 0, range: Some((0.0, 4294967295.0)), rebuilds: [Ground, Water, Clouds];

@@ -234,6 +234,45 @@ fn bad_input_is_refused_with_one_clear_message() {
         &["export", "--texture", "1024", "--normals", "flat"],
         &["`--texture`", "smooth mesh normals"],
     );
+    for (name, v) in [
+        ("animate-0", "0"),
+        ("animate-neg", "-2"),
+        ("animate-nan", "NaN"),
+    ] {
+        rejects(
+            name,
+            &["export", "--animate", v],
+            &["`--animate`", "seconds above 0, at most 3600"],
+        );
+    }
+    rejects(
+        "animate-huge",
+        &[
+            "export",
+            "--animate",
+            "3600",
+            "--fps",
+            "240",
+            "--segments",
+            "2048",
+        ],
+        &[
+            "`--animate`",
+            "864001 frames of 2048 segments need about",
+            "GiB",
+            "is free",
+        ],
+    );
+    rejects(
+        "fps-0",
+        &["export", "--animate", "2", "--fps", "0"],
+        &["`--fps`", "1 to 240"],
+    );
+    rejects(
+        "loop-alone",
+        &["export", "--loop"],
+        &["--loop needs --animate"],
+    );
     rejects(
         "blend-samples",
         &["export", "--format", "blend", "--samples", "0"],

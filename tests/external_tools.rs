@@ -161,7 +161,7 @@ fn blender_imports_the_glb_with_names_colours_normals_and_transparency() {
 
 /// What Blender's glTF importer makes of `glb` (`tests/tools/blender_import.py`).
 fn blender_report(glb: &Path) -> serde_json::Value {
-    let blender = which("blender")
+    let blender = common::which("blender")
         .expect("Blender missing: apt-get install blender python3-numpy (bash tests/run.sh does)");
     let out = Command::new(blender)
         .args([
@@ -223,7 +223,7 @@ fn textured_exports_validate_reimport_and_stay_deterministic() {
     assert!(prim.get(&gltf::Semantic::Tangents).is_some());
     assert!(prim.get(&gltf::Semantic::Colors(0)).is_none());
     // Blender: the images arrive, the ground's material samples both.
-    if which("blender").is_some() {
+    if common::which("blender").is_some() {
         let r = blender_report(&dir.join("planet.glb"));
         assert_eq!(
             r["images"]["ground_color"],
@@ -248,12 +248,4 @@ fn textured_exports_validate_reimport_and_stay_deterministic() {
     assert_eq!(m.diffuse_texture.as_deref(), Some("ground_color.png"));
     assert_eq!(m.normal_texture.as_deref(), Some("ground_normal.png"));
     assert!(dir.join("ground_color.png").is_file() && dir.join("ground_normal.png").is_file());
-}
-
-fn which(name: &str) -> Option<PathBuf> {
-    std::env::var_os("PATH")?
-        .to_str()?
-        .split(':')
-        .map(|d| Path::new(d).join(name))
-        .find(|p| p.is_file())
 }

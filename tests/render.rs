@@ -507,3 +507,31 @@ fn wgsl_simplex_noise_and_gradients_match() {
         );
     }
 }
+
+/// The `pixel` mode follows a loop's cross-fade (`loop_period`) as the CPU's fields do:
+/// in the middle of a loop, where both time windows weigh, its normal is still exact.
+#[test]
+fn pixel_normals_follow_a_looped_field() {
+    let gpu = gpu();
+    let params = Params {
+        loop_period: 16.0,
+        time: 9.0,
+        ..Params::default()
+    };
+    let planet = common::build(&params);
+    let mut r = Renderer::new(gpu, offscreen::FORMAT, 1);
+    r.set_planet(gpu, &planet);
+    let probe = Probe::new(gpu, &r, &planet);
+    let view = View {
+        shading: Shading::Pixel,
+        ..View::default()
+    };
+    let b = probe
+        .capture(gpu, &r, 384, 384, &view, &Look::new(&params))
+        .unwrap();
+    let pixel = measure(&b, &params);
+    assert!(
+        pixel.mean_error_deg < 0.05 && pixel.p95_error_deg < 0.1,
+        "{pixel:?}"
+    );
+}

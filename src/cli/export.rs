@@ -4,6 +4,7 @@ use super::params::{NormalsArg, ParamArgs};
 use clap::Args;
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 use little_planet::Planet;
+use little_planet::animation::Animation;
 use little_planet::export::{self, BlendOptions, ExportOptions, Format};
 use little_planet::shell::Shell;
 use std::io::IsTerminal;
@@ -27,6 +28,19 @@ pub struct ExportArgs {
     /// shades like the exact surface. UV sphere only.
     #[arg(long, value_name = "N")]
     texture: Option<u32>,
+    /// Export an animation of this many seconds: the water and clouds of every frame
+    /// (tau advances 4 per second from `time`), the rest once. glTF: one animation, a
+    /// flipbook per shell; OBJ: water_0001.obj, clouds_0001.obj, ... per frame; blend: the
+    /// scene's frame range and rate set, so Play shows it.
+    #[arg(long, value_name = "SECONDS", allow_negative_numbers = true)]
+    animate: Option<f32>,
+    /// With --animate: frames per second, 1 to 240.
+    #[arg(long, value_name = "N", default_value_t = little_planet::animation::DEFAULT_FPS)]
+    fps: u32,
+    /// With --animate: a seamless loop, the last frame equal to the first (the water and
+    /// cloud noise cross-faded over the period; see `planet params`, loop_period).
+    #[arg(long = "loop")]
+    looped: bool,
     /// With --format blend: the Blender to run (default: `blender` on PATH).
     #[arg(long, value_name = "PATH")]
     blender: Option<PathBuf>,
@@ -68,14 +82,21 @@ pub fn run(args: ExportArgs) -> anyhow::Result<()> {
     if let Some(n) = args.texture {
         little_planet::bake::check_texture(n, &params)?;
     }
+    let animation = animation(&args, &params, format)?;
+    let params = animation.map_or(params.clone(), |a| a.params(&params));
     // Fail on an unusable output folder before any work.
     little_planet::atomic::prepare_dir(&args.out)?;
 
-    let bar = progress(Shell::ALL.len() as u64 + 1, args.quiet);
+    let frames_len = animation.map_or(0, |a| a.frame_count() as u64);
+    let bar = progress(Shell::ALL.len() as u64 + 1 + frames_len, args.quiet);
     bar.set_message(Shell::ALL[0].name());
     let planet = Planet::build(&params, |shell| {
         bar.inc(1);
         bar.set_message(format!("{shell} done"));
+    });
+    let frames = animation.map(|a| {
+        bar.set_message(format!("{} frames", a.frame_count()));
+        little_planet::animation::build_frames(&params, a, |_| bar.inc(1))
     });
     bar.set_message(match (&blend, args.texture) {
         (Some(_), _) => "Blender is building planet.blend".to_string(),
@@ -83,6 +104,7 @@ pub fn run(args: ExportArgs) -> anyhow::Result<()> {
         (None, None) => "writing".to_string(),
     });
     let opts = ExportOptions {
+        frames: frames.as_ref(),
         blend,
         texture: args.texture,
     };
@@ -90,10 +112,22 @@ pub fn run(args: ExportArgs) -> anyhow::Result<()> {
     bar.finish_and_clear();
 
     if !args.quiet {
-        let names: Vec<String> = files.iter().map(|p| p.display().to_string()).collect();
+        let mut names: Vec<String> = files.iter().map(|p| p.display().to_string()).collect();
+        if names.len() > 12 {
+            let n = names.len();
+            names = vec![format!("{n} files into {}", args.out.display())];
+        }
         let shells: Vec<String> = planet
             .iter()
-            .map(|(s, m)| format!("{s} {}v/{}t", m.vertex_count(), m.triangle_count()))
+            .map(|(s, m)| match frames.as_ref().and_then(|f| f.of(s)) {
+                Some(f) => format!(
+                    "{s} {} frames of {}v/{}t on average",
+                    f.len(),
+                    f.iter().map(|m| m.vertex_count()).sum::<usize>() / f.len(),
+                    f.iter().map(|m| m.triangle_count()).sum::<usize>() / f.len()
+                ),
+                None => format!("{s} {}v/{}t", m.vertex_count(), m.triangle_count()),
+            })
             .collect();
         println!(
             "exported {} ({}) in {:.0} ms",
@@ -103,6 +137,34 @@ pub fn run(args: ExportArgs) -> anyhow::Result<()> {
         );
     }
     Ok(())
+}
+
+/// The animation of `--animate` (checked, and estimated against the memory and the disk
+/// before any work), or `None`.
+fn animation(
+    args: &ExportArgs,
+    params: &little_planet::Params,
+    format: Format,
+) -> anyhow::Result<Option<Animation>> {
+    let Some(seconds) = args.animate else {
+        if args.looped {
+            anyhow::bail!("--loop needs --animate SECONDS: it makes an animation loop");
+        }
+        return Ok(None);
+    };
+    let a = Animation::new(seconds, args.fps, args.looped)?;
+    let p = a.params(params);
+    a.check_fits(&p, 1, little_planet::memory::available_bytes(), "memory")?;
+    // What the files take against the one frame set in memory: OBJ text is about three
+    // times the binary; `all` writes glb, gltf + bin and OBJ.
+    let copies = match format {
+        Format::Glb | Format::Gltf | Format::Blend => 1,
+        Format::Obj => 3,
+        Format::All => 5,
+    };
+    let disk = little_planet::memory::free_disk_bytes(&args.out);
+    a.check_fits(&p, copies, disk, &format!("disk for the {format} files"))?;
+    Ok(Some(a))
 }
 
 /// The Blender options for `--format blend` (found and checked before any work), or `None`

@@ -4,8 +4,8 @@
 //! Blender, hands it the `.glb` and a `scene.json`, and returns the `.blend`'s bytes, so
 //! that the export writes it atomically with the other files.
 
-use super::gltf::encode_glb;
-use crate::bake::GroundTextures;
+use super::gltf::{Additions, encode_glb};
+use crate::animation::Animation;
 use crate::error::ExportError;
 use crate::params::Params;
 use crate::planet::Planet;
@@ -59,7 +59,11 @@ pub fn find_blender(explicit: Option<&Path>) -> Result<PathBuf, ExportError> {
 
 /// The `scene.json` the script reads: render settings, the shells' Phong constants and
 /// the parameters.
-pub fn scene_json(params: &Params, opts: &BlendOptions) -> serde_json::Value {
+pub fn scene_json(
+    params: &Params,
+    opts: &BlendOptions,
+    animation: Option<&Animation>,
+) -> serde_json::Value {
     let materials: serde_json::Map<String, serde_json::Value> = Shell::ALL
         .iter()
         .map(|&s| {
@@ -81,6 +85,12 @@ pub fn scene_json(params: &Params, opts: &BlendOptions) -> serde_json::Value {
         "fov_y_deg": CAMERA_FOV_Y_DEG,
         "materials": materials,
         "params": params.to_toml_table(),
+        // Frames 1 to N play (with a loop, frame N + 1 is frame 1 again); the importer
+        // reads glTF seconds at the scene's rate, set before the import.
+        "animation": animation.map(|a| serde_json::json!({
+            "fps": a.fps,
+            "frame_end": if a.looped { a.steps() } else { a.frame_count() },
+        })),
     })
 }
 
@@ -123,20 +133,18 @@ pub fn encode_blend(
     planet: &Planet,
     params: &Params,
     opts: &BlendOptions,
-    textures: Option<&GroundTextures>,
+    add: Additions<'_, '_>,
 ) -> Result<Vec<u8>, ExportError> {
     let tmp = TempDir::new()?;
     let write = |name: &str, bytes: &[u8]| {
         let path = tmp.0.join(name);
         std::fs::write(&path, bytes).map_err(|source| ExportError::Write { path, source })
     };
-    write(
-        "planet.glb",
-        &encode_glb(planet, params, textures)?.concat(),
-    )?;
+    write("planet.glb", &encode_glb(planet, params, add)?.concat())?;
+    let animation = add.frames.map(|f| f.animation);
     write(
         "scene.json",
-        serde_json::to_string(&scene_json(params, opts))
+        serde_json::to_string(&scene_json(params, opts, animation.as_ref()))
             .expect("plain data serialises")
             .as_bytes(),
     )?;

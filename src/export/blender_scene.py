@@ -29,6 +29,9 @@ glTF as File > Import would, then turns it into the original's picture:
   light does not bounce: the original had neither.
 - Textures (`--texture`): the baked colour map replaces the vertex colours, the normal
   map feeds the ground's Diffuse BSDF through a tangent-space Normal Map node.
+- Animation (`--animate`): the frames are flipbook objects (`water_0001`, ...) whose scale
+  steps between 0 and 1; the scene's rate is the animation's and it plays frames 1 to N,
+  so Play shows the moving water and clouds (and, with `--loop`, cycles without a jump).
 - Scene: the imported camera is the scene camera, the background is black, the render size
   and samples are SCENE.json's, the parameters are the scene's custom property
   `little_planet`.
@@ -218,6 +221,28 @@ def material(shell, m, mesh):
     return mat
 
 
+def shell_of(name):
+    """The shell of an object: `water` for `water` and for its frames `water_0001`, ..."""
+    return name.split("_")[0].split(".")[0]
+
+
+def start_at_frame_one(frame_end):
+    """The importer puts glTF time 0 at frame 0; Blender's timelines start at 1, and the
+    frames are named from 1 (water_0001 is the first). Every key moves one frame later,
+    and the scene plays frames 1 to `frame_end` (with a loop, the frame after the last is
+    the first again)."""
+    for action in bpy.data.actions:
+        for curve in action.fcurves:
+            for key in curve.keyframe_points:
+                key.co.x += 1.0
+                key.handle_left.x += 1.0
+                key.handle_right.x += 1.0
+    scene = bpy.context.scene
+    scene.frame_start = 1
+    scene.frame_end = frame_end
+    scene.frame_set(1)
+
+
 def setup_render(scene, cfg):
     scene.render.engine = "CYCLES"
     scene.cycles.device = "CPU"
@@ -247,8 +272,16 @@ def main():
     with open(cfg_path, encoding="utf-8") as f:
         cfg = json.load(f)
     bpy.ops.wm.read_factory_settings(use_empty=True)
-    import_gltf(glb)
     scene = bpy.context.scene
+    animation = cfg.get("animation")
+    if animation:
+        # The importer reads glTF seconds at the scene's rate.
+        scene.render.fps = animation["fps"]
+        scene.render.fps_base = 1.0
+    import_gltf(glb)
+    if animation:
+        start_at_frame_one(animation["frame_end"])
+    made = {}  # one material per shell, shared by its frames
     for obj in scene.objects:
         if obj.type == "CAMERA":
             scene.camera = obj
@@ -256,15 +289,22 @@ def main():
             obj.data.angle_y = math.radians(cfg["fov_y_deg"])
         elif obj.type == "LIGHT":
             obj.data.energy = math.pi
-        elif obj.type == "MESH" and obj.name in SHELLS:
-            m = cfg["materials"][obj.name]
+        elif obj.type == "MESH" and shell_of(obj.name) in SHELLS:
+            shell = shell_of(obj.name)
+            if shell not in made:
+                made[shell] = material(shell, cfg["materials"][shell], obj.data)
             obj.data.materials.clear()
-            obj.data.materials.append(material(obj.name, m, obj.data))
-            if obj.name != "ground":
+            obj.data.materials.append(made[shell])
+            if shell != "ground":
                 if hasattr(obj, "visible_shadow"):
                     obj.visible_shadow = False
                 else:
                     obj.cycles_visibility.shadow = False
+    # The importer's materials are unused now: drop them, and give ours their names.
+    for old in [m for m in bpy.data.materials if m.users == 0]:
+        bpy.data.materials.remove(old)
+    for shell, mat in made.items():
+        mat.name = shell
     setup_render(scene, cfg)
     scene["little_planet"] = cfg["params"]
     bpy.ops.wm.save_as_mainfile(filepath=blend, compress=True)

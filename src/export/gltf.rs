@@ -6,6 +6,7 @@
 //! `light` (KHR_lights_punctual) and the camera `camera`, all as the original placed them.
 //! The full parameter set is the asset's `extras.little_planet`.
 
+use crate::animation::Frames;
 use crate::bake::GroundTextures;
 use crate::color::srgb_to_linear3;
 use crate::error::ExportError;
@@ -67,6 +68,18 @@ impl<'a> Bin<'a> {
 struct Builder<'a> {
     root: json::Root,
     bin: Bin<'a>,
+    /// Accessors already written for a shared buffer (by its address): the animation's
+    /// water frames share the base sphere's indices and texture coordinates.
+    shared: BTreeMap<usize, json::Index<json::Accessor>>,
+}
+
+/// What a document holds beyond the planet: baked textures, animation frames.
+#[derive(Clone, Copy, Debug, Default)]
+pub struct Additions<'t, 'f> {
+    /// Copied into the buffer.
+    pub textures: Option<&'t GroundTextures>,
+    /// Borrowed by the buffer, as the planet's meshes are.
+    pub frames: Option<&'f Frames>,
 }
 
 fn raw_extras(value: &serde_json::Value) -> json::Extras {
@@ -221,32 +234,46 @@ impl<'a> Builder<'a> {
             );
         }
         if let Some(uv) = &mesh.texcoords {
-            // glTF's v runs down the image: v = 1 - t, so that row 0 of an
-            // equirectangular map (the baked ones) is the north pole.
-            let flipped: Vec<[f32; 2]> = uv.iter().map(|&[u, t]| [u, 1.0 - t]).collect();
-            attributes.insert(
-                Valid(json::mesh::Semantic::TexCoords(0)),
-                self.accessor(
-                    Cow::Owned(f32_bytes(&flipped).into_owned()),
-                    flipped.len(),
-                    json::accessor::ComponentType::F32,
-                    Type::Vec2,
-                    json::buffer::Target::ArrayBuffer,
-                    None,
-                    None,
-                ),
-            );
+            let key = std::sync::Arc::as_ptr(uv) as usize;
+            let a = match self.shared.get(&key) {
+                Some(&a) => a,
+                None => {
+                    // glTF's v runs down the image: v = 1 - t, so that row 0 of an
+                    // equirectangular map (the baked ones) is the north pole.
+                    let flipped: Vec<[f32; 2]> = uv.iter().map(|&[u, t]| [u, 1.0 - t]).collect();
+                    let a = self.accessor(
+                        Cow::Owned(f32_bytes(&flipped).into_owned()),
+                        flipped.len(),
+                        json::accessor::ComponentType::F32,
+                        Type::Vec2,
+                        json::buffer::Target::ArrayBuffer,
+                        None,
+                        None,
+                    );
+                    self.shared.insert(key, a);
+                    a
+                }
+            };
+            attributes.insert(Valid(json::mesh::Semantic::TexCoords(0)), a);
         }
-        let (bytes, component) = index_bytes(&mesh.indices, mesh.vertex_count());
-        let indices = self.accessor(
-            bytes,
-            mesh.indices.len(),
-            component,
-            Type::Scalar,
-            json::buffer::Target::ElementArrayBuffer,
-            None,
-            None,
-        );
+        let key = std::sync::Arc::as_ptr(&mesh.indices) as usize;
+        let indices = match self.shared.get(&key) {
+            Some(&a) => a,
+            None => {
+                let (bytes, component) = index_bytes(&mesh.indices, mesh.vertex_count());
+                let a = self.accessor(
+                    bytes,
+                    mesh.indices.len(),
+                    component,
+                    Type::Scalar,
+                    json::buffer::Target::ElementArrayBuffer,
+                    None,
+                    None,
+                );
+                self.shared.insert(key, a);
+                a
+            }
+        };
         self.root.push(json::Mesh {
             extensions: None,
             extras: None,
@@ -349,12 +376,14 @@ pub fn document<'a>(
     planet: &'a Planet,
     params: &Params,
     bin_uri: Option<&str>,
-    textures: Option<&GroundTextures>,
+    add: Additions<'_, 'a>,
 ) -> (json::Root, Bin<'a>) {
     let mut b = Builder {
         root: json::Root::default(),
         bin: Bin::default(),
+        shared: BTreeMap::new(),
     };
+    let textures = add.textures;
     b.root.asset = json::Asset {
         copyright: None,
         extensions: None,
@@ -365,7 +394,23 @@ pub fn document<'a>(
     };
     let maps = textures.map(|t| b.textures(t));
     let mut nodes = Vec::new();
+    let mut flipbooks = Vec::new();
     for (shell, mesh) in planet.iter() {
+        if let Some(frames) = add.frames.and_then(|f| f.of(shell)) {
+            let mat = b.root.push(material(shell, params, None));
+            let children: Vec<_> = frames
+                .iter()
+                .enumerate()
+                .map(|(k, m)| b.frame_node(shell, k, m, mat))
+                .collect();
+            flipbooks.extend(children.iter().copied());
+            nodes.push(b.root.push(json::Node {
+                name: Some(shell.name().into()),
+                children: Some(children),
+                ..Default::default()
+            }));
+            continue;
+        }
         // A shell can be empty (no cloud reaches a cloud limit of 1): glTF has no empty
         // accessors, so its node is kept, named, without a mesh.
         let m = (mesh.vertex_count() > 0).then(|| {
@@ -383,6 +428,9 @@ pub fn document<'a>(
             translation,
             ..Default::default()
         }));
+    }
+    if let Some(frames) = add.frames {
+        b.flipbook_animation(&flipbooks, frames);
     }
 
     nodes.push(b.light_node());
@@ -403,6 +451,114 @@ pub fn document<'a>(
         uri: bin_uri.map(Into::into),
     });
     (b.root, b.bin)
+}
+
+impl<'a> Builder<'a> {
+    /// Frame `k` of an animated shell: a node `water_0001` (numbered from 1, as Blender's
+    /// frames and the OBJ sequence), shown (scale 1) on its frame only; frame 0's is
+    /// shown when nothing plays. An empty frame (no cloud) is a node without a mesh.
+    fn frame_node(
+        &mut self,
+        shell: Shell,
+        k: usize,
+        mesh: &'a Mesh,
+        material: json::Index<json::Material>,
+    ) -> json::Index<json::Node> {
+        let m = (mesh.vertex_count() > 0).then(|| self.mesh(mesh, material, None));
+        self.root.push(json::Node {
+            mesh: m,
+            name: Some(frame_name(shell, k)),
+            scale: (k != 0).then_some([0.0; 3]),
+            ..Default::default()
+        })
+    }
+
+    /// One animation, "little planet", that plays every flipbook: each frame node's scale
+    /// steps to 1 at its frame's time and back to 0 at the next (STEP interpolation, which
+    /// Blender imports as constant keyframes).
+    fn flipbook_animation(&mut self, nodes: &[json::Index<json::Node>], frames: &Frames) {
+        use json::accessor::{ComponentType, Type};
+        use json::animation::{Channel, Interpolation, Property, Sampler, Target};
+        let a = frames.animation;
+        let n = a.steps();
+        let mut samplers = Vec::new();
+        let mut channels = Vec::new();
+        for (i, &node) in nodes.iter().enumerate() {
+            let k = i % (n + 1);
+            // Keys: 0 (hidden or, for frame 0, shown), its own time, the next frame's.
+            let mut keys: Vec<(f32, f32)> = Vec::new();
+            if k > 0 {
+                keys.push((0.0, 0.0));
+            }
+            keys.push((a.seconds_at(k), 1.0));
+            if k < n {
+                keys.push((a.seconds_at(k + 1), 0.0));
+            }
+            let times: Vec<[f32; 1]> = keys.iter().map(|&(t, _)| [t]).collect();
+            let scales: Vec<[f32; 3]> = keys.iter().map(|&(_, s)| [s; 3]).collect();
+            let (lo, hi) = (times[0][0], times[times.len() - 1][0]);
+            let view = self.view(Cow::Owned(f32_bytes(&times).into_owned()), None);
+            let input = self.root.push(json::Accessor {
+                buffer_view: Some(view),
+                byte_offset: None,
+                count: USize64::from(times.len()),
+                component_type: Valid(json::accessor::GenericComponentType(ComponentType::F32)),
+                extensions: None,
+                extras: None,
+                type_: Valid(Type::Scalar),
+                min: Some(serde_json::json!([lo])),
+                max: Some(serde_json::json!([hi])),
+                name: None,
+                normalized: false,
+                sparse: None,
+            });
+            let view = self.view(Cow::Owned(f32_bytes(&scales).into_owned()), None);
+            let output = self.root.push(json::Accessor {
+                buffer_view: Some(view),
+                byte_offset: None,
+                count: USize64::from(scales.len()),
+                component_type: Valid(json::accessor::GenericComponentType(ComponentType::F32)),
+                extensions: None,
+                extras: None,
+                type_: Valid(Type::Vec3),
+                min: None,
+                max: None,
+                name: None,
+                normalized: false,
+                sparse: None,
+            });
+            samplers.push(Sampler {
+                input,
+                interpolation: Valid(Interpolation::Step),
+                output,
+                extensions: None,
+                extras: None,
+            });
+            channels.push(Channel {
+                sampler: json::Index::new(i as u32),
+                target: Target {
+                    node,
+                    path: Valid(Property::Scale),
+                    extensions: None,
+                    extras: None,
+                },
+                extensions: None,
+                extras: None,
+            });
+        }
+        self.root.push(json::Animation {
+            name: Some("little planet".into()),
+            channels,
+            samplers,
+            extensions: None,
+            extras: None,
+        });
+    }
+}
+
+/// The name of frame `k` (from 0) of `shell`: `water_0001` for frame 0.
+pub fn frame_name(shell: Shell, k: usize) -> String {
+    format!("{shell}_{:04}", k + 1)
 }
 
 impl Builder<'_> {
@@ -523,9 +679,9 @@ impl Builder<'_> {
 pub fn encode_glb<'a>(
     planet: &'a Planet,
     params: &Params,
-    textures: Option<&GroundTextures>,
+    add: Additions<'_, 'a>,
 ) -> Result<Vec<Cow<'a, [u8]>>, ExportError> {
-    let (root, bin) = document(planet, params, None, textures);
+    let (root, bin) = document(planet, params, None, add);
     let mut json = json::serialize::to_vec(&root).expect("glTF JSON always serialises");
     // GLB: a 12-byte header, then chunks of (length, type, data), each 4-byte aligned;
     // JSON is padded with spaces, BIN with zeros (already, see `Bin`).
@@ -556,7 +712,7 @@ pub fn encode_glb<'a>(
 
 /// [`encode_glb`] as one byte vector.
 pub fn encode_glb_vec(planet: &Planet, params: &Params) -> Result<Vec<u8>, ExportError> {
-    Ok(encode_glb(planet, params, None)?.concat())
+    Ok(encode_glb(planet, params, Additions::default())?.concat())
 }
 
 /// The planet as a `.gltf` JSON text and its `.bin` buffer named `bin_name`.
@@ -564,9 +720,9 @@ pub fn encode_gltf<'a>(
     planet: &'a Planet,
     params: &Params,
     bin_name: &str,
-    textures: Option<&GroundTextures>,
+    add: Additions<'_, 'a>,
 ) -> (Vec<u8>, Bin<'a>) {
-    let (root, bin) = document(planet, params, Some(bin_name), textures);
+    let (root, bin) = document(planet, params, Some(bin_name), add);
     let json = json::serialize::to_vec_pretty(&root).expect("glTF JSON always serialises");
     (json, bin)
 }

@@ -12,8 +12,11 @@ pub use blend::BlendOptions;
 pub const TEXTURE_FILES: [&str; 2] = ["ground_color.png", "ground_normal.png"];
 
 /// What an export needs beyond the planet and the format.
-#[derive(Clone, Debug, Default, PartialEq)]
-pub struct ExportOptions {
+#[derive(Clone, Debug, Default)]
+pub struct ExportOptions<'a> {
+    /// `--animate`: the water and clouds of every frame, which replace the planet's own
+    /// (glTF: one flipbook animation; OBJ: `water_0001.obj`, ... per frame).
+    pub frames: Option<&'a Frames>,
     /// The Blender that makes `Format::Blend`.
     pub blend: Option<BlendOptions>,
     /// `--texture N`: bake the ground's colour and normal maps, N x N/2 (checked with
@@ -21,11 +24,14 @@ pub struct ExportOptions {
     pub texture: Option<u32>,
 }
 
+use crate::animation::Frames;
 use crate::atomic;
 use crate::color::linear_to_srgb;
 use crate::error::ExportError;
 use crate::params::Params;
 use crate::planet::Planet;
+use crate::shell::Shell;
+use rayon::prelude::*;
 use std::borrow::Cow;
 use std::fmt;
 use std::path::{Path, PathBuf};
@@ -120,13 +126,17 @@ pub fn encode_with<'a>(
     planet: &'a Planet,
     params: &Params,
     format: Format,
-    opts: &ExportOptions,
+    opts: &ExportOptions<'a>,
 ) -> Result<Vec<EncodedFile<'a>>, ExportError> {
     let mut files = Vec::new();
-    let textures = opts
+    let baked = opts
         .texture
-        .map(|n| crate::bake::bake_ground(params, &planet[crate::shell::Shell::Ground], n));
-    let textures = textures.as_ref();
+        .map(|n| crate::bake::bake_ground(params, &planet[Shell::Ground], n));
+    let textures = baked.as_ref();
+    let add = gltf::Additions {
+        textures,
+        frames: opts.frames,
+    };
     if format == Format::Blend {
         let blend = opts
             .blend
@@ -134,17 +144,17 @@ pub fn encode_with<'a>(
             .ok_or_else(|| ExportError::Blender("--format blend needs a Blender to run".into()))?;
         files.push(EncodedFile::owned(
             "planet.blend",
-            blend::encode_blend(planet, params, blend, textures)?,
+            blend::encode_blend(planet, params, blend, add)?,
         ));
     }
     if matches!(format, Format::Glb | Format::All) {
         files.push(EncodedFile {
             name: "planet.glb".into(),
-            parts: gltf::encode_glb(planet, params, textures)?,
+            parts: gltf::encode_glb(planet, params, add)?,
         });
     }
     if matches!(format, Format::Gltf | Format::All) {
-        let (json, bin) = gltf::encode_gltf(planet, params, "planet.bin", textures);
+        let (json, bin) = gltf::encode_gltf(planet, params, "planet.bin", add);
         files.push(EncodedFile::owned("planet.gltf", json));
         files.push(EncodedFile {
             name: "planet.bin".into(),
@@ -154,14 +164,25 @@ pub fn encode_with<'a>(
     if matches!(format, Format::Obj | Format::All) {
         for (shell, mesh) in planet.iter().filter(|(s, _)| s.in_obj()) {
             let mtl = format!("{shell}.mtl");
-            // Back to display values: the mesh holds linear colours for glTF.
-            let srgb: Option<Vec<[f32; 3]>> = mesh
-                .colors
-                .as_ref()
-                .map(|c| c.iter().map(|c| c.map(linear_to_srgb)).collect());
-            let obj = obj::encode_obj(mesh, &mtl, srgb.as_deref());
-            files.push(EncodedFile::owned(format!("{shell}.obj"), obj.into_bytes()));
-            let maps = (shell == crate::shell::Shell::Ground && textures.is_some())
+            match opts.frames.and_then(|f| f.of(shell)) {
+                // A sequence: water_0001.obj, ..., one per frame, encoded in parallel.
+                Some(frames) => {
+                    let objs: Vec<EncodedFile<'static>> = frames
+                        .par_iter()
+                        .enumerate()
+                        .map(|(k, m)| {
+                            let name = format!("{}.obj", gltf::frame_name(shell, k));
+                            EncodedFile::owned(name, obj_text(m, &mtl).into_bytes())
+                        })
+                        .collect();
+                    files.extend(objs);
+                }
+                None => files.push(EncodedFile::owned(
+                    format!("{shell}.obj"),
+                    obj_text(mesh, &mtl).into_bytes(),
+                )),
+            }
+            let maps = (shell == Shell::Ground && textures.is_some())
                 .then_some((TEXTURE_FILES[0], TEXTURE_FILES[1]));
             files.push(EncodedFile::owned(
                 mtl,
@@ -180,6 +201,16 @@ pub fn encode_with<'a>(
     Ok(files)
 }
 
+/// The `.obj` text of `mesh`, its colours back to display values (the mesh holds linear
+/// colours for glTF).
+fn obj_text(mesh: &crate::mesh::Mesh, mtl: &str) -> String {
+    let srgb: Option<Vec<[f32; 3]>> = mesh
+        .colors
+        .as_ref()
+        .map(|c| c.iter().map(|c| c.map(linear_to_srgb)).collect());
+    obj::encode_obj(mesh, mtl, srgb.as_deref())
+}
+
 /// Encodes and writes `planet` into `dir`, all files or none. Returns the paths written.
 pub fn write(
     planet: &Planet,
@@ -196,7 +227,7 @@ pub fn write_with(
     params: &Params,
     format: Format,
     dir: &Path,
-    opts: &ExportOptions,
+    opts: &ExportOptions<'_>,
 ) -> Result<Vec<PathBuf>, ExportError> {
     atomic::prepare_dir(dir)?;
     let files = encode_with(planet, params, format, opts)?;

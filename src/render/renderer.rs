@@ -81,6 +81,8 @@ pub struct FieldsUniform {
     /// x: cv, y: cv tau ca, z: ch.
     clouds: [f32; 4],
     cloud_offset: [f32; 4],
+    /// A loop's cross-fade: the weights a, b; k tau_b; cv tau_b ca (see `shells::Fade`).
+    fade: [f32; 4],
 }
 
 impl FieldsUniform {
@@ -88,13 +90,28 @@ impl FieldsUniform {
         let (g, w, c) = (&look.ground, &look.water, &look.clouds);
         let mut frequencies = [0.0; 12];
         frequencies[..9].copy_from_slice(&g.frequencies);
+        // Without a loop the first window is the field's own time, weight 1.
+        let (wa, ca) = match w.fade {
+            Some(f) => (f.times[0], f.times[0] * c.animation),
+            None => (w.time, c.w),
+        };
+        let fade = match (w.fade, c.fade) {
+            (Some(fw), Some(_)) => [
+                fw.weights[0],
+                fw.weights[1],
+                w.intensity * fw.times[1],
+                c.variation * fw.times[1] * c.animation,
+            ],
+            _ => [1.0, 0.0, 0.0, 0.0],
+        };
         FieldsUniform {
             frequencies,
             ground: [g.offset[0], g.offset[1], g.offset[2], g.altitude],
-            water: [w.roughness, w.intensity, w.intensity * w.time, w.sea_level],
+            water: [w.roughness, w.intensity, w.intensity * wa, w.sea_level],
             water_offset: w.offset,
-            clouds: [c.variation, c.variation * c.w, c.height, 0.0],
+            clouds: [c.variation, c.variation * ca, c.height, 0.0],
             cloud_offset: c.offset,
+            fade,
         }
     }
 }

@@ -3,6 +3,7 @@
 //! iso-line `f = cloud_limit` (see `clip`; the cut is made in `build`).
 
 use super::field::{RadialField, Sample, exact_normal};
+use super::looping::Fade;
 use super::{CLOUD_RADIUS, seed_offset};
 use crate::clip::IsoSurface;
 use crate::noise::{snoise4_grad_r, snoise4_r};
@@ -20,6 +21,11 @@ pub struct CloudField {
     pub height: f32,
     /// The seed's offset of the 4D noise input.
     pub offset: [f32; 4],
+    /// The loop's cross-fade (`Params::loop_period`), if looping: its times are `tau`s,
+    /// scaled by `ca` like `w`.
+    pub fade: Option<Fade>,
+    /// `ca`, for the fade's times.
+    pub animation: f32,
 }
 
 impl CloudField {
@@ -29,6 +35,8 @@ impl CloudField {
             w: params.time * params.cloud_animation,
             height: params.cloud_height,
             offset: seed_offset::<4>(params.seed, 2),
+            fade: Fade::new(params.time, params.loop_period),
+            animation: params.cloud_animation,
         }
     }
 
@@ -37,12 +45,12 @@ impl CloudField {
         self.cover_grad_r(p)
     }
 
-    /// The 4D noise input of base point `p`.
+    /// The 4D noise input of base point `p` at the noise's time coordinate `w`.
     #[inline(always)]
-    fn input<R: Real>(&self, p: [R; 3]) -> [R; 4] {
+    fn input<R: Real>(&self, p: [R; 3], w: f32) -> [R; 4] {
         let cv = R::splat(self.variation);
         let o = self.offset.map(R::splat);
-        let w = R::splat(self.variation * self.w);
+        let w = R::splat(self.variation * w);
         [
             cv * p[0] + o[0],
             cv * p[1] + o[1],
@@ -55,7 +63,19 @@ impl CloudField {
     #[inline(always)]
     pub fn cover_grad_r<R: Real>(&self, p: [R; 3]) -> (R, [R; 3]) {
         let cv = R::splat(self.variation);
-        let (f, g) = snoise4_grad_r(self.input(p));
+        let (f, g) = match self.fade {
+            None => snoise4_grad_r(self.input(p, self.w)),
+            Some(fd) => {
+                let ca = self.animation;
+                let (fa, ga) = snoise4_grad_r(self.input(p, fd.times[0] * ca));
+                let (fb, gb) = snoise4_grad_r(self.input(p, fd.times[1] * ca));
+                let (a, b) = (R::splat(fd.weights[0]), R::splat(fd.weights[1]));
+                (
+                    a * fa + b * fb,
+                    std::array::from_fn(|i| a * ga[i] + b * gb[i]),
+                )
+            }
+        };
         (f, [cv * g[0], cv * g[1], cv * g[2]])
     }
 
@@ -63,7 +83,15 @@ impl CloudField {
     /// bit, without the gradient's work).
     #[inline(always)]
     pub fn cover_r<R: Real>(&self, p: [R; 3]) -> R {
-        snoise4_r(self.input(p))
+        match self.fade {
+            None => snoise4_r(self.input(p, self.w)),
+            Some(fd) => {
+                let ca = self.animation;
+                let fa = snoise4_r(self.input(p, fd.times[0] * ca));
+                let fb = snoise4_r(self.input(p, fd.times[1] * ca));
+                R::splat(fd.weights[0]) * fa + R::splat(fd.weights[1]) * fb
+            }
+        }
     }
 }
 

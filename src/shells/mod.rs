@@ -10,6 +10,7 @@ mod build;
 mod clouds;
 mod field;
 mod ground;
+mod looping;
 mod sun;
 mod water;
 
@@ -18,6 +19,7 @@ pub use build::{ShellBuffers, build, build_into};
 pub use clouds::CloudField;
 pub use field::{RadialField, Sample, displace, displace_into, exact_normal};
 pub use ground::{BAND_ALTITUDE, GroundField};
+pub use looping::Fade;
 pub use sun::SUN_RADIUS;
 pub use water::WaterField;
 

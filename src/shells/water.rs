@@ -2,6 +2,7 @@
 //! level.
 
 use super::field::{RadialField, Sample};
+use super::looping::Fade;
 use super::{PLANET_RADIUS, seed_offset};
 use crate::noise::snoise4_grad_r;
 use crate::params::Params;
@@ -20,6 +21,8 @@ pub struct WaterField {
     pub sea_level: f32,
     /// The seed's offset of the 4D noise input.
     pub offset: [f32; 4],
+    /// The loop's cross-fade at `time` (`Params::loop_period`), if looping.
+    pub fade: Option<Fade>,
 }
 
 impl WaterField {
@@ -30,7 +33,17 @@ impl WaterField {
             time: params.time,
             sea_level: params.effective_sea_level(),
             offset: seed_offset::<4>(params.seed, 1),
+            fade: Fade::new(params.time, params.loop_period),
         }
+    }
+
+    /// The wave noise and its 3D gradient (before the `k` scale) at time `tau`.
+    #[inline(always)]
+    fn noise<R: Real>(&self, p: [R; 3], tau: f32) -> (R, [R; 4]) {
+        let k = R::splat(self.intensity);
+        let o = self.offset.map(R::splat);
+        let w = R::splat(self.intensity * tau);
+        snoise4_grad_r([k * p[0] + o[0], k * p[1] + o[1], k * p[2] + o[2], w + o[3]])
     }
 }
 
@@ -40,11 +53,17 @@ impl RadialField for WaterField {
     }
     #[inline(always)]
     fn sample<R: Real>(&self, p: [R; 3]) -> Sample<R> {
-        let k = R::splat(self.intensity);
-        let o = self.offset.map(R::splat);
-        let w = R::splat(self.intensity * self.time);
-        let x = [k * p[0] + o[0], k * p[1] + o[1], k * p[2] + o[2], w + o[3]];
-        let (v, g) = snoise4_grad_r(x);
+        let (v, g) = match self.fade {
+            None => self.noise(p, self.time),
+            Some(f) => {
+                let ((va, ga), (vb, gb)) = (self.noise(p, f.times[0]), self.noise(p, f.times[1]));
+                let (a, b) = (R::splat(f.weights[0]), R::splat(f.weights[1]));
+                (
+                    a * va + b * vb,
+                    std::array::from_fn(|i| a * ga[i] + b * gb[i]),
+                )
+            }
+        };
         let rho = R::splat(self.roughness);
         let rk = R::splat(self.roughness * self.intensity);
         Sample {

@@ -5,11 +5,12 @@
 //! shared [`Renderer`] into the surface texture and egui over it, and reads the frame
 //! back when a screenshot is due.
 
-use super::panel::{self, Actions, PanelState, Timings};
+use super::panel::{self, Actions, ExportRequest, PanelState, Timings};
 use super::state::UiState;
 use super::worker::Latest;
+use crate::animation::{Animation, build_frames};
 use crate::error::RenderError;
-use crate::export::{self, Format};
+use crate::export::{self, ExportOptions};
 use crate::mesh::Mesh;
 use crate::params::Params;
 use crate::planet::Planet;
@@ -264,15 +265,33 @@ impl App {
         }
     }
 
-    fn start_export(&mut self, format: Format) {
+    fn start_export(&mut self, request: ExportRequest) {
+        let format = request.format;
+        let animation = match request
+            .animation
+            .map(|(s, fps, l)| Animation::new(s, fps, l))
+        {
+            Some(Err(e)) => {
+                self.state.status = format!("export refused: {e}");
+                return;
+            }
+            Some(Ok(a)) => Some(a),
+            None => None,
+        };
         let params = self.state.params_now();
+        let params = animation.map_or(params.clone(), |a| a.params(&params));
         let dir = self.opts.out_dir.clone();
         let (tx, rx) = channel();
         self.state.status = format!("exporting {format} into {} ...", dir.display());
         std::thread::spawn(move || {
             let t = Instant::now();
             let planet = Planet::build(&params, |_| {});
-            let msg = match export::write(&planet, &params, format, &dir) {
+            let frames = animation.map(|a| build_frames(&params, a, |_| {}));
+            let opts = ExportOptions {
+                frames: frames.as_ref(),
+                ..ExportOptions::default()
+            };
+            let msg = match export::write_with(&planet, &params, format, &dir, &opts) {
                 Ok(files) => format!(
                     "exported {} in {:.0} ms",
                     files
@@ -304,8 +323,8 @@ impl App {
         if ui.actions.reset_camera {
             self.state.view.camera = OrbitCamera::default();
         }
-        if let Some(f) = ui.actions.export {
-            self.start_export(f);
+        if let Some(r) = ui.actions.export {
+            self.start_export(r);
         }
         self.request_builds();
         self.render(&ui)?;

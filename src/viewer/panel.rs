@@ -13,9 +13,18 @@ use crate::shell::Shell;
 /// What the panel asks the window to do this frame.
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct Actions {
-    pub export: Option<Format>,
+    pub export: Option<ExportRequest>,
     pub screenshot: bool,
     pub reset_camera: bool,
+}
+
+/// An export the panel asks for: the format, and the animation to export from the time
+/// shown (`None`: the frame shown).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ExportRequest {
+    pub format: Format,
+    /// Seconds, frames per second, looped.
+    pub animation: Option<(f32, u32, bool)>,
 }
 
 /// Timings shown in the panel, milliseconds.
@@ -30,12 +39,17 @@ pub struct Timings {
 #[derive(Clone, Debug)]
 pub struct PanelState {
     pub export_format: Format,
+    /// Seconds of animation to export (0: the frame shown).
+    pub animate_seconds: f32,
+    pub looped: bool,
 }
 
 impl Default for PanelState {
     fn default() -> Self {
         PanelState {
             export_format: Format::Glb,
+            animate_seconds: 0.0,
+            looped: false,
         }
     }
 }
@@ -222,8 +236,27 @@ fn output_controls(ui: &mut egui::Ui, panel: &mut PanelState, actions: &mut Acti
                         }
                     });
                 if ui.button("export to out/").clicked() {
-                    actions.export = Some(panel.export_format);
+                    let a = panel.animate_seconds;
+                    actions.export = Some(ExportRequest {
+                        format: panel.export_format,
+                        animation: (a > 0.0).then_some((
+                            a,
+                            crate::animation::DEFAULT_FPS,
+                            panel.looped,
+                        )),
+                    });
                 }
+            });
+            ui.horizontal(|ui| {
+                ui.add(
+                    egui::DragValue::new(&mut panel.animate_seconds)
+                        .range(0.0..=60.0)
+                        .speed(0.1)
+                        .suffix(" s"),
+                )
+                .on_hover_text("seconds of water and clouds to export from the time shown (0: the frame shown), at 24 fps");
+                ui.label("animation");
+                ui.checkbox(&mut panel.looped, "loop");
             });
             if ui.button("screenshot (F12)").clicked() {
                 actions.screenshot = true;
