@@ -22,19 +22,21 @@ fn params(segments: u32) -> Params {
 }
 
 fn export(name: &str, args: &[&str]) -> std::path::PathBuf {
-    let dir = common::temp_dir(name);
-    let out = Command::new(env!("CARGO_BIN_EXE_planet"))
-        .args(["export", "--quiet", "--out"])
-        .arg(&dir)
-        .args(args)
-        .output()
-        .unwrap();
+    common::export_into(name, args)
+}
+
+/// Blender on PATH; without one the test is skipped, unless `LITTLE_PLANET_REQUIRE_BLENDER`
+/// is set (`tests/run.sh`).
+fn blender() -> Option<std::path::PathBuf> {
+    let b = common::which("blender");
     assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
+        b.is_some() || std::env::var_os("LITTLE_PLANET_REQUIRE_BLENDER").is_none(),
+        "Blender missing"
     );
-    dir
+    if b.is_none() {
+        eprintln!("skipped: no blender on PATH");
+    }
+    b
 }
 
 fn max_diff(a: &[[f32; 3]], b: &[[f32; 3]]) -> f32 {
@@ -235,14 +237,7 @@ fn the_animation_validates_and_obj_is_a_sequence() {
 /// animation's rate.
 #[test]
 fn blender_plays_the_animation() {
-    let Some(blender) = common::which("blender") else {
-        assert!(
-            std::env::var_os("LITTLE_PLANET_REQUIRE_BLENDER").is_none(),
-            "Blender missing"
-        );
-        eprintln!("skipped: no blender on PATH");
-        return;
-    };
+    let Some(blender) = blender() else { return };
     let dir = export(
         "anim-blender",
         &[
@@ -322,4 +317,51 @@ fn blender_plays_the_animation() {
         lines[4][3..],
         "the loop's last frame is its first"
     );
+}
+
+/// `--format blend` with `--animate --loop`: the scene runs at the animation's rate and
+/// plays frames 1 to N, frame k showing `water_000k` and `clouds_000k`.
+#[test]
+fn the_blend_plays_frames_one_to_n() {
+    let Some(blender) = blender() else { return };
+    let dir = export(
+        "anim-blend",
+        &[
+            "--animate",
+            "0.5",
+            "--fps",
+            "8",
+            "--segments",
+            "24",
+            "--loop",
+            "--format",
+            "blend",
+            "--size",
+            "32x32",
+        ],
+    );
+    let expr = "import bpy\n\
+        s = bpy.context.scene\n\
+        print('LP_RANGE', s.frame_start, s.frame_end, s.render.fps)\n\
+        for f in range(1, 5):\n\
+        \x20   s.frame_set(f)\n\
+        \x20   vis = sorted(o.name for o in s.objects if '_' in o.name and o.matrix_world.to_scale().x > 0.5)\n\
+        \x20   print('LP_FRAME', f, ' '.join(vis))\n";
+    let out = Command::new(&blender)
+        .args(["-b", "--factory-startup", "--python-exit-code", "1"])
+        .arg(dir.join("planet.blend"))
+        .args(["--python-expr", expr])
+        .output()
+        .unwrap();
+    let text = String::from_utf8_lossy(&out.stdout);
+    assert!(
+        out.status.success(),
+        "{text}{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    assert!(text.contains("LP_RANGE 1 4 8"), "{text}");
+    for f in 1..=4 {
+        let want = format!("LP_FRAME {f} clouds_{f:04} water_{f:04}");
+        assert!(text.contains(&want), "{want}: {text}");
+    }
 }

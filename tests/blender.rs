@@ -133,6 +133,27 @@ fn difference(a: &RgbaImage, b: &RgbaImage, params: &Params) -> (f64, f64, f64) 
     (m(all), m(inner), m(ring))
 }
 
+/// The Python of File > Import > glTF 2.0 of `glb` into an empty scene with Blender's
+/// defaults, then F12 in Cycles (`side` square, `samples`, no denoiser: Debian's Blender has
+/// none) into `png`; it checks that the import made a sun of strength pi. Blender 3.4 with
+/// numpy 1.24 or later needs Shading "Smooth" (README.md tells users so).
+fn plain_import_render(glb: &Path, png: &Path, side: u32, samples: u32) -> String {
+    format!(
+        "import bpy, numpy; s = bpy.context.scene; \
+         [bpy.data.objects.remove(o) for o in list(bpy.data.objects)]; \
+         kw = dict(import_shading='SMOOTH') if bpy.app.version < (3, 5) and \
+              'bool' not in numpy.__dict__ else dict(); \
+         bpy.ops.import_scene.gltf(filepath={glb:?}, **kw); \
+         sun = [o for o in s.objects if o.type == 'LIGHT'][0]; \
+         assert sun.data.type == 'SUN' and abs(sun.data.energy - 3.14159) < 1e-3, sun.data.energy; \
+         s.camera = [o for o in s.objects if o.type == 'CAMERA'][0]; \
+         s.render.engine = 'CYCLES'; s.cycles.samples = {samples}; \
+         s.cycles.use_denoising = False; \
+         s.render.resolution_x = s.render.resolution_y = {side}; \
+         s.render.filepath = {png:?}; bpy.ops.render.render(write_still=True)"
+    )
+}
+
 /// `planet export --format blend` renders in Cycles as `planet render` does, within the
 /// threshold README.md states.
 #[test]
@@ -198,21 +219,7 @@ fn a_plain_gltf_import_renders_a_lit_planet() {
     run_blender(
         &blender,
         None,
-        &format!(
-            "import bpy, numpy; s = bpy.context.scene; \
-             [bpy.data.objects.remove(o) for o in list(bpy.data.objects)]; \
-             kw = dict(import_shading='SMOOTH') if bpy.app.version < (3, 5) and \
-                  'bool' not in numpy.__dict__ else dict(); \
-             bpy.ops.import_scene.gltf(filepath={glb:?}, **kw); \
-             sun = [o for o in s.objects if o.type == 'LIGHT'][0]; \
-             assert sun.data.type == 'SUN' and abs(sun.data.energy - 3.14159) < 1e-3, sun.data.energy; \
-             s.camera = [o for o in s.objects if o.type == 'CAMERA'][0]; \
-             s.render.engine = 'CYCLES'; s.cycles.samples = 4; \
-             s.cycles.use_denoising = False; \
-             s.render.resolution_x = s.render.resolution_y = 96; \
-             s.render.filepath = {png:?}; bpy.ops.render.render(write_still=True)",
-            glb = dir.join("planet.glb")
-        ),
+        &plain_import_render(&dir.join("planet.glb"), &png, 96, 4),
     );
     let img = RgbaImage::read_png(&png).unwrap();
     let (mut lit, mut n) = (0usize, 0usize);
@@ -317,18 +324,7 @@ fn blender_images() {
     run_blender(
         &blender,
         None,
-        &format!(
-            "import bpy, numpy; s = bpy.context.scene; \
-             [bpy.data.objects.remove(o) for o in list(bpy.data.objects)]; \
-             kw = dict(import_shading='SMOOTH') if bpy.app.version < (3, 5) and \
-                  'bool' not in numpy.__dict__ else dict(); \
-             bpy.ops.import_scene.gltf(filepath={glb:?}, **kw); \
-             s.camera = [o for o in s.objects if o.type == 'CAMERA'][0]; \
-             s.render.engine = 'CYCLES'; s.cycles.samples = 64; s.cycles.use_denoising = False; \
-             s.render.resolution_x = s.render.resolution_y = {side}; \
-             s.render.filepath = {import_png:?}; bpy.ops.render.render(write_still=True)",
-            glb = dir.join("planet.glb")
-        ),
+        &plain_import_render(&dir.join("planet.glb"), &import_png, side, 64),
     );
     let pics = [
         ours(&Params::default(), side),

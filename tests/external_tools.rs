@@ -16,19 +16,9 @@ fn tools_dir() -> PathBuf {
 
 /// Runs `planet export --format all` with `args` into a fresh folder.
 fn export_all(name: &str, args: &[&str]) -> PathBuf {
-    let dir = common::temp_dir(name);
-    let out = Command::new(env!("CARGO_BIN_EXE_planet"))
-        .args(["export", "--format", "all", "--quiet", "--out"])
-        .arg(&dir)
-        .args(args)
-        .output()
-        .unwrap();
-    assert!(
-        out.status.success(),
-        "export failed: {}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    dir
+    let mut all = vec!["--format", "all"];
+    all.extend_from_slice(args);
+    common::export_into(name, &all)
 }
 
 fn validate(files: &[PathBuf]) {

@@ -226,13 +226,36 @@ def shell_of(name):
     return name.split("_")[0].split(".")[0]
 
 
+def fcurves_of(obj):
+    """The F-curves animating `obj`: Blender 4.4's slotted actions keep them per slot
+    (`action.fcurves` is the older API, and reaches other slots' curves there)."""
+    ad = obj.animation_data
+    if ad is None or ad.action is None:
+        return []
+    action = ad.action
+    slot = getattr(ad, "action_slot", None)
+    if slot is not None and len(getattr(action, "layers", [])) > 0:
+        curves = []
+        for layer in action.layers:
+            for strip in layer.strips:
+                bag = strip.channelbag(slot)
+                if bag is not None:
+                    curves.extend(bag.fcurves)
+        return curves
+    return list(action.fcurves)
+
+
 def start_at_frame_one(frame_end):
     """The importer puts glTF time 0 at frame 0; Blender's timelines start at 1, and the
     frames are named from 1 (water_0001 is the first). Every key moves one frame later,
-    and the scene plays frames 1 to `frame_end` (with a loop, the frame after the last is
-    the first again)."""
-    for action in bpy.data.actions:
-        for curve in action.fcurves:
+    once, and the scene plays frames 1 to `frame_end` (with a loop, the frame after the
+    last is the first again)."""
+    done = set()
+    for obj in bpy.context.scene.objects:
+        for curve in fcurves_of(obj):
+            if curve.as_pointer() in done:
+                continue
+            done.add(curve.as_pointer())
             for key in curve.keyframe_points:
                 key.co.x += 1.0
                 key.handle_left.x += 1.0

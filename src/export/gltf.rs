@@ -150,11 +150,11 @@ impl<'a> Builder<'a> {
         count: usize,
         component: json::accessor::ComponentType,
         type_: json::accessor::Type,
-        target: json::buffer::Target,
+        target: Option<json::buffer::Target>,
         min: Option<serde_json::Value>,
         max: Option<serde_json::Value>,
     ) -> json::Index<json::Accessor> {
-        let view = self.view(bytes, Some(target));
+        let view = self.view(bytes, target);
         self.root.push(json::Accessor {
             buffer_view: Some(view),
             byte_offset: None,
@@ -181,7 +181,7 @@ impl<'a> Builder<'a> {
             data.len(),
             json::accessor::ComponentType::F32,
             type_,
-            json::buffer::Target::ArrayBuffer,
+            Some(json::buffer::Target::ArrayBuffer),
             None,
             None,
         )
@@ -202,7 +202,7 @@ impl<'a> Builder<'a> {
             mesh.vertex_count(),
             json::accessor::ComponentType::F32,
             Type::Vec3,
-            json::buffer::Target::ArrayBuffer,
+            Some(json::buffer::Target::ArrayBuffer),
             Some(serde_json::json!(min)),
             Some(serde_json::json!(max)),
         );
@@ -227,7 +227,7 @@ impl<'a> Builder<'a> {
                     unit.len(),
                     json::accessor::ComponentType::F32,
                     Type::Vec4,
-                    json::buffer::Target::ArrayBuffer,
+                    Some(json::buffer::Target::ArrayBuffer),
                     None,
                     None,
                 ),
@@ -246,7 +246,7 @@ impl<'a> Builder<'a> {
                         flipped.len(),
                         json::accessor::ComponentType::F32,
                         Type::Vec2,
-                        json::buffer::Target::ArrayBuffer,
+                        Some(json::buffer::Target::ArrayBuffer),
                         None,
                         None,
                     );
@@ -266,7 +266,7 @@ impl<'a> Builder<'a> {
                     mesh.indices.len(),
                     component,
                     Type::Scalar,
-                    json::buffer::Target::ElementArrayBuffer,
+                    Some(json::buffer::Target::ElementArrayBuffer),
                     None,
                     None,
                 );
@@ -497,36 +497,25 @@ impl<'a> Builder<'a> {
             let times: Vec<[f32; 1]> = keys.iter().map(|&(t, _)| [t]).collect();
             let scales: Vec<[f32; 3]> = keys.iter().map(|&(_, s)| [s; 3]).collect();
             let (lo, hi) = (times[0][0], times[times.len() - 1][0]);
-            let view = self.view(Cow::Owned(f32_bytes(&times).into_owned()), None);
-            let input = self.root.push(json::Accessor {
-                buffer_view: Some(view),
-                byte_offset: None,
-                count: USize64::from(times.len()),
-                component_type: Valid(json::accessor::GenericComponentType(ComponentType::F32)),
-                extensions: None,
-                extras: None,
-                type_: Valid(Type::Scalar),
-                min: Some(serde_json::json!([lo])),
-                max: Some(serde_json::json!([hi])),
-                name: None,
-                normalized: false,
-                sparse: None,
-            });
-            let view = self.view(Cow::Owned(f32_bytes(&scales).into_owned()), None);
-            let output = self.root.push(json::Accessor {
-                buffer_view: Some(view),
-                byte_offset: None,
-                count: USize64::from(scales.len()),
-                component_type: Valid(json::accessor::GenericComponentType(ComponentType::F32)),
-                extensions: None,
-                extras: None,
-                type_: Valid(Type::Vec3),
-                min: None,
-                max: None,
-                name: None,
-                normalized: false,
-                sparse: None,
-            });
+            // Animation data: buffer views without a target, as the spec asks.
+            let input = self.accessor(
+                Cow::Owned(f32_bytes(&times).into_owned()),
+                times.len(),
+                ComponentType::F32,
+                Type::Scalar,
+                None,
+                Some(serde_json::json!([lo])),
+                Some(serde_json::json!([hi])),
+            );
+            let output = self.accessor(
+                Cow::Owned(f32_bytes(&scales).into_owned()),
+                scales.len(),
+                ComponentType::F32,
+                Type::Vec3,
+                None,
+                None,
+                None,
+            );
             samplers.push(Sampler {
                 input,
                 interpolation: Valid(Interpolation::Step),

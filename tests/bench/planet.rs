@@ -5,6 +5,8 @@
 //! - `frame/256`: the per-frame update of the animated shells: water and clouds
 //!   displaced, with normals, and the clouds cut, all cores.
 //! - `export/default`: the default planet built and encoded as .glb, and written.
+//! - `animation/*`: `--animate 1` at 24 fps (25 frames of water and clouds) built in
+//!   parallel over frames, per frame, all cores.
 //! - `bake/*`: `--texture N`: the ground's colour and normal maps baked (and PNG-encoded)
 //!   for the 64-segment ground, all cores.
 
@@ -120,5 +122,21 @@ fn bake(c: &mut Criterion) {
     group.finish();
 }
 
-criterion_group!(benches, noise, ground, frame, export, bake);
+fn animation(c: &mut Criterion) {
+    use little_planet::animation::{Animation, build_frames};
+    let mut group = c.benchmark_group("animation");
+    group.sample_size(10);
+    for segments in [256u32, 1024] {
+        let mut params = Params::default();
+        params.segments = segments;
+        let a = Animation::new(1.0, 24, false).unwrap();
+        group.throughput(Throughput::Elements(a.frame_count() as u64));
+        group.bench_function(BenchmarkId::from_parameter(segments), |b| {
+            b.iter(|| build_frames(black_box(&params), a, |_| {}).water.len())
+        });
+    }
+    group.finish();
+}
+
+criterion_group!(benches, noise, ground, frame, export, bake, animation);
 criterion_main!(benches);

@@ -55,3 +55,20 @@ pub fn which(name: &str) -> Option<PathBuf> {
         .map(|d| Path::new(d).join(name))
         .find(|p| p.is_file())
 }
+
+/// Runs `planet export --quiet` with `args` into a fresh folder `name`, which it returns.
+pub fn export_into(name: &str, args: &[&str]) -> PathBuf {
+    let dir = temp_dir(name);
+    let out = Command::new(env!("CARGO_BIN_EXE_planet"))
+        .args(["export", "--quiet", "--out"])
+        .arg(&dir)
+        .args(args)
+        .output()
+        .unwrap();
+    assert!(
+        out.status.success(),
+        "export failed: {}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    dir
+}
