@@ -3,11 +3,12 @@
 //! seamless loop (`Params::loop_period`, see `shells::Fade`).
 //!
 //! Frames are independent (each a pure function of the parameters and its time), so they
-//! are built in parallel over frames, each with the shells' own parallel build. Frame `k`
-//! is `shells::build` at `time + 4 k / fps`: exactly what `planet export --set time=...`
-//! makes. There are `N + 1` frames, `N = round(seconds x fps)`, the last at `seconds`; with
-//! a loop the last equals the first (it is the first, copied), and players show frames 0 to
-//! `N - 1` in a cycle.
+//! are built in parallel over frames, each with the shells' own parallel build, and they
+//! need not be kept: [`Frames`] is a recipe that the exporters run as they write. Frame
+//! `k` is `shells::build` at `time + 4 k / fps`: exactly what `planet export --set
+//! time=...` makes. There are `N + 1` frames, `N = round(seconds x fps)`, the last at
+//! `seconds`; with a loop the last is built with the first's parameters (so it equals it,
+//! bit for bit), and players show frames 0 to `N - 1` in a cycle.
 
 use crate::error::ParamError;
 use crate::memory::{base_vertices, human_bytes};
@@ -134,57 +135,116 @@ impl Animation {
     }
 }
 
-/// Water and clouds of every frame.
-#[derive(Clone, Debug)]
-pub struct Frames {
-    pub animation: Animation,
-    pub water: Vec<Mesh>,
-    pub clouds: Vec<Mesh>,
+/// What the exporters must know of a frame's mesh before its bytes exist: its counts and
+/// its POSITION bounds.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct MeshInfo {
+    pub vertices: usize,
+    pub indices: usize,
+    pub bounds: ([f32; 3], [f32; 3]),
+    pub texcoords: bool,
 }
 
-impl Frames {
-    /// The shell's frames (water or clouds).
-    pub fn of(&self, shell: Shell) -> Option<&[Mesh]> {
-        match shell {
-            Shell::Water => Some(&self.water),
-            Shell::Clouds => Some(&self.clouds),
-            _ => None,
+impl MeshInfo {
+    pub fn of(m: &Mesh) -> MeshInfo {
+        MeshInfo {
+            vertices: m.vertex_count(),
+            indices: m.indices.len(),
+            bounds: m.bounds(),
+            texcoords: m.texcoords.is_some(),
         }
     }
 }
 
-/// Builds every frame of `animation` for `params` (the animation's own parameters are
-/// derived here), in parallel over frames; `progress` is called (from any thread) after
-/// each frame.
-pub fn build_frames(
-    params: &Params,
-    animation: Animation,
-    progress: impl Fn(usize) + Sync,
-) -> Frames {
-    let base = BaseSphere::new(params.sphere, params.segments);
-    let n = animation.steps();
-    // With a loop, frame N is frame 0: it is copied, not rebuilt (bit-identical).
-    let built = if animation.looped { n } else { n + 1 };
-    let mut frames: Vec<(Mesh, Mesh)> = (0..built)
-        .into_par_iter()
-        .map(|k| {
-            let p = animation.frame_params(params, k);
-            let pair = (
-                build(Shell::Water, &p, &base),
-                build(Shell::Clouds, &p, &base),
-            );
-            progress(k);
-            pair
-        })
-        .collect();
-    if animation.looped {
-        frames.push(frames[0].clone());
-        progress(n);
+/// The water and clouds of every frame, as a recipe: each frame is rebuilt when its bytes
+/// are written (in parallel batches), so an export holds a batch of frames in memory, not
+/// the whole animation. [`Frames::new`] builds every frame once to learn its counts and
+/// bounds (the glTF's JSON, which comes first, needs them); the frames are pure functions
+/// of the parameters, so the second build is the same, bit for bit.
+#[derive(Clone, Debug)]
+pub struct Frames {
+    pub animation: Animation,
+    /// The animation's parameters ([`Animation::params`] of the export's).
+    params: Params,
+    /// The export's own parameters (frame times count from their `time`).
+    start: Params,
+    /// The base sphere every frame is displaced from: its triangles and texture
+    /// coordinates are the water frames' own.
+    pub base: BaseSphere,
+    /// Per frame: the water's and the clouds' counts and bounds.
+    pub info: Vec<[MeshInfo; 2]>,
+}
+
+/// The slot of a shell in [`Frames::info`]: water 0, clouds 1; `None` for the others.
+fn slot(shell: Shell) -> Option<usize> {
+    match shell {
+        Shell::Water => Some(0),
+        Shell::Clouds => Some(1),
+        _ => None,
     }
-    let (water, clouds) = frames.into_iter().unzip();
-    Frames {
-        animation,
-        water,
-        clouds,
+}
+
+impl Frames {
+    /// Learns every frame of `animation` for `params` (built in parallel over frames, each
+    /// dropped once measured); `progress` is called, from any thread, after each frame.
+    pub fn new(params: &Params, animation: Animation, progress: impl Fn(usize) + Sync) -> Frames {
+        let mut f = Frames {
+            animation,
+            params: animation.params(params),
+            start: params.clone(),
+            base: BaseSphere::new(params.sphere, params.segments),
+            info: Vec::new(),
+        };
+        let info: Vec<[MeshInfo; 2]> = (0..animation.frame_count())
+            .into_par_iter()
+            .map(|k| {
+                let (w, c) = f.frame(k);
+                progress(k);
+                [MeshInfo::of(&w), MeshInfo::of(&c)]
+            })
+            .collect();
+        f.info = info;
+        f
+    }
+
+    /// Whether `shell` is animated here, and its frames' counts.
+    pub fn info_of(&self, shell: Shell) -> Option<impl Iterator<Item = &MeshInfo>> {
+        let s = slot(shell)?;
+        Some(self.info.iter().map(move |i| &i[s]))
+    }
+
+    /// The parameters of frame `k`.
+    pub fn frame_params(&self, k: usize) -> Params {
+        // With a loop, frame N is frame 0 (bit for bit, not a time a period later).
+        let k = if self.animation.looped && k == self.animation.steps() {
+            0
+        } else {
+            k
+        };
+        self.animation.frame_params(&self.start, k)
+    }
+
+    /// Frame `k`'s mesh of `shell` (water or clouds).
+    pub fn mesh(&self, shell: Shell, k: usize) -> Mesh {
+        build(shell, &self.frame_params(k), &self.base)
+    }
+
+    /// Frame `k`'s water and clouds.
+    pub fn frame(&self, k: usize) -> (Mesh, Mesh) {
+        let p = self.frame_params(k);
+        (
+            build(Shell::Water, &p, &self.base),
+            build(Shell::Clouds, &p, &self.base),
+        )
+    }
+
+    /// Frames `ks` of `shell`, built in parallel.
+    pub fn batch(&self, shell: Shell, ks: std::ops::Range<usize>) -> Vec<Mesh> {
+        ks.into_par_iter().map(|k| self.mesh(shell, k)).collect()
+    }
+
+    /// The animation's parameters (with `loop_period` when looped).
+    pub fn params(&self) -> &Params {
+        &self.params
     }
 }

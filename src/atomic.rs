@@ -32,8 +32,24 @@ use std::path::{Path, PathBuf};
 use std::sync::Mutex;
 use std::sync::atomic::{AtomicUsize, Ordering};
 
-/// One file of a set: where it goes and its bytes, as pieces written in order.
-pub type SetFile<'a> = (PathBuf, &'a [Cow<'a, [u8]>]);
+/// What a file of a set holds: written in order into its temporary. Pieces of bytes
+/// (`Vec<Cow<[u8]>>`), or a generator that makes its bytes as it writes them (an
+/// animation's frames, built batch by batch, so memory holds a batch, not the file).
+pub trait Contents: Sync {
+    fn write_to(&self, out: &mut dyn Write) -> io::Result<()>;
+}
+
+impl Contents for Vec<Cow<'_, [u8]>> {
+    fn write_to(&self, out: &mut dyn Write) -> io::Result<()> {
+        for p in self {
+            out.write_all(p)?;
+        }
+        Ok(())
+    }
+}
+
+/// One file of a set: where it goes and what it holds.
+pub type SetFile<'a> = (PathBuf, &'a dyn Contents);
 
 const JOURNAL: &str = ".little-planet-commit.";
 
@@ -86,7 +102,7 @@ pub fn prepare_file(path: &Path) -> Result<(), ExportError> {
 
 /// Writes one file atomically.
 pub fn write_file(path: &Path, bytes: Vec<u8>) -> Result<(), ExportError> {
-    write_set(&[(path.to_path_buf(), &[Cow::Owned(bytes)])])
+    write_set(&[(path.to_path_buf(), &vec![Cow::Owned(bytes)])])
 }
 
 /// Writes every file of `files` as one set: all are replaced, or none is.
@@ -105,7 +121,7 @@ pub fn write_set(files: &[SetFile<'_>]) -> Result<(), ExportError> {
     // 1. Temporaries, complete and on disk.
     for ((path, parts), tmp) in files.iter().zip(&temps) {
         register(tmp);
-        if let Err(e) = write_synced(tmp, parts) {
+        if let Err(e) = write_synced(tmp, *parts) {
             return Err(fail(path, e, &temps));
         }
         checkpoint();
@@ -264,12 +280,10 @@ fn absolute(p: &Path) -> PathBuf {
     std::path::absolute(p).unwrap_or_else(|_| p.to_path_buf())
 }
 
-fn write_synced(path: &Path, parts: &[Cow<'_, [u8]>]) -> io::Result<()> {
+fn write_synced(path: &Path, contents: &dyn Contents) -> io::Result<()> {
     let f = fs::File::create(path)?;
     let mut w = io::BufWriter::with_capacity(1 << 20, f);
-    for p in parts {
-        w.write_all(p)?;
-    }
+    contents.write_to(&mut w)?;
     let f = w.into_inner().map_err(|e| e.into_error())?;
     f.sync_all()
 }
@@ -280,7 +294,7 @@ fn write_journal(journal: &Path, entries: &[(PathBuf, PathBuf)]) -> io::Result<(
         text.push_str(&format!("{}\t{}\n", tmp.display(), path.display()));
     }
     let tmp = temp_path(journal);
-    write_synced(&tmp, &[Cow::Owned(text.into_bytes())])?;
+    write_synced(&tmp, &vec![Cow::Owned(text.into_bytes())])?;
     fs::rename(&tmp, journal)
 }
 
@@ -371,7 +385,7 @@ mod tests {
         let d = scratch("rollback");
         fs::write(d.join("a"), "old a").unwrap();
         fs::create_dir(d.join("b")).unwrap(); // a folder where the set's second file goes
-        let new = [Cow::Borrowed(&b"new"[..])];
+        let new = vec![Cow::Borrowed(&b"new"[..])];
         let set: Vec<SetFile> = vec![(d.join("a"), &new), (d.join("b"), &new)];
         let err = write_set(&set).unwrap_err();
         assert!(err.to_string().contains("/b"), "{err}");
@@ -393,8 +407,8 @@ mod tests {
         let d = scratch("replace");
         fs::write(d.join("a"), "old a").unwrap();
         let (x, y) = (
-            [Cow::Borrowed(&b"new a"[..])],
-            [Cow::Borrowed(&b"new b"[..])],
+            vec![Cow::Borrowed(&b"new a"[..])],
+            vec![Cow::Borrowed(&b"new b"[..])],
         );
         write_set(&[(d.join("a"), &x), (d.join("b"), &y)]).unwrap();
         assert_eq!(fs::read_to_string(d.join("a")).unwrap(), "new a");

@@ -5,7 +5,7 @@
 mod common;
 
 use gltf::animation::util::ReadOutputs;
-use little_planet::animation::{Animation, build_frames};
+use little_planet::animation::{Animation, Frames};
 use little_planet::scene::TAU_PER_SECOND;
 use little_planet::shells::build;
 use little_planet::sphere::BaseSphere;
@@ -129,14 +129,15 @@ fn frame_k_of_the_glb_is_the_still_export_at_its_time() {
 fn a_loop_closes_without_a_jump() {
     let p = params(32);
     let a = Animation::new(2.0, 12, true).unwrap();
-    let frames = build_frames(&p, a, |_| {});
+    let frames = Frames::new(&p, a, |_| {});
     let n = a.steps();
-    assert_eq!(frames.water.len(), n + 1);
-    assert_eq!(frames.water[n], frames.water[0]);
-    assert_eq!(frames.clouds[n], frames.clouds[0]);
+    assert_eq!(frames.info.len(), n + 1);
+    let water: Vec<_> = (0..=n).map(|k| frames.mesh(Shell::Water, k)).collect();
+    assert_eq!(water[n], water[0]);
+    assert_eq!(frames.mesh(Shell::Clouds, n), frames.mesh(Shell::Clouds, 0));
     // The frame just before the end against frame 0, as frame 1 against frame 0.
-    let before = max_diff(&frames.water[n - 1].positions, &frames.water[0].positions);
-    let after = max_diff(&frames.water[1].positions, &frames.water[0].positions);
+    let before = max_diff(&water[n - 1].positions, &water[0].positions);
+    let after = max_diff(&water[1].positions, &water[0].positions);
     assert!(before < 2.0 * after + 1e-3, "{before} against {after}");
     // And the looped field at the period equals it at 0 (the fade's own closure).
     let base = BaseSphere::new(p.sphere, 32);
@@ -150,10 +151,10 @@ fn a_loop_closes_without_a_jump() {
     assert!(d < 1e-3, "{d}");
     // Without a loop, frames are plain time steps of the original.
     let plain = Animation::new(2.0, 12, false).unwrap();
-    let frames = build_frames(&p, plain, |_| {});
+    let frames = Frames::new(&p, plain, |_| {});
     let mut q = p.clone();
     q.time = p.time + 2.0 * TAU_PER_SECOND;
-    assert_eq!(frames.water[n], build(Shell::Water, &q, &base));
+    assert_eq!(frames.mesh(Shell::Water, n), build(Shell::Water, &q, &base));
 }
 
 /// The looped fields keep the original's variance: the water's wave noise over the

@@ -96,7 +96,7 @@ pub fn run(args: ExportArgs) -> anyhow::Result<()> {
     });
     let frames = animation.map(|a| {
         bar.set_message(format!("{} frames", a.frame_count()));
-        little_planet::animation::build_frames(&params, a, |_| bar.inc(1))
+        little_planet::animation::Frames::new(&params, a, |_| bar.inc(1))
     });
     bar.set_message(match (&blend, args.texture) {
         (Some(_), _) => "Blender is building planet.blend".to_string(),
@@ -119,13 +119,16 @@ pub fn run(args: ExportArgs) -> anyhow::Result<()> {
         }
         let shells: Vec<String> = planet
             .iter()
-            .map(|(s, m)| match frames.as_ref().and_then(|f| f.of(s)) {
-                Some(f) => format!(
-                    "{s} {} frames of {}v/{}t on average",
-                    f.len(),
-                    f.iter().map(|m| m.vertex_count()).sum::<usize>() / f.len(),
-                    f.iter().map(|m| m.triangle_count()).sum::<usize>() / f.len()
-                ),
+            .map(|(s, m)| match frames.as_ref().and_then(|f| f.info_of(s)) {
+                Some(info) => {
+                    let info: Vec<_> = info.collect();
+                    format!(
+                        "{s} {} frames of {}v/{}t on average",
+                        info.len(),
+                        info.iter().map(|m| m.vertices).sum::<usize>() / info.len(),
+                        info.iter().map(|m| m.indices / 3).sum::<usize>() / info.len()
+                    )
+                }
                 None => format!("{s} {}v/{}t", m.vertex_count(), m.triangle_count()),
             })
             .collect();

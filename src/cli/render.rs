@@ -317,13 +317,13 @@ pub fn run_compare(args: CompareArgs) -> anyhow::Result<()> {
     if let Some(j) = &args.json {
         files.push((j.clone(), serde_json::to_vec_pretty(&json)?));
     }
-    let parts: Vec<(PathBuf, [std::borrow::Cow<[u8]>; 1])> = files
+    let parts: Vec<(PathBuf, Vec<std::borrow::Cow<[u8]>>)> = files
         .into_iter()
-        .map(|(p, b)| (p, [std::borrow::Cow::Owned(b)]))
+        .map(|(p, b)| (p, vec![std::borrow::Cow::Owned(b)]))
         .collect();
     let set: Vec<little_planet::atomic::SetFile> = parts
         .iter()
-        .map(|(p, b)| (p.clone(), b.as_slice()))
+        .map(|(p, b)| (p.clone(), b as &dyn little_planet::atomic::Contents))
         .collect();
     little_planet::atomic::write_set(&set).context("writing the comparison")?;
 

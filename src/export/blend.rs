@@ -140,7 +140,19 @@ pub fn encode_blend(
         let path = tmp.0.join(name);
         std::fs::write(&path, bytes).map_err(|source| ExportError::Write { path, source })
     };
-    write("planet.glb", &encode_glb(planet, params, add)?.concat())?;
+    // Streamed to the file: an animation's frames are built as they are written.
+    let glb = encode_glb(planet, params, add)?;
+    let glb_path = tmp.0.join("planet.glb");
+    std::fs::File::create(&glb_path)
+        .map(std::io::BufWriter::new)
+        .and_then(|mut f| {
+            crate::atomic::Contents::write_to(&glb, &mut f)?;
+            std::io::Write::flush(&mut f)
+        })
+        .map_err(|source| ExportError::Write {
+            path: glb_path,
+            source,
+        })?;
     let animation = add.frames.map(|f| f.animation);
     write(
         "scene.json",

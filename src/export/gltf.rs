@@ -6,7 +6,7 @@
 //! `light` (KHR_lights_punctual) and the camera `camera`, all as the original placed them.
 //! The full parameter set is the asset's `extras.little_planet`.
 
-use crate::animation::Frames;
+use crate::animation::{Frames, MeshInfo};
 use crate::bake::GroundTextures;
 use crate::color::srgb_to_linear3;
 use crate::error::ExportError;
@@ -47,21 +47,99 @@ pub const BLENDER_LUMENS_PER_WATT: f32 = 683.0;
 /// mesh data once, into the file.
 #[derive(Default)]
 pub struct Bin<'a> {
-    pub parts: Vec<Cow<'a, [u8]>>,
+    pub parts: Vec<Piece<'a>>,
     pub len: usize,
+}
+
+/// A piece of the buffer: bytes, or an attribute of an animation frame, made when it is
+/// written ([`GlbStream`]).
+pub enum Piece<'a> {
+    Bytes(Cow<'a, [u8]>),
+    Frame { shell: Shell, k: usize, attr: Attr },
+}
+
+/// Which bytes of a frame's mesh a [`Piece::Frame`] is.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Attr {
+    Positions,
+    Normals,
+    /// glTF's `(u, 1 - t)`.
+    Texcoords,
+    /// As u16 (`true`) or u32.
+    Indices(bool),
 }
 
 impl<'a> Bin<'a> {
     fn push(&mut self, bytes: Cow<'a, [u8]>) -> usize {
+        let len = bytes.len();
+        self.push_piece(Piece::Bytes(bytes), len)
+    }
+
+    fn push_piece(&mut self, piece: Piece<'a>, len: usize) -> usize {
         let offset = self.len;
-        self.len += bytes.len();
-        self.parts.push(bytes);
+        self.len += len;
+        self.parts.push(piece);
         let pad = self.len.next_multiple_of(4) - self.len;
         if pad > 0 {
-            self.parts.push(Cow::Borrowed(&[0u8; 3][..pad]));
+            self.parts
+                .push(Piece::Bytes(Cow::Borrowed(&[0u8; 3][..pad])));
             self.len += pad;
         }
         offset
+    }
+}
+
+/// The bytes of `attr` of `mesh`.
+fn attr_bytes(mesh: &Mesh, attr: Attr) -> Vec<u8> {
+    match attr {
+        Attr::Positions => f32_bytes(&mesh.positions).into_owned(),
+        Attr::Normals => f32_bytes(&mesh.normals).into_owned(),
+        Attr::Texcoords => {
+            let uv = mesh.texcoords.as_ref().map_or(&[][..], |t| &t[..]);
+            let flipped: Vec<[f32; 2]> = uv.iter().map(|&[u, t]| [u, 1.0 - t]).collect();
+            f32_bytes(&flipped).into_owned()
+        }
+        Attr::Indices(true) => mesh
+            .indices
+            .iter()
+            .flat_map(|&i| (i as u16).to_le_bytes())
+            .collect(),
+        Attr::Indices(false) => mesh.indices.iter().flat_map(|&i| i.to_le_bytes()).collect(),
+    }
+}
+
+/// A `.glb` (or a `.bin`): its head, then the buffer's pieces. Frames' pieces are built
+/// as they are written, in parallel batches of a few frames per core, so memory holds a
+/// batch of frames, not the animation.
+pub struct GlbStream<'a> {
+    pub head: Vec<u8>,
+    pub pieces: Vec<Piece<'a>>,
+    pub frames: Option<&'a Frames>,
+}
+
+impl crate::atomic::Contents for GlbStream<'_> {
+    fn write_to(&self, out: &mut dyn std::io::Write) -> std::io::Result<()> {
+        out.write_all(&self.head)?;
+        let batch = rayon::current_num_threads() * 2;
+        // The frames built last: (shell, first frame, meshes).
+        let mut cache: Option<(Shell, usize, Vec<Mesh>)> = None;
+        for piece in &self.pieces {
+            match piece {
+                Piece::Bytes(b) => out.write_all(b)?,
+                &Piece::Frame { shell, k, attr } => {
+                    let frames = self.frames.expect("frame pieces come with their frames");
+                    let hit = matches!(&cache, Some((s, first, m))
+                        if *s == shell && (*first..*first + m.len()).contains(&k));
+                    if !hit {
+                        let end = (k + batch).min(frames.animation.frame_count());
+                        cache = Some((shell, k, frames.batch(shell, k..end)));
+                    }
+                    let (_, first, meshes) = cache.as_ref().expect("built above");
+                    out.write_all(&attr_bytes(&meshes[k - first], attr))?;
+                }
+            }
+        }
+        Ok(())
     }
 }
 
@@ -131,6 +209,16 @@ impl<'a> Builder<'a> {
     ) -> json::Index<json::buffer::View> {
         let len = bytes.len();
         let offset = self.bin.push(bytes);
+        self.view_at(offset, len, target)
+    }
+
+    /// A buffer view of `len` bytes at `offset` (already pushed).
+    fn view_at(
+        &mut self,
+        offset: usize,
+        len: usize,
+        target: Option<json::buffer::Target>,
+    ) -> json::Index<json::buffer::View> {
         self.root.push(json::buffer::View {
             buffer: json::Index::new(0),
             byte_length: USize64::from(len),
@@ -154,21 +242,9 @@ impl<'a> Builder<'a> {
         min: Option<serde_json::Value>,
         max: Option<serde_json::Value>,
     ) -> json::Index<json::Accessor> {
-        let view = self.view(bytes, target);
-        self.root.push(json::Accessor {
-            buffer_view: Some(view),
-            byte_offset: None,
-            count: USize64::from(count),
-            component_type: Valid(json::accessor::GenericComponentType(component)),
-            extensions: None,
-            extras: None,
-            type_: Valid(type_),
-            min,
-            max,
-            name: None,
-            normalized: false,
-            sparse: None,
-        })
+        let len = bytes.len();
+        let offset = self.bin.push(bytes);
+        self.accessor_at(offset, len, count, component, type_, target, min, max)
     }
 
     fn floats<const N: usize>(
@@ -234,50 +310,78 @@ impl<'a> Builder<'a> {
             );
         }
         if let Some(uv) = &mesh.texcoords {
-            let key = std::sync::Arc::as_ptr(uv) as usize;
-            let a = match self.shared.get(&key) {
-                Some(&a) => a,
-                None => {
-                    // glTF's v runs down the image: v = 1 - t, so that row 0 of an
-                    // equirectangular map (the baked ones) is the north pole.
-                    let flipped: Vec<[f32; 2]> = uv.iter().map(|&[u, t]| [u, 1.0 - t]).collect();
-                    let a = self.accessor(
-                        Cow::Owned(f32_bytes(&flipped).into_owned()),
-                        flipped.len(),
-                        json::accessor::ComponentType::F32,
-                        Type::Vec2,
-                        Some(json::buffer::Target::ArrayBuffer),
-                        None,
-                        None,
-                    );
-                    self.shared.insert(key, a);
-                    a
-                }
-            };
+            let a = self.shared_texcoords(uv);
             attributes.insert(Valid(json::mesh::Semantic::TexCoords(0)), a);
         }
-        let key = std::sync::Arc::as_ptr(&mesh.indices) as usize;
-        let indices = match self.shared.get(&key) {
-            Some(&a) => a,
-            None => {
-                let (bytes, component) = index_bytes(&mesh.indices, mesh.vertex_count());
-                let a = self.accessor(
-                    bytes,
-                    mesh.indices.len(),
-                    component,
-                    Type::Scalar,
-                    Some(json::buffer::Target::ElementArrayBuffer),
-                    None,
-                    None,
-                );
-                self.shared.insert(key, a);
-                a
-            }
-        };
+        let indices = self.shared_indices(&mesh.indices, mesh.vertex_count());
+        self.push_mesh(&mesh.name, attributes, indices, material)
+    }
+
+    /// The accessor of a texture-coordinate buffer, written once however many meshes
+    /// share it. glTF's v runs down the image: v = 1 - t, so that row 0 of an
+    /// equirectangular map (the baked ones) is the north pole.
+    fn shared_texcoords(
+        &mut self,
+        uv: &crate::mesh::Shared<[f32; 2]>,
+    ) -> json::Index<json::Accessor> {
+        let key = std::sync::Arc::as_ptr(uv) as usize;
+        if let Some(&a) = self.shared.get(&key) {
+            return a;
+        }
+        let flipped: Vec<[f32; 2]> = uv.iter().map(|&[u, t]| [u, 1.0 - t]).collect();
+        let a = self.accessor(
+            Cow::Owned(f32_bytes(&flipped).into_owned()),
+            flipped.len(),
+            json::accessor::ComponentType::F32,
+            json::accessor::Type::Vec2,
+            Some(json::buffer::Target::ArrayBuffer),
+            None,
+            None,
+        );
+        self.shared.insert(key, a);
+        a
+    }
+
+    /// The accessor of an index buffer (of meshes with `vertices` vertices), written once
+    /// however many meshes share it.
+    fn shared_indices(
+        &mut self,
+        indices: &'a crate::mesh::Shared<u32>,
+        vertices: usize,
+    ) -> json::Index<json::Accessor> {
+        let key = std::sync::Arc::as_ptr(indices) as usize;
+        if let Some(&a) = self.shared.get(&key) {
+            return a;
+        }
+        let (bytes, component) = index_bytes(indices, vertices);
+        let a = self.accessor(
+            bytes,
+            indices.len(),
+            component,
+            json::accessor::Type::Scalar,
+            Some(json::buffer::Target::ElementArrayBuffer),
+            None,
+            None,
+        );
+        self.shared.insert(key, a);
+        a
+    }
+
+    /// A mesh of one triangle primitive.
+    fn push_mesh(
+        &mut self,
+        name: &str,
+        attributes: BTreeMap<
+            json::validation::Checked<json::mesh::Semantic>,
+            json::Index<json::Accessor>,
+        >,
+        indices: json::Index<json::Accessor>,
+        material: json::Index<json::Material>,
+    ) -> json::Index<json::Mesh> {
         self.root.push(json::Mesh {
             extensions: None,
             extras: None,
-            name: Some(mesh.name.clone()),
+            name: Some(name.into()),
             primitives: vec![json::mesh::Primitive {
                 attributes,
                 extensions: None,
@@ -288,6 +392,36 @@ impl<'a> Builder<'a> {
                 targets: None,
             }],
             weights: None,
+        })
+    }
+
+    /// An accessor over `len` bytes at `offset` of the buffer (already pushed).
+    #[allow(clippy::too_many_arguments)]
+    fn accessor_at(
+        &mut self,
+        offset: usize,
+        len: usize,
+        count: usize,
+        component: json::accessor::ComponentType,
+        type_: json::accessor::Type,
+        target: Option<json::buffer::Target>,
+        min: Option<serde_json::Value>,
+        max: Option<serde_json::Value>,
+    ) -> json::Index<json::Accessor> {
+        let view = self.view_at(offset, len, target);
+        self.root.push(json::Accessor {
+            buffer_view: Some(view),
+            byte_offset: None,
+            count: USize64::from(count),
+            component_type: Valid(json::accessor::GenericComponentType(component)),
+            extensions: None,
+            extras: None,
+            type_: Valid(type_),
+            min,
+            max,
+            name: None,
+            normalized: false,
+            sparse: None,
         })
     }
 }
@@ -396,12 +530,15 @@ pub fn document<'a>(
     let mut nodes = Vec::new();
     let mut flipbooks = Vec::new();
     for (shell, mesh) in planet.iter() {
-        if let Some(frames) = add.frames.and_then(|f| f.of(shell)) {
+        if let Some((frames, info)) = add.frames.and_then(|f| {
+            f.info_of(shell)
+                .map(|i| (f, i.copied().collect::<Vec<_>>()))
+        }) {
             let mat = b.root.push(material(shell, params, None));
-            let children: Vec<_> = frames
+            let children: Vec<_> = info
                 .iter()
                 .enumerate()
-                .map(|(k, m)| b.frame_node(shell, k, m, mat))
+                .map(|(k, m)| b.frame_node(shell, k, m, mat, frames))
                 .collect();
             flipbooks.extend(children.iter().copied());
             nodes.push(b.root.push(json::Node {
@@ -461,16 +598,90 @@ impl<'a> Builder<'a> {
         &mut self,
         shell: Shell,
         k: usize,
-        mesh: &'a Mesh,
+        info: &MeshInfo,
         material: json::Index<json::Material>,
+        frames: &'a Frames,
     ) -> json::Index<json::Node> {
-        let m = (mesh.vertex_count() > 0).then(|| self.mesh(mesh, material, None));
+        let m = (info.vertices > 0).then(|| self.frame_mesh(shell, k, info, material, frames));
         self.root.push(json::Node {
             mesh: m,
             name: Some(frame_name(shell, k)),
             scale: (k != 0).then_some([0.0; 3]),
             ..Default::default()
         })
+    }
+
+    /// Frame `k`'s mesh of `shell`, its bytes made when written: POSITION (with the
+    /// bounds [`Frames::new`] measured) and NORMAL per frame; the water's indices and
+    /// texture coordinates are the base sphere's, written once for every frame.
+    fn frame_mesh(
+        &mut self,
+        shell: Shell,
+        k: usize,
+        info: &MeshInfo,
+        material: json::Index<json::Material>,
+        frames: &'a Frames,
+    ) -> json::Index<json::Mesh> {
+        use json::accessor::{ComponentType, Type};
+        let array = Some(json::buffer::Target::ArrayBuffer);
+        let deferred = |b: &mut Self, attr: Attr, len: usize, count: usize, ty, min, max| {
+            let offset = b.bin.push_piece(Piece::Frame { shell, k, attr }, len);
+            b.accessor_at(offset, len, count, ComponentType::F32, ty, array, min, max)
+        };
+        let n = info.vertices;
+        let (lo, hi) = info.bounds;
+        let positions = deferred(
+            self,
+            Attr::Positions,
+            n * 12,
+            n,
+            Type::Vec3,
+            Some(serde_json::json!(lo)),
+            Some(serde_json::json!(hi)),
+        );
+        let normals = deferred(self, Attr::Normals, n * 12, n, Type::Vec3, None, None);
+        let mut attributes = BTreeMap::new();
+        attributes.insert(Valid(json::mesh::Semantic::Positions), positions);
+        attributes.insert(Valid(json::mesh::Semantic::Normals), normals);
+        let shared = shell == Shell::Water;
+        if info.texcoords {
+            let uv = if shared {
+                self.shared_texcoords(frames.base.uv.as_ref().expect("a UV sphere"))
+            } else {
+                deferred(self, Attr::Texcoords, n * 8, n, Type::Vec2, None, None)
+            };
+            attributes.insert(Valid(json::mesh::Semantic::TexCoords(0)), uv);
+        }
+        let indices = if shared {
+            self.shared_indices(&frames.base.indices, n)
+        } else {
+            let small = n < u16::MAX as usize;
+            let (size, component) = if small {
+                (2, ComponentType::U16)
+            } else {
+                (4, ComponentType::U32)
+            };
+            let len = info.indices * size;
+            let offset = self.bin.push_piece(
+                Piece::Frame {
+                    shell,
+                    k,
+                    attr: Attr::Indices(small),
+                },
+                len,
+            );
+            self.accessor_at(
+                offset,
+                len,
+                info.indices,
+                component,
+                Type::Scalar,
+                Some(json::buffer::Target::ElementArrayBuffer),
+                None,
+                None,
+            )
+        };
+        self.push_mesh(shell.name(), attributes, indices, material)
     }
 
     /// One animation, "little planet", that plays every flipbook: each frame node's scale
@@ -669,7 +880,7 @@ pub fn encode_glb<'a>(
     planet: &'a Planet,
     params: &Params,
     add: Additions<'_, 'a>,
-) -> Result<Vec<Cow<'a, [u8]>>, ExportError> {
+) -> Result<GlbStream<'a>, ExportError> {
     let (root, bin) = document(planet, params, None, add);
     let mut json = json::serialize::to_vec(&root).expect("glTF JSON always serialises");
     // GLB: a 12-byte header, then chunks of (length, type, data), each 4-byte aligned;
@@ -694,14 +905,25 @@ pub fn encode_glb<'a>(
     head.extend_from_slice(&json);
     head.extend_from_slice(&(bin.len as u32).to_le_bytes());
     head.extend_from_slice(b"BIN\0");
-    let mut parts = vec![Cow::Owned(head)];
-    parts.extend(bin.parts);
-    Ok(parts)
+    Ok(GlbStream {
+        head,
+        pieces: bin.parts,
+        frames: add.frames,
+    })
+}
+
+impl GlbStream<'_> {
+    /// The whole file in memory.
+    pub fn to_vec(&self) -> Vec<u8> {
+        let mut out = Vec::new();
+        crate::atomic::Contents::write_to(self, &mut out).expect("writing to a Vec cannot fail");
+        out
+    }
 }
 
 /// [`encode_glb`] as one byte vector.
 pub fn encode_glb_vec(planet: &Planet, params: &Params) -> Result<Vec<u8>, ExportError> {
-    Ok(encode_glb(planet, params, Additions::default())?.concat())
+    Ok(encode_glb(planet, params, Additions::default())?.to_vec())
 }
 
 /// The planet as a `.gltf` JSON text and its `.bin` buffer named `bin_name`.
@@ -710,8 +932,13 @@ pub fn encode_gltf<'a>(
     params: &Params,
     bin_name: &str,
     add: Additions<'_, 'a>,
-) -> (Vec<u8>, Bin<'a>) {
+) -> (Vec<u8>, GlbStream<'a>) {
     let (root, bin) = document(planet, params, Some(bin_name), add);
     let json = json::serialize::to_vec_pretty(&root).expect("glTF JSON always serialises");
+    let bin = GlbStream {
+        head: Vec::new(),
+        pieces: bin.parts,
+        frames: add.frames,
+    };
     (json, bin)
 }

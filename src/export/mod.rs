@@ -31,7 +31,6 @@ use crate::error::ExportError;
 use crate::params::Params;
 use crate::planet::Planet;
 use crate::shell::Shell;
-use rayon::prelude::*;
 use std::borrow::Cow;
 use std::fmt;
 use std::path::{Path, PathBuf};
@@ -90,24 +89,35 @@ impl fmt::Display for Format {
     }
 }
 
-/// One file of an export: its name and its bytes, as pieces written in order (the large
-/// ones borrowed from the meshes).
+/// One file of an export: its name and its contents (pieces borrowed from the meshes, or
+/// an animation's frames, made as they are written).
 pub struct EncodedFile<'a> {
     pub name: String,
-    pub parts: Vec<Cow<'a, [u8]>>,
+    pub contents: Box<dyn atomic::Contents + 'a>,
 }
 
-impl EncodedFile<'_> {
+impl<'a> EncodedFile<'a> {
     fn owned(name: impl Into<String>, bytes: Vec<u8>) -> EncodedFile<'static> {
         EncodedFile {
             name: name.into(),
-            parts: vec![Cow::Owned(bytes)],
+            contents: Box::new(vec![Cow::<[u8]>::Owned(bytes)]),
+        }
+    }
+
+    fn new(name: impl Into<String>, contents: impl atomic::Contents + 'a) -> EncodedFile<'a> {
+        EncodedFile {
+            name: name.into(),
+            contents: Box::new(contents),
         }
     }
 
     /// The file's bytes in one vector.
     pub fn bytes(&self) -> Vec<u8> {
-        self.parts.concat()
+        let mut out = Vec::new();
+        self.contents
+            .write_to(&mut out)
+            .expect("writing to a Vec cannot fail");
+        out
     }
 }
 
@@ -148,34 +158,33 @@ pub fn encode_with<'a>(
         ));
     }
     if matches!(format, Format::Glb | Format::All) {
-        files.push(EncodedFile {
-            name: "planet.glb".into(),
-            parts: gltf::encode_glb(planet, params, add)?,
-        });
+        files.push(EncodedFile::new(
+            "planet.glb",
+            gltf::encode_glb(planet, params, add)?,
+        ));
     }
     if matches!(format, Format::Gltf | Format::All) {
         let (json, bin) = gltf::encode_gltf(planet, params, "planet.bin", add);
         files.push(EncodedFile::owned("planet.gltf", json));
-        files.push(EncodedFile {
-            name: "planet.bin".into(),
-            parts: bin.parts,
-        });
+        files.push(EncodedFile::new("planet.bin", bin));
     }
     if matches!(format, Format::Obj | Format::All) {
         for (shell, mesh) in planet.iter().filter(|(s, _)| s.in_obj()) {
             let mtl = format!("{shell}.mtl");
-            match opts.frames.and_then(|f| f.of(shell)) {
-                // A sequence: water_0001.obj, ..., one per frame, encoded in parallel.
+            match opts.frames.filter(|f| f.info_of(shell).is_some()) {
+                // A sequence: water_0001.obj, ..., one per frame, each built as it is
+                // written.
                 Some(frames) => {
-                    let objs: Vec<EncodedFile<'static>> = frames
-                        .par_iter()
-                        .enumerate()
-                        .map(|(k, m)| {
-                            let name = format!("{}.obj", gltf::frame_name(shell, k));
-                            EncodedFile::owned(name, obj_text(m, &mtl).into_bytes())
-                        })
-                        .collect();
-                    files.extend(objs);
+                    for k in 0..frames.animation.frame_count() {
+                        let name = format!("{}.obj", gltf::frame_name(shell, k));
+                        let obj = ObjFrame {
+                            frames,
+                            shell,
+                            k,
+                            mtl: mtl.clone(),
+                        };
+                        files.push(EncodedFile::new(name, obj));
+                    }
                 }
                 None => files.push(EncodedFile::owned(
                     format!("{shell}.obj"),
@@ -199,6 +208,21 @@ pub fn encode_with<'a>(
         params.to_toml_string().into_bytes(),
     ));
     Ok(files)
+}
+
+/// Frame `k`'s `.obj` of an animated shell, built when written.
+struct ObjFrame<'a> {
+    frames: &'a Frames,
+    shell: Shell,
+    k: usize,
+    mtl: String,
+}
+
+impl atomic::Contents for ObjFrame<'_> {
+    fn write_to(&self, out: &mut dyn std::io::Write) -> std::io::Result<()> {
+        let mesh = self.frames.mesh(self.shell, self.k);
+        out.write_all(obj_text(&mesh, &self.mtl).as_bytes())
+    }
 }
 
 /// The `.obj` text of `mesh`, its colours back to display values (the mesh holds linear
@@ -233,7 +257,7 @@ pub fn write_with(
     let files = encode_with(planet, params, format, opts)?;
     let list: Vec<atomic::SetFile> = files
         .iter()
-        .map(|f| (dir.join(&f.name), f.parts.as_slice()))
+        .map(|f| (dir.join(&f.name), &*f.contents))
         .collect();
     atomic::write_set(&list)?;
     Ok(list.into_iter().map(|(p, _)| p).collect())

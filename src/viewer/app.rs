@@ -8,7 +8,7 @@
 use super::panel::{self, Actions, ExportRequest, PanelState, Timings};
 use super::state::UiState;
 use super::worker::Latest;
-use crate::animation::{Animation, build_frames};
+use crate::animation::{Animation, Frames};
 use crate::error::RenderError;
 use crate::export::{self, ExportOptions};
 use crate::mesh::Mesh;
@@ -286,7 +286,7 @@ impl App {
         std::thread::spawn(move || {
             let t = Instant::now();
             let planet = Planet::build(&params, |_| {});
-            let frames = animation.map(|a| build_frames(&params, a, |_| {}));
+            let frames = animation.map(|a| Frames::new(&params, a, |_| {}));
             let opts = ExportOptions {
                 frames: frames.as_ref(),
                 ..ExportOptions::default()

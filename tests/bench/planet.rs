@@ -6,7 +6,8 @@
 //!   displaced, with normals, and the clouds cut, all cores.
 //! - `export/default`: the default planet built and encoded as .glb, and written.
 //! - `animation/*`: `--animate 1` at 24 fps (25 frames of water and clouds) built in
-//!   parallel over frames, per frame, all cores.
+//!   parallel over frames and measured (an export's first pass; the second builds them
+//!   again as it writes), all cores.
 //! - `bake/*`: `--texture N`: the ground's colour and normal maps baked (and PNG-encoded)
 //!   for the 64-segment ground, all cores.
 
@@ -123,7 +124,7 @@ fn bake(c: &mut Criterion) {
 }
 
 fn animation(c: &mut Criterion) {
-    use little_planet::animation::{Animation, build_frames};
+    use little_planet::animation::{Animation, Frames};
     let mut group = c.benchmark_group("animation");
     group.sample_size(10);
     for segments in [256u32, 1024] {
@@ -132,7 +133,8 @@ fn animation(c: &mut Criterion) {
         let a = Animation::new(1.0, 24, false).unwrap();
         group.throughput(Throughput::Elements(a.frame_count() as u64));
         group.bench_function(BenchmarkId::from_parameter(segments), |b| {
-            b.iter(|| build_frames(black_box(&params), a, |_| {}).water.len())
+            // Every frame built once (what an export's first pass does).
+            b.iter(|| Frames::new(black_box(&params), a, |_| {}).info.len())
         });
     }
     group.finish();
