@@ -268,23 +268,7 @@ fn blender_plays_the_animation() {
          \x20   print('LP_FRAME', f, ' '.join(vis), round(v.x, 4), round(v.y, 4), round(v.z, 4))\n",
         glb = dir.join("planet.glb")
     );
-    let out = Command::new(&blender)
-        .args([
-            "-b",
-            "--factory-startup",
-            "--python-exit-code",
-            "1",
-            "--python-expr",
-            &script,
-        ])
-        .output()
-        .unwrap();
-    let text = String::from_utf8_lossy(&out.stdout);
-    assert!(
-        out.status.success(),
-        "{text}{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
+    let text = common::run_blender(&blender, None, &script);
     let lines: Vec<Vec<&str>> = text
         .lines()
         .filter_map(|l| l.strip_prefix("LP_FRAME "))
@@ -348,18 +332,7 @@ fn the_blend_plays_frames_one_to_n() {
         \x20   s.frame_set(f)\n\
         \x20   vis = sorted(o.name for o in s.objects if '_' in o.name and o.matrix_world.to_scale().x > 0.5)\n\
         \x20   print('LP_FRAME', f, ' '.join(vis))\n";
-    let out = Command::new(&blender)
-        .args(["-b", "--factory-startup", "--python-exit-code", "1"])
-        .arg(dir.join("planet.blend"))
-        .args(["--python-expr", expr])
-        .output()
-        .unwrap();
-    let text = String::from_utf8_lossy(&out.stdout);
-    assert!(
-        out.status.success(),
-        "{text}{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
+    let text = common::run_blender(&blender, Some(&dir.join("planet.blend")), expr);
     assert!(text.contains("LP_RANGE 1 4 8"), "{text}");
     for f in 1..=4 {
         let want = format!("LP_FRAME {f} clouds_{f:04} water_{f:04}");

@@ -10,6 +10,8 @@
 
 #![cfg(feature = "gpu")]
 
+mod common;
+
 use little_planet::Params;
 use little_planet::export::blend::find_blender;
 use little_planet::render::figures::{atmosphere_radius, projected_disc};
@@ -45,23 +47,7 @@ fn planet(args: &[&str]) -> std::process::Output {
         .unwrap()
 }
 
-/// Runs Blender in the background on `file` (or none) with a Python expression.
-fn run_blender(blender: &Path, file: Option<&Path>, expr: &str) -> String {
-    let mut cmd = Command::new(blender);
-    cmd.args([
-        "--background",
-        "--factory-startup",
-        "--python-exit-code",
-        "1",
-    ]);
-    if let Some(f) = file {
-        cmd.arg(f);
-    }
-    let out = cmd.args(["--python-expr", expr]).output().unwrap();
-    let text = String::from_utf8_lossy(&[out.stdout, out.stderr].concat()).into_owned();
-    assert!(out.status.success(), "Blender failed:\n{text}");
-    text
-}
+use common::run_blender;
 
 /// `planet render`'s picture of the default planet, `side` square.
 fn ours(params: &Params, side: u32) -> RgbaImage {

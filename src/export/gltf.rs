@@ -324,20 +324,30 @@ impl<'a> Builder<'a> {
         &mut self,
         uv: &crate::mesh::Shared<[f32; 2]>,
     ) -> json::Index<json::Accessor> {
-        let key = std::sync::Arc::as_ptr(uv) as usize;
+        self.shared_by(std::sync::Arc::as_ptr(uv) as usize, |b| {
+            let flipped: Vec<[f32; 2]> = uv.iter().map(|&[u, t]| [u, 1.0 - t]).collect();
+            b.accessor(
+                Cow::Owned(f32_bytes(&flipped).into_owned()),
+                flipped.len(),
+                json::accessor::ComponentType::F32,
+                json::accessor::Type::Vec2,
+                Some(json::buffer::Target::ArrayBuffer),
+                None,
+                None,
+            )
+        })
+    }
+
+    /// The accessor `make` writes, once per shared buffer (`key`, its address).
+    fn shared_by(
+        &mut self,
+        key: usize,
+        make: impl FnOnce(&mut Self) -> json::Index<json::Accessor>,
+    ) -> json::Index<json::Accessor> {
         if let Some(&a) = self.shared.get(&key) {
             return a;
         }
-        let flipped: Vec<[f32; 2]> = uv.iter().map(|&[u, t]| [u, 1.0 - t]).collect();
-        let a = self.accessor(
-            Cow::Owned(f32_bytes(&flipped).into_owned()),
-            flipped.len(),
-            json::accessor::ComponentType::F32,
-            json::accessor::Type::Vec2,
-            Some(json::buffer::Target::ArrayBuffer),
-            None,
-            None,
-        );
+        let a = make(self);
         self.shared.insert(key, a);
         a
     }
@@ -349,22 +359,18 @@ impl<'a> Builder<'a> {
         indices: &'a crate::mesh::Shared<u32>,
         vertices: usize,
     ) -> json::Index<json::Accessor> {
-        let key = std::sync::Arc::as_ptr(indices) as usize;
-        if let Some(&a) = self.shared.get(&key) {
-            return a;
-        }
-        let (bytes, component) = index_bytes(indices, vertices);
-        let a = self.accessor(
-            bytes,
-            indices.len(),
-            component,
-            json::accessor::Type::Scalar,
-            Some(json::buffer::Target::ElementArrayBuffer),
-            None,
-            None,
-        );
-        self.shared.insert(key, a);
-        a
+        self.shared_by(std::sync::Arc::as_ptr(indices) as usize, |b| {
+            let (bytes, component) = index_bytes(indices, vertices);
+            b.accessor(
+                bytes,
+                indices.len(),
+                component,
+                json::accessor::Type::Scalar,
+                Some(json::buffer::Target::ElementArrayBuffer),
+                None,
+                None,
+            )
+        })
     }
 
     /// A mesh of one triangle primitive.

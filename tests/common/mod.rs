@@ -72,3 +72,22 @@ pub fn export_into(name: &str, args: &[&str]) -> PathBuf {
     );
     dir
 }
+
+/// Runs Blender in the background on `file` (or none) with a Python expression; its
+/// output, stdout then stderr. Fails the test when Blender fails.
+pub fn run_blender(blender: &Path, file: Option<&Path>, expr: &str) -> String {
+    let mut cmd = Command::new(blender);
+    cmd.args([
+        "--background",
+        "--factory-startup",
+        "--python-exit-code",
+        "1",
+    ]);
+    if let Some(f) = file {
+        cmd.arg(f);
+    }
+    let out = cmd.args(["--python-expr", expr]).output().unwrap();
+    let text = String::from_utf8_lossy(&[out.stdout, out.stderr].concat()).into_owned();
+    assert!(out.status.success(), "Blender failed:\n{text}");
+    text
+}
