@@ -164,8 +164,6 @@ impl MeshInfo {
 #[derive(Clone, Debug)]
 pub struct Frames {
     pub animation: Animation,
-    /// The animation's parameters ([`Animation::params`] of the export's).
-    params: Params,
     /// The export's own parameters (frame times count from their `time`).
     start: Params,
     /// The base sphere every frame is displaced from: its triangles and texture
@@ -190,7 +188,6 @@ impl Frames {
     pub fn new(params: &Params, animation: Animation, progress: impl Fn(usize) + Sync) -> Frames {
         let mut f = Frames {
             animation,
-            params: animation.params(params),
             start: params.clone(),
             base: BaseSphere::new(params.sphere, params.segments),
             info: Vec::new(),
@@ -241,10 +238,5 @@ impl Frames {
     /// Frames `ks` of `shell`, built in parallel.
     pub fn batch(&self, shell: Shell, ks: std::ops::Range<usize>) -> Vec<Mesh> {
         ks.into_par_iter().map(|k| self.mesh(shell, k)).collect()
-    }
-
-    /// The animation's parameters (with `loop_period` when looped).
-    pub fn params(&self) -> &Params {
-        &self.params
     }
 }

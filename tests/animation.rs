@@ -10,8 +10,6 @@ use little_planet::scene::TAU_PER_SECOND;
 use little_planet::shells::build;
 use little_planet::sphere::BaseSphere;
 use little_planet::{Params, Shell};
-use std::path::Path;
-use std::process::Command;
 
 fn params(segments: u32) -> Params {
     Params {
@@ -25,19 +23,7 @@ fn export(name: &str, args: &[&str]) -> std::path::PathBuf {
     common::export_into(name, args)
 }
 
-/// Blender on PATH; without one the test is skipped, unless `LITTLE_PLANET_REQUIRE_BLENDER`
-/// is set (`tests/run.sh`).
-fn blender() -> Option<std::path::PathBuf> {
-    let b = common::which("blender");
-    assert!(
-        b.is_some() || std::env::var_os("LITTLE_PLANET_REQUIRE_BLENDER").is_none(),
-        "Blender missing"
-    );
-    if b.is_none() {
-        eprintln!("skipped: no blender on PATH");
-    }
-    b
-}
+use common::blender;
 
 fn max_diff(a: &[[f32; 3]], b: &[[f32; 3]]) -> f32 {
     assert_eq!(a.len(), b.len());
@@ -209,28 +195,7 @@ fn the_animation_validates_and_obj_is_a_sequence() {
     }
     assert!(!dir.join("water_0004.obj").exists() && !dir.join("water.obj").exists());
     assert!(dir.join("ground.obj").is_file() && dir.join("atmosphere.obj").is_file());
-    let tools = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/tools");
-    if !tools.join("node_modules/gltf-validator").is_dir() {
-        panic!(
-            "glTF-Validator missing: run `npm ci --prefix tests/tools` (bash tests/run.sh does)"
-        );
-    }
-    let out = Command::new("node")
-        .arg(tools.join("validate.mjs"))
-        .arg(dir.join("planet.glb"))
-        .arg(dir.join("planet.gltf"))
-        .output()
-        .unwrap();
-    let text = String::from_utf8_lossy(&out.stdout);
-    assert_eq!(text.lines().count(), 2, "{text}");
-    for line in text.lines() {
-        let v: serde_json::Value = serde_json::from_str(line).unwrap();
-        assert_eq!(
-            (v["errors"].as_u64(), v["warnings"].as_u64()),
-            (Some(0), Some(0)),
-            "{line}"
-        );
-    }
+    common::validate(&[dir.join("planet.glb"), dir.join("planet.gltf")]);
 }
 
 /// Blender 3.4 imports the animation and, stepping through the frames, shows frame k's

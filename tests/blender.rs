@@ -13,25 +13,13 @@
 mod common;
 
 use little_planet::Params;
-use little_planet::export::blend::find_blender;
 use little_planet::render::figures::{atmosphere_radius, projected_disc};
 use little_planet::render::offscreen::{self, render_image};
 use little_planet::render::{Gpu, Look, Renderer, RgbaImage, View};
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
-fn blender() -> Option<PathBuf> {
-    match find_blender(None) {
-        Ok(b) => Some(b),
-        Err(e) if std::env::var_os("LITTLE_PLANET_REQUIRE_BLENDER").is_some() => {
-            panic!("LITTLE_PLANET_REQUIRE_BLENDER is set: {e}")
-        }
-        Err(e) => {
-            eprintln!("skipped: {e}");
-            None
-        }
-    }
-}
+use common::blender;
 
 fn tmp(name: &str) -> PathBuf {
     let d = std::env::temp_dir().join(format!("lp-blender-{name}-{}", std::process::id()));

@@ -21,33 +21,6 @@ fn export_all(name: &str, args: &[&str]) -> PathBuf {
     common::export_into(name, &all)
 }
 
-fn validate(files: &[PathBuf]) {
-    let tools = tools_dir();
-    assert!(
-        tools.join("node_modules/gltf-validator").is_dir(),
-        "glTF-Validator missing: run `npm ci --prefix tests/tools` (bash tests/run.sh does)"
-    );
-    let out = Command::new("node")
-        .arg(tools.join("validate.mjs"))
-        .args(files)
-        .output()
-        .unwrap();
-    let stdout = String::from_utf8_lossy(&out.stdout);
-    let lines: Vec<&str> = stdout.lines().collect();
-    assert_eq!(
-        lines.len(),
-        files.len(),
-        "validator output: {stdout}{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    for line in lines {
-        let v: serde_json::Value = serde_json::from_str(line).unwrap();
-        assert_eq!(v["errors"], 0, "{line}");
-        assert_eq!(v["warnings"], 0, "{line}");
-    }
-    assert!(out.status.success());
-}
-
 fn gltf_files(dir: &Path) -> Vec<PathBuf> {
     vec![dir.join("planet.glb"), dir.join("planet.gltf")]
 }
@@ -89,7 +62,7 @@ fn validator_reports_no_errors_and_no_warnings() {
     files.extend(gltf_files(&no_clouds));
     files.extend(gltf_files(&ico_flat));
     files.extend(gltf_files(&average));
-    validate(&files);
+    common::validate(&files);
 }
 
 #[test]
@@ -185,7 +158,7 @@ fn blender_report(glb: &Path) -> serde_json::Value {
 fn textured_exports_validate_reimport_and_stay_deterministic() {
     let args = ["--segments", "48", "--texture", "256"];
     let dir = export_all("textured", &args);
-    validate(&gltf_files(&dir));
+    common::validate(&gltf_files(&dir));
     let again = export_all("textured-again", &args);
     for f in [
         "planet.glb",

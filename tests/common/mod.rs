@@ -91,3 +91,47 @@ pub fn run_blender(blender: &Path, file: Option<&Path>, expr: &str) -> String {
     assert!(out.status.success(), "Blender failed:\n{text}");
     text
 }
+
+/// The Khronos glTF-Validator (`tests/tools`) reports 0 errors and 0 warnings for each
+/// of `files`.
+pub fn validate(files: &[PathBuf]) {
+    let tools = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("tests/tools");
+    assert!(
+        tools.join("node_modules/gltf-validator").is_dir(),
+        "glTF-Validator missing: run `npm ci --prefix tests/tools` (bash tests/run.sh does)"
+    );
+    let out = Command::new("node")
+        .arg(tools.join("validate.mjs"))
+        .args(files)
+        .output()
+        .unwrap();
+    let stdout = String::from_utf8_lossy(&out.stdout);
+    let lines: Vec<&str> = stdout.lines().collect();
+    assert_eq!(
+        lines.len(),
+        files.len(),
+        "validator output: {stdout}{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    for line in lines {
+        let v: serde_json::Value = serde_json::from_str(line).unwrap();
+        assert_eq!(v["errors"], 0, "{line}");
+        assert_eq!(v["warnings"], 0, "{line}");
+    }
+    assert!(out.status.success());
+}
+
+/// The Blender the exporter would run (`blender` on PATH); without one the calling test
+/// is skipped, unless `LITTLE_PLANET_REQUIRE_BLENDER` is set (`tests/run.sh`).
+pub fn blender() -> Option<PathBuf> {
+    match little_planet::export::blend::find_blender(None) {
+        Ok(b) => Some(b),
+        Err(e) if std::env::var_os("LITTLE_PLANET_REQUIRE_BLENDER").is_some() => {
+            panic!("LITTLE_PLANET_REQUIRE_BLENDER is set: {e}")
+        }
+        Err(e) => {
+            eprintln!("skipped: {e}");
+            None
+        }
+    }
+}
