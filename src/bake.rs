@@ -205,6 +205,8 @@ pub fn bake_ground(params: &Params, ground: &Mesh, width: u32) -> GroundTextures
             uv: None,
             indices: Default::default(),
             weld: Default::default(),
+            grid: None,
+            columns: Default::default(),
         };
         let (mesh, _) = displace(Shell::Ground, &band, &field);
         let start = y0 as usize * width as usize * 3;

@@ -7,18 +7,34 @@
 //! guess. `ROOT_STEPS` = 8 was tuned on the default clouds at 96 segments: 4 steps left
 //! level errors up to 5e-3, 6 up to 2e-4, 8 under 3e-6.
 //!
-//! Three passes: find the crossing edges (once per welded edge, in order of first use),
-//! compute their cut points in parallel and in SIMD lanes, then assemble the triangles.
+//! Six passes, all but the second in parallel over chunks of triangles or vertices:
+//! 1. classify each chunk's triangles: kept whole (their corners marked used), dropped, or
+//!    crossing, which become polygons with the chunk's crossing edges;
+//! 2. number the crossing edges once per welded edge, in order of first use;
+//! 3. compute their cut points, in SIMD lanes;
+//! 4. fan-triangulate the polygons, marking the vertices and cut points they use;
+//! 5. number and write the used ones: the old vertices in their order, then the cut
+//!    points in theirs;
+//! 6. walk the triangles again and write the kept ones in the new numbers.
+//!
+//! The kept triangles are not stored between passes 1 and 6 but found again: at 1024
+//! segments they are half a million, and moving them through memory cost more than
+//! classifying them twice. On a UV sphere the triangles are computed from the grid, not
+//! read ([`UvGrid`]).
 //! A cut point is shared by the triangles on both sides, so the cut shell stays welded.
-//! Vertices no kept triangle uses are dropped, in order.
+//! Every pass is a pure function of its input, so the result is the same for any number
+//! of threads.
 
 use crate::mesh::{Mesh, Shared};
 use crate::simd::{LaneFn, Real, Simd, dispatch, gather3_by};
+use crate::sphere::UvGrid;
 use glam::Vec3;
 use rayon::prelude::*;
 use std::collections::HashMap;
 use std::hash::{BuildHasherDefault, Hasher};
+use std::mem::MaybeUninit;
 use std::sync::Arc;
+use std::sync::atomic::{AtomicBool, Ordering};
 
 /// A multiplicative hash for the edge map's `(u32, u32)` keys (Fibonacci hashing, Knuth
 /// TAOCP 6.4): the keys are vertex numbers, not attacker-chosen, so SipHash's protection
@@ -112,12 +128,15 @@ struct Crossing {
     outside: u32,
 }
 
-/// A cut point: position, exact normal and the parameter along its edge.
+/// A cut point: position, exact normal and the parameter along its edge; and the
+/// displaced position of its edge's inside end (for the sliver test of pass 4, which then
+/// needs no displaced mesh).
 #[derive(Clone, Copy, Default)]
 struct CutPoint {
     q: [f32; 3],
     n: [f32; 3],
     t: f32,
+    inner: [f32; 3],
 }
 
 /// Cut points of a run of crossings, in lanes.
@@ -145,15 +164,88 @@ impl<F: IsoSurface> LaneFn for CutRun<'_, F> {
             let fb = V::from_fn(|l| self.values[e(l).outside as usize] - self.limit);
             let t = root(self.field, a, b, fa, fb, limit);
             let (q, nrm) = self.field.point(lerp_unit(a, b, t));
-            let q = [q[0].to_array(), q[1].to_array(), q[2].to_array()];
-            let nrm = [nrm[0].to_array(), nrm[1].to_array(), nrm[2].to_array()];
+            let (inner, _) = self.field.point(a);
+            let [q, nrm, inner] = [q, nrm, inner].map(|v| v.map(|c| c.to_array()));
             let t = t.to_array();
             for l in 0..V::LANES.min(n - i) {
                 self.out[i + l] = CutPoint {
                     q: [q[0][l], q[1][l], q[2][l]],
                     n: [nrm[0][l], nrm[1][l], nrm[2][l]],
                     t: t[l],
+                    inner: [inner[0][l], inner[1][l], inner[2][l]],
                 };
+            }
+            i += V::LANES;
+        }
+    }
+}
+
+/// The field's level at a run of vertices, and whether it reaches the limit, in lanes.
+struct LevelRun<'a, F> {
+    field: &'a F,
+    columns: [&'a [f32]; 3],
+    limit: f32,
+    values: &'a mut [f32],
+    inside: &'a mut [u8],
+}
+
+impl<F: IsoSurface> LaneFn for LevelRun<'_, F> {
+    type Output = ();
+    #[inline(always)]
+    fn call<V: Simd>(self) {
+        let n = self.values.len();
+        let mut i = 0;
+        while i < n {
+            let level = self.field.level(self.columns.map(|c| V::load(c, i)));
+            level.store(self.values, i);
+            let reached = level.ge(V::splat(self.limit)).to_array();
+            for (flag, r) in self.inside[i..(i + V::LANES).min(n)]
+                .iter_mut()
+                .zip(reached)
+            {
+                *flag = r as u8;
+            }
+            i += V::LANES;
+        }
+    }
+}
+
+/// Vertices per parallel run of the levels.
+const LEVEL_RUN: usize = 2048;
+
+/// The displaced positions and exact normals of kept vertices, in lanes.
+struct KeptRun<'a, F> {
+    field: &'a F,
+    dirs: &'a [[f32; 3]],
+    /// `dirs` by component, for runs of consecutive vertices.
+    columns: &'a [Vec<f32>; 3],
+    ids: &'a [u32],
+    positions: &'a mut [[f32; 3]],
+    normals: &'a mut [[f32; 3]],
+}
+
+impl<F: IsoSurface> LaneFn for KeptRun<'_, F> {
+    type Output = ();
+    #[inline(always)]
+    fn call<V: Simd>(self) {
+        let n = self.ids.len();
+        let mut i = 0;
+        while i < n {
+            let first = self.ids[i] as usize;
+            // Kept vertices come in runs along the rows: a run of consecutive ones is
+            // loaded, not gathered.
+            let dir: [V; 3] = if i + V::LANES <= n
+                && self.ids[i + V::LANES - 1] as usize == first + V::LANES - 1
+            {
+                std::array::from_fn(|k| V::load(&self.columns[k], first))
+            } else {
+                gather3_by(self.dirs, |l| self.ids[(i + l).min(n - 1)])
+            };
+            let (q, nrm) = self.field.point(dir);
+            let [q, nrm] = [q, nrm].map(|v| v.map(|c| c.to_array()));
+            for l in 0..V::LANES.min(n - i) {
+                self.positions[i + l] = [q[0][l], q[1][l], q[2][l]];
+                self.normals[i + l] = [nrm[0][l], nrm[1][l], nrm[2][l]];
             }
             i += V::LANES;
         }
@@ -176,96 +268,409 @@ fn take_shared<T>(v: Shared<T>) -> Vec<T> {
     v
 }
 
+/// `v` split into consecutive pieces of the given lengths (which sum to at most its
+/// length), so that the pieces can be written in parallel.
+fn split_lengths<'a, T>(mut v: &'a mut [T], lengths: &[usize]) -> Vec<&'a mut [T]> {
+    lengths
+        .iter()
+        .map(|&len| {
+            let (piece, rest) = std::mem::take(&mut v).split_at_mut(len);
+            v = rest;
+            piece
+        })
+        .collect()
+}
+
 /// The working buffers of a cut, kept between calls so that cutting the animated clouds
 /// every frame allocates nothing once they have grown.
 #[derive(Default)]
 pub struct ClipScratch {
+    /// For each vertex: the field's level, and 1 where it is at or above the limit, else 0.
+    values: Vec<f32>,
+    inside: Vec<u8>,
     chunks: Vec<EdgeChunk>,
-    remap: Vec<u32>,
     crossings: Vec<Crossing>,
     edge_ids: EdgeMap,
-    polygons: Vec<[u32; 4]>,
     cuts: Vec<CutPoint>,
+    /// For each old number (vertices, then cut points as n + their number): whether a
+    /// kept triangle uses it.
+    used: Vec<AtomicBool>,
+    /// The used old numbers of each block of `VERTEX_BLOCK` old numbers.
+    blocks: Vec<Vec<u32>>,
+    /// For each used old number: its new number (elsewhere stale).
     renumber: Vec<u32>,
+    /// For each new vertex: its old number.
     origin: Vec<u32>,
-    first: Vec<u32>,
 }
 
-/// Triangles per chunk of pass 1.
+/// Triangles per chunk of the passes over triangles (about: a chunk of the UV grid is
+/// whole rows).
 const TRIANGLE_CHUNK: usize = 8192;
 
-/// No vertex: the unused corners of a polygon, and vertices not (yet) renumbered.
+/// Cut points, and kept vertices displaced, per parallel run.
+const CUT_RUN: usize = 256;
+
+/// Old numbers per block of pass 5.
+const VERTEX_BLOCK: usize = 16384;
+
+/// No vertex: the unused corners of a polygon.
 const NONE: u32 = u32::MAX;
 
-/// Pass 1 over one chunk of triangles: its crossing edges in order of first use in the
-/// chunk, with their weld keys, and its kept polygons, whose cut numbers (>= n) are the
-/// chunk's own.
+/// The triangles of a cut, walked a chunk at a time: read from the index buffer, or
+/// computed from the UV grid.
+#[derive(Clone, Copy)]
+struct Triangles<'a> {
+    indices: &'a [u32],
+    grid: Option<UvGrid>,
+}
+
+impl Triangles<'_> {
+    /// Rows of the grid per chunk.
+    fn grid_rows(&self) -> u32 {
+        let width = self.grid.map_or(1, |g| g.width) as usize;
+        (TRIANGLE_CHUNK / (2 * width)).max(1) as u32
+    }
+
+    fn chunk_count(&self) -> usize {
+        match self.grid {
+            Some(g) => g.height.div_ceil(self.grid_rows()) as usize,
+            None => self.indices.len().div_ceil(3 * TRIANGLE_CHUNK),
+        }
+    }
+
+    /// Calls `f` with chunk `c`'s triangles that have a corner inside (and maybe others),
+    /// in order. On the grid, runs of `SKIP` cells are classified by reading their
+    /// corners' flags a word at a time: a run with no corner inside is passed over (most of
+    /// the sphere is clear sky), and a run with every corner inside is visited whole, for
+    /// the callers' shortcuts.
+    #[inline(always)]
+    fn for_each_touching(&self, c: usize, inside: &[u8], mut f: impl FnMut(Visit)) {
+        match self.grid {
+            Some(g) => {
+                let rows = self.grid_rows();
+                let start = c as u32 * rows;
+                for row in start..(start + rows).min(g.height) {
+                    let (top, bottom) = (g.vertex(row, 0), g.vertex(row + 1, 0));
+                    let mut column = 0;
+                    while column < g.width {
+                        let run = SKIP.min(g.width - column);
+                        let (t, b) = ((top + column) as usize, (bottom + column) as usize);
+                        if run == SKIP {
+                            let (wt, wb) = (word(inside, t), word(inside, b));
+                            let ends = inside[t + SKIP as usize] + inside[b + SKIP as usize];
+                            if wt | wb == 0 && ends == 0 {
+                                column += run;
+                                continue;
+                            }
+                            if wt & wb == ONES && ends == 2 {
+                                f(Visit::Full(FullRun {
+                                    top: top + column,
+                                    bottom: bottom + column,
+                                    upper: row != 0,
+                                    lower: row != g.height - 1,
+                                }));
+                                column += run;
+                                continue;
+                            }
+                        }
+                        g.for_each_triangle_in(row, column..column + run, |t| {
+                            f(Visit::Triangle(t))
+                        });
+                        column += run;
+                    }
+                }
+            }
+            None => {
+                let start = c * 3 * TRIANGLE_CHUNK;
+                let end = (start + 3 * TRIANGLE_CHUNK).min(self.indices.len());
+                for t in self.indices[start..end].chunks_exact(3) {
+                    f(Visit::Triangle([t[0], t[1], t[2]]));
+                }
+            }
+        }
+    }
+}
+
+/// What [`Triangles::for_each_touching`] visits.
+enum Visit {
+    Triangle([u32; 3]),
+    Full(FullRun),
+}
+
+/// A run of `SKIP` grid cells with every corner inside: the top corners are vertices
+/// `top..=top + SKIP`, the bottom ones `bottom..=bottom + SKIP`, and each cell has its
+/// upper and lower triangle where the row has them (see `UvGrid::for_each_triangle_in`).
+#[derive(Clone, Copy)]
+struct FullRun {
+    top: u32,
+    bottom: u32,
+    upper: bool,
+    lower: bool,
+}
+
+impl FullRun {
+    fn triangle_count(&self) -> usize {
+        SKIP as usize * (self.upper as usize + self.lower as usize)
+    }
+
+    /// The corners its triangles use: `(top, bottom)` ranges (a row without upper
+    /// triangles leaves out the last top corner, one without lower ones the first
+    /// bottom corner).
+    fn used(&self) -> (std::ops::Range<u32>, std::ops::Range<u32>) {
+        let k = SKIP + 1;
+        let top = self.top..self.top + k - !self.upper as u32;
+        let bottom = self.bottom + !self.lower as u32..self.bottom + k;
+        (top, bottom)
+    }
+}
+
+/// Eight inside flags.
+const ONES: u64 = 0x0101_0101_0101_0101;
+
+/// Cells of a grid row whose corner flags are read at once: a row's run of 9 top and 9
+/// bottom corners is two 8-byte words and two bytes.
+const SKIP: u32 = 8;
+
+/// The 8 bytes of `v` from `i`, as one word.
+#[inline(always)]
+fn word(v: &[u8], i: usize) -> u64 {
+    u64::from_ne_bytes(v[i..i + 8].try_into().expect("8 bytes"))
+}
+
+/// One chunk of triangles through the passes: its crossing edges in order of first use in
+/// the chunk, with their weld keys; its polygons where a triangle crosses the limit,
+/// whose cut numbers (>= n) are the chunk's own until `remap` gives their numbers over the
+/// whole mesh; how many fan triangles of each survive, and those triangles (old numbers,
+/// cut points as n + their number); and how many triangles the chunk keeps.
 #[derive(Default)]
 struct EdgeChunk {
     keys: Vec<(u32, u32)>,
     crossings: Vec<Crossing>,
-    polygons: Vec<[u32; 4]>,
     ids: EdgeMap,
+    remap: Vec<u32>,
+    polygons: Vec<[u32; 4]>,
+    fan_counts: Vec<u8>,
+    fans: Vec<[u32; 3]>,
+    kept: usize,
+}
+
+/// The inside corners of a triangle, a bit each.
+#[inline(always)]
+fn corner_mask(inside: &[u8], tri: [u32; 3]) -> u8 {
+    inside[tri[0] as usize] | inside[tri[1] as usize] << 1 | inside[tri[2] as usize] << 2
 }
 
 impl EdgeChunk {
+    /// Pass 1 over the chunk's triangles: the kept triangles whole are counted and their
+    /// corners marked used; the crossing ones become polygons.
     fn find(
         &mut self,
-        indices: &[u32],
+        triangles: Triangles,
+        c: usize,
         n: u32,
-        inside: impl Fn(u32) -> bool,
+        inside: &[u8],
+        used: &[AtomicBool],
         weld_of: impl Fn(u32) -> u32,
     ) {
         self.keys.clear();
         self.crossings.clear();
         self.polygons.clear();
         self.ids.clear();
-        for tri in indices.chunks_exact(3) {
-            let ins = [inside(tri[0]), inside(tri[1]), inside(tri[2])];
-            if !ins.iter().any(|&b| b) {
-                continue;
-            }
-            let mut poly = [NONE; 4];
-            let mut len = 0;
-            for k in 0..3 {
-                let (a, b) = (tri[k], tri[(k + 1) % 3]);
-                if ins[k] {
-                    poly[len] = a;
-                    len += 1;
+        self.kept = 0;
+        let mut kept = 0;
+        triangles.for_each_touching(c, inside, |visit| match visit {
+            Visit::Triangle(tri) => match corner_mask(inside, tri) {
+                0 => {}
+                7 => {
+                    kept += 1;
+                    for v in tri {
+                        used[v as usize].store(true, Ordering::Relaxed);
+                    }
                 }
-                if ins[k] != ins[(k + 1) % 3] {
-                    let (wa, wb) = (weld_of(a), weld_of(b));
-                    let key = (wa.min(wb), wa.max(wb));
-                    let (i, o) = if ins[k] { (a, b) } else { (b, a) };
-                    let id = *self.ids.entry(key).or_insert_with(|| {
-                        self.keys.push(key);
-                        self.crossings.push(Crossing {
-                            inside: i,
-                            outside: o,
-                        });
-                        self.crossings.len() as u32 - 1
+                mask => self.cross(tri, mask, n, &weld_of),
+            },
+            Visit::Full(run) => {
+                kept += run.triangle_count();
+                let (top, bottom) = run.used();
+                for v in top.chain(bottom) {
+                    used[v as usize].store(true, Ordering::Relaxed);
+                }
+            }
+        });
+        self.kept = kept;
+    }
+
+    /// A triangle of pass 1 with `mask`'s corners inside, and not all: its polygon, with
+    /// its crossing edges numbered (out of line, so that the loop over the many whole or
+    /// dropped triangles stays small).
+    #[inline(never)]
+    fn cross(&mut self, tri: [u32; 3], mask: u8, n: u32, weld_of: &impl Fn(u32) -> u32) {
+        let ins = [mask & 1 != 0, mask & 2 != 0, mask & 4 != 0];
+        let mut poly = [NONE; 4];
+        let mut len = 0;
+        for k in 0..3 {
+            let (a, b) = (tri[k], tri[(k + 1) % 3]);
+            if ins[k] {
+                poly[len] = a;
+                len += 1;
+            }
+            if ins[k] != ins[(k + 1) % 3] {
+                let (wa, wb) = (weld_of(a), weld_of(b));
+                let key = (wa.min(wb), wa.max(wb));
+                let (i, o) = if ins[k] { (a, b) } else { (b, a) };
+                let id = *self.ids.entry(key).or_insert_with(|| {
+                    self.keys.push(key);
+                    self.crossings.push(Crossing {
+                        inside: i,
+                        outside: o,
                     });
-                    poly[len] = n + id;
-                    len += 1;
+                    self.crossings.len() as u32 - 1
+                });
+                poly[len] = n + id;
+                len += 1;
+            }
+        }
+        self.polygons.push(poly);
+    }
+
+    /// Pass 4 over the chunk's polygons: fan-triangulated, skipping slivers of zero area
+    /// where a cut landed on a corner, and their corners marked used.
+    fn triangulate(&mut self, n: u32, cuts: &[CutPoint], used: &[AtomicBool]) {
+        let EdgeChunk {
+            polygons,
+            remap,
+            fan_counts,
+            fans,
+            kept,
+            ..
+        } = self;
+        fan_counts.clear();
+        fans.clear();
+        for poly in polygons.iter() {
+            let poly = poly.map(|v| {
+                if v != NONE && v >= n {
+                    n + remap[(v - n) as usize]
+                } else {
+                    v
+                }
+            });
+            let len = poly.iter().filter(|&&v| v != NONE).count();
+            // A vertex corner's position: the inner end of a cut point beside it (each
+            // vertex of a crossing triangle is the inside end of a crossing edge next to it
+            // in the polygon; across the UV seam that end is its twin, at the same place).
+            let position: [[f32; 3]; 4] = std::array::from_fn(|j| {
+                let cut = |id: u32| &cuts[(id - n) as usize];
+                match poly[j] {
+                    NONE => [0.0; 3],
+                    id if id >= n => cut(id).q,
+                    _ => {
+                        let next = poly[(j + 1) % len];
+                        cut(if next >= n {
+                            next
+                        } else {
+                            poly[(j + len - 1) % len]
+                        })
+                        .inner
+                    }
+                }
+            });
+            let mut count = 0;
+            for j in 1..len - 1 {
+                let [a, b, c] = [0, j, j + 1].map(|k| Vec3::from(position[k]));
+                if (b - a).cross(c - a) == Vec3::ZERO {
+                    continue;
+                }
+                let corners = [poly[0], poly[j], poly[j + 1]];
+                for id in corners {
+                    used[id as usize].store(true, Ordering::Relaxed);
+                }
+                fans.push(corners);
+                count += 1;
+            }
+            fan_counts.push(count);
+        }
+        *kept += fans.len();
+    }
+
+    /// Pass 6 over the chunk's triangles: the kept ones in the new numbers, into `dst`.
+    fn emit(
+        &self,
+        triangles: Triangles,
+        c: usize,
+        inside: &[u8],
+        renumber: &[u32],
+        dst: &mut [MaybeUninit<u32>],
+    ) {
+        let (mut next, mut polygon, mut fan) = (0, 0, 0);
+        let mut put = |t: [u32; 3]| {
+            for (k, v) in t.into_iter().enumerate() {
+                dst[next + k].write(v);
+            }
+            next += 3;
+        };
+        triangles.for_each_touching(c, inside, |visit| match visit {
+            Visit::Triangle(tri) => match corner_mask(inside, tri) {
+                0 => {}
+                7 => put(tri.map(|v| renumber[v as usize])),
+                _ => {
+                    let count = self.fan_counts[polygon] as usize;
+                    for &t in &self.fans[fan..fan + count] {
+                        put(t.map(|v| renumber[v as usize]));
+                    }
+                    polygon += 1;
+                    fan += count;
+                }
+            },
+            Visit::Full(run) => {
+                // Every corner is used, so the run's top corners have consecutive new
+                // numbers, and so do its bottom ones: its triangles are written by
+                // arithmetic (the first bottom corner may be unused, so its number is
+                // taken from the second).
+                let t = renumber[run.top as usize];
+                let b = renumber[run.bottom as usize + 1] - 1;
+                for d in 0..SKIP {
+                    if run.upper {
+                        put([t + d + 1, t + d, b + d + 1]);
+                    }
+                    if run.lower {
+                        put([t + d, b + d, b + d + 1]);
+                    }
                 }
             }
-            self.polygons.push(poly);
-        }
+        });
+        assert_eq!(next, dst.len(), "the chunk's kept triangles were counted");
     }
 }
 
-/// A cut of `mesh` along `value = limit`, keeping the part where `values[i] >= limit`.
+/// Where a cut's vertices get their positions and normals.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum CutVertices {
+    /// Displaced by the cut, with the field's exact normal ([`IsoSurface::point`]): only
+    /// the kept vertices are displaced, and the mesh's positions and normals are not read
+    /// (it may have none).
+    Exact,
+    /// The mesh's own (a displaced shell, with its normals); cut points get the field's
+    /// position and the normalised interpolation of their edge's normals.
+    FromMesh,
+}
+
+/// A cut of `mesh` along `level = limit`, keeping the part where the field's level
+/// ([`IsoSurface::level`]) at the vertex's direction is at least `limit`.
 pub struct Cut<'a, F> {
+    /// The triangles, texture coordinates, colours and weld map (and with
+    /// [`CutVertices::FromMesh`], positions and normals) of the shell being cut.
     pub mesh: &'a Mesh,
-    /// The base sphere's directions of `mesh`'s vertices.
+    /// The base sphere's directions of `mesh`'s vertices, and their components
+    /// (`BaseSphere::dir_columns`).
     pub dirs: &'a [[f32; 3]],
-    /// The field's value at each vertex.
-    pub values: &'a [f32],
+    pub columns: &'a [Vec<f32>; 3],
+    /// The kept part is where the field's level is at or above `limit`.
     pub limit: f32,
     pub field: &'a F,
-    /// Cut points get the field's exact normal when set, else the normalised
-    /// interpolation of their edge's normals.
-    pub exact_normals: bool,
+    pub vertices: CutVertices,
+    /// The UV grid whose triangles `mesh.indices` holds, if it does: they are then
+    /// computed instead of read (the result is the same).
+    pub grid: Option<UvGrid>,
 }
 
 impl<F: IsoSurface> Cut<'_, F> {
@@ -273,77 +678,94 @@ impl<F: IsoSurface> Cut<'_, F> {
     pub fn clip_into(&self, scratch: &mut ClipScratch, out: &mut Mesh) {
         self.find_crossings(scratch);
         self.cut_points(scratch);
-        self.assemble(scratch, out);
+        self.triangulate(scratch);
+        self.vertices(scratch, out);
+        self.indices(scratch, out);
         self.weld_map(scratch, out);
     }
 
-    fn inside(&self, i: u32) -> bool {
-        self.values[i as usize] >= self.limit
+    /// The vertex count of the shell being cut.
+    fn n(&self) -> usize {
+        self.dirs.len()
     }
 
     fn weld_of(&self, i: u32) -> u32 {
         self.mesh.weld.as_ref().map_or(i, |w| w[i as usize])
     }
 
-    /// Pass 1: the crossing edges, once per welded edge, numbered in order of first use;
-    /// for each kept triangle its polygon, as vertex numbers (< n) or cut numbers (>= n).
+    fn triangles(&self) -> Triangles<'_> {
+        Triangles {
+            indices: &self.mesh.indices,
+            grid: self.grid,
+        }
+    }
+
+    /// Passes 1 and 2: the field's level at every vertex; the crossing edges, once per
+    /// welded edge, numbered in order of first use; the kept triangles whole, counted and their corners marked used; the
+    /// others kept in part as polygons of vertex numbers (< n) and cut numbers (>= n).
     /// Chunks of triangles in parallel, then, in chunk order, the chunks' edges get their
     /// numbers: first use in the earliest chunk is first use overall.
     fn find_crossings(&self, scratch: &mut ClipScratch) {
-        let n = self.mesh.vertex_count() as u32;
+        let n = self.n();
         let ClipScratch {
+            values,
+            inside,
             chunks,
-            remap,
             crossings,
             edge_ids,
-            polygons,
+            used,
             ..
         } = scratch;
-        let indices = &self.mesh.indices;
-        chunks.resize_with(indices.len().div_ceil(3 * TRIANGLE_CHUNK), Default::default);
-        chunks
-            .par_iter_mut()
-            .zip(indices.par_chunks(3 * TRIANGLE_CHUNK))
-            .for_each(|(chunk, indices)| {
-                chunk.find(indices, n, |i| self.inside(i), |i| self.weld_of(i))
+        values.resize(n, 0.0);
+        inside.resize(n, 0);
+        values
+            .par_chunks_mut(LEVEL_RUN)
+            .zip(inside.par_chunks_mut(LEVEL_RUN))
+            .enumerate()
+            .for_each(|(c, (values, inside))| {
+                let start = c * LEVEL_RUN;
+                dispatch(LevelRun {
+                    field: self.field,
+                    columns: std::array::from_fn(|k| &self.columns[k][start..start + values.len()]),
+                    limit: self.limit,
+                    values,
+                    inside,
+                })
             });
+        used.clear();
+        used.resize_with(n, || AtomicBool::new(false));
+        let (inside, used) = (&*inside, &*used);
+        let triangles = self.triangles();
+        chunks.resize_with(triangles.chunk_count(), Default::default);
+        chunks.par_iter_mut().enumerate().for_each(|(c, chunk)| {
+            chunk.find(triangles, c, n as u32, inside, used, |i| self.weld_of(i))
+        });
         crossings.clear();
         edge_ids.clear();
-        polygons.clear();
-        for chunk in chunks.iter() {
-            remap.clear();
+        for chunk in chunks.iter_mut() {
+            chunk.remap.clear();
             for (key, crossing) in chunk.keys.iter().zip(&chunk.crossings) {
                 let id = *edge_ids.entry(*key).or_insert_with(|| {
                     crossings.push(*crossing);
                     crossings.len() as u32 - 1
                 });
-                remap.push(id);
+                chunk.remap.push(id);
             }
-            let remap: &[u32] = remap;
-            polygons.extend(chunk.polygons.iter().map(|poly| {
-                poly.map(|v| {
-                    if v != NONE && v >= n {
-                        n + remap[(v - n) as usize]
-                    } else {
-                        v
-                    }
-                })
-            }));
         }
     }
 
-    /// Pass 2: the cut points, in parallel chunks, each in SIMD lanes.
+    /// Pass 3: the cut points, in parallel chunks, each in SIMD lanes.
     fn cut_points(&self, scratch: &mut ClipScratch) {
-        let (cuts, crossings) = (&mut scratch.cuts, &scratch.crossings);
+        let (cuts, crossings, values) = (&mut scratch.cuts, &scratch.crossings, &scratch.values);
         cuts.clear();
         cuts.resize(crossings.len(), CutPoint::default());
-        cuts.par_chunks_mut(256)
-            .zip(crossings.par_chunks(256))
+        cuts.par_chunks_mut(CUT_RUN)
+            .zip(crossings.par_chunks(CUT_RUN))
             .for_each(|(out, edges)| {
                 dispatch(CutRun {
                     field: self.field,
                     dirs: self.dirs,
-                    values: self.values,
+                    values,
                     limit: self.limit,
                     edges,
                     out,
@@ -351,132 +773,224 @@ impl<F: IsoSurface> Cut<'_, F> {
             });
     }
 
-    /// Pass 3: the kept triangles, fan-triangulated from the polygons, skipping slivers of
-    /// zero area where a cut landed on a corner. Kept vertices and cut points get new
-    /// numbers in order of use.
-    fn assemble(&self, scratch: &mut ClipScratch, out: &mut Mesh) {
+    /// Pass 4: the kept part of each chunk's crossing triangles, in parallel, and which
+    /// vertices and cut points it uses.
+    fn triangulate(&self, scratch: &mut ClipScratch) {
+        let n = self.n() as u32;
+        let ClipScratch {
+            chunks, cuts, used, ..
+        } = scratch;
+        used.resize_with(n as usize + cuts.len(), || AtomicBool::new(false));
+        let (cuts, used) = (&*cuts, &*used);
+        chunks
+            .par_iter_mut()
+            .for_each(|chunk| chunk.triangulate(n, cuts, used));
+    }
+
+    /// Pass 5: the new vertices, the used old vertices in their order and then the used
+    /// cut points in theirs: each block's used numbers in parallel, then, in block order,
+    /// the new numbers, then the attributes of the new vertices in parallel.
+    fn vertices(&self, scratch: &mut ClipScratch, out: &mut Mesh) {
+        let ClipScratch {
+            inside,
+            used,
+            blocks,
+            renumber,
+            origin,
+            ..
+        } = scratch;
+        blocks.resize_with(used.len().div_ceil(VERTEX_BLOCK), Vec::new);
+        let (inside, n) = (&*inside, inside.len());
+        blocks
+            .par_iter_mut()
+            .zip(used.par_chunks(VERTEX_BLOCK))
+            .enumerate()
+            .for_each(|(b, (ids, used))| {
+                ids.clear();
+                let start = b * VERTEX_BLOCK;
+                let mut k = 0;
+                while k < used.len() {
+                    let id = start + k;
+                    // A used vertex is inside: the clear sky is passed over a word at a time.
+                    if id + 8 <= n && k + 8 <= used.len() && word(inside, id) == 0 {
+                        k += 8;
+                        continue;
+                    }
+                    if (id >= n || inside[id] != 0) && used[k].load(Ordering::Relaxed) {
+                        ids.push(id as u32);
+                    }
+                    k += 1;
+                }
+            });
+        origin.clear();
+        let mut offsets = Vec::with_capacity(blocks.len());
+        for ids in blocks.iter() {
+            offsets.push(origin.len() as u32);
+            origin.extend_from_slice(ids);
+        }
+        renumber.resize(used.len(), NONE);
+        renumber
+            .par_chunks_mut(VERTEX_BLOCK)
+            .zip(blocks.par_iter().zip(offsets))
+            .enumerate()
+            .for_each(|(b, (renumber, (ids, offset)))| {
+                let start = (b * VERTEX_BLOCK) as u32;
+                for (new, &id) in (offset..).zip(ids) {
+                    renumber[(id - start) as usize] = new;
+                }
+            });
+        self.write_attributes(origin, &scratch.cuts, &scratch.crossings, out);
+    }
+
+    /// The attributes of the new vertices, from their old numbers `origin`: a kept
+    /// vertex's own, a cut point's interpolated along its edge.
+    fn write_attributes(
+        &self,
+        origin: &[u32],
+        cuts: &[CutPoint],
+        crossings: &[Crossing],
+        out: &mut Mesh,
+    ) {
         let mesh = self.mesh;
-        let n = mesh.vertex_count() as u32;
+        let n = self.n() as u32;
+        // For a new vertex: Ok(old vertex) or Err((inside end, outside end, t)).
+        let source = |o: u32| match o.checked_sub(n) {
+            None => Ok(o as usize),
+            Some(c) => {
+                let e = crossings[c as usize];
+                Err((e.inside as usize, e.outside as usize, cuts[c as usize]))
+            }
+        };
+        fn lerp<const K: usize>(a: [f32; K], b: [f32; K], t: f32) -> [f32; K] {
+            std::array::from_fn(|k| a[k] + t * (b[k] - a[k]))
+        }
         out.name.clone_from(&mesh.name);
         out.positions.clear();
         out.normals.clear();
-        let mut indices = take_shared(std::mem::take(&mut out.indices));
+        match self.vertices {
+            CutVertices::Exact => {
+                // The old vertices come first: displace them, then append the cut points.
+                let kept = origin.partition_point(|&o| o < n);
+                out.positions.resize(kept, [0.0; 3]);
+                out.normals.resize(kept, [0.0; 3]);
+                out.positions
+                    .par_chunks_mut(CUT_RUN)
+                    .zip(out.normals.par_chunks_mut(CUT_RUN))
+                    .zip(origin[..kept].par_chunks(CUT_RUN))
+                    .for_each(|((positions, normals), ids)| {
+                        dispatch(KeptRun {
+                            field: self.field,
+                            dirs: self.dirs,
+                            columns: self.columns,
+                            ids,
+                            positions,
+                            normals,
+                        })
+                    });
+                let cut_points = &origin[kept..];
+                out.positions
+                    .extend(cut_points.iter().map(|&o| cuts[(o - n) as usize].q));
+                out.normals
+                    .extend(cut_points.iter().map(|&o| cuts[(o - n) as usize].n));
+            }
+            CutVertices::FromMesh => {
+                out.positions
+                    .par_extend(origin.par_iter().map(|&o| match source(o) {
+                        Ok(v) => mesh.positions[v],
+                        Err((_, _, cut)) => cut.q,
+                    }));
+                out.normals
+                    .par_extend(origin.par_iter().map(|&o| match source(o) {
+                        Ok(v) => mesh.normals[v],
+                        Err((i, o, cut)) => {
+                            crate::mesh::normalize(lerp(mesh.normals[i], mesh.normals[o], cut.t))
+                        }
+                    }));
+            }
+        }
         reset(&mut out.colors, mesh.colors.is_some());
-        let mut texcoords = mesh
-            .texcoords
-            .as_ref()
-            .map(|_| out.texcoords.take().map(take_shared).unwrap_or_default());
+        if let (Some(dst), Some(c)) = (out.colors.as_mut(), mesh.colors.as_ref()) {
+            dst.par_extend(origin.par_iter().map(|&o| match source(o) {
+                Ok(v) => c[v],
+                Err((i, o, cut)) => lerp(c[i], c[o], cut.t),
+            }));
+        }
+        out.texcoords = mesh.texcoords.as_ref().map(|uv| {
+            let mut dst = out.texcoords.take().map(take_shared).unwrap_or_default();
+            dst.par_extend(origin.par_iter().map(|&o| match source(o) {
+                Ok(v) => uv[v],
+                Err((i, o, cut)) => lerp(uv[i], uv[o], cut.t),
+            }));
+            Arc::new(dst)
+        });
+    }
+
+    /// Pass 6: the kept triangles in the new numbers, each chunk's written in parallel.
+    fn indices(&self, scratch: &mut ClipScratch, out: &mut Mesh) {
         let ClipScratch {
+            inside,
+            chunks,
             renumber,
-            origin,
-            cuts,
-            crossings,
-            polygons,
             ..
         } = scratch;
-        renumber.clear();
-        renumber.resize(n as usize + crossings.len(), NONE);
-        origin.clear();
-        let corner = |id: u32| {
-            if id < n {
-                mesh.positions[id as usize]
-            } else {
-                cuts[(id - n) as usize].q
-            }
-        };
-        for poly in polygons.iter() {
-            let len = poly.iter().filter(|&&v| v != NONE).count();
-            for j in 1..len - 1 {
-                let corners = [poly[0], poly[j], poly[j + 1]];
-                let [a, b, c] = corners.map(|id| Vec3::from(corner(id)));
-                if (b - a).cross(c - a) == Vec3::ZERO {
-                    continue;
+        let lengths: Vec<usize> = chunks.iter().map(|c| 3 * c.kept).collect();
+        let total = lengths.iter().sum();
+        let mut indices = take_shared(std::mem::take(&mut out.indices));
+        indices.reserve(total);
+        let (inside, renumber) = (&*inside, &*renumber);
+        split_lengths(&mut indices.spare_capacity_mut()[..total], &lengths)
+            .into_par_iter()
+            .zip(chunks.par_iter())
+            .enumerate()
+            .for_each(|(c, (dst, chunk))| {
+                if chunk.kept > 0 {
+                    chunk.emit(self.triangles(), c, inside, renumber, dst);
                 }
-                for id in corners {
-                    if renumber[id as usize] == NONE {
-                        renumber[id as usize] = out.positions.len() as u32;
-                        // origin[new]: the old vertex a new one keeps (NONE for cut points).
-                        origin.push(if id < n { id } else { NONE });
-                        match id.checked_sub(n) {
-                            None => self.keep_vertex(id as usize, out, texcoords.as_mut()),
-                            Some(c) => self.push_cut(
-                                crossings[c as usize],
-                                cuts[c as usize],
-                                out,
-                                texcoords.as_mut(),
-                            ),
-                        }
-                    }
-                    indices.push(renumber[id as usize]);
-                }
-            }
-        }
+            });
+        // SAFETY: each chunk wrote every element of its piece (`emit` asserts it), and
+        // the pieces cover 0..total.
+        unsafe { indices.set_len(total) };
         out.indices = Arc::new(indices);
-        out.texcoords = texcoords.map(Arc::new);
-    }
-
-    /// Appends kept vertex `k` of the mesh to `out`.
-    fn keep_vertex(&self, k: usize, out: &mut Mesh, texcoords: Option<&mut Vec<[f32; 2]>>) {
-        let mesh = self.mesh;
-        out.positions.push(mesh.positions[k]);
-        out.normals.push(mesh.normals[k]);
-        if let (Some(o), Some(c)) = (out.colors.as_mut(), mesh.colors.as_ref()) {
-            o.push(c[k]);
-        }
-        if let (Some(o), Some(uv)) = (texcoords, mesh.texcoords.as_ref()) {
-            o.push(uv[k]);
-        }
-    }
-
-    /// Appends the cut point of edge `e` to `out`, its attributes interpolated along the
-    /// edge.
-    fn push_cut(
-        &self,
-        e: Crossing,
-        cut: CutPoint,
-        out: &mut Mesh,
-        texcoords: Option<&mut Vec<[f32; 2]>>,
-    ) {
-        let mesh = self.mesh;
-        let (i, o, t) = (e.inside as usize, e.outside as usize, cut.t);
-        let lerp = |a: [f32; 3], b: [f32; 3]| [0, 1, 2].map(|k| a[k] + t * (b[k] - a[k]));
-        out.positions.push(cut.q);
-        out.normals.push(if self.exact_normals {
-            cut.n
-        } else {
-            crate::mesh::normalize(lerp(mesh.normals[i], mesh.normals[o]))
-        });
-        if let (Some(oc), Some(c)) = (out.colors.as_mut(), mesh.colors.as_ref()) {
-            oc.push(lerp(c[i], c[o]));
-        }
-        if let (Some(ou), Some(uv)) = (texcoords, mesh.texcoords.as_ref()) {
-            let (ui, uo) = (uv[i], uv[o]);
-            ou.push([ui[0] + t * (uo[0] - ui[0]), ui[1] + t * (uo[1] - ui[1])]);
-        }
     }
 
     /// The cut mesh's weld map: each kept vertex goes to the first kept vertex of its old
-    /// weld class; cut points are their own (they are shared already).
+    /// weld class (the class's first vertex where that is kept, as it nearly always is:
+    /// the new numbers keep the old order); cut points are their own (they are shared
+    /// already).
     fn weld_map(&self, scratch: &mut ClipScratch, out: &mut Mesh) {
         let Some(old) = self.mesh.weld.as_ref() else {
             out.weld = None;
             return;
         };
-        let (first, origin) = (&mut scratch.first, &scratch.origin);
-        first.clear();
-        first.resize(self.mesh.vertex_count(), NONE);
+        let n = self.n() as u32;
+        let ClipScratch {
+            used,
+            renumber,
+            origin,
+            ..
+        } = scratch;
+        let is_used = |id: u32| used[id as usize].load(Ordering::Relaxed);
         let mut weld = out.weld.take().map(take_shared).unwrap_or_default();
-        weld.extend(origin.iter().enumerate().map(|(new, &o)| {
-            let new = new as u32;
-            if o == NONE {
-                return new;
+        weld.par_extend(origin.par_iter().enumerate().map(|(new, &o)| {
+            if o >= n || !is_used(old[o as usize]) {
+                new as u32
+            } else {
+                renumber[old[o as usize] as usize]
             }
-            let class = &mut first[old[o as usize] as usize];
-            if *class == NONE {
-                *class = new;
-            }
-            *class
         }));
+        // The rare classes whose first vertex was dropped: their first kept vertex.
+        let mut orphans: Vec<(u32, u32)> = origin
+            .par_iter()
+            .enumerate()
+            .filter(|&(_, &o)| o < n && !is_used(old[o as usize]))
+            .map(|(new, &o)| (old[o as usize], new as u32))
+            .collect();
+        orphans.sort_unstable();
+        for group in orphans.chunk_by(|a, b| a.0 == b.0) {
+            for &(_, new) in group {
+                weld[new as usize] = group[0].1;
+            }
+        }
         out.weld = Some(Arc::new(weld));
     }
 }

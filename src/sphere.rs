@@ -6,7 +6,7 @@ use crate::mesh::Shared;
 use crate::params::SphereKind;
 use std::collections::HashMap;
 use std::f64::consts::PI;
-use std::sync::Arc;
+use std::sync::{Arc, OnceLock};
 
 /// A unit sphere mesh: directions `n`, the pole coordinate `t`, texcoords and triangles.
 #[derive(Clone, Debug)]
@@ -22,6 +22,10 @@ pub struct BaseSphere {
     pub indices: Shared<u32>,
     /// `weld[i]`: the lowest-numbered vertex at exactly the same position as vertex `i`.
     pub weld: Shared<u32>,
+    /// The UV sphere's grid, whose triangles (`indices`) can be computed instead of read.
+    pub grid: Option<UvGrid>,
+    /// `dirs` as three arrays of components, made on first use ([`BaseSphere::dir_columns`]).
+    pub columns: OnceLock<[Vec<f32>; 3]>,
 }
 
 impl BaseSphere {
@@ -35,6 +39,80 @@ impl BaseSphere {
 
     pub fn vertex_count(&self) -> usize {
         self.dirs.len()
+    }
+
+    /// The directions' x, y and z components, each an array: the lane kernels load them
+    /// a vector at a time instead of gathering them (at 1024 segments, gathering the
+    /// clouds' directions cost a third of their noise).
+    pub fn dir_columns(&self) -> &[Vec<f32>; 3] {
+        self.columns
+            .get_or_init(|| std::array::from_fn(|k| self.dirs.iter().map(|d| d[k]).collect()))
+    }
+}
+
+/// The grid of [`uv_sphere`]`(width, height)`: `height` rows of `width` cells, each two
+/// triangles but in the pole rows, where it is one. Its triangles, in the order of the
+/// sphere's index buffer, can be computed rather than read (the cloud cut walks them
+/// every frame, and at 1024 segments reading the 25 MB index buffer was most of its time).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct UvGrid {
+    /// Cells per row (at least 3).
+    pub width: u32,
+    /// Rows (at least 2).
+    pub height: u32,
+}
+
+impl UvGrid {
+    pub fn new(width: u32, height: u32) -> UvGrid {
+        UvGrid {
+            width: width.max(3),
+            height: height.max(2),
+        }
+    }
+
+    /// The vertex number of grid point (`row`, `column`), `row` in `0..=height`: the two
+    /// pole vertices no triangle uses are left out.
+    #[inline(always)]
+    pub fn vertex(&self, row: u32, column: u32) -> u32 {
+        let (w, h) = (self.width, self.height);
+        if row == 0 {
+            column
+        } else if row == h {
+            w + (h - 1) * (w + 1) + column - 1
+        } else {
+            w + (row - 1) * (w + 1) + column
+        }
+    }
+
+    /// Calls `f` with the triangles of the cells of `rows`, in index-buffer order (see
+    /// [`uv_cell_triangles`]).
+    #[inline(always)]
+    pub fn for_each_triangle(&self, rows: std::ops::Range<u32>, mut f: impl FnMut([u32; 3])) {
+        for row in rows {
+            self.for_each_triangle_in(row, 0..self.width, &mut f);
+        }
+    }
+
+    /// Calls `f` with the triangles of cells `columns` of `row`, in index-buffer order.
+    #[inline(always)]
+    pub fn for_each_triangle_in(
+        &self,
+        row: u32,
+        columns: std::ops::Range<u32>,
+        mut f: impl FnMut([u32; 3]),
+    ) {
+        // Row `row`'s grid points are top + column, the next row's bottom + column (in the
+        // south pole row too, whose numbers start one column early).
+        let (top, bottom) = (self.vertex(row, 0), self.vertex(row + 1, 0));
+        let (upper, lower) = (row != 0, row != self.height - 1);
+        for ix in columns {
+            if upper {
+                f([top + ix + 1, top + ix, bottom + ix + 1]);
+            }
+            if lower {
+                f([top + ix, bottom + ix, bottom + ix + 1]);
+            }
+        }
     }
 }
 
@@ -63,17 +141,9 @@ pub fn uv_cell_triangles(width: u32, height: u32, row: u32, column: u32) -> [Opt
 /// Seam and pole vertices are made bit-identical to the vertex they coincide with
 /// (Three.js leaves 1e-16-sized differences there).
 pub fn uv_sphere(width: u32, height: u32) -> BaseSphere {
-    let (w, h) = (width.max(3) as usize, height.max(2) as usize);
-    // Vertex number of grid point (iy, ix) with the two unused pole vertices left out.
-    let id = |iy: usize, ix: usize| -> u32 {
-        (if iy == 0 {
-            ix
-        } else if iy == h {
-            w + (h - 1) * (w + 1) + ix - 1
-        } else {
-            w + (iy - 1) * (w + 1) + ix
-        }) as u32
-    };
+    let grid = UvGrid::new(width, height);
+    let (w, h) = (grid.width as usize, grid.height as usize);
+    let id = |iy: usize, ix: usize| grid.vertex(iy as u32, ix as u32);
     let n = (w + 1) * (h + 1) - 2;
     let mut dirs = Vec::with_capacity(n);
     let mut t = Vec::with_capacity(n);
@@ -123,22 +193,15 @@ pub fn uv_sphere(width: u32, height: u32) -> BaseSphere {
         }
     }
     let mut indices = Vec::with_capacity(w * (h - 1) * 6);
-    for iy in 0..h {
-        for ix in 0..w {
-            if iy != 0 {
-                indices.extend_from_slice(&[id(iy, ix + 1), id(iy, ix), id(iy + 1, ix + 1)]);
-            }
-            if iy != h - 1 {
-                indices.extend_from_slice(&[id(iy, ix), id(iy + 1, ix), id(iy + 1, ix + 1)]);
-            }
-        }
-    }
+    grid.for_each_triangle(0..h as u32, |t| indices.extend_from_slice(&t));
     BaseSphere {
         dirs,
         pole_t: t,
         uv: Some(uv.into()),
         indices: indices.into(),
         weld: weld.into(),
+        grid: Some(grid),
+        columns: OnceLock::new(),
     }
 }
 
@@ -256,5 +319,7 @@ pub fn ico_sphere(frequency: u32) -> BaseSphere {
         uv: None,
         indices: indices.into(),
         weld: Arc::new(weld),
+        grid: None,
+        columns: OnceLock::new(),
     }
 }

@@ -467,3 +467,43 @@ fn the_animator_gives_the_same_water_and_clouds_as_a_fresh_build() {
         );
     }
 }
+
+#[test]
+fn the_cut_walks_the_uv_grid_as_it_reads_the_index_buffer() {
+    use little_planet::clip::{ClipScratch, Cut, CutVertices};
+    // The grid's triangles are those of the index buffer, in its order.
+    let base = uv_sphere(13, 7);
+    let grid = base.grid.expect("a UV sphere has a grid");
+    let mut walked = Vec::new();
+    grid.for_each_triangle(0..grid.height, |t| walked.extend_from_slice(&t));
+    assert_eq!(&walked, base.indices.as_ref());
+    // The cut computes them on the grid (with its shortcuts for runs of cells wholly in
+    // or out of the clouds) and reads them otherwise: the same mesh either way.
+    for (segments, time) in [(64, 0.0), (100, 3.5), (256, 11.0)] {
+        let mut p = Params::default();
+        p.segments = segments;
+        p.time = time;
+        let base = BaseSphere::new(SphereKind::Uv, segments);
+        let field = CloudField::new(&p);
+        let (shell, _) = little_planet::shells::displace(Shell::Clouds, &base, &field);
+        for vertices in [CutVertices::Exact, CutVertices::FromMesh] {
+            let cut = |grid| {
+                let mut out = Mesh::default();
+                Cut {
+                    mesh: &shell,
+                    dirs: &base.dirs,
+                    columns: base.dir_columns(),
+                    limit: p.cloud_limit,
+                    field: &field,
+                    vertices,
+                    grid,
+                }
+                .clip_into(&mut ClipScratch::default(), &mut out);
+                out
+            };
+            let (computed, read) = (cut(base.grid), cut(None));
+            assert!(read.triangle_count() > 100);
+            assert_eq!(computed, read, "{segments} segments, {vertices:?}");
+        }
+    }
+}

@@ -16,7 +16,7 @@ use super::field::displace_into;
 use super::ground::GroundField;
 use super::sun::sun;
 use super::water::WaterField;
-use crate::clip::{ClipScratch, Cut};
+use crate::clip::{ClipScratch, Cut, CutVertices};
 use crate::mesh::Mesh;
 use crate::normals::{angle_weighted, flat};
 use crate::params::{NormalMethod, Params};
@@ -126,17 +126,25 @@ pub fn build_into<'a>(
         Shell::Clouds => {
             let field = CloudField::new(params);
             let shell_mesh = displaced_over(&mut buffers.displaced, shell, base);
-            displace_into(base, &field, shell_mesh, &mut buffers.values);
-            if method == NormalMethod::Average {
+            let vertices = if method == NormalMethod::Average {
+                displace_into(base, &field, shell_mesh, &mut buffers.values);
                 shell_mesh.normals = angle_weighted(shell_mesh);
-            }
+                CutVertices::FromMesh
+            } else {
+                // Nothing displaced: the cut evaluates the cloud noise everywhere and
+                // displaces the vertices it keeps.
+                shell_mesh.positions.clear();
+                shell_mesh.normals.clear();
+                CutVertices::Exact
+            };
             Cut {
                 mesh: shell_mesh,
                 dirs: &base.dirs,
-                values: &buffers.values,
+                columns: base.dir_columns(),
                 limit: params.cloud_limit,
                 field: &field,
-                exact_normals: method != NormalMethod::Average,
+                vertices,
+                grid: base.grid,
             }
             .clip_into(&mut buffers.scratch, &mut buffers.cut);
             // Averaged before the cut: only the flat step remains.

@@ -10,7 +10,7 @@
 use crate::color::srgb_to_linear_r;
 use crate::mesh::Mesh;
 use crate::shell::Shell;
-use crate::simd::{LaneFn, Real, Simd, dispatch, gather3};
+use crate::simd::{LaneFn, Real, Simd, dispatch};
 use crate::sphere::BaseSphere;
 use rayon::prelude::*;
 
@@ -65,7 +65,8 @@ const CHUNK: usize = 2048;
 /// One chunk of [`displace`], run in lanes.
 struct Chunk<'a, F> {
     field: &'a F,
-    dirs: &'a [[f32; 3]],
+    /// The chunk's direction components.
+    dirs: [&'a [f32]; 3],
     pole_t: &'a [f32],
     pos: &'a mut [[f32; 3]],
     nor: &'a mut [[f32; 3]],
@@ -77,14 +78,13 @@ impl<F: RadialField> LaneFn for Chunk<'_, F> {
     type Output = ();
     #[inline(always)]
     fn call<V: Simd>(self) {
-        let n = self.dirs.len();
+        let n = self.pos.len();
         let r = self.field.radius();
         let rl = V::splat(r);
         let has_color = !self.col.is_empty();
         let mut i = 0;
         while i < n {
-            let dir: [V; 3] = gather3(self.dirs, i);
-            let t = V::load(self.pole_t, i);
+            let dir: [V; 3] = self.dirs.map(|c| V::load(c, i));
             let p = [dir[0] * rl, dir[1] * rl, dir[2] * rl];
             let s = self.field.sample(p);
             let q = [
@@ -94,6 +94,7 @@ impl<F: RadialField> LaneFn for Chunk<'_, F> {
             ];
             let nrm = exact_normal(dir, rl, s.d, s.grad);
             let col = if has_color {
+                let t = V::load(self.pole_t, i);
                 let c = self.field.color_srgb(q, s.d, t);
                 let c = [
                     srgb_to_linear_r(c[0]),
@@ -162,6 +163,7 @@ pub fn displace_into<F: RadialField>(
         Some(c) => c.chunks_mut(CHUNK).collect(),
         None => (0..n.div_ceil(CHUNK)).map(|_| &mut [][..]).collect(),
     };
+    let columns = base.dir_columns();
     mesh.positions
         .par_chunks_mut(CHUNK)
         .zip(mesh.normals.par_chunks_mut(CHUNK))
@@ -172,7 +174,7 @@ pub fn displace_into<F: RadialField>(
             let range = c * CHUNK..c * CHUNK + pos.len();
             dispatch(Chunk {
                 field,
-                dirs: &base.dirs[range.clone()],
+                dirs: std::array::from_fn(|k| &columns[k][range.clone()]),
                 pole_t: &base.pole_t[range],
                 pos,
                 nor,
