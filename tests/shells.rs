@@ -471,18 +471,24 @@ fn the_animator_gives_the_same_water_and_clouds_as_a_fresh_build() {
 #[test]
 fn the_cut_walks_the_uv_grid_as_it_reads_the_index_buffer() {
     use little_planet::clip::{ClipScratch, Cut, CutVertices};
-    // The grid's triangles are those of the index buffer, in its order.
-    let base = uv_sphere(13, 7);
-    let grid = base.grid.expect("a UV sphere has a grid");
-    let mut walked = Vec::new();
-    grid.for_each_triangle(0..grid.height, |t| walked.extend_from_slice(&t));
-    assert_eq!(&walked, base.indices.as_ref());
-    // The cut computes them on the grid (with its shortcuts for runs of cells wholly in
-    // or out of the clouds) and reads them otherwise: the same mesh either way.
-    for (segments, time) in [(64, 0.0), (100, 3.5), (256, 11.0)] {
+    // On a UV sphere the cut computes the triangles from the grid (with its shortcuts for
+    // runs of cells wholly in or out of the clouds); without the grid it reads the index
+    // buffer (which `uv_sphere_is_three_js_sphere_geometry` checks): the same mesh either
+    // way. A limit of -2 keeps the whole shell (every run of cells is whole, the pole rows'
+    // too), 2 keeps nothing.
+    for (segments, time, limit) in [
+        (64, 0.0, None),
+        (100, 3.5, None),
+        (256, 11.0, None),
+        (40, 0.0, Some(-2.0)),
+        (40, 0.0, Some(2.0)),
+    ] {
         let mut p = Params::default();
         p.segments = segments;
         p.time = time;
+        if let Some(l) = limit {
+            p.cloud_limit = l;
+        }
         let base = BaseSphere::new(SphereKind::Uv, segments);
         let field = CloudField::new(&p);
         let (shell, _) = little_planet::shells::displace(Shell::Clouds, &base, &field);
@@ -502,7 +508,11 @@ fn the_cut_walks_the_uv_grid_as_it_reads_the_index_buffer() {
                 out
             };
             let (computed, read) = (cut(base.grid), cut(None));
-            assert!(read.triangle_count() > 100);
+            match limit {
+                Some(l) if l < 0.0 => assert_eq!(read.triangle_count(), base.indices.len() / 3),
+                Some(_) => assert_eq!(read.triangle_count(), 0),
+                None => assert!(read.triangle_count() > 100),
+            }
             assert_eq!(computed, read, "{segments} segments, {vertices:?}");
         }
     }

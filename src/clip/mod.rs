@@ -1,15 +1,14 @@
 //! Cutting a mesh along an iso-line of a scalar field ("marching triangles").
 //!
-//! Each triangle is clipped against `value >= limit` (Sutherland-Hodgman against one
+//! Each triangle is clipped against `level >= limit` (Sutherland-Hodgman against one
 //! plane in value space). Where an edge crosses the limit, the cut point is found on the
-//! base sphere's arc by the Illinois variant of regula falsi (Dowell and Jarratt, BIT 11,
-//! 1971) on the true field, so the cut lies on the iso-line itself rather than on a linear
-//! guess. `ROOT_STEPS` = 8 was tuned on the default clouds at 96 segments: 4 steps left
-//! level errors up to 5e-3, 6 up to 2e-4, 8 under 3e-6.
+//! true field by root finding (`lanes`), so the cut lies on the iso-line itself rather
+//! than on a linear guess.
 //!
 //! Six passes, all but the second in parallel over chunks of triangles or vertices:
-//! 1. classify each chunk's triangles: kept whole (their corners marked used), dropped, or
-//!    crossing, which become polygons with the chunk's crossing edges;
+//! 1. evaluate the field's level at every vertex (`lanes`), then classify each chunk's
+//!    triangles: kept whole (their corners marked used), dropped, or crossing, which
+//!    become polygons with the chunk's crossing edges;
 //! 2. number the crossing edges once per welded edge, in order of first use;
 //! 3. compute their cut points, in SIMD lanes;
 //! 4. fan-triangulate the polygons, marking the vertices and cut points they use;
@@ -20,21 +19,26 @@
 //! The kept triangles are not stored between passes 1 and 6 but found again: at 1024
 //! segments they are half a million, and moving them through memory cost more than
 //! classifying them twice. On a UV sphere the triangles are computed from the grid, not
-//! read ([`UvGrid`]).
+//! read (`walk`, [`UvGrid`]).
 //! A cut point is shared by the triangles on both sides, so the cut shell stays welded.
 //! Every pass is a pure function of its input, so the result is the same for any number
 //! of threads.
 
+mod lanes;
+mod walk;
+
 use crate::mesh::{Mesh, Shared};
-use crate::simd::{LaneFn, Real, Simd, dispatch, gather3_by};
+use crate::simd::{Real, dispatch};
 use crate::sphere::UvGrid;
 use glam::Vec3;
+use lanes::{CUT_RUN, Crossing, CutPoint, CutRun, KeptRun, LEVEL_RUN, LevelRun};
 use rayon::prelude::*;
 use std::collections::HashMap;
 use std::hash::{BuildHasherDefault, Hasher};
 use std::mem::MaybeUninit;
 use std::sync::Arc;
 use std::sync::atomic::{AtomicBool, Ordering};
+use walk::{SKIP, Triangles, Visit, word};
 
 /// A multiplicative hash for the edge map's `(u32, u32)` keys (Fibonacci hashing, Knuth
 /// TAOCP 6.4): the keys are vertex numbers, not attacker-chosen, so SipHash's protection
@@ -61,8 +65,6 @@ impl Hasher for EdgeHasher {
 
 type EdgeMap = HashMap<(u32, u32), u32, BuildHasherDefault<EdgeHasher>>;
 
-const ROOT_STEPS: usize = 8;
-
 /// The field a mesh is cut by, evaluated at unit directions of the base sphere, over any
 /// [`Real`].
 pub trait IsoSurface: Sync {
@@ -70,186 +72,6 @@ pub trait IsoSurface: Sync {
     fn level<R: Real>(&self, dir: [R; 3]) -> R;
     /// The displaced position and exact normal at a direction.
     fn point<R: Real>(&self, dir: [R; 3]) -> ([R; 3], [R; 3]);
-}
-
-#[inline(always)]
-fn lerp_unit<R: Real>(a: [R; 3], b: [R; 3], t: R) -> [R; 3] {
-    let v = [
-        a[0] + t * (b[0] - a[0]),
-        a[1] + t * (b[1] - a[1]),
-        a[2] + t * (b[2] - a[2]),
-    ];
-    let len = (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt();
-    [v[0].div(len), v[1].div(len), v[2].div(len)]
-}
-
-/// The parameter `t` in [0, 1] along arc `a -> b` where the field reaches `limit`, given
-/// the values `fa = va - limit >= 0 > fb` (or the other way round) at the ends. Written
-/// with masks so that lanes converge independently (a lane that has converged keeps its
-/// `t`).
-#[inline(always)]
-fn root<R: Real>(field: &impl IsoSurface, a: [R; 3], b: [R; 3], fa: R, fb: R, limit: R) -> R {
-    let (zero, one, half) = (R::splat(0.0), R::splat(1.0), R::splat(0.5));
-    let (mut t0, mut t1) = (zero, one);
-    let (mut f0, mut f1) = (fa, fb);
-    // side: +1 after the last step replaced t1, -1 after it replaced t0, 0 at first.
-    let mut side = zero;
-    let mut t = f0.div(f0 - f1);
-    let mut done = zero;
-    for _ in 0..ROOT_STEPS {
-        let ft = field.level(lerp_unit(a, b, t)) - limit;
-        done = done.max(R::splat(1e-7).gt(ft.abs()));
-        let pos_t = ft.gt(zero);
-        let pos_0 = f0.gt(zero);
-        let same = one - (pos_t - pos_0).abs();
-        // Same sign as f0: replace the t0 end; halve f1 if t0 was also replaced last time.
-        let halve_f1 = same * R::splat(-1.0).ge(side);
-        let halve_f0 = (one - same) * side.ge(one);
-        let nt0 = same.select(t, t0);
-        let nf0 = same.select(ft, halve_f0.select(f0 * half, f0));
-        let nt1 = same.select(t1, t);
-        let nf1 = same.select(halve_f1.select(f1 * half, f1), ft);
-        let nside = same.select(-one, one);
-        let nt = (nf1 * nt0 - nf0 * nt1).div(nf1 - nf0);
-        t0 = done.select(t0, nt0);
-        f0 = done.select(f0, nf0);
-        t1 = done.select(t1, nt1);
-        f1 = done.select(f1, nf1);
-        side = done.select(side, nside);
-        t = done.select(t, nt);
-    }
-    t.max(zero).min(one)
-}
-
-/// A crossing edge: from its inside vertex to its outside vertex.
-#[derive(Clone, Copy)]
-struct Crossing {
-    inside: u32,
-    outside: u32,
-}
-
-/// A cut point: position, exact normal and the parameter along its edge; and the
-/// displaced position of its edge's inside end (for the sliver test of pass 4, which then
-/// needs no displaced mesh).
-#[derive(Clone, Copy, Default)]
-struct CutPoint {
-    q: [f32; 3],
-    n: [f32; 3],
-    t: f32,
-    inner: [f32; 3],
-}
-
-/// Cut points of a run of crossings, in lanes.
-struct CutRun<'a, F> {
-    field: &'a F,
-    dirs: &'a [[f32; 3]],
-    values: &'a [f32],
-    limit: f32,
-    edges: &'a [Crossing],
-    out: &'a mut [CutPoint],
-}
-
-impl<F: IsoSurface> LaneFn for CutRun<'_, F> {
-    type Output = ();
-    #[inline(always)]
-    fn call<V: Simd>(self) {
-        let n = self.edges.len();
-        let limit = V::splat(self.limit);
-        let mut i = 0;
-        while i < n {
-            let e = |l: usize| self.edges[(i + l).min(n - 1)];
-            let a: [V; 3] = gather3_by(self.dirs, |l| e(l).inside);
-            let b: [V; 3] = gather3_by(self.dirs, |l| e(l).outside);
-            let fa = V::from_fn(|l| self.values[e(l).inside as usize] - self.limit);
-            let fb = V::from_fn(|l| self.values[e(l).outside as usize] - self.limit);
-            let t = root(self.field, a, b, fa, fb, limit);
-            let (q, nrm) = self.field.point(lerp_unit(a, b, t));
-            let (inner, _) = self.field.point(a);
-            let [q, nrm, inner] = [q, nrm, inner].map(|v| v.map(|c| c.to_array()));
-            let t = t.to_array();
-            for l in 0..V::LANES.min(n - i) {
-                self.out[i + l] = CutPoint {
-                    q: [q[0][l], q[1][l], q[2][l]],
-                    n: [nrm[0][l], nrm[1][l], nrm[2][l]],
-                    t: t[l],
-                    inner: [inner[0][l], inner[1][l], inner[2][l]],
-                };
-            }
-            i += V::LANES;
-        }
-    }
-}
-
-/// The field's level at a run of vertices, and whether it reaches the limit, in lanes.
-struct LevelRun<'a, F> {
-    field: &'a F,
-    columns: [&'a [f32]; 3],
-    limit: f32,
-    values: &'a mut [f32],
-    inside: &'a mut [u8],
-}
-
-impl<F: IsoSurface> LaneFn for LevelRun<'_, F> {
-    type Output = ();
-    #[inline(always)]
-    fn call<V: Simd>(self) {
-        let n = self.values.len();
-        let mut i = 0;
-        while i < n {
-            let level = self.field.level(self.columns.map(|c| V::load(c, i)));
-            level.store(self.values, i);
-            let reached = level.ge(V::splat(self.limit)).to_array();
-            for (flag, r) in self.inside[i..(i + V::LANES).min(n)]
-                .iter_mut()
-                .zip(reached)
-            {
-                *flag = r as u8;
-            }
-            i += V::LANES;
-        }
-    }
-}
-
-/// Vertices per parallel run of the levels.
-const LEVEL_RUN: usize = 2048;
-
-/// The displaced positions and exact normals of kept vertices, in lanes.
-struct KeptRun<'a, F> {
-    field: &'a F,
-    dirs: &'a [[f32; 3]],
-    /// `dirs` by component, for runs of consecutive vertices.
-    columns: &'a [Vec<f32>; 3],
-    ids: &'a [u32],
-    positions: &'a mut [[f32; 3]],
-    normals: &'a mut [[f32; 3]],
-}
-
-impl<F: IsoSurface> LaneFn for KeptRun<'_, F> {
-    type Output = ();
-    #[inline(always)]
-    fn call<V: Simd>(self) {
-        let n = self.ids.len();
-        let mut i = 0;
-        while i < n {
-            let first = self.ids[i] as usize;
-            // Kept vertices come in runs along the rows: a run of consecutive ones is
-            // loaded, not gathered.
-            let dir: [V; 3] = if i + V::LANES <= n
-                && self.ids[i + V::LANES - 1] as usize == first + V::LANES - 1
-            {
-                std::array::from_fn(|k| V::load(&self.columns[k], first))
-            } else {
-                gather3_by(self.dirs, |l| self.ids[(i + l).min(n - 1)])
-            };
-            let (q, nrm) = self.field.point(dir);
-            let [q, nrm] = [q, nrm].map(|v| v.map(|c| c.to_array()));
-            for l in 0..V::LANES.min(n - i) {
-                self.positions[i + l] = [q[0][l], q[1][l], q[2][l]];
-                self.normals[i + l] = [nrm[0][l], nrm[1][l], nrm[2][l]];
-            }
-            i += V::LANES;
-        }
-    }
 }
 
 /// An empty attribute buffer (its allocation kept) where `keep`, else none.
@@ -303,139 +125,11 @@ pub struct ClipScratch {
     origin: Vec<u32>,
 }
 
-/// Triangles per chunk of the passes over triangles (about: a chunk of the UV grid is
-/// whole rows).
-const TRIANGLE_CHUNK: usize = 8192;
-
-/// Cut points, and kept vertices displaced, per parallel run.
-const CUT_RUN: usize = 256;
-
 /// Old numbers per block of pass 5.
 const VERTEX_BLOCK: usize = 16384;
 
 /// No vertex: the unused corners of a polygon.
 const NONE: u32 = u32::MAX;
-
-/// The triangles of a cut, walked a chunk at a time: read from the index buffer, or
-/// computed from the UV grid.
-#[derive(Clone, Copy)]
-struct Triangles<'a> {
-    indices: &'a [u32],
-    grid: Option<UvGrid>,
-}
-
-impl Triangles<'_> {
-    /// Rows of the grid per chunk.
-    fn grid_rows(&self) -> u32 {
-        let width = self.grid.map_or(1, |g| g.width) as usize;
-        (TRIANGLE_CHUNK / (2 * width)).max(1) as u32
-    }
-
-    fn chunk_count(&self) -> usize {
-        match self.grid {
-            Some(g) => g.height.div_ceil(self.grid_rows()) as usize,
-            None => self.indices.len().div_ceil(3 * TRIANGLE_CHUNK),
-        }
-    }
-
-    /// Calls `f` with chunk `c`'s triangles that have a corner inside (and maybe others),
-    /// in order. On the grid, runs of `SKIP` cells are classified by reading their
-    /// corners' flags a word at a time: a run with no corner inside is passed over (most of
-    /// the sphere is clear sky), and a run with every corner inside is visited whole, for
-    /// the callers' shortcuts.
-    #[inline(always)]
-    fn for_each_touching(&self, c: usize, inside: &[u8], mut f: impl FnMut(Visit)) {
-        match self.grid {
-            Some(g) => {
-                let rows = self.grid_rows();
-                let start = c as u32 * rows;
-                for row in start..(start + rows).min(g.height) {
-                    let (top, bottom) = (g.vertex(row, 0), g.vertex(row + 1, 0));
-                    let mut column = 0;
-                    while column < g.width {
-                        let run = SKIP.min(g.width - column);
-                        let (t, b) = ((top + column) as usize, (bottom + column) as usize);
-                        if run == SKIP {
-                            let (wt, wb) = (word(inside, t), word(inside, b));
-                            let ends = inside[t + SKIP as usize] + inside[b + SKIP as usize];
-                            if wt | wb == 0 && ends == 0 {
-                                column += run;
-                                continue;
-                            }
-                            if wt & wb == ONES && ends == 2 {
-                                f(Visit::Full(FullRun {
-                                    top: top + column,
-                                    bottom: bottom + column,
-                                    upper: row != 0,
-                                    lower: row != g.height - 1,
-                                }));
-                                column += run;
-                                continue;
-                            }
-                        }
-                        g.for_each_triangle_in(row, column..column + run, |t| {
-                            f(Visit::Triangle(t))
-                        });
-                        column += run;
-                    }
-                }
-            }
-            None => {
-                let start = c * 3 * TRIANGLE_CHUNK;
-                let end = (start + 3 * TRIANGLE_CHUNK).min(self.indices.len());
-                for t in self.indices[start..end].chunks_exact(3) {
-                    f(Visit::Triangle([t[0], t[1], t[2]]));
-                }
-            }
-        }
-    }
-}
-
-/// What [`Triangles::for_each_touching`] visits.
-enum Visit {
-    Triangle([u32; 3]),
-    Full(FullRun),
-}
-
-/// A run of `SKIP` grid cells with every corner inside: the top corners are vertices
-/// `top..=top + SKIP`, the bottom ones `bottom..=bottom + SKIP`, and each cell has its
-/// upper and lower triangle where the row has them (see `UvGrid::for_each_triangle_in`).
-#[derive(Clone, Copy)]
-struct FullRun {
-    top: u32,
-    bottom: u32,
-    upper: bool,
-    lower: bool,
-}
-
-impl FullRun {
-    fn triangle_count(&self) -> usize {
-        SKIP as usize * (self.upper as usize + self.lower as usize)
-    }
-
-    /// The corners its triangles use: `(top, bottom)` ranges (a row without upper
-    /// triangles leaves out the last top corner, one without lower ones the first
-    /// bottom corner).
-    fn used(&self) -> (std::ops::Range<u32>, std::ops::Range<u32>) {
-        let k = SKIP + 1;
-        let top = self.top..self.top + k - !self.upper as u32;
-        let bottom = self.bottom + !self.lower as u32..self.bottom + k;
-        (top, bottom)
-    }
-}
-
-/// Eight inside flags.
-const ONES: u64 = 0x0101_0101_0101_0101;
-
-/// Cells of a grid row whose corner flags are read at once: a row's run of 9 top and 9
-/// bottom corners is two 8-byte words and two bytes.
-const SKIP: u32 = 8;
-
-/// The 8 bytes of `v` from `i`, as one word.
-#[inline(always)]
-fn word(v: &[u8], i: usize) -> u64 {
-    u64::from_ne_bytes(v[i..i + 8].try_into().expect("8 bytes"))
-}
 
 /// One chunk of triangles through the passes: its crossing edges in order of first use in
 /// the chunk, with their weld keys; its polygons where a triangle crosses the limit,
