@@ -28,14 +28,7 @@ fn lerp_unit<R: Real>(a: [R; 3], b: [R; 3], t: R) -> [R; 3] {
 /// with masks so that lanes converge independently (a lane that has converged keeps its
 /// `t`).
 #[inline(always)]
-fn root<R: Real>(
-    field: &impl IsoSurface,
-    a: [R; 3],
-    b: [R; 3],
-    fa: R,
-    fb: R,
-    limit: R,
-) -> R {
+fn root<R: Real>(field: &impl IsoSurface, a: [R; 3], b: [R; 3], fa: R, fb: R, limit: R) -> R {
     let (zero, one, half) = (R::splat(0.0), R::splat(1.0), R::splat(0.5));
     let (mut t0, mut t1) = (zero, one);
     let (mut f0, mut f1) = (fa, fb);
