@@ -170,7 +170,6 @@ impl EdgeChunk {
         self.crossings.clear();
         self.polygons.clear();
         self.ids.clear();
-        self.kept = 0;
         let mut kept = 0;
         triangles.for_each_touching(c, inside, |visit| match visit {
             Visit::Triangle(tri) => match corner_mask(inside, tri) {
