@@ -75,7 +75,7 @@ fn angle_deg(a: [f32; 3], b: Option<[f64; 3]>) -> Option<f64> {
 pub fn measure(params: &Params, segments: u32, method: NormalMethod) -> Accuracy {
     let base = BaseSphere::new(params.sphere, segments);
     let field = GroundField::new(params);
-    let mut mesh: Mesh = displace(Shell::Ground, &base, &field).0;
+    let mut mesh: Mesh = displace(Shell::Ground, &base, &field);
     let errors: Vec<Option<f64>> = match method {
         NormalMethod::Analytic | NormalMethod::Average => {
             if method == NormalMethod::Average {

@@ -208,7 +208,7 @@ pub fn bake_ground(params: &Params, ground: &Mesh, width: u32) -> GroundTextures
             grid: None,
             columns: Default::default(),
         };
-        let (mesh, _) = displace(Shell::Ground, &band, &field);
+        let mesh = displace(Shell::Ground, &band, &field);
         let start = y0 as usize * width as usize * 3;
         let end = y1 as usize * width as usize * 3;
         let colors = mesh.colors.as_ref().expect("the ground has colours");

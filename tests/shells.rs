@@ -413,7 +413,7 @@ fn averaged_cloud_normals_are_taken_over_the_whole_shell() {
     let planet = build(&params);
     let base = base_for(&params);
     let field = little_planet::shells::CloudField::new(&params);
-    let (mut shell, _) = little_planet::shells::displace(Shell::Clouds, &base, &field);
+    let mut shell = little_planet::shells::displace(Shell::Clouds, &base, &field);
     shell.normals = little_planet::normals::angle_weighted(&shell);
     let by_position: std::collections::HashMap<[u32; 3], [f32; 3]> = shell
         .positions
@@ -491,7 +491,7 @@ fn the_cut_walks_the_uv_grid_as_it_reads_the_index_buffer() {
         }
         let base = BaseSphere::new(SphereKind::Uv, segments);
         let field = CloudField::new(&p);
-        let (shell, _) = little_planet::shells::displace(Shell::Clouds, &base, &field);
+        let shell = little_planet::shells::displace(Shell::Clouds, &base, &field);
         for vertices in [CutVertices::Exact, CutVertices::FromMesh] {
             let cut = |grid| {
                 let mut out = Mesh::default();

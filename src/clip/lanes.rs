@@ -157,8 +157,6 @@ pub(super) const LEVEL_RUN: usize = 2048;
 pub(super) struct KeptRun<'a, F> {
     pub(super) field: &'a F,
     pub(super) dirs: &'a [[f32; 3]],
-    /// `dirs` by component, for runs of consecutive vertices.
-    pub(super) columns: &'a [Vec<f32>; 3],
     pub(super) ids: &'a [u32],
     pub(super) positions: &'a mut [[f32; 3]],
     pub(super) normals: &'a mut [[f32; 3]],
@@ -171,16 +169,7 @@ impl<F: IsoSurface> LaneFn for KeptRun<'_, F> {
         let n = self.ids.len();
         let mut i = 0;
         while i < n {
-            let first = self.ids[i] as usize;
-            // Kept vertices come in runs along the rows: a run of consecutive ones is
-            // loaded, not gathered.
-            let dir: [V; 3] = if i + V::LANES <= n
-                && self.ids[i + V::LANES - 1] as usize == first + V::LANES - 1
-            {
-                std::array::from_fn(|k| V::load(&self.columns[k], first))
-            } else {
-                gather3_by(self.dirs, |l| self.ids[(i + l).min(n - 1)])
-            };
+            let dir: [V; 3] = gather3_by(self.dirs, |l| self.ids[(i + l).min(n - 1)]);
             let (q, nrm) = self.field.point(dir);
             let [q, nrm] = [q, nrm].map(|v| v.map(|c| c.to_array()));
             for l in 0..V::LANES.min(n - i) {

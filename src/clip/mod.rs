@@ -574,7 +574,6 @@ impl<F: IsoSurface> Cut<'_, F> {
                         dispatch(KeptRun {
                             field: self.field,
                             dirs: self.dirs,
-                            columns: self.columns,
                             ids,
                             positions,
                             normals,

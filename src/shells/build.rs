@@ -35,12 +35,10 @@ enum Which {
 
 /// The buffers of one shell, kept between builds so that a rebuild over the same base
 /// sphere allocates nothing (fresh buffers cost page faults, about a fifth of a frame at
-/// 256 segments): the displaced mesh, each vertex's noise value, the cloud cut and its
-/// scratch, and the flat copy.
+/// 256 segments): the displaced mesh, the cloud cut and its scratch, and the flat copy.
 #[derive(Default)]
 pub struct ShellBuffers {
     displaced: Mesh,
-    values: Vec<f32>,
     cut: Mesh,
     scratch: ClipScratch,
     flat: Mesh,
@@ -116,10 +114,9 @@ pub fn build_into<'a>(
     match shell {
         Shell::Ground | Shell::Water => {
             let mesh = displaced_over(&mut buffers.displaced, shell, base);
-            let values = &mut buffers.values;
             match shell {
-                Shell::Ground => displace_into(base, &GroundField::new(params), mesh, values),
-                _ => displace_into(base, &WaterField::new(params), mesh, values),
+                Shell::Ground => displace_into(base, &GroundField::new(params), mesh),
+                _ => displace_into(base, &WaterField::new(params), mesh),
             }
             buffers.finish(method, Which::Displaced);
         }
@@ -127,7 +124,7 @@ pub fn build_into<'a>(
             let field = CloudField::new(params);
             let shell_mesh = displaced_over(&mut buffers.displaced, shell, base);
             let vertices = if method == NormalMethod::Average {
-                displace_into(base, &field, shell_mesh, &mut buffers.values);
+                displace_into(base, &field, shell_mesh);
                 shell_mesh.normals = angle_weighted(shell_mesh);
                 CutVertices::FromMesh
             } else {

@@ -70,7 +70,6 @@ struct Chunk<'a, F> {
     pole_t: &'a [f32],
     pos: &'a mut [[f32; 3]],
     nor: &'a mut [[f32; 3]],
-    val: &'a mut [f32],
     col: &'a mut [[f32; 3]],
 }
 
@@ -107,12 +106,10 @@ impl<F: RadialField> LaneFn for Chunk<'_, F> {
             };
             let q = [q[0].to_array(), q[1].to_array(), q[2].to_array()];
             let nrm = [nrm[0].to_array(), nrm[1].to_array(), nrm[2].to_array()];
-            let val = s.value.to_array();
             for l in 0..V::LANES.min(n - i) {
                 let k = i + l;
                 self.pos[k] = [q[0][l], q[1][l], q[2][l]];
                 self.nor[k] = [nrm[0][l], nrm[1][l], nrm[2][l]];
-                self.val[k] = val[l];
                 if let Some(col) = &col {
                     self.col[k] = [col[0][l], col[1][l], col[2][l]];
                 }
@@ -122,10 +119,10 @@ impl<F: RadialField> LaneFn for Chunk<'_, F> {
     }
 }
 
-/// Displaces `base` by `field`: positions, exact normals, linear colours if the field has
-/// them, and each vertex's noise value (`Sample::value`). Deterministic for any thread
-/// count and instruction set: every vertex is a pure function of its base point.
-pub fn displace<F: RadialField>(shell: Shell, base: &BaseSphere, field: &F) -> (Mesh, Vec<f32>) {
+/// Displaces `base` by `field`: positions, exact normals, and linear colours if the field
+/// has them. Deterministic for any thread count and instruction set: every vertex is a
+/// pure function of its base point.
+pub fn displace<F: RadialField>(shell: Shell, base: &BaseSphere, field: &F) -> Mesh {
     let mut mesh = Mesh {
         name: shell.name().to_string(),
         positions: Vec::new(),
@@ -135,25 +132,18 @@ pub fn displace<F: RadialField>(shell: Shell, base: &BaseSphere, field: &F) -> (
         indices: base.indices.clone(),
         weld: Some(base.weld.clone()),
     };
-    let mut values = Vec::new();
-    displace_into(base, field, &mut mesh, &mut values);
-    (mesh, values)
+    displace_into(base, field, &mut mesh);
+    mesh
 }
 
 /// [`displace`] into an existing mesh made by [`displace`] from the same `base`: only the
 /// vertex attributes are rewritten, in place, so an animated shell allocates nothing per
 /// frame (the index, weld and texture-coordinate buffers are kept).
-pub fn displace_into<F: RadialField>(
-    base: &BaseSphere,
-    field: &F,
-    mesh: &mut Mesh,
-    values: &mut Vec<f32>,
-) {
+pub fn displace_into<F: RadialField>(base: &BaseSphere, field: &F, mesh: &mut Mesh) {
     let n = base.vertex_count();
     let has_color = field.has_color();
     mesh.positions.resize(n, [0.0; 3]);
     mesh.normals.resize(n, [0.0; 3]);
-    values.resize(n, 0.0);
     if has_color {
         mesh.colors.get_or_insert_with(Vec::new).resize(n, [0.0; 3]);
     } else {
@@ -167,10 +157,9 @@ pub fn displace_into<F: RadialField>(
     mesh.positions
         .par_chunks_mut(CHUNK)
         .zip(mesh.normals.par_chunks_mut(CHUNK))
-        .zip(values.par_chunks_mut(CHUNK))
         .zip(color_chunks.into_par_iter())
         .enumerate()
-        .for_each(|(c, (((pos, nor), val), col))| {
+        .for_each(|(c, ((pos, nor), col))| {
             let range = c * CHUNK..c * CHUNK + pos.len();
             dispatch(Chunk {
                 field,
@@ -178,7 +167,6 @@ pub fn displace_into<F: RadialField>(
                 pole_t: &base.pole_t[range],
                 pos,
                 nor,
-                val,
                 col,
             });
         });
