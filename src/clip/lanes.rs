@@ -1,5 +1,4 @@
-//! The cut's lane kernels: the field's level at every vertex ([`LevelRun`]), the cut
-//! points ([`CutRun`]) and the kept vertices' displacement ([`KeptRun`]).
+//! The cut's lane kernels: the cut points ([`CutRun`]) and the kept vertices' displacement ([`KeptRun`]).
 //!
 //! Where an edge crosses the limit, the cut point is found on the base sphere's arc by the
 //! Illinois variant of regula falsi (Dowell and Jarratt, BIT 11, 1971) on the true field,
@@ -8,7 +7,7 @@
 //! 6 up to 2e-4, 8 under 3e-6.
 
 use super::IsoSurface;
-use crate::simd::{LaneFn, Real, Simd, gather3_by};
+use crate::simd::{LaneFn, Real, Simd, gather3_by, to_arrays};
 
 const ROOT_STEPS: usize = 8;
 
@@ -83,7 +82,6 @@ pub(super) struct CutPoint {
 pub(super) struct CutRun<'a, F> {
     pub(super) field: &'a F,
     pub(super) dirs: &'a [[f32; 3]],
-    pub(super) values: &'a [f32],
     pub(super) limit: f32,
     pub(super) edges: &'a [Crossing],
     pub(super) out: &'a mut [CutPoint],
@@ -100,12 +98,12 @@ impl<F: IsoSurface> LaneFn for CutRun<'_, F> {
             let e = |l: usize| self.edges[(i + l).min(n - 1)];
             let a: [V; 3] = gather3_by(self.dirs, |l| e(l).inside);
             let b: [V; 3] = gather3_by(self.dirs, |l| e(l).outside);
-            let fa = V::from_fn(|l| self.values[e(l).inside as usize] - self.limit);
-            let fb = V::from_fn(|l| self.values[e(l).outside as usize] - self.limit);
+            // The ends' levels (pass 1 decided most vertices' sides without them).
+            let (fa, fb) = (self.field.level(a) - limit, self.field.level(b) - limit);
             let t = root(self.field, a, b, fa, fb, limit);
             let (q, nrm) = self.field.point(lerp_unit(a, b, t));
             let (inner, _) = self.field.point(a);
-            let [q, nrm, inner] = [q, nrm, inner].map(|v| v.map(|c| c.to_array()));
+            let [q, nrm, inner] = [to_arrays(q), to_arrays(nrm), to_arrays(inner)];
             let t = t.to_array();
             for l in 0..V::LANES.min(n - i) {
                 self.out[i + l] = CutPoint {
@@ -119,39 +117,6 @@ impl<F: IsoSurface> LaneFn for CutRun<'_, F> {
         }
     }
 }
-
-/// The field's level at a run of vertices, and whether it reaches the limit, in lanes.
-pub(super) struct LevelRun<'a, F> {
-    pub(super) field: &'a F,
-    pub(super) columns: [&'a [f32]; 3],
-    pub(super) limit: f32,
-    pub(super) values: &'a mut [f32],
-    pub(super) inside: &'a mut [u8],
-}
-
-impl<F: IsoSurface> LaneFn for LevelRun<'_, F> {
-    type Output = ();
-    #[inline(always)]
-    fn call<V: Simd>(self) {
-        let n = self.values.len();
-        let mut i = 0;
-        while i < n {
-            let level = self.field.level(self.columns.map(|c| V::load(c, i)));
-            level.store(self.values, i);
-            let reached = level.ge(V::splat(self.limit)).to_array();
-            for (flag, r) in self.inside[i..(i + V::LANES).min(n)]
-                .iter_mut()
-                .zip(reached)
-            {
-                *flag = r as u8;
-            }
-            i += V::LANES;
-        }
-    }
-}
-
-/// Vertices per parallel run of the levels.
-pub(super) const LEVEL_RUN: usize = 2048;
 
 /// The displaced positions and exact normals of kept vertices, in lanes.
 pub(super) struct KeptRun<'a, F> {
@@ -171,11 +136,9 @@ impl<F: IsoSurface> LaneFn for KeptRun<'_, F> {
         while i < n {
             let dir: [V; 3] = gather3_by(self.dirs, |l| self.ids[(i + l).min(n - 1)]);
             let (q, nrm) = self.field.point(dir);
-            let [q, nrm] = [q, nrm].map(|v| v.map(|c| c.to_array()));
-            for l in 0..V::LANES.min(n - i) {
-                self.positions[i + l] = [q[0][l], q[1][l], q[2][l]];
-                self.normals[i + l] = [nrm[0][l], nrm[1][l], nrm[2][l]];
-            }
+            let k = V::LANES.min(n - i);
+            V::write_points(q, &mut self.positions[i..i + k]);
+            V::write_points(nrm, &mut self.normals[i..i + k]);
             i += V::LANES;
         }
     }

@@ -25,13 +25,16 @@
 //! of threads.
 
 mod lanes;
+mod levels;
 mod walk;
 
 use crate::mesh::{Mesh, Shared};
 use crate::simd::{Real, dispatch};
 use crate::sphere::UvGrid;
 use glam::Vec3;
-use lanes::{CUT_RUN, Crossing, CutPoint, CutRun, KeptRun, LEVEL_RUN, LevelRun};
+use lanes::{CUT_RUN, Crossing, CutPoint, CutRun, KeptRun};
+pub use levels::TaylorBound;
+use levels::{LevelScratch, inside_flags};
 use rayon::prelude::*;
 use std::collections::HashMap;
 use std::hash::{BuildHasherDefault, Hasher};
@@ -70,6 +73,13 @@ type EdgeMap = HashMap<(u32, u32), u32, BuildHasherDefault<EdgeHasher>>;
 pub trait IsoSurface: Sync {
     /// The scalar the limit applies to.
     fn level<R: Real>(&self, dir: [R; 3]) -> R;
+    /// The level (the bits of [`IsoSurface::level`]) and its gradient with respect to
+    /// the direction.
+    fn level_grad<R: Real>(&self, dir: [R; 3]) -> (R, [R; 3]);
+    /// A bound on the remainder of the level's first-order Taylor expansion, if the field
+    /// has one: with it, a cut on a UV grid evaluates the level at few vertices (see
+    /// `levels`).
+    fn level_taylor(&self) -> Option<TaylorBound>;
     /// The displaced position and exact normal at a direction.
     fn point<R: Real>(&self, dir: [R; 3]) -> ([R; 3], [R; 3]);
 }
@@ -107,9 +117,9 @@ fn split_lengths<'a, T>(mut v: &'a mut [T], lengths: &[usize]) -> Vec<&'a mut [T
 /// every frame allocates nothing once they have grown.
 #[derive(Default)]
 pub struct ClipScratch {
-    /// For each vertex: the field's level, and 1 where it is at or above the limit, else 0.
-    values: Vec<f32>,
+    /// For each vertex: 1 where the field's level is at or above the limit, else 0.
     inside: Vec<u8>,
+    levels: LevelScratch,
     chunks: Vec<EdgeChunk>,
     crossings: Vec<Crossing>,
     edge_ids: EdgeMap,
@@ -401,30 +411,22 @@ impl<F: IsoSurface> Cut<'_, F> {
     fn find_crossings(&self, scratch: &mut ClipScratch) {
         let n = self.n();
         let ClipScratch {
-            values,
             inside,
+            levels,
             chunks,
             crossings,
             edge_ids,
             used,
             ..
         } = scratch;
-        values.resize(n, 0.0);
-        inside.resize(n, 0);
-        values
-            .par_chunks_mut(LEVEL_RUN)
-            .zip(inside.par_chunks_mut(LEVEL_RUN))
-            .enumerate()
-            .for_each(|(c, (values, inside))| {
-                let start = c * LEVEL_RUN;
-                dispatch(LevelRun {
-                    field: self.field,
-                    columns: std::array::from_fn(|k| &self.columns[k][start..start + values.len()]),
-                    limit: self.limit,
-                    values,
-                    inside,
-                })
-            });
+        inside_flags(
+            self.field,
+            self.columns,
+            self.grid,
+            self.limit,
+            levels,
+            inside,
+        );
         used.clear();
         used.resize_with(n, || AtomicBool::new(false));
         let (inside, used) = (&*inside, &*used);
@@ -449,7 +451,7 @@ impl<F: IsoSurface> Cut<'_, F> {
 
     /// Pass 3: the cut points, in parallel chunks, each in SIMD lanes.
     fn cut_points(&self, scratch: &mut ClipScratch) {
-        let (cuts, crossings, values) = (&mut scratch.cuts, &scratch.crossings, &scratch.values);
+        let (cuts, crossings) = (&mut scratch.cuts, &scratch.crossings);
         cuts.clear();
         cuts.resize(crossings.len(), CutPoint::default());
         cuts.par_chunks_mut(CUT_RUN)
@@ -458,7 +460,6 @@ impl<F: IsoSurface> Cut<'_, F> {
                 dispatch(CutRun {
                     field: self.field,
                     dirs: self.dirs,
-                    values,
                     limit: self.limit,
                     edges,
                     out,

@@ -30,4 +30,4 @@ pub use classic4::{cnoise4, cnoise4_r};
 pub use simplex3::{
     snoise3, snoise3_grad, snoise3_grad_r, snoise3_r, snoise3_simplex, snoise3_webgl,
 };
-pub use simplex4::{snoise4, snoise4_grad, snoise4_grad_r, snoise4_r};
+pub use simplex4::{SNOISE4_TAYLOR, snoise4, snoise4_grad, snoise4_grad_r, snoise4_r};

@@ -5,10 +5,10 @@
 use super::field::{RadialField, Sample, exact_normal};
 use super::looping::Fade;
 use super::{CLOUD_RADIUS, seed_offset};
-use crate::clip::IsoSurface;
-use crate::noise::{snoise4_grad_r, snoise4_r};
+use crate::clip::{IsoSurface, TaylorBound};
+use crate::noise::{SNOISE4_TAYLOR, snoise4_grad_r, snoise4_r};
 use crate::params::Params;
-use crate::simd::Real;
+use crate::simd::{Real, splat_each};
 
 /// `f(p) = S4(cv (p, tau ca))`, displacement `f ch`.
 #[derive(Clone, Debug)]
@@ -49,7 +49,7 @@ impl CloudField {
     #[inline(always)]
     fn input<R: Real>(&self, p: [R; 3], w: f32) -> [R; 4] {
         let cv = R::splat(self.variation);
-        let o = self.offset.map(R::splat);
+        let o: [R; _] = splat_each(self.offset);
         let w = R::splat(self.variation * w);
         [
             cv * p[0] + o[0],
@@ -72,7 +72,12 @@ impl CloudField {
                 let (a, b) = (R::splat(fd.weights[0]), R::splat(fd.weights[1]));
                 (
                     a * fa + b * fb,
-                    std::array::from_fn(|i| a * ga[i] + b * gb[i]),
+                    [
+                        a * ga[0] + b * gb[0],
+                        a * ga[1] + b * gb[1],
+                        a * ga[2] + b * gb[2],
+                        a * ga[3] + b * gb[3],
+                    ],
                 )
             }
         };
@@ -116,6 +121,28 @@ impl IsoSurface for CloudField {
     fn level<R: Real>(&self, dir: [R; 3]) -> R {
         let r = R::splat(CLOUD_RADIUS);
         self.cover_r([dir[0] * r, dir[1] * r, dir[2] * r])
+    }
+    #[inline(always)]
+    fn level_grad<R: Real>(&self, dir: [R; 3]) -> (R, [R; 3]) {
+        let r = R::splat(CLOUD_RADIUS);
+        let (f, g) = self.cover_grad_r([dir[0] * r, dir[1] * r, dir[2] * r]);
+        (f, [g[0] * r, g[1] * r, g[2] * r])
+    }
+    /// The noise's bound, scaled: a unit of direction is `cv (R + 50)` in noise space,
+    /// and a loop's fade weighs two noises. `1e-3` more allows for the rounding of the
+    /// noise's input (offsets below 100: about `1e-5` a coordinate, against gradients of
+    /// at most 13).
+    fn level_taylor(&self) -> Option<TaylorBound> {
+        let [q, l, k] = SNOISE4_TAYLOR;
+        let s = self.variation * CLOUD_RADIUS;
+        let weight = self
+            .fade
+            .map_or(1.0, |f| f.weights[0].abs() + f.weights[1].abs());
+        Some(TaylorBound {
+            quadratic: weight * q * s * s,
+            linear: weight * l * s,
+            constant: weight * k + 1e-3,
+        })
     }
     #[inline(always)]
     fn point<R: Real>(&self, dir: [R; 3]) -> ([R; 3], [R; 3]) {

@@ -10,7 +10,7 @@
 use crate::color::srgb_to_linear_r;
 use crate::mesh::Mesh;
 use crate::shell::Shell;
-use crate::simd::{LaneFn, Real, Simd, dispatch};
+use crate::simd::{LaneFn, Real, Simd, dispatch, load_each};
 use crate::sphere::BaseSphere;
 use rayon::prelude::*;
 
@@ -83,7 +83,7 @@ impl<F: RadialField> LaneFn for Chunk<'_, F> {
         let has_color = !self.col.is_empty();
         let mut i = 0;
         while i < n {
-            let dir: [V; 3] = self.dirs.map(|c| V::load(c, i));
+            let dir: [V; 3] = load_each(self.dirs, i);
             let p = [dir[0] * rl, dir[1] * rl, dir[2] * rl];
             let s = self.field.sample(p);
             let q = [
@@ -92,7 +92,10 @@ impl<F: RadialField> LaneFn for Chunk<'_, F> {
                 p[2] + dir[2] * s.d,
             ];
             let nrm = exact_normal(dir, rl, s.d, s.grad);
-            let col = if has_color {
+            let k = V::LANES.min(n - i);
+            V::write_points(q, &mut self.pos[i..i + k]);
+            V::write_points(nrm, &mut self.nor[i..i + k]);
+            if has_color {
                 let t = V::load(self.pole_t, i);
                 let c = self.field.color_srgb(q, s.d, t);
                 let c = [
@@ -100,19 +103,7 @@ impl<F: RadialField> LaneFn for Chunk<'_, F> {
                     srgb_to_linear_r(c[1]),
                     srgb_to_linear_r(c[2]),
                 ];
-                Some([c[0].to_array(), c[1].to_array(), c[2].to_array()])
-            } else {
-                None
-            };
-            let q = [q[0].to_array(), q[1].to_array(), q[2].to_array()];
-            let nrm = [nrm[0].to_array(), nrm[1].to_array(), nrm[2].to_array()];
-            for l in 0..V::LANES.min(n - i) {
-                let k = i + l;
-                self.pos[k] = [q[0][l], q[1][l], q[2][l]];
-                self.nor[k] = [nrm[0][l], nrm[1][l], nrm[2][l]];
-                if let Some(col) = &col {
-                    self.col[k] = [col[0][l], col[1][l], col[2][l]];
-                }
+                V::write_points(c, &mut self.col[i..i + k]);
             }
             i += V::LANES;
         }

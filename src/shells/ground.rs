@@ -7,7 +7,7 @@ use super::{PLANET_RADIUS, seed_offset};
 use crate::color::{mix3, smoothstep};
 use crate::noise::{cnoise3_r, snoise3_grad_r, snoise3_r, snoise3_simplex};
 use crate::params::{Octaves, Params};
-use crate::simd::{LaneFn, Real, Simd, dispatch, gather3};
+use crate::simd::{LaneFn, Real, Simd, dispatch, gather3, splat_each};
 
 /// Octaves of the elevation sum, as the paper's loop (`i = 1..9`).
 pub const OCTAVES: usize = 9;
@@ -87,7 +87,7 @@ impl GroundField {
     #[inline(always)]
     pub fn elevation_r<R: Real>(&self, p: [R; 3]) -> R {
         let mut sum = R::splat(0.0);
-        let o = self.offset.map(R::splat);
+        let o: [R; _] = splat_each(self.offset);
         for k in 1..=OCTAVES {
             let f = R::splat(self.frequencies[k - 1]);
             let x = [f * p[0] + o[0], f * p[1] + o[1], f * p[2] + o[2]];
@@ -107,7 +107,7 @@ impl GroundField {
         let zero = R::splat(0.0);
         let mut sum = zero;
         let mut g = [zero; 3];
-        let o = self.offset.map(R::splat);
+        let o: [R; _] = splat_each(self.offset);
         for k in 1..=OCTAVES {
             let f = R::splat(self.frequencies[k - 1]);
             let x = [f * p[0] + o[0], f * p[1] + o[1], f * p[2] + o[2]];

@@ -6,7 +6,7 @@ use super::looping::Fade;
 use super::{PLANET_RADIUS, seed_offset};
 use crate::noise::snoise4_grad_r;
 use crate::params::Params;
-use crate::simd::Real;
+use crate::simd::{Real, splat_each};
 
 /// `d(p) = rho S4(k (p, tau)) + O`.
 #[derive(Clone, Debug)]
@@ -41,7 +41,7 @@ impl WaterField {
     #[inline(always)]
     fn noise<R: Real>(&self, p: [R; 3], tau: f32) -> (R, [R; 4]) {
         let k = R::splat(self.intensity);
-        let o = self.offset.map(R::splat);
+        let o: [R; _] = splat_each(self.offset);
         let w = R::splat(self.intensity * tau);
         snoise4_grad_r([k * p[0] + o[0], k * p[1] + o[1], k * p[2] + o[2], w + o[3]])
     }
@@ -60,7 +60,12 @@ impl RadialField for WaterField {
                 let (a, b) = (R::splat(f.weights[0]), R::splat(f.weights[1]));
                 (
                     a * va + b * vb,
-                    std::array::from_fn(|i| a * ga[i] + b * gb[i]),
+                    [
+                        a * ga[0] + b * gb[0],
+                        a * ga[1] + b * gb[1],
+                        a * ga[2] + b * gb[2],
+                        a * ga[3] + b * gb[3],
+                    ],
                 )
             }
         };

@@ -246,6 +246,39 @@ pub const MAX_LANES: usize = 32;
 /// computes, lane by lane, exactly the bits of the `f32` implementation of [`Real`].
 /// Implementations give the full-width load and store; the padded forms for a slice's
 /// tail are built on them here.
+/// `[V::load(columns[0], i), ...]`, written as a loop: an array `map`'s closure does not
+/// inherit the instruction set of the function it ends up in, so the SIMD calls inside it
+/// would stay calls (measured: a tenth of the cloud cut). Kernels use these helpers, not
+/// `map`, on vectors.
+#[inline(always)]
+pub fn load_each<V: Simd, const K: usize>(columns: [&[f32]; K], i: usize) -> [V; K] {
+    let mut out = [V::splat(0.0); K];
+    for k in 0..K {
+        out[k] = V::load(columns[k], i);
+    }
+    out
+}
+
+/// `[R::splat(v[0]), ...]` (see [`load_each`]).
+#[inline(always)]
+pub fn splat_each<R: Real, const K: usize>(v: [f32; K]) -> [R; K] {
+    let mut out = [R::splat(0.0); K];
+    for k in 0..K {
+        out[k] = R::splat(v[k]);
+    }
+    out
+}
+
+/// `[v[0].to_array(), ...]` (see [`load_each`]).
+#[inline(always)]
+pub fn to_arrays<V: Simd, const K: usize>(v: [V; K]) -> [[f32; MAX_LANES]; K] {
+    let mut out = [[0.0; MAX_LANES]; K];
+    for k in 0..K {
+        out[k] = v[k].to_array();
+    }
+    out
+}
+
 pub trait Simd: Real {
     /// How many samples one value holds (at most [`MAX_LANES`]).
     const LANES: usize;
@@ -289,6 +322,24 @@ pub trait Simd: Real {
             self.write_to(&mut dst[start..start + n]);
         } else {
             dst[start..start + n].copy_from_slice(&self.to_array()[..n]);
+        }
+    }
+    /// Writes the points `(v[0], v[1], v[2])` of lanes `0..dst.len()` (at most
+    /// [`Simd::LANES`]) to `dst`: structure of arrays to array of structures.
+    #[inline(always)]
+    fn write_points(v: [Self; 3], dst: &mut [[f32; 3]]) {
+        let [x, y, z] = [v[0].to_array(), v[1].to_array(), v[2].to_array()];
+        for (l, d) in dst.iter_mut().enumerate() {
+            *d = [x[l], y[l], z[l]];
+        }
+    }
+    /// Writes a mask's lanes `0..dst.len()` (at most [`Simd::LANES`]), 1.0 or 0.0, as the
+    /// bytes 1 or 0.
+    #[inline(always)]
+    fn write_flags(self, dst: &mut [u8]) {
+        let a = self.to_array();
+        for (l, d) in dst.iter_mut().enumerate() {
+            *d = a[l] as u8;
         }
     }
 }
@@ -480,5 +531,21 @@ impl<V: Simd> Simd for Pair<V> {
         let (a, b) = dst.split_at_mut(V::LANES);
         self.0.write_to(a);
         self.1.write_to(b);
+    }
+    #[inline(always)]
+    fn write_points(v: [Self; 3], dst: &mut [[f32; 3]]) {
+        let (a, b) = dst.split_at_mut(V::LANES.min(dst.len()));
+        V::write_points([v[0].0, v[1].0, v[2].0], a);
+        if !b.is_empty() {
+            V::write_points([v[0].1, v[1].1, v[2].1], b);
+        }
+    }
+    #[inline(always)]
+    fn write_flags(self, dst: &mut [u8]) {
+        let (a, b) = dst.split_at_mut(V::LANES.min(dst.len()));
+        self.0.write_flags(a);
+        if !b.is_empty() {
+            self.1.write_flags(b);
+        }
     }
 }

@@ -17,7 +17,7 @@ mod neon;
 #[cfg(target_arch = "x86_64")]
 mod x86;
 
-pub use lanes::{Lanes, MAX_LANES, Pair, Real, Simd, floor_f32};
+pub use lanes::{Lanes, MAX_LANES, Pair, Real, Simd, floor_f32, load_each, splat_each, to_arrays};
 use std::sync::OnceLock;
 #[cfg(target_arch = "x86_64")]
 use x86::{F32x8, F32x16};
@@ -186,4 +186,58 @@ pub fn gather3_by<V: Simd>(points: &[[f32; 3]], index: impl Fn(usize) -> u32) ->
         V::from_fn(|l| at(l)[1]),
         V::from_fn(|l| at(l)[2]),
     ]
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Writes `points[..len]` and `flags[..len]` from one vector's lanes.
+    struct Write<'a> {
+        len: usize,
+        points: &'a mut Vec<[f32; 3]>,
+        flags: &'a mut Vec<u8>,
+    }
+
+    impl LaneFn for Write<'_> {
+        type Output = usize;
+        fn call<V: Simd>(self) -> usize {
+            let len = self.len.min(V::LANES);
+            let lane = |k: f32| V::from_fn(|l| l as f32 * 3.0 + k);
+            self.points.resize(len, [0.0; 3]);
+            V::write_points([lane(0.0), lane(1.0), lane(2.0)], self.points);
+            let odd = V::from_fn(|l| (l % 2) as f32);
+            self.flags.resize(len, 7);
+            odd.write_flags(self.flags);
+            V::LANES
+        }
+    }
+
+    /// The interleaving stores give the lanes in order on every instruction set, for a
+    /// whole vector and for every shorter tail.
+    #[test]
+    fn points_and_flags_are_written_lane_by_lane() {
+        for isa in available() {
+            with_isa(isa, || {
+                let lanes = dispatch(Write {
+                    len: 0,
+                    points: &mut Vec::new(),
+                    flags: &mut Vec::new(),
+                });
+                for len in 0..=lanes {
+                    let (mut points, mut flags) = (Vec::new(), Vec::new());
+                    dispatch(Write {
+                        len,
+                        points: &mut points,
+                        flags: &mut flags,
+                    });
+                    for l in 0..len {
+                        let base = l as f32 * 3.0;
+                        assert_eq!(points[l], [base, base + 1.0, base + 2.0], "{isa:?} {len}");
+                        assert_eq!(flags[l], (l % 2) as u8, "{isa:?} {len}");
+                    }
+                }
+            });
+        }
+    }
 }

@@ -128,13 +128,28 @@ impl Real for F32x16 {
         let last = Self::splat((table.len() - 1) as f32);
         let x = self.max(Self::splat(0.0)).min(last);
         let mut out = [Self::splat(0.0); K];
+        // Two components a load: eight 64-bit gathers of pairs cost less than sixteen
+        // 32-bit ones (measured 0.40 against 0.64 ns a lane for four components), and one
+        // permute a component takes the pairs apart.
         unsafe {
-            // Entry offsets in f32 units: 4 per entry.
-            let idx = _mm512_slli_epi32::<2>(_mm512_cvttps_epi32(x.0));
-            let base = table.as_ptr().cast::<f32>();
-            for (k, o) in out.iter_mut().enumerate() {
-                // SAFETY: idx is at most 4 (len - 1), and k < K <= 4.
-                o.0 = _mm512_i32gather_ps::<4>(idx, base.add(k));
+            // Entry offsets in 8-byte units: 2 per entry.
+            let idx = _mm512_slli_epi32::<1>(_mm512_cvttps_epi32(x.0));
+            let (lo, hi) = (
+                _mm512_castsi512_si256(idx),
+                _mm512_extracti64x4_epi64::<1>(idx),
+            );
+            let base = table.as_ptr().cast::<f64>();
+            let pick = [
+                _mm512_setr_epi32(0, 2, 4, 6, 8, 10, 12, 14, 16, 18, 20, 22, 24, 26, 28, 30),
+                _mm512_setr_epi32(1, 3, 5, 7, 9, 11, 13, 15, 17, 19, 21, 23, 25, 27, 29, 31),
+            ];
+            for pair in 0..K.div_ceil(2) {
+                // SAFETY: idx is at most 2 (len - 1), and pair < 2: inside the table.
+                let a = _mm512_castpd_ps(_mm512_i32gather_pd::<8>(lo, base.add(pair)));
+                let b = _mm512_castpd_ps(_mm512_i32gather_pd::<8>(hi, base.add(pair)));
+                for (k, p) in pick.iter().enumerate().take(K - 2 * pair) {
+                    out[2 * pair + k].0 = _mm512_permutex2var_ps(a, *p, b);
+                }
             }
         }
         out
@@ -216,6 +231,9 @@ impl Real for F32x8 {
 
 macro_rules! simd_io {
     ($t:ident, $n:literal, $loadu:ident, $storeu:ident) => {
+        simd_io!($t, $n, $loadu, $storeu, {});
+    };
+    ($t:ident, $n:literal, $loadu:ident, $storeu:ident, { $($extra:tt)* }) => {
         impl Simd for $t {
             const LANES: usize = $n;
             #[inline(always)]
@@ -230,9 +248,75 @@ macro_rules! simd_io {
                 // SAFETY: `dst` holds the vector's elements.
                 unsafe { $storeu(dst.as_mut_ptr(), self.0) }
             }
+            $($extra)*
         }
     };
 }
 
-simd_io!(F32x16, 16, _mm512_loadu_ps, _mm512_storeu_ps);
+simd_io!(F32x16, 16, _mm512_loadu_ps, _mm512_storeu_ps, {
+    #[inline(always)]
+    fn write_points(v: [Self; 3], dst: &mut [[f32; 3]]) {
+        if dst.len() != 16 {
+            let [x, y, z] = [v[0].to_array(), v[1].to_array(), v[2].to_array()];
+            for (l, d) in dst.iter_mut().enumerate() {
+                *d = [x[l], y[l], z[l]];
+            }
+            return;
+        }
+        let out = dst.as_mut_ptr().cast::<f32>();
+        for (o, [pick_xy, pick_z]) in INTERLEAVE3.iter().enumerate() {
+            // SAFETY: `dst` holds 48 floats; the tables are 16 lane numbers each.
+            unsafe {
+                let xy = _mm512_permutex2var_ps(
+                    v[0].0,
+                    _mm512_loadu_si512(pick_xy.as_ptr().cast()),
+                    v[1].0,
+                );
+                let xyz =
+                    _mm512_permutex2var_ps(xy, _mm512_loadu_si512(pick_z.as_ptr().cast()), v[2].0);
+                _mm512_storeu_ps(out.add(16 * o), xyz);
+            }
+        }
+    }
+    #[inline(always)]
+    fn write_flags(self, dst: &mut [u8]) {
+        // SAFETY: the flags are 0.0 or 1.0, so they convert to the bytes; a full `dst` holds
+        // the 16 bytes stored.
+        unsafe {
+            let bytes = _mm512_cvtepi32_epi8(_mm512_cvttps_epi32(self.0));
+            match <&mut [u8; 16]>::try_from(&mut *dst) {
+                Ok(d) => _mm_storeu_si128(d.as_mut_ptr().cast(), bytes),
+                Err(_) => {
+                    let mut a = [0u8; 16];
+                    _mm_storeu_si128(a.as_mut_ptr().cast(), bytes);
+                    dst.copy_from_slice(&a[..dst.len()]);
+                }
+            }
+        }
+    }
+});
+
+/// The two `permutex2var` tables of each zmm of 16 interleaved points: output element `e`
+/// is component `e % 3` of lane `e / 3`; the first table picks the x and y components
+/// (from the first and second operand), the second keeps them and picks z.
+const INTERLEAVE3: [[[i32; 16]; 2]; 3] = {
+    let mut t = [[[0; 16]; 2]; 3];
+    let mut o = 0;
+    while o < 3 {
+        let mut j = 0;
+        while j < 16 {
+            let e = 16 * o + j;
+            let (component, lane) = ((e % 3) as i32, (e / 3) as i32);
+            t[o][0][j] = match component {
+                0 => lane,
+                1 => 16 + lane,
+                _ => 0,
+            };
+            t[o][1][j] = if component == 2 { 16 + lane } else { j as i32 };
+            j += 1;
+        }
+        o += 1;
+    }
+    t
+};
 simd_io!(F32x8, 8, _mm256_loadu_ps, _mm256_storeu_ps);
