@@ -7,7 +7,7 @@
 //! 6 up to 2e-4, 8 under 3e-6.
 
 use super::IsoSurface;
-use crate::simd::{LaneFn, Real, Simd, gather3_by, to_arrays};
+use crate::simd::{LaneFn, Real, Simd, gather_each, gather3_by, to_arrays};
 
 const ROOT_STEPS: usize = 8;
 
@@ -121,7 +121,7 @@ impl<F: IsoSurface> LaneFn for CutRun<'_, F> {
 /// The displaced positions and exact normals of kept vertices, in lanes.
 pub(super) struct KeptRun<'a, F> {
     pub(super) field: &'a F,
-    pub(super) dirs: &'a [[f32; 3]],
+    pub(super) columns: [&'a [f32]; 3],
     pub(super) ids: &'a [u32],
     pub(super) positions: &'a mut [[f32; 3]],
     pub(super) normals: &'a mut [[f32; 3]],
@@ -134,7 +134,7 @@ impl<F: IsoSurface> LaneFn for KeptRun<'_, F> {
         let n = self.ids.len();
         let mut i = 0;
         while i < n {
-            let dir: [V; 3] = gather3_by(self.dirs, |l| self.ids[(i + l).min(n - 1)]);
+            let dir: [V; 3] = gather_each(self.columns, |l| self.ids[(i + l).min(n - 1)]);
             let (q, nrm) = self.field.point(dir);
             let k = V::LANES.min(n - i);
             V::write_points(q, &mut self.positions[i..i + k]);

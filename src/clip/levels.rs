@@ -17,7 +17,7 @@
 //! evaluations.
 
 use super::IsoSurface;
-use crate::simd::{LaneFn, MAX_LANES, Simd, dispatch, load_each};
+use crate::simd::{LaneFn, MAX_LANES, Simd, dispatch, gather_each, load_each};
 use crate::sphere::UvGrid;
 use rayon::prelude::*;
 
@@ -300,16 +300,11 @@ impl<F: IsoSurface> LaneFn for OpenRun<'_, F> {
         let n = self.ids.len();
         let mut i = 0;
         while i < n {
-            let id = |l: usize| self.ids[(i + l).min(n - 1)] as usize;
-            let [x, y, z] = self.columns;
-            let dir = [
-                V::from_fn(|l| x[id(l)]),
-                V::from_fn(|l| y[id(l)]),
-                V::from_fn(|l| z[id(l)]),
-            ];
+            let id = |l: usize| self.ids[(i + l).min(n - 1)];
+            let dir: [V; 3] = gather_each(self.columns, id);
             let reached = self.field.level(dir).ge(V::splat(self.limit)).to_array();
             for (j, &r) in reached.iter().enumerate().take(V::LANES.min(n - i)) {
-                self.inside[id(j)] = r as u8;
+                self.inside[id(j) as usize] = r as u8;
             }
             i += V::LANES;
         }

@@ -574,7 +574,7 @@ impl<F: IsoSurface> Cut<'_, F> {
                     .for_each(|((positions, normals), ids)| {
                         dispatch(KeptRun {
                             field: self.field,
-                            dirs: self.dirs,
+                            columns: self.columns.each_ref().map(|c| &c[..]),
                             ids,
                             positions,
                             normals,

@@ -177,6 +177,20 @@ pub fn gather3<V: Simd>(points: &[[f32; 3]], i: usize) -> [V; 3] {
     gather3_by(points, |l| (i + l).min(last) as u32)
 }
 
+/// Gathers `columns[k][index(l)]` into lane `l` of vector `k`: the points of a
+/// structure of arrays, picked by index.
+#[inline(always)]
+pub fn gather_each<V: Simd, const K: usize>(
+    columns: [&[f32]; K],
+    index: impl Fn(usize) -> u32,
+) -> [V; K] {
+    let mut out = [V::splat(0.0); K];
+    for k in 0..K {
+        out[k] = V::from_fn(|l| columns[k][index(l) as usize]);
+    }
+    out
+}
+
 /// Gathers the 3-component points `points[index(l)]` for each lane `l`.
 #[inline(always)]
 pub fn gather3_by<V: Simd>(points: &[[f32; 3]], index: impl Fn(usize) -> u32) -> [V; 3] {
