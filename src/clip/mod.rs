@@ -114,7 +114,8 @@ fn split_lengths<'a, T>(mut v: &'a mut [T], lengths: &[usize]) -> Vec<&'a mut [T
 }
 
 /// The working buffers of a cut, kept between calls so that cutting the animated clouds
-/// every frame allocates nothing once they have grown.
+/// every frame allocates none of its large buffers once they have grown (only the passes'
+/// small lists: chunk lengths, the level pass's rows and anchors, a few kilobytes).
 #[derive(Default)]
 pub struct ClipScratch {
     /// For each vertex: 1 where the field's level is at or above the limit, else 0.

@@ -241,14 +241,10 @@ impl<const N: usize> Real for Lanes<N> {
 /// The most lanes any [`Simd`] type has.
 pub const MAX_LANES: usize = 32;
 
-/// A vector of lanes that the batch paths run the kernels on: [`Lanes`] (portable), an
-/// explicit vector (`noise::x86`, `noise::neon`) or a [`Pair`]. Every implementation
-/// computes, lane by lane, exactly the bits of the `f32` implementation of [`Real`].
-/// Implementations give the full-width load and store; the padded forms for a slice's
-/// tail are built on them here.
 /// `[V::load(columns[0], i), ...]`, written as a loop: an array `map`'s closure does not
 /// inherit the instruction set of the function it ends up in, so the SIMD calls inside it
-/// would stay calls (measured: a tenth of the cloud cut). Kernels use these helpers, not
+/// would stay calls (`perf` put 3.4% of a 1024-segment frame in `_mm512_loadu_ps`
+/// alone). Kernels use these helpers, not
 /// `map`, on vectors.
 #[inline(always)]
 pub fn load_each<V: Simd, const K: usize>(columns: [&[f32]; K], i: usize) -> [V; K] {
@@ -279,6 +275,11 @@ pub fn to_arrays<V: Simd, const K: usize>(v: [V; K]) -> [[f32; MAX_LANES]; K] {
     out
 }
 
+/// A vector of lanes that the batch paths run the kernels on: [`Lanes`] (portable), an
+/// explicit vector (`noise::x86`, `noise::neon`) or a [`Pair`]. Every implementation
+/// computes, lane by lane, exactly the bits of the `f32` implementation of [`Real`].
+/// Implementations give the full-width load and store; the padded forms for a slice's
+/// tail are built on them here.
 pub trait Simd: Real {
     /// How many samples one value holds (at most [`MAX_LANES`]).
     const LANES: usize;
