@@ -6,33 +6,8 @@
 // blended as such; `fb_decode` converts them when the target is an sRGB format so the
 // stored bytes stay the same.
 
-// A shell's Phong material, from the table the exporters use (`src/shading.rs`).
-struct Material {
-    // rgb: ambient term; a: opacity.
-    ambient: vec4<f32>,
-    // rgb: diffuse colour; a: shininess.
-    diffuse: vec4<f32>,
-    // rgb: specular colour.
-    specular: vec4<f32>,
-}
-
-// The shells' fields, for the `pixel` mode (`FieldsUniform`).
-struct Fields {
-    // The ground's octave frequencies f_1..f_9 (x, y, z, w of each; three unused).
-    frequencies: array<vec4<f32>, 3>,
-    // xyz: the ground's noise offset; w: its altitude A.
-    ground: vec4<f32>,
-    // x: rho, y: k, z: k tau, w: the sea level O.
-    water: vec4<f32>,
-    water_offset: vec4<f32>,
-    // x: cv, y: cv tau ca, z: ch.
-    clouds: vec4<f32>,
-    cloud_offset: vec4<f32>,
-    // A loop's cross-fade (`shells::Fade`): x, y: the weights a, b of the two time windows
-    // (1, 0 without a loop; then water.z and clouds.y are the first window's); z: k tau_b;
-    // w: cv tau_b ca.
-    fade: vec4<f32>,
-}
+// `Material`, `Fields`, `Frame`, the `SHELL_*` and `SHADING_*` codes, the radii and
+// `OCTAVES` come from the generated prelude (`src/render/wgsl.rs`).
 
 // The 4D noise with gradient at `x` (time coordinate `x.w`), cross-faded with the second
 // window (time coordinate `w_b`) where the loop asks for it.
@@ -46,42 +21,7 @@ fn faded_noise4(x: vec4<f32>, w_b: f32) -> Noise4 {
     return Noise4(fd.x * a.value + fd.y * b.value, fd.x * a.grad + fd.y * b.grad);
 }
 
-struct Frame {
-    view_proj: mat4x4<f32>,
-    // xyz: camera position.
-    eye: vec4<f32>,
-    // xyz: the point light's position L.
-    light: vec4<f32>,
-    // x: viewport left edge and y: its width (pixels); z: split column (pixels).
-    viewport: vec4<f32>,
-    // x: sea level O; y: pole size P; z: band altitude D.
-    ground: vec4<f32>,
-    // x: shading mode (SHADING_CPU, SHADING_DFDX, SHADING_SPLIT); y: 1 if the target is sRGB.
-    modes: vec4<u32>,
-    // rgba: wireframe colour.
-    wire: vec4<f32>,
-    // ground, water, clouds, atmosphere, sun.
-    materials: array<Material, 5>,
-    fields: Fields,
-}
-
 @group(0) @binding(0) var<uniform> frame: Frame;
-
-// `Shading::code` of the Rust side.
-const SHADING_CPU: u32 = 0u;
-const SHADING_DFDX: u32 = 1u;
-const SHADING_SPLIT: u32 = 2u;
-const SHADING_PIXEL: u32 = 3u;
-
-// `Shell::index` of the Rust side.
-const SHELL_GROUND: u32 = 0u;
-const SHELL_WATER: u32 = 1u;
-const SHELL_CLOUDS: u32 = 2u;
-const SHELL_ATMOSPHERE: u32 = 3u;
-
-// `PLANET_RADIUS` and `CLOUD_RADIUS`.
-const PLANET_RADIUS: f32 = 300.0;
-const CLOUD_RADIUS: f32 = 350.0;
 
 struct VsIn {
     @location(0) position: vec3<f32>,
@@ -161,7 +101,7 @@ fn pixel_normal(q: vec3<f32>, shell: u32, fallback: vec3<f32>) -> vec3<f32> {
             let p = n * PLANET_RADIUS;
             var e = 0.0;
             var g = vec3<f32>(0.0);
-            for (var k = 0u; k < 9u; k++) {
+            for (var k = 0u; k < OCTAVES; k++) {
                 let fk = f.frequencies[k / 4u][k % 4u];
                 let s = snoise3_grad(fk * p + f.ground.xyz);
                 let w = 1.0 / f32(k + 1u);
@@ -284,7 +224,7 @@ fn ground_color(q: vec3<f32>, e: f32, t: f32) -> vec3<f32> {
 @fragment
 fn fs_ground(v: VsOut) -> @location(0) vec4<f32> {
     let n = shading_normal(v, SHELL_GROUND);
-    let m = frame.materials[0];
+    let m = frame.materials[SHELL_GROUND];
     let col = ground_color(v.q, v.aux.x, v.aux.y);
     return output(col * (m.ambient.rgb + m.diffuse.rgb * dot(light_dir(v.q), n)), m.ambient.a);
 }
@@ -292,26 +232,26 @@ fn fs_ground(v: VsOut) -> @location(0) vec4<f32> {
 // Water: blue Phong at opacity 0.6, blended additively by its pipeline.
 @fragment
 fn fs_water(v: VsOut) -> @location(0) vec4<f32> {
-    return phong(v.q, shading_normal(v, SHELL_WATER), frame.materials[1]);
+    return phong(v.q, shading_normal(v, SHELL_WATER), frame.materials[SHELL_WATER]);
 }
 
 // Clouds: the mesh holds only the cloud (f >= limit, cut along the iso-line), so the
 // opacity is the density wherever it is drawn.
 @fragment
 fn fs_clouds(v: VsOut) -> @location(0) vec4<f32> {
-    return phong(v.q, shading_normal(v, SHELL_CLOUDS), frame.materials[2]);
+    return phong(v.q, shading_normal(v, SHELL_CLOUDS), frame.materials[SHELL_CLOUDS]);
 }
 
 // Atmosphere: ambient in its colour, white diffuse, specular in its colour.
 @fragment
 fn fs_atmosphere(v: VsOut) -> @location(0) vec4<f32> {
-    return phong(v.q, shading_normal(v, SHELL_ATMOSPHERE), frame.materials[3]);
+    return phong(v.q, shading_normal(v, SHELL_ATMOSPHERE), frame.materials[SHELL_ATMOSPHERE]);
 }
 
 // The sun: unlit, in its diffuse colour.
 @fragment
 fn fs_sun(v: VsOut) -> @location(0) vec4<f32> {
-    let m = frame.materials[4];
+    let m = frame.materials[SHELL_SUN];
     return output(m.diffuse.rgb, m.ambient.a);
 }
 

@@ -41,18 +41,18 @@ impl Animation {
     /// Checks `--animate SECONDS` and `--fps N` where they enter.
     pub fn new(seconds: f32, fps: u32, looped: bool) -> Result<Animation, ParamError> {
         if !(seconds.is_finite() && seconds > 0.0 && seconds <= MAX_SECONDS) {
-            return Err(ParamError::Invalid {
-                key: "--animate".into(),
-                value: seconds.to_string(),
-                allowed: format!("a length in seconds above 0, at most {MAX_SECONDS}"),
-            });
+            return Err(ParamError::invalid(
+                "--animate",
+                seconds,
+                format!("a length in seconds above 0, at most {MAX_SECONDS}"),
+            ));
         }
         if !(MIN_FPS..=MAX_FPS).contains(&fps) {
-            return Err(ParamError::Invalid {
-                key: "--fps".into(),
-                value: fps.to_string(),
-                allowed: format!("frames per second, {MIN_FPS} to {MAX_FPS}"),
-            });
+            return Err(ParamError::invalid(
+                "--fps",
+                fps,
+                format!("frames per second, {MIN_FPS} to {MAX_FPS}"),
+            ));
         }
         let a = Animation {
             seconds,
@@ -60,11 +60,11 @@ impl Animation {
             looped,
         };
         if a.steps() == 0 {
-            return Err(ParamError::Invalid {
-                key: "--animate".into(),
-                value: seconds.to_string(),
-                allowed: format!("at least one frame's length, 1/{fps} s at --fps {fps}"),
-            });
+            return Err(ParamError::invalid(
+                "--animate",
+                seconds,
+                format!("at least one frame's length, 1/{fps} s at --fps {fps}"),
+            ));
         }
         Ok(a)
     }
@@ -118,10 +118,10 @@ impl Animation {
     ) -> Result<(), ParamError> {
         let need = self.estimate_bytes(params) * copies;
         match available {
-            Some(a) if need > a => Err(ParamError::Invalid {
-                key: "--animate".into(),
-                value: self.seconds.to_string(),
-                allowed: format!(
+            Some(a) if need > a => Err(ParamError::invalid(
+                "--animate",
+                self.seconds,
+                format!(
                     "an animation that fits: {} frames of {} segments need about {} of {what}, \
                      and only {} is free; shorten it, lower --fps or --segments",
                     self.frame_count(),
@@ -129,7 +129,7 @@ impl Animation {
                     human_bytes(need),
                     human_bytes(a)
                 ),
-            }),
+            )),
             _ => Ok(()),
         }
     }

@@ -34,6 +34,22 @@ pub enum ParamError {
     },
 }
 
+impl ParamError {
+    /// `key` = `value` is not allowed; `allowed` says what is (the one constructor of
+    /// [`ParamError::Invalid`], for parameters and command-line options alike).
+    pub fn invalid(
+        key: impl Into<String>,
+        value: impl std::fmt::Display,
+        allowed: impl Into<String>,
+    ) -> Self {
+        ParamError::Invalid {
+            key: key.into(),
+            value: value.to_string(),
+            allowed: allowed.into(),
+        }
+    }
+}
+
 /// An export that could not be written. Nothing was changed on disk.
 #[derive(Debug, thiserror::Error)]
 pub enum ExportError {

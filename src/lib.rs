@@ -17,6 +17,7 @@ pub mod clip;
 pub mod color;
 pub mod error;
 pub mod export;
+pub mod keyword;
 pub mod memory;
 pub mod mesh;
 pub mod noise;

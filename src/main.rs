@@ -20,14 +20,22 @@ fn main() -> ExitCode {
         Ok(()) => ExitCode::SUCCESS,
         Err(e) => {
             eprintln!("error: {e:#}");
-            // 2 for input the user can correct (as clap's usage errors), 1 otherwise.
-            if e.downcast_ref::<little_planet::ParamError>().is_some() {
-                ExitCode::from(2)
-            } else {
-                ExitCode::from(1)
-            }
+            ExitCode::from(exit_status(&e))
         }
     }
+}
+
+/// 2 for input the user can correct (as clap's usage errors): a parameter, an option's
+/// value, an image size; 1 for everything else (I/O, a missing Blender, the GPU).
+fn exit_status(e: &anyhow::Error) -> u8 {
+    let usage = e.chain().any(|cause| {
+        cause.is::<little_planet::ParamError>()
+            || matches!(
+                cause.downcast_ref::<little_planet::RenderError>(),
+                Some(little_planet::RenderError::Size { .. })
+            )
+    });
+    if usage { 2 } else { 1 }
 }
 
 /// Without a session runtime folder (a headless machine, CI), the Vulkan loader's

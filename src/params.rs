@@ -7,6 +7,7 @@
 //! [`Params::validate`]; generators are pure functions of a validated `Params`.
 
 use crate::error::ParamError;
+use crate::keyword::keyword_enum;
 use crate::shell::{Shell, ShellSet};
 use std::fmt;
 use std::str::FromStr;
@@ -63,32 +64,6 @@ pub enum NormalMethod {
     Flat,
 }
 
-macro_rules! keyword_enum {
-    ($ty:ident { $($variant:ident = $name:literal),* }) => {
-        impl $ty {
-            /// Every accepted spelling.
-            pub const NAMES: &'static [&'static str] = &[$($name),*];
-            /// The spelling used in config files and on the command line.
-            pub fn name(self) -> &'static str {
-                match self { $($ty::$variant => $name),* }
-            }
-        }
-        impl FromStr for $ty {
-            type Err = String;
-            fn from_str(s: &str) -> Result<Self, String> {
-                match s {
-                    $($name => Ok($ty::$variant),)*
-                    _ => Err(format!("one of {}", Self::NAMES.join(", "))),
-                }
-            }
-        }
-        impl fmt::Display for $ty {
-            fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-                f.write_str(self.name())
-            }
-        }
-    };
-}
 /// Which octave loop of the original shapes the ground (`ORIGINAL.md`, ground).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Octaves {
@@ -316,11 +291,7 @@ macro_rules! define_params {
             /// Sets one parameter from its text form (`--set key=value`, a TOML value).
             /// Checks the type here; ranges are checked by [`Params::validate`].
             pub fn set(&mut self, key: &str, value: &str) -> Result<(), ParamError> {
-                let invalid = |allowed: String| ParamError::Invalid {
-                    key: key.into(),
-                    value: value.into(),
-                    allowed,
-                };
+                let invalid = |allowed: String| ParamError::invalid(key, value, allowed);
                 match key {
                     $($( stringify!($field) => {
                         self.$field = <$ty as ParamValue>::parse_value(value).map_err(invalid)?;
@@ -466,11 +437,11 @@ impl Params {
             if let (Some(v), Some((lo, hi))) = (v, spec.range)
                 && !(lo..=hi).contains(&v)
             {
-                return Err(ParamError::Invalid {
-                    key: spec.key.into(),
-                    value: self.value_text(spec.key),
-                    allowed: spec.range_text(),
-                });
+                return Err(ParamError::invalid(
+                    spec.key,
+                    self.value_text(spec.key),
+                    spec.range_text(),
+                ));
             }
         }
         Ok(())
@@ -550,11 +521,11 @@ impl Params {
                 toml::Value::Integer(i) => i.to_string(),
                 toml::Value::Float(f) => f.to_string(),
                 other => {
-                    return Err(ParamError::Invalid {
-                        key: key.clone(),
-                        value: other.to_string(),
-                        allowed: "a number, or a string for colours and keywords".into(),
-                    });
+                    return Err(ParamError::invalid(
+                        key.clone(),
+                        other,
+                        "a number, or a string for colours and keywords",
+                    ));
                 }
             };
             self.set(key, &text)?;

@@ -21,7 +21,7 @@ rustup target list --installed | grep -qx "$target" || rustup target add "$targe
 
 export CARGO_TARGET_AARCH64_UNKNOWN_LINUX_GNU_LINKER=aarch64-linux-gnu-gcc
 export CARGO_TARGET_AARCH64_UNKNOWN_LINUX_GNU_RUNNER="qemu-aarch64-static -L /usr/aarch64-linux-gnu"
-cargo test --release --no-default-features --target "$target" --test noise_batch --test noise_reference --test shells
+cargo test --release --no-default-features --target "$target" --test suite -- noise_batch:: noise_reference:: shells::
 cargo build --release --no-default-features --target "$target" --bin planet
 cargo build --release --bin planet
 

@@ -20,8 +20,8 @@ pub struct ExportArgs {
     /// What to write: glb (planet.glb), gltf (planet.gltf + planet.bin), obj (one .obj and
     /// .mtl per shell), all (those three), or blend (planet.blend: a ready Blender scene,
     /// built by your Blender from the .glb). planet.toml is always written beside them.
-    #[arg(long, value_name = "FORMAT", default_value = "glb")]
-    format: String,
+    #[arg(long, value_name = "FORMAT", default_value = "glb", value_parser = super::keyword::<Format>())]
+    format: Format,
     /// Bake the ground's colour and tangent-space normal map, N x N/2 (e.g. 2048 or
     /// 4096), into every format: glTF (baseColorTexture, normalTexture, TANGENT), OBJ
     /// (ground_color.png, ground_normal.png in the .mtl) and blend. A coarse mesh then
@@ -39,7 +39,7 @@ pub struct ExportArgs {
     fps: u32,
     /// With --animate: a seamless loop, the last frame equal to the first (the water and
     /// cloud noise cross-faded over the period; see `planet params`, loop_period).
-    #[arg(long = "loop")]
+    #[arg(long = "loop", requires = "animate")]
     looped: bool,
     /// With --format blend: the Blender to run (default: `blender` on PATH).
     #[arg(long, value_name = "PATH")]
@@ -77,7 +77,7 @@ pub fn run(args: ExportArgs) -> anyhow::Result<()> {
     let params = args
         .params
         .resolve_with(&[("normals", &args.normals.normals)])?;
-    let format: Format = args.format.parse().map_err(anyhow::Error::msg)?;
+    let format = args.format;
     let blend = blend_options(&args, format)?;
     if let Some(n) = args.texture {
         little_planet::bake::check_texture(n, &params)?;
@@ -150,9 +150,6 @@ fn animation(
     format: Format,
 ) -> anyhow::Result<Option<Animation>> {
     let Some(seconds) = args.animate else {
-        if args.looped {
-            anyhow::bail!("--loop needs --animate SECONDS: it makes an animation loop");
-        }
         return Ok(None);
     };
     let a = Animation::new(seconds, args.fps, args.looped)?;
@@ -178,11 +175,11 @@ fn blend_options(args: &ExportArgs, format: Format) -> anyhow::Result<Option<Ble
     }
     let size = super::params::parse_size(&args.size, 16, "1024x1024")?;
     if !(1..=65536).contains(&args.samples) {
-        return Err(little_planet::ParamError::Invalid {
-            key: "--samples".into(),
-            value: args.samples.to_string(),
-            allowed: "a whole number from 1 to 65536".into(),
-        }
+        return Err(little_planet::ParamError::invalid(
+            "--samples",
+            args.samples,
+            "a whole number from 1 to 65536",
+        )
         .into());
     }
     Ok(Some(BlendOptions {

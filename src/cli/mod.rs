@@ -9,7 +9,16 @@ mod render;
 #[cfg(feature = "gpu")]
 mod view;
 
+use clap::builder::{PossibleValuesParser, TypedValueParser};
 use clap::{Parser, Subcommand};
+use little_planet::keyword::Keyword;
+
+/// clap's parser for a keyword enum: a bad value is a usage error (exit status 2) that
+/// lists the allowed names, and `--help` shows them.
+pub fn keyword<K: Keyword + Send + Sync>() -> impl TypedValueParser<Value = K> {
+    PossibleValuesParser::new(K::NAMES)
+        .map(|name| K::from_keyword(&name).expect("clap accepted only a listed name"))
+}
 
 /// The planet of "My Little Planet", computed on the CPU with smooth normals and exported
 /// as glTF 2.0 and OBJ for Blender.

@@ -68,11 +68,11 @@ impl ParamArgs {
         }
         for kv in &self.set {
             let Some((k, v)) = kv.split_once('=') else {
-                return Err(little_planet::ParamError::Invalid {
-                    key: kv.clone(),
-                    value: String::new(),
-                    allowed: "KEY=VALUE, e.g. --set altitude=60".into(),
-                }
+                return Err(little_planet::ParamError::invalid(
+                    kv.clone(),
+                    String::new(),
+                    "KEY=VALUE, e.g. --set altitude=60",
+                )
                 .into());
             };
             p.set(k.trim(), v.trim())?;
@@ -114,9 +114,11 @@ pub fn parse_size(
     text.split_once(['x', 'X'])
         .and_then(|(w, h)| Some((w.trim().parse::<u32>().ok()?, h.trim().parse::<u32>().ok()?)))
         .filter(|&(w, h)| (min..=max).contains(&w) && (min..=max).contains(&h))
-        .ok_or_else(|| little_planet::ParamError::Invalid {
-            key: "--size".into(),
-            value: text.into(),
-            allowed: format!("WxH, e.g. {example}, each side {min} to {max}"),
+        .ok_or_else(|| {
+            little_planet::ParamError::invalid(
+                "--size",
+                text,
+                format!("WxH, e.g. {example}, each side {min} to {max}"),
+            )
         })
 }

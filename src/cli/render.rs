@@ -56,11 +56,7 @@ impl CameraArgs {
     /// The validated camera.
     pub fn camera(&self) -> anyhow::Result<OrbitCamera> {
         let invalid = |key: &str, value: f32, allowed: &str| {
-            anyhow::Error::new(little_planet::ParamError::Invalid {
-                key: key.into(),
-                value: value.to_string(),
-                allowed: allowed.into(),
-            })
+            anyhow::Error::new(little_planet::ParamError::invalid(key, value, allowed))
         };
         if !self.yaw.is_finite() {
             return Err(invalid("--yaw", self.yaw, "a finite number of degrees"));
@@ -105,11 +101,8 @@ impl ShadingArgs {
     /// or `split` is the spelling of earlier releases (when --normals named the shading
     /// here): it still works, with a warning, for one release.
     pub fn resolve(&self) -> anyhow::Result<(Shading, Option<String>)> {
-        let invalid = |key: &str, value: &str, allowed: String| ParamError::Invalid {
-            key: key.into(),
-            value: value.into(),
-            allowed,
-        };
+        let invalid =
+            |key: &str, value: &str, allowed: String| ParamError::invalid(key, value, allowed);
         let mut shading = self.shading.clone();
         let mut normals = self.normals.normals.clone();
         if let Some(old) = normals.as_deref().filter(|v| v.parse::<Shading>().is_ok()) {
@@ -224,11 +217,8 @@ pub fn run_render(args: RenderArgs) -> anyhow::Result<()> {
 /// `planet render --figure N`.
 fn run_figure(n: u32, args: &RenderArgs) -> anyhow::Result<()> {
     let start = Instant::now();
-    let invalid = |key: &str, value: String, allowed: &str| ParamError::Invalid {
-        key: key.into(),
-        value,
-        allowed: allowed.into(),
-    };
+    let invalid =
+        |key: &str, value: String, allowed: &str| ParamError::invalid(key, value, allowed);
     let fig = figures::figure(n).ok_or_else(|| invalid("--figure", n.to_string(), "1 to 5"))?;
     if !(args.scale.is_finite() && (0.1..=2.0).contains(&args.scale)) {
         return Err(invalid("--scale", args.scale.to_string(), "0.1 to 2").into());

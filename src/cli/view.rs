@@ -30,10 +30,8 @@ pub struct ViewArgs {
 pub fn run(args: ViewArgs) -> anyhow::Result<()> {
     let (shading, normals) = args.shading.resolve()?;
     let params = args.params.resolve_with(&[("normals", &normals)])?;
-    let invalid = |key: &str, value: &str, allowed: &str| little_planet::ParamError::Invalid {
-        key: key.into(),
-        value: value.into(),
-        allowed: allowed.into(),
+    let invalid = |key: &str, value: &str, allowed: &str| {
+        little_planet::ParamError::invalid(key, value, allowed)
     };
     let size = super::params::parse_size(&args.size, 64, "1280x800")?;
     if args.frames == Some(0) {

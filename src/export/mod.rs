@@ -28,13 +28,12 @@ use crate::animation::Frames;
 use crate::atomic;
 use crate::color::linear_to_srgb;
 use crate::error::ExportError;
+use crate::keyword::keyword_enum;
 use crate::params::Params;
 use crate::planet::Planet;
 use crate::shell::Shell;
 use std::borrow::Cow;
-use std::fmt;
 use std::path::{Path, PathBuf};
-use std::str::FromStr;
 
 /// What `planet export --format` writes.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -51,42 +50,12 @@ pub enum Format {
     Blend,
 }
 
-impl FromStr for Format {
-    type Err = String;
-    fn from_str(s: &str) -> Result<Self, String> {
-        match s {
-            "glb" => Ok(Format::Glb),
-            "gltf" => Ok(Format::Gltf),
-            "obj" => Ok(Format::Obj),
-            "all" => Ok(Format::All),
-            "blend" => Ok(Format::Blend),
-            _ => Err(format!(
-                "unknown format `{s}`; allowed: glb, gltf, obj, all, blend"
-            )),
-        }
-    }
-}
+keyword_enum!(Format { Glb = "glb", Gltf = "gltf", Obj = "obj", All = "all", Blend = "blend" });
 
 impl Format {
-    /// The formats that need no other program (the viewer's export menu).
-    pub const ALL: [Format; 4] = [Format::Glb, Format::Gltf, Format::Obj, Format::All];
-
-    /// The spelling `--format` takes.
-    pub fn name(self) -> &'static str {
-        match self {
-            Format::Glb => "glb",
-            Format::Gltf => "gltf",
-            Format::Obj => "obj",
-            Format::All => "all",
-            Format::Blend => "blend",
-        }
-    }
-}
-
-impl fmt::Display for Format {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        f.write_str(self.name())
-    }
+    /// The formats that need no other program (`all` writes each of the first three; the
+    /// viewer's export menu offers these).
+    pub const STANDALONE: [Format; 4] = [Format::Glb, Format::Gltf, Format::Obj, Format::All];
 }
 
 /// One file of an export: its name and its contents (pieces borrowed from the meshes, or

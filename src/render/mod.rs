@@ -13,6 +13,7 @@ pub mod metrics;
 pub mod offscreen;
 pub mod probe;
 pub mod renderer;
+pub mod wgsl;
 
 use crate::scene::OrbitCamera;
 use crate::shell::ShellSet;
@@ -20,18 +21,24 @@ pub use gpu::Gpu;
 pub use image::RgbaImage;
 pub use renderer::{Look, Renderer, Target, Viewport};
 
-use std::fmt;
-use std::str::FromStr;
+use crate::keyword::keyword_enum;
 
-/// The WGSL the renderer compiles: the classic noise, the simplex noise with gradients
-/// (the `pixel` mode), then the shells' shaders.
-pub const SHADER_SOURCE: &str = concat!(
-    include_str!("../../shaders/noise.wgsl"),
-    "\n",
-    include_str!("../../shaders/simplex.wgsl"),
-    "\n",
-    include_str!("../../shaders/planet.wgsl")
-);
+/// The WGSL the renderer compiles: the prelude generated from the Rust definitions
+/// ([`wgsl`]: constants and uniform structs), the classic noise, the simplex noise with
+/// gradients (the `pixel` mode), then the shells' shaders.
+pub fn shader_source() -> String {
+    use wgsl::WgslStruct;
+    [
+        wgsl::constants(),
+        renderer::MaterialUniform::wgsl_struct(),
+        renderer::FieldsUniform::wgsl_struct(),
+        renderer::FrameUniform::wgsl_struct(),
+        include_str!("../../shaders/noise.wgsl").to_string(),
+        include_str!("../../shaders/simplex.wgsl").to_string(),
+        include_str!("../../shaders/planet.wgsl").to_string(),
+    ]
+    .join("\n")
+}
 
 /// The depth buffer's format.
 pub const DEPTH_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Depth32Float;
@@ -53,19 +60,10 @@ pub enum Shading {
     Pixel,
 }
 
+keyword_enum!(Shading { Cpu = "cpu", Dfdx = "dfdx", Split = "split", Pixel = "pixel" });
+
 impl Shading {
-    pub const ALL: [Shading; 4] = [Shading::Cpu, Shading::Dfdx, Shading::Split, Shading::Pixel];
-
-    pub fn name(self) -> &'static str {
-        match self {
-            Shading::Cpu => "cpu",
-            Shading::Dfdx => "dfdx",
-            Shading::Split => "split",
-            Shading::Pixel => "pixel",
-        }
-    }
-
-    /// The shader's code for the mode (`Frame.modes.x`).
+    /// The shader's code for the mode (`Frame.modes.x`, `SHADING_*` in the WGSL prelude).
     pub fn code(self) -> u32 {
         self as u32
     }
@@ -73,22 +71,6 @@ impl Shading {
     /// The next mode (the viewer's N key).
     pub fn next(self) -> Shading {
         Shading::ALL[(self as usize + 1) % Shading::ALL.len()]
-    }
-}
-
-impl FromStr for Shading {
-    type Err = String;
-    fn from_str(s: &str) -> Result<Self, String> {
-        Self::ALL
-            .into_iter()
-            .find(|m| m.name() == s)
-            .ok_or_else(|| "cpu, dfdx, split or pixel".to_string())
-    }
-}
-
-impl fmt::Display for Shading {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        f.write_str(self.name())
     }
 }
 

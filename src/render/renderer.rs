@@ -5,43 +5,52 @@
 
 use super::gpu::Gpu;
 use super::gpu_mesh::{GpuMesh, Vertex, pack};
-use super::{DEPTH_FORMAT, SHADER_SOURCE, Shading, View};
+use super::wgsl::uniform_struct;
+use super::{DEPTH_FORMAT, Shading, View, shader_source};
 use crate::params::Params;
 use crate::planet::Planet;
 use crate::scene::LIGHT_POSITION;
 use crate::scene::OrbitCamera;
 use crate::shading::{Phong, phong};
 use crate::shell::{PerShell, Shell};
-use crate::shells::{BAND_ALTITUDE, CloudField, GroundField, WaterField};
-use bytemuck::{Pod, Zeroable};
+use crate::shells::{BAND_ALTITUDE, CloudField, GroundField, OCTAVES, WaterField};
 
 /// The wireframe's colour: black, mostly opaque.
 const WIRE_COLOR: [f32; 4] = [0.0, 0.0, 0.0, 0.6];
 
-#[repr(C)]
-#[derive(Clone, Copy, Pod, Zeroable)]
-pub struct MaterialUniform {
-    ambient: [f32; 4],
-    diffuse: [f32; 4],
-    specular: [f32; 4],
+uniform_struct! {
+    /// A shell's Phong material, from the table the exporters use (`src/shading.rs`).
+    pub struct MaterialUniform as "Material" {
+        /// rgb: ambient term; a: opacity.
+        ambient: [f32; 4],
+        /// rgb: diffuse colour; a: shininess.
+        diffuse: [f32; 4],
+        /// rgb: specular colour.
+        specular: [f32; 4],
+    }
 }
 
-/// `planet.wgsl`'s `Frame` (a test checks the sizes agree).
-#[repr(C)]
-#[derive(Clone, Copy, Pod, Zeroable)]
-pub struct FrameUniform {
-    view_proj: [f32; 16],
-    eye: [f32; 4],
-    light: [f32; 4],
-    /// x: viewport left edge, y: its width, z: the split column (pixels).
-    viewport: [f32; 4],
-    /// x: sea level, y: pole size, z: band altitude.
-    ground: [f32; 4],
-    /// x: the shading mode ([`Shading::code`]), y: 1 if the target is sRGB.
-    modes: [u32; 4],
-    wire: [f32; 4],
-    materials: [MaterialUniform; 5],
-    fields: FieldsUniform,
+uniform_struct! {
+    /// The renderer's one uniform: the camera, the light, the modes, the materials (one
+    /// slot per shell, in `Shell` order) and the fields.
+    pub struct FrameUniform as "Frame" {
+        view_proj: [f32; 16],
+        /// xyz: camera position.
+        eye: [f32; 4],
+        /// xyz: the point light's position L.
+        light: [f32; 4],
+        /// x: viewport left edge and y: its width (pixels); z: split column (pixels).
+        viewport: [f32; 4],
+        /// x: sea level O; y: pole size P; z: band altitude D.
+        ground: [f32; 4],
+        /// x: the shading mode (`SHADING_*`); y: 1 if the target is sRGB.
+        modes: [u32; 4],
+        /// rgba: wireframe colour.
+        wire: [f32; 4],
+        /// Indexed by `SHELL_*`.
+        materials: [MaterialUniform; Shell::ALL.len()],
+        fields: FieldsUniform,
+    }
 }
 
 /// What the shading takes from the parameters (everything else is in the meshes): the
@@ -66,30 +75,34 @@ impl Look {
     }
 }
 
-/// `planet.wgsl`'s `Fields`: the shells' fields, for the per-fragment normal of the
-/// `pixel` mode, computed as the CPU's fields compute them.
-#[repr(C)]
-#[derive(Clone, Copy, Pod, Zeroable)]
-pub struct FieldsUniform {
-    /// The ground's nine octave frequencies (three unused).
-    frequencies: [f32; 12],
-    /// xyz: the ground's noise offset; w: its altitude A.
-    ground: [f32; 4],
-    /// x: rho, y: k, z: k tau, w: the sea level.
-    water: [f32; 4],
-    water_offset: [f32; 4],
-    /// x: cv, y: cv tau ca, z: ch.
-    clouds: [f32; 4],
-    cloud_offset: [f32; 4],
-    /// A loop's cross-fade: the weights a, b; k tau_b; cv tau_b ca (see `shells::Fade`).
-    fade: [f32; 4],
+uniform_struct! {
+    /// The shells' fields, for the per-fragment normal of the `pixel` mode, as the CPU's
+    /// fields compute them.
+    pub struct FieldsUniform as "Fields" {
+        /// The ground's octave frequencies f_1..f_9 (x, y, z, w of each; three unused).
+        frequencies: [[f32; 4]; OCTAVES.div_ceil(4)],
+        /// xyz: the ground's noise offset; w: its altitude A.
+        ground: [f32; 4],
+        /// x: rho, y: k, z: k tau, w: the sea level O.
+        water: [f32; 4],
+        water_offset: [f32; 4],
+        /// x: cv, y: cv tau ca, z: ch.
+        clouds: [f32; 4],
+        cloud_offset: [f32; 4],
+        /// A loop's cross-fade (`shells::Fade`): x, y: the weights a, b of the two time
+        /// windows (1, 0 without a loop; then water.z and clouds.y are the first
+        /// window's); z: k tau_b; w: cv tau_b ca.
+        fade: [f32; 4],
+    }
 }
 
 impl FieldsUniform {
     fn new(look: &Look) -> FieldsUniform {
         let (g, w, c) = (&look.ground, &look.water, &look.clouds);
-        let mut frequencies = [0.0; 12];
-        frequencies[..9].copy_from_slice(&g.frequencies);
+        let mut frequencies = [[0.0; 4]; OCTAVES.div_ceil(4)];
+        for (k, f) in g.frequencies.iter().enumerate() {
+            frequencies[k / 4][k % 4] = *f;
+        }
         // Without a loop the first window is the field's own time, weight 1.
         let (wa, ca) = match w.fade {
             Some(f) => (f.times[0], f.times[0] * c.animation),
@@ -338,7 +351,7 @@ impl Renderer {
         let device = &gpu.device;
         let module = device.create_shader_module(wgpu::ShaderModuleDescriptor {
             label: Some("planet.wgsl"),
-            source: wgpu::ShaderSource::Wgsl(SHADER_SOURCE.into()),
+            source: wgpu::ShaderSource::Wgsl(shader_source().into()),
         });
         let (bind_layout, uniform, bind_group) = frame_binding(device);
         let layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {

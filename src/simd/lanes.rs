@@ -1,8 +1,9 @@
 //! The number type the noise kernels are written over: `f32` for one sample, a [`Simd`]
 //! vector for many at once. [`Lanes<N>`] is the portable vector, a plain array whose every
-//! operation is a loop over its lanes (the compiler vectorises it: SSE2 on x86-64 CPUs
-//! without AVX2); `noise::x86` has the explicit AVX-512 and AVX2 vectors, `noise::neon`
-//! the aarch64 one, and [`Pair`] runs two vectors as one. Every operation is an IEEE basic operation (or a bit
+//! operation is a loop over its lanes, for targets without an explicit one; `simd::x86`
+//! has the explicit AVX-512 and AVX2 vectors, `simd::sse2` the x86-64 baseline,
+//! `simd::neon` the aarch64 one, and [`Pair`] runs two vectors as one. Every operation is
+//! an IEEE basic operation (or a bit
 //! operation: abs, compare, select, a table read), and nothing is fused except in
 //! [`Real::mul_add_exact`], whose operands make the fused and the unfused result the same
 //! exact number, so a lane computes exactly the bits the scalar kernel computes.
@@ -178,16 +179,10 @@ impl<const N: usize> Real for Lanes<N> {
     fn splat(v: f32) -> Self {
         Lanes([v; N])
     }
-    /// Wide lanes run only inside the AVX2 / AVX-512 functions of `batch`, where
-    /// `f32::floor` is one instruction (`vroundps`); the 4-lane baseline path may run on
-    /// plain SSE2, which has none, so it uses [`floor_f32`]. Both are exact.
+    /// [`floor_f32`]: a few exact operations that need no rounding instruction.
     #[inline(always)]
     fn floor(self) -> Self {
-        if N >= 8 {
-            unary!(self, |a| a.floor())
-        } else {
-            unary!(self, |a| floor_f32(a))
-        }
+        unary!(self, |a| floor_f32(a))
     }
     #[inline(always)]
     fn abs(self) -> Self {

@@ -3,9 +3,9 @@
 //!
 //! Kernels are generic over [`Real`]; [`dispatch`] runs a [`LaneFn`] on a [`Simd`] vector
 //! inside a function compiled for the best instruction set the CPU has (chosen once, at
-//! run time): on x86-64 explicit AVX-512 or AVX2 + FMA vectors (`x86`), on aarch64
-//! explicit NEON vectors (`neon`), each run in pairs, else the portable [`Lanes<4>`]
-//! (SSE2 on x86-64 without AVX2, by the compiler). Every path computes the scalar
+//! run time): on x86-64 explicit AVX-512 or AVX2 + FMA vectors (`x86`), or SSE2 vectors
+//! (`sse2`) without AVX2; on aarch64 explicit NEON vectors (`neon`); each run in pairs.
+//! Other targets run the portable [`Lanes<4>`]. Every path computes the scalar
 //! kernel's bits (see [`lanes`]), so exports are identical on every machine;
 //! `LITTLE_PLANET_ISA=baseline` (or `avx2`) forces a lesser path, which the tests use to
 //! check exactly that. The noise, the colours, the shells' fields and the cloud cut all
@@ -14,6 +14,8 @@
 pub mod lanes;
 #[cfg(target_arch = "aarch64")]
 mod neon;
+#[cfg(target_arch = "x86_64")]
+mod sse2;
 #[cfg(target_arch = "x86_64")]
 mod x86;
 
@@ -145,11 +147,13 @@ unsafe fn run_avx2<F: LaneFn>(f: F) -> F::Output {
     f.call::<Pair<F32x8>>()
 }
 
-/// The baseline vector: explicit NEON on aarch64 (in pairs, as on x86-64), else the
-/// portable [`Lanes<4>`].
+/// The baseline vector, in pairs as the others: explicit SSE2 on x86-64, explicit NEON on
+/// aarch64, else the portable [`Lanes<4>`].
+#[cfg(target_arch = "x86_64")]
+type Baseline = Pair<sse2::F32x4>;
 #[cfg(target_arch = "aarch64")]
 type Baseline = Pair<neon::F32x4>;
-#[cfg(not(target_arch = "aarch64"))]
+#[cfg(not(any(target_arch = "x86_64", target_arch = "aarch64")))]
 type Baseline = lanes::Lanes<4>;
 
 #[inline(never)]

@@ -10,7 +10,7 @@
 //! [`Real::mul_add_exact`] says the product and the sum are exact.
 //!
 //! Safety: the intrinsics need the CPU features. Values of these types are created only
-//! inside `batch::run_avx512` / `batch::run_avx2`, which run only after the features were
+//! inside `simd::run_avx512` / `simd::run_avx2`, which run only after the features were
 //! detected, and the types are private to the crate.
 
 use super::lanes::{Real, Simd};

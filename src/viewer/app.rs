@@ -47,6 +47,8 @@ pub struct ViewerOptions {
 struct Built {
     meshes: Vec<(Shell, Mesh)>,
     ms: f64,
+    /// The time tau the meshes were built at.
+    tau: f32,
 }
 
 /// The shells the animator makes, every frame while playing: the animated ones.
@@ -71,6 +73,7 @@ fn build_statics(params: &Params, set: ShellSet) -> Built {
     Built {
         meshes,
         ms: t.elapsed().as_secs_f64() * 1e3,
+        tau: params.time,
     }
 }
 
@@ -113,6 +116,8 @@ struct App {
     frames_job: Latest<(Params, ShellSet), Built>,
     /// The parameters the uploaded meshes were built from.
     shown: Params,
+    /// The time tau of the water and clouds on screen (they lag the clock by a build).
+    shown_tau: f32,
     export_rx: Option<Receiver<String>>,
     frame: u32,
     last: Instant,
@@ -124,6 +129,7 @@ impl App {
         let state = UiState::new(opts.params.clone(), opts.view.clone());
         App {
             shown: state.params.clone(),
+            shown_tau: state.tau(),
             state,
             panel: PanelState::default(),
             timings: Timings::default(),
@@ -143,6 +149,7 @@ impl App {
                     Built {
                         meshes,
                         ms: t.elapsed().as_secs_f64() * 1e3,
+                        tau: p.time,
                     }
                 })
             },
@@ -187,9 +194,11 @@ impl App {
         let mut renderer = Renderer::new(&gpu, config.format, samples);
         // The first planet is built before the first frame (load time); later ones in
         // the background.
-        let planet = Planet::build(&self.state.params_now(), |_| {});
+        let first = self.state.params_now();
+        let planet = Planet::build(&first, |_| {});
         renderer.set_planet(&gpu, &planet);
         self.shown = self.state.params.clone();
+        self.shown_tau = first.time;
 
         let egui_ctx = egui::Context::default();
         let egui_state = egui_winit::State::new(
@@ -233,6 +242,7 @@ impl App {
             for (s, m) in &b.meshes {
                 g.renderer.set_shell(&g.gpu, *s, m);
             }
+            self.shown_tau = b.tau;
             self.timings.cpu_update_ms = b.ms;
         }
         if let Some(rx) = &self.export_rx
@@ -389,7 +399,7 @@ impl App {
 
     /// Draws the planet and the UI into `target`.
     fn draw(&mut self, ui: &FrameUi, target: &wgpu::TextureView) {
-        let look = Look::new(&self.state.params);
+        let look = Look::new(&self.state.drawn_params(self.shown_tau));
         let g = self.gfx.as_mut().unwrap();
         let mut encoder = g.gpu.device.create_command_encoder(&Default::default());
         let t = Target {

@@ -57,6 +57,19 @@ impl UiState {
     }
 }
 
+impl UiState {
+    /// The parameters a frame is drawn with: the edited ones at `shown_tau`, the time of
+    /// the water and clouds on screen. The `pixel` mode evaluates the shells' fields per
+    /// fragment, so they must be the fields the meshes were built from, at the meshes'
+    /// time, not the edited `time` (the animation's start) nor the clock (ahead of the
+    /// meshes by the build in flight).
+    pub fn drawn_params(&self, shown_tau: f32) -> Params {
+        let mut p = self.params.clone();
+        p.time = shown_tau;
+        p
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -86,5 +99,21 @@ mod tests {
         s.playing = false;
         s.tick(1.0);
         assert_eq!(s.params_now().time, 2.0);
+    }
+
+    /// While the planet plays, a frame is drawn with the time of the meshes on screen: the
+    /// `pixel` mode's fields once stayed at the edited start time.
+    #[test]
+    fn frames_are_drawn_at_the_meshes_time() {
+        let mut s = UiState::new(Params::default(), View::default());
+        s.tick(0.5);
+        let built = s.params_now();
+        s.tick(0.25);
+        let drawn = s.drawn_params(built.time);
+        assert_eq!(drawn, built);
+        assert_ne!(drawn.time, s.params.time);
+        let look = crate::render::Look::new(&drawn);
+        let want = crate::shells::WaterField::new(&built);
+        assert_eq!(format!("{:?}", look.water), format!("{want:?}"));
     }
 }

@@ -1,4 +1,4 @@
-//! Helpers shared by the integration tests (included with `mod common;`).
+//! Helpers shared by the integration tests (the suite's module `common`).
 #![allow(dead_code)]
 #![allow(clippy::field_reassign_with_default)]
 
@@ -134,4 +134,15 @@ pub fn blender() -> Option<PathBuf> {
             None
         }
     }
+}
+
+/// The one headless adapter the renderer's tests share (lavapipe in CI, any GPU elsewhere).
+#[cfg(feature = "gpu")]
+pub fn gpu() -> &'static little_planet::render::Gpu {
+    static GPU: std::sync::OnceLock<little_planet::render::Gpu> = std::sync::OnceLock::new();
+    GPU.get_or_init(|| {
+        little_planet::render::Gpu::headless().unwrap_or_else(|e| {
+            panic!("{e} (these tests need an adapter; tests/run.sh installs lavapipe)")
+        })
+    })
 }

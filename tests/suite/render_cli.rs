@@ -3,7 +3,7 @@
 
 #![cfg(feature = "gpu")]
 
-mod common;
+use crate::common;
 
 use little_planet::render::RgbaImage;
 use std::path::Path;
@@ -79,7 +79,7 @@ fn render_rejects_bad_options_and_writes_nothing() {
     for (args, needle) in [
         (
             vec!["--shading", "phong"],
-            "`--shading` = `phong` is not allowed: expected cpu, dfdx, split or pixel",
+            "`--shading` = `phong` is not allowed: expected one of cpu, dfdx, split, pixel",
         ),
         (
             vec!["--normals", "phong"],

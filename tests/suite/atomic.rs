@@ -2,7 +2,7 @@
 //! next prepared (as every `planet` command writing there does), either the old set whole
 //! or the new set complete, and no hidden file behind (`src/atomic.rs`).
 
-mod common;
+use crate::common;
 
 use std::collections::BTreeMap;
 use std::os::unix::process::ExitStatusExt;

@@ -1,7 +1,7 @@
 //! The paper's figures against their re-renders (`src/render/figures.rs`): the cameras
 //! keep their measured land / sea agreement, and the search that found them.
 //!
-//! The search: `cargo test --release --test figures -- --ignored --nocapture search`.
+//! The search: `cargo test --release --test suite -- --ignored --nocapture figures::search`.
 
 #![cfg(feature = "gpu")]
 
@@ -9,15 +9,11 @@ use little_planet::render::figures::{
     Disc, FIGURES, Figure, agreement, atmosphere_radius, fit_disc, projected_disc,
 };
 use little_planet::render::offscreen::{self, render_image};
-use little_planet::render::{Gpu, Look, Renderer, RgbaImage, Shading, View};
+use little_planet::render::{Look, Renderer, RgbaImage, Shading, View};
 use little_planet::scene::OrbitCamera;
 use little_planet::{Params, Planet};
-use std::sync::OnceLock;
 
-fn gpu() -> &'static Gpu {
-    static GPU: OnceLock<Gpu> = OnceLock::new();
-    GPU.get_or_init(|| Gpu::headless().expect("a GPU adapter (lavapipe: tests/run.sh installs it)"))
-}
+use crate::common::gpu;
 
 /// The figure's canvas (the part of the file the original drew).
 fn load(f: &Figure) -> RgbaImage {
@@ -209,7 +205,7 @@ fn a_figure_frame_puts_the_disc_where_the_figure_has_it() {
 }
 
 /// The pictures README.md shows: each figure beside its re-render, a third of the size.
-/// `cargo test --release --test figures -- --ignored figure_images`
+/// `cargo test --release --test suite -- --ignored figures::figure_images`
 #[test]
 #[ignore = "writes tests/images/figure-N.png"]
 fn figure_images() {
@@ -259,7 +255,7 @@ fn dark_share(img: &RgbaImage, disc: Disc) -> f64 {
 /// the caption names, the best camera by the mean of the look agreement (land, sea, snow,
 /// light) and the land / sea agreement, over at least 500 compared pixels, among the views
 /// that show as much night side as the figure.
-/// `FIGURE=2 cargo test --release --test figures -- --ignored --nocapture presets`
+/// `FIGURE=2 cargo test --release --test suite -- --ignored --nocapture figures::presets`
 #[test]
 #[ignore = "the search for the presets of Figures 2 and 3 (minutes on lavapipe)"]
 fn presets() {

@@ -3,7 +3,7 @@
 
 #![allow(clippy::field_reassign_with_default)]
 
-mod common;
+use crate::common;
 
 use common::{angle_deg, build, length, small_params};
 use glam::Vec3;

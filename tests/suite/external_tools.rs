@@ -4,7 +4,7 @@
 
 #![allow(clippy::field_reassign_with_default)]
 
-mod common;
+use crate::common;
 
 use little_planet::Shell;
 use std::path::{Path, PathBuf};

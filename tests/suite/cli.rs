@@ -3,7 +3,7 @@
 
 #![allow(clippy::field_reassign_with_default)]
 
-mod common;
+use crate::common;
 
 use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
@@ -141,8 +141,16 @@ fn params_lists_every_key_with_default_and_range() {
 }
 
 /// Runs a bad command in a folder holding an earlier export, and checks the message, the
-/// exit code and that nothing changed.
+/// exit status (2: input the user can correct) and that nothing changed.
 fn rejects(name: &str, args: &[&str], expect: &[&str]) {
+    rejects_with(2, name, args, expect)
+}
+
+/// [`rejects`] with exit status `code`: 1 for what is not the input's fault (a file that
+/// cannot be read or written). The message is one line, or, for the errors clap finds
+/// while parsing the command line, clap's usual block: the error, its details, a usage
+/// line and the `--help` hint.
+fn rejects_with(code: i32, name: &str, args: &[&str], expect: &[&str]) {
     let dir = common::temp_dir(name);
     let o = planet(&dir, &["export", "--segments", "16", "--quiet"]);
     assert!(o.status.success());
@@ -150,9 +158,14 @@ fn rejects(name: &str, args: &[&str], expect: &[&str]) {
     std::fs::write(dir.join("afile"), "not a folder").unwrap();
     let before = snapshot(&dir);
     let o = planet(&dir, args);
-    assert!(!o.status.success(), "{args:?} succeeded");
+    assert_eq!(o.status.code(), Some(code), "{args:?}: {}", stderr(&o));
     let err = stderr(&o);
-    assert_eq!(err.trim_end().lines().count(), 1, "one message: {err}");
+    let from_clap = err
+        .trim_end()
+        .ends_with("For more information, try '--help'.");
+    if !from_clap {
+        assert_eq!(err.trim_end().lines().count(), 1, "one message: {err}");
+    }
     assert!(err.starts_with("error: "), "{err}");
     for e in expect {
         assert!(err.contains(e), "{args:?}: message lacks `{e}`: {err}");
@@ -271,7 +284,7 @@ fn bad_input_is_refused_with_one_clear_message() {
     rejects(
         "loop-alone",
         &["export", "--loop"],
-        &["--loop needs --animate"],
+        &["--loop", "--animate <SECONDS>"],
     );
     rejects(
         "blend-samples",
@@ -283,7 +296,8 @@ fn bad_input_is_refused_with_one_clear_message() {
         &["export", "--config", "bad.toml"],
         &["bad.toml:2:", "TOML"],
     );
-    rejects(
+    rejects_with(
+        1,
         "missing-config",
         &["export", "--config", "nope.toml"],
         &["nope.toml"],
@@ -293,12 +307,14 @@ fn bad_input_is_refused_with_one_clear_message() {
         &["export", "--segments", "60000"],
         &["`segments`", "60000", "GiB", "available", "at most"],
     );
-    rejects(
+    rejects_with(
+        1,
         "out-is-file",
         &["export", "--out", "afile"],
         &["afile", "is a file"],
     );
-    rejects(
+    rejects_with(
+        1,
         "out-unwritable",
         &["export", "--out", "/proc/little-planet"],
         &["/proc/little-planet", "cannot be created"],
@@ -306,7 +322,7 @@ fn bad_input_is_refused_with_one_clear_message() {
     rejects(
         "bad-format",
         &["export", "--format", "fbx"],
-        &["fbx", "glb, gltf, obj, all"],
+        &["fbx", "glb, gltf, obj, all, blend"],
     );
 }
 

@@ -6,24 +6,16 @@
 #![cfg(feature = "gpu")]
 #![allow(clippy::field_reassign_with_default)]
 
-mod common;
+use crate::common;
 
 use little_planet::Params;
 use little_planet::Shell;
 use little_planet::render::metrics::measure;
 use little_planet::render::offscreen::{self, render_image};
 use little_planet::render::probe::Probe;
-use little_planet::render::{Gpu, Look, Renderer, RgbaImage, Shading, View};
-use std::sync::OnceLock;
+use little_planet::render::{Look, Renderer, RgbaImage, Shading, View};
 
-fn gpu() -> &'static Gpu {
-    static GPU: OnceLock<Gpu> = OnceLock::new();
-    GPU.get_or_init(|| {
-        Gpu::headless().unwrap_or_else(|e| {
-            panic!("{e} (these tests need an adapter; tests/run.sh installs lavapipe)")
-        })
-    })
-}
+use crate::common::gpu;
 
 fn render(params: &Params, mode: Shading, w: u32, h: u32) -> RgbaImage {
     let gpu = gpu();
@@ -328,7 +320,7 @@ fn wgsl_classic_noise_matches_the_reference() {
         "{}\n@group(0) @binding(1) var<storage, read_write> pts: array<vec4<f32>>;\n\
          @compute @workgroup_size(64) fn main(@builtin(global_invocation_id) id: vec3<u32>) {{\n\
          if id.x < arrayLength(&pts) {{ pts[id.x].w = cnoise3(pts[id.x].xyz); }} }}",
-        include_str!("../shaders/noise.wgsl")
+        include_str!("../../shaders/noise.wgsl")
     );
     let got = run_compute(&src, None, &rows, 1);
     let mut worst = 0.0f32;
@@ -381,7 +373,7 @@ fn wgsl_ground_colour_matches_the_cpu() {
          @compute @workgroup_size(64) fn main(@builtin(global_invocation_id) id: vec3<u32>) {{\n\
          if 2u * id.x < arrayLength(&pts) {{ let a = pts[2u * id.x]; let t = pts[2u * id.x + 1u].x;\n\
          pts[2u * id.x + 1u] = vec4<f32>(ground_color(a.xyz, a.w, t), 0.0); }} }}",
-        little_planet::render::SHADER_SOURCE
+        little_planet::render::shader_source()
     );
     let got = run_compute(&src, Some(bytemuck::bytes_of(&uniform)), &data, 2);
     let (mut worst, mut off, mut snow) = (0.0f32, 0, 0);
@@ -454,8 +446,8 @@ fn wgsl_simplex_noise_and_gradients_match() {
             "{}\n{}\n@group(0) @binding(1) var<storage, read_write> pts: array<vec4<f32>>;\n\
              @compute @workgroup_size(64) fn main(@builtin(global_invocation_id) id: vec3<u32>) {{\n\
              if 2u * id.x < arrayLength(&pts) {{ let a = pts[2u * id.x]; {call} pts[2u * id.x].w = w; }} }}",
-            include_str!("../shaders/noise.wgsl"),
-            include_str!("../shaders/simplex.wgsl")
+            include_str!("../../shaders/noise.wgsl"),
+            include_str!("../../shaders/simplex.wgsl")
         );
         let got = run_compute(&src, None, &data, 2);
         let (mut worst_v, mut worst_g) = (0.0f32, 0.0f32);

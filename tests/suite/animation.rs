@@ -2,7 +2,7 @@
 //! time, the loop closes, the glTF is one valid animation that Blender plays, and the OBJ
 //! set is a sequence.
 
-mod common;
+use crate::common;
 
 use gltf::animation::util::ReadOutputs;
 use little_planet::animation::{Animation, Frames};

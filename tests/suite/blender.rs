@@ -10,7 +10,7 @@
 
 #![cfg(feature = "gpu")]
 
-mod common;
+use crate::common;
 
 use little_planet::Params;
 use little_planet::render::figures::{atmosphere_radius, projected_disc};
@@ -269,7 +269,7 @@ fn no_blender_is_one_clear_message_and_nothing_written() {
 
 /// README.md's picture: `planet render`, the `.blend` in Cycles, and a plain glTF import
 /// in Cycles (Blender's defaults: Filmic, its grey world), side by side.
-/// `cargo test --release --test blender -- --ignored blender_images`
+/// `cargo test --release --test suite -- --ignored blender::blender_images`
 #[test]
 #[ignore = "writes tests/images/blender.png"]
 fn blender_images() {
@@ -317,7 +317,7 @@ fn blender_images() {
 
 /// The `.blend` in Eevee (an OpenGL renderer: under `xvfb-run`, on Mesa's llvmpipe here),
 /// measured as the Cycles test is. Printed, not kept: Eevee needs a display.
-/// `cargo test --release --test blender -- --ignored --nocapture eevee`
+/// `cargo test --release --test suite -- --ignored --nocapture blender::eevee`
 #[test]
 #[ignore = "needs xvfb-run and an OpenGL 3.3 driver"]
 fn eevee() {
@@ -370,7 +370,7 @@ fn eevee() {
 /// export, the same with `--texture 4096`, and a 1024-segment export without textures;
 /// the mean |diff| of the first two against the third over the ground's disc (the
 /// measure of the module doc, 4 x 4 blocks).
-/// `cargo test --release --test blender -- --ignored --nocapture texture_images`
+/// `cargo test --release --test suite -- --ignored --nocapture blender::texture_images`
 #[test]
 #[ignore = "writes tests/images/blender-textures.png (a few minutes)"]
 fn texture_images() {

@@ -3,7 +3,7 @@
 
 #![allow(clippy::field_reassign_with_default)]
 
-mod common;
+use crate::common;
 
 use common::{build, small_params};
 use little_planet::Shell;

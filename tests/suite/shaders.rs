@@ -3,7 +3,7 @@
 #![cfg(feature = "gpu")]
 
 use little_planet::render::renderer::{FrameUniform, MaterialUniform};
-use little_planet::render::{SHADER_SOURCE, Shading};
+use little_planet::render::{Shading, shader_source};
 
 fn validate(source: &str) -> naga::Module {
     let module = naga::front::wgsl::parse_str(source)
@@ -19,7 +19,7 @@ fn validate(source: &str) -> naga::Module {
 
 #[test]
 fn the_renderers_shaders_validate() {
-    let module = validate(SHADER_SOURCE);
+    let module = validate(&shader_source());
     let entries: Vec<&str> = module
         .entry_points
         .iter()
@@ -50,7 +50,7 @@ fn the_noise_file_validates_on_its_own() {
     let src = format!(
         "{}\n@fragment fn fs(@builtin(position) p: vec4<f32>) -> @location(0) vec4<f32> \
          {{ return vec4<f32>(cnoise3(p.xyz)); }}",
-        include_str!("../shaders/noise.wgsl")
+        include_str!("../../shaders/noise.wgsl")
     );
     validate(&src);
 }
@@ -67,7 +67,7 @@ fn wgsl_size(module: &naga::Module, name: &str) -> u32 {
 
 #[test]
 fn the_uniforms_match_the_rust_structs() {
-    let module = validate(SHADER_SOURCE);
+    let module = validate(&shader_source());
     assert_eq!(
         wgsl_size(&module, "Frame") as usize,
         std::mem::size_of::<FrameUniform>()
@@ -76,6 +76,53 @@ fn the_uniforms_match_the_rust_structs() {
         wgsl_size(&module, "Material") as usize,
         std::mem::size_of::<MaterialUniform>()
     );
+}
+
+/// The files in `shaders/` repeat none of the Rust side's constants or layouts: those come
+/// from the generated prelude (`render::wgsl`), so a change on the Rust side cannot leave
+/// a stale copy behind.
+#[test]
+fn the_shader_files_repeat_no_rust_constant() {
+    let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("shaders");
+    let hand_written = [
+        "const SHELL_",
+        "const SHADING_",
+        "const PLANET_RADIUS",
+        "const CLOUD_RADIUS",
+        "const OCTAVES",
+        "struct Frame",
+        "struct Material",
+        "struct Fields",
+        "materials[0",
+        "materials[1",
+        "materials[2",
+        "materials[3",
+        "materials[4",
+        "< 9u",
+        "300.0",
+        "350.0",
+    ];
+    let mut files = 0;
+    for entry in std::fs::read_dir(&dir).unwrap() {
+        let path = entry.unwrap().path();
+        if path.extension().is_none_or(|e| e != "wgsl") {
+            continue;
+        }
+        files += 1;
+        let text = std::fs::read_to_string(&path).unwrap();
+        for (n, line) in text.lines().enumerate() {
+            let code = line.split("//").next().unwrap();
+            for h in hand_written {
+                assert!(
+                    !code.contains(h),
+                    "{}:{}: `{h}` is the Rust side's; take it from the prelude",
+                    path.display(),
+                    n + 1
+                );
+            }
+        }
+    }
+    assert_eq!(files, 3, "shaders/ holds noise, simplex and planet");
 }
 
 /// The value of WGSL constant `name`.
@@ -95,7 +142,7 @@ fn wgsl_const(module: &naga::Module, name: &str) -> naga::Literal {
 fn the_shaders_constants_match_the_rust_side() {
     use little_planet::Shell;
     use little_planet::shells::{CLOUD_RADIUS, PLANET_RADIUS};
-    let module = validate(SHADER_SOURCE);
+    let module = validate(&shader_source());
     for (name, mode) in [
         ("SHADING_CPU", Shading::Cpu),
         ("SHADING_DFDX", Shading::Dfdx),
@@ -113,6 +160,7 @@ fn the_shaders_constants_match_the_rust_side() {
         ("SHELL_WATER", Shell::Water),
         ("SHELL_CLOUDS", Shell::Clouds),
         ("SHELL_ATMOSPHERE", Shell::Atmosphere),
+        ("SHELL_SUN", Shell::Sun),
     ] {
         let want = naga::Literal::U32(shell.index() as u32);
         assert_eq!(wgsl_const(&module, name), want, "{name}");

@@ -1,0 +1,143 @@
+//! The WGSL prelude, generated from the Rust definitions: the uniform structs' layouts,
+//! the shell ids, the shading codes, the radii, the octave count and the material slots.
+//! Nothing in `shaders/` repeats a Rust constant by hand; the shaders use these names.
+//!
+//! The pattern is Bevy's `ShaderType` derive and shader defs, in a few lines: a uniform
+//! struct is declared once with [`uniform_struct!`], which makes the `#[repr(C)]` Rust
+//! struct and its WGSL text from the same field list, and [`WgslType`] maps each Rust
+//! field type to its WGSL type. Field types are only those whose `repr(C)` layout is the
+//! WGSL uniform layout (16-byte vectors and matrices, arrays of them, structs of them), so
+//! the two agree by construction; a naga test checks the sizes anyway.
+
+use super::Shading;
+use crate::keyword::Keyword;
+use crate::shell::Shell;
+use crate::shells::{CLOUD_RADIUS, OCTAVES, PLANET_RADIUS};
+use std::fmt::Write;
+
+/// A Rust type with a WGSL uniform counterpart of the same size and layout.
+pub trait WgslType {
+    /// The WGSL type, e.g. `vec4<f32>`.
+    fn wgsl_type() -> String;
+}
+
+impl WgslType for [f32; 4] {
+    fn wgsl_type() -> String {
+        "vec4<f32>".into()
+    }
+}
+
+impl WgslType for [u32; 4] {
+    fn wgsl_type() -> String {
+        "vec4<u32>".into()
+    }
+}
+
+/// A column-major 4 x 4 matrix (glam's `Mat4::to_cols_array`).
+impl WgslType for [f32; 16] {
+    fn wgsl_type() -> String {
+        "mat4x4<f32>".into()
+    }
+}
+
+impl<const N: usize> WgslType for [[f32; 4]; N] {
+    fn wgsl_type() -> String {
+        format!("array<vec4<f32>, {N}>")
+    }
+}
+
+/// A struct declared with [`uniform_struct!`].
+pub trait WgslStruct {
+    /// The struct's WGSL declaration.
+    fn wgsl_struct() -> String;
+}
+
+/// Declares a uniform struct once for both languages: the `#[repr(C)]`, `Pod` Rust struct
+/// and, through [`WgslStruct`], the WGSL `struct NAME { ... }` with the same fields in the
+/// same order, its doc comments as WGSL comments. Arrays of such a struct are WGSL
+/// arrays of it.
+macro_rules! uniform_struct {
+    (
+        $(#[doc = $doc:literal])*
+        pub struct $name:ident as $wgsl:literal {
+            $(
+                $(#[doc = $fdoc:literal])*
+                $field:ident : $ty:ty
+            ),* $(,)?
+        }
+    ) => {
+        $(#[doc = $doc])*
+        #[doc = concat!("\n\nIn WGSL: `", $wgsl, "` (generated, see `render::wgsl`).")]
+        #[repr(C)]
+        #[derive(Clone, Copy, Debug, bytemuck::Pod, bytemuck::Zeroable)]
+        pub struct $name {
+            $(
+                $(#[doc = $fdoc])*
+                pub(crate) $field: $ty,
+            )*
+        }
+
+        impl $crate::render::wgsl::WgslStruct for $name {
+            fn wgsl_struct() -> String {
+                let mut s = String::new();
+                $(s.push_str(&format!("//{}\n", $doc));)*
+                s.push_str(concat!("struct ", $wgsl, " {\n"));
+                $(
+                    $(s.push_str(&format!("    //{}\n", $fdoc));)*
+                    s.push_str(&format!(
+                        "    {}: {},\n",
+                        stringify!($field),
+                        <$ty as $crate::render::wgsl::WgslType>::wgsl_type()
+                    ));
+                )*
+                s.push_str("}\n");
+                s
+            }
+        }
+
+        impl<const N: usize> $crate::render::wgsl::WgslType for [$name; N] {
+            fn wgsl_type() -> String {
+                format!("array<{}, {N}>", $wgsl)
+            }
+        }
+
+        impl $crate::render::wgsl::WgslType for $name {
+            fn wgsl_type() -> String {
+                $wgsl.into()
+            }
+        }
+    };
+}
+pub(crate) use uniform_struct;
+
+/// The upper-case WGSL name of a keyword: `pixel` -> `PIXEL`.
+fn const_name(word: &str) -> String {
+    word.to_ascii_uppercase()
+}
+
+/// The prelude's constants: `SHELL_*` (`Shell::index`), `SHADING_*` (`Shading::code`),
+/// the radii, `OCTAVES` and `SHELL_COUNT` (the material slots).
+pub fn constants() -> String {
+    let mut s = String::from("// Generated from the Rust definitions (`render::wgsl`).\n");
+    for shell in Shell::ALL {
+        let _ = writeln!(
+            s,
+            "const SHELL_{}: u32 = {}u;",
+            const_name(shell.name()),
+            shell.index()
+        );
+    }
+    let _ = writeln!(s, "const SHELL_COUNT: u32 = {}u;", Shell::ALL.len());
+    for mode in Shading::ALL {
+        let _ = writeln!(
+            s,
+            "const SHADING_{}: u32 = {}u;",
+            const_name(mode.keyword()),
+            mode.code()
+        );
+    }
+    let _ = writeln!(s, "const PLANET_RADIUS: f32 = {PLANET_RADIUS:?};");
+    let _ = writeln!(s, "const CLOUD_RADIUS: f32 = {CLOUD_RADIUS:?};");
+    let _ = writeln!(s, "const OCTAVES: u32 = {OCTAVES}u;");
+    s
+}

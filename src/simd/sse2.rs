@@ -1,0 +1,153 @@
+//! The explicit x86-64 baseline vector: [`F32x4`], one SSE2 register, for CPUs without
+//! AVX2 (SSE2 is part of every x86-64 CPU, so no detection is needed).
+//!
+//! As for the AVX vectors (`x86`), each operation is the IEEE basic operation the `f32`
+//! implementation of [`Real`] performs, so a lane computes exactly the scalar kernel's
+//! bits. SSE2 has no rounding instruction (SSE4.1's `roundps`) and no blend, so `floor` is
+//! `floor_f32`'s sequence in masks and `select` is and / andnot / or. `maxps` / `minps`
+//! return the second operand unless the first is greater / less, as
+//! `if a > b { a } else { b }` does. The table read has no gather and reads lane by lane.
+//!
+//! Why explicit intrinsics rather than the portable [`Lanes<4>`](super::Lanes): the
+//! portable vector is a loop over its lanes in every operation, and a kernel inlined into
+//! one batch function holds thousands of those loops, which LLVM's loop passes
+//! (rotation, full unrolling) handle in time that grows with the function: the baseline
+//! paths took most of the crate's release build (PERFORMANCE.md, "Build and CI time").
+
+use super::lanes::{Real, Simd, table_index};
+use std::arch::x86_64::*;
+use std::ops::{Add, Mul, Neg, Sub};
+
+/// 4 lanes in an xmm register.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct F32x4(__m128);
+
+// SAFETY (every `unsafe` block in this file): SSE2 is a baseline feature of x86-64, and
+// the loads and stores stay inside the arrays and slices they are given.
+impl Add for F32x4 {
+    type Output = Self;
+    #[inline(always)]
+    fn add(self, o: Self) -> Self {
+        F32x4(unsafe { _mm_add_ps(self.0, o.0) })
+    }
+}
+impl Sub for F32x4 {
+    type Output = Self;
+    #[inline(always)]
+    fn sub(self, o: Self) -> Self {
+        F32x4(unsafe { _mm_sub_ps(self.0, o.0) })
+    }
+}
+impl Mul for F32x4 {
+    type Output = Self;
+    #[inline(always)]
+    fn mul(self, o: Self) -> Self {
+        F32x4(unsafe { _mm_mul_ps(self.0, o.0) })
+    }
+}
+impl Neg for F32x4 {
+    type Output = Self;
+    /// The sign bit flipped, as `f32`'s `-`.
+    #[inline(always)]
+    fn neg(self) -> Self {
+        F32x4(unsafe { _mm_xor_ps(self.0, _mm_set1_ps(-0.0)) })
+    }
+}
+
+/// `a` where `mask` is all ones, else `b`.
+#[inline(always)]
+fn blend(mask: __m128, a: __m128, b: __m128) -> __m128 {
+    unsafe { _mm_or_ps(_mm_and_ps(mask, a), _mm_andnot_ps(mask, b)) }
+}
+
+impl Real for F32x4 {
+    #[inline(always)]
+    fn splat(v: f32) -> Self {
+        F32x4(unsafe { _mm_set1_ps(v) })
+    }
+    /// `floor_f32`'s sequence, lane by lane: round to nearest by adding and subtracting 2^23 where
+    /// |x| < 2^23 (with x's sign, so -0.0 stays -0.0), then one less where that rounded up.
+    #[inline(always)]
+    fn floor(self) -> Self {
+        unsafe {
+            let x = self.0;
+            let sign = _mm_set1_ps(-0.0);
+            let two_23 = _mm_set1_ps(8_388_608.0);
+            let a = _mm_andnot_ps(sign, x);
+            let rounded = _mm_sub_ps(_mm_add_ps(a, two_23), two_23);
+            let signed = _mm_or_ps(rounded, _mm_and_ps(sign, x));
+            let r = blend(_mm_cmplt_ps(a, two_23), signed, x);
+            let up = _mm_cmpgt_ps(r, x);
+            F32x4(blend(up, _mm_sub_ps(r, _mm_set1_ps(1.0)), r))
+        }
+    }
+    #[inline(always)]
+    fn abs(self) -> Self {
+        F32x4(unsafe { _mm_andnot_ps(_mm_set1_ps(-0.0), self.0) })
+    }
+    #[inline(always)]
+    fn max(self, o: Self) -> Self {
+        F32x4(unsafe { _mm_max_ps(self.0, o.0) })
+    }
+    #[inline(always)]
+    fn min(self, o: Self) -> Self {
+        F32x4(unsafe { _mm_min_ps(self.0, o.0) })
+    }
+    #[inline(always)]
+    fn div(self, o: Self) -> Self {
+        F32x4(unsafe { _mm_div_ps(self.0, o.0) })
+    }
+    #[inline(always)]
+    fn sqrt(self) -> Self {
+        F32x4(unsafe { _mm_sqrt_ps(self.0) })
+    }
+    #[inline(always)]
+    fn ge(self, o: Self) -> Self {
+        F32x4(unsafe { _mm_and_ps(_mm_cmpge_ps(self.0, o.0), _mm_set1_ps(1.0)) })
+    }
+    #[inline(always)]
+    fn gt(self, o: Self) -> Self {
+        F32x4(unsafe { _mm_and_ps(_mm_cmpgt_ps(self.0, o.0), _mm_set1_ps(1.0)) })
+    }
+    /// `a` where `self != 0.0` (NaN included, as in Rust), else `b`.
+    #[inline(always)]
+    fn select(self, a: Self, b: Self) -> Self {
+        F32x4(blend(
+            unsafe { _mm_cmpneq_ps(self.0, _mm_setzero_ps()) },
+            a.0,
+            b.0,
+        ))
+    }
+    #[inline(always)]
+    fn lookup<const K: usize>(self, table: &[[f32; 4]]) -> [Self; K] {
+        const { assert!(K <= 4) };
+        let mut x = [0.0f32; 4];
+        self.write_to(&mut x);
+        let last = table.len() - 1;
+        let e = [
+            table[table_index(x[0], last)],
+            table[table_index(x[1], last)],
+            table[table_index(x[2], last)],
+            table[table_index(x[3], last)],
+        ];
+        let mut out = [Self::splat(0.0); K];
+        for (k, o) in out.iter_mut().enumerate() {
+            *o = F32x4(unsafe { _mm_setr_ps(e[0][k], e[1][k], e[2][k], e[3][k]) });
+        }
+        out
+    }
+}
+
+impl Simd for F32x4 {
+    const LANES: usize = 4;
+    #[inline(always)]
+    fn from_slice(src: &[f32]) -> Self {
+        let src: &[f32; 4] = src.try_into().unwrap();
+        F32x4(unsafe { _mm_loadu_ps(src.as_ptr()) })
+    }
+    #[inline(always)]
+    fn write_to(self, dst: &mut [f32]) {
+        let dst: &mut [f32; 4] = dst.try_into().unwrap();
+        unsafe { _mm_storeu_ps(dst.as_mut_ptr(), self.0) }
+    }
+}

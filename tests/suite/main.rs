@@ -1,0 +1,24 @@
+//! The integration tests, one binary: each module tests one part of the crate from
+//! outside, as a user of the library or of `planet` would. One binary links the crate
+//! once (a binary per file linked it 15 times, which was most of CI's time).
+//!
+//! Run one module with `cargo test --release --test suite MODULE::`, for example
+//! `cargo test --release --test suite noise_reference::`.
+
+mod common;
+
+mod animation;
+mod atomic;
+mod bake;
+mod blender;
+mod cli;
+mod export_files;
+mod external_tools;
+mod figures;
+mod noise_batch;
+mod noise_reference;
+mod params_parse;
+mod render;
+mod render_cli;
+mod shaders;
+mod shells;
