@@ -20,6 +20,56 @@ pub struct Phong {
     pub opacity: f32,
     /// Drawn unlit, in its diffuse colour (the sun).
     pub unlit: bool,
+    /// How the shell is composited over what is behind it.
+    pub blending: Blending,
+    /// The ground's vertex colours (or baked colour map) multiply the ambient and diffuse
+    /// terms.
+    pub colored: bool,
+}
+
+/// How a shell is composited, as the original's three.js materials were.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Blending {
+    /// Drawn as it is (the ground, the sun).
+    Opaque,
+    /// `AdditiveBlending`: the lit colour times the opacity, added to what is behind (the
+    /// water).
+    Additive,
+    /// Alpha blending at the opacity (the clouds, the atmosphere).
+    Alpha,
+}
+
+/// How `shell` is composited (the renderer's pipelines and the Blender scene's node trees
+/// read this).
+pub const fn blending(shell: Shell) -> Blending {
+    match shell {
+        Shell::Ground | Shell::Sun => Blending::Opaque,
+        Shell::Water => Blending::Additive,
+        Shell::Clouds | Shell::Atmosphere => Blending::Alpha,
+    }
+}
+
+/// The metallic-roughness `roughness` whose specular lobe matches Phong exponent `n`: the
+/// Phong lobe `(r.v)^n` matches a Beckmann / GGX distribution of `alpha^2 = 2 / (n + 2)`
+/// (Walter et al., "Microfacet models for refraction", EGSR 2007), and glTF's (and
+/// Blender's) `roughness` is `sqrt(alpha)`.
+pub fn roughness_from_shininess(n: f32) -> f32 {
+    (2.0 / (n + 2.0)).powf(0.25)
+}
+
+impl Phong {
+    /// The roughness of the specular lobe ([`roughness_from_shininess`]; 1 without one).
+    pub fn roughness(&self) -> f32 {
+        self.shininess.map_or(1.0, roughness_from_shininess)
+    }
+
+    /// The factor on the specular colour that gives a normalized GGX lobe the Phong lobe's
+    /// energy: the Phong lobe holds `2 pi / (n + 1)` of radiance over the sphere, a
+    /// normalized lobe under a sun of strength pi about pi (0 without a lobe).
+    pub fn glossy_scale(&self) -> f32 {
+        self.shininess.map_or(0.0, |n| 2.0 / (n + 1.0))
+    }
 }
 
 /// The Phong material of `shell` for `params`.
@@ -33,6 +83,8 @@ pub fn phong(shell: Shell, params: &Params) -> Phong {
             shininess: None,
             opacity: 1.0,
             unlit: false,
+            blending: blending(shell),
+            colored: true,
         },
         Shell::Water => Phong {
             ambient: [0.0, 0.0, 0.1],
@@ -41,6 +93,8 @@ pub fn phong(shell: Shell, params: &Params) -> Phong {
             shininess: Some(20.0),
             opacity: 0.6,
             unlit: false,
+            blending: blending(shell),
+            colored: false,
         },
         Shell::Clouds => {
             let c = params.cloud_color.srgb();
@@ -51,6 +105,8 @@ pub fn phong(shell: Shell, params: &Params) -> Phong {
                 shininess: Some(20.0),
                 opacity: params.effective_cloud_density(),
                 unlit: false,
+                blending: blending(shell),
+                colored: false,
             }
         }
         Shell::Atmosphere => {
@@ -62,6 +118,8 @@ pub fn phong(shell: Shell, params: &Params) -> Phong {
                 shininess: Some(10.0),
                 opacity: params.atmosphere_opacity,
                 unlit: false,
+                blending: blending(shell),
+                colored: false,
             }
         }
         Shell::Sun => Phong {
@@ -71,6 +129,8 @@ pub fn phong(shell: Shell, params: &Params) -> Phong {
             shininess: None,
             opacity: 1.0,
             unlit: true,
+            blending: blending(shell),
+            colored: false,
         },
     }
 }

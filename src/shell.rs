@@ -49,6 +49,12 @@ impl Shell {
     }
 
     /// Whether the shell moves with time (the original's tau): water and clouds.
+    /// Whether the shell casts shadows: only the ground did in the original (the Blender
+    /// scene turns the others' shadows off).
+    pub const fn casts_shadow(self) -> bool {
+        matches!(self, Shell::Ground)
+    }
+
     pub const fn is_animated(self) -> bool {
         match self {
             Shell::Water | Shell::Clouds => true,

@@ -133,10 +133,11 @@ pub fn run(args: ExportArgs) -> anyhow::Result<()> {
             })
             .collect();
         println!(
-            "exported {} ({}) in {:.0} ms",
+            "exported {} ({}) in {:.0} ms on {}",
             names.join(", "),
             shells.join(", "),
-            start.elapsed().as_secs_f64() * 1000.0
+            start.elapsed().as_secs_f64() * 1000.0,
+            little_planet::simd::isa().name()
         );
     }
     Ok(())

@@ -4,7 +4,8 @@
 //! Blender, hands it the `.glb` and a `scene.json`, and returns the `.blend`'s bytes, so
 //! that the export writes it atomically with the other files.
 
-use super::gltf::{Additions, encode_glb};
+use super::TEXTURE_NAMES;
+use super::gltf::{Additions, encode_glb, frame_name};
 use crate::animation::Animation;
 use crate::error::ExportError;
 use crate::params::Params;
@@ -57,33 +58,54 @@ pub fn find_blender(explicit: Option<&Path>) -> Result<PathBuf, ExportError> {
         .ok_or_else(|| missing("no `blender` on PATH".into()))
 }
 
-/// The `scene.json` the script reads: render settings, the shells' Phong constants and
-/// the parameters.
+/// The `scene.json` the script reads: everything it needs to know of the planet, so that
+/// it names no shell, texture or frame and repeats no rule of its own: the render
+/// settings; per shell its objects (the shell's node, or its frames' nodes in an
+/// animation), whether it casts shadows and its material (the Phong constants with their
+/// roughness and glossy scale, the blending, whether colours multiply it); the baked
+/// maps' image names when the `.glb` carries them; the parameters.
 pub fn scene_json(
     params: &Params,
     opts: &BlendOptions,
     animation: Option<&Animation>,
+    textures: bool,
 ) -> serde_json::Value {
-    let materials: serde_json::Map<String, serde_json::Value> = Shell::ALL
+    let shells: Vec<serde_json::Value> = Shell::ALL
         .iter()
         .map(|&s| {
             let m = phong(s, params);
-            let v = serde_json::json!({
-                "ambient": m.ambient,
-                "diffuse": m.diffuse,
-                "specular": m.specular,
-                "shininess": m.shininess,
-                "opacity": m.opacity,
-                "unlit": m.unlit,
-            });
-            (s.name().to_string(), v)
+            let objects: Vec<String> = match animation {
+                Some(a) if s.is_animated() => {
+                    (0..a.frame_count()).map(|k| frame_name(s, k)).collect()
+                }
+                _ => vec![s.name().to_string()],
+            };
+            serde_json::json!({
+                "name": s.name(),
+                "objects": objects,
+                "casts_shadow": s.casts_shadow(),
+                "material": {
+                    "ambient": m.ambient,
+                    "diffuse": m.diffuse,
+                    "specular": m.specular,
+                    "shininess": m.shininess,
+                    "roughness": m.roughness(),
+                    "glossy_scale": m.glossy_scale(),
+                    "opacity": m.opacity,
+                    "unlit": m.unlit,
+                    "blending": m.blending,
+                    "colored": m.colored,
+                },
+            })
         })
         .collect();
+    let [color, normal] = TEXTURE_NAMES;
     serde_json::json!({
         "size": [opts.size.0, opts.size.1],
         "samples": opts.samples,
         "fov_y_deg": CAMERA_FOV_Y_DEG,
-        "materials": materials,
+        "shells": shells,
+        "textures": textures.then(|| serde_json::json!({"color": color, "normal": normal})),
         "params": params.to_toml_table(),
         // Frames 1 to N play (with a loop, frame N + 1 is frame 1 again); the importer
         // reads glTF seconds at the scene's rate, set before the import.
@@ -156,9 +178,14 @@ pub fn encode_blend(
     let animation = add.frames.map(|f| f.animation);
     write(
         "scene.json",
-        serde_json::to_string(&scene_json(params, opts, animation.as_ref()))
-            .expect("plain data serialises")
-            .as_bytes(),
+        serde_json::to_string(&scene_json(
+            params,
+            opts,
+            animation.as_ref(),
+            add.textures.is_some(),
+        ))
+        .expect("plain data serialises")
+        .as_bytes(),
     )?;
     write("blender_scene.py", SCRIPT.as_bytes())?;
     let blend = tmp.0.join("planet.blend");

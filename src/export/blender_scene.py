@@ -6,9 +6,13 @@ later) in the background:
     blender --background --factory-startup --python-exit-code 1 \
         --python blender_scene.py -- PLANET.glb OUT.blend SCENE.json
 
-SCENE.json (written by `src/export/blend.rs`) holds the render size, the samples, the
-shells' Phong constants (`src/shading.rs`) and the parameters. The script imports the
-glTF as File > Import would, then turns it into the original's picture:
+SCENE.json (written by `src/export/blend.rs`, `scene_json`) holds everything the script
+knows of the planet: the render settings; per shell its objects, whether it casts shadows
+and its material (the Phong constants of `src/shading.rs` with the roughness and glossy
+scale Rust derives from them, the blending, whether colours multiply it); the baked maps'
+image names; the parameters. The script names no shell, texture or frame, and derives no
+constant: a change on the Rust side reaches it through that file. It imports the glTF as
+File > Import would, then turns it into the original's picture:
 
 - Colour: the original lit in display space, `(ambient + dot(n, l)) * colour` on 8-bit
   display values. Blender lights in linear space and its view transforms (Filmic, AgX,
@@ -20,18 +24,19 @@ glTF as File > Import would, then turns it into the original's picture:
   dot(n, l), the original's diffuse term. The materials are lit by Blender's lights: move
   or add a light and the planet follows. Only the ambient terms are emission.
 - Specular: the original's Phong lobe (r.v)^n becomes a Glossy BSDF of the roughness glTF
-  uses for the same shininess, scaled by SPECULAR_SCALE so that the highlight's energy
-  matches: the Phong lobe holds 2 pi / (n + 1) of radiance over the sphere, a normalized
-  GGX lobe under a sun of strength pi about pi.
-- Transparency: water is added onto what is behind it (additive blending, opacity 0.6),
-  clouds and atmosphere are alpha-blended, and the transparent shells show front faces only
-  (a Backfacing switch for Cycles, backface culling for Eevee). No shell casts shadows and
-  light does not bounce: the original had neither.
+  uses for the same shininess, its colour scaled by the material's `glossy_scale` so that
+  the highlight's energy matches (`Phong::glossy_scale`).
+- Transparency: by the material's `blending`: `additive` adds the lit colour times the
+  opacity onto what is behind (the water), `alpha` blends at the opacity (clouds and
+  atmosphere); transparent shells show front faces only (a Backfacing switch for Cycles,
+  backface culling for Eevee). Only shells marked `casts_shadow` cast shadows, and light
+  does not bounce: the original had neither.
 - Textures (`--texture`): the baked colour map replaces the vertex colours, the normal
   map feeds the ground's Diffuse BSDF through a tangent-space Normal Map node.
-- Animation (`--animate`): the frames are flipbook objects (`water_0001`, ...) whose scale
-  steps between 0 and 1; the scene's rate is the animation's and it plays frames 1 to N,
-  so Play shows the moving water and clouds (and, with `--loop`, cycles without a jump).
+- Animation (`--animate`): the frames are flipbook objects (a shell's `objects`) whose
+  scale steps between 0 and 1; the scene's rate is the animation's and it plays frames 1
+  to N, so Play shows the moving water and clouds (and, with `--loop`, cycles without a
+  jump).
 - Scene: the imported camera is the scene camera, the background is black, the render size
   and samples are SCENE.json's, the parameters are the scene's custom property
   `little_planet`.
@@ -42,19 +47,6 @@ import math
 import sys
 
 import bpy
-
-SHELLS = ("ground", "water", "clouds", "atmosphere", "sun")
-
-
-def specular_scale(shininess):
-    """The Glossy colour that gives the Phong highlight's energy: 2 pi / (n + 1) over pi."""
-    return 2.0 / (shininess + 1.0)
-
-
-def roughness_from_shininess(n):
-    """As `src/export/gltf.rs`: alpha^2 = 2 / (n + 2), roughness = sqrt(alpha)."""
-    return (2.0 / (n + 2.0)) ** 0.25
-
 
 def import_gltf(path):
     # Blender 3.4's importer uses numpy.bool, gone from numpy 1.24 to 1.26
@@ -105,12 +97,12 @@ def rgba(c, k=1.0):
     return (c[0] * k, c[1] * k, c[2] * k, 1.0)
 
 
-def ground_colour(t, mesh):
-    """The ground's colour on the display scale: the baked map (`--texture`) if the import
-    brought one, else the vertex colours. Both are linear in Blender (the map is an sRGB
-    image), so both go back through the sRGB curve, 1.055 v^(1/2.4) - 0.055 (its linear
-    toe, below 0.0031, differs by under 0.0003)."""
-    image = bpy.data.images.get("ground_color")
+def display_colour(t, mesh, textures):
+    """A coloured shell's colour on the display scale: the baked colour map (`--texture`)
+    if the file carries one, else the vertex colours. Both are linear in Blender (the map
+    is an sRGB image), so both go back through the sRGB curve, 1.055 v^(1/2.4) - 0.055 (its
+    linear toe, below 0.0031, differs by under 0.0003)."""
+    image = bpy.data.images.get(textures["color"]) if textures else None
     if image is not None:
         source = t.node("ShaderNodeTexImage")
         source.image = image
@@ -132,10 +124,10 @@ def ground_colour(t, mesh):
     return clamp
 
 
-def ground_normal(t, mesh):
+def normal_map(t, mesh, textures):
     """The baked tangent-space normal map (`--texture`) as a Normal Map node over the
     mesh's UVs (Blender's MikkTSpace tangents, as the map was baked against), or None."""
-    image = bpy.data.images.get("ground_normal")
+    image = bpy.data.images.get(textures["normal"]) if textures else None
     if image is None or not mesh.uv_layers:
         return None
     image.colorspace_settings.name = "Non-Color"
@@ -172,11 +164,10 @@ def phong(t, m, k, colour=None, normal=None):
         t.links.new(normal.outputs["Normal"], dif.inputs["Normal"])
     shader = t.add(amb, dif)
     if m["shininess"] is not None:
-        n = m["shininess"]
         spec = t.node(
             "ShaderNodeBsdfGlossy",
-            Color=rgba(m["specular"], k * specular_scale(n)),
-            Roughness=roughness_from_shininess(n),
+            Color=rgba(m["specular"], k * m["glossy_scale"]),
+            Roughness=m["roughness"],
         )
         spec.distribution = "GGX"
         shader = t.add(shader, spec)
@@ -194,15 +185,17 @@ def front_only(t, shader):
     return mix
 
 
-def material(shell, m, mesh):
-    mat = bpy.data.materials.new(shell)
+def material(name, m, mesh, textures):
+    """Shell `name`'s material from its entry `m` of SCENE.json."""
+    mat = bpy.data.materials.new(name)
     t = Tree(mat)
     if m["unlit"]:
         shader = t.node("ShaderNodeEmission", Color=rgba(m["diffuse"]))
-    elif shell == "ground":
-        shader = phong(t, m, 1.0, ground_colour(t, mesh), ground_normal(t, mesh))
-    elif shell == "water":
-        # Additive: what is behind, plus the lit water times its opacity.
+    elif m["colored"]:
+        colour = display_colour(t, mesh, textures)
+        shader = phong(t, m, 1.0, colour, normal_map(t, mesh, textures))
+    elif m["blending"] == "additive":
+        # What is behind, plus the lit shell times its opacity.
         shader = t.add(t.node("ShaderNodeBsdfTransparent"), phong(t, m, m["opacity"]))
     else:
         lit = phong(t, m, 1.0)
@@ -210,7 +203,7 @@ def material(shell, m, mesh):
         shader = t.node("ShaderNodeMixShader", Fac=m["opacity"])
         t.links.new(clear.outputs[0], shader.inputs[1])
         t.links.new(lit.outputs[0], shader.inputs[2])
-    if m["opacity"] < 1.0:
+    if m["blending"] != "opaque":
         shader = front_only(t, shader)
         mat.blend_method = "BLEND"
         mat.use_backface_culling = True
@@ -219,11 +212,6 @@ def material(shell, m, mesh):
             mat.shadow_method = "NONE"
     t.output(shader)
     return mat
-
-
-def shell_of(name):
-    """The shell of an object: `water` for `water` and for its frames `water_0001`, ..."""
-    return name.split("_")[0].split(".")[0]
 
 
 def fcurves_of(obj):
@@ -304,7 +292,6 @@ def main():
     import_gltf(glb)
     if animation:
         start_at_frame_one(animation["frame_end"])
-    made = {}  # one material per shell, shared by its frames
     for obj in scene.objects:
         if obj.type == "CAMERA":
             scene.camera = obj
@@ -312,13 +299,16 @@ def main():
             obj.data.angle_y = math.radians(cfg["fov_y_deg"])
         elif obj.type == "LIGHT":
             obj.data.energy = math.pi
-        elif obj.type == "MESH" and shell_of(obj.name) in SHELLS:
-            shell = shell_of(obj.name)
-            if shell not in made:
-                made[shell] = material(shell, cfg["materials"][shell], obj.data)
+    made = []  # one material per shell, shared by its frames
+    for shell in cfg["shells"]:
+        mat = None
+        for obj in (bpy.data.objects[name] for name in shell["objects"]):
+            if mat is None:
+                mat = material(shell["name"], shell["material"], obj.data, cfg["textures"])
+                made.append((shell["name"], mat))
             obj.data.materials.clear()
-            obj.data.materials.append(made[shell])
-            if shell != "ground":
+            obj.data.materials.append(mat)
+            if not shell["casts_shadow"]:
                 if hasattr(obj, "visible_shadow"):
                     obj.visible_shadow = False
                 else:
@@ -326,8 +316,8 @@ def main():
     # The importer's materials are unused now: drop them, and give ours their names.
     for old in [m for m in bpy.data.materials if m.users == 0]:
         bpy.data.materials.remove(old)
-    for shell, mat in made.items():
-        mat.name = shell
+    for name, mat in made:
+        mat.name = name
     setup_render(scene, cfg)
     scene["little_planet"] = cfg["params"]
     bpy.ops.wm.save_as_mainfile(filepath=blend, compress=True)

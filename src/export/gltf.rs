@@ -23,13 +23,6 @@ use json::validation::USize64;
 use std::borrow::Cow;
 use std::collections::BTreeMap;
 
-/// The glTF roughness that gives the look of Phong shininess `n`: Blinn-Phong exponent
-/// `n` matches a Beckmann / GGX distribution of `alpha^2 = 2 / (n + 2)` (Walter et al.,
-/// "Microfacet models for refraction", EGSR 2007), and glTF's `roughness` is `sqrt(alpha)`.
-pub fn roughness_from_shininess(n: f32) -> f32 {
-    (2.0 / (n + 2.0)).powf(0.25)
-}
-
 /// Illuminance of the directional light, lux, in Blender's convention. The original's
 /// diffuse term is `albedo * dot(n, l)`; a Lambertian surface under a sun of strength `E`
 /// W/m² reflects `albedo * E / pi`, so the sun needs strength pi. Blender's glTF importer
@@ -488,9 +481,7 @@ fn material(
                 extras: None,
             }),
             metallic_factor: json::material::StrengthFactor(0.0),
-            roughness_factor: json::material::StrengthFactor(
-                m.shininess.map_or(1.0, roughness_from_shininess),
-            ),
+            roughness_factor: json::material::StrengthFactor(m.roughness()),
             metallic_roughness_texture: None,
             extensions: None,
             extras: None,
@@ -847,8 +838,8 @@ impl Builder<'_> {
             })
         };
         (
-            texture("ground_color", t.color_png.clone()),
-            texture("ground_normal", t.normal_png.clone()),
+            texture(super::TEXTURE_NAMES[0], t.color_png.clone()),
+            texture(super::TEXTURE_NAMES[1], t.normal_png.clone()),
         )
     }
 

@@ -8,8 +8,15 @@ pub mod obj;
 
 pub use blend::BlendOptions;
 
-/// The OBJ set's texture files (the glTF formats embed the same PNGs in their buffer).
-pub const TEXTURE_FILES: [&str; 2] = ["ground_color.png", "ground_normal.png"];
+/// The baked maps' names: glTF images and textures, the OBJ set's PNG files (with `.png`;
+/// the glTF formats embed the same PNGs in their buffer), and what the Blender scene
+/// looks them up by.
+pub const TEXTURE_NAMES: [&str; 2] = ["ground_color", "ground_normal"];
+
+/// The OBJ set's file of baked map `name` (one of [`TEXTURE_NAMES`]).
+pub fn texture_file(name: &str) -> String {
+    format!("{name}.png")
+}
 
 /// What an export needs beyond the planet and the format.
 #[derive(Clone, Debug, Default)]
@@ -161,15 +168,17 @@ pub fn encode_with<'a>(
                 )),
             }
             let maps = (shell == Shell::Ground && textures.is_some())
-                .then_some((TEXTURE_FILES[0], TEXTURE_FILES[1]));
+                .then(|| TEXTURE_NAMES.map(texture_file));
+            let maps = maps.as_ref().map(|[c, n]| (c.as_str(), n.as_str()));
             files.push(EncodedFile::owned(
                 mtl,
                 obj::encode_mtl_with_maps(shell, params, maps).into_bytes(),
             ));
         }
         if let Some(t) = textures {
-            files.push(EncodedFile::owned(TEXTURE_FILES[0], t.color_png.clone()));
-            files.push(EncodedFile::owned(TEXTURE_FILES[1], t.normal_png.clone()));
+            let [color, normal] = TEXTURE_NAMES.map(texture_file);
+            files.push(EncodedFile::owned(color, t.color_png.clone()));
+            files.push(EncodedFile::owned(normal, t.normal_png.clone()));
         }
     }
     files.push(EncodedFile::owned(

@@ -176,29 +176,27 @@ pub struct Renderer {
 }
 
 fn blend_for(shell: Shell) -> Option<wgpu::BlendState> {
+    use crate::shading::{Blending, blending};
     use wgpu::{BlendComponent, BlendFactor as F, BlendOperation::Add};
     let keep_alpha = BlendComponent {
         src_factor: F::Zero,
         dst_factor: F::One,
         operation: Add,
     };
-    match shell {
-        Shell::Ground | Shell::Sun => None,
+    let color = |dst_factor| BlendComponent {
+        src_factor: F::SrcAlpha,
+        dst_factor,
+        operation: Add,
+    };
+    match blending(shell) {
+        Blending::Opaque => None,
         // Three.js AdditiveBlending: source scaled by its alpha, added to what is behind.
-        Shell::Water => Some(wgpu::BlendState {
-            color: BlendComponent {
-                src_factor: F::SrcAlpha,
-                dst_factor: F::One,
-                operation: Add,
-            },
+        Blending::Additive => Some(wgpu::BlendState {
+            color: color(F::One),
             alpha: keep_alpha,
         }),
-        Shell::Clouds | Shell::Atmosphere => Some(wgpu::BlendState {
-            color: BlendComponent {
-                src_factor: F::SrcAlpha,
-                dst_factor: F::OneMinusSrcAlpha,
-                operation: Add,
-            },
+        Blending::Alpha => Some(wgpu::BlendState {
+            color: color(F::OneMinusSrcAlpha),
             alpha: keep_alpha,
         }),
     }

@@ -101,7 +101,7 @@ pub fn with_isa<T>(isa: Isa, f: impl FnOnce() -> T) -> T {
 }
 
 /// The instruction set batches run on: the best the CPU has, or a lesser one named by
-/// `LITTLE_PLANET_ISA` (`baseline`, `avx2`, `avx512`; never one the CPU lacks).
+/// `LITTLE_PLANET_ISA` (`baseline`, `avx2`, `avx512`; one the CPU lacks gives the best).
 pub fn isa() -> Isa {
     if let Some(i) = OVERRIDE.with(|o| o.get()) {
         return i;
@@ -110,8 +110,9 @@ pub fn isa() -> Isa {
     *ISA.get_or_init(|| {
         let best = detect();
         let wanted = match std::env::var("LITTLE_PLANET_ISA").as_deref() {
-            Ok("baseline") => Isa::Baseline,
+            Ok("baseline" | "neon") => Isa::Baseline,
             Ok("avx2") => Isa::Avx2,
+            Ok("avx512") => Isa::Avx512,
             _ => best,
         };
         if rank(wanted) <= rank(best) {

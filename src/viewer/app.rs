@@ -131,7 +131,10 @@ impl App {
             shown: state.params.clone(),
             shown_tau: state.tau(),
             state,
-            panel: PanelState::default(),
+            panel: PanelState {
+                out_dir: opts.out_dir.display().to_string(),
+                ..PanelState::default()
+            },
             timings: Timings::default(),
             gfx: None,
             statics: Latest::spawn("statics", |(p, s): (Params, ShellSet)| build_statics(&p, s)),

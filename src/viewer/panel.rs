@@ -41,7 +41,11 @@ pub struct PanelState {
     pub export_format: Format,
     /// Seconds of animation to export (0: the frame shown).
     pub animate_seconds: f32,
+    /// The exported animation's frames per second.
+    pub fps: u32,
     pub looped: bool,
+    /// The folder exports and screenshots go to (`--out`), as the panel names it.
+    pub out_dir: String,
 }
 
 impl Default for PanelState {
@@ -49,7 +53,9 @@ impl Default for PanelState {
         PanelState {
             export_format: Format::Glb,
             animate_seconds: 0.0,
+            fps: crate::animation::DEFAULT_FPS,
             looped: false,
+            out_dir: "out".into(),
         }
     }
 }
@@ -235,15 +241,11 @@ fn output_controls(ui: &mut egui::Ui, panel: &mut PanelState, actions: &mut Acti
                             ui.selectable_value(&mut panel.export_format, f, f.name());
                         }
                     });
-                if ui.button("export to out/").clicked() {
+                if ui.button(format!("export to {}", panel.out_dir)).clicked() {
                     let a = panel.animate_seconds;
                     actions.export = Some(ExportRequest {
                         format: panel.export_format,
-                        animation: (a > 0.0).then_some((
-                            a,
-                            crate::animation::DEFAULT_FPS,
-                            panel.looped,
-                        )),
+                        animation: (a > 0.0).then_some((a, panel.fps, panel.looped)),
                     });
                 }
             });
@@ -254,8 +256,13 @@ fn output_controls(ui: &mut egui::Ui, panel: &mut PanelState, actions: &mut Acti
                         .speed(0.1)
                         .suffix(" s"),
                 )
-                .on_hover_text("seconds of water and clouds to export from the time shown (0: the frame shown), at 24 fps");
-                ui.label("animation");
+                .on_hover_text("seconds of water and clouds to export from the time shown (0: the frame shown)");
+                ui.label("animation at");
+                ui.add(
+                    egui::DragValue::new(&mut panel.fps)
+                        .range(crate::animation::MIN_FPS..=crate::animation::MAX_FPS)
+                        .suffix(" fps"),
+                );
                 ui.checkbox(&mut panel.looped, "loop");
             });
             if ui.button("screenshot (F12)").clicked() {

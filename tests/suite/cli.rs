@@ -354,33 +354,45 @@ fn a_failed_write_leaves_the_earlier_export() {
 fn exports_are_identical_on_every_instruction_set() {
     let dir = common::temp_dir("cli-isa");
     let mut outputs = Vec::new();
-    for isa in ["baseline", "avx2", "best"] {
+    let isas = little_planet::simd::available();
+    assert!(isas.contains(&little_planet::simd::Isa::Baseline));
+    for isa in &isas {
+        let name = isa.name();
         let o = Command::new(env!("CARGO_BIN_EXE_planet"))
             .current_dir(&dir)
-            .env("LITTLE_PLANET_ISA", isa)
+            .env("LITTLE_PLANET_ISA", name)
             .args([
                 "export",
                 "--segments",
                 "64",
                 "--format",
                 "all",
-                "--quiet",
                 "--out",
-                isa,
+                name,
             ])
             .output()
             .unwrap();
         assert!(o.status.success(), "{}", stderr(&o));
-        let files: Vec<Vec<u8>> = snapshot(&dir.join(isa))
+        // The summary line names the instruction set the export ran on.
+        let summary = String::from_utf8_lossy(&o.stdout);
+        assert!(
+            summary.trim_end().ends_with(&format!(" on {name}")),
+            "LITTLE_PLANET_ISA={name} ran elsewhere: {summary}"
+        );
+        let files: Vec<Vec<u8>> = snapshot(&dir.join(name))
             .into_iter()
             .map(|(_, b)| b)
             .collect();
         outputs.push(files);
     }
-    assert!(
-        outputs[0] == outputs[1] && outputs[1] == outputs[2],
-        "exports differ between instruction sets"
-    );
+    for (isa, files) in isas.iter().zip(&outputs) {
+        assert!(
+            *files == outputs[0],
+            "the export on {} differs from {}'s",
+            isa.name(),
+            isas[0].name()
+        );
+    }
 }
 
 #[test]

@@ -202,3 +202,49 @@ fn pairwise_ties_keep_the_originals_value_on_every_path() {
         snoise3_webgl([0.0; 3]).to_bits()
     );
 }
+
+/// The portable vector, which x86-64 and aarch64 no longer dispatch to (they have explicit
+/// baselines) but every other target runs: the kernels on `Lanes<4>` give the scalar
+/// kernels' bits, lane by lane.
+#[test]
+fn the_portable_lanes_match_the_scalar_kernels_bit_for_bit() {
+    use little_planet::noise::{cnoise3_r, snoise3_grad_r, snoise4_grad_r};
+    use little_planet::simd::Lanes;
+    let n = 4 * 300;
+    let [x, y, z, w] = [1, 2, 3, 4].map(|s| batch::sample_coords(n, s, 300.0));
+    for i in (0..n).step_by(4) {
+        let v = |c: &[f32]| Lanes::<4>([c[i], c[i + 1], c[i + 2], c[i + 3]]);
+        let (s3, g3) = snoise3_grad_r([v(&x), v(&y), v(&z)]);
+        let (s4, g4) = snoise4_grad_r([v(&x), v(&y), v(&z), v(&w)]);
+        let c3 = cnoise3_r([v(&x), v(&y), v(&z)]);
+        for l in 0..4 {
+            let (p3, p4) = (
+                [x[i + l], y[i + l], z[i + l]],
+                [x[i + l], y[i + l], z[i + l], w[i + l]],
+            );
+            let (want3, want_g3) = snoise3_grad(p3);
+            let (want4, want_g4) = snoise4_grad(p4);
+            assert_eq!(s3.0[l].to_bits(), want3.to_bits(), "snoise3 at {p3:?}");
+            assert_eq!(s4.0[l].to_bits(), want4.to_bits(), "snoise4 at {p4:?}");
+            assert_eq!(
+                c3.0[l].to_bits(),
+                cnoise3(p3).to_bits(),
+                "cnoise3 at {p3:?}"
+            );
+            for k in 0..3 {
+                assert_eq!(
+                    g3[k].0[l].to_bits(),
+                    want_g3[k].to_bits(),
+                    "snoise3' at {p3:?}"
+                );
+            }
+            for k in 0..4 {
+                assert_eq!(
+                    g4[k].0[l].to_bits(),
+                    want_g4[k].to_bits(),
+                    "snoise4' at {p4:?}"
+                );
+            }
+        }
+    }
+}
