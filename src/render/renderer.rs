@@ -97,34 +97,25 @@ uniform_struct! {
 }
 
 impl FieldsUniform {
+    /// The fields' inputs, as the fields themselves give them (`time_inputs`), so the
+    /// per-fragment noise is the CPU's, window for window.
     fn new(look: &Look) -> FieldsUniform {
         let (g, w, c) = (&look.ground, &look.water, &look.clouds);
         let mut frequencies = [[0.0; 4]; OCTAVES.div_ceil(4)];
         for (k, f) in g.frequencies.iter().enumerate() {
             frequencies[k / 4][k % 4] = *f;
         }
-        // Without a loop the first window is the field's own time, weight 1.
-        let (wa, ca) = match w.fade {
-            Some(f) => (f.times[0], f.times[0] * c.animation),
-            None => (w.time, c.w),
-        };
-        let fade = match (w.fade, c.fade) {
-            (Some(fw), Some(_)) => [
-                fw.weights[0],
-                fw.weights[1],
-                w.intensity * fw.times[1],
-                c.variation * fw.times[1] * c.animation,
-            ],
-            _ => [1.0, 0.0, 0.0, 0.0],
-        };
+        let (wt, ct) = (w.time_inputs(), c.time_inputs());
+        // Water and clouds share the loop (one period, one clock), so one pair of weights.
+        debug_assert_eq!(wt.weights, ct.weights);
         FieldsUniform {
             frequencies,
             ground: [g.offset[0], g.offset[1], g.offset[2], g.altitude],
-            water: [w.roughness, w.intensity, w.intensity * wa, w.sea_level],
+            water: [w.roughness, w.intensity, wt.w[0], w.sea_level],
             water_offset: w.offset,
-            clouds: [c.variation, c.variation * ca, c.height, 0.0],
+            clouds: [c.variation, ct.w[0], c.height, 0.0],
             cloud_offset: c.offset,
-            fade,
+            fade: [wt.weights[0], wt.weights[1], wt.w[1], ct.w[1]],
         }
     }
 }

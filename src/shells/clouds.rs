@@ -3,7 +3,7 @@
 //! iso-line `f = cloud_limit` (see `clip`; the cut is made in `build`).
 
 use super::field::{RadialField, Sample, exact_normal};
-use super::looping::Fade;
+use super::looping::{Fade, TimeInputs};
 use super::{CLOUD_RADIUS, seed_offset};
 use crate::clip::{IsoSurface, TaylorBound};
 use crate::noise::{SNOISE4_TAYLOR, snoise4_grad_r, snoise4_r};
@@ -45,12 +45,24 @@ impl CloudField {
         self.cover_grad_r(p)
     }
 
-    /// The 4D noise input of base point `p` at the noise's time coordinate `w`.
+    /// The time coordinates of the cloud noise, `cv (tau ca)` (of each window when
+    /// looping).
+    pub fn time_inputs(&self) -> TimeInputs {
+        match self.fade {
+            None => TimeInputs::new(self.w, None, |w| self.variation * w),
+            Some(_) => TimeInputs::new(0.0, self.fade, |tau| {
+                self.variation * (tau * self.animation)
+            }),
+        }
+    }
+
+    /// The 4D noise input of base point `p` at time coordinate `w` (of
+    /// [`CloudField::time_inputs`]).
     #[inline(always)]
     fn input<R: Real>(&self, p: [R; 3], w: f32) -> [R; 4] {
         let cv = R::splat(self.variation);
         let o: [R; _] = splat_each(self.offset);
-        let w = R::splat(self.variation * w);
+        let w = R::splat(w);
         [
             cv * p[0] + o[0],
             cv * p[1] + o[1],
@@ -63,13 +75,13 @@ impl CloudField {
     #[inline(always)]
     pub fn cover_grad_r<R: Real>(&self, p: [R; 3]) -> (R, [R; 3]) {
         let cv = R::splat(self.variation);
+        let t = self.time_inputs();
         let (f, g) = match self.fade {
-            None => snoise4_grad_r(self.input(p, self.w)),
-            Some(fd) => {
-                let ca = self.animation;
-                let (fa, ga) = snoise4_grad_r(self.input(p, fd.times[0] * ca));
-                let (fb, gb) = snoise4_grad_r(self.input(p, fd.times[1] * ca));
-                let (a, b) = (R::splat(fd.weights[0]), R::splat(fd.weights[1]));
+            None => snoise4_grad_r(self.input(p, t.w[0])),
+            Some(_) => {
+                let (fa, ga) = snoise4_grad_r(self.input(p, t.w[0]));
+                let (fb, gb) = snoise4_grad_r(self.input(p, t.w[1]));
+                let (a, b) = (R::splat(t.weights[0]), R::splat(t.weights[1]));
                 (
                     a * fa + b * fb,
                     [
@@ -88,13 +100,13 @@ impl CloudField {
     /// bit, without the gradient's work).
     #[inline(always)]
     pub fn cover_r<R: Real>(&self, p: [R; 3]) -> R {
+        let t = self.time_inputs();
         match self.fade {
-            None => snoise4_r(self.input(p, self.w)),
-            Some(fd) => {
-                let ca = self.animation;
-                let fa = snoise4_r(self.input(p, fd.times[0] * ca));
-                let fb = snoise4_r(self.input(p, fd.times[1] * ca));
-                R::splat(fd.weights[0]) * fa + R::splat(fd.weights[1]) * fb
+            None => snoise4_r(self.input(p, t.w[0])),
+            Some(_) => {
+                let fa = snoise4_r(self.input(p, t.w[0]));
+                let fb = snoise4_r(self.input(p, t.w[1]));
+                R::splat(t.weights[0]) * fa + R::splat(t.weights[1]) * fb
             }
         }
     }

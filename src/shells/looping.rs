@@ -42,3 +42,31 @@ impl Fade {
         })
     }
 }
+
+/// The time coordinates of a field's 4D noise input (its fourth component, before the
+/// seed's offset) and their weights: what a renderer evaluating the field per fragment
+/// needs to agree with the CPU bit for bit. Without a loop one window at weight 1 (the
+/// second is 0 at weight 0); with one, the fade's two windows.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct TimeInputs {
+    /// The fourth noise coordinate of each window.
+    pub w: [f32; 2],
+    /// The windows' weights.
+    pub weights: [f32; 2],
+}
+
+impl TimeInputs {
+    /// The inputs of a field whose fourth coordinate at time `tau` is `scale(tau)`.
+    pub fn new(tau: f32, fade: Option<Fade>, scale: impl Fn(f32) -> f32) -> TimeInputs {
+        match fade {
+            None => TimeInputs {
+                w: [scale(tau), 0.0],
+                weights: [1.0, 0.0],
+            },
+            Some(f) => TimeInputs {
+                w: [scale(f.times[0]), scale(f.times[1])],
+                weights: f.weights,
+            },
+        }
+    }
+}

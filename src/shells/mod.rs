@@ -19,7 +19,7 @@ pub use build::{ShellBuffers, build, build_into};
 pub use clouds::CloudField;
 pub use field::{RadialField, Sample, displace, displace_into, exact_normal};
 pub use ground::{BAND_ALTITUDE, GroundField, OCTAVES};
-pub use looping::Fade;
+pub use looping::{Fade, TimeInputs};
 pub use sun::SUN_RADIUS;
 pub use water::WaterField;
 

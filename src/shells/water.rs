@@ -2,7 +2,7 @@
 //! level.
 
 use super::field::{RadialField, Sample};
-use super::looping::Fade;
+use super::looping::{Fade, TimeInputs};
 use super::{PLANET_RADIUS, seed_offset};
 use crate::noise::snoise4_grad_r;
 use crate::params::Params;
@@ -37,12 +37,17 @@ impl WaterField {
         }
     }
 
-    /// The wave noise and its 3D gradient (before the `k` scale) at time `tau`.
+    /// The time coordinates of the wave noise, `k tau` (of each window when looping).
+    pub fn time_inputs(&self) -> TimeInputs {
+        TimeInputs::new(self.time, self.fade, |tau| self.intensity * tau)
+    }
+
+    /// The wave noise and its 3D gradient (before the `k` scale) at time coordinate `w`.
     #[inline(always)]
-    fn noise<R: Real>(&self, p: [R; 3], tau: f32) -> (R, [R; 4]) {
+    fn noise<R: Real>(&self, p: [R; 3], w: f32) -> (R, [R; 4]) {
         let k = R::splat(self.intensity);
         let o: [R; _] = splat_each(self.offset);
-        let w = R::splat(self.intensity * tau);
+        let w = R::splat(w);
         snoise4_grad_r([k * p[0] + o[0], k * p[1] + o[1], k * p[2] + o[2], w + o[3]])
     }
 }
@@ -53,11 +58,12 @@ impl RadialField for WaterField {
     }
     #[inline(always)]
     fn sample<R: Real>(&self, p: [R; 3]) -> Sample<R> {
+        let t = self.time_inputs();
         let (v, g) = match self.fade {
-            None => self.noise(p, self.time),
-            Some(f) => {
-                let ((va, ga), (vb, gb)) = (self.noise(p, f.times[0]), self.noise(p, f.times[1]));
-                let (a, b) = (R::splat(f.weights[0]), R::splat(f.weights[1]));
+            None => self.noise(p, t.w[0]),
+            Some(_) => {
+                let ((va, ga), (vb, gb)) = (self.noise(p, t.w[0]), self.noise(p, t.w[1]));
+                let (a, b) = (R::splat(t.weights[0]), R::splat(t.weights[1]));
                 (
                     a * va + b * vb,
                     [
