@@ -6,14 +6,14 @@
 // blended as such; `fb_decode` converts them when the target is an sRGB format so the
 // stored bytes stay the same.
 
-// `Material`, `Fields`, `Frame`, the `SHELL_*` and `SHADING_*` codes, the radii and
+// `Material`, `Fields`, `View`, the `SHELL_*` and `SHADING_*` codes, the radii and
 // `OCTAVES` come from the generated prelude (`src/render/wgsl.rs`).
 
 // The 4D noise with gradient at `x` (time coordinate `x.w`), cross-faded with the second
 // window (time coordinate `w_b`) where the loop asks for it.
 fn faded_noise4(x: vec4<f32>, w_b: f32) -> Noise4 {
     let a = snoise4_grad(x);
-    let fd = frame.fields.fade;
+    let fd = view.fields.fade;
     if (fd.y == 0.0) {
         return a;
     }
@@ -21,7 +21,7 @@ fn faded_noise4(x: vec4<f32>, w_b: f32) -> Noise4 {
     return Noise4(fd.x * a.value + fd.y * b.value, fd.x * a.grad + fd.y * b.grad);
 }
 
-@group(0) @binding(0) var<uniform> frame: Frame;
+@group(0) @binding(0) var<uniform> view: View;
 
 struct VsIn {
     @location(0) position: vec3<f32>,
@@ -40,7 +40,7 @@ struct VsOut {
 @vertex
 fn vs_main(v: VsIn) -> VsOut {
     var out: VsOut;
-    out.clip = frame.view_proj * vec4<f32>(v.position, 1.0);
+    out.clip = view.view_proj * vec4<f32>(v.position, 1.0);
     out.q = v.position;
     out.normal = v.normal;
     out.aux = v.aux;
@@ -51,8 +51,8 @@ fn vs_main(v: VsIn) -> VsOut {
 @vertex
 fn vs_sun(v: VsIn) -> VsOut {
     var out: VsOut;
-    let q = v.position + frame.light.xyz;
-    out.clip = frame.view_proj * vec4<f32>(q, 1.0);
+    let q = v.position + view.light.xyz;
+    out.clip = view.view_proj * vec4<f32>(q, 1.0);
     out.q = q;
     out.normal = v.normal;
     out.aux = v.aux;
@@ -64,8 +64,8 @@ fn vs_sun(v: VsIn) -> VsOut {
 @vertex
 fn vs_wire(v: VsIn) -> VsOut {
     var out: VsOut;
-    let q = mix(v.position, frame.eye.xyz, 0.001);
-    out.clip = frame.view_proj * vec4<f32>(q, 1.0);
+    let q = mix(v.position, view.eye.xyz, 0.001);
+    out.clip = view.view_proj * vec4<f32>(q, 1.0);
     out.q = q;
     out.normal = v.normal;
     out.aux = v.aux;
@@ -78,10 +78,10 @@ fn dfdx_normal(q: vec3<f32>) -> vec3<f32> {
     let n = cross(dpdx(q), dpdy(q));
     let len = length(n);
     if len == 0.0 {
-        return normalize(frame.eye.xyz - q);
+        return normalize(view.eye.xyz - q);
     }
     let m = n / len;
-    return select(m, -m, dot(m, frame.eye.xyz - q) < 0.0);
+    return select(m, -m, dot(m, view.eye.xyz - q) < 0.0);
 }
 
 // The exact unit normal of the shell `q = p + n d(p)` over the radius-r sphere at
@@ -95,7 +95,7 @@ fn exact_normal(n: vec3<f32>, r: f32, d: f32, g: vec3<f32>) -> vec3<f32> {
 // The atmosphere and the sun keep `fallback`, their (exact) sphere normal.
 fn pixel_normal(q: vec3<f32>, shell: u32, fallback: vec3<f32>) -> vec3<f32> {
     let n = normalize(q);
-    let f = frame.fields;
+    let f = view.fields;
     switch shell {
         case SHELL_GROUND: {
             let p = n * PLANET_RADIUS;
@@ -137,23 +137,23 @@ fn pixel_normal(q: vec3<f32>, shell: u32, fallback: vec3<f32>) -> vec3<f32> {
 fn shading_normal(v: VsOut, shell: u32) -> vec3<f32> {
     let d = dfdx_normal(v.q);
     let c = normalize(v.normal);
-    let mode = frame.modes.x;
+    let mode = view.modes.x;
     if mode == SHADING_PIXEL {
         return pixel_normal(v.q, shell, c);
     }
-    let use_dfdx = mode == SHADING_DFDX || (mode == SHADING_SPLIT && v.clip.x >= frame.viewport.z);
+    let use_dfdx = mode == SHADING_DFDX || (mode == SHADING_SPLIT && v.clip.x >= view.viewport.z);
     return select(c, d, use_dfdx);
 }
 
 fn light_dir(q: vec3<f32>) -> vec3<f32> {
-    return normalize(frame.light.xyz - q);
+    return normalize(view.light.xyz - q);
 }
 
 // Phong with the mirrored light direction and clamped dot products, as water, clouds and
 // the atmosphere used it.
 fn phong(q: vec3<f32>, n: vec3<f32>, m: Material) -> vec4<f32> {
     let l = light_dir(q);
-    let v = normalize(frame.eye.xyz - q);
+    let v = normalize(view.eye.xyz - q);
     let r = 2.0 * dot(n, l) * n - l;
     let kd = max(dot(n, l), 0.0);
     let ks = pow(max(dot(r, v), 0.0), m.diffuse.a);
@@ -168,7 +168,7 @@ fn srgb_to_linear(c: vec3<f32>) -> vec3<f32> {
 
 fn output(rgb: vec3<f32>, a: f32) -> vec4<f32> {
     let c = clamp(rgb, vec3<f32>(0.0), vec3<f32>(1.0));
-    if frame.modes.y == 1u {
+    if view.modes.y == 1u {
         return vec4<f32>(srgb_to_linear(c), a);
     }
     return vec4<f32>(c, a);
@@ -194,15 +194,15 @@ fn ground_color(q: vec3<f32>, e: f32, t: f32) -> vec3<f32> {
     let rock = vec3<f32>(0.3) * dim;
     let snow = vec3<f32>(1.0 - 0.1 * c);
 
-    let d = frame.ground.z;
-    let o = frame.ground.x;
+    let d = view.ground.z;
+    let o = view.ground.x;
     let w = 0.1 * d;
     var w_sand = sstep(-0.5 * d, 0.1 * d, e);
     var w_ground = band(0.1 * d + o, 0.6 * d + o, w, e);
     var w_rock = band(0.6 * d + o, 0.8 * d + o, w, e);
     var w_snow = band(0.8 * d + o, 10.0 * d + o, w, e);
 
-    let p = frame.ground.y;
+    let p = view.ground.y;
     let pd = sstep(0.5 - p, 0.0, abs(0.5 - t)) + (p / 2.0) * c;
     let is_pole = select(0.0, 1.0, p > pd);
     let not_pole = 1.0 - is_pole;
@@ -224,7 +224,7 @@ fn ground_color(q: vec3<f32>, e: f32, t: f32) -> vec3<f32> {
 @fragment
 fn fs_ground(v: VsOut) -> @location(0) vec4<f32> {
     let n = shading_normal(v, SHELL_GROUND);
-    let m = frame.materials[SHELL_GROUND];
+    let m = view.materials[SHELL_GROUND];
     let col = ground_color(v.q, v.aux.x, v.aux.y);
     return output(col * (m.ambient.rgb + m.diffuse.rgb * dot(light_dir(v.q), n)), m.ambient.a);
 }
@@ -232,39 +232,39 @@ fn fs_ground(v: VsOut) -> @location(0) vec4<f32> {
 // Water: blue Phong at opacity 0.6, blended additively by its pipeline.
 @fragment
 fn fs_water(v: VsOut) -> @location(0) vec4<f32> {
-    return phong(v.q, shading_normal(v, SHELL_WATER), frame.materials[SHELL_WATER]);
+    return phong(v.q, shading_normal(v, SHELL_WATER), view.materials[SHELL_WATER]);
 }
 
 // Clouds: the mesh holds only the cloud (f >= limit, cut along the iso-line), so the
 // opacity is the density wherever it is drawn.
 @fragment
 fn fs_clouds(v: VsOut) -> @location(0) vec4<f32> {
-    return phong(v.q, shading_normal(v, SHELL_CLOUDS), frame.materials[SHELL_CLOUDS]);
+    return phong(v.q, shading_normal(v, SHELL_CLOUDS), view.materials[SHELL_CLOUDS]);
 }
 
 // Atmosphere: ambient in its colour, white diffuse, specular in its colour.
 @fragment
 fn fs_atmosphere(v: VsOut) -> @location(0) vec4<f32> {
-    return phong(v.q, shading_normal(v, SHELL_ATMOSPHERE), frame.materials[SHELL_ATMOSPHERE]);
+    return phong(v.q, shading_normal(v, SHELL_ATMOSPHERE), view.materials[SHELL_ATMOSPHERE]);
 }
 
 // The sun: unlit, in its diffuse colour.
 @fragment
 fn fs_sun(v: VsOut) -> @location(0) vec4<f32> {
-    let m = frame.materials[SHELL_SUN];
+    let m = view.materials[SHELL_SUN];
     return output(m.diffuse.rgb, m.ambient.a);
 }
 
 @fragment
 fn fs_wire(v: VsOut) -> @location(0) vec4<f32> {
-    return output(frame.wire.rgb, frame.wire.a);
+    return output(view.wire.rgb, view.wire.a);
 }
 
 // The split view's divider: a 2-pixel column at the split, drawn over everything.
 @vertex
 fn vs_divider(@builtin(vertex_index) i: u32) -> @builtin(position) vec4<f32> {
-    let x0 = (frame.viewport.z - 1.0 - frame.viewport.x) / frame.viewport.y * 2.0 - 1.0;
-    let x1 = (frame.viewport.z + 1.0 - frame.viewport.x) / frame.viewport.y * 2.0 - 1.0;
+    let x0 = (view.viewport.z - 1.0 - view.viewport.x) / view.viewport.y * 2.0 - 1.0;
+    let x1 = (view.viewport.z + 1.0 - view.viewport.x) / view.viewport.y * 2.0 - 1.0;
     var xs = array<f32, 6>(x0, x1, x0, x0, x1, x1);
     var ys = array<f32, 6>(-1.0, -1.0, 1.0, 1.0, -1.0, 1.0);
     return vec4<f32>(xs[i], ys[i], 0.0, 1.0);
@@ -295,7 +295,7 @@ struct ProbeTargets {
 @vertex
 fn vs_probe(v: VsIn, @builtin(vertex_index) i: u32) -> ProbeOut {
     var out: ProbeOut;
-    out.clip = frame.view_proj * vec4<f32>(v.position, 1.0);
+    out.clip = view.view_proj * vec4<f32>(v.position, 1.0);
     out.q = v.position;
     out.normal = v.normal;
     out.aux = v.aux;

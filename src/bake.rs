@@ -185,7 +185,7 @@ fn to_u8(v: f32) -> u8 {
 }
 
 /// Bakes the ground's maps, `width` x `width / 2`, for the UV-sphere `ground` mesh of
-/// `params` (smooth normals). `width` must be checked first (`Params::check_texture`).
+/// `params` (smooth normals). `width` must be checked first ([`check_texture`]).
 pub fn bake_ground(params: &Params, ground: &Mesh, width: u32) -> GroundTextures {
     let height = width / 2;
     let field = GroundField::new(params);

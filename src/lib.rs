@@ -18,6 +18,7 @@ pub mod color;
 pub mod error;
 pub mod export;
 pub mod keyword;
+pub mod material;
 pub mod memory;
 pub mod mesh;
 pub mod noise;
@@ -27,7 +28,6 @@ pub mod planet;
 #[cfg(feature = "gpu")]
 pub mod render;
 pub mod scene;
-pub mod shading;
 pub mod shell;
 pub mod shells;
 pub mod simd;

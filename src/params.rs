@@ -169,36 +169,19 @@ pub enum Group {
     Mesh,
 }
 
+// Every group, in the panel's order, headed as the original's panel spelled it.
+keyword_enum!(Group {
+    Weather = "Weather",
+    Planet = "Planet",
+    Space = "Space!",
+    Advanced = "Advanced",
+    Mesh = "Mesh"
+});
+
 impl Group {
-    /// Every group, in the panel's order.
-    pub const ALL: [Group; 5] = [
-        Group::Weather,
-        Group::Planet,
-        Group::Space,
-        Group::Advanced,
-        Group::Mesh,
-    ];
-
-    /// The group's heading, as the original's panel spelled it.
-    pub fn name(self) -> &'static str {
-        match self {
-            Group::Weather => "Weather",
-            Group::Planet => "Planet",
-            Group::Space => "Space!",
-            Group::Advanced => "Advanced",
-            Group::Mesh => "Mesh",
-        }
-    }
-
     /// Whether the original's panel had the group (the viewer opens those at start).
     pub fn is_original(self) -> bool {
         !matches!(self, Group::Mesh)
-    }
-}
-
-impl fmt::Display for Group {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        f.write_str(self.name())
     }
 }
 
@@ -224,10 +207,11 @@ pub struct ParamSpec {
     pub default: String,
     /// Inclusive range of a number.
     pub range: Option<(f64, f64)>,
-    /// The meshes a change rebuilds. Colours, opacities, the cloud density and the
-    /// ground's colour bands are shading inputs (uniforms), so changing them rebuilds
-    /// nothing; the sea level moves the water and, through the uniforms, the ground's bands.
-    pub rebuilds: ShellSet,
+    /// The meshes the viewer rebuilds on a change (an export builds every mesh anyway).
+    /// Colours, opacities, the cloud density and the ground's colour bands are shading
+    /// inputs (uniforms), so changing them rebuilds nothing; the sea level moves the water
+    /// and, through the uniforms, the ground's bands.
+    pub viewer_rebuilds: ShellSet,
     /// Whether a change makes a new base sphere (its memory is checked).
     pub base_sphere: bool,
     pub panel: Panel,
@@ -274,7 +258,7 @@ macro_rules! define_params {
                 kind: <$ty as ParamValue>::KIND,
                 default: d.$field.to_string(),
                 range: $range,
-                rebuilds: ShellSet::of(&[$(Shell::$shell),*]),
+                viewer_rebuilds: ShellSet::of(&[$(Shell::$shell),*]),
                 base_sphere: false $(|| $base)?,
                 panel: define_params!(@panel $($panel)?),
                 effect: concat!($($doc),+).trim(),
@@ -457,50 +441,69 @@ impl Params {
             .collect()
     }
 
-    /// The meshes to rebuild when the parameters go from `self` to `other`.
-    pub fn rebuilds(&self, other: &Params) -> ShellSet {
+    /// The meshes the viewer rebuilds when the parameters go from `self` to `other`.
+    pub fn viewer_rebuilds(&self, other: &Params) -> ShellSet {
         self.changed_keys(other)
             .into_iter()
             .filter_map(|k| Self::spec(k).ok())
-            .fold(ShellSet::NONE, |s, spec| s.union(spec.rebuilds))
+            .fold(ShellSet::NONE, |s, spec| s.union(spec.viewer_rebuilds))
     }
 }
 
-/// The presets of `--preset`: the paper's figures.
-pub const PRESETS: &[(&str, &str)] = &[
-    ("default", "the paper's default planet (Figure 4)"),
-    ("poles", "larger poles and a lower sea (Figure 2)"),
-    (
-        "highlands",
-        "less surface variation and higher mountains (Figure 3)",
-    ),
-];
+/// The presets of `--preset`: the paper's figures. The paper does not state the figures'
+/// slider values: `poles` and `highlands` are the best of a search over the two parameters
+/// each caption names, with the camera, against Figures 2 and 3 (PERFORMANCE.md, "The
+/// paper's figures").
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum Preset {
+    /// The paper's default planet (Figure 4).
+    #[default]
+    Default,
+    /// Larger poles and a lower sea (Figure 2).
+    Poles,
+    /// Less surface variation and higher mountains (Figure 3).
+    Highlands,
+}
 
-impl Params {
-    /// A preset by name. The paper does not state the figures' slider values: the presets
-    /// `poles` and `highlands` are the best of a search over the two parameters each
-    /// caption names, with the camera, against Figures 2 and 3 (`tests/figures.rs`,
-    /// `presets`; README.md gives the scores).
-    pub fn preset(name: &str) -> Result<Params, ParamError> {
+keyword_enum!(Preset { Default = "default", Poles = "poles", Highlands = "highlands" });
+
+impl Preset {
+    /// What the preset is, for `planet params` and `--help`.
+    pub fn about(self) -> &'static str {
+        match self {
+            Preset::Default => "the paper's default planet (Figure 4)",
+            Preset::Poles => "larger poles and a lower sea (Figure 2)",
+            Preset::Highlands => "less surface variation and higher mountains (Figure 3)",
+        }
+    }
+
+    /// The preset's parameters.
+    pub fn params(self) -> Params {
         let mut p = Params::default();
-        match name {
-            "default" => {}
-            "poles" => {
+        match self {
+            Preset::Default => {}
+            Preset::Poles => {
                 p.pole_size = 0.25;
                 p.sea_level = -30.0;
             }
-            "highlands" => {
+            Preset::Highlands => {
                 p.surface_intensity = 0.007;
                 p.altitude = 80.0;
             }
-            _ => {
-                return Err(ParamError::UnknownPreset {
-                    name: name.into(),
-                    known: PRESETS.iter().map(|p| p.0).collect::<Vec<_>>().join(", "),
-                });
-            }
         }
-        Ok(p)
+        p
+    }
+}
+
+impl Params {
+    /// The preset named `name` ([`Preset`]).
+    pub fn preset(name: &str) -> Result<Params, ParamError> {
+        name.parse::<Preset>()
+            .map(Preset::params)
+            .map_err(|_| ParamError::UnknownPreset {
+                name: name.into(),
+                known: Preset::NAMES.join(", "),
+            })
     }
 
     /// Applies a TOML document's keys (a `--config` file or `planet.toml`).

@@ -57,7 +57,7 @@ pub fn run(args: BenchArgs) -> anyhow::Result<()> {
     }) * 1e3;
     let _ = std::fs::remove_dir_all(&dir);
 
-    let isa = little_planet::simd::isa().name();
+    let isa = little_planet::simd::isa().label();
     let threads = rayon::current_num_threads();
     if args.json {
         println!(

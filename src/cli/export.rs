@@ -137,7 +137,7 @@ pub fn run(args: ExportArgs) -> anyhow::Result<()> {
             names.join(", "),
             shells.join(", "),
             start.elapsed().as_secs_f64() * 1000.0,
-            little_planet::simd::isa().name()
+            little_planet::simd::isa().label()
         );
     }
     Ok(())

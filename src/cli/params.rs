@@ -3,7 +3,7 @@
 use anyhow::Context;
 use clap::Args;
 use little_planet::Params;
-use little_planet::params::{PRESETS, params_markdown, params_table};
+use little_planet::params::{Preset, params_markdown, params_table};
 use std::path::PathBuf;
 
 /// Where parameters come from. Later sources win: defaults, `--preset`, `--config`, the
@@ -11,8 +11,8 @@ use std::path::PathBuf;
 #[derive(Args, Debug, Clone, Default)]
 pub struct ParamArgs {
     /// Start from a preset: default (Figure 4), poles (Figure 2), highlands (Figure 3).
-    #[arg(long, value_name = "NAME", default_value = "default")]
-    pub preset: String,
+    #[arg(long, value_name = "NAME", default_value = "default", value_parser = super::keyword::<Preset>())]
+    pub preset: Preset,
     /// Read parameters from a TOML file (keys as `planet params` lists; a planet.toml
     /// written by an export regenerates that export exactly).
     #[arg(long, value_name = "FILE.toml")]
@@ -50,7 +50,7 @@ impl ParamArgs {
     /// The validated parameters, with a command's own shorthands (`(key, value)`) applied
     /// after the shared ones and before `--set`.
     pub fn resolve_with(&self, extra: &[(&str, &Option<String>)]) -> anyhow::Result<Params> {
-        let mut p = Params::preset(&self.preset)?;
+        let mut p = self.preset.params();
         if let Some(path) = &self.config {
             let text = std::fs::read_to_string(path)
                 .with_context(|| format!("cannot read config file {}", path.display()))?;
@@ -97,8 +97,8 @@ pub fn run(args: ParamsArgs) -> anyhow::Result<()> {
         println!("Parameters (set with --set KEY=VALUE or in a --config TOML file):");
         print!("{}", params_table());
         println!("\nPresets (--preset NAME):");
-        for (name, what) in PRESETS {
-            println!("  {name:<10} {what}");
+        for preset in Preset::ALL {
+            println!("  {:<10} {}", preset.name(), preset.about());
         }
     }
     Ok(())

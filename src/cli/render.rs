@@ -20,8 +20,12 @@ pub struct CameraArgs {
     /// Image size in pixels, WxH.
     #[arg(long, value_name = "WxH", default_value = "1024x1024")]
     size: String,
-    /// Time in seconds: water and clouds animate with tau = 4 x T, as in the original.
-    #[arg(long, value_name = "T")]
+    /// Time in seconds: water and clouds at tau = 4 x T, as the original animated them
+    /// (`--set time=TAU` sets tau itself).
+    #[arg(long, value_name = "T", allow_negative_numbers = true)]
+    seconds: Option<f32>,
+    /// The old spelling of --seconds (seconds, though the parameter `time` is tau).
+    #[arg(long, value_name = "T", hide = true, conflicts_with = "seconds")]
     time: Option<f32>,
     /// Camera rotation about the vertical axis, degrees (0: the original's view).
     #[arg(
@@ -77,9 +81,16 @@ impl CameraArgs {
         })
     }
 
-    /// The parameters with `--normals` and `--time` applied (`time` = tau = 4 x T).
+    /// The parameters with `--normals` and `--seconds` applied (`time` = tau = 4 x T).
     pub fn params(&self, args: &ParamArgs, normals: &Option<String>) -> anyhow::Result<Params> {
-        let tau = self.time.map(|t| (t * TAU_PER_SECOND).to_string());
+        if self.time.is_some() {
+            eprintln!(
+                "warning: `--time` is deprecated: it is seconds, while the parameter `time` is \
+                 tau; use `--seconds T` (or `--set time=TAU`)"
+            );
+        }
+        let seconds = self.seconds.or(self.time);
+        let tau = seconds.map(|t| (t * TAU_PER_SECOND).to_string());
         args.resolve_with(&[("normals", normals), ("time", &tau)])
     }
 }
@@ -229,7 +240,7 @@ fn run_figure(n: u32, args: &RenderArgs) -> anyhow::Result<()> {
         .unwrap_or_else(|| PathBuf::from(format!("out/figure-{n}.png")));
     let (_, normals) = args.shading.resolve()?;
     let mut sources = args.params.clone();
-    sources.preset = fig.preset.into();
+    sources.preset = fig.preset;
     let params = args.camera.params(&sources, &normals)?;
     let framing = fig.framing(
         figures::atmosphere_radius(params.atmosphere_altitude),

@@ -8,7 +8,7 @@ later) in the background:
 
 SCENE.json (written by `src/export/blend.rs`, `scene_json`) holds everything the script
 knows of the planet: the render settings; per shell its objects, whether it casts shadows
-and its material (the Phong constants of `src/shading.rs` with the roughness and glossy
+and its material (the Phong constants of `src/material.rs` with the roughness and glossy
 scale Rust derives from them, the blending, whether colours multiply it); the baked maps'
 image names; the parameters. The script names no shell, texture or frame, and derives no
 constant: a change on the Rust side reaches it through that file. It imports the glTF as

@@ -3,9 +3,9 @@
 //! `vt`, `vn`, and `f v/vt/vn`. The MTL carries the Phong constants of the original
 //! (Ka, Kd, Ks, Ns, and d for opacity).
 
+use crate::material::phong;
 use crate::mesh::Mesh;
 use crate::params::Params;
-use crate::shading::phong;
 use crate::shell::Shell;
 use std::fmt::Write;
 

@@ -12,6 +12,7 @@
 
 use super::Shading;
 use super::image::RgbaImage;
+use crate::params::Preset;
 use crate::scene::{CAMERA_FOV_Y_DEG, OrbitCamera};
 use crate::shells::PLANET_RADIUS;
 
@@ -255,7 +256,7 @@ pub struct Figure {
     /// The figure's file under `tests/data/figures/`.
     pub file: &'static str,
     /// The preset of the parameters the figure shows.
-    pub preset: &'static str,
+    pub preset: Preset,
     /// What the paper's caption says.
     pub caption: &'static str,
     pub camera: OrbitCamera,
@@ -284,7 +285,7 @@ pub const FIGURES: [Figure; 5] = [
     Figure {
         number: 1,
         file: "fig1-app.png",
-        preset: "default",
+        preset: Preset::Default,
         caption: "the app at its default settings",
         camera: camera(87.5, -30.0, 1080.0),
         shading: Shading::Dfdx,
@@ -299,7 +300,7 @@ pub const FIGURES: [Figure; 5] = [
     Figure {
         number: 2,
         file: "fig2-poles-lower-sea.png",
-        preset: "poles",
+        preset: Preset::Poles,
         caption: "larger poles and a lower sea",
         camera: camera(10.0, 18.0, 692.0),
         shading: Shading::Dfdx,
@@ -314,7 +315,7 @@ pub const FIGURES: [Figure; 5] = [
     Figure {
         number: 3,
         file: "fig3-flatter-higher-mountains.png",
-        preset: "highlands",
+        preset: Preset::Highlands,
         caption: "less surface variation and higher mountains",
         camera: camera(15.0, 60.0, 900.0),
         shading: Shading::Dfdx,
@@ -329,7 +330,7 @@ pub const FIGURES: [Figure; 5] = [
     Figure {
         number: 4,
         file: "fig4-default.png",
-        preset: "default",
+        preset: Preset::Default,
         caption: "the default settings",
         camera: camera(0.0, 0.0, 1000.0),
         shading: Shading::Dfdx,
@@ -344,7 +345,7 @@ pub const FIGURES: [Figure; 5] = [
     Figure {
         number: 5,
         file: "fig5-polygons.png",
-        preset: "default",
+        preset: Preset::Default,
         caption: "the polygons that derivative normals show",
         camera: camera(20.0, 10.0, 335.0),
         shading: Shading::Dfdx,

@@ -32,7 +32,7 @@ pub fn shader_source() -> String {
         wgsl::constants(),
         renderer::MaterialUniform::wgsl_struct(),
         renderer::FieldsUniform::wgsl_struct(),
-        renderer::FrameUniform::wgsl_struct(),
+        renderer::ViewUniform::wgsl_struct(),
         include_str!("../../shaders/noise.wgsl").to_string(),
         include_str!("../../shaders/simplex.wgsl").to_string(),
         include_str!("../../shaders/planet.wgsl").to_string(),
@@ -63,7 +63,7 @@ pub enum Shading {
 keyword_enum!(Shading { Cpu = "cpu", Dfdx = "dfdx", Split = "split", Pixel = "pixel" });
 
 impl Shading {
-    /// The shader's code for the mode (`Frame.modes.x`, `SHADING_*` in the WGSL prelude).
+    /// The shader's code for the mode (`View.modes.x`, `SHADING_*` in the WGSL prelude).
     pub fn code(self) -> u32 {
         self as u32
     }

@@ -7,11 +7,11 @@ use super::gpu::Gpu;
 use super::gpu_mesh::{GpuMesh, Vertex, pack};
 use super::wgsl::uniform_struct;
 use super::{DEPTH_FORMAT, Shading, View, shader_source};
+use crate::material::{Phong, phong};
 use crate::params::Params;
 use crate::planet::Planet;
 use crate::scene::LIGHT_POSITION;
 use crate::scene::OrbitCamera;
-use crate::shading::{Phong, phong};
 use crate::shell::{PerShell, Shell};
 use crate::shells::{BAND_ALTITUDE, CloudField, GroundField, OCTAVES, WaterField};
 
@@ -19,7 +19,7 @@ use crate::shells::{BAND_ALTITUDE, CloudField, GroundField, OCTAVES, WaterField}
 const WIRE_COLOR: [f32; 4] = [0.0, 0.0, 0.0, 0.6];
 
 uniform_struct! {
-    /// A shell's Phong material, from the table the exporters use (`src/shading.rs`).
+    /// A shell's Phong material, from the table the exporters use (`src/material.rs`).
     pub struct MaterialUniform as "Material" {
         /// rgb: ambient term; a: opacity.
         ambient: [f32; 4],
@@ -31,9 +31,10 @@ uniform_struct! {
 }
 
 uniform_struct! {
-    /// The renderer's one uniform: the camera, the light, the modes, the materials (one
-    /// slot per shell, in `Shell` order) and the fields.
-    pub struct FrameUniform as "Frame" {
+    /// The renderer's one uniform, the GPU form of a `View` and a `Look`: the camera, the
+    /// light, the modes, the materials (one slot per shell, in `Shell` order) and the
+    /// fields.
+    pub struct ViewUniform as "View" {
         view_proj: [f32; 16],
         /// xyz: camera position.
         eye: [f32; 4],
@@ -167,7 +168,7 @@ pub struct Renderer {
 }
 
 fn blend_for(shell: Shell) -> Option<wgpu::BlendState> {
-    use crate::shading::{Blending, blending};
+    use crate::material::{Blending, blending};
     use wgpu::{BlendComponent, BlendFactor as F, BlendOperation::Add};
     let keep_alpha = BlendComponent {
         src_factor: F::Zero,
@@ -319,7 +320,7 @@ fn frame_binding(device: &wgpu::Device) -> (wgpu::BindGroupLayout, wgpu::Buffer,
     });
     let uniform = device.create_buffer(&wgpu::BufferDescriptor {
         label: Some("frame"),
-        size: std::mem::size_of::<FrameUniform>() as u64,
+        size: std::mem::size_of::<ViewUniform>() as u64,
         usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
         mapped_at_creation: false,
     });
@@ -381,7 +382,7 @@ impl Renderer {
     }
 
     /// The frame uniform for `view` and `look`, drawing into `viewport`.
-    pub fn frame_uniform(&self, view: &View, look: &Look, viewport: Viewport) -> FrameUniform {
+    pub fn view_uniform(&self, view: &View, look: &Look, viewport: Viewport) -> ViewUniform {
         let [x, _, w, h] = viewport;
         let cam: &OrbitCamera = &view.camera;
         let eye = cam.eye();
@@ -395,7 +396,7 @@ impl Renderer {
             ],
             specular: [p.specular[0], p.specular[1], p.specular[2], 0.0],
         };
-        FrameUniform {
+        ViewUniform {
             view_proj: cam.view_proj(w / h).to_cols_array(),
             eye: [eye.x, eye.y, eye.z, 1.0],
             light: [LIGHT_POSITION[0], LIGHT_POSITION[1], LIGHT_POSITION[2], 1.0],
@@ -413,9 +414,9 @@ impl Renderer {
         }
     }
 
-    /// Writes the frame uniform for `view` and `look`, drawing into `viewport`.
+    /// Writes the view uniform for `view` and `look`, drawing into `viewport`.
     pub(crate) fn write_uniform(&self, gpu: &Gpu, view: &View, look: &Look, viewport: Viewport) {
-        let u = self.frame_uniform(view, look, viewport);
+        let u = self.view_uniform(view, look, viewport);
         gpu.queue
             .write_buffer(&self.uniform, 0, bytemuck::bytes_of(&u));
     }

@@ -11,6 +11,45 @@
 //! check exactly that. The noise, the colours, the shells' fields and the cloud cut all
 //! run on it.
 
+/// `Add`, `Sub`, `Mul` (one intrinsic each) and `Neg` (`-0.0 - x`) for an explicit vector
+/// type `$t` wrapping one register, in the x86-64 vector files (`x86`, `sse2`).
+#[cfg(target_arch = "x86_64")]
+macro_rules! arith {
+    ($t:ident, $add:ident, $sub:ident, $mul:ident) => {
+        impl Add for $t {
+            type Output = Self;
+            #[inline(always)]
+            fn add(self, o: Self) -> Self {
+                // SAFETY: see the module docs of the vector's file.
+                $t(unsafe { $add(self.0, o.0) })
+            }
+        }
+        impl Sub for $t {
+            type Output = Self;
+            #[inline(always)]
+            fn sub(self, o: Self) -> Self {
+                // SAFETY: see the module docs of the vector's file.
+                $t(unsafe { $sub(self.0, o.0) })
+            }
+        }
+        impl Mul for $t {
+            type Output = Self;
+            #[inline(always)]
+            fn mul(self, o: Self) -> Self {
+                // SAFETY: see the module docs of the vector's file.
+                $t(unsafe { $mul(self.0, o.0) })
+            }
+        }
+        impl Neg for $t {
+            type Output = Self;
+            #[inline(always)]
+            fn neg(self) -> Self {
+                Self::splat(-0.0) - self
+            }
+        }
+    };
+}
+
 pub mod lanes;
 #[cfg(target_arch = "aarch64")]
 mod neon;
@@ -19,6 +58,7 @@ mod sse2;
 #[cfg(target_arch = "x86_64")]
 mod x86;
 
+use crate::keyword::keyword_enum;
 pub use lanes::{Lanes, MAX_LANES, Pair, Real, Simd, floor_f32, load_each, splat_each, to_arrays};
 use std::sync::OnceLock;
 #[cfg(target_arch = "x86_64")]
@@ -36,13 +76,15 @@ pub enum Isa {
     Baseline,
 }
 
+keyword_enum!(Isa { Avx512 = "avx512", Avx2 = "avx2", Baseline = "baseline" });
+
 impl Isa {
-    pub fn name(self) -> &'static str {
+    /// The name `planet bench`, the export's summary and `LITTLE_PLANET_ISA` use: the
+    /// keyword, but `neon` for the baseline on aarch64.
+    pub fn label(self) -> &'static str {
         match self {
-            Isa::Avx512 => "avx512",
-            Isa::Avx2 => "avx2",
             Isa::Baseline if cfg!(target_arch = "aarch64") => "neon",
-            Isa::Baseline => "baseline",
+            other => other.name(),
         }
     }
 }
@@ -110,10 +152,9 @@ pub fn isa() -> Isa {
     *ISA.get_or_init(|| {
         let best = detect();
         let wanted = match std::env::var("LITTLE_PLANET_ISA").as_deref() {
-            Ok("baseline" | "neon") => Isa::Baseline,
-            Ok("avx2") => Isa::Avx2,
-            Ok("avx512") => Isa::Avx512,
-            _ => best,
+            Ok("neon") => Isa::Baseline,
+            Ok(name) => name.parse().unwrap_or(best),
+            Err(_) => best,
         };
         if rank(wanted) <= rank(best) {
             wanted

@@ -24,35 +24,7 @@ pub(crate) struct F32x4(__m128);
 
 // SAFETY (every `unsafe` block in this file): SSE2 is a baseline feature of x86-64, and
 // the loads and stores stay inside the arrays and slices they are given.
-impl Add for F32x4 {
-    type Output = Self;
-    #[inline(always)]
-    fn add(self, o: Self) -> Self {
-        F32x4(unsafe { _mm_add_ps(self.0, o.0) })
-    }
-}
-impl Sub for F32x4 {
-    type Output = Self;
-    #[inline(always)]
-    fn sub(self, o: Self) -> Self {
-        F32x4(unsafe { _mm_sub_ps(self.0, o.0) })
-    }
-}
-impl Mul for F32x4 {
-    type Output = Self;
-    #[inline(always)]
-    fn mul(self, o: Self) -> Self {
-        F32x4(unsafe { _mm_mul_ps(self.0, o.0) })
-    }
-}
-impl Neg for F32x4 {
-    type Output = Self;
-    /// The sign bit flipped, as `f32`'s `-`.
-    #[inline(always)]
-    fn neg(self) -> Self {
-        F32x4(unsafe { _mm_xor_ps(self.0, _mm_set1_ps(-0.0)) })
-    }
-}
+arith!(F32x4, _mm_add_ps, _mm_sub_ps, _mm_mul_ps);
 
 /// `a` where `mask` is all ones, else `b`.
 #[inline(always)]

@@ -28,42 +28,6 @@ pub(crate) struct F32x16(__m512);
 #[derive(Clone, Copy, Debug)]
 pub(crate) struct F32x8(__m256);
 
-macro_rules! arith {
-    ($t:ident, $add:ident, $sub:ident, $mul:ident) => {
-        impl Add for $t {
-            type Output = Self;
-            #[inline(always)]
-            fn add(self, o: Self) -> Self {
-                // SAFETY: see the module docs.
-                $t(unsafe { $add(self.0, o.0) })
-            }
-        }
-        impl Sub for $t {
-            type Output = Self;
-            #[inline(always)]
-            fn sub(self, o: Self) -> Self {
-                // SAFETY: see the module docs.
-                $t(unsafe { $sub(self.0, o.0) })
-            }
-        }
-        impl Mul for $t {
-            type Output = Self;
-            #[inline(always)]
-            fn mul(self, o: Self) -> Self {
-                // SAFETY: see the module docs.
-                $t(unsafe { $mul(self.0, o.0) })
-            }
-        }
-        impl Neg for $t {
-            type Output = Self;
-            #[inline(always)]
-            fn neg(self) -> Self {
-                Self::splat(-0.0) - self
-            }
-        }
-    };
-}
-
 arith!(F32x16, _mm512_add_ps, _mm512_sub_ps, _mm512_mul_ps);
 arith!(F32x8, _mm256_add_ps, _mm256_sub_ps, _mm256_mul_ps);
 

@@ -258,7 +258,7 @@ impl App {
 
     /// Sends parameter changes and the animation's next step to the builders.
     fn request_builds(&mut self) {
-        let changed = self.shown.rebuilds(&self.state.params);
+        let changed = self.shown.viewer_rebuilds(&self.state.params);
         if !changed.is_empty() {
             let s = changed.intersection(statics());
             if !s.is_empty() {

@@ -80,15 +80,15 @@ mod tests {
         let a = Params::default();
         let mut b = a.clone();
         b.altitude = 60.0;
-        assert_eq!(a.rebuilds(&b), ShellSet::of(&[Shell::Ground]));
+        assert_eq!(a.viewer_rebuilds(&b), ShellSet::of(&[Shell::Ground]));
         b.cloud_color = crate::params::Color([1, 2, 3]);
-        assert_eq!(a.rebuilds(&b), ShellSet::of(&[Shell::Ground]));
+        assert_eq!(a.viewer_rebuilds(&b), ShellSet::of(&[Shell::Ground]));
         let mut c = a.clone();
         c.pole_size = 0.3;
-        assert!(a.rebuilds(&c).is_empty());
-        assert!(a.rebuilds(&a).is_empty());
+        assert!(a.viewer_rebuilds(&c).is_empty());
+        assert!(a.viewer_rebuilds(&a).is_empty());
         c.segments = 64;
-        assert_eq!(a.rebuilds(&c), ShellSet::filter(|s| s != Shell::Sun));
+        assert_eq!(a.viewer_rebuilds(&c), ShellSet::filter(|s| s != Shell::Sun));
     }
 
     #[test]

@@ -223,7 +223,7 @@ fn bad_input_is_refused_with_one_clear_message() {
     rejects(
         "bad-preset",
         &["export", "--preset", "mars"],
-        &["`mars`", "default, poles, highlands"],
+        &["'mars'", "default, poles, highlands"],
     );
     rejects("bad-set", &["export", "--set", "altitude"], &["KEY=VALUE"]);
     for (name, n) in [
@@ -357,7 +357,7 @@ fn exports_are_identical_on_every_instruction_set() {
     let isas = little_planet::simd::available();
     assert!(isas.contains(&little_planet::simd::Isa::Baseline));
     for isa in &isas {
-        let name = isa.name();
+        let name = isa.label();
         let o = Command::new(env!("CARGO_BIN_EXE_planet"))
             .current_dir(&dir)
             .env("LITTLE_PLANET_ISA", name)

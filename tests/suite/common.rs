@@ -22,6 +22,11 @@ pub fn small_params() -> Params {
     p
 }
 
+/// The base sphere `params` builds on.
+pub fn base_for(params: &Params) -> little_planet::sphere::BaseSphere {
+    little_planet::sphere::BaseSphere::new(params.sphere, params.segments)
+}
+
 pub fn build(params: &Params) -> Planet {
     params.validate().unwrap();
     Planet::build(params, |_| {})

@@ -89,7 +89,7 @@ fn search() {
         } else {
             fit_disc(&fig, 0).expect("the figure's disc")
         };
-        let params = Params::preset(f.preset).unwrap();
+        let params = f.preset.params();
         let mut scene = Scene::new(&params);
         let step = ((fig.width * fig.height) as f32 / 40_000.0).sqrt().max(1.0) as u32;
         let score = |c: OrbitCamera, scene: &mut Scene| {
@@ -161,7 +161,7 @@ fn the_figures_keep_their_agreement() {
             "figure {}: disc {fitted:?}, table {table:?}",
             f.number
         );
-        let mut scene = Scene::new(&Params::preset(f.preset).unwrap());
+        let mut scene = Scene::new(&f.preset.params());
         let (img, rd) = scene.render(f.camera, 256);
         let step = ((fig.width * fig.height) as f32 / 40_000.0).sqrt().max(1.0) as u32;
         let a = agreement(&fig, table, &img, rd, step);
@@ -181,7 +181,7 @@ fn the_figures_keep_their_agreement() {
 fn a_figure_frame_puts_the_disc_where_the_figure_has_it() {
     use little_planet::render::figures::crop;
     let f = &FIGURES[3];
-    let params = Params::preset(f.preset).unwrap();
+    let params = f.preset.params();
     let framing = f.framing(atmosphere_radius(params.atmosphere_altitude), 0.5);
     let (w, h) = (f.canvas.2 as f32 * 0.5, f.canvas.3 as f32 * 0.5);
     assert_eq!(framing.size, (w.round() as u32, h.round() as u32));
@@ -212,7 +212,7 @@ fn figure_images() {
     use little_planet::render::figures::crop;
     for f in &FIGURES {
         let fig = load(f);
-        let params = Params::preset(f.preset).unwrap();
+        let params = f.preset.params();
         let framing = f.framing(atmosphere_radius(params.atmosphere_altitude), 1.0);
         let mut scene = Scene::new(&params);
         let view = View {

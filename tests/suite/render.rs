@@ -367,7 +367,7 @@ fn wgsl_ground_colour_matches_the_cpu() {
     }
     let renderer = Renderer::new(gpu(), offscreen::FORMAT, 1);
     let uniform =
-        renderer.frame_uniform(&View::default(), &Look::new(&params), [0.0, 0.0, 1.0, 1.0]);
+        renderer.view_uniform(&View::default(), &Look::new(&params), [0.0, 0.0, 1.0, 1.0]);
     let src = format!(
         "{}\n@group(0) @binding(1) var<storage, read_write> pts: array<vec4<f32>>;\n\
          @compute @workgroup_size(64) fn main(@builtin(global_invocation_id) id: vec3<u32>) {{\n\

@@ -71,6 +71,23 @@ fn render_takes_the_old_spelling_with_a_warning() {
         assert_eq!(err.contains(&deprecated), warning, "{err}");
         assert_eq!(err.contains("warning"), warning, "{err}");
     }
+    // `--time` was seconds beside the parameter `time` in tau: now `--seconds`.
+    let o = planet(
+        &dir,
+        &[
+            "render",
+            "--size",
+            "64x64",
+            "--segments",
+            "32",
+            "--time",
+            "0.5",
+        ],
+    );
+    assert!(o.status.success(), "{}", text(&o));
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert!(err.contains("warning: `--time` is deprecated"), "{err}");
+    assert!(err.contains("use `--seconds T`"), "{err}");
 }
 
 #[test]
@@ -94,7 +111,7 @@ fn render_rejects_bad_options_and_writes_nothing() {
             vec!["--pitch", "95"],
             "`--pitch` = `95` is not allowed: expected -89.9 to 89.9",
         ),
-        (vec!["--time", "nan"], "`time`"),
+        (vec!["--seconds", "nan"], "`time`"),
         (vec!["--set", "altitude=-1"], "`altitude`"),
     ] {
         let mut a = vec!["render"];

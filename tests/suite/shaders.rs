@@ -2,7 +2,7 @@
 
 #![cfg(feature = "gpu")]
 
-use little_planet::render::renderer::{FrameUniform, MaterialUniform};
+use little_planet::render::renderer::{MaterialUniform, ViewUniform};
 use little_planet::render::{Shading, shader_source};
 
 fn validate(source: &str) -> naga::Module {
@@ -69,8 +69,8 @@ fn wgsl_size(module: &naga::Module, name: &str) -> u32 {
 fn the_uniforms_match_the_rust_structs() {
     let module = validate(&shader_source());
     assert_eq!(
-        wgsl_size(&module, "Frame") as usize,
-        std::mem::size_of::<FrameUniform>()
+        wgsl_size(&module, "View") as usize,
+        std::mem::size_of::<ViewUniform>()
     );
     assert_eq!(
         wgsl_size(&module, "Material") as usize,
@@ -90,7 +90,7 @@ fn the_shader_files_repeat_no_rust_constant() {
         "const PLANET_RADIUS",
         "const CLOUD_RADIUS",
         "const OCTAVES",
-        "struct Frame",
+        "struct View",
         "struct Material",
         "struct Fields",
         "materials[0",

@@ -1,5 +1,7 @@
-//! The original's Phong shading constants, shell by shell (`ORIGINAL.md`): one table the
-//! exporters read, so glTF and OBJ materials carry the same look.
+//! The shells' materials: the original's Phong constants shell by shell (`ORIGINAL.md`),
+//! how each shell is composited, and the GGX terms derived from them; one table that the
+//! exporters, the renderer and the Blender scene read, so every client carries the same
+//! look. (Where the renderer's shading *normal* comes from is `render::Shading`.)
 
 use crate::params::Params;
 use crate::shell::Shell;
