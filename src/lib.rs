@@ -5,6 +5,28 @@
 //! ([`shells`]), built into a [`Mesh`] whose normals come from [`normals`] or the
 //! shells' exact fields, and written by [`export`]. ARCHITECTURE.md describes the layers;
 //! the renderer and the viewer ([`render`], [`viewer`]) are the feature `gpu`.
+//!
+//! ```
+//! use little_planet::export::{self, Format};
+//! use little_planet::{Params, Planet, Shell};
+//!
+//! // The paper's default planet, coarser; `Params::set` takes `key=value` as `--set` does.
+//! let mut params = Params::default();
+//! params.set("segments", "32")?;
+//! params.set("sea_level", "10")?;
+//! params.validate()?;
+//! let planet = Planet::build(&params, |_shell| {});
+//! // (segments + 1)^2 vertices but the unused one of each pole row.
+//! assert_eq!(planet[Shell::Ground].vertex_count(), 33 * 33 - 2);
+//!
+//! // The `.glb` and `planet.toml`, as `planet export` writes them (`export::write` writes
+//! // them into a folder, all or none).
+//! let files = export::encode(&planet, &params, Format::Glb)?;
+//! let names: Vec<&str> = files.iter().map(|f| f.name.as_str()).collect();
+//! assert_eq!(names, ["planet.glb", "planet.toml"]);
+//! assert_eq!(&files[0].bytes()[..4], b"glTF");
+//! # Ok::<(), Box<dyn std::error::Error>>(())
+//! ```
 
 // Index loops over small fixed arrays read like the formulas they implement.
 #![allow(clippy::needless_range_loop)]

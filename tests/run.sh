@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The project's test command (README.md): installs what the tests need when it is missing,
 # then runs cargo fmt --check, cargo clippy (warnings are errors) with and without the GPU
-# stack (--no-default-features: the core must build alone), and every test.
+# stack (--no-default-features: the core must build alone), cargo doc (warnings are
+# errors), and every test.
 # Everything builds in the release profile, the same one `cargo run --release` uses, so
 # one build serves the tests, the exports and the benchmarks.
 set -euo pipefail
@@ -47,4 +48,6 @@ cargo clippy --release --all-targets -- -D warnings
 # own. Its tests are the same code as in the run below, which runs them (with the GPU stack
 # beside them), so a second build and run of everything would test nothing more.
 cargo clippy --release --no-default-features --all-targets -- -D warnings
+# The library's documentation builds without a warning (broken or private links).
+RUSTDOCFLAGS="-D warnings" cargo doc --release --no-deps --quiet
 cargo test --release

@@ -223,7 +223,7 @@ pub fn write(
     write_with(planet, params, format, dir, &ExportOptions::default())
 }
 
-/// [`write`], with the options of [`encode_with`].
+/// [`write()`], with the options of [`encode_with`].
 pub fn write_with(
     planet: &Planet,
     params: &Params,

@@ -83,7 +83,7 @@ fn glyph(c: char) -> [u8; 7] {
     }
 }
 
-/// Draws `text` (capitals from [`glyph`]) at `(x, y)`, each font pixel `scale` pixels.
+/// Draws `text` (capitals from `glyph`) at `(x, y)`, each font pixel `scale` pixels.
 pub fn draw_text(img: &mut RgbaImage, text: &str, x: u32, y: u32, scale: u32, c: [u8; 4]) {
     for (k, ch) in text.chars().enumerate() {
         let rows = glyph(ch);

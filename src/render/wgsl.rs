@@ -3,7 +3,7 @@
 //! Nothing in `shaders/` repeats a Rust constant by hand; the shaders use these names.
 //!
 //! The pattern is Bevy's `ShaderType` derive and shader defs, in a few lines: a uniform
-//! struct is declared once with [`uniform_struct!`], which makes the `#[repr(C)]` Rust
+//! struct is declared once with `uniform_struct!`, which makes the `#[repr(C)]` Rust
 //! struct and its WGSL text from the same field list, and [`WgslType`] maps each Rust
 //! field type to its WGSL type. Field types are only those whose `repr(C)` layout is the
 //! WGSL uniform layout (16-byte vectors and matrices, arrays of them, structs of them), so
@@ -46,7 +46,7 @@ impl<const N: usize> WgslType for [[f32; 4]; N] {
     }
 }
 
-/// A struct declared with [`uniform_struct!`].
+/// A struct declared with `uniform_struct!`.
 pub trait WgslStruct {
     /// The struct's WGSL declaration.
     fn wgsl_struct() -> String;

@@ -1,6 +1,6 @@
-//! The window: winit events, the surface, egui, and the frame loop. [`App::init`] makes
+//! The window: winit events, the surface, egui, and the frame loop. `App::init` makes
 //! the window and GPU resources, a resize reconfigures the surface, and each frame
-//! [`App::redraw`] updates (polls the background builders, runs the panel and the
+//! `App::redraw` updates (polls the background builders, runs the panel and the
 //! controls, asks for the next water and clouds), then renders the planet with the
 //! shared [`Renderer`] into the surface texture and egui over it, and reads the frame
 //! back when a screenshot is due.
