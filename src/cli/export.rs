@@ -154,17 +154,7 @@ fn animation(
         return Ok(None);
     };
     let a = Animation::new(seconds, args.fps, args.looped)?;
-    let p = a.params(params);
-    a.check_fits(&p, 1, little_planet::memory::available_bytes(), "memory")?;
-    // What the files take against the one frame set in memory: OBJ text is about three
-    // times the binary; `all` writes glb, gltf + bin and OBJ.
-    let copies = match format {
-        Format::Glb | Format::Gltf | Format::Blend => 1,
-        Format::Obj => 3,
-        Format::All => 5,
-    };
-    let disk = little_planet::memory::free_disk_bytes(&args.out);
-    a.check_fits(&p, copies, disk, &format!("disk for the {format} files"))?;
+    export::check_animation(&a, params, format, &args.out)?;
     Ok(Some(a))
 }
 

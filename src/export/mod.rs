@@ -31,7 +31,7 @@ pub struct ExportOptions<'a> {
     pub texture: Option<u32>,
 }
 
-use crate::animation::Frames;
+use crate::animation::{Animation, Frames};
 use crate::atomic;
 use crate::color::linear_to_srgb;
 use crate::error::ExportError;
@@ -60,6 +60,16 @@ pub enum Format {
 keyword_enum!(Format { Glb = "glb", Gltf = "gltf", Obj = "obj", All = "all", Blend = "blend" });
 
 impl Format {
+    /// About how many times an animation's frame data the format's files take: OBJ text
+    /// is about three times the binary; `all` writes glb, gltf + bin and OBJ.
+    pub fn copies(self) -> u64 {
+        match self {
+            Format::Glb | Format::Gltf | Format::Blend => 1,
+            Format::Obj => 3,
+            Format::All => 5,
+        }
+    }
+
     /// The formats that need no other program (`all` writes each of the first three; the
     /// viewer's export menu offers these).
     pub const STANDALONE: [Format; 4] = [Format::Glb, Format::Gltf, Format::Obj, Format::All];
@@ -95,6 +105,26 @@ impl<'a> EncodedFile<'a> {
             .expect("writing to a Vec cannot fail");
         out
     }
+}
+
+/// Refuses, before any work, an animation whose frames would not fit in this machine's
+/// memory (one set of frames) or on the disk under `dir` (the format's copies of them),
+/// with the estimate. The command line and the viewer both ask this.
+pub fn check_animation(
+    animation: &Animation,
+    params: &Params,
+    format: Format,
+    dir: &Path,
+) -> Result<(), crate::ParamError> {
+    let p = animation.params(params);
+    animation.check_fits(&p, 1, crate::memory::available_bytes(), "memory")?;
+    let disk = crate::memory::free_disk_bytes(dir);
+    animation.check_fits(
+        &p,
+        format.copies(),
+        disk,
+        &format!("disk for the {format} files"),
+    )
 }
 
 /// Encodes `planet` in `format`, `planet.toml` last. `Format::Blend` needs Blender: see

@@ -291,6 +291,13 @@ impl App {
             Some(Ok(a)) => Some(a),
             None => None,
         };
+        if let Some(a) = &animation
+            && let Err(e) =
+                export::check_animation(a, &self.state.params_now(), format, &self.opts.out_dir)
+        {
+            self.state.status = format!("export refused: {e}");
+            return;
+        }
         let params = self.state.params_now();
         let params = animation.map_or(params.clone(), |a| a.params(&params));
         let dir = self.opts.out_dir.clone();
