@@ -50,6 +50,33 @@ macro_rules! arith {
     };
 }
 
+/// `Simd` for an explicit x86-64 vector type `$t` of `$n` lanes: the full-width load and
+/// store (`$loadu`, `$storeu`), and any overrides of the trait's defaults in `{ ... }`.
+#[cfg(target_arch = "x86_64")]
+macro_rules! simd_io {
+    ($t:ident, $n:literal, $loadu:ident, $storeu:ident) => {
+        simd_io!($t, $n, $loadu, $storeu, {});
+    };
+    ($t:ident, $n:literal, $loadu:ident, $storeu:ident, { $($extra:tt)* }) => {
+        impl Simd for $t {
+            const LANES: usize = $n;
+            #[inline(always)]
+            fn from_slice(src: &[f32]) -> Self {
+                let src: &[f32; $n] = src.try_into().unwrap();
+                // SAFETY: `src` holds the vector's elements.
+                $t(unsafe { $loadu(src.as_ptr()) })
+            }
+            #[inline(always)]
+            fn write_to(self, dst: &mut [f32]) {
+                let dst: &mut [f32; $n] = dst.try_into().unwrap();
+                // SAFETY: `dst` holds the vector's elements.
+                unsafe { $storeu(dst.as_mut_ptr(), self.0) }
+            }
+            $($extra)*
+        }
+    };
+}
+
 pub mod lanes;
 #[cfg(target_arch = "aarch64")]
 mod neon;

@@ -110,16 +110,4 @@ impl Real for F32x4 {
     }
 }
 
-impl Simd for F32x4 {
-    const LANES: usize = 4;
-    #[inline(always)]
-    fn from_slice(src: &[f32]) -> Self {
-        let src: &[f32; 4] = src.try_into().unwrap();
-        F32x4(unsafe { _mm_loadu_ps(src.as_ptr()) })
-    }
-    #[inline(always)]
-    fn write_to(self, dst: &mut [f32]) {
-        let dst: &mut [f32; 4] = dst.try_into().unwrap();
-        unsafe { _mm_storeu_ps(dst.as_mut_ptr(), self.0) }
-    }
-}
+simd_io!(F32x4, 4, _mm_loadu_ps, _mm_storeu_ps);

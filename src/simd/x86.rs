@@ -193,30 +193,6 @@ impl Real for F32x8 {
     }
 }
 
-macro_rules! simd_io {
-    ($t:ident, $n:literal, $loadu:ident, $storeu:ident) => {
-        simd_io!($t, $n, $loadu, $storeu, {});
-    };
-    ($t:ident, $n:literal, $loadu:ident, $storeu:ident, { $($extra:tt)* }) => {
-        impl Simd for $t {
-            const LANES: usize = $n;
-            #[inline(always)]
-            fn from_slice(src: &[f32]) -> Self {
-                let src: &[f32; $n] = src.try_into().unwrap();
-                // SAFETY: `src` holds the vector's elements.
-                $t(unsafe { $loadu(src.as_ptr()) })
-            }
-            #[inline(always)]
-            fn write_to(self, dst: &mut [f32]) {
-                let dst: &mut [f32; $n] = dst.try_into().unwrap();
-                // SAFETY: `dst` holds the vector's elements.
-                unsafe { $storeu(dst.as_mut_ptr(), self.0) }
-            }
-            $($extra)*
-        }
-    };
-}
-
 simd_io!(F32x16, 16, _mm512_loadu_ps, _mm512_storeu_ps, {
     #[inline(always)]
     fn write_points(v: [Self; 3], dst: &mut [[f32; 3]]) {
