@@ -29,7 +29,7 @@ macro_rules! keyword_enum {
     ($ty:ident { $($variant:ident = $name:literal),* $(,)? }) => {
         impl $crate::keyword::Keyword for $ty {
             const ALL: &'static [Self] = &Self::ALL;
-            const NAMES: &'static [&'static str] = &[$($name),*];
+            const NAMES: &'static [&'static str] = Self::NAMES;
             fn keyword(self) -> &'static str {
                 match self { $($ty::$variant => $name),* }
             }

@@ -48,12 +48,8 @@ impl CloudField {
     /// The time coordinates of the cloud noise, `cv (tau ca)` (of each window when
     /// looping).
     pub fn time_inputs(&self) -> TimeInputs {
-        match self.fade {
-            None => TimeInputs::new(self.w, None, |w| self.variation * w),
-            Some(_) => TimeInputs::new(0.0, self.fade, |tau| {
-                self.variation * (tau * self.animation)
-            }),
-        }
+        let (cv, ca) = (self.variation, self.animation);
+        TimeInputs::new(cv * self.w, self.fade, |tau| cv * (tau * ca))
     }
 
     /// The 4D noise input of base point `p` at time coordinate `w` (of

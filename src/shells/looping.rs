@@ -56,11 +56,12 @@ pub struct TimeInputs {
 }
 
 impl TimeInputs {
-    /// The inputs of a field whose fourth coordinate at time `tau` is `scale(tau)`.
-    pub fn new(tau: f32, fade: Option<Fade>, scale: impl Fn(f32) -> f32) -> TimeInputs {
+    /// The inputs of a field whose fourth coordinate is `now` without a loop, and
+    /// `scale(t)` at each window's time `t` of `fade` with one.
+    pub fn new(now: f32, fade: Option<Fade>, scale: impl Fn(f32) -> f32) -> TimeInputs {
         match fade {
             None => TimeInputs {
-                w: [scale(tau), 0.0],
+                w: [now, 0.0],
                 weights: [1.0, 0.0],
             },
             Some(f) => TimeInputs {

@@ -39,7 +39,8 @@ impl WaterField {
 
     /// The time coordinates of the wave noise, `k tau` (of each window when looping).
     pub fn time_inputs(&self) -> TimeInputs {
-        TimeInputs::new(self.time, self.fade, |tau| self.intensity * tau)
+        let k = self.intensity;
+        TimeInputs::new(k * self.time, self.fade, |tau| k * tau)
     }
 
     /// The wave noise and its 3D gradient (before the `k` scale) at time coordinate `w`.
