@@ -28,6 +28,14 @@ pub const MAX_FPS: u32 = 240;
 /// The default frame rate (Blender's and the glTF importer's default scene rate).
 pub const DEFAULT_FPS: u32 = 24;
 
+/// The time tau of frame `k` (from 0; negative before the start) of an animation that
+/// starts at `time` and plays `fps` frames a second: `time + 4 k / fps`, in f64, rounded
+/// once to f32. The one rule: the export's frames and Blender's frame handler both call it,
+/// so that their frames agree bit for bit.
+pub fn frame_time(time: f32, k: f64, fps: f64) -> f32 {
+    (time as f64 + k / fps * TAU_PER_SECOND as f64) as f32
+}
+
 /// An animation's length and rate, checked (see [`Animation::new`]).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Animation {
@@ -93,10 +101,10 @@ impl Animation {
         p
     }
 
-    /// The parameters of frame `k`: [`Animation::params`] at `time + 4 k / fps`.
+    /// The parameters of frame `k`: [`Animation::params`] at [`frame_time`].
     pub fn frame_params(&self, params: &Params, k: usize) -> Params {
         let mut p = self.params(params);
-        p.time = (params.time as f64 + k as f64 / self.fps as f64 * TAU_PER_SECOND as f64) as f32;
+        p.time = frame_time(params.time, k as f64, self.fps as f64);
         p
     }
 

@@ -6,7 +6,7 @@
 //! row 0 is the north pole, `u` runs as the sphere's columns). Each texel is the point of
 //! the sphere at its centre's `(u, t)`, displaced as the mesh's vertices are
 //! (`shells::displace`, the same SIMD path): its colour is `GroundField::color_srgb` there
-//! and its normal the exact one. The normal map stores that exact normal in the frame a
+//! and its normal the exact one. The normal map stores that exact normal in the tangent basis a
 //! renderer rebuilds from the mesh: the interpolated vertex normal `N`, the interpolated
 //! MikkTSpace tangent `T` (M. Mikkelsen, "Simulation of wrinkled surfaces revisited", 2008;
 //! the `mikktspace` crate, a port of the reference code Blender and glTF viewers use) and
@@ -127,9 +127,9 @@ fn barycentric(p: [f64; 2], a: [f64; 2], b: [f64; 2], c: [f64; 2]) -> [f64; 3] {
     [1.0 - s - t, s, t]
 }
 
-/// The shading frame `(T, B, N)` a renderer interpolates at texture coordinate `(u, t)`
+/// The tangent basis `(T, B, N)` a renderer interpolates at texture coordinate `(u, t)`
 /// of the UV-sphere ground `mesh` (`segments` x `segments`) with `tangents`.
-pub fn frame_at(mesh: &Mesh, tangents: &[[f32; 4]], segments: u32, u: f64, t: f64) -> Mat3 {
+pub fn tangent_basis_at(mesh: &Mesh, tangents: &[[f32; 4]], segments: u32, u: f64, t: f64) -> Mat3 {
     let uv = mesh.texcoords.as_ref().expect("a UV sphere mesh");
     let n = segments;
     let gx = (u * n as f64).clamp(0.0, n as f64 - 1e-9);
@@ -141,7 +141,7 @@ pub fn frame_at(mesh: &Mesh, tangents: &[[f32; 4]], segments: u32, u: f64, t: f6
         [c[0] as f64, c[1] as f64]
     };
     // The cell's triangle that holds the point, or comes nearest (texels outside every
-    // triangle, at the pole rows' corners, take the nearest point's frame).
+    // triangle, at the pole rows' corners, take the nearest point's basis).
     let (_, v, w) = uv_cell_triangles(n, n, row, column)
         .into_iter()
         .flatten()
@@ -168,16 +168,16 @@ pub fn frame_at(mesh: &Mesh, tangents: &[[f32; 4]], segments: u32, u: f64, t: f6
     Mat3::from_cols(tan, bit, nrm)
 }
 
-/// The tangent-space vector that `frame` decodes to the unit normal `n`:
-/// `normalize(frame^-1 n)`.
-pub fn encode_normal(frame: Mat3, n: Vec3) -> Vec3 {
-    (frame.inverse() * n).normalize_or(Vec3::Z)
+/// The tangent-space vector that `basis` decodes to the unit normal `n`:
+/// `normalize(basis^-1 n)`.
+pub fn encode_normal(basis: Mat3, n: Vec3) -> Vec3 {
+    (basis.inverse() * n).normalize_or(Vec3::Z)
 }
 
 /// What a renderer shades with: `normalize(x T + y B + z N)` of the 8-bit texel.
-pub fn decode_normal(frame: Mat3, texel: [u8; 3]) -> Vec3 {
+pub fn decode_normal(basis: Mat3, texel: [u8; 3]) -> Vec3 {
     let v = Vec3::from(texel.map(|c| c as f32 / 255.0 * 2.0 - 1.0));
-    (frame * v).normalize_or(frame.z_axis)
+    (basis * v).normalize_or(basis.z_axis)
 }
 
 fn to_u8(v: f32) -> u8 {
@@ -220,8 +220,8 @@ pub fn bake_ground(params: &Params, ground: &Mesh, width: u32) -> GroundTextures
                 let lin = colors[i];
                 c.copy_from_slice(&lin.map(|v| to_u8(linear_to_srgb(v))));
                 let (u, t) = coords[i];
-                let frame = frame_at(ground, &tangents, params.segments, u, t);
-                let ts = encode_normal(frame, Vec3::from(mesh.normals[i]));
+                let basis = tangent_basis_at(ground, &tangents, params.segments, u, t);
+                let ts = encode_normal(basis, Vec3::from(mesh.normals[i]));
                 nm.copy_from_slice(&ts.to_array().map(|v| to_u8(v * 0.5 + 0.5)));
             });
     }

@@ -1,10 +1,12 @@
 //! little-planet: the planet of "My Little Planet" (Klas Eskilson, TNM084) computed on the
 //! CPU with smooth normals, and exported as glTF 2.0 and OBJ.
 //!
-//! Settings are plain data ([`Params`]); every shell is a pure function of them
-//! ([`shells`]), built into a [`Mesh`] whose normals come from [`normals`] or the
-//! shells' exact fields, and written by [`export`]. ARCHITECTURE.md describes the layers;
-//! the renderer and the viewer ([`render`], [`viewer`]) are the feature `gpu`.
+//! Settings are plain data ([`Params`], checked by one table, [`Params::specs`]); every
+//! shell is a pure function of them, built by [`Planet::build`] into a [`Mesh`] with smooth
+//! normals, animated by [`animation`], baked into maps by [`bake`] and written by
+//! [`export`]. The paper's noise is [`noise`]. ARCHITECTURE.md describes the layers and
+//! lists this public surface; the renderer and the viewer (feature `gpu`) serve the
+//! `planet` binary and are not part of it.
 //!
 //! ```
 //! use little_planet::export::{self, Format};
@@ -31,34 +33,59 @@
 // Index loops over small fixed arrays read like the formulas they implement.
 #![allow(clippy::needless_range_loop)]
 
-pub mod accuracy;
+// The public surface (ARCHITECTURE.md, "The public surface"): the parameters, the
+// planet and its shells, the animation's frames, the baked maps, the exports, the paper's
+// noise, and the errors.
 pub mod animation;
-pub mod atomic;
 pub mod bake;
-pub mod clip;
-pub mod color;
-pub mod error;
+mod error;
 pub mod export;
-pub mod keyword;
-pub mod material;
-pub mod memory;
-pub mod mesh;
+mod mesh;
 pub mod noise;
-pub mod normals;
 pub mod params;
-pub mod planet;
-#[cfg(feature = "gpu")]
-pub mod render;
-pub mod scene;
-pub mod shell;
-pub mod shells;
-pub mod simd;
-pub mod sphere;
-#[cfg(feature = "gpu")]
-pub mod viewer;
+mod planet;
+mod shell;
 
 pub use error::{ExportError, ParamError, RenderError};
-pub use mesh::Mesh;
-pub use params::{NormalMethod, Octaves, Params, SphereKind};
+pub use mesh::{Mesh, Shared};
+pub use params::{NormalMethod, Octaves, Params, Preset, SphereKind};
 pub use planet::Planet;
-pub use shell::Shell;
+pub use shell::{Shell, ShellSet};
+
+// Not the API: the layers below and beside it, which the `planet` binary, the tests and
+// the benchmarks reach into. Hidden from the documentation; no stability promise.
+#[doc(hidden)]
+pub mod accuracy;
+#[doc(hidden)]
+pub mod atomic;
+#[doc(hidden)]
+pub mod clip;
+#[doc(hidden)]
+pub mod color;
+#[doc(hidden)]
+pub mod keyword;
+#[doc(hidden)]
+pub mod material;
+#[doc(hidden)]
+pub mod memory;
+#[doc(hidden)]
+pub mod normals;
+#[cfg(feature = "python")]
+mod python;
+#[doc(hidden)]
+#[path = "python/stub.rs"]
+pub mod python_stub;
+#[cfg(feature = "gpu")]
+#[doc(hidden)]
+pub mod render;
+#[doc(hidden)]
+pub mod scene;
+#[doc(hidden)]
+pub mod shells;
+#[doc(hidden)]
+pub mod simd;
+#[doc(hidden)]
+pub mod sphere;
+#[cfg(feature = "gpu")]
+#[doc(hidden)]
+pub mod viewer;

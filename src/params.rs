@@ -291,8 +291,9 @@ macro_rules! define_params {
                 [$($( ParamValue::as_number(&self.$field), )*)*]
             }
 
-            /// Parameter `key`'s value as text (`--set` and `planet params` spell it so).
-            fn value_text(&self, key: &str) -> String {
+            /// Parameter `key`'s value as text (`--set` and `planet params` spell it so);
+            /// empty for an unknown key.
+            pub fn value_text(&self, key: &str) -> String {
                 match key {
                     $($( stringify!($field) => self.$field.to_string(), )*)*
                     _ => String::new(),

@@ -39,8 +39,8 @@ if [ -z "${XDG_RUNTIME_DIR:-}" ] || [ ! -d "${XDG_RUNTIME_DIR}" ]; then
   mkdir -p -m 700 "$XDG_RUNTIME_DIR"
 fi
 
-# tests/blender.rs runs Blender (installed above): here it must not skip.
-export LITTLE_PLANET_REQUIRE_BLENDER=1
+# Every tool the tests use is installed above: here none may be skipped (tests/suite/tools.rs).
+export LITTLE_PLANET_REQUIRE_TOOLS=1
 
 cargo fmt --check
 cargo clippy --release --all-targets -- -D warnings
@@ -48,6 +48,11 @@ cargo clippy --release --all-targets -- -D warnings
 # own. Its tests are the same code as in the run below, which runs them (with the GPU stack
 # beside them), so a second build and run of everything would test nothing more.
 cargo clippy --release --no-default-features --all-targets -- -D warnings
+# The Python module (feature `python`) lints clean too.
+cargo clippy --release --no-default-features --features python --lib -- -D warnings
 # The library's documentation builds without a warning (broken or private links).
 RUSTDOCFLAGS="-D warnings" cargo doc --release --no-deps --quiet
+# The Python package and the Blender add-on that tests/suite/python.rs and
+# blender_addon.rs use (target/python, out/little_planet_blender.zip).
+bash src/python/build.sh
 cargo test --release

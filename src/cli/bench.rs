@@ -1,8 +1,8 @@
 //! `planet bench`: the main speed figures of this machine, in a few seconds.
 
 use clap::Args;
+use little_planet::Shell;
 use little_planet::noise::batch;
-use little_planet::shell::Shell;
 use little_planet::sphere::BaseSphere;
 use little_planet::{Params, Planet, shells};
 use std::time::Instant;

@@ -11,7 +11,7 @@ use crate::error::ExportError;
 use crate::material::phong;
 use crate::params::Params;
 use crate::planet::Planet;
-use crate::scene::CAMERA_FOV_Y_DEG;
+use crate::scene::{CAMERA_FAR, CAMERA_FOV_Y_DEG, CAMERA_NEAR, CAMERA_POSITION, LIGHT_POSITION};
 use crate::shell::Shell;
 use std::path::{Path, PathBuf};
 use std::process::Command;
@@ -104,6 +104,10 @@ pub fn scene_json(
         "size": [opts.size.0, opts.size.1],
         "samples": opts.samples,
         "fov_y_deg": CAMERA_FOV_Y_DEG,
+        // The original's camera and light, in the planet's Y-up frame (the add-on places
+        // them; the glTF carries them for the `.blend`).
+        "camera": {"position": CAMERA_POSITION, "near": CAMERA_NEAR, "far": CAMERA_FAR},
+        "light": {"position": LIGHT_POSITION, "strength": std::f32::consts::PI},
         "shells": shells,
         "textures": textures.then(|| serde_json::json!({"color": color, "normal": normal})),
         "params": params.to_toml_table(),

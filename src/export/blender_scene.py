@@ -323,4 +323,7 @@ def main():
     bpy.ops.wm.save_as_mainfile(filepath=blend, compress=True)
 
 
-main()
+# Run by `planet export --format blend`; imported by the add-on (src/blender), which
+# builds its materials and render settings with the same functions.
+if __name__ == "__main__":
+    main()

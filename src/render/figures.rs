@@ -206,49 +206,6 @@ pub fn agreement(
     }
 }
 
-/// The look agreement of `render` with `figure`: over the inner disc (within `inner` of the
-/// disc radius, where the ground is), the share of pixels on which both show the same of
-/// land, sea, white and dark, counting the pixels that both classify. Unlike
-/// [`agreement`] it sees the light (a view of the night side scores low against a lit
-/// figure) and the snow, so it is the measure for parameters such as the pole size; the
-/// clouds, which move with time, add the same noise to every candidate.
-pub fn look_agreement(
-    figure: &RgbaImage,
-    fd: Disc,
-    render: &RgbaImage,
-    rd: Disc,
-    step: u32,
-    inner: f32,
-) -> f64 {
-    let k = rd.r / fd.r;
-    let (mut same, mut n) = (0usize, 0usize);
-    let counted = |c: Class| !matches!(c, Class::Other);
-    for y in (0..figure.height).step_by(step.max(1) as usize) {
-        for x in (0..figure.width).step_by(step.max(1) as usize) {
-            let (dx, dy) = (x as f32 - fd.cx, y as f32 - fd.cy);
-            if dx * dx + dy * dy > (inner * fd.r).powi(2) {
-                continue;
-            }
-            let a = classify(figure.get(x, y));
-            let (rx, ry) = (rd.cx + dx * k, rd.cy + dy * k);
-            if !counted(a)
-                || rx < 0.0
-                || ry < 0.0
-                || rx >= render.width as f32
-                || ry >= render.height as f32
-            {
-                continue;
-            }
-            let b = classify(render.get(rx as u32, ry as u32));
-            if counted(b) {
-                n += 1;
-                same += (a == b) as usize;
-            }
-        }
-    }
-    if n > 0 { same as f64 / n as f64 } else { 0.0 }
-}
-
 /// One of the paper's figures and how to re-render it.
 #[derive(Clone, Copy, Debug)]
 pub struct Figure {

@@ -1,7 +1,7 @@
 //! The planet's shells, displaced on the CPU as `ORIGINAL.md` states: each shell is a
 //! field (a pure function of the parameters giving displacement, gradient and colour at a
 //! base point, one file each), evaluated over a base sphere in parallel chunks
-//! ([`displace`]) and given its normals by [`build`], the one place each shell's normal
+//! ([`displace`]) and given its normals by [`build()`], the one place each shell's normal
 //! rule is written.
 
 mod animate;

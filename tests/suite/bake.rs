@@ -3,13 +3,13 @@
 //! normal where the mesh's own normals cannot.
 
 use glam::Vec3;
+use little_planet::Shell;
 use little_planet::bake::{
-    GroundTextures, bake_ground, decode_normal, frame_at, tangents, texel_uv, uv_direction,
+    GroundTextures, bake_ground, decode_normal, tangent_basis_at, tangents, texel_uv, uv_direction,
 };
-use little_planet::shell::Shell;
 use little_planet::shells::{GroundField, PLANET_RADIUS, RadialField, build, exact_normal};
 use little_planet::sphere::{BaseSphere, uv_cell_triangles, uv_sphere};
-use little_planet::{Params, mesh::Mesh};
+use little_planet::{Mesh, Params};
 
 fn ground(segments: u32) -> (Params, Mesh) {
     let params = Params {
@@ -112,12 +112,12 @@ fn accuracy(params: &Params, mesh: &Mesh, tex: &GroundTextures, step: u32) -> [(
             if !(0.02..=0.98).contains(&t) {
                 continue; // the pole fans: a texel there spans many triangles
             }
-            let frame = frame_at(mesh, &tg, params.segments, u, t);
+            let basis = tangent_basis_at(mesh, &tg, params.segments, u, t);
             let i = (y * tex.width + x) as usize * 3;
             let texel = [tex.normal[i], tex.normal[i + 1], tex.normal[i + 2]];
             let (exact, _) = exact_at(params, u, t);
-            with.push(angle_deg(decode_normal(frame, texel), exact));
-            without.push(angle_deg(frame.z_axis, exact));
+            with.push(angle_deg(decode_normal(basis, texel), exact));
+            without.push(angle_deg(basis.z_axis, exact));
         }
     }
     [with, without].map(|mut v| {

@@ -6,6 +6,10 @@ use little_planet::{Params, Planet};
 use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
 
+#[cfg(feature = "gpu")]
+pub use crate::tools::gpu;
+pub use crate::tools::{Tool, need, run_blender, validate};
+
 /// Runs the `planet` binary in `dir` with `args`.
 pub fn planet(dir: &Path, args: &[&str]) -> Output {
     Command::new(env!("CARGO_BIN_EXE_planet"))
@@ -52,15 +56,6 @@ pub fn length(v: [f32; 3]) -> f32 {
     (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt()
 }
 
-/// `name` on PATH.
-pub fn which(name: &str) -> Option<PathBuf> {
-    std::env::var_os("PATH")?
-        .to_str()?
-        .split(':')
-        .map(|d| Path::new(d).join(name))
-        .find(|p| p.is_file())
-}
-
 /// Runs `planet export --quiet` with `args` into a fresh folder `name`, which it returns.
 pub fn export_into(name: &str, args: &[&str]) -> PathBuf {
     let dir = temp_dir(name);
@@ -78,76 +73,7 @@ pub fn export_into(name: &str, args: &[&str]) -> PathBuf {
     dir
 }
 
-/// Runs Blender in the background on `file` (or none) with a Python expression; its
-/// output, stdout then stderr. Fails the test when Blender fails.
-pub fn run_blender(blender: &Path, file: Option<&Path>, expr: &str) -> String {
-    let mut cmd = Command::new(blender);
-    cmd.args([
-        "--background",
-        "--factory-startup",
-        "--python-exit-code",
-        "1",
-    ]);
-    if let Some(f) = file {
-        cmd.arg(f);
-    }
-    let out = cmd.args(["--python-expr", expr]).output().unwrap();
-    let text = String::from_utf8_lossy(&[out.stdout, out.stderr].concat()).into_owned();
-    assert!(out.status.success(), "Blender failed:\n{text}");
-    text
-}
-
-/// The Khronos glTF-Validator (`tests/tools`) reports 0 errors and 0 warnings for each
-/// of `files`.
-pub fn validate(files: &[PathBuf]) {
-    let tools = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("tests/tools");
-    assert!(
-        tools.join("node_modules/gltf-validator").is_dir(),
-        "glTF-Validator missing: run `npm ci --prefix tests/tools` (bash tests/run.sh does)"
-    );
-    let out = Command::new("node")
-        .arg(tools.join("validate.mjs"))
-        .args(files)
-        .output()
-        .unwrap();
-    let stdout = String::from_utf8_lossy(&out.stdout);
-    let lines: Vec<&str> = stdout.lines().collect();
-    assert_eq!(
-        lines.len(),
-        files.len(),
-        "validator output: {stdout}{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    for line in lines {
-        let v: serde_json::Value = serde_json::from_str(line).unwrap();
-        assert_eq!(v["errors"], 0, "{line}");
-        assert_eq!(v["warnings"], 0, "{line}");
-    }
-    assert!(out.status.success());
-}
-
-/// The Blender the exporter would run (`blender` on PATH); without one the calling test
-/// is skipped, unless `LITTLE_PLANET_REQUIRE_BLENDER` is set (`tests/run.sh`).
+/// The Blender the exporter would run, under the tools' policy (`tools.rs`).
 pub fn blender() -> Option<PathBuf> {
-    match little_planet::export::blend::find_blender(None) {
-        Ok(b) => Some(b),
-        Err(e) if std::env::var_os("LITTLE_PLANET_REQUIRE_BLENDER").is_some() => {
-            panic!("LITTLE_PLANET_REQUIRE_BLENDER is set: {e}")
-        }
-        Err(e) => {
-            eprintln!("skipped: {e}");
-            None
-        }
-    }
-}
-
-/// The one headless adapter the renderer's tests share (lavapipe in CI, any GPU elsewhere).
-#[cfg(feature = "gpu")]
-pub fn gpu() -> &'static little_planet::render::Gpu {
-    static GPU: std::sync::OnceLock<little_planet::render::Gpu> = std::sync::OnceLock::new();
-    GPU.get_or_init(|| {
-        little_planet::render::Gpu::headless().unwrap_or_else(|e| {
-            panic!("{e} (these tests need an adapter; tests/run.sh installs lavapipe)")
-        })
-    })
+    need(Tool::Blender)
 }

@@ -67,8 +67,11 @@ fn validator_reports_no_errors_and_no_warnings() {
 
 #[test]
 fn blender_imports_the_glb_with_names_colours_normals_and_transparency() {
+    let Some(blender) = common::blender() else {
+        return;
+    };
     let dir = export_all("blender", &["--segments", "64"]);
-    let r = blender_report(&dir.join("planet.glb"));
+    let r = blender_report(&blender, &dir.join("planet.glb"));
 
     let params = {
         let mut p = little_planet::Params::default();
@@ -123,9 +126,7 @@ fn blender_imports_the_glb_with_names_colours_normals_and_transparency() {
 }
 
 /// What Blender's glTF importer makes of `glb` (`tests/tools/blender_import.py`).
-fn blender_report(glb: &Path) -> serde_json::Value {
-    let blender = common::which("blender")
-        .expect("Blender missing: apt-get install blender python3-numpy (bash tests/run.sh does)");
+fn blender_report(blender: &Path, glb: &Path) -> serde_json::Value {
     let out = Command::new(blender)
         .args([
             "-b",
@@ -186,8 +187,8 @@ fn textured_exports_validate_reimport_and_stay_deterministic() {
     assert!(prim.get(&gltf::Semantic::Tangents).is_some());
     assert!(prim.get(&gltf::Semantic::Colors(0)).is_none());
     // Blender: the images arrive, the ground's material samples both.
-    if common::which("blender").is_some() {
-        let r = blender_report(&dir.join("planet.glb"));
+    if let Some(blender) = common::blender() {
+        let r = blender_report(&blender, &dir.join("planet.glb"));
         assert_eq!(
             r["images"]["ground_color"],
             serde_json::json!([256, 128]),

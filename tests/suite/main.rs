@@ -6,11 +6,14 @@
 //! `cargo test --release --test suite noise_reference::`.
 
 mod common;
+mod measure;
+mod tools;
 
 mod animation;
 mod atomic;
 mod bake;
 mod blender;
+mod blender_addon;
 mod cli;
 mod clip;
 mod color;
@@ -21,6 +24,7 @@ mod noise_batch;
 mod noise_reference;
 mod normals;
 mod params_parse;
+mod python;
 mod render;
 mod render_cli;
 mod shaders;

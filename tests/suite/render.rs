@@ -18,7 +18,7 @@ use little_planet::render::{Look, Renderer, RgbaImage, Shading, View};
 use crate::common::gpu;
 
 fn render(params: &Params, mode: Shading, w: u32, h: u32) -> RgbaImage {
-    let gpu = gpu();
+    let gpu = gpu().expect("the test checked for an adapter");
     let samples = gpu.msaa_samples(offscreen::FORMAT, 4);
     let mut r = Renderer::new(gpu, offscreen::FORMAT, samples);
     r.set_planet(gpu, &common::build(params));
@@ -43,6 +43,7 @@ fn projected(r: f32, h: u32) -> f32 {
 
 #[test]
 fn default_planet_looks_like_figure_4() {
+    let Some(_) = gpu() else { return };
     let (w, h) = (512, 512);
     let img = render(&Params::default(), Shading::Cpu, w, h);
     let ground_max = projected(300.0 + 40.0, h); // most mountains are lower
@@ -102,17 +103,18 @@ fn default_planet_looks_like_figure_4() {
 
 #[test]
 fn the_ground_is_where_the_camera_puts_it() {
+    let Some(_) = gpu() else { return };
     // The ground alone, through the probe pass (which shell each pixel shows; shading
     // can make a steep slope black, so colour would not tell): its silhouette lies
     // between the projected radii of its lowest and highest vertex, with no hole.
     let (w, h) = (256, 256);
-    let gpu = gpu();
+    let gpu = gpu().expect("the test checked for an adapter");
     let params = Params::default();
     let planet = common::build(&params);
     let r = Renderer::new(gpu, offscreen::FORMAT, 1);
     let probe = Probe::new(gpu, &r, &planet);
     let mut view = View::default();
-    view.visible = little_planet::shell::ShellSet::of(&[Shell::Ground]);
+    view.visible = little_planet::ShellSet::of(&[Shell::Ground]);
     let b = probe
         .capture(gpu, &r, w, h, &view, &Look::new(&params))
         .unwrap();
@@ -142,7 +144,7 @@ fn the_ground_is_where_the_camera_puts_it() {
 
 #[test]
 fn derivative_normals_are_faceted_and_cpu_normals_are_not() {
-    let gpu = gpu();
+    let Some(gpu) = gpu() else { return };
     let params = Params::default();
     let planet = common::build(&params);
     let mut r = Renderer::new(gpu, offscreen::FORMAT, 1);
@@ -200,6 +202,7 @@ fn derivative_normals_are_faceted_and_cpu_normals_are_not() {
 
 #[test]
 fn split_view_has_a_divider_and_two_halves() {
+    let Some(_) = gpu() else { return };
     let (w, h) = (256, 256);
     let params = Params::default();
     let img = render(&params, Shading::Split, w, h);
@@ -237,7 +240,7 @@ fn split_view_has_a_divider_and_two_halves() {
 /// at binding 0 when given; returns `pts` after the run.
 fn run_compute(src: &str, uniform: Option<&[u8]>, data: &[[f32; 4]], per: u32) -> Vec<[f32; 4]> {
     use wgpu::util::DeviceExt;
-    let gpu = gpu();
+    let gpu = gpu().expect("the test checked for an adapter");
     let d = &gpu.device;
     let module = d.create_shader_module(wgpu::ShaderModuleDescriptor {
         label: None,
@@ -301,6 +304,7 @@ fn run_compute(src: &str, uniform: Option<&[u8]>, data: &[[f32; 4]], per: u32) -
 
 #[test]
 fn wgsl_classic_noise_matches_the_reference() {
+    let Some(_) = gpu() else { return };
     // The ground's per-pixel colour detail, evaluated by the GPU from the same WGSL the
     // renderer uses, against the original GLSL's values (reference tolerance 5e-6).
     let text = std::fs::read_to_string(
@@ -347,6 +351,7 @@ fn wgsl_classic_noise_matches_the_reference() {
 /// snow caps and a moved sea level so every band and the pole rule are exercised.
 #[test]
 fn wgsl_ground_colour_matches_the_cpu() {
+    let Some(_) = gpu() else { return };
     use little_planet::shells::{GroundField, PLANET_RADIUS};
     let mut params = Params::default();
     params.segments = 48;
@@ -365,7 +370,8 @@ fn wgsl_ground_colour_matches_the_cpu() {
         data.push([t, 0.0, 0.0, 0.0]);
         want.push(field.color_srgb(q, e, t));
     }
-    let renderer = Renderer::new(gpu(), offscreen::FORMAT, 1);
+    let gpu = gpu().expect("the test checked for an adapter");
+    let renderer = Renderer::new(gpu, offscreen::FORMAT, 1);
     let uniform =
         renderer.view_uniform(&View::default(), &Look::new(&params), [0.0, 0.0, 1.0, 1.0]);
     let src = format!(
@@ -428,6 +434,7 @@ fn reference_rows(name: &str, dims: usize) -> Vec<[f32; 8]> {
 /// analytic gradients against the CPU's.
 #[test]
 fn wgsl_simplex_noise_and_gradients_match() {
+    let Some(_) = gpu() else { return };
     use little_planet::noise::{snoise3, snoise3_grad, snoise4_grad};
     for (name, dims) in [("noise_snoise3.csv", 3), ("noise_snoise4.csv", 4)] {
         let rows = reference_rows(name, dims);
@@ -504,7 +511,7 @@ fn wgsl_simplex_noise_and_gradients_match() {
 /// in the middle of a loop, where both time windows weigh, its normal is still exact.
 #[test]
 fn pixel_normals_follow_a_looped_field() {
-    let gpu = gpu();
+    let Some(gpu) = gpu() else { return };
     let params = Params {
         loop_period: 16.0,
         time: 9.0,

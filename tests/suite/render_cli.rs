@@ -1,5 +1,6 @@
 //! `planet render`, `planet compare` and `planet view` as a user runs them: on lavapipe in
-//! CI (tests/run.sh installs it and Xvfb), any GPU elsewhere.
+//! CI (tests/run.sh installs it and Xvfb), any GPU elsewhere; without one, skipped by the
+//! tools' policy (`tools.rs`).
 
 #![cfg(feature = "gpu")]
 
@@ -21,6 +22,7 @@ fn text(o: &Output) -> String {
 
 #[test]
 fn render_writes_a_png_of_the_requested_size() {
+    let Some(_) = common::gpu() else { return };
     let dir = common::temp_dir("render-size");
     // Without a session runtime folder, as on a headless machine: Mesa's Wayland probe
     // must not complain.
@@ -54,6 +56,7 @@ fn render_writes_a_png_of_the_requested_size() {
 /// with a warning; `--normals` otherwise picks the mesh normals, as on export.
 #[test]
 fn render_takes_the_old_spelling_with_a_warning() {
+    let Some(_) = common::gpu() else { return };
     let dir = common::temp_dir("render-old-spelling");
     let small = ["render", "--size", "64x64", "--segments", "32", "--normals"];
     for (normals, summary, warning) in [
@@ -92,6 +95,7 @@ fn render_takes_the_old_spelling_with_a_warning() {
 
 #[test]
 fn render_rejects_bad_options_and_writes_nothing() {
+    let Some(_) = common::gpu() else { return };
     let dir = common::temp_dir("render-bad");
     for (args, needle) in [
         (
@@ -127,6 +131,7 @@ fn render_rejects_bad_options_and_writes_nothing() {
 
 #[test]
 fn compare_prints_and_writes_the_numbers() {
+    let Some(_) = common::gpu() else { return };
     let dir = common::temp_dir("compare");
     let o = planet(
         &dir,
@@ -151,22 +156,26 @@ fn compare_prints_and_writes_the_numbers() {
     }
 }
 
-fn xvfb_view(dir: &Path, frames: &str, shot: &str) -> Output {
-    Command::new("xvfb-run")
+fn xvfb_view(xvfb_run: &Path, dir: &Path, frames: &str, shot: &str) -> Output {
+    Command::new(xvfb_run)
         .args(["-a", "-s", "-screen 0 1280x800x24"])
         .arg(env!("CARGO_BIN_EXE_planet"))
         .args(["view", "--frames", frames, "--screenshot", shot])
         .current_dir(dir)
         .output()
-        .expect("xvfb-run (Debian package xvfb; tests/run.sh installs it)")
+        .unwrap()
 }
 
 #[test]
 fn viewer_renders_animates_and_writes_a_screenshot_under_xvfb() {
+    let Some(_) = common::gpu() else { return };
+    let Some(xvfb_run) = common::need(common::Tool::XvfbRun) else {
+        return;
+    };
     let dir = common::temp_dir("viewer");
-    let early = xvfb_view(&dir, "2", "early.png");
+    let early = xvfb_view(&xvfb_run, &dir, "2", "early.png");
     assert!(early.status.success(), "{}", text(&early));
-    let late = xvfb_view(&dir, "16", "late.png");
+    let late = xvfb_view(&xvfb_run, &dir, "16", "late.png");
     assert!(late.status.success(), "{}", text(&late));
     assert!(
         text(&late).contains("rendered 16 frames"),
@@ -205,6 +214,7 @@ fn viewer_renders_animates_and_writes_a_screenshot_under_xvfb() {
 
 #[test]
 fn view_rejects_bad_options() {
+    let Some(_) = common::gpu() else { return };
     let dir = common::temp_dir("view-bad");
     for (args, needle) in [
         (vec!["--shading", "x"], "`--shading` = `x` is not allowed"),
@@ -227,6 +237,7 @@ fn view_rejects_bad_options() {
 /// figure number or scale is refused with nothing written.
 #[test]
 fn render_figure_writes_the_figures_frame() {
+    let Some(_) = common::gpu() else { return };
     let dir = common::temp_dir("render-figure");
     let o = planet(&dir, &["render", "--figure", "4", "--scale", "0.25"]);
     assert!(o.status.success(), "{}", text(&o));

@@ -1,0 +1,372 @@
+"""Little Planet for Blender: the planet of "My Little Planet", built live by little-planet's
+Rust core (the `little_planet` module inside this add-on).
+
+Add > Mesh > Little Planet makes a collection: an empty `little planet` that holds every
+parameter (the panel in the Properties editor's Object tab, grouped as the original's), the
+shells ground, water, clouds, atmosphere and sun as its children, the light and the
+original's camera. The planet's own frame is the original's (Y up); the empty turns it to
+Blender's Z up, so that the meshes hold Rust's numbers as they are.
+
+- Editing a parameter rebuilds the shells it affects (the parameter table's `rebuilds`).
+- Every parameter is an animatable property (keyframes, drivers). A persistent
+  frame-change handler rebuilds the water and clouds at tau = time + 4 (frame - start) /
+  fps from the parameters' values at that frame (and any other shell whose parameters
+  changed), so frame k is frame k of `planet export --animate`, bit for bit.
+- Each frame depends only on the file and its frame number: a render farm may split the
+  frames over processes.
+- The materials and render settings come from the script `planet export --format blend`
+  runs (`blender_scene.py`, shipped beside this file): one copy, not two.
+"""
+
+bl_info = {
+    "name": "Little Planet",
+    "author": "little-planet",
+    "version": (0, 1, 0),
+    "blender": (3, 4, 0),
+    "location": "View3D > Add > Mesh > Little Planet",
+    "description": "The planet of 'My Little Planet', built live, every parameter animatable",
+    "category": "Add Mesh",
+}
+
+import json
+import math
+
+import bpy
+from bpy.app.handlers import persistent
+
+try:
+    from . import little_planet as lp
+    from . import blender_scene
+
+    IMPORT_ERROR = None
+except Exception as e:  # a module built for another platform or Python
+    lp = None
+    blender_scene = None
+    IMPORT_ERROR = (
+        "Little Planet's native module does not load in this Blender "
+        f"({e}); it needs a 64-bit Linux Blender with Python 3.11 or later. "
+        "Rebuild the add-on on this machine: bash src/python/build.sh"
+    )
+
+ANIMATED = ("water", "clouds")
+
+
+def specs():
+    return lp.specs() if lp else []
+
+
+def hex_to_rgb(text):
+    return tuple(int(text[i : i + 2], 16) / 255.0 for i in (1, 3, 5))
+
+
+def rgb_to_hex(c):
+    return "#" + "".join(f"{max(0, min(255, round(v * 255))):02x}" for v in c)
+
+
+def make_props():
+    """The PropertyGroup class, one property per row of the parameter table: its range,
+    default and effect (as the tooltip) come from the table."""
+    ann = {"is_planet": bpy.props.BoolProperty(default=False, options={"HIDDEN"})}
+    for s in specs():
+        kw = dict(name=s["key"].replace("_", " "), description=s["effect"], update=on_edit)
+        if s["kind"] == "number":
+            prop = bpy.props.FloatProperty(
+                default=s["default"], min=s["min"], max=s["max"], precision=4, **kw
+            )
+        elif s["kind"] == "integer":
+            prop = bpy.props.IntProperty(
+                default=s["default"], min=int(s["min"]), max=min(int(s["max"]), 2**31 - 1), **kw
+            )
+        elif s["kind"] == "color":
+            prop = bpy.props.FloatVectorProperty(
+                default=hex_to_rgb(s["default"]), subtype="COLOR_GAMMA", size=3,
+                min=0.0, max=1.0, **kw
+            )
+        else:
+            prop = bpy.props.EnumProperty(
+                items=[(n, n, "") for n in s["names"]], default=s["default"], **kw
+            )
+        ann[s["key"]] = prop
+    return type("LittlePlanetProperties", (bpy.types.PropertyGroup,), {"__annotations__": ann})
+
+
+def params_of(props):
+    """The parameters as `little_planet.Params` takes them, from the properties' values
+    now (at the current frame, after Blender evaluated keyframes and drivers)."""
+    out = {}
+    for s in specs():
+        v = getattr(props, s["key"])
+        if s["kind"] == "color":
+            v = rgb_to_hex(v)
+        elif s["kind"] == "number":
+            v = float(v)
+        out[s["key"]] = v
+    return out
+
+
+def frame_index(scene):
+    fps = scene.render.fps / scene.render.fps_base
+    return scene.frame_current - scene.frame_start, fps
+
+
+def set_mesh(me, m, topology):
+    """Mesh `me` takes the Rust mesh `m` (a dict of numpy arrays): positions and custom
+    normals, the colours where there are, and the triangles when `topology` (a new mesh or
+    the clouds' cut, which changes every frame)."""
+    import numpy as np
+
+    pos = m["positions"]
+    idx = m["indices"]
+    n, t = len(pos), len(idx) // 3
+    if topology or len(me.vertices) != n or len(me.polygons) != t:
+        me.clear_geometry()
+        me.vertices.add(n)
+        me.loops.add(3 * t)
+        me.polygons.add(t)
+        me.loops.foreach_set("vertex_index", idx.astype(np.int32))
+        me.polygons.foreach_set("loop_start", np.arange(0, 3 * t, 3, dtype=np.int32))
+        if bpy.app.version < (4, 0, 0):
+            me.polygons.foreach_set("loop_total", np.full(t, 3, dtype=np.int32))
+        me.polygons.foreach_set("use_smooth", np.ones(t, dtype=bool))
+        if m["colors"] is not None:
+            attr = me.color_attributes.new("Col", "FLOAT_COLOR", "POINT")
+            rgba = np.ones((n, 4), dtype=np.float32)
+            rgba[:, :3] = m["colors"]
+            attr.data.foreach_set("color", rgba.ravel())
+        if m["texcoords"] is not None:
+            uv = me.uv_layers.new(name="UVMap")
+            uv.data.foreach_set("uv", m["texcoords"][idx].ravel())
+    elif m["colors"] is not None and me.color_attributes:
+        rgba = np.ones((n, 4), dtype=np.float32)
+        rgba[:, :3] = m["colors"]
+        me.color_attributes[0].data.foreach_set("color", rgba.ravel())
+    me.vertices.foreach_set("co", pos.ravel())
+    me.update()
+    if n:
+        if hasattr(me, "use_auto_smooth"):
+            me.use_auto_smooth = True
+        me.normals_split_custom_set_from_vertices(m["normals"])
+
+
+def shells_of(root):
+    return {c["little_planet_shell"]: c for c in root.children if "little_planet_shell" in c}
+
+
+def rebuild(root, names, scene):
+    """Rebuilds shells `names` of planet `root` at the scene's current frame."""
+    params = params_of(root.little_planet)
+    objs = shells_of(root)
+    k, fps = frame_index(scene)
+    meshes = {}
+    if any(n in ANIMATED for n in names):
+        water, clouds = lp.frame(params, k, fps)
+        meshes.update(water=water, clouds=clouds)
+    rest = [n for n in names if n not in ANIMATED]
+    if rest:
+        p = dict(params, time=lp.frame_time(params, k, fps))
+        meshes.update(lp.build(p, rest))
+    for name in names:
+        if name in objs:
+            set_mesh(objs[name].data, meshes[name], topology=name == "clouds")
+    root["little_planet_built"] = json.dumps(params)
+
+
+def changed_shells(root):
+    """The shells whose parameters differ from those they were built with (all of them
+    when nothing was built yet), plus the water and clouds, which move every frame."""
+    params = params_of(root.little_planet)
+    try:
+        built = json.loads(root.get("little_planet_built", "{}"))
+    except ValueError:
+        built = {}
+    names = set(ANIMATED)
+    for s in specs():
+        if built.get(s["key"]) != params[s["key"]]:
+            names.update(s["rebuilds"])
+    return [n for n in lp.SHELLS if n in names]
+
+
+def planets(scene):
+    return [o for o in scene.objects if o.type == "EMPTY" and o.little_planet.is_planet]
+
+
+def update_materials(root):
+    """The shells' materials from the parameters' shading inputs (colours, opacities)."""
+    cfg = json.loads(lp.scene_json(params_of(root.little_planet)))
+    for shell in cfg["shells"]:
+        obj = shells_of(root).get(shell["name"])
+        if obj is None:
+            continue
+        old = obj.data.materials[0] if obj.data.materials else None
+        mat = blender_scene.material(shell["name"], shell["material"], obj.data, None)
+        obj.data.materials.clear()
+        obj.data.materials.append(mat)
+        if old is not None and old.users == 0:
+            bpy.data.materials.remove(old)
+        mat.name = shell["name"]
+
+
+def on_edit(props, context):
+    root = props.id_data
+    if lp is None or not props.is_planet or getattr(root, "type", None) != "EMPTY":
+        return
+    try:
+        lp.Params(**params_of(props))
+    except ValueError as e:  # held by the properties' limits; this is the table's word
+        print(f"Little Planet: {e}")
+        return
+    scene = context.scene if context and context.scene else bpy.context.scene
+    rebuild(root, changed_shells(root), scene)
+    update_materials(root)
+
+
+@persistent
+def on_frame(scene, depsgraph=None):
+    if lp is None:
+        return
+    for root in planets(scene):
+        try:
+            rebuild(root, changed_shells(root), scene)
+        except ValueError as e:
+            print(f"Little Planet: frame {scene.frame_current}: {e}")
+
+
+@persistent
+def on_load(_dummy=None):
+    if lp is None:
+        return
+    for scene in bpy.data.scenes:
+        for root in planets(scene):
+            root["little_planet_built"] = "{}"
+            rebuild(root, changed_shells(root), scene)
+
+
+def add_planet(context):
+    scene = context.scene
+    cfg = json.loads(lp.scene_json(None))
+    coll = bpy.data.collections.new("Little Planet")
+    scene.collection.children.link(coll)
+    root = bpy.data.objects.new("little planet", None)
+    root.empty_display_size = 100.0
+    root.rotation_euler = (math.pi / 2, 0.0, 0.0)  # the planet's Y up to Blender's Z up
+    root.little_planet.is_planet = True
+    coll.objects.link(root)
+    for shell in cfg["shells"]:
+        me = bpy.data.meshes.new(shell["name"])
+        obj = bpy.data.objects.new(shell["name"], me)
+        obj["little_planet_shell"] = shell["name"]
+        obj.parent = root
+        coll.objects.link(obj)
+        if not shell["casts_shadow"]:
+            if hasattr(obj, "visible_shadow"):
+                obj.visible_shadow = False
+            else:
+                obj.cycles_visibility.shadow = False
+    rebuild(root, list(lp.SHELLS), scene)
+    update_materials(root)
+    from mathutils import Vector
+
+    sun = bpy.data.lights.new("light", "SUN")
+    sun.energy = cfg["light"]["strength"]
+    light = bpy.data.objects.new("light", sun)
+    light.parent = root
+    light.location = cfg["light"]["position"]
+    light.rotation_mode = "QUATERNION"
+    light.rotation_quaternion = (-Vector(cfg["light"]["position"])).to_track_quat("-Z", "Y")
+    coll.objects.link(light)
+    cam_data = bpy.data.cameras.new("camera")
+    cam_data.sensor_fit = "VERTICAL"
+    cam_data.angle_y = math.radians(cfg["fov_y_deg"])
+    cam_data.clip_start = cfg["camera"]["near"]
+    cam_data.clip_end = cfg["camera"]["far"]
+    cam = bpy.data.objects.new("camera", cam_data)
+    cam.parent = root
+    cam.location = cfg["camera"]["position"]
+    coll.objects.link(cam)
+    scene.camera = cam
+    blender_scene.setup_render(scene, cfg)
+    return root
+
+
+class LITTLEPLANET_OT_add(bpy.types.Operator):
+    """Add the planet of "My Little Planet": its shells, light and camera"""
+
+    bl_idname = "mesh.little_planet_add"
+    bl_label = "Little Planet"
+    bl_options = {"REGISTER", "UNDO"}
+
+    def execute(self, context):
+        if lp is None:
+            self.report({"ERROR"}, IMPORT_ERROR)
+            return {"CANCELLED"}
+        root = add_planet(context)
+        for o in context.view_layer.objects:
+            o.select_set(False)
+        root.select_set(True)
+        context.view_layer.objects.active = root
+        return {"FINISHED"}
+
+
+class LITTLEPLANET_PT_panel(bpy.types.Panel):
+    """The parameters, grouped as the original's panel"""
+
+    bl_label = "Little Planet"
+    bl_space_type = "PROPERTIES"
+    bl_region_type = "WINDOW"
+    bl_context = "object"
+
+    @classmethod
+    def poll(cls, context):
+        o = context.object
+        return o is not None and (lp is None or (o.type == "EMPTY" and o.little_planet.is_planet))
+
+    def draw(self, context):
+        if lp is None:
+            self.layout.label(text=IMPORT_ERROR, icon="ERROR")
+            return
+        props = context.object.little_planet
+        group = None
+        col = self.layout
+        for s in specs():
+            if s["group"] != group:
+                group = s["group"]
+                box = self.layout.box()
+                box.label(text=group)
+                col = box.column()
+            col.prop(props, s["key"])
+
+
+def menu(self, context):
+    self.layout.operator(LITTLEPLANET_OT_add.bl_idname, icon="WORLD")
+
+
+CLASSES = []
+
+
+def register():
+    CLASSES.clear()
+    if lp is not None:
+        CLASSES.append(make_props())
+    CLASSES.extend([LITTLEPLANET_OT_add, LITTLEPLANET_PT_panel])
+    for c in CLASSES:
+        bpy.utils.register_class(c)
+    if lp is not None:
+        bpy.types.Object.little_planet = bpy.props.PointerProperty(type=CLASSES[0])
+        bpy.app.handlers.frame_change_post.append(on_frame)
+        bpy.app.handlers.load_post.append(on_load)
+    else:
+        print(IMPORT_ERROR)
+    bpy.types.VIEW3D_MT_mesh_add.append(menu)
+
+
+def unregister():
+    """Leaves every planet's shells as plain meshes (their data stays in the file)."""
+    bpy.types.VIEW3D_MT_mesh_add.remove(menu)
+    for h, f in ((bpy.app.handlers.frame_change_post, on_frame), (bpy.app.handlers.load_post, on_load)):
+        if f in h:
+            h.remove(f)
+    if hasattr(bpy.types.Object, "little_planet"):
+        del bpy.types.Object.little_planet
+    for c in reversed(CLASSES):
+        bpy.utils.unregister_class(c)
+    CLASSES.clear()

@@ -1,0 +1,124 @@
+//! The shells' glTF materials: the Phong look of `crate::material` as far as glTF's
+//! metallic-roughness model goes, and the ground's baked maps as textures.
+
+use super::document::Builder;
+use crate::bake::GroundTextures;
+use crate::color::srgb_to_linear3;
+use crate::material::phong;
+use crate::params::Params;
+use crate::shell::Shell;
+use gltf::json;
+use json::validation::Checked::Valid;
+use std::borrow::Cow;
+
+/// The glTF material carrying a shell's Phong look as far as glTF goes: base colour = the
+/// diffuse colour (linear), alpha = opacity (BLEND where below 1), metallic 0, roughness
+/// from shininess (1 where there was no specular term), the specular colour through
+/// KHR_materials_specular where it is not white (the atmosphere's yellow; 0 for the
+/// ground, which had none), and the unlit sun as emission. Water was blended additively in
+/// the original, which glTF cannot say: BLEND is the closest.
+/// `maps`: the ground's (colour, normal) textures.
+pub(super) fn material(
+    shell: Shell,
+    params: &Params,
+    maps: Option<(json::Index<json::Texture>, json::Index<json::Texture>)>,
+) -> json::Material {
+    let m = phong(shell, params);
+    let base = srgb_to_linear3(m.diffuse);
+    let blend = m.opacity < 1.0;
+    let specular = if m.shininess.is_none() && !m.unlit {
+        Some(json::extensions::material::Specular {
+            specular_factor: json::extensions::material::SpecularFactor(0.0),
+            ..Default::default()
+        })
+    } else if m.shininess.is_some() && m.specular != [1.0; 3] {
+        Some(json::extensions::material::Specular {
+            specular_color_factor: json::extensions::material::SpecularColorFactor(
+                srgb_to_linear3(m.specular),
+            ),
+            ..Default::default()
+        })
+    } else {
+        None
+    };
+    json::Material {
+        alpha_cutoff: None,
+        alpha_mode: Valid(if blend {
+            json::material::AlphaMode::Blend
+        } else {
+            json::material::AlphaMode::Opaque
+        }),
+        double_sided: false,
+        name: Some(shell.name().into()),
+        pbr_metallic_roughness: json::material::PbrMetallicRoughness {
+            base_color_factor: json::material::PbrBaseColorFactor([
+                base[0], base[1], base[2], m.opacity,
+            ]),
+            base_color_texture: maps.map(|(c, _)| json::texture::Info {
+                index: c,
+                tex_coord: 0,
+                extensions: None,
+                extras: None,
+            }),
+            metallic_factor: json::material::StrengthFactor(0.0),
+            roughness_factor: json::material::StrengthFactor(m.roughness()),
+            metallic_roughness_texture: None,
+            extensions: None,
+            extras: None,
+        },
+        normal_texture: maps.map(|(_, n)| json::material::NormalTexture {
+            index: n,
+            scale: 1.0,
+            tex_coord: 0,
+            extensions: None,
+            extras: None,
+        }),
+        occlusion_texture: None,
+        emissive_texture: None,
+        emissive_factor: json::material::EmissiveFactor(if m.unlit { base } else { [0.0; 3] }),
+        extensions: specular.map(|s| json::extensions::material::Material { specular: Some(s) }),
+        extras: None,
+    }
+}
+
+impl Builder<'_> {
+    /// The ground's colour and normal maps: PNG images in the buffer, one sampler
+    /// (trilinear, repeating around, clamped at the poles).
+    pub(super) fn textures(
+        &mut self,
+        t: &GroundTextures,
+    ) -> (json::Index<json::Texture>, json::Index<json::Texture>) {
+        use json::texture::{MagFilter, MinFilter, WrappingMode};
+        let sampler = self.root.push(json::texture::Sampler {
+            mag_filter: Some(Valid(MagFilter::Linear)),
+            min_filter: Some(Valid(MinFilter::LinearMipmapLinear)),
+            wrap_s: Valid(WrappingMode::Repeat),
+            wrap_t: Valid(WrappingMode::ClampToEdge),
+            name: None,
+            extensions: None,
+            extras: None,
+        });
+        let mut texture = |name: &str, png: Vec<u8>| {
+            let view = self.view(Cow::Owned(png), None);
+            let image = self.root.push(json::Image {
+                buffer_view: Some(view),
+                mime_type: Some(json::image::MimeType("image/png".into())),
+                name: Some(name.into()),
+                uri: None,
+                extensions: None,
+                extras: None,
+            });
+            self.root.push(json::Texture {
+                name: Some(name.into()),
+                sampler: Some(sampler),
+                source: image,
+                extensions: None,
+                extras: None,
+            })
+        };
+        (
+            texture(crate::export::TEXTURE_NAMES[0], t.color_png.clone()),
+            texture(crate::export::TEXTURE_NAMES[1], t.normal_png.clone()),
+        )
+    }
+}

@@ -1,0 +1,34 @@
+#!/usr/bin/env bash
+# Builds, from this checkout and with cargo alone (no pip, no maturin):
+#   target/python/little_planet/     the Python package (PYTHONPATH=target/python)
+#   out/little_planet_blender.zip    the Blender add-on, the package inside it
+# README.md, "Live in Blender", installs the zip. `pip install .` builds the same
+# package as a wheel with maturin instead.
+set -euo pipefail
+cd "$(dirname "$0")/../.."
+cargo rustc --release --lib --no-default-features --features python --crate-type cdylib --quiet
+pkg=target/python/little_planet
+rm -rf target/python
+mkdir -p "$pkg"
+cp src/python/little_planet/__init__.py src/python/little_planet/__init__.pyi \
+  src/python/little_planet/py.typed "$pkg/"
+cp target/release/liblittle_planet.so "$pkg/_native.abi3.so"
+# The add-on: its own files, the scene-building script `--format blend` runs, and the
+# package, in one folder `little_planet_blender` (a legacy add-on for Blender 3.4, an
+# extension with blender_manifest.toml for 4.2 and later).
+python3 - <<'PY'
+import pathlib, zipfile
+root = pathlib.Path("out")
+root.mkdir(exist_ok=True)
+tmp = root / "little_planet_blender.zip.part"
+with zipfile.ZipFile(tmp, "w", zipfile.ZIP_DEFLATED) as z:
+    a = "little_planet_blender/"
+    for f in sorted(pathlib.Path("src/blender").glob("*")):
+        if f.suffix in (".py", ".toml"):
+            z.write(f, a + f.name)
+    z.write("src/export/blender_scene.py", a + "blender_scene.py")
+    for f in sorted(pathlib.Path("target/python/little_planet").iterdir()):
+        z.write(f, a + "little_planet/" + f.name)
+tmp.replace(root / "little_planet_blender.zip")
+print("built target/python/little_planet and out/little_planet_blender.zip")
+PY

@@ -1,0 +1,35 @@
+"""little_planet: the planet of "My Little Planet" (Klas Eskilson, TNM084), built by Rust.
+
+    import little_planet as lp
+    planet = lp.build(lp.Params(sea_level=10, segments=128))
+    planet["water"]["positions"].shape  # (N, 3) float32, a view of Rust's buffer
+
+The parameters are the CLI's (`planet params`), checked by the same table; `frame` gives
+the water and clouds of any animation frame exactly as `planet export --animate` does.
+"""
+
+from ._native import (
+    SHELLS,
+    Params,
+    __version__,
+    bake,
+    build,
+    export,
+    frame,
+    frame_time,
+    scene_json,
+    specs,
+)
+
+__all__ = [
+    "SHELLS",
+    "Params",
+    "__version__",
+    "bake",
+    "build",
+    "export",
+    "frame",
+    "frame_time",
+    "scene_json",
+    "specs",
+]

@@ -1,0 +1,151 @@
+# Generated from the parameter table by `little_planet::python_stub::python_stub`
+# (src/python/stub.rs); a test keeps it in step. Do not edit by hand.
+import os
+from typing import Literal, TypedDict
+
+import numpy as np
+import numpy.typing as npt
+
+__version__: str
+SHELLS: list[str]
+"""The shells in export order: ground, water, clouds, atmosphere, sun."""
+
+class Mesh(TypedDict):
+    """One shell's mesh; the arrays view Rust's buffers (read-only, no copy)."""
+
+    name: str
+    positions: npt.NDArray[np.float32]
+    """(N, 3) vertex positions."""
+    normals: npt.NDArray[np.float32]
+    """(N, 3) unit vertex normals."""
+    colors: npt.NDArray[np.float32] | None
+    """(N, 3) linear vertex colours, where the shell has them (the ground)."""
+    texcoords: npt.NDArray[np.float32] | None
+    """(N, 2) (u, t): u around from 0 to 1, t from the north pole (0) to the south (1)."""
+    indices: npt.NDArray[np.uint32]
+    """(3 M,) three per triangle, counter-clockwise seen from outside."""
+
+class Spec(TypedDict):
+    """One row of the parameter table."""
+
+    key: str
+    group: str
+    kind: Literal["number", "integer", "color", "keyword"]
+    default: float | int | str
+    min: float | None
+    max: float | None
+    names: list[str] | None
+    rebuilds: list[str]
+    effect: str
+
+class Params:
+    """The planet's parameters, checked by the CLI's table: a bad value raises
+    ValueError with the CLI's message (key, value, what is allowed)."""
+
+    def __init__(
+        self,
+        preset: Literal["default", "poles", "highlands"] | None = None,
+        *,
+        temperature: float = ...,
+        humidity: float = ...,
+        altitude: float = ...,
+        pole_size: float = ...,
+        sea_level: float = ...,
+        octaves: Literal["figures", "listing"] = ...,
+        atmosphere_color: str = ...,
+        atmosphere_altitude: float = ...,
+        atmosphere_opacity: float = ...,
+        cloud_animation: float = ...,
+        cloud_color: str = ...,
+        cloud_density: float = ...,
+        cloud_height: float = ...,
+        cloud_limit: float = ...,
+        cloud_variation: float = ...,
+        ocean_roughness: float = ...,
+        ocean_intensity: float = ...,
+        surface_intensity: float = ...,
+        noise_offset: float = ...,
+        segments: int = ...,
+        sphere: Literal["uv", "ico"] = ...,
+        normals: Literal["analytic", "average", "flat"] = ...,
+        time: float = ...,
+        loop_period: float = ...,
+        seed: int = ...,
+    ) -> None: ...
+    @staticmethod
+    def from_toml(path: str | os.PathLike[str]) -> Params: ...
+    def replace(self, **values: float | int | str) -> Params: ...
+    def to_dict(self) -> dict[str, float | int | str]: ...
+    def to_toml(self) -> str: ...
+    temperature: float
+    """Average temperature in degrees C. Raising it raises the sea level by the same amount (sea level used = sea_level + temperature - 18). (-100 to 100; default 18; group Weather.)"""
+    humidity: float
+    """Humidity in percent. Raising it raises the cloud density by the same amount / 100, clamped to 0..1 (density used = cloud_density + (humidity - 80) / 100). (0 to 100; default 80; group Weather.)"""
+    altitude: float
+    """Mountain altitude A: the elevation is A times the nine-octave noise sum. (0 to 1000; default 40; group Planet.)"""
+    pole_size: float
+    """Pole size P: how far the polar snow caps reach towards the equator (0 = none). (0 to 0.5; default 0; group Planet.)"""
+    sea_level: float
+    """Sea level O: offsets the water shell and shifts the ground colour bands. (-50 to 1000; default 0; group Planet.)"""
+    octaves: Literal["figures", "listing"]
+    """Octave loop of the ground: figures (octave k at frequency s/k: broad, smooth continents, as the paper's figures show; the original's shader when they were made) or listing (s k: rugged, as the paper's Kod 1 and the final shader). (one of figures, listing; default figures; group Planet.)"""
+    atmosphere_color: str
+    """Atmosphere colour: its ambient and specular colour. (a colour "#rrggbb"; default #dddd00; group Space!.)"""
+    atmosphere_altitude: float
+    """Atmosphere altitude above the radius-300 ground sphere (default radius 400). (0 to 500; default 100; group Space!.)"""
+    atmosphere_opacity: float
+    """Atmosphere opacity (alpha of the atmosphere shell). (0 to 1; default 0.2; group Advanced.)"""
+    cloud_animation: float
+    """Cloud animation ca: how fast the clouds change with time. (0 to 50; default 0.5; group Advanced.)"""
+    cloud_color: str
+    """Cloud colour (diffuse and ambient colour of the clouds). (a colour "#rrggbb"; default #ffffff; group Advanced.)"""
+    cloud_density: float
+    """Cloud density: the clouds' opacity. (0 to 1; default 0.8; group Advanced.)"""
+    cloud_height: float
+    """Cloud height ch: how far the cloud noise pushes the cloud shell in and out. (0 to 1000; default 16; group Advanced.)"""
+    cloud_limit: float
+    """Cloud limit: a cloud is wherever the cloud noise f >= this limit (higher = fewer). (-1 to 1; default 0.25; group Advanced.)"""
+    cloud_variation: float
+    """Cloud variation cv: spatial frequency of the cloud noise (higher = smaller clouds). (0 to 0.02; default 0.007; group Advanced.)"""
+    ocean_roughness: float
+    """Ocean roughness rho: height of the waves on the water shell. (0 to 5; default 1.5; group Advanced.)"""
+    ocean_intensity: float
+    """Ocean intensity k: spatial and temporal frequency of the waves. (0 to 1; default 0.15; group Advanced.)"""
+    surface_intensity: float
+    """Surface intensity s: spatial frequency of the ground noise (lower = broader continents and mountains). (0 to 0.1; default 0.01; group Advanced.)"""
+    noise_offset: float
+    """Surface noise offset o: added to every ground noise coordinate; moves the continents. (0 to 10000; default 0; group Advanced.)"""
+    segments: int
+    """Segments of the base sphere: a UV sphere has segments x segments quads, (segments + 1)^2 vertices; an ico sphere about as many vertices. (3 to 65000; default 256; group Mesh.)"""
+    sphere: Literal["uv", "ico"]
+    """Base sphere: uv (the original's, with poles and a seam) or ico (geodesic, none). (one of uv, ico; default uv; group Mesh.)"""
+    normals: Literal["analytic", "average", "flat"]
+    """Vertex normals: analytic (exact, from the noise gradient), average (angle-weighted face normals) or flat (one per triangle, the original's look). (one of analytic, average, flat; default analytic; group Mesh.)"""
+    time: float
+    """Time tau of the water and cloud noise (the original advanced it by 4 per second). (-1000000 to 1000000; default 0; group Mesh.)"""
+    loop_period: float
+    """Loop period, in tau (4 per second; 0: no loop, the original's motion). Above 0 the water and cloud noise repeat with this period: a cross-fade of two time windows one period apart (variance kept), so time + period looks as time. `planet export --animate S --loop` sets it to 4 S. (0 to 1000000; default 0; group Mesh.)"""
+    seed: int
+    """Seed: 0 is the original planet; any other value shifts the noise offsets of the ground, water and clouds by amounts derived from it, giving another planet. (0 to 4294967295; default 0; group Mesh.)"""
+
+def build(params: Params | dict[str, float | int | str] | None = None, shells: list[str] | None = None) -> dict[str, Mesh]:
+    """The planet's shells (all, or those named), keyed by name. Releases the GIL."""
+
+def frame(params: Params | dict[str, float | int | str] | None, frame: float, fps: float = 24.0) -> tuple[Mesh, Mesh]:
+    """The water and clouds of animation frame `frame`: frame `frame` of
+    `planet export --animate` at `fps`, bit for bit. Releases the GIL."""
+
+def frame_time(params: Params | dict[str, float | int | str] | None, frame: float, fps: float = 24.0) -> float:
+    """The time tau of animation frame `frame`: time + 4 frame / fps."""
+
+def export(params: Params | dict[str, float | int | str] | None = None, out: str | os.PathLike[str] = "out", format: Literal["glb", "gltf", "obj", "all"] = "glb", texture: int | None = None) -> list[str]:
+    """Writes the planet as `planet export` does, all files or none; the paths written."""
+
+def bake(params: Params | dict[str, float | int | str] | None = None, width: int = 1024) -> tuple[bytes, bytes]:
+    """The ground's colour and normal maps, width x width / 2, as PNG bytes."""
+
+def scene_json(params: Params | dict[str, float | int | str] | None = None) -> str:
+    """The scene description `--format blend` builds from (materials, render, camera, light)."""
+
+def specs() -> list[Spec]:
+    """The parameter table, in panel order."""

@@ -1,0 +1,124 @@
+//! The Python module's type stub, `src/python/little_planet/__init__.pyi`, written from the
+//! parameter table: every parameter as a typed keyword of `Params` and a typed attribute
+//! with its effect, range and default as its docstring. A test keeps the file equal to
+//! [`python_stub`] (`LITTLE_PLANET_BLESS=1` rewrites it).
+
+use crate::params::{ParamKind, Params};
+
+/// The Python type of a parameter of `kind`.
+fn py_type(kind: ParamKind) -> String {
+    match kind {
+        ParamKind::Number => "float".into(),
+        ParamKind::Integer => "int".into(),
+        ParamKind::Color => "str".into(),
+        ParamKind::Keyword(names) => {
+            let quoted: Vec<String> = names.iter().map(|n| format!("{n:?}")).collect();
+            format!("Literal[{}]", quoted.join(", "))
+        }
+    }
+}
+
+/// The text of `__init__.pyi`.
+pub fn python_stub() -> String {
+    let mut s = String::from(STUB_HEAD);
+    s.push_str("class Params:\n");
+    s.push_str(
+        "    \"\"\"The planet's parameters, checked by the CLI's table: a bad value raises\n    \
+         ValueError with the CLI's message (key, value, what is allowed).\"\"\"\n\n",
+    );
+    s.push_str("    def __init__(\n        self,\n        preset: Literal[\"default\", \"poles\", \"highlands\"] | None = None,\n        *,\n");
+    for spec in Params::specs() {
+        s.push_str(&format!(
+            "        {}: {} = ...,\n",
+            spec.key,
+            py_type(spec.kind)
+        ));
+    }
+    s.push_str("    ) -> None: ...\n");
+    s.push_str(
+        "    @staticmethod\n    def from_toml(path: str | os.PathLike[str]) -> Params: ...\n",
+    );
+    s.push_str("    def replace(self, **values: float | int | str) -> Params: ...\n");
+    s.push_str("    def to_dict(self) -> dict[str, float | int | str]: ...\n");
+    s.push_str("    def to_toml(self) -> str: ...\n");
+    for spec in Params::specs() {
+        let effect = spec.effect.replace('\n', " ").replace("  ", " ");
+        s.push_str(&format!(
+            "    {}: {}\n    \"\"\"{} ({}; default {}; group {}.)\"\"\"\n",
+            spec.key,
+            py_type(spec.kind),
+            effect.replace('"', "'"),
+            spec.range_text(),
+            spec.default,
+            spec.group.name(),
+        ));
+    }
+    s.push_str(STUB_TAIL);
+    s
+}
+
+const STUB_HEAD: &str = r#"# Generated from the parameter table by `little_planet::python_stub::python_stub`
+# (src/python/stub.rs); a test keeps it in step. Do not edit by hand.
+import os
+from typing import Literal, TypedDict
+
+import numpy as np
+import numpy.typing as npt
+
+__version__: str
+SHELLS: list[str]
+"""The shells in export order: ground, water, clouds, atmosphere, sun."""
+
+class Mesh(TypedDict):
+    """One shell's mesh; the arrays view Rust's buffers (read-only, no copy)."""
+
+    name: str
+    positions: npt.NDArray[np.float32]
+    """(N, 3) vertex positions."""
+    normals: npt.NDArray[np.float32]
+    """(N, 3) unit vertex normals."""
+    colors: npt.NDArray[np.float32] | None
+    """(N, 3) linear vertex colours, where the shell has them (the ground)."""
+    texcoords: npt.NDArray[np.float32] | None
+    """(N, 2) (u, t): u around from 0 to 1, t from the north pole (0) to the south (1)."""
+    indices: npt.NDArray[np.uint32]
+    """(3 M,) three per triangle, counter-clockwise seen from outside."""
+
+class Spec(TypedDict):
+    """One row of the parameter table."""
+
+    key: str
+    group: str
+    kind: Literal["number", "integer", "color", "keyword"]
+    default: float | int | str
+    min: float | None
+    max: float | None
+    names: list[str] | None
+    rebuilds: list[str]
+    effect: str
+
+"#;
+
+const STUB_TAIL: &str = r#"
+def build(params: Params | dict[str, float | int | str] | None = None, shells: list[str] | None = None) -> dict[str, Mesh]:
+    """The planet's shells (all, or those named), keyed by name. Releases the GIL."""
+
+def frame(params: Params | dict[str, float | int | str] | None, frame: float, fps: float = 24.0) -> tuple[Mesh, Mesh]:
+    """The water and clouds of animation frame `frame`: frame `frame` of
+    `planet export --animate` at `fps`, bit for bit. Releases the GIL."""
+
+def frame_time(params: Params | dict[str, float | int | str] | None, frame: float, fps: float = 24.0) -> float:
+    """The time tau of animation frame `frame`: time + 4 frame / fps."""
+
+def export(params: Params | dict[str, float | int | str] | None = None, out: str | os.PathLike[str] = "out", format: Literal["glb", "gltf", "obj", "all"] = "glb", texture: int | None = None) -> list[str]:
+    """Writes the planet as `planet export` does, all files or none; the paths written."""
+
+def bake(params: Params | dict[str, float | int | str] | None = None, width: int = 1024) -> tuple[bytes, bytes]:
+    """The ground's colour and normal maps, width x width / 2, as PNG bytes."""
+
+def scene_json(params: Params | dict[str, float | int | str] | None = None) -> str:
+    """The scene description `--format blend` builds from (materials, render, camera, light)."""
+
+def specs() -> list[Spec]:
+    """The parameter table, in panel order."""
+"#;

@@ -1,0 +1,100 @@
+//! The lab: the searches that found the constants `planet` ships with (the figures'
+//! cameras, the presets of Figures 2 and 3) and the tools that write README.md's pictures.
+//! Not the product, and not run by CI, which builds it so that it keeps compiling.
+//!
+//! `cargo run --release --example lab -- --help`; PERFORMANCE.md gives each command with
+//! what it found.
+
+mod blender;
+mod figures;
+#[path = "../suite/measure.rs"]
+mod measure;
+#[path = "../suite/tools.rs"]
+mod tools;
+
+use clap::{Parser, Subcommand};
+use std::path::PathBuf;
+use std::process::{Command, Output};
+
+/// The lab's searches and picture writers (dev-only; see tests/lab/main.rs).
+#[derive(Parser)]
+struct Lab {
+    #[command(subcommand)]
+    task: Task,
+}
+
+#[derive(Subcommand)]
+enum Task {
+    /// Search the orbit camera of each paper figure (minutes on lavapipe).
+    FigureCameras {
+        /// Only this figure (1 to 5).
+        #[arg(long)]
+        figure: Option<u32>,
+    },
+    /// Search the presets of Figures 2 and 3 (minutes on lavapipe).
+    FigurePresets {
+        /// Only this figure (2 or 3).
+        #[arg(long)]
+        figure: Option<u32>,
+    },
+    /// Write tests/images/figure-N.png: each figure beside its re-render.
+    FigureImages,
+    /// Write tests/images/blender.png: planet render, the .blend in Cycles, a plain import.
+    BlenderImages,
+    /// Write tests/images/blender-textures.png and print the texture measure.
+    TextureImages,
+    /// Render the .blend in Eevee under xvfb-run and print the Blender measure.
+    Eevee,
+}
+
+/// The `planet` binary beside this example (`target/<profile>/planet`), built if missing.
+fn planet_bin() -> PathBuf {
+    let exe = std::env::current_exe().expect("the lab's own path");
+    let bin = exe
+        .parent()
+        .and_then(|examples| examples.parent())
+        .map(|profile| profile.join("planet"))
+        .expect("target/<profile>/examples/lab");
+    if !bin.is_file() {
+        let ok = Command::new("cargo")
+            .args(["build", "--release", "--bin", "planet"])
+            .status()
+            .is_ok_and(|s| s.success());
+        assert!(ok, "cargo build --release --bin planet failed");
+    }
+    bin
+}
+
+/// Runs `planet` with `args`.
+pub fn planet(args: &[&str]) -> Output {
+    Command::new(planet_bin()).args(args).output().unwrap()
+}
+
+/// A fresh empty folder under the system's temporary folder.
+pub fn tmp(name: &str) -> PathBuf {
+    let d = std::env::temp_dir().join(format!("lp-lab-{name}-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&d);
+    std::fs::create_dir_all(&d).unwrap();
+    d
+}
+
+fn main() {
+    let lab = Lab::parse();
+    // The lab needs its tools: a missing one is a failure here, not a skip.
+    // SAFETY: set before any thread is started.
+    unsafe { std::env::set_var("LITTLE_PLANET_REQUIRE_TOOLS", "1") };
+    let gpu = || tools::gpu().expect("required above");
+    let blender = || tools::need(tools::Tool::Blender).expect("required above");
+    match lab.task {
+        Task::FigureCameras { figure } => figures::cameras(gpu(), figure),
+        Task::FigurePresets { figure } => figures::presets(gpu(), figure),
+        Task::FigureImages => figures::images(gpu()),
+        Task::BlenderImages => blender::images(gpu(), &blender()),
+        Task::TextureImages => blender::texture_images(&blender()),
+        Task::Eevee => blender::eevee(
+            gpu(),
+            &tools::need(tools::Tool::XvfbRun).expect("required above"),
+            &blender(),
+        ),
+    }
+}

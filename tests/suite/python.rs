@@ -1,0 +1,192 @@
+//! The Python module `little_planet` (src/python) as a Python user runs it: its arrays are
+//! the library's meshes bit for bit, its errors are the CLI's, it releases the GIL, and its
+//! type stub is the parameter table's. The package is `src/python/build.sh`'s
+//! (`tests/run.sh` builds it); without it, the tools' policy skips.
+
+use crate::common::{Tool, need};
+use little_planet::animation::Animation;
+use little_planet::{Params, Planet, Shell};
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+/// The stub file is what the parameter table writes (`LITTLE_PLANET_BLESS=1` rewrites it).
+#[test]
+fn the_stub_is_the_parameter_tables() {
+    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("src/python/little_planet/__init__.pyi");
+    let want = little_planet::python_stub::python_stub();
+    if std::env::var_os("LITTLE_PLANET_BLESS").is_some() {
+        std::fs::write(&path, &want).unwrap();
+    }
+    let have = std::fs::read_to_string(&path).unwrap_or_default();
+    assert!(
+        have == want,
+        "{} is stale: run LITTLE_PLANET_BLESS=1 cargo test --release --test suite python::",
+        path.display()
+    );
+    for spec in Params::specs() {
+        assert!(
+            have.contains(&format!("        {}: ", spec.key)),
+            "{}",
+            spec.key
+        );
+    }
+}
+
+/// Runs `script` with the package on the path; its stdout. Fails the test when it fails.
+fn python(python: &Path, script: &str, dir: &Path) -> String {
+    let package = need(Tool::PythonPackage).expect("checked by the caller");
+    let out = Command::new(python)
+        .env("PYTHONPATH", package)
+        .current_dir(dir)
+        .args(["-c", script])
+        .output()
+        .unwrap();
+    let text = String::from_utf8_lossy(&out.stdout).into_owned();
+    assert!(
+        out.status.success(),
+        "python failed:\n{text}{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    text
+}
+
+fn tools() -> Option<PathBuf> {
+    need(Tool::PythonPackage)?;
+    need(Tool::PythonNumpy)
+}
+
+fn f32s(bytes: &[u8]) -> Vec<f32> {
+    bytes
+        .chunks_exact(4)
+        .map(|c| f32::from_le_bytes(c.try_into().unwrap()))
+        .collect()
+}
+
+/// `build` and `frame` give the library's meshes, bit for bit: every shell of a planet
+/// with changed parameters, and frame 5 of an animation at 30 fps.
+#[test]
+fn build_and_frame_give_the_librarys_meshes_bit_for_bit() {
+    let Some(py) = tools() else { return };
+    let dir = crate::common::temp_dir("python-arrays");
+    python(
+        &py,
+        "import little_planet as lp, numpy as np\n\
+         p = lp.Params(segments=40, sea_level=12.5, cloud_color='#ddccbb', sphere='uv')\n\
+         planet = lp.build(p)\n\
+         assert list(planet) == lp.SHELLS, list(planet)\n\
+         for name, m in planet.items():\n\
+         \x20   assert m['positions'].dtype == np.float32 and m['positions'].shape[1] == 3\n\
+         \x20   assert not m['positions'].flags.writeable and not m['positions'].flags.owndata\n\
+         \x20   open(name + '.pos', 'wb').write(m['positions'].tobytes())\n\
+         \x20   open(name + '.nrm', 'wb').write(m['normals'].tobytes())\n\
+         \x20   open(name + '.idx', 'wb').write(m['indices'].tobytes())\n\
+         w, c = lp.frame(p, 5, 30)\n\
+         open('w5.pos', 'wb').write(w['positions'].tobytes())\n\
+         open('c5.pos', 'wb').write(c['positions'].tobytes())\n\
+         open('c5.idx', 'wb').write(c['indices'].tobytes())\n",
+        &dir,
+    );
+    let mut params = Params::default();
+    for (k, v) in [
+        ("segments", "40"),
+        ("sea_level", "12.5"),
+        ("cloud_color", "#ddccbb"),
+        ("sphere", "uv"),
+    ] {
+        params.set(k, v).unwrap();
+    }
+    params.validate().unwrap();
+    let planet = Planet::build(&params, |_| {});
+    for (shell, mesh) in planet.iter() {
+        let read = |ext: &str| std::fs::read(dir.join(format!("{}.{ext}", shell.name()))).unwrap();
+        assert_eq!(
+            f32s(&read("pos")),
+            mesh.positions.concat(),
+            "{shell} positions"
+        );
+        assert_eq!(f32s(&read("nrm")), mesh.normals.concat(), "{shell} normals");
+        let idx: Vec<u32> = read("idx")
+            .chunks_exact(4)
+            .map(|c| u32::from_le_bytes(c.try_into().unwrap()))
+            .collect();
+        assert_eq!(idx, *mesh.indices, "{shell} indices");
+    }
+    let frames = little_planet::animation::Frames::new(
+        &params,
+        Animation::new(1.0, 30, false).unwrap(),
+        |_| {},
+    );
+    let (w, c) = frames.frame(5);
+    assert_eq!(
+        f32s(&std::fs::read(dir.join("w5.pos")).unwrap()),
+        w.positions.concat()
+    );
+    assert_eq!(
+        f32s(&std::fs::read(dir.join("c5.pos")).unwrap()),
+        c.positions.concat()
+    );
+    assert!(
+        !c.positions.is_empty(),
+        "the clouds of frame 5 have vertices"
+    );
+    assert_ne!(w.positions, planet[Shell::Water].positions, "frame 5 moved");
+}
+
+/// A bad value raises ValueError with the CLI's message; nothing else is accepted quietly.
+#[test]
+fn bad_values_raise_the_clis_message() {
+    let Some(py) = tools() else { return };
+    let dir = crate::common::temp_dir("python-errors");
+    let cli = |args: &[&str]| {
+        let out = crate::common::planet(&dir, args);
+        assert_eq!(out.status.code(), Some(2));
+        let err = String::from_utf8_lossy(&out.stderr).trim().to_string();
+        err.strip_prefix("error: ").unwrap_or(&err).to_string()
+    };
+    let cases = [
+        ("segments=1", cli(&["export", "--set", "segments=1"])),
+        (
+            "sea_level='high'",
+            cli(&["export", "--set", "sea_level=high"]),
+        ),
+        ("sphere='cube'", cli(&["export", "--set", "sphere=cube"])),
+        ("colour=1", cli(&["export", "--set", "colour=1"])),
+    ];
+    for (kw, want) in cases {
+        let got = python(
+            &py,
+            &format!(
+                "import little_planet as lp\n\
+                 try:\n    lp.Params({kw})\nexcept ValueError as e:\n    print(e)\n\
+                 else:\n    raise SystemExit('accepted')\n"
+            ),
+            &dir,
+        );
+        assert_eq!(got.trim(), want, "{kw}");
+    }
+}
+
+/// Two threads build at once: their builds overlap in time, which they cannot while one
+/// of them holds the GIL.
+#[test]
+fn builds_release_the_gil() {
+    let Some(py) = tools() else { return };
+    let dir = crate::common::temp_dir("python-gil");
+    let out = python(
+        &py,
+        "import little_planet as lp, threading, time\n\
+         p = lp.Params(segments=384)\n\
+         spans = []\n\
+         def run():\n\
+         \x20   t0 = time.perf_counter(); lp.build(p, ['ground']); spans.append((t0, time.perf_counter()))\n\
+         ts = [threading.Thread(target=run) for _ in range(2)]\n\
+         [t.start() for t in ts]; [t.join() for t in ts]\n\
+         (a0, a1), (b0, b1) = spans\n\
+         print(max(a0, b0) < min(a1, b1), a1 - a0, b1 - b0)\n",
+        &dir,
+    );
+    assert!(
+        out.starts_with("True"),
+        "the builds ran one after the other: {out}"
+    );
+}

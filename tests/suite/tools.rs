@@ -1,0 +1,171 @@
+//! The external programs some tests need, and the one policy for all of them.
+//!
+//! A test asks for a tool with [`need`] (or [`gpu`] for the adapter). Where the tool is
+//! present it gets it. Where it is missing, the test prints `skipped: ...` with what to
+//! install and passes, so that `cargo test` works on a bare machine; but where
+//! `LITTLE_PLANET_REQUIRE_TOOLS` is set (`tests/run.sh` sets it, after installing every
+//! tool), a missing tool fails the test with the same message. No test skips silently, and
+//! none skips in CI.
+
+#![allow(dead_code)]
+
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+/// The programs the tests run.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Tool {
+    /// Blender 3.4 or later (`blender` on PATH): the `.blend` and import tests.
+    Blender,
+    /// The Khronos glTF-Validator under node (`tests/tools`).
+    GltfValidator,
+    /// `xvfb-run`: the viewer's window without a display.
+    XvfbRun,
+    /// The Python package `little_planet` as `src/python/build.sh` assembles it
+    /// (`target/python`, or `LITTLE_PLANET_PYTHONPATH`): the folder to put on PYTHONPATH.
+    PythonPackage,
+    /// The Blender add-on's zip, `out/little_planet_blender.zip` (`src/python/build.sh`).
+    AddonZip,
+    /// A Python 3.11 or later with numpy (`python3` on PATH, else Debian's
+    /// `/usr/bin/python3`, which Blender uses).
+    PythonNumpy,
+}
+
+impl Tool {
+    /// What to install, as the skip or failure says it.
+    pub fn install_hint(self) -> &'static str {
+        match self {
+            Tool::Blender => "Blender: apt-get install blender python3-numpy",
+            Tool::GltfValidator => "the glTF-Validator: npm ci --prefix tests/tools",
+            Tool::XvfbRun => "xvfb-run: apt-get install xvfb xauth",
+            Tool::PythonPackage => "the Python package: bash src/python/build.sh",
+            Tool::PythonNumpy => "Python 3.11+ with numpy: apt-get install python3-numpy",
+            Tool::AddonZip => "the add-on: bash src/python/build.sh",
+        }
+    }
+
+    fn find(self) -> Option<PathBuf> {
+        match self {
+            Tool::Blender => little_planet::export::blend::find_blender(None).ok(),
+            Tool::GltfValidator => {
+                let tools = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/tools");
+                (tools.join("node_modules/gltf-validator").is_dir() && which("node").is_some())
+                    .then(|| tools.join("validate.mjs"))
+            }
+            Tool::XvfbRun => which("xvfb-run"),
+            Tool::PythonPackage => {
+                let dir = std::env::var_os("LITTLE_PLANET_PYTHONPATH").map_or_else(
+                    || Path::new(env!("CARGO_MANIFEST_DIR")).join("target/python"),
+                    PathBuf::from,
+                );
+                dir.join("little_planet/_native.abi3.so")
+                    .is_file()
+                    .then_some(dir)
+            }
+            Tool::AddonZip => {
+                Some(Path::new(env!("CARGO_MANIFEST_DIR")).join("out/little_planet_blender.zip"))
+                    .filter(|p| p.is_file())
+            }
+            Tool::PythonNumpy => [which("python3"), Some(PathBuf::from("/usr/bin/python3"))]
+                .into_iter()
+                .flatten()
+                .find(|p| {
+                    Command::new(p)
+                        .args([
+                            "-c",
+                            "import sys, numpy; assert sys.version_info >= (3, 11)",
+                        ])
+                        .output()
+                        .is_ok_and(|o| o.status.success())
+                }),
+        }
+    }
+}
+
+/// Whether missing tools fail the tests (`tests/run.sh`) rather than skip them.
+pub fn required() -> bool {
+    std::env::var_os("LITTLE_PLANET_REQUIRE_TOOLS").is_some()
+}
+
+/// The policy of the module doc for a missing `what`: `None` (skip) or a panic.
+fn missing<T>(what: &str) -> Option<T> {
+    if required() {
+        panic!("LITTLE_PLANET_REQUIRE_TOOLS is set, and {what} is missing");
+    }
+    eprintln!("skipped: needs {what}");
+    None
+}
+
+/// `tool`'s path, or `None` when it is missing and the test should skip (see the module doc).
+pub fn need(tool: Tool) -> Option<PathBuf> {
+    tool.find().or_else(|| missing(tool.install_hint()))
+}
+
+/// The one headless adapter the renderer's tests share (lavapipe in CI, any GPU
+/// elsewhere), or `None` when there is none and the test should skip.
+#[cfg(feature = "gpu")]
+pub fn gpu() -> Option<&'static little_planet::render::Gpu> {
+    use little_planet::render::Gpu;
+    static GPU: std::sync::OnceLock<Result<Gpu, String>> = std::sync::OnceLock::new();
+    match GPU.get_or_init(|| Gpu::headless().map_err(|e| e.to_string())) {
+        Ok(gpu) => Some(gpu),
+        Err(e) => missing(&format!(
+            "a GPU adapter ({e}; apt-get install mesa-vulkan-drivers gives lavapipe)"
+        )),
+    }
+}
+
+/// `name` on PATH.
+pub fn which(name: &str) -> Option<PathBuf> {
+    std::env::var_os("PATH")?
+        .to_str()?
+        .split(':')
+        .map(|d| Path::new(d).join(name))
+        .find(|p| p.is_file())
+}
+
+/// Runs Blender in the background on `file` (or none) with a Python expression; its
+/// output, stdout then stderr. Fails the test when Blender fails.
+pub fn run_blender(blender: &Path, file: Option<&Path>, expr: &str) -> String {
+    let mut cmd = Command::new(blender);
+    cmd.args([
+        "--background",
+        "--factory-startup",
+        "--python-exit-code",
+        "1",
+    ]);
+    if let Some(f) = file {
+        cmd.arg(f);
+    }
+    let out = cmd.args(["--python-expr", expr]).output().unwrap();
+    let text = String::from_utf8_lossy(&[out.stdout, out.stderr].concat()).into_owned();
+    assert!(out.status.success(), "Blender failed:\n{text}");
+    text
+}
+
+/// The Khronos glTF-Validator (`tests/tools`) reports 0 errors and 0 warnings for each
+/// of `files`; skipped (by the policy) without it.
+pub fn validate(files: &[PathBuf]) {
+    let Some(script) = need(Tool::GltfValidator) else {
+        return;
+    };
+    let out = Command::new("node")
+        .arg(script)
+        .args(files)
+        .output()
+        .unwrap();
+    let stdout = String::from_utf8_lossy(&out.stdout);
+    let lines: Vec<&str> = stdout.lines().collect();
+    assert_eq!(
+        lines.len(),
+        files.len(),
+        "validator output: {stdout}{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    for line in lines {
+        let v: serde_json::Value = serde_json::from_str(line).unwrap();
+        assert_eq!(v["errors"], 0, "{line}");
+        assert_eq!(v["warnings"], 0, "{line}");
+    }
+    assert!(out.status.success());
+}
