@@ -119,3 +119,113 @@ fn the_addon_builds_animates_saves_reopens_and_renders_the_planet() {
     let b = std::fs::read(dir.join("render_0002.png")).expect("frame 2 rendered");
     assert!(a.len() > 100 && b.len() > 100);
 }
+
+/// The add-on's frames 1 and 25 in Cycles render as `planet render` does at those times
+/// (the `.blend` test's measure and thresholds), and two Blender processes that split
+/// frames 1 to 4 as a farm does (Placeholders, no Overwrite, one shared folder) render the
+/// same pixels as one process rendering them all: each frame depends only on the file and
+/// its number.
+#[cfg(feature = "gpu")]
+#[test]
+fn the_addon_renders_as_planet_render_and_splits_over_a_farm() {
+    use crate::measure::{difference, ours};
+    use little_planet::render::RgbaImage;
+    let Some(blender) = blender() else { return };
+    let Some(gpu) = crate::common::gpu() else {
+        return;
+    };
+    let Some(zip) = need(Tool::AddonZip) else {
+        return;
+    };
+    let dir = crate::common::temp_dir("blender-addon-render");
+    let tools = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/tools");
+    let side = 192u32;
+    let mut cmd = fresh_blender(&blender, &dir);
+    cmd.arg("--python")
+        .arg(tools.join("addon_render.py"))
+        .arg("--")
+        .arg(&zip)
+        .arg(&dir)
+        .arg(side.to_string())
+        .arg("16");
+    run(cmd);
+    for (f, tau) in [(1, 0.0f32), (25, 4.0)] {
+        let params = Params {
+            segments: 128,
+            time: tau,
+            ..Params::default()
+        };
+        let cycles = RgbaImage::read_png(&dir.join(format!("cycles_{f}.png"))).unwrap();
+        let (all, inner, ring) = difference(&cycles, &ours(gpu, &params, side), &params);
+        eprintln!(
+            "frame {f}: Cycles against planet render: disc {all:.4}, inner {inner:.4}, ring {ring:.4}"
+        );
+        assert!(
+            all < 0.04 && inner < 0.05 && ring < 0.04,
+            "frame {f}: disc {all}, inner {inner}, ring {ring}"
+        );
+    }
+
+    // The farm: two processes at once on one folder, then one process alone.
+    let blend = dir.join("farm.blend");
+    let workers: Vec<_> = (0..2)
+        .map(|_| {
+            let mut cmd = fresh_blender(&blender, &dir);
+            cmd.arg(&blend).arg("-a");
+            cmd.spawn().unwrap()
+        })
+        .collect();
+    for mut w in workers {
+        assert!(w.wait().unwrap().success());
+    }
+    let mut cmd = fresh_blender(&blender, &dir);
+    cmd.arg(&blend)
+        .arg("-o")
+        .arg(dir.join("single/frame_"))
+        .arg("-a");
+    run(cmd);
+    for f in 1..=4 {
+        let name = format!("frame_{f:04}.png");
+        let farm = RgbaImage::read_png(&dir.join("farm").join(&name)).unwrap();
+        let single = RgbaImage::read_png(&dir.join("single").join(&name)).unwrap();
+        assert!(
+            farm.width > 0 && farm.pixels == single.pixels,
+            "frame {f} differs"
+        );
+    }
+    // And the planet moves over them (the handler ran during the render).
+    let read = |f: u32| RgbaImage::read_png(&dir.join(format!("single/frame_{f:04}.png"))).unwrap();
+    assert_ne!(
+        read(1).pixels,
+        read(4).pixels,
+        "frames 1 and 4 are the same picture"
+    );
+}
+
+/// A native module that does not load in this Blender: the add-on still registers, and
+/// adding the planet reports one message that says what to do, not a traceback.
+#[test]
+fn a_module_for_another_platform_is_one_clear_report() {
+    let Some(blender) = blender() else { return };
+    let Some(zip) = need(Tool::AddonZip) else {
+        return;
+    };
+    let dir = crate::common::temp_dir("blender-addon-broken");
+    let mut cmd = fresh_blender(&blender, &dir);
+    cmd.arg("--python")
+        .arg(Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/tools/addon_broken.py"))
+        .arg("--")
+        .arg(&zip)
+        .arg(&dir);
+    let text = run(cmd);
+    let msg = text
+        .lines()
+        .find_map(|l| l.strip_prefix("RESULT "))
+        .unwrap_or_else(|| panic!("no result:\n{text}"));
+    assert!(
+        msg.contains("native module does not load in this Blender")
+            && msg.contains("bash src/python/build.sh")
+            && !msg.contains("Traceback"),
+        "{msg}"
+    );
+}

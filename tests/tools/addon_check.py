@@ -63,6 +63,15 @@ scene.render.filepath = f"{out}/render_"
 scene.render.image_settings.file_format = "PNG"
 scene.frame_set(1)
 bpy.ops.wm.save_as_mainfile(filepath=f"{out}/planet.blend")
+
+# Removing the add-on leaves the shells as plain meshes.
+counts = {o.name: len(o.data.vertices) for o in bpy.data.objects if o.type == "MESH"}
+bpy.ops.preferences.addon_disable(module="little_planet_blender")
+plain = {o.name: len(o.data.vertices) for o in bpy.data.objects if o.type == "MESH"}
+assert plain == counts and plain["ground"] > 0, (plain, counts)
+assert not hasattr(bpy.types.Object, "little_planet")
+scene.frame_set(3)  # no handler is left behind
+assert {o.name: len(o.data.vertices) for o in bpy.data.objects if o.type == "MESH"} == counts
 print("RESULT " + json.dumps({
     "r1": r1, "r10": r10, "ground_vertices": ground_vertices, "held": held,
     "materials": sorted(m.name for m in bpy.data.materials if m.users),
