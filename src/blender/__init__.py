@@ -2,7 +2,7 @@
 Rust core (the `little_planet` module inside this add-on).
 
 Add > Mesh > Little Planet makes a collection: an empty `little planet` that holds every
-parameter (the panel in the Properties editor's Object tab, grouped as the original's), the
+parameter (the Properties editor's Object tab, grouped as the original's), the
 shells ground, water, clouds, atmosphere and sun as its children, the light and the
 original's camera. The planet's own frame is the original's (Y up); the empty turns it to
 Blender's Z up, so that the meshes hold Rust's numbers as they are.
@@ -66,7 +66,17 @@ def rgb_to_hex(c):
 def make_props():
     """The PropertyGroup class, one property per row of the parameter table: its range,
     default and effect (as the tooltip) come from the table."""
-    ann = {"is_planet": bpy.props.BoolProperty(default=False, options={"HIDDEN"})}
+    ann = {
+        "is_planet": bpy.props.BoolProperty(default=False, options={"HIDDEN"}),
+        "exact_normals": bpy.props.BoolProperty(
+            name="Exact normals",
+            description="The CPU's exact vertex normals as custom split normals, as every "
+            "export carries them. Off: Blender's own smooth normals (averaged face normals), "
+            "several times faster per frame for scrubbing",
+            default=True,
+            update=on_edit,
+        ),
+    }
     for s in specs():
         kw = dict(name=s["key"].replace("_", " "), description=s["effect"], update=on_edit)
         if s["kind"] == "number":
@@ -109,16 +119,18 @@ def frame_index(scene):
     return scene.frame_current - scene.frame_start, fps
 
 
-def set_mesh(me, m, topology):
-    """Mesh `me` takes the Rust mesh `m` (a dict of numpy arrays): positions and custom
-    normals, the colours where there are, and the triangles when `topology` (a new mesh or
-    the clouds' cut, which changes every frame)."""
+def set_mesh(me, m, topology, exact):
+    """Mesh `me` takes the Rust mesh `m` (a dict of numpy arrays): positions, the normals
+    (`exact`: the mesh's own as custom split normals; else Blender's smooth ones), the
+    colours where there are, and the triangles when `topology` (a new mesh or the clouds'
+    cut, which changes every frame)."""
     import numpy as np
 
     pos = m["positions"]
     idx = m["indices"]
     n, t = len(pos), len(idx) // 3
-    if topology or len(me.vertices) != n or len(me.polygons) != t:
+    stale = not exact and me.has_custom_normals  # only a new topology drops them
+    if topology or stale or len(me.vertices) != n or len(me.polygons) != t:
         me.clear_geometry()
         me.vertices.add(n)
         me.loops.add(3 * t)
@@ -142,9 +154,9 @@ def set_mesh(me, m, topology):
         me.color_attributes[0].data.foreach_set("color", rgba.ravel())
     me.vertices.foreach_set("co", pos.ravel())
     me.update()
-    if n:
-        if hasattr(me, "use_auto_smooth"):
-            me.use_auto_smooth = True
+    if hasattr(me, "use_auto_smooth"):  # Blender before 4.1
+        me.use_auto_smooth = exact
+    if n and exact:
         me.normals_split_custom_set_from_vertices(m["normals"])
 
 
@@ -165,10 +177,11 @@ def rebuild(root, names, scene):
     if rest:
         p = dict(params, time=lp.frame_time(params, k, fps))
         meshes.update(lp.build(p, rest))
+    exact = root.little_planet.exact_normals
     for name in names:
         if name in objs:
-            set_mesh(objs[name].data, meshes[name], topology=name == "clouds")
-    root["little_planet_built"] = json.dumps(params)
+            set_mesh(objs[name].data, meshes[name], name == "clouds", exact)
+    root["little_planet_built"] = json.dumps(dict(params, exact_normals=exact))
 
 
 def changed_shells(root):
@@ -180,6 +193,8 @@ def changed_shells(root):
     except ValueError:
         built = {}
     names = set(ANIMATED)
+    if built.get("exact_normals", True) != root.little_planet.exact_normals:
+        names.update(lp.SHELLS)
     for s in specs():
         if built.get(s["key"]) != params[s["key"]]:
             names.update(s["rebuilds"])
@@ -307,8 +322,17 @@ class LITTLEPLANET_OT_add(bpy.types.Operator):
         return {"FINISHED"}
 
 
+def planet_of(obj):
+    """The planet `obj` belongs to (its root empty, or a shell's parent), or None."""
+    while obj is not None:
+        if obj.type == "EMPTY" and obj.little_planet.is_planet:
+            return obj
+        obj = obj.parent
+    return None
+
+
 class LITTLEPLANET_PT_panel(bpy.types.Panel):
-    """The parameters, grouped as the original's panel"""
+    """The parameters of the selected planet, grouped as the original's panel"""
 
     bl_label = "Little Planet"
     bl_space_type = "PROPERTIES"
@@ -317,14 +341,14 @@ class LITTLEPLANET_PT_panel(bpy.types.Panel):
 
     @classmethod
     def poll(cls, context):
-        o = context.object
-        return o is not None and (lp is None or (o.type == "EMPTY" and o.little_planet.is_planet))
+        return lp is None or planet_of(context.object) is not None
 
     def draw(self, context):
         if lp is None:
             self.layout.label(text=IMPORT_ERROR, icon="ERROR")
             return
-        props = context.object.little_planet
+        props = planet_of(context.object).little_planet
+        self.layout.prop(props, "exact_normals")
         group = None
         col = self.layout
         for s in specs():

@@ -128,13 +128,13 @@ impl PyParams {
         self.inner.to_toml_table() == other.inner.to_toml_table()
     }
 
-    fn __repr__(&self) -> String {
-        let changed = self.inner.changed_keys(&Params::default());
-        let items: Vec<String> = changed
-            .iter()
-            .map(|k| format!("{k}={:?}", self.inner.value_text(k)))
-            .collect();
-        format!("Params({})", items.join(", "))
+    /// `Params(key=value, ...)` with the values that differ from the defaults.
+    fn __repr__(&self, py: Python<'_>) -> PyResult<String> {
+        let mut items = Vec::new();
+        for k in self.inner.changed_keys(&Params::default()) {
+            items.push(format!("{k}={}", self.get(py, k)?.bind(py).repr()?));
+        }
+        Ok(format!("Params({})", items.join(", ")))
     }
 }
 
