@@ -159,3 +159,40 @@ pub fn texture_images(blender: &Path) {
         eprintln!("{name} against 1024 segments, the ground alone: mean |diff| {all:.4}");
     }
 }
+
+/// README.md's picture of the add-on: Blender's window under xvfb-run with the planet
+/// added (128 segments), the viewport rendered in Cycles from the planet's camera, and the
+/// panel of parameters (`tests/tools/addon_panel.py`, run twice in fresh user folders).
+pub fn addon_image(xvfb_run: &Path, blender: &Path, zip: &Path) {
+    let home = tmp("addon-image");
+    let script = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/tools/addon_panel.py");
+    let png = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/images/blender-addon.png");
+    let env = |cmd: &mut Command| {
+        cmd.env("BLENDER_USER_CONFIG", home.join("config"))
+            .env("BLENDER_USER_SCRIPTS", home.join("scripts"));
+    };
+    let mut setup = Command::new(blender);
+    env(&mut setup);
+    let ok = setup
+        .args(["-b", "--python-exit-code", "1", "--python"])
+        .arg(&script)
+        .arg("--")
+        .arg(zip)
+        .status()
+        .unwrap();
+    assert!(ok.success(), "installing the add-on failed");
+    let mut shot = Command::new(xvfb_run);
+    env(&mut shot);
+    let ok = shot
+        .args(["-a", "-s", "-screen 0 1600x1000x24"])
+        .arg(blender)
+        .arg("--python")
+        .arg(&script)
+        .arg("--")
+        .arg(zip)
+        .arg(&png)
+        .status()
+        .unwrap();
+    assert!(ok.success() && png.is_file(), "the screenshot failed");
+    eprintln!("wrote {}", png.display());
+}

@@ -45,6 +45,9 @@ enum Task {
     TextureImages,
     /// Render the .blend in Eevee under xvfb-run and print the Blender measure.
     Eevee,
+    /// Write tests/images/blender-addon.png: the add-on's planet and panel in Blender's
+    /// window under xvfb-run (needs out/little_planet_blender.zip: src/python/build.sh).
+    AddonImage,
 }
 
 /// The `planet` binary beside this example (`target/<profile>/planet`), built if missing.
@@ -91,6 +94,11 @@ fn main() {
         Task::FigureImages => figures::images(gpu()),
         Task::BlenderImages => blender::images(gpu(), &blender()),
         Task::TextureImages => blender::texture_images(&blender()),
+        Task::AddonImage => blender::addon_image(
+            &tools::need(tools::Tool::XvfbRun).expect("required above"),
+            &blender(),
+            &tools::need(tools::Tool::AddonZip).expect("required above"),
+        ),
         Task::Eevee => blender::eevee(
             gpu(),
             &tools::need(tools::Tool::XvfbRun).expect("required above"),

@@ -29,14 +29,18 @@ def shoot():
     for area in bpy.context.screen.areas:
         if area.type == "VIEW_3D":
             space = area.spaces[0]
-            space.shading.type = "MATERIAL"
+            space.shading.type = "RENDERED"
             space.overlay.show_overlays = False
             space.shading.use_scene_world = True
             space.shading.use_scene_lights = True
             space.region_3d.view_perspective = "CAMERA"
         if area.type == "PROPERTIES":
             area.spaces[0].context = "OBJECT"
-    bpy.app.timers.register(save, first_interval=8.0)
+            region = [r for r in area.regions if r.type == "WINDOW"][0]
+            with bpy.context.temp_override(area=area, region=region):
+                for _ in range(12):
+                    bpy.ops.view2d.scroll_down(deltay=100)
+    bpy.app.timers.register(save, first_interval=25.0)
 
 
 def save():
