@@ -11,7 +11,8 @@ Blender's Z up, so that the meshes hold Rust's numbers as they are.
 - Every parameter is an animatable property (keyframes, drivers). A persistent
   frame-change handler rebuilds the water and clouds at tau = time + 4 (frame - start) /
   fps from the parameters' values at that frame (and any other shell whose parameters
-  changed), so frame k is frame k of `planet export --animate`, bit for bit.
+  changed, and the materials when a colour or opacity did), so frame k is frame k of
+  `planet export --animate`, bit for bit.
 - Each frame depends only on the file and its frame number: a render farm may split the
   frames over processes.
 - The materials and render settings come from the script `planet export --format blend`
@@ -184,9 +185,11 @@ def rebuild(root, names, scene):
     root["little_planet_built"] = json.dumps(dict(params, exact_normals=exact))
 
 
-def changed_shells(root):
-    """The shells whose parameters differ from those they were built with (all of them
-    when nothing was built yet), plus the water and clouds, which move every frame."""
+def changes(root):
+    """What differs from the parameters the planet was built with (everything when nothing
+    was built yet): the shells to rebuild, always with the water and clouds, which move
+    every frame; and whether a shading input (a colour, an opacity: a parameter that
+    rebuilds no shell) changed, so that the materials must follow."""
     params = params_of(root.little_planet)
     try:
         built = json.loads(root.get("little_planet_built", "{}"))
@@ -195,10 +198,20 @@ def changed_shells(root):
     names = set(ANIMATED)
     if built.get("exact_normals", True) != root.little_planet.exact_normals:
         names.update(lp.SHELLS)
+    shading = False
     for s in specs():
         if built.get(s["key"]) != params[s["key"]]:
             names.update(s["rebuilds"])
-    return [n for n in lp.SHELLS if n in names]
+            shading = shading or not s["rebuilds"]
+    return [n for n in lp.SHELLS if n in names], shading
+
+
+def follow(root, scene):
+    """Brings planet `root` up to its parameters' values now."""
+    names, shading = changes(root)
+    rebuild(root, names, scene)
+    if shading:
+        update_materials(root)
 
 
 def planets(scene):
@@ -230,9 +243,7 @@ def on_edit(props, context):
     except ValueError as e:  # held by the properties' limits; this is the table's word
         print(f"Little Planet: {e}")
         return
-    scene = context.scene if context and context.scene else bpy.context.scene
-    rebuild(root, changed_shells(root), scene)
-    update_materials(root)
+    follow(root, context.scene if context and context.scene else bpy.context.scene)
 
 
 @persistent
@@ -241,7 +252,7 @@ def on_frame(scene, depsgraph=None):
         return
     for root in planets(scene):
         try:
-            rebuild(root, changed_shells(root), scene)
+            follow(root, scene)
         except ValueError as e:
             print(f"Little Planet: frame {scene.frame_current}: {e}")
 
@@ -253,7 +264,7 @@ def on_load(_dummy=None):
     for scene in bpy.data.scenes:
         for root in planets(scene):
             root["little_planet_built"] = "{}"
-            rebuild(root, changed_shells(root), scene)
+            follow(root, scene)
 
 
 def add_planet(context):

@@ -41,6 +41,12 @@ pub struct ExportArgs {
     /// cloud noise cross-faded over the period; see `planet params`, loop_period).
     #[arg(long = "loop", requires = "animate")]
     looped: bool,
+    /// The glTF light for its clients: blender (pi x 683 lux, which Blender's importer
+    /// reads as a sun of strength pi) or viewer (pi lux, for three.js, the Khronos Sample
+    /// Viewer and the web's glTF viewers, which read lux as it is). The .blend is right
+    /// either way.
+    #[arg(long, value_name = "CLIENT", default_value = "blender", value_parser = super::keyword::<export::gltf::Light>())]
+    light: export::gltf::Light,
     /// With --format blend: the Blender to run (default: `blender` on PATH).
     #[arg(long, value_name = "PATH")]
     blender: Option<PathBuf>,
@@ -107,6 +113,7 @@ pub fn run(args: ExportArgs) -> anyhow::Result<()> {
         frames: frames.as_ref(),
         blend,
         texture: args.texture,
+        light: args.light,
     };
     let files = export::write_with(&planet, &params, format, &args.out, &opts)?;
     bar.finish_and_clear();

@@ -166,7 +166,12 @@ pub fn encode_blend(
         let path = tmp.0.join(name);
         std::fs::write(&path, bytes).map_err(|source| ExportError::Write { path, source })
     };
-    // Streamed to the file: an animation's frames are built as they are written.
+    // Streamed to the file: an animation's frames are built as they are written. The
+    // script sets the sun's strength itself; Blender's convention keeps the import right.
+    let add = Additions {
+        light: super::gltf::Light::Blender,
+        ..add
+    };
     let glb = encode_glb(planet, params, add)?;
     let glb_path = tmp.0.join("planet.glb");
     std::fs::File::create(&glb_path)

@@ -29,6 +29,9 @@ pub struct ExportOptions<'a> {
     /// `--texture N`: bake the ground's colour and normal maps, N x N/2 (checked with
     /// `bake::check_texture`), into every format that carries them.
     pub texture: Option<u32>,
+    /// `--light`: the glTF light's intensity for Blender's importer or the web's viewers
+    /// (the `.blend` sets its own sun, so it is right either way).
+    pub light: gltf::Light,
 }
 
 use crate::animation::{Animation, Frames};
@@ -152,6 +155,7 @@ pub fn encode_with<'a>(
     let add = gltf::Additions {
         textures,
         frames: opts.frames,
+        light: opts.light,
     };
     if format == Format::Blend {
         let blend = opts

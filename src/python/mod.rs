@@ -57,21 +57,11 @@ impl PyParams {
     #[new]
     #[pyo3(signature = (preset = None, **values))]
     fn new(preset: Option<&str>, values: Option<&Bound<'_, PyDict>>) -> PyResult<Self> {
-        let mut inner = match preset {
+        let inner = match preset {
             Some(name) => Params::preset(name).map_err(value_error)?,
             None => Params::default(),
         };
-        if let Some(values) = values {
-            for (k, v) in values.iter() {
-                let key: String = k.extract()?;
-                Params::spec(&key).map_err(value_error)?;
-                inner
-                    .set(&key, &value_text(&key, &v)?)
-                    .map_err(value_error)?;
-            }
-        }
-        inner.validate().map_err(value_error)?;
-        Ok(PyParams { inner })
+        PyParams::with_values(inner, values)
     }
 
     /// The parameters of a TOML file (`planet.toml`, `--config`), over the defaults.
@@ -90,18 +80,8 @@ impl PyParams {
     /// A copy with `values` set and validated; this one is unchanged.
     #[pyo3(signature = (**values))]
     fn replace(&self, values: Option<&Bound<'_, PyDict>>) -> PyResult<Self> {
-        let mut inner = self.inner.clone();
-        if let Some(values) = values {
-            for (k, v) in values.iter() {
-                let key: String = k.extract()?;
-                Params::spec(&key).map_err(value_error)?;
-                inner
-                    .set(&key, &value_text(&key, &v)?)
-                    .map_err(value_error)?;
-            }
-        }
-        inner.validate().map_err(value_error)?;
-        Ok(PyParams { inner })
+        let inner = self.inner.clone();
+        PyParams::with_values(inner, values)
     }
 
     /// Every parameter as a dict, in the table's order: numbers as float or int,
@@ -139,6 +119,21 @@ impl PyParams {
 }
 
 impl PyParams {
+    /// `inner` with each of `values` set as `--set key=value` sets it, then validated.
+    fn with_values(mut inner: Params, values: Option<&Bound<'_, PyDict>>) -> PyResult<Self> {
+        if let Some(values) = values {
+            for (k, v) in values.iter() {
+                let key: String = k.extract()?;
+                Params::spec(&key).map_err(value_error)?;
+                inner
+                    .set(&key, &value_text(&key, &v)?)
+                    .map_err(value_error)?;
+            }
+        }
+        inner.validate().map_err(value_error)?;
+        Ok(PyParams { inner })
+    }
+
     fn get(&self, py: Python<'_>, key: &str) -> PyResult<Py<PyAny>> {
         let spec = Params::spec(key).map_err(value_error)?;
         let text = self.inner.value_text(key);
@@ -363,17 +358,21 @@ fn frame<'py>(
     PyTuple::new(py, [mesh_dict(py, w)?, mesh_dict(py, c)?])
 }
 
-/// `export(params=None, out="out", format="glb", texture=None)`: writes the planet as
-/// `planet export` does (all files or none) and returns the paths written.
+/// `export(params=None, out="out", format="glb", texture=None, light="blender")`: writes
+/// the planet as `planet export` does (all files or none) and returns the paths written.
 #[pyfunction]
-#[pyo3(signature = (params = None, out = std::path::PathBuf::from("out"), format = "glb", texture = None))]
+#[pyo3(signature = (params = None, out = std::path::PathBuf::from("out"), format = "glb", texture = None, light = "blender"))]
 fn export(
     py: Python<'_>,
     params: Option<&Bound<'_, PyAny>>,
     out: std::path::PathBuf,
     format: &str,
     texture: Option<u32>,
+    light: &str,
 ) -> PyResult<Vec<std::path::PathBuf>> {
+    let light = light
+        .parse::<crate::export::gltf::Light>()
+        .map_err(|allowed| value_error(format!("invalid light {light:?}: {allowed}")))?;
     let p = params_of(params)?;
     let fmt = format
         .parse::<Format>()
@@ -390,6 +389,7 @@ fn export(
         let planet = Planet::build(&p, |_| {});
         let opts = ExportOptions {
             texture,
+            light,
             ..ExportOptions::default()
         };
         crate::export::write_with(&planet, &p, fmt, &out, &opts)

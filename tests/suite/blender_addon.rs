@@ -81,6 +81,10 @@ fn the_addon_builds_animates_saves_reopens_and_renders_the_planet() {
         "sea radius {r1} at 1, {r10} at 10"
     );
     assert_eq!(r["ground_vertices"], 49 * 49 - 2);
+    assert_eq!(
+        r["colour_moved"], true,
+        "a keyframed cloud colour reaches the material"
+    );
     assert_eq!(r["held"], 3, "the property's limit holds segments: {r}");
     for shell in ["atmosphere", "clouds", "ground", "sun", "water"] {
         assert!(

@@ -301,3 +301,27 @@ fn exports_are_deterministic() {
     };
     assert!(bytes(&p1) == bytes(&p2));
 }
+
+/// `--light` states the sun's intensity for its clients: pi x 683 lux for Blender's
+/// importer (the default), pi for the web's viewers; the viewers' file validates; a bad
+/// value is one message and exit 2, with nothing written.
+#[test]
+fn the_light_is_stated_for_its_clients() {
+    let intensity = |dir: &std::path::Path| {
+        let (doc, _, _) = gltf::import(dir.join("planet.glb")).unwrap();
+        let light = doc.lights().expect("KHR_lights_punctual").next().unwrap();
+        light.intensity()
+    };
+    let blender = common::export_into("light-blender", &["--segments", "16"]);
+    let viewer = common::export_into("light-viewer", &["--segments", "16", "--light", "viewer"]);
+    let pi = std::f32::consts::PI;
+    assert_eq!(intensity(&blender), pi * 683.0);
+    assert_eq!(intensity(&viewer), pi);
+    common::validate(&[viewer.join("planet.glb")]);
+    let dir = common::temp_dir("light-bad");
+    let out = common::planet(&dir, &["export", "--light", "sun"]);
+    assert_eq!(out.status.code(), Some(2));
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(err.contains("blender") && err.contains("viewer"), "{err}");
+    assert!(!dir.join("out").exists());
+}

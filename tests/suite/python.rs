@@ -63,12 +63,13 @@ fn f32s(bytes: &[u8]) -> Vec<f32> {
 }
 
 /// `build` and `frame` give the library's meshes, bit for bit: every shell of a planet
-/// with changed parameters, and frame 5 of an animation at 30 fps.
+/// with changed parameters, and frame 5 of an animation at 30 fps; `export` writes the
+/// CLI's bytes, and its `planet.toml` reads back as the same parameters.
 #[test]
 fn build_and_frame_give_the_librarys_meshes_bit_for_bit() {
     let Some(py) = tools() else { return };
     let dir = crate::common::temp_dir("python-arrays");
-    python(
+    let printed = python(
         &py,
         "import little_planet as lp, numpy as np\n\
          p = lp.Params(segments=40, sea_level=12.5, cloud_color='#ddccbb', sphere='uv')\n\
@@ -83,7 +84,11 @@ fn build_and_frame_give_the_librarys_meshes_bit_for_bit() {
          w, c = lp.frame(p, 5, 30)\n\
          open('w5.pos', 'wb').write(w['positions'].tobytes())\n\
          open('c5.pos', 'wb').write(c['positions'].tobytes())\n\
-         open('c5.idx', 'wb').write(c['indices'].tobytes())\n",
+         open('c5.idx', 'wb').write(c['indices'].tobytes())\n\
+         written = lp.export(p, 'exp', 'glb')\n\
+         assert lp.Params.from_toml('exp/planet.toml') == p\n\
+         assert p.replace(sea_level=0) != p and p.sea_level == 12.5\n\
+         print(sorted(str(w).split('/')[-1] for w in written))\n",
         &dir,
     );
     let mut params = Params::default();
@@ -130,6 +135,25 @@ fn build_and_frame_give_the_librarys_meshes_bit_for_bit() {
         "the clouds of frame 5 have vertices"
     );
     assert_ne!(w.positions, planet[Shell::Water].positions, "frame 5 moved");
+    assert_eq!(printed.trim(), "['planet.glb', 'planet.toml']");
+    let sets = [
+        "segments=40",
+        "sea_level=12.5",
+        "cloud_color=#ddccbb",
+        "sphere=uv",
+    ];
+    let mut args = vec!["export", "--quiet", "--out", "cli"];
+    for s in &sets {
+        args.extend(["--set", s]);
+    }
+    assert!(crate::common::planet(&dir, &args).status.success());
+    for name in ["planet.glb", "planet.toml"] {
+        assert!(
+            std::fs::read(dir.join("exp").join(name)).unwrap()
+                == std::fs::read(dir.join("cli").join(name)).unwrap(),
+            "{name}: Python's export differs from the CLI's"
+        );
+    }
 }
 
 /// A bad value raises ValueError with the CLI's message; nothing else is accepted quietly.

@@ -9,21 +9,17 @@ small two-frame render. Prints one JSON line, prefixed `RESULT `.
 """
 
 import json
+import os
 import sys
 
 import bpy
 import numpy as np
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from addon_setup import fresh_planet  # noqa: E402
+
 zip_path, out = sys.argv[sys.argv.index("--") + 1 :][:2]
-bpy.ops.preferences.addon_install(filepath=zip_path)
-bpy.ops.preferences.addon_enable(module="little_planet_blender")
-bpy.ops.wm.save_userpref()
-bpy.ops.wm.read_homefile(use_empty=True)
-scene = bpy.context.scene
-scene.render.fps, scene.render.fps_base = 24, 1.0
-scene.frame_start, scene.frame_end = 1, 12
-assert bpy.ops.mesh.little_planet_add() == {"FINISHED"}
-root = bpy.data.objects["little planet"]
+scene, root = fresh_planet(zip_path, 12)
 props = root.little_planet
 props.segments = 48
 
@@ -50,6 +46,22 @@ r1 = radius()
 scene.frame_set(10)
 r10 = radius()
 ground_vertices = len(bpy.data.objects["ground"].data.vertices)
+
+
+def colours(name):
+    mat = bpy.data.objects[name].data.materials[0]
+    return [tuple(i.default_value) for n in mat.node_tree.nodes for i in n.inputs if i.type == "RGBA"]
+
+
+# A keyframed colour: the material follows it from frame to frame.
+props.cloud_color = (1.0, 1.0, 1.0)
+root.keyframe_insert("little_planet.cloud_color", frame=1)
+props.cloud_color = (1.0, 0.0, 0.0)
+root.keyframe_insert("little_planet.cloud_color", frame=10)
+scene.frame_set(1)
+white = colours("clouds")
+scene.frame_set(10)
+red = colours("clouds")
 # Out of range: the property's limit holds it.
 props.segments = 1
 held = props.segments
@@ -74,5 +86,6 @@ scene.frame_set(3)  # no handler is left behind
 assert {o.name: len(o.data.vertices) for o in bpy.data.objects if o.type == "MESH"} == counts
 print("RESULT " + json.dumps({
     "r1": r1, "r10": r10, "ground_vertices": ground_vertices, "held": held,
+    "colour_moved": white != red and any(c[1] < 0.01 and c[0] > 0.5 for c in red),
     "materials": sorted(m.name for m in bpy.data.materials if m.users),
 }))

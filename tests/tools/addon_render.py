@@ -8,20 +8,17 @@ DIR/farm.blend: frames 1 to 4 at SIDE / 4, a fixed seed, and the output settings
 farm uses on a shared folder (Placeholders on, Overwrite off) into DIR/farm/.
 """
 
+import os
 import sys
 
 import bpy
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from addon_setup import fresh_planet  # noqa: E402
+
 zip_path, out, side, samples = sys.argv[sys.argv.index("--") + 1 :][:4]
-bpy.ops.preferences.addon_install(filepath=zip_path)
-bpy.ops.preferences.addon_enable(module="little_planet_blender")
-bpy.ops.wm.save_userpref()
-bpy.ops.wm.read_homefile(use_empty=True)
-scene = bpy.context.scene
-scene.render.fps, scene.render.fps_base = 24, 1.0
-scene.frame_start, scene.frame_end = 1, 25
-assert bpy.ops.mesh.little_planet_add() == {"FINISHED"}
-bpy.data.objects["little planet"].little_planet.segments = 128
+scene, root = fresh_planet(zip_path, 25)
+root.little_planet.segments = 128
 scene.render.resolution_x = scene.render.resolution_y = int(side)
 scene.cycles.samples = int(samples)
 scene.cycles.seed = 7

@@ -36,7 +36,7 @@ if blend:
 sys.argv = ["blender"] + (["--"] + rest if rest else [])
 try:
     if script:
-        exec(compile(open(script).read(), script, "exec"), {"__name__": "__main__"})
+        exec(compile(open(script).read(), script, "exec"), {"__name__": "__main__", "__file__": script})
     if expr:
         exec(expr, {"__name__": "__main__"})
     if output:

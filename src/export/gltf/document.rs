@@ -3,7 +3,7 @@
 
 use super::buffer::{Bin, IndexWidth, f32_bytes, flip_v};
 use super::material::material;
-use super::{Additions, LIGHT_INTENSITY};
+use super::{Additions, Light};
 use crate::mesh::Mesh;
 use crate::params::Params;
 use crate::planet::Planet;
@@ -330,7 +330,7 @@ pub fn document<'a>(
         b.flipbook_animation(&flipbooks, frames);
     }
 
-    nodes.push(b.light_node());
+    nodes.push(b.light_node(add.light));
     nodes.push(b.camera_node());
 
     let scene = b.root.push(json::Scene {
@@ -353,7 +353,7 @@ pub fn document<'a>(
 impl Builder<'_> {
     /// The light, as the KHR_lights_punctual extension declares it, and its node; the
     /// extensions the document uses.
-    pub(super) fn light_node(&mut self) -> json::Index<json::Node> {
+    pub(super) fn light_node(&mut self, light: Light) -> json::Index<json::Node> {
         // The original's light was a point light without falloff: every surface got the same
         // intensity, from the direction of L. A glTF point light falls off with the square of
         // the distance (from 10000 away the planet would be lit 1e-8 as bright, and unevenly),
@@ -363,7 +363,7 @@ impl Builder<'_> {
             color: [1.0, 1.0, 1.0],
             extensions: None,
             extras: None,
-            intensity: LIGHT_INTENSITY,
+            intensity: light.intensity(),
             name: Some("light".into()),
             range: None,
             spot: None,

@@ -17,6 +17,7 @@ mod flipbook;
 mod material;
 
 pub use buffer::{GlbStream, IndexWidth};
+
 pub use flipbook::frame_name;
 
 use document::document;
@@ -28,13 +29,39 @@ use crate::params::Params;
 use crate::planet::Planet;
 use gltf::json;
 
-/// Illuminance of the directional light, lux, in Blender's convention. The original's
+/// The glTF light's intensity, lux, for a family of clients (`--light`). The original's
 /// diffuse term is `albedo * dot(n, l)`; a Lambertian surface under a sun of strength `E`
-/// W/m² reflects `albedo * E / pi`, so the sun needs strength pi. Blender's glTF importer
-/// (3.4 and 4.x, lighting mode "Standard") divides lux by 683 lm/W to get W/m², hence
-/// pi * 683 lux. Viewers that take the number as it is (three.js, the Khronos sample
-/// viewer: there intensity pi gives the original's diffuse term) show the planet 683 times
-/// too bright: set the light to pi, or the exposure down by log2(683) = 9.4 stops.
+/// W/m² reflects `albedo * E / pi`, so the sun needs strength pi. The clients disagree on
+/// what the file's number means (KhronosGroup/glTF-Blender-IO#2134), so one value cannot
+/// serve both families:
+/// - Blender's glTF importer (3.4 and 4.x, lighting mode "Standard") divides lux by 683
+///   lm/W to get W/m²: it needs pi * 683 ([`Light::Blender`], the default);
+/// - three.js (`GLTFLoader`), the Khronos glTF Sample Viewer, Babylon.js and the viewers
+///   built on them take the number as it is, as physical lux, in a renderer whose white
+///   Lambertian surface under intensity pi renders at `dot(n, l)`: they need pi
+///   ([`Light::Viewer`]; with `blender` they show the planet 683 times too bright).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum Light {
+    /// pi x 683 lux: Blender's importer (a sun of strength pi).
+    #[default]
+    Blender,
+    /// pi lux: three.js and the web's glTF viewers.
+    Viewer,
+}
+
+crate::keyword::keyword_enum!(Light { Blender = "blender", Viewer = "viewer" });
+
+impl Light {
+    /// The intensity the file states, lux.
+    pub fn intensity(self) -> f32 {
+        match self {
+            Light::Blender => LIGHT_INTENSITY,
+            Light::Viewer => std::f32::consts::PI,
+        }
+    }
+}
+
+/// Blender's convention: pi * 683 lux, which its importer reads as a sun of strength pi.
 pub const LIGHT_INTENSITY: f32 = std::f32::consts::PI * BLENDER_LUMENS_PER_WATT;
 
 /// Blender's glTF importer's conversion of lux to W/m² (`PBR_WATTS_TO_LUMENS`).
@@ -47,6 +74,8 @@ pub struct Additions<'t, 'f> {
     pub textures: Option<&'t GroundTextures>,
     /// Borrowed by the buffer, as the planet's meshes are.
     pub frames: Option<&'f Frames>,
+    /// The light's intensity for its clients.
+    pub light: Light,
 }
 
 /// The planet as one binary glTF (`.glb`) file: a stream that writes it piece by piece,
