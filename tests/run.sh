@@ -19,6 +19,8 @@ ls /usr/share/vulkan/icd.d/lvp_icd*.json >/dev/null 2>&1 || missing+=(mesa-vulka
 ldconfig -p 2>/dev/null | grep -c libvulkan.so.1 >/dev/null || missing+=(libvulkan1)
 command -v xvfb-run >/dev/null 2>&1 || missing+=(xvfb)
 command -v xauth >/dev/null 2>&1 || missing+=(xauth)
+# The web test: headless Chromium with software WebGL (three.js comes from npm, below).
+command -v chromium >/dev/null 2>&1 || missing+=(chromium)
 if [ ${#missing[@]} -gt 0 ]; then
   echo "tests/run.sh: installing ${missing[*]}"
   export DEBIAN_FRONTEND=noninteractive
@@ -28,8 +30,8 @@ fi
 for component in rustfmt clippy; do
   rustup component list --installed 2>/dev/null | grep -q "^$component" || rustup component add "$component"
 done
-if [ ! -d tests/tools/node_modules/gltf-validator ]; then
-  echo "tests/run.sh: installing the glTF-Validator (npm ci --prefix tests/tools)"
+if [ ! -d tests/tools/node_modules/gltf-validator ] || [ ! -d tests/tools/node_modules/three ]; then
+  echo "tests/run.sh: installing the glTF-Validator and three.js (npm ci --prefix tests/tools)"
   npm ci --prefix tests/tools --no-audit --no-fund --loglevel=error
 fi
 

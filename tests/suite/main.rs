@@ -30,3 +30,4 @@ mod render_cli;
 mod shaders;
 mod shells;
 mod sphere;
+mod web;

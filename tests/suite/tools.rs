@@ -24,6 +24,10 @@ pub enum Tool {
     /// The Python package `little_planet` as `src/python/build.sh` assembles it
     /// (`target/python`, or `LITTLE_PLANET_PYTHONPATH`): the folder to put on PYTHONPATH.
     PythonPackage,
+    /// Chromium (Debian's `chromium`), headless with software WebGL.
+    Chromium,
+    /// three.js (npm `three`, `tests/tools`).
+    ThreeJs,
     /// The Blender add-on's zip, `out/little_planet_blender.zip` (`src/python/build.sh`).
     AddonZip,
     /// A Python 3.11 or later with numpy (`python3` on PATH, else Debian's
@@ -41,6 +45,8 @@ impl Tool {
             Tool::PythonPackage => "the Python package: bash src/python/build.sh",
             Tool::PythonNumpy => "Python 3.11+ with numpy: apt-get install python3-numpy",
             Tool::AddonZip => "the add-on: bash src/python/build.sh",
+            Tool::Chromium => "Chromium: apt-get install chromium",
+            Tool::ThreeJs => "three.js: npm ci --prefix tests/tools",
         }
     }
 
@@ -65,6 +71,12 @@ impl Tool {
             Tool::AddonZip => {
                 Some(Path::new(env!("CARGO_MANIFEST_DIR")).join("out/little_planet_blender.zip"))
                     .filter(|p| p.is_file())
+            }
+            Tool::Chromium => which("chromium"),
+            Tool::ThreeJs => {
+                let three = Path::new(env!("CARGO_MANIFEST_DIR"))
+                    .join("tests/tools/node_modules/three/build/three.module.js");
+                three.is_file().then_some(three)
             }
             Tool::PythonNumpy => [which("python3"), Some(PathBuf::from("/usr/bin/python3"))]
                 .into_iter()
