@@ -233,3 +233,37 @@ fn a_module_for_another_platform_is_one_clear_report() {
         "{msg}"
     );
 }
+
+/// Undo across a parameter edit, in Blender's window under xvfb-run (background mode has
+/// no undo stack): the sea level, the water and the handler agree again.
+#[test]
+fn undo_restores_the_parameters_and_the_meshes_together() {
+    let Some(blender) = blender() else { return };
+    let Some(xvfb_run) = need(Tool::XvfbRun) else {
+        return;
+    };
+    let Some(zip) = need(Tool::AddonZip) else {
+        return;
+    };
+    let dir = crate::common::temp_dir("blender-addon-undo");
+    let mut cmd = Command::new(xvfb_run);
+    cmd.env("BLENDER_USER_CONFIG", dir.join("config"))
+        .env("BLENDER_USER_SCRIPTS", dir.join("scripts"))
+        .args(["-a", "-s", "-screen 0 1280x800x24"])
+        .arg(&blender)
+        .args(["--factory-startup", "--python-exit-code", "1", "--python"])
+        .arg(Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/tools/addon_undo.py"))
+        .arg("--")
+        .arg(&zip)
+        .arg(&dir);
+    let text = run(cmd);
+    let line = text
+        .lines()
+        .find_map(|l| l.strip_prefix("RESULT "))
+        .unwrap_or_else(|| panic!("no result:\n{text}"));
+    let r: serde_json::Value = serde_json::from_str(line).unwrap();
+    assert_eq!(r["sea_level"], 0.0, "{r}");
+    for key in ["moved", "restored", "consistent", "handler"] {
+        assert_eq!(r[key], true, "{key}: {r}");
+    }
+}
