@@ -165,9 +165,9 @@ def shells_of(root):
     return {c["little_planet_shell"]: c for c in root.children if "little_planet_shell" in c}
 
 
-def rebuild(root, names, scene):
-    """Rebuilds shells `names` of planet `root` at the scene's current frame."""
-    params = params_of(root.little_planet)
+def rebuild(root, names, scene, params):
+    """Rebuilds shells `names` of planet `root` from `params` (`params_of`) at the scene's
+    current frame."""
     objs = shells_of(root)
     k, fps = frame_index(scene)
     meshes = {}
@@ -185,12 +185,11 @@ def rebuild(root, names, scene):
     root["little_planet_built"] = json.dumps(dict(params, exact_normals=exact))
 
 
-def changes(root):
-    """What differs from the parameters the planet was built with (everything when nothing
-    was built yet): the shells to rebuild, always with the water and clouds, which move
-    every frame; and whether a shading input (a colour, an opacity: a parameter that
-    rebuilds no shell) changed, so that the materials must follow."""
-    params = params_of(root.little_planet)
+def changes(root, params):
+    """What in `params` differs from the parameters the planet was built with (everything
+    when nothing was built yet): the shells to rebuild, always with the water and clouds,
+    which move every frame; and whether a shading input (a colour, an opacity: a parameter
+    that rebuilds no shell) changed, so that the materials must follow."""
     try:
         built = json.loads(root.get("little_planet_built", "{}"))
     except ValueError:
@@ -207,22 +206,25 @@ def changes(root):
 
 
 def follow(root, scene):
-    """Brings planet `root` up to its parameters' values now."""
-    names, shading = changes(root)
-    rebuild(root, names, scene)
+    """Brings planet `root` up to its parameters' values now. Raises ValueError, with the
+    parameter table's message, for values the table refuses."""
+    params = params_of(root.little_planet)
+    names, shading = changes(root, params)
+    rebuild(root, names, scene, params)
     if shading:
-        update_materials(root)
+        update_materials(root, params)
 
 
 def planets(scene):
     return [o for o in scene.objects if o.type == "EMPTY" and o.little_planet.is_planet]
 
 
-def update_materials(root):
-    """The shells' materials from the parameters' shading inputs (colours, opacities)."""
-    cfg = json.loads(lp.scene_json(params_of(root.little_planet)))
+def update_materials(root, params):
+    """The shells' materials from the shading inputs (colours, opacities) of `params`."""
+    cfg = json.loads(lp.scene_json(params))
+    objs = shells_of(root)
     for shell in cfg["shells"]:
-        obj = shells_of(root).get(shell["name"])
+        obj = objs.get(shell["name"])
         if obj is None:
             continue
         old = obj.data.materials[0] if obj.data.materials else None
@@ -239,11 +241,9 @@ def on_edit(props, context):
     if lp is None or not props.is_planet or getattr(root, "type", None) != "EMPTY":
         return
     try:
-        lp.Params(**params_of(props))
+        follow(root, context.scene if context and context.scene else bpy.context.scene)
     except ValueError as e:  # held by the properties' limits; this is the table's word
         print(f"Little Planet: {e}")
-        return
-    follow(root, context.scene if context and context.scene else bpy.context.scene)
 
 
 @persistent
@@ -288,8 +288,7 @@ def add_planet(context):
                 obj.visible_shadow = False
             else:
                 obj.cycles_visibility.shadow = False
-    rebuild(root, list(lp.SHELLS), scene)
-    update_materials(root)
+    follow(root, scene)  # nothing built yet: every shell and material
     from mathutils import Vector
 
     sun = bpy.data.lights.new("light", "SUN")

@@ -33,10 +33,8 @@ struct PyParams {
 /// A Python value as the table's text form (`--set key=value`).
 fn value_text(key: &str, value: &Bound<'_, PyAny>) -> PyResult<String> {
     if let Ok(b) = value.extract::<bool>() {
-        return Err(value_error(format!(
-            "invalid value {b:?} for {key}: {}",
-            Params::spec(key).map_err(value_error)?.range_text()
-        )));
+        let allowed = Params::spec(key).map_err(value_error)?.range_text();
+        return Err(value_error(crate::ParamError::invalid(key, b, allowed)));
     }
     if let Ok(f) = value.extract::<f64>() {
         // f32 values come back from Python as the f64 nearest; their shortest form
@@ -329,10 +327,24 @@ fn build<'py>(
 #[pyfunction(name = "frame_time")]
 #[pyo3(signature = (params, frame, fps = 24.0))]
 fn frame_time_of(params: Option<&Bound<'_, PyAny>>, frame: f64, fps: f64) -> PyResult<f32> {
-    if !(fps.is_finite() && fps > 0.0) {
-        return Err(value_error(format!("invalid fps {fps}: a positive number")));
+    Ok(frame_time(
+        given_params(params)?.time,
+        frame,
+        checked_fps(fps)?,
+    ))
+}
+
+/// `fps` where it is a positive finite number.
+fn checked_fps(fps: f64) -> PyResult<f64> {
+    if fps.is_finite() && fps > 0.0 {
+        Ok(fps)
+    } else {
+        Err(value_error(crate::ParamError::invalid(
+            "fps",
+            fps,
+            "a positive number",
+        )))
     }
-    Ok(frame_time(params_of(params)?.time, frame, fps))
 }
 
 /// `frame(params, frame, fps=24.0)`: the water and clouds of animation frame `frame`,
@@ -347,7 +359,7 @@ fn frame<'py>(
     fps: f64,
 ) -> PyResult<Bound<'py, PyTuple>> {
     let mut p = params_of(params)?;
-    p.time = frame_time_of(params, frame, fps)?;
+    p.time = frame_time(p.time, frame, checked_fps(fps)?);
     let (w, c) = py.detach(|| {
         let base = BaseSphere::new(p.sphere, p.segments);
         (

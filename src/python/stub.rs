@@ -3,7 +3,9 @@
 //! with its effect, range and default as its docstring. A test keeps the file equal to
 //! [`python_stub`] (`LITTLE_PLANET_BLESS=1` rewrites it).
 
-use crate::params::{ParamKind, Params};
+use crate::export::Format;
+use crate::export::gltf::Light;
+use crate::params::{ParamKind, Params, Preset};
 
 /// The Python type of a parameter of `kind`.
 fn py_type(kind: ParamKind) -> String {
@@ -11,11 +13,14 @@ fn py_type(kind: ParamKind) -> String {
         ParamKind::Number => "float".into(),
         ParamKind::Integer => "int".into(),
         ParamKind::Color => "str".into(),
-        ParamKind::Keyword(names) => {
-            let quoted: Vec<String> = names.iter().map(|n| format!("{n:?}")).collect();
-            format!("Literal[{}]", quoted.join(", "))
-        }
+        ParamKind::Keyword(names) => literal(names),
     }
+}
+
+/// `Literal["a", "b"]` of `names`.
+fn literal(names: &[&str]) -> String {
+    let quoted: Vec<String> = names.iter().map(|n| format!("{n:?}")).collect();
+    format!("Literal[{}]", quoted.join(", "))
 }
 
 /// The text of `__init__.pyi`.
@@ -26,7 +31,10 @@ pub fn python_stub() -> String {
         "    \"\"\"The planet's parameters, checked by the CLI's table: a bad value raises\n    \
          ValueError with the CLI's message (key, value, what is allowed).\"\"\"\n\n",
     );
-    s.push_str("    def __init__(\n        self,\n        preset: Literal[\"default\", \"poles\", \"highlands\"] | None = None,\n        *,\n");
+    s.push_str(&format!(
+        "    def __init__(\n        self,\n        preset: {} | None = None,\n        *,\n",
+        literal(Preset::NAMES)
+    ));
     for spec in Params::specs() {
         s.push_str(&format!(
             "        {}: {} = ...,\n",
@@ -53,7 +61,12 @@ pub fn python_stub() -> String {
             spec.group.name(),
         ));
     }
-    s.push_str(STUB_TAIL);
+    let formats: Vec<&str> = Format::STANDALONE.iter().map(|f| f.name()).collect();
+    s.push_str(
+        &STUB_TAIL
+            .replace("FORMATS", &literal(&formats))
+            .replace("LIGHTS", &literal(Light::NAMES)),
+    );
     s
 }
 
@@ -110,7 +123,7 @@ def frame(params: Params | dict[str, float | int | str] | None, frame: float, fp
 def frame_time(params: Params | dict[str, float | int | str] | None, frame: float, fps: float = 24.0) -> float:
     """The time tau of animation frame `frame`: time + 4 frame / fps."""
 
-def export(params: Params | dict[str, float | int | str] | None = None, out: str | os.PathLike[str] = "out", format: Literal["glb", "gltf", "obj", "all"] = "glb", texture: int | None = None, light: Literal["blender", "viewer"] = "blender") -> list[str]:
+def export(params: Params | dict[str, float | int | str] | None = None, out: str | os.PathLike[str] = "out", format: FORMATS = "glb", texture: int | None = None, light: LIGHTS = "blender") -> list[str]:
     """Writes the planet as `planet export` does, all files or none; the paths written."""
 
 def bake(params: Params | dict[str, float | int | str] | None = None, width: int = 1024) -> tuple[bytes, bytes]:

@@ -18,13 +18,27 @@ fn f32s(path: &Path) -> Vec<f32> {
         .collect()
 }
 
-/// Blender with its own, empty user folders (`home`): a fresh install.
-fn fresh_blender(blender: &Path, home: &Path) -> Command {
-    let mut cmd = Command::new(blender);
+/// `program` (Blender, or `xvfb-run` around it) with Blender's user folders in `home`,
+/// empty at first: a fresh install.
+fn with_user_folders(program: &Path, home: &Path) -> Command {
+    let mut cmd = Command::new(program);
     cmd.env("BLENDER_USER_CONFIG", home.join("config"))
-        .env("BLENDER_USER_SCRIPTS", home.join("scripts"))
-        .args(["--background", "--python-exit-code", "1"]);
+        .env("BLENDER_USER_SCRIPTS", home.join("scripts"));
     cmd
+}
+
+/// Blender in the background with its own user folders (`home`).
+fn fresh_blender(blender: &Path, home: &Path) -> Command {
+    let mut cmd = with_user_folders(blender, home);
+    cmd.args(["--background", "--python-exit-code", "1"]);
+    cmd
+}
+
+/// The line a script printed after `RESULT `.
+fn result_of(text: &str) -> &str {
+    text.lines()
+        .find_map(|l| l.strip_prefix("RESULT "))
+        .unwrap_or_else(|| panic!("no result:\n{text}"))
 }
 
 fn run(mut cmd: Command) -> String {
@@ -49,10 +63,7 @@ fn the_addon_builds_animates_saves_reopens_and_renders_the_planet() {
         .arg(&zip)
         .arg(&dir);
     let text = run(cmd);
-    let line = text
-        .lines()
-        .find_map(|l| l.strip_prefix("RESULT "))
-        .unwrap_or_else(|| panic!("no result:\n{text}"));
+    let line = result_of(&text);
     let r: serde_json::Value = serde_json::from_str(line).unwrap();
 
     // Frame f is frame f - 1 of `planet export --animate` (24 fps), bit for bit.
@@ -222,10 +233,7 @@ fn a_module_for_another_platform_is_one_clear_report() {
         .arg(&zip)
         .arg(&dir);
     let text = run(cmd);
-    let msg = text
-        .lines()
-        .find_map(|l| l.strip_prefix("RESULT "))
-        .unwrap_or_else(|| panic!("no result:\n{text}"));
+    let msg = result_of(&text);
     assert!(
         msg.contains("native module does not load in this Blender")
             && msg.contains("bash src/python/build.sh")
@@ -246,10 +254,8 @@ fn undo_restores_the_parameters_and_the_meshes_together() {
         return;
     };
     let dir = crate::common::temp_dir("blender-addon-undo");
-    let mut cmd = Command::new(xvfb_run);
-    cmd.env("BLENDER_USER_CONFIG", dir.join("config"))
-        .env("BLENDER_USER_SCRIPTS", dir.join("scripts"))
-        .args(["-a", "-s", "-screen 0 1280x800x24"])
+    let mut cmd = with_user_folders(&xvfb_run, &dir);
+    cmd.args(["-a", "-s", "-screen 0 1280x800x24"])
         .arg(&blender)
         .args(["--factory-startup", "--python-exit-code", "1", "--python"])
         .arg(Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/tools/addon_undo.py"))
@@ -257,10 +263,7 @@ fn undo_restores_the_parameters_and_the_meshes_together() {
         .arg(&zip)
         .arg(&dir);
     let text = run(cmd);
-    let line = text
-        .lines()
-        .find_map(|l| l.strip_prefix("RESULT "))
-        .unwrap_or_else(|| panic!("no result:\n{text}"));
+    let line = result_of(&text);
     let r: serde_json::Value = serde_json::from_str(line).unwrap();
     assert_eq!(r["sea_level"], 0.0, "{r}");
     for key in ["moved", "restored", "consistent", "handler"] {
