@@ -35,6 +35,22 @@ if [ ! -d tests/tools/node_modules/gltf-validator ] || [ ! -d tests/tools/node_m
   npm ci --prefix tests/tools --no-audit --no-fund --loglevel=error
 fi
 
+# The USD tests: Pixar's library (usd-core, for its validators) and Blender 4.5 as a Python
+# module (bpy, for its USD importer, which Debian's Blender 3.4 is built without), in one
+# Python 3.11 venv, target/venv (about 1 GB; pip's cache makes a second install quick).
+if ! target/venv/bin/python -c "import pxr.UsdValidation, bpy" >/dev/null 2>&1; then
+  python311=$(command -v python3.11 || true)
+  if [ -z "$python311" ]; then
+    export DEBIAN_FRONTEND=noninteractive
+    apt-get install -y -qq --no-install-recommends python3.11 python3.11-venv >/dev/null
+    python311=/usr/bin/python3.11
+  fi
+  echo "tests/run.sh: installing usd-core and bpy into target/venv"
+  rm -rf target/venv
+  "$python311" -m venv target/venv
+  target/venv/bin/pip install -q --disable-pip-version-check usd-core==26.11 bpy==4.5.17
+fi
+
 # Mesa's window-system probing wants a runtime folder; give it one when the session has none.
 if [ -z "${XDG_RUNTIME_DIR:-}" ] || [ ! -d "${XDG_RUNTIME_DIR}" ]; then
   export XDG_RUNTIME_DIR="${TMPDIR:-/tmp}/little-planet-xdg-$(id -u)"

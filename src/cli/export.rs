@@ -18,20 +18,24 @@ pub struct ExportArgs {
     #[command(flatten)]
     normals: NormalsArg,
     /// What to write: glb (planet.glb), gltf (planet.gltf + planet.bin), obj (one .obj and
-    /// .mtl per shell), all (those three), or blend (planet.blend: a ready Blender scene,
-    /// built by your Blender from the .glb). planet.toml is always written beside them.
+    /// .mtl per shell), usd (planet.usdc: binary USD, an animation as time samples, for
+    /// Blender's USD importer, Houdini, Omniverse), all (those four), or blend
+    /// (planet.blend: a ready Blender scene, built by your Blender from the .glb).
+    /// planet.toml is always written beside them.
     #[arg(long, value_name = "FORMAT", default_value = "glb", value_parser = super::keyword::<Format>())]
     format: Format,
     /// Bake the ground's colour and tangent-space normal map, N x N/2 (e.g. 2048 or
     /// 4096), into every format: glTF (baseColorTexture, normalTexture, TANGENT), OBJ
-    /// (ground_color.png, ground_normal.png in the .mtl) and blend. A coarse mesh then
+    /// (ground_color.png, ground_normal.png in the .mtl), USD (the same PNGs, as
+    /// UsdUVTextures) and blend. A coarse mesh then
     /// shades like the exact surface. UV sphere only.
     #[arg(long, value_name = "N")]
     texture: Option<u32>,
     /// Export an animation of this many seconds: the water and clouds of every frame
     /// (tau advances 4 per second from `time`), the rest once. glTF: one animation, a
-    /// flipbook per shell; OBJ: water_0001.obj, clouds_0001.obj, ... per frame; blend: the
-    /// scene's frame range and rate set, so Play shows it.
+    /// flipbook per shell; OBJ: water_0001.obj, clouds_0001.obj, ... per frame; USD: time
+    /// samples, frame k at time code k (from 1); blend: the scene's frame range and rate
+    /// set, so Play shows it.
     #[arg(long, value_name = "SECONDS", allow_negative_numbers = true)]
     animate: Option<f32>,
     /// With --animate: frames per second, 1 to 240.
@@ -43,8 +47,8 @@ pub struct ExportArgs {
     looped: bool,
     /// The glTF light for its clients: blender (pi x 683 lux, which Blender's importer
     /// reads as a sun of strength pi) or viewer (pi lux, for three.js, the Khronos Sample
-    /// Viewer and the web's glTF viewers, which read lux as it is). The .blend is right
-    /// either way.
+    /// Viewer and the web's glTF viewers, which read lux as it is). The .blend and the USD
+    /// are right either way.
     #[arg(long, value_name = "CLIENT", default_value = "blender", value_parser = super::keyword::<export::gltf::Light>())]
     light: export::gltf::Light,
     /// With --format blend: the Blender to run (default: `blender` on PATH).

@@ -1,10 +1,12 @@
-//! Exporters: glTF 2.0 (`.glb`, `.gltf` + `.bin`), OBJ (+ MTL) and a Blender scene
-//! (`.blend`, made by the user's Blender), written atomically, and `planet.toml` beside
+//! Exporters: glTF 2.0 (`.glb`, `.gltf` + `.bin`), OBJ (+ MTL), USD (`.usdc`) and a
+//! Blender scene (`.blend`, made by the user's Blender), written atomically, and `planet.toml` beside
 //! them so any export can be regenerated exactly.
 
 pub mod blend;
 pub mod gltf;
 pub mod obj;
+pub mod stream;
+pub mod usd;
 
 pub use blend::BlendOptions;
 
@@ -54,28 +56,36 @@ pub enum Format {
     Gltf,
     /// `ground.obj`, `water.obj`, `clouds.obj`, `atmosphere.obj`, each with its `.mtl`.
     Obj,
-    /// glb, gltf and obj: every format that needs no other program.
+    /// glb, gltf, obj and usd: every format that needs no other program.
     All,
     /// `planet.blend`: a ready Blender scene, made by the user's Blender from the `.glb`.
     Blend,
+    /// `planet.usdc`: binary USD, an animation as time samples (a cache that streams).
+    Usd,
 }
 
-keyword_enum!(Format { Glb = "glb", Gltf = "gltf", Obj = "obj", All = "all", Blend = "blend" });
+keyword_enum!(Format { Glb = "glb", Gltf = "gltf", Obj = "obj", All = "all", Blend = "blend", Usd = "usd" });
 
 impl Format {
     /// About how many times an animation's frame data the format's files take: OBJ text
-    /// is about three times the binary; `all` writes glb, gltf + bin and OBJ.
+    /// is about three times the binary; `all` writes glb, gltf + bin, OBJ and usdc.
     pub fn copies(self) -> u64 {
         match self {
-            Format::Glb | Format::Gltf | Format::Blend => 1,
+            Format::Glb | Format::Gltf | Format::Blend | Format::Usd => 1,
             Format::Obj => 3,
-            Format::All => 5,
+            Format::All => 6,
         }
     }
 
-    /// The formats that need no other program (`all` writes each of the first three; the
+    /// The formats that need no other program (`all` writes each of the others; the
     /// viewer's export menu offers these).
-    pub const STANDALONE: [Format; 4] = [Format::Glb, Format::Gltf, Format::Obj, Format::All];
+    pub const STANDALONE: [Format; 5] = [
+        Format::Glb,
+        Format::Gltf,
+        Format::Obj,
+        Format::Usd,
+        Format::All,
+    ];
 }
 
 /// One file of an export: its name and its contents (pieces borrowed from the meshes, or
@@ -178,6 +188,12 @@ pub fn encode_with<'a>(
         files.push(EncodedFile::owned("planet.gltf", json));
         files.push(EncodedFile::new("planet.bin", bin));
     }
+    if matches!(format, Format::Usd | Format::All) {
+        files.push(EncodedFile::new(
+            "planet.usdc",
+            usd::encode_usdc(planet, params, opts.frames, textures),
+        ));
+    }
     if matches!(format, Format::Obj | Format::All) {
         for (shell, mesh) in planet.iter().filter(|(s, _)| s.in_obj()) {
             let mtl = format!("{shell}.mtl");
@@ -209,11 +225,13 @@ pub fn encode_with<'a>(
                 obj::encode_mtl_with_maps(shell, params, maps).into_bytes(),
             ));
         }
-        if let Some(t) = textures {
-            let [color, normal] = TEXTURE_NAMES.map(texture_file);
-            files.push(EncodedFile::owned(color, t.color_png.clone()));
-            files.push(EncodedFile::owned(normal, t.normal_png.clone()));
-        }
+    }
+    // The baked maps beside the files that name them (the OBJ set's MTL, the USD's
+    // textures), once.
+    if let (Some(t), Format::Obj | Format::Usd | Format::All) = (textures, format) {
+        let [color, normal] = TEXTURE_NAMES.map(texture_file);
+        files.push(EncodedFile::owned(color, t.color_png.clone()));
+        files.push(EncodedFile::owned(normal, t.normal_png.clone()));
     }
     files.push(EncodedFile::owned(
         "planet.toml",

@@ -82,9 +82,15 @@ fn format_all_writes_every_file_and_planet_toml_regenerates_it() {
         .iter()
         .map(|(p, _)| p.file_name().unwrap().to_string_lossy().into_owned())
         .collect();
-    let mut want: Vec<String> = ["planet.glb", "planet.gltf", "planet.bin", "planet.toml"]
-        .map(String::from)
-        .to_vec();
+    let mut want: Vec<String> = [
+        "planet.glb",
+        "planet.gltf",
+        "planet.bin",
+        "planet.usdc",
+        "planet.toml",
+    ]
+    .map(String::from)
+    .to_vec();
     for s in little_planet::Shell::ALL.into_iter().filter(|s| s.in_obj()) {
         want.push(format!("{s}.obj"));
         want.push(format!("{s}.mtl"));

@@ -30,4 +30,5 @@ mod render_cli;
 mod shaders;
 mod shells;
 mod sphere;
+mod usd;
 mod web;

@@ -30,6 +30,12 @@ pub enum Tool {
     ThreeJs,
     /// The Blender add-on's zip, `out/little_planet_blender.zip` (`src/python/build.sh`).
     AddonZip,
+    /// A Python with Pixar's USD library (PyPI `usd-core`): `target/venv`, which
+    /// `tests/run.sh` makes, or `LITTLE_PLANET_VENV`.
+    UsdPython,
+    /// A Python with Blender 4.2 or later as a module (PyPI `bpy`, 4.5.17), whose USD
+    /// importer Debian's Blender 3.4 lacks: the same venv.
+    BpyPython,
     /// A Python 3.11 or later with numpy (`python3` on PATH, else Debian's
     /// `/usr/bin/python3`, which Blender uses).
     PythonNumpy,
@@ -46,6 +52,9 @@ impl Tool {
             Tool::PythonNumpy => "Python 3.11+ with numpy: apt-get install python3-numpy",
             Tool::AddonZip => "the add-on: bash src/python/build.sh",
             Tool::Chromium => "Chromium: apt-get install chromium",
+            Tool::UsdPython | Tool::BpyPython => {
+                "python3.11 -m venv target/venv && target/venv/bin/pip install usd-core==26.11 bpy==4.5.17 (tests/run.sh does it)"
+            }
             Tool::ThreeJs => "three.js: npm ci --prefix tests/tools",
         }
     }
@@ -73,6 +82,10 @@ impl Tool {
                     .filter(|p| p.is_file())
             }
             Tool::Chromium => which("chromium"),
+            Tool::UsdPython => venv_python("from pxr import Usd, UsdValidation"),
+            Tool::BpyPython => venv_python(
+                "import bpy; assert bpy.app.version >= (4, 2) and hasattr(bpy.ops.wm, 'usd_import')",
+            ),
             Tool::ThreeJs => {
                 let three = Path::new(env!("CARGO_MANIFEST_DIR"))
                     .join("tests/tools/node_modules/three/build/three.module.js");
@@ -92,6 +105,20 @@ impl Tool {
                 }),
         }
     }
+}
+
+/// The test venv's Python (`LITTLE_PLANET_VENV`, else `target/venv`), where `check` runs.
+fn venv_python(check: &str) -> Option<PathBuf> {
+    let venv = std::env::var_os("LITTLE_PLANET_VENV").map_or_else(
+        || Path::new(env!("CARGO_MANIFEST_DIR")).join("target/venv"),
+        PathBuf::from,
+    );
+    let python = venv.join("bin/python");
+    Command::new(&python)
+        .args(["-c", check])
+        .output()
+        .is_ok_and(|o| o.status.success())
+        .then_some(python)
 }
 
 /// Whether missing tools fail the tests (`tests/run.sh`) rather than skip them.

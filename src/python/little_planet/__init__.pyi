@@ -138,7 +138,7 @@ def frame(params: Params | dict[str, float | int | str] | None, frame: float, fp
 def frame_time(params: Params | dict[str, float | int | str] | None, frame: float, fps: float = 24.0) -> float:
     """The time tau of animation frame `frame`: time + 4 frame / fps."""
 
-def export(params: Params | dict[str, float | int | str] | None = None, out: str | os.PathLike[str] = "out", format: Literal["glb", "gltf", "obj", "all"] = "glb", texture: int | None = None, light: Literal["blender", "viewer"] = "blender") -> list[str]:
+def export(params: Params | dict[str, float | int | str] | None = None, out: str | os.PathLike[str] = "out", format: Literal["glb", "gltf", "obj", "usd", "all"] = "glb", texture: int | None = None, light: Literal["blender", "viewer"] = "blender") -> list[str]:
     """Writes the planet as `planet export` does, all files or none; the paths written."""
 
 def bake(params: Params | dict[str, float | int | str] | None = None, width: int = 1024) -> tuple[bytes, bytes]:
