@@ -244,7 +244,9 @@ impl<'a> Writer<'a> {
         // property (a material binding) may name a prim defined after it.
         self.intern_tree(me, &path, &prim.children);
         self.spec(me, SpecType::Prim, fields);
-        for (p, i) in prim.properties.into_iter().zip(props) {
+        let mut properties = prim.properties;
+        self.samples_by_frame(&mut properties);
+        for (p, i) in properties.into_iter().zip(props) {
             let (ty, mut fields) = match p.type_name {
                 Some(t) => (
                     SpecType::Attribute,
@@ -257,6 +259,31 @@ impl<'a> Writer<'a> {
         }
         for child in prim.children {
             self.prim(me, &path, child);
+        }
+    }
+
+    /// Writes the data of the properties' time samples frame by frame (every attribute's
+    /// sample k, then sample k + 1), so that each animation frame is built once as the
+    /// stream writes it; the samples become [`Value::Written`].
+    fn samples_by_frame(&mut self, properties: &mut [super::layer::Property<'a>]) {
+        let longest = properties
+            .iter()
+            .flat_map(|p| &p.fields)
+            .filter_map(|(_, v)| match v {
+                Value::Samples(s) => Some(s.len()),
+                _ => None,
+            })
+            .max()
+            .unwrap_or(0);
+        for k in 0..longest {
+            for (_, v) in properties.iter_mut().flat_map(|p| p.fields.iter_mut()) {
+                if let Value::Samples(s) = v
+                    && let Some((_, sample)) = s.get_mut(k)
+                {
+                    let r = self.value(sample);
+                    *sample = Value::Written(r);
+                }
+            }
         }
     }
 
@@ -284,6 +311,7 @@ impl<'a> Writer<'a> {
             Value::String(s) => inline(Type::String, self.string(s) as u64),
             Value::Asset(a) => inline(Type::AssetPath, self.token(a) as u64),
             Value::Def => inline(Type::Specifier, 0),
+            Value::Written(r) => *r,
             Value::Uniform => inline(Type::Variability, 1),
             Value::Int64(i) => self.scalar(Type::Int64, &i.to_le_bytes()),
             Value::Double(d) => self.scalar(Type::Double, &d.to_le_bytes()),

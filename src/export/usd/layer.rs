@@ -72,6 +72,9 @@ pub enum Value<'a> {
     Dictionary(Vec<(String, Value<'a>)>),
     /// Time code, value.
     Samples(Vec<(f64, Value<'a>)>),
+    /// A value already in the file: its crate value rep (the crate writer's own, for the
+    /// samples it writes frame by frame).
+    Written(u64),
 }
 
 impl<'a> Value<'a> {
