@@ -11,7 +11,7 @@ use crate::shell::Shell;
 use std::borrow::Cow;
 
 /// A piece of the buffer: bytes, or an attribute of an animation frame, made when it is
-/// written ([`GlbStream`]).
+/// written ([`Stream`]).
 pub enum Piece<'a> {
     Bytes(Cow<'a, [u8]>),
     Frame { shell: Shell, k: usize, attr: Attr },

@@ -1,7 +1,7 @@
 //! A USD layer as plain data: prims with their properties and metadata, the small set of
 //! value types the planet's scene needs, and array values that stay borrowed from the
 //! meshes, or are an animation frame's attribute built when the file is written. The
-//! writers ([`super::crate_file`], [`super::text`]) walk it; [`super::scene`] builds it.
+//! crate writer (`super::crate_file`) walks it; [`super::scene`] builds it.
 
 use crate::export::stream::Attr;
 use crate::shell::Shell;
