@@ -120,6 +120,35 @@ def frame_index(scene):
     return scene.frame_current - scene.frame_start, fps
 
 
+# Blender 4.5 and later keep a mesh's custom normals as its attribute "custom_normal", and
+# take a float3 one on the points as the normals themselves: exact, and one copy (0.3 ms
+# at 256 segments, where normals_split_custom_set_from_vertices, which encodes them per
+# corner, takes 70).
+FREE_NORMALS = bpy.app.version >= (4, 5, 0)
+
+
+def set_free_normals(me, normals):
+    attr = me.attributes.get("custom_normal")
+    if attr is not None and (attr.data_type, attr.domain) != ("FLOAT_VECTOR", "POINT"):
+        me.attributes.remove(attr)
+        attr = None
+    if attr is None:
+        attr = me.attributes.new("custom_normal", "FLOAT_VECTOR", "POINT")
+    attr.data.foreach_set("vector", normals.ravel())
+
+
+def write(me, attribute, field, collection, prop, values):
+    """Writes `values` into the mesh's generic `attribute` where Blender has it (one copy;
+    "position" from 3.5, ".corner_vert" from 4.0), else through `collection`'s `prop`, which
+    goes element by element (11 ms for the clouds' 120 000 corners in 4.5, 0.2 ms as the
+    attribute)."""
+    attr = me.attributes.get(attribute)
+    if attr is not None:
+        attr.data.foreach_set(field, values)
+    else:
+        collection.foreach_set(prop, values)
+
+
 def set_mesh(me, m, topology, exact):
     """Mesh `me` takes the Rust mesh `m` (a dict of numpy arrays): positions, the normals
     (`exact`: the mesh's own as custom split normals; else Blender's smooth ones), the
@@ -136,28 +165,36 @@ def set_mesh(me, m, topology, exact):
         me.vertices.add(n)
         me.loops.add(3 * t)
         me.polygons.add(t)
-        me.loops.foreach_set("vertex_index", idx.astype(np.int32))
+        write(me, ".corner_vert", "value", me.loops, "vertex_index", idx.astype(np.int32))
         me.polygons.foreach_set("loop_start", np.arange(0, 3 * t, 3, dtype=np.int32))
         if bpy.app.version < (4, 0, 0):
             me.polygons.foreach_set("loop_total", np.full(t, 3, dtype=np.int32))
-        me.polygons.foreach_set("use_smooth", np.ones(t, dtype=bool))
+        if bpy.app.version < (4, 1, 0):
+            me.polygons.foreach_set("use_smooth", np.ones(t, dtype=bool))
+        # From 4.1 a face is smooth unless its "sharp_face" is set, and new faces have none.
         if m["colors"] is not None:
             attr = me.color_attributes.new("Col", "FLOAT_COLOR", "POINT")
             rgba = np.ones((n, 4), dtype=np.float32)
             rgba[:, :3] = m["colors"]
             attr.data.foreach_set("color", rgba.ravel())
         if m["texcoords"] is not None:
-            uv = me.uv_layers.new(name="UVMap")
-            uv.data.foreach_set("uv", m["texcoords"][idx].ravel())
+            corners = np.take(m["texcoords"], idx, axis=0).ravel()
+            if bpy.app.version >= (3, 5, 0):  # a UV map is a float2 corner attribute
+                uv = me.attributes.new("UVMap", "FLOAT2", "CORNER")
+                uv.data.foreach_set("vector", corners)
+            else:
+                me.uv_layers.new(name="UVMap").data.foreach_set("uv", corners)
     elif m["colors"] is not None and me.color_attributes:
         rgba = np.ones((n, 4), dtype=np.float32)
         rgba[:, :3] = m["colors"]
         me.color_attributes[0].data.foreach_set("color", rgba.ravel())
-    me.vertices.foreach_set("co", pos.ravel())
+    write(me, "position", "vector", me.vertices, "co", pos.ravel())
+    if n and exact and FREE_NORMALS:
+        set_free_normals(me, m["normals"])
     me.update()
     if hasattr(me, "use_auto_smooth"):  # Blender before 4.1
         me.use_auto_smooth = exact
-    if n and exact:
+    if n and exact and not FREE_NORMALS:
         me.normals_split_custom_set_from_vertices(m["normals"])
 
 

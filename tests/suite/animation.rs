@@ -198,24 +198,13 @@ fn the_animation_validates_and_obj_is_a_sequence() {
     common::validate(&[dir.join("planet.glb"), dir.join("planet.gltf")]);
 }
 
-/// The loop the Blender tests play: 0.5 s at 8 fps (frames 1 to 4), 24 segments.
-const BLENDER_LOOP: [&str; 7] = [
-    "--animate",
-    "0.5",
-    "--fps",
-    "8",
-    "--segments",
-    "24",
-    "--loop",
-];
-
 /// Blender 3.4 imports the animation and, stepping through the frames, shows frame k's
 /// water and clouds on frame k, the water moving; the `.blend` plays frames 1 to N at the
 /// animation's rate.
 #[test]
 fn blender_plays_the_animation() {
     let Some(blender) = blender() else { return };
-    let dir = export("anim-blender", &BLENDER_LOOP);
+    let dir = export("anim-blender", &common::SHORT_LOOP);
     let script = format!(
         "import bpy, numpy\n\
          if 'bool' not in numpy.__dict__: numpy.bool = bool\n\
@@ -276,7 +265,11 @@ fn the_blend_plays_frames_one_to_n() {
     let Some(blender) = blender() else { return };
     let dir = export(
         "anim-blend",
-        &[&BLENDER_LOOP[..], &["--format", "blend", "--size", "32x32"]].concat(),
+        &[
+            &common::SHORT_LOOP[..],
+            &["--format", "blend", "--size", "32x32"],
+        ]
+        .concat(),
     );
     let expr = "import bpy\n\
         s = bpy.context.scene\n\

@@ -77,3 +77,15 @@ pub fn export_into(name: &str, args: &[&str]) -> PathBuf {
 pub fn blender() -> Option<PathBuf> {
     need(Tool::Blender)
 }
+
+/// The loop the animation tests play: 0.5 s at 8 fps (5 frames, the last the first), 24
+/// segments.
+pub const SHORT_LOOP: [&str; 7] = [
+    "--animate",
+    "0.5",
+    "--fps",
+    "8",
+    "--segments",
+    "24",
+    "--loop",
+];

@@ -137,20 +137,9 @@ fn pixars_library_reads_the_still_export() {
     assert_eq!(sun["inputs"]["emissiveColor"], "(1, 1, 1)");
 }
 
-/// The loop these tests play: 0.5 s at 8 fps (5 frames, the last the first), 24 segments,
-/// written as glTF and USD in one export.
+/// The short loop written as glTF and USD in one export, and its frames.
 fn animation_export(name: &str) -> (std::path::PathBuf, Frames) {
-    let args = [
-        "--format",
-        "all",
-        "--animate",
-        "0.5",
-        "--fps",
-        "8",
-        "--segments",
-        "24",
-        "--loop",
-    ];
+    let args = [&crate::common::SHORT_LOOP[..], &["--format", "all"]].concat();
     let dir = export_into(name, &args);
     let frames = Frames::new(
         &params_of(&dir),
