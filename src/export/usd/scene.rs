@@ -210,7 +210,14 @@ fn frames_mesh(shell: Shell, f: &Frames) -> Prim<'_> {
     let extents = info
         .iter()
         .enumerate()
-        .map(|(k, i)| (time_code(k), extent(i.bounds.0, i.bounds.1)))
+        .map(|(k, i)| {
+            let (lo, hi) = if i.vertices > 0 {
+                i.bounds
+            } else {
+                ([0.0; 3], [0.0; 3])
+            };
+            (time_code(k), extent(lo, hi))
+        })
         .collect();
     prim.attr_with(
         "extent",
