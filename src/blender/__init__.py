@@ -122,8 +122,8 @@ def frame_index(scene):
 
 # Blender 4.5 and later keep a mesh's custom normals as its attribute "custom_normal", and
 # take a float3 one on the points as the normals themselves: exact, and one copy (0.3 ms
-# at 256 segments, where normals_split_custom_set_from_vertices, which encodes them per
-# corner, takes 70).
+# for a 32 514-vertex sphere in 4.5, where normals_split_custom_set_from_vertices, which
+# encodes them per corner, takes 70).
 FREE_NORMALS = bpy.app.version >= (4, 5, 0)
 
 

@@ -35,6 +35,19 @@ fn fresh_blender(blender: &Path, home: &Path) -> Command {
 }
 
 /// The line a script printed after `RESULT `.
+/// `cmd` runs tests/tools/`script` on the add-on's `zip`, in the test's folder `dir`.
+fn addon_script<'c>(cmd: &'c mut Command, script: &str, zip: &Path, dir: &Path) -> &'c mut Command {
+    cmd.arg("--python")
+        .arg(
+            Path::new(env!("CARGO_MANIFEST_DIR"))
+                .join("tests/tools")
+                .join(script),
+        )
+        .arg("--")
+        .arg(zip)
+        .arg(dir)
+}
+
 fn result_of(text: &str) -> &str {
     text.lines()
         .find_map(|l| l.strip_prefix("RESULT "))
@@ -55,13 +68,8 @@ fn the_addon_builds_animates_saves_reopens_and_renders_the_planet() {
         return;
     };
     let dir = crate::common::temp_dir("blender-addon");
-    let tools = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/tools");
     let mut cmd = fresh_blender(&blender, &dir);
-    cmd.arg("--python")
-        .arg(tools.join("addon_check.py"))
-        .arg("--")
-        .arg(&zip)
-        .arg(&dir);
+    addon_script(&mut cmd, "addon_check.py", &zip, &dir);
     let text = run(cmd);
     let line = result_of(&text);
     let r: serde_json::Value = serde_json::from_str(line).unwrap();
@@ -112,7 +120,7 @@ fn the_addon_builds_animates_saves_reopens_and_renders_the_planet() {
     let mut cmd = fresh_blender(&blender, &dir);
     cmd.arg(dir.join("planet.blend"))
         .arg("--python")
-        .arg(tools.join("addon_reopen.py"))
+        .arg(Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/tools/addon_reopen.py"))
         .arg("--")
         .arg(&dir);
     run(cmd);
@@ -153,14 +161,9 @@ fn the_addon_renders_as_planet_render_and_splits_over_a_farm() {
         return;
     };
     let dir = crate::common::temp_dir("blender-addon-render");
-    let tools = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/tools");
     let side = 192u32;
     let mut cmd = fresh_blender(&blender, &dir);
-    cmd.arg("--python")
-        .arg(tools.join("addon_render.py"))
-        .arg("--")
-        .arg(&zip)
-        .arg(&dir)
+    addon_script(&mut cmd, "addon_render.py", &zip, &dir)
         .arg(side.to_string())
         .arg("16");
     run(cmd);
@@ -227,11 +230,7 @@ fn a_module_for_another_platform_is_one_clear_report() {
     };
     let dir = crate::common::temp_dir("blender-addon-broken");
     let mut cmd = fresh_blender(&blender, &dir);
-    cmd.arg("--python")
-        .arg(Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/tools/addon_broken.py"))
-        .arg("--")
-        .arg(&zip)
-        .arg(&dir);
+    addon_script(&mut cmd, "addon_broken.py", &zip, &dir);
     let text = run(cmd);
     let msg = result_of(&text);
     assert!(
@@ -257,11 +256,8 @@ fn undo_restores_the_parameters_and_the_meshes_together() {
     let mut cmd = with_user_folders(&xvfb_run, &dir);
     cmd.args(["-a", "-s", "-screen 0 1280x800x24"])
         .arg(&blender)
-        .args(["--factory-startup", "--python-exit-code", "1", "--python"])
-        .arg(Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/tools/addon_undo.py"))
-        .arg("--")
-        .arg(&zip)
-        .arg(&dir);
+        .args(["--factory-startup", "--python-exit-code", "1"]);
+    addon_script(&mut cmd, "addon_undo.py", &zip, &dir);
     let text = run(cmd);
     let line = result_of(&text);
     let r: serde_json::Value = serde_json::from_str(line).unwrap();

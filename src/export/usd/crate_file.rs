@@ -207,9 +207,9 @@ impl<'a> Writer<'a> {
 
     fn spec(&mut self, path: u32, ty: SpecType, fields: Vec<(String, Value<'a>)>) {
         let set = self.fieldsets.len() as u32;
-        for (name, value) in fields {
+        for (name, mut value) in fields {
             let t = self.token(&name);
-            let r = self.value(&value);
+            let r = self.value(&mut value);
             let f = self.fields.get(&(t, r));
             self.fieldsets.push(f);
         }
@@ -300,8 +300,9 @@ impl<'a> Writer<'a> {
         }
     }
 
-    /// Writes what `v` needs outside its value rep; returns the rep.
-    fn value(&mut self, v: &Value<'a>) -> u64 {
+    /// Writes what `v` needs outside its value rep; returns the rep. An owned array's
+    /// bytes move into the file's pieces (`v` keeps an empty one).
+    fn value(&mut self, v: &mut Value<'a>) -> u64 {
         let inline = |ty, payload| rep(ty, INLINED, payload);
         match v {
             Value::Bool(b) => inline(Type::Bool, *b as u64),
@@ -343,7 +344,7 @@ impl<'a> Writer<'a> {
             Value::Dictionary(entries) => {
                 // The entries' data first; then the count and, per entry, its key and its
                 // value as a recursive value: an offset to its rep (the next word), the rep.
-                let reps: Vec<u64> = entries.iter().map(|(_, v)| self.value(v)).collect();
+                let reps: Vec<u64> = entries.iter_mut().map(|(_, v)| self.value(v)).collect();
                 let at = self.pos();
                 self.u64(entries.len() as u64);
                 for ((key, _), r) in entries.iter().zip(reps) {
@@ -357,7 +358,7 @@ impl<'a> Writer<'a> {
             Value::Samples(samples) => {
                 // The samples' own data first; then the times (a recursive value), and
                 // the values' reps after an offset to them.
-                let reps: Vec<u64> = samples.iter().map(|(_, v)| self.value(v)).collect();
+                let reps: Vec<u64> = samples.iter_mut().map(|(_, v)| self.value(v)).collect();
                 let at = self.pos();
                 let times: Vec<f64> = samples.iter().map(|(t, _)| *t).collect();
                 self.u64(8 + 8 + 8 * times.len() as u64);
@@ -388,7 +389,7 @@ impl<'a> Writer<'a> {
         rep(ty, 0, at as u64)
     }
 
-    fn array(&mut self, elem: Elem, count: usize, data: &Data<'a>) -> u64 {
+    fn array(&mut self, elem: Elem, count: usize, data: &mut Data<'a>) -> u64 {
         let ty = match elem {
             Elem::Int => Type::Int,
             Elem::Float => Type::Float,
@@ -405,13 +406,9 @@ impl<'a> Writer<'a> {
         match data {
             Data::Bytes(b) => {
                 debug_assert_eq!(b.len(), len);
-                let piece = match b {
-                    Cow::Borrowed(b) => Piece::Bytes(Cow::Borrowed(*b)),
-                    Cow::Owned(b) => Piece::Bytes(Cow::Owned(b.clone())),
-                };
-                self.piece(piece, len);
+                self.piece(Piece::Bytes(std::mem::take(b)), len);
             }
-            &Data::Frame { shell, k, attr } => self.piece(Piece::Frame { shell, k, attr }, len),
+            &mut Data::Frame { shell, k, attr } => self.piece(Piece::Frame { shell, k, attr }, len),
         }
         rep(ty, ARRAY, at as u64)
     }
