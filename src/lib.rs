@@ -70,6 +70,8 @@ pub mod material;
 pub mod memory;
 #[doc(hidden)]
 pub mod normals;
+#[doc(hidden)]
+pub mod peers;
 #[cfg(feature = "python")]
 mod python;
 #[doc(hidden)]

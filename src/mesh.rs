@@ -75,3 +75,57 @@ pub fn normalize(v: [f32; 3]) -> [f32; 3] {
         [0.0, 1.0, 0.0]
     }
 }
+
+/// The undirected edges of the triangles `indices` (three per triangle), each once, sorted
+/// by (lower, higher) vertex, and each corner's edge: corner `c` of a triangle joins its
+/// vertex to the next corner's. This is how Blender keeps a mesh's edges (`.edge_verts`,
+/// `.corner_edge`); the add-on gives them with a new topology, so that Blender need not
+/// find them itself (about 180 ms for the clouds at 1024 segments in Blender 4.5).
+#[cfg(any(feature = "python", test))]
+pub fn triangle_edges(indices: &[u32]) -> (Vec<[u32; 2]>, Vec<u32>) {
+    use rayon::prelude::*;
+    assert!(
+        indices.len().is_multiple_of(3),
+        "triangle_edges: three indices a triangle"
+    );
+    let mut keys: Vec<(u64, u32)> = (0..indices.len())
+        .into_par_iter()
+        .map(|c| {
+            let first = c - c % 3;
+            let (a, b) = (indices[c], indices[first + (c % 3 + 1) % 3]);
+            let (lo, hi) = (a.min(b) as u64, a.max(b) as u64);
+            ((lo << 32) | hi, c as u32)
+        })
+        .collect();
+    keys.par_sort_unstable();
+    let mut edges: Vec<[u32; 2]> = Vec::with_capacity(keys.len() / 2 + 1);
+    let mut corner_edge = vec![0u32; indices.len()];
+    let mut last = u64::MAX;
+    for &(key, corner) in &keys {
+        if key != last {
+            edges.push([(key >> 32) as u32, key as u32]);
+            last = key;
+        }
+        corner_edge[corner as usize] = (edges.len() - 1) as u32;
+    }
+    (edges, corner_edge)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::triangle_edges;
+
+    /// Two triangles sharing the edge 1-2: five edges, the shared one once, and every
+    /// corner's edge joins its vertex to the next corner's.
+    #[test]
+    fn edges_are_found_once_and_corners_point_at_theirs() {
+        let idx = [0, 1, 2, 2, 1, 3];
+        let (edges, corner) = triangle_edges(&idx);
+        assert_eq!(edges, vec![[0, 1], [0, 2], [1, 2], [1, 3], [2, 3]]);
+        for c in 0..idx.len() {
+            let next = idx[c - c % 3 + (c % 3 + 1) % 3];
+            let e = edges[corner[c] as usize];
+            assert_eq!(e, [idx[c].min(next), idx[c].max(next)], "corner {c}");
+        }
+    }
+}

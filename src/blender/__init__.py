@@ -29,6 +29,7 @@ bl_info = {
     "category": "Add Mesh",
 }
 
+import ctypes
 import json
 import math
 
@@ -149,6 +150,48 @@ def write(me, attribute, field, collection, prop, values):
         collection.foreach_set(prop, values)
 
 
+FACE_OFFSETS = None  # whether set_triangle_offsets may write the offsets in place
+
+
+def face_offsets_in_place():
+    """Whether this Blender keeps a mesh's faces as one int array of offsets (4.0 and
+    later), the one `polygons[0].as_pointer()` points at, so that the triangles' offsets
+    can be written in one copy: 0.1 ms for 40 000 faces, where `polygons.foreach_set(
+    "loop_start")`, which goes face by face in 4.x, takes 4 ms (and 60 at 1024 segments).
+    Checked once, on a probe mesh whose faces must then read back as written."""
+    global FACE_OFFSETS
+    if FACE_OFFSETS is None:
+        FACE_OFFSETS = False
+        if bpy.app.version >= (4, 0, 0):
+            me = bpy.data.meshes.new(".little_planet_probe")
+            try:
+                me.vertices.add(3)
+                me.loops.add(6)
+                me.polygons.add(2)
+                ptr = me.polygons[0].as_pointer()
+                if me.polygons[1].as_pointer() - ptr == ctypes.sizeof(ctypes.c_int):
+                    (ctypes.c_int * 3).from_address(ptr)[:] = [0, 3, 6]
+                    faces = [(f.loop_start, f.loop_total) for f in me.polygons]
+                    FACE_OFFSETS = faces == [(0, 3), (3, 3)]
+            finally:
+                bpy.data.meshes.remove(me)
+    return FACE_OFFSETS
+
+
+def set_triangle_offsets(me, t):
+    """Faces 0..t of mesh `me`, just added, become the triangles of corners 3i..3i+2."""
+    import numpy as np
+
+    offsets = np.arange(0, 3 * t + 1, 3, dtype=np.int32)
+    if t and face_offsets_in_place():
+        # The t + 1 offsets (the last is the corner count) of a mesh whose faces were just
+        # added, so that the array is the mesh's own (not shared with an undo step).
+        dst = (ctypes.c_int * (t + 1)).from_address(me.polygons[0].as_pointer())
+        np.ctypeslib.as_array(dst)[:] = offsets
+    else:
+        me.polygons.foreach_set("loop_start", offsets[:-1])
+
+
 def set_mesh(me, m, topology, exact):
     """Mesh `me` takes the Rust mesh `m` (a dict of numpy arrays): positions, the normals
     (`exact`: the mesh's own as custom split normals; else Blender's smooth ones), the
@@ -166,7 +209,13 @@ def set_mesh(me, m, topology, exact):
         me.loops.add(3 * t)
         me.polygons.add(t)
         write(me, ".corner_vert", "value", me.loops, "vertex_index", idx.astype(np.int32))
-        me.polygons.foreach_set("loop_start", np.arange(0, 3 * t, 3, dtype=np.int32))
+        set_triangle_offsets(me, t)
+        # The edges too: Blender would find them itself in Mesh.update, the larger share
+        # of a new topology's cost (180 of 200 ms for the clouds at 1024 segments in 4.5).
+        edge_verts, corner_edges = lp.edges(idx)
+        me.edges.add(len(edge_verts))
+        write(me, ".edge_verts", "value", me.edges, "vertices", edge_verts.ravel())
+        write(me, ".corner_edge", "value", me.loops, "edge_index", corner_edges)
         if bpy.app.version < (4, 0, 0):
             me.polygons.foreach_set("loop_total", np.full(t, 3, dtype=np.int32))
         if bpy.app.version < (4, 1, 0):

@@ -1,10 +1,17 @@
-//! `planet bench`: the main speed figures of this machine, in a few seconds.
+//! `planet bench`: the main speed figures of this machine, in a few seconds: the noise
+//! kernels on every instruction set and kernel variant this CPU runs, beside simdnoise's at
+//! the same register widths, the variant chosen for each, and the shells' build times.
 
 use clap::Args;
 use little_planet::Shell;
 use little_planet::noise::batch;
-use little_planet::sphere::BaseSphere;
+use little_planet::noise::choice::{self, Family};
+use little_planet::peers;
+use little_planet::shells::{GroundField, PLANET_RADIUS};
+use little_planet::simd::{self, Isa, Variant, with_isa};
+use little_planet::sphere::{BaseSphere, uv_sphere};
 use little_planet::{Params, Planet, shells};
+use serde_json::json;
 use std::time::Instant;
 
 #[derive(Args, Debug)]
@@ -25,14 +32,85 @@ fn best<T>(runs: usize, mut f: impl FnMut() -> T) -> f64 {
         .fold(f64::INFINITY, f64::min)
 }
 
+/// One row of the noise table: who ran, at what register width, ns per sample.
+struct Row {
+    name: String,
+    /// Bits per register.
+    width: u32,
+    snoise3: f64,
+    snoise4: f64,
+    /// The nine-octave ground noise over the 1025 x 1025 sphere, ns per point.
+    ground: f64,
+}
+
+fn register_bits(isa: Isa) -> u32 {
+    match isa {
+        Isa::Avx512 => 512,
+        Isa::Avx2 => 256,
+        Isa::Baseline => 128,
+    }
+}
+
 pub fn run(args: BenchArgs) -> anyhow::Result<()> {
+    if let Some(Err(why)) = choice::forced() {
+        eprintln!("planet bench: {why}");
+    }
     // The kernels on 65 536 samples (1-1.25 MiB of inputs and outputs, in L2), one thread.
     let n = 1 << 16;
     let [x, y, z, w] = [1, 2, 3, 4].map(|s| batch::sample_coords(n, s, 30.0));
     let mut out = vec![0.0f32; n];
     let per_sample = |secs: f64| secs * 1e9 / n as f64;
-    let snoise3_ns = per_sample(best(40, || batch::snoise3_batch(&x, &y, &z, &mut out)));
-    let snoise4_ns = per_sample(best(40, || batch::snoise4_batch(&x, &y, &z, &w, &mut out)));
+    // The ground's noise alone, as the peers benchmark: the 1025 x 1025 sphere, one thread.
+    let points: Vec<[f32; 3]> = uv_sphere(1024, 1024)
+        .dirs
+        .iter()
+        .map(|d| d.map(|c| c * PLANET_RADIUS))
+        .collect();
+    let mut ground_out = vec![0.0f32; points.len()];
+    let per_point = |secs: f64| secs * 1e9 / points.len() as f64;
+    let field = GroundField::new(&Params::default());
+
+    let mut rows = Vec::new();
+    for isa in simd::available() {
+        for v in Variant::ALL {
+            let snoise3 = per_sample(best(20, || {
+                batch::snoise3_on(isa, v, [&x, &y, &z], &mut out)
+            }));
+            let snoise4 = per_sample(best(20, || {
+                batch::snoise4_on(isa, v, [&x, &y, &z, &w], &mut out)
+            }));
+            let ground = per_point(best(2, || {
+                with_isa(isa, || {
+                    choice::with_variant(v, || field.elevation_batch(&points, &mut ground_out))
+                })
+            }));
+            rows.push(Row {
+                name: format!("little-planet {} {v}", isa.label()),
+                width: register_bits(isa),
+                snoise3,
+                snoise4,
+                ground,
+            });
+        }
+    }
+    for peer in peers::peers() {
+        let snoise3 = per_sample(best(20, || peer.snoise3([&x, &y, &z], &mut out)));
+        let snoise4 = per_sample(best(20, || peer.snoise4([&x, &y, &z, &w], &mut out)));
+        let ground = per_point(best(2, || peer.ground(&points, &mut ground_out)));
+        rows.push(Row {
+            name: peer.name.to_string(),
+            width: 32 * peer.lanes as u32,
+            snoise3,
+            snoise4,
+            ground,
+        });
+    }
+
+    let isa = simd::isa();
+    let chosen: Vec<(Family, &choice::Choice)> = Family::ALL
+        .iter()
+        .map(|&f| (f, choice::choice(isa, f)))
+        .collect();
 
     let p1024 = Params {
         segments: 1024,
@@ -57,28 +135,61 @@ pub fn run(args: BenchArgs) -> anyhow::Result<()> {
     }) * 1e3;
     let _ = std::fs::remove_dir_all(&dir);
 
-    let isa = little_planet::simd::isa().label();
     let threads = rayon::current_num_threads();
     if args.json {
+        let rows: Vec<_> = rows
+            .iter()
+            .map(|r| {
+                json!({"name": r.name, "width": r.width, "snoise3_ns": r.snoise3,
+                       "snoise4_ns": r.snoise4, "ground_noise_ns": r.ground})
+            })
+            .collect();
+        let chosen: serde_json::Map<_, _> = chosen
+            .iter()
+            .map(|(f, c)| (f.name().to_string(), json!(c.variant.name())))
+            .collect();
         println!(
             "{}",
-            serde_json::json!({
-                "isa": isa,
+            json!({
+                "isa": isa.label(),
                 "threads": threads,
-                "snoise3_ns": snoise3_ns,
-                "snoise4_ns": snoise4_ns,
+                "noise": rows,
+                "chosen": chosen,
                 "ground_1024_ms": ground_1024_ms,
                 "frame_256_ms": frame_256_ms,
                 "export_default_ms": export_default_ms,
             })
         );
-    } else {
-        println!("planet bench ({isa}, {threads} threads; best of several runs)");
-        println!("  snoise3, one thread              {snoise3_ns:8.2} ns per sample");
-        println!("  snoise4, one thread              {snoise4_ns:8.2} ns per sample");
-        println!("  ground, 1024 segments, all cores {ground_1024_ms:8.1} ms");
-        println!("  water + clouds frame, 256        {frame_256_ms:8.2} ms");
-        println!("  default export (.glb), in process{export_default_ms:8.1} ms");
+        return Ok(());
     }
+    println!(
+        "planet bench ({}, {threads} threads; best of several runs)",
+        isa.label()
+    );
+    println!(
+        "  noise, one thread, ns per sample        bits  snoise3  snoise4  ground (9 octaves)"
+    );
+    for r in &rows {
+        println!(
+            "    {:36} {:4} {:8.2} {:8.2} {:8.2}",
+            r.name, r.width, r.snoise3, r.snoise4, r.ground
+        );
+    }
+    for (f, c) in &chosen {
+        let how = if c.forced {
+            "LITTLE_PLANET_KERNEL".to_string()
+        } else {
+            let ns: Vec<String> = Variant::ALL
+                .iter()
+                .zip(&c.ns_per_sample)
+                .map(|(v, t)| format!("{v} {t:.2}"))
+                .collect();
+            format!("calibrated: {} ns", ns.join(", "))
+        };
+        println!("  {} runs {} {} ({how})", f.name(), isa.label(), c.variant);
+    }
+    println!("  ground, 1024 segments, all cores {ground_1024_ms:8.1} ms");
+    println!("  water + clouds frame, 256        {frame_256_ms:8.2} ms");
+    println!("  default export (.glb), in process{export_default_ms:8.1} ms");
     Ok(())
 }

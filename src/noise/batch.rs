@@ -1,8 +1,10 @@
 //! Slice versions of the noise kernels: each runs its kernel in SIMD lanes on the
-//! instruction set [`crate::simd::dispatch`] chose, and gives the scalar kernel's bits.
+//! instruction set [`crate::simd::dispatch`] chose (the simplex kernels as the variant
+//! [`super::choice`] chose), and gives the scalar kernel's bits.
 
+use super::choice::{self, Family};
 use super::{classic3::cnoise3_r, classic4::cnoise4_r, simplex3, simplex4};
-use crate::simd::{LaneFn, Real, Simd, dispatch};
+use crate::simd::{Isa, LaneFn, Real, Simd, Variant, dispatch, dispatch_variant};
 
 fn check_len(n: usize, lens: &[usize]) {
     assert!(
@@ -90,11 +92,41 @@ impl Kernel<3, 1> for C3 {
 pub fn snoise3_batch(x: &[f32], y: &[f32], z: &[f32], out: &mut [f32]) {
     check_len(out.len(), &[x.len(), y.len(), z.len()]);
     if !out.is_empty() {
-        dispatch(Map {
+        choice::dispatch(
+            Family::Simplex3,
+            Map {
+                inputs: [x, y, z],
+                outputs: [out],
+                kernel: S3,
+            },
+        );
+    }
+}
+
+/// [`snoise3_batch`] on instruction set `isa` (one the CPU has) as `variant`: the
+/// calibration and the benchmarks' rows.
+pub fn snoise3_on(isa: Isa, variant: Variant, [x, y, z]: [&[f32]; 3], out: &mut [f32]) {
+    check_len(out.len(), &[x.len(), y.len(), z.len()]);
+    if !out.is_empty() {
+        let map = Map {
             inputs: [x, y, z],
             outputs: [out],
             kernel: S3,
-        });
+        };
+        dispatch_variant(isa, variant, map);
+    }
+}
+
+/// [`snoise4_batch`] on instruction set `isa` (one the CPU has) as `variant`.
+pub fn snoise4_on(isa: Isa, variant: Variant, [x, y, z, w]: [&[f32]; 4], out: &mut [f32]) {
+    check_len(out.len(), &[x.len(), y.len(), z.len(), w.len()]);
+    if !out.is_empty() {
+        let map = Map {
+            inputs: [x, y, z, w],
+            outputs: [out],
+            kernel: S4,
+        };
+        dispatch_variant(isa, variant, map);
     }
 }
 
@@ -111,11 +143,14 @@ pub fn snoise3_grad_batch(
         &[x.len(), y.len(), z.len(), gx.len(), gy.len(), gz.len()],
     );
     if !out.is_empty() {
-        dispatch(Map {
-            inputs: [x, y, z],
-            outputs: [out, gx, gy, gz],
-            kernel: S3Grad,
-        });
+        choice::dispatch(
+            Family::Simplex3,
+            Map {
+                inputs: [x, y, z],
+                outputs: [out, gx, gy, gz],
+                kernel: S3Grad,
+            },
+        );
     }
 }
 
@@ -123,11 +158,14 @@ pub fn snoise3_grad_batch(
 pub fn snoise4_batch(x: &[f32], y: &[f32], z: &[f32], w: &[f32], out: &mut [f32]) {
     check_len(out.len(), &[x.len(), y.len(), z.len(), w.len()]);
     if !out.is_empty() {
-        dispatch(Map {
-            inputs: [x, y, z, w],
-            outputs: [out],
-            kernel: S4,
-        });
+        choice::dispatch(
+            Family::Simplex4,
+            Map {
+                inputs: [x, y, z, w],
+                outputs: [out],
+                kernel: S4,
+            },
+        );
     }
 }
 
@@ -151,11 +189,14 @@ pub fn snoise4_grad_batch(
         ],
     );
     if !out.is_empty() {
-        dispatch(Map {
-            inputs: [x, y, z, w],
-            outputs: [out, gx, gy, gz, gw],
-            kernel: S4Grad,
-        });
+        choice::dispatch(
+            Family::Simplex4,
+            Map {
+                inputs: [x, y, z, w],
+                outputs: [out, gx, gy, gz, gw],
+                kernel: S4Grad,
+            },
+        );
     }
 }
 

@@ -44,13 +44,19 @@ pub fn cnoise3_r<R: Real>(p: [R; 3]) -> R {
     let ixy: [R; 4] = arr!(4, |k| permute(permute(ix[k]) + iy[k]));
 
     // n[z][k]: lane k is corner (x, y) = (k & 1, k >> 1), z = 0 / 1.
-    // The last level, permute(ixy + iz) and its gradient, is a table read at index
-    // ixy + (iz + 1) (exact integers: the order of the sums changes nothing).
+    // The last level, permute(ixy + iz) and its gradient: a table read at index
+    // ixy + (iz + 1) (exact integers: the order of the sums changes nothing), or, in the
+    // computed variant (`simd::variant`), the computation the table holds.
     let t = &*GRADIENTS;
-    let iz = [pi0[2] + one, pi1[2] + one];
+    let iz = [pi0[2], pi1[2]];
+    let iz1 = [pi0[2] + one, pi1[2] + one];
     let n: [[R; 4]; 2] = arr!(2, |z| {
         arr!(4, |k| {
-            let g: [R; 3] = (ixy[k] + iz[z]).lookup(t);
+            let g: [R; 3] = if R::TABLE_GRADIENTS {
+                (ixy[k] + iz1[z]).lookup(t)
+            } else {
+                gradient(permute(ixy[k] + iz[z]))
+            };
             let f = [
                 if k & 1 == 1 { pf1[0] } else { pf0[0] },
                 if k & 2 == 2 { pf1[1] } else { pf0[1] },

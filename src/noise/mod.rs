@@ -10,8 +10,9 @@
 //! divisions by constants are multiplications by their f32 reciprocals. The ports are
 //! therefore bit-exact against the reference files. A multiply-add is fused only where its
 //! result is an exact integer (the hash: see `common::permute`), and the last hash level
-//! with its gradient is a table built by the same code (`common::hash_table`), so every
-//! machine and every batch path produces the same bits.
+//! with its gradient is either computed or read from a table built by the same code
+//! (`common::hash_table`; the kernel variants of `simd::variant`, chosen per host by
+//! [`choice`]), so every machine, batch path and variant produces the same bits.
 //!
 //! Each function is a pure kernel, generic over [`Real`](crate::simd::Real) (`snoise3_r`,
 //! ... on `f32` or on SIMD lanes, [`crate::simd`]), with an `f32` wrapper (`snoise3`, `snoise4`, `cnoise3`, `cnoise4`, and the
@@ -19,6 +20,7 @@
 //! SIMD chosen at run time.
 
 pub mod batch;
+pub mod choice;
 mod classic3;
 mod classic4;
 mod common;

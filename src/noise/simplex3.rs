@@ -91,16 +91,27 @@ fn corners<R: Real, const TIE_FIX: bool>(v: [R; 3]) -> Corners<R> {
         permute(hz[2] + ii[1] + i2[1]),
         permute(hz[3] + ii[1] + one),
     ];
-    // The last level, permute(h + i.x + o.x) and its gradient, is a table read at
-    // index h + (i.x + 1) + o.x (exact integers: the order of the sums changes nothing).
-    let t = &*GRADIENTS;
-    let ix = ii[0] + one;
-    let g = [
-        (hy[0] + ix).lookup(t),
-        (hy[1] + ix + i1[0]).lookup(t),
-        (hy[2] + ix + i2[0]).lookup(t),
-        (hy[3] + ix + one).lookup(t),
-    ];
+    // The last level, permute(h + i.x + o.x) and its gradient: a table read at index
+    // h + (i.x + 1) + o.x (exact integers: the order of the sums changes nothing), or, in
+    // the computed variant (`simd::variant`), the computation the table holds.
+    let g = if R::TABLE_GRADIENTS {
+        let t = &*GRADIENTS;
+        let ix = ii[0] + one;
+        [
+            (hy[0] + ix).lookup(t),
+            (hy[1] + ix + i1[0]).lookup(t),
+            (hy[2] + ix + i2[0]).lookup(t),
+            (hy[3] + ix + one).lookup(t),
+        ]
+    } else {
+        let ix = ii[0];
+        [
+            gradient(permute(hy[0] + ix)),
+            gradient(permute(hy[1] + ix + i1[0])),
+            gradient(permute(hy[2] + ix + i2[0])),
+            gradient(permute(hy[3] + ix + one)),
+        ]
+    };
     Corners {
         x: [x0, x1, x2, x3],
         g,

@@ -67,17 +67,31 @@ fn corners<R: Real>(v: [R; 4]) -> Corners<R> {
     ];
     let hz = hash_level(hw, ii[2], [i1[2], i2[2], i3[2]]);
     let hy = hash_level(hz, ii[1], [i1[1], i2[1], i3[1]]);
-    // The last level, permute(h + i.x + o.x) and its gradient, is a table read at
-    // index h + (i.x + 1) + o.x (exact integers: the order of the sums changes nothing).
-    let t = &*GRADIENTS;
-    let ix = ii[0] + one;
-    let g = [
-        (hy[0] + ix).lookup(t),
-        (hy[1] + ix + i1[0]).lookup(t),
-        (hy[2] + ix + i2[0]).lookup(t),
-        (hy[3] + ix + i3[0]).lookup(t),
-        (hy[4] + ix + one).lookup(t),
-    ];
+    // The last level, permute(h + i.x + o.x) and its gradient: a table read at index
+    // h + (i.x + 1) + o.x (exact integers: the order of the sums changes nothing), or, in
+    // the computed variant (`simd::variant`), the computation the table holds.
+    let g = if R::TABLE_GRADIENTS {
+        let t = &*GRADIENTS;
+        let ix = ii[0] + one;
+        [
+            (hy[0] + ix).lookup(t),
+            (hy[1] + ix + i1[0]).lookup(t),
+            (hy[2] + ix + i2[0]).lookup(t),
+            (hy[3] + ix + i3[0]).lookup(t),
+            (hy[4] + ix + one).lookup(t),
+        ]
+    } else {
+        // Written out: a closure passed to `map` may be compiled outside the instruction
+        // set's function, and then every vector operation in it is a call.
+        let h = hash_level(hy, ii[0], [i1[0], i2[0], i3[0]]);
+        [
+            gradient(h[0]),
+            gradient(h[1]),
+            gradient(h[2]),
+            gradient(h[3]),
+            gradient(h[4]),
+        ]
+    };
     Corners {
         x: [x0, x1, x2, x3, x4],
         g,

@@ -309,7 +309,7 @@ fn build<'py>(
     let p = params_of(params)?;
     let wanted = shells_of(shells)?;
     let meshes: Vec<(Shell, Mesh)> = py.detach(|| {
-        let base = BaseSphere::new(p.sphere, p.segments);
+        let base = base_sphere(&p);
         wanted
             .iter()
             .map(|&s| (s, shells::build(s, &p, &base)))
@@ -320,6 +320,53 @@ fn build<'py>(
         d.set_item(s.name(), mesh_dict(py, m)?)?;
     }
     Ok(d)
+}
+
+/// `edges(indices)`: the edges of triangles `indices` (a uint32 buffer, three per
+/// triangle, as a mesh's `indices`), as Blender keeps them: `(edge_verts, corner_edges)`,
+/// an (E, 2) int32 array of vertex pairs, each edge once, and a (len(indices),) int32 array,
+/// corner `c`'s edge (to the next corner of its triangle). The GIL is released while Rust
+/// works.
+#[pyfunction]
+fn edges<'py>(
+    py: Python<'py>,
+    indices: pyo3::buffer::PyBuffer<u32>,
+) -> PyResult<Bound<'py, PyTuple>> {
+    let idx = indices.to_vec(py)?;
+    if !idx.len().is_multiple_of(3) {
+        return Err(value_error(format!(
+            "invalid indices: {} is not three a triangle",
+            idx.len()
+        )));
+    }
+    let (e, c) = py.detach(|| crate::mesh::triangle_edges(&idx));
+    let e: Vec<u32> = bytemuck::allocation::cast_vec(e);
+    PyTuple::new(
+        py,
+        [
+            array(py, Data::U32(Arc::new(e)), "int32", 2)?,
+            array(py, Data::U32(Arc::new(c)), "int32", 1)?,
+        ],
+    )
+}
+
+/// The base sphere of `p`'s kind and segment count, kept for the next call with the same
+/// ones: a frame handler asks for the same sphere every frame, and making it (directions,
+/// texture coordinates, triangles) is a fifth of a frame at 256 segments.
+fn base_sphere(p: &Params) -> Arc<BaseSphere> {
+    static LAST: std::sync::Mutex<Option<(crate::SphereKind, u32, Arc<BaseSphere>)>> =
+        std::sync::Mutex::new(None);
+    let mut last = LAST.lock().unwrap_or_else(|e| e.into_inner());
+    match &*last {
+        Some((kind, segments, base)) if *kind == p.sphere && *segments == p.segments => {
+            base.clone()
+        }
+        _ => {
+            let base = Arc::new(BaseSphere::new(p.sphere, p.segments));
+            *last = Some((p.sphere, p.segments, base.clone()));
+            base
+        }
+    }
 }
 
 /// `frame_time(params, frame, fps=24.0)`: the time tau of animation frame `frame` (from
@@ -361,10 +408,10 @@ fn frame<'py>(
     let mut p = params_of(params)?;
     p.time = frame_time(p.time, frame, checked_fps(fps)?);
     let (w, c) = py.detach(|| {
-        let base = BaseSphere::new(p.sphere, p.segments);
-        (
-            shells::build(Shell::Water, &p, &base),
-            shells::build(Shell::Clouds, &p, &base),
+        let base = base_sphere(&p);
+        rayon::join(
+            || shells::build(Shell::Water, &p, &base),
+            || shells::build(Shell::Clouds, &p, &base),
         )
     });
     PyTuple::new(py, [mesh_dict(py, w)?, mesh_dict(py, c)?])
@@ -421,7 +468,7 @@ fn bake<'py>(
     let p = params_of(params)?;
     crate::bake::check_texture(width, &p).map_err(value_error)?;
     let t = py.detach(|| {
-        let base = BaseSphere::new(p.sphere, p.segments);
+        let base = base_sphere(&p);
         let ground = shells::build(Shell::Ground, &p, &base);
         crate::bake::bake_ground(&p, &ground, width)
     });
@@ -492,6 +539,7 @@ fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<PyParams>()?;
     m.add_function(wrap_pyfunction!(build, m)?)?;
     m.add_function(wrap_pyfunction!(frame, m)?)?;
+    m.add_function(wrap_pyfunction!(edges, m)?)?;
     m.add_function(wrap_pyfunction!(frame_time_of, m)?)?;
     m.add_function(wrap_pyfunction!(export, m)?)?;
     m.add_function(wrap_pyfunction!(bake, m)?)?;

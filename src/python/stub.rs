@@ -120,6 +120,10 @@ def frame(params: Params | dict[str, float | int | str] | None, frame: float, fp
     """The water and clouds of animation frame `frame`: frame `frame` of
     `planet export --animate` at `fps`, bit for bit. Releases the GIL."""
 
+def edges(indices: npt.NDArray[np.uint32]) -> tuple[npt.NDArray[np.int32], npt.NDArray[np.int32]]:
+    """The edges of triangles `indices` as Blender keeps them: (E, 2) vertex pairs, each
+    edge once, and each corner's edge (to the next corner). Releases the GIL."""
+
 def frame_time(params: Params | dict[str, float | int | str] | None, frame: float, fps: float = 24.0) -> float:
     """The time tau of animation frame `frame`: time + 4 frame / fps."""
 

@@ -6,6 +6,7 @@ use super::field::{RadialField, Sample, exact_normal};
 use super::looping::{Fade, TimeInputs};
 use super::{CLOUD_RADIUS, seed_offset};
 use crate::clip::{IsoSurface, TaylorBound};
+use crate::noise::choice::Family;
 use crate::noise::{SNOISE4_TAYLOR, snoise4_grad_r, snoise4_r};
 use crate::params::Params;
 use crate::simd::{Real, splat_each};
@@ -109,6 +110,7 @@ impl CloudField {
 }
 
 impl RadialField for CloudField {
+    const NOISE: Family = Family::Simplex4;
     fn radius(&self) -> f32 {
         CLOUD_RADIUS
     }

@@ -9,8 +9,9 @@
 
 use crate::color::srgb_to_linear_r;
 use crate::mesh::Mesh;
+use crate::noise::choice::{self, Family};
 use crate::shell::Shell;
-use crate::simd::{LaneFn, Real, Simd, dispatch, load_each};
+use crate::simd::{LaneFn, Real, Simd, load_each};
 use crate::sphere::BaseSphere;
 use rayon::prelude::*;
 
@@ -29,6 +30,9 @@ pub struct Sample<R = f32> {
 /// A displacement field over a base sphere: what a shell computes per vertex. Methods are
 /// generic over [`Real`] so the same code runs on one point or on SIMD lanes.
 pub trait RadialField: Sync {
+    /// The simplex noise the field evaluates, whose kernel variant it runs on
+    /// (`noise::choice`).
+    const NOISE: Family;
     /// The base sphere's radius `r`.
     fn radius(&self) -> f32;
     /// The field at base point `p`.
@@ -152,13 +156,14 @@ pub fn displace_into<F: RadialField>(base: &BaseSphere, field: &F, mesh: &mut Me
         .enumerate()
         .for_each(|(c, ((pos, nor), col))| {
             let range = c * CHUNK..c * CHUNK + pos.len();
-            dispatch(Chunk {
+            let chunk = Chunk {
                 field,
                 dirs: std::array::from_fn(|k| &columns[k][range.clone()]),
                 pole_t: &base.pole_t[range],
                 pos,
                 nor,
                 col,
-            });
+            };
+            choice::dispatch(F::NOISE, chunk);
         });
 }

@@ -5,9 +5,10 @@
 use super::field::{RadialField, Sample};
 use super::{PLANET_RADIUS, seed_offset};
 use crate::color::{mix3, smoothstep};
+use crate::noise::choice::{self, Family};
 use crate::noise::{cnoise3_r, snoise3_grad_r, snoise3_r, snoise3_simplex};
 use crate::params::{Octaves, Params};
-use crate::simd::{LaneFn, Real, Simd, dispatch, gather3, splat_each};
+use crate::simd::{LaneFn, Real, Simd, gather3, splat_each};
 
 /// Octaves of the elevation sum, as the paper's loop (`i = 1..9`).
 pub const OCTAVES: usize = 9;
@@ -75,11 +76,12 @@ impl GroundField {
             "elevation_batch: one output per point"
         );
         if !points.is_empty() {
-            dispatch(ElevationRun {
+            let run = ElevationRun {
                 field: self,
                 points,
                 out,
-            });
+            };
+            choice::dispatch(Family::Simplex3, run);
         }
     }
 
@@ -209,6 +211,7 @@ fn band<R: Real>(a: f32, b: f32, w: f32, e: R) -> R {
 }
 
 impl RadialField for GroundField {
+    const NOISE: Family = Family::Simplex3;
     fn radius(&self) -> f32 {
         PLANET_RADIUS
     }

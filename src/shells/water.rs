@@ -4,6 +4,7 @@
 use super::field::{RadialField, Sample};
 use super::looping::{Fade, TimeInputs};
 use super::{PLANET_RADIUS, seed_offset};
+use crate::noise::choice::Family;
 use crate::noise::snoise4_grad_r;
 use crate::params::Params;
 use crate::simd::{Real, splat_each};
@@ -54,6 +55,7 @@ impl WaterField {
 }
 
 impl RadialField for WaterField {
+    const NOISE: Family = Family::Simplex4;
     fn radius(&self) -> f32 {
         PLANET_RADIUS
     }

@@ -42,6 +42,9 @@ pub trait Real:
     /// integer; anything else is clamped into the table first (NaN to entry 0), so every
     /// input reads inside it and every implementation reads the same entry.
     fn lookup<const K: usize>(self, table: &[[f32; 4]]) -> [Self; K];
+    /// Whether the noise kernels read a corner's last hash level and gradient from their
+    /// table ([`Real::lookup`]) or compute them (`variant::Computed`): the same bits.
+    const TABLE_GRADIENTS: bool = true;
 }
 
 /// The table index `x` stands for: `x` clamped to `0..=last` (NaN to 0), truncated.
@@ -485,6 +488,7 @@ macro_rules! pair_binary {
 }
 
 impl<V: Real> Real for Pair<V> {
+    const TABLE_GRADIENTS: bool = V::TABLE_GRADIENTS;
     #[inline(always)]
     fn splat(v: f32) -> Self {
         Pair(V::splat(v), V::splat(v))

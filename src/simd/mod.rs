@@ -82,12 +82,15 @@ pub mod lanes;
 mod neon;
 #[cfg(target_arch = "x86_64")]
 mod sse2;
+pub mod variant;
 #[cfg(target_arch = "x86_64")]
 mod x86;
 
 use crate::keyword::keyword_enum;
 pub use lanes::{Lanes, MAX_LANES, Pair, Real, Simd, floor_f32, load_each, splat_each, to_arrays};
 use std::sync::OnceLock;
+use variant::Computed;
+pub use variant::{Gradients, Variant, Width};
 #[cfg(target_arch = "x86_64")]
 use x86::{F32x8, F32x16};
 
@@ -202,43 +205,73 @@ pub trait LaneFn {
 /// AVX-512 runs 32 lanes, a [`Pair`] of zmm registers a value: the kernels' chains of
 /// dependent operations are long (a hash level is five in a row), and two independent
 /// halves keep the vector units busier than one (measured 5-20% faster on the kernels;
-/// the pair spills more registers, which costs less).
+/// the pair spills more registers, which costs less). The noise kernels choose per host
+/// ([`dispatch_variant`]).
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx512f,avx512vl,avx512dq,avx512bw,avx2,fma,avx,sse4.1")]
-unsafe fn run_avx512<F: LaneFn>(f: F) -> F::Output {
-    f.call::<Pair<F32x16>>()
+unsafe fn run_avx512<V: Simd, F: LaneFn>(f: F) -> F::Output {
+    f.call::<V>()
 }
 
 #[cfg(target_arch = "x86_64")]
 /// AVX2 runs 16 lanes, a [`Pair`] of ymm registers a value (as AVX-512 does).
 #[target_feature(enable = "avx2,fma,avx,sse4.1")]
-unsafe fn run_avx2<F: LaneFn>(f: F) -> F::Output {
-    f.call::<Pair<F32x8>>()
+unsafe fn run_avx2<V: Simd, F: LaneFn>(f: F) -> F::Output {
+    f.call::<V>()
 }
 
-/// The baseline vector, in pairs as the others: explicit SSE2 on x86-64, explicit NEON on
-/// aarch64, else the portable [`Lanes<4>`].
+/// The baseline vector: explicit SSE2 on x86-64, explicit NEON on aarch64, else the
+/// portable [`Lanes<4>`], run in pairs as the others.
 #[cfg(target_arch = "x86_64")]
-type Baseline = Pair<sse2::F32x4>;
+type BaselineOne = sse2::F32x4;
 #[cfg(target_arch = "aarch64")]
-type Baseline = Pair<neon::F32x4>;
+type BaselineOne = neon::F32x4;
 #[cfg(not(any(target_arch = "x86_64", target_arch = "aarch64")))]
-type Baseline = lanes::Lanes<4>;
+type BaselineOne = lanes::Lanes<4>;
 
 #[inline(never)]
-fn run_baseline<F: LaneFn>(f: F) -> F::Output {
-    f.call::<Baseline>()
+fn run_baseline<V: Simd, F: LaneFn>(f: F) -> F::Output {
+    f.call::<V>()
 }
 
-/// Runs `f` on the instruction set of [`isa`].
+/// Runs `f` on the instruction set of [`isa`], as [`Variant::DEFAULT`] (a pair of
+/// registers, table gradients).
 pub fn dispatch<F: LaneFn>(f: F) -> F::Output {
     match isa() {
         // SAFETY: `isa` only returns an instruction set the CPU was detected to have.
         #[cfg(target_arch = "x86_64")]
-        Isa::Avx512 => unsafe { run_avx512(f) },
+        Isa::Avx512 => unsafe { run_avx512::<Pair<F32x16>, F>(f) },
         #[cfg(target_arch = "x86_64")]
-        Isa::Avx2 => unsafe { run_avx2(f) },
-        _ => run_baseline(f),
+        Isa::Avx2 => unsafe { run_avx2::<Pair<F32x8>, F>(f) },
+        _ => run_baseline::<Pair<BaselineOne>, F>(f),
+    }
+}
+
+/// Runs `f` on instruction set `isa` as `variant` (every variant gives the same bits; see
+/// [`variant`]). Panics if the CPU lacks `isa`.
+pub fn dispatch_variant<F: LaneFn>(isa: Isa, variant: Variant, f: F) -> F::Output {
+    assert!(
+        rank(isa) <= rank(detect()),
+        "this CPU cannot run {}",
+        isa.name()
+    );
+    macro_rules! as_variant {
+        ($run:ident, $v:ty) => {
+            match (variant.width, variant.gradients) {
+                (Width::Pair, Gradients::Table) => $run::<Pair<$v>, F>(f),
+                (Width::Pair, Gradients::Computed) => $run::<Pair<Computed<$v>>, F>(f),
+                (Width::Single, Gradients::Table) => $run::<$v, F>(f),
+                (Width::Single, Gradients::Computed) => $run::<Computed<$v>, F>(f),
+            }
+        };
+    }
+    match isa {
+        // SAFETY: the assertion above: the CPU has `isa`.
+        #[cfg(target_arch = "x86_64")]
+        Isa::Avx512 => unsafe { as_variant!(run_avx512, F32x16) },
+        #[cfg(target_arch = "x86_64")]
+        Isa::Avx2 => unsafe { as_variant!(run_avx2, F32x8) },
+        _ => as_variant!(run_baseline, BaselineOne),
     }
 }
 

@@ -1,27 +1,39 @@
-//! This project's noise against the peers on one workload, in one run:
+//! This project's noise against the peers, row by row at each register width, in one run:
 //! `cargo bench --bench peers`.
 //!
-//! The workload is the ground's noise alone: `sum_{k=1..9} (1/k) S3(s k p)` at every vertex
-//! of the 1024-segment UV sphere of radius 300 (1025 x 1025 points), one thread, for
-//! - `little-planet`: this project's webgl-noise `snoise3` (bit-exact with the original),
-//!   batch SIMD path;
-//! - `simdnoise` 3.1, its AVX2 `simplex_3d` (8 points a call; FMA enabled, as it ships);
-//! - `fastnoise-lite` 1.1, OpenSimplex2 3D (its closest to simplex), per point;
-//! - `noise` 0.9 (noise-rs), `Simplex`, per point (f64).
+//! Three workloads, one thread each:
+//! - `snoise3_65536`, `snoise4_65536`: one 3D / 4D simplex sample at each of 65 536
+//!   pseudo-random points in [-30, 30]^3 (or ^4), structure of arrays;
+//! - `ground_noise_1025x1025`: the ground's noise alone, `sum_{k=1..9} (1/k) S3(f_k p)` at
+//!   every vertex of the 1024-segment UV sphere of radius 300 (1025 x 1025 points).
+//!
+//! Rows:
+//! - `little-planet/<isa>`: this project's webgl-noise kernels (bit-exact with the
+//!   original) on every instruction set this CPU runs (`avx512`: 512-bit registers,
+//!   `avx2`: 256, `baseline`: 128, SSE2 or NEON), as the variant `noise::choice` chose for it;
+//! - `simdnoise-<isa>` 3.1 (`avx2`: 256-bit, `sse4.1` and `sse2`: 128-bit), its
+//!   `simplex_3d` / `simplex_4d` (`little_planet::peers`);
+//! - for the ground, also `fastnoise-lite` 1.1 (OpenSimplex2 3D, per point) and `noise` 0.9
+//!   (noise-rs `Simplex`, per point, f64).
 //!
 //! The peers' simplex noises are other functions (other lattices, hashes and scales), so
-//! this compares cost per sample, not values.
+//! this compares cost per sample, not values. `planet bench` prints the same rows, and
+//! every variant's, in a few seconds.
 
-use criterion::{Criterion, criterion_group, criterion_main};
+use criterion::{
+    BenchmarkGroup, Criterion, criterion_group, criterion_main, measurement::WallTime,
+};
+use little_planet::noise::batch;
+use little_planet::noise::choice::{self, Family};
+use little_planet::peers::{GROUND_STEP, peers};
 use little_planet::shells::GroundField;
+use little_planet::simd::{available, with_isa};
 use little_planet::sphere::uv_sphere;
 use little_planet::{Params, shells::PLANET_RADIUS};
 use noise::NoiseFn;
 use std::hint::black_box;
 
-const S: f32 = 0.01;
-
-fn points() -> Vec<[f32; 3]> {
+fn sphere_points() -> Vec<[f32; 3]> {
     uv_sphere(1024, 1024)
         .dirs
         .iter()
@@ -29,35 +41,71 @@ fn points() -> Vec<[f32; 3]> {
         .collect()
 }
 
-fn peers(c: &mut Criterion) {
-    let pts = points();
-    let n = pts.len();
+fn group<'a>(c: &'a mut Criterion, name: &str, n: usize) -> BenchmarkGroup<'a, WallTime> {
+    let mut g = c.benchmark_group(name);
+    g.sample_size(10);
+    g.throughput(criterion::Throughput::Elements(n as u64));
+    g
+}
+
+fn kernels(c: &mut Criterion) {
+    let n = 1 << 16;
+    let [x, y, z, w] = [1, 2, 3, 4].map(|s| batch::sample_coords(n, s, 30.0));
     let mut out = vec![0.0f32; n];
-    let mut group = c.benchmark_group("ground_noise_1025x1025");
-    group.sample_size(10);
-    group.throughput(criterion::Throughput::Elements(n as u64));
+    for family in Family::ALL {
+        let mut g = group(c, &format!("{}_65536", family.name()), n);
+        for isa in available() {
+            let v = choice::choice(isa, family).variant;
+            g.bench_function(format!("little-planet/{} ({v})", isa.label()), |b| {
+                b.iter(|| match family {
+                    Family::Simplex3 => {
+                        batch::snoise3_on(isa, v, [&x, &y, &z], black_box(&mut out))
+                    }
+                    Family::Simplex4 => {
+                        batch::snoise4_on(isa, v, [&x, &y, &z, &w], black_box(&mut out))
+                    }
+                })
+            });
+        }
+        for peer in peers() {
+            g.bench_function(peer.name, |b| {
+                b.iter(|| match family {
+                    Family::Simplex3 => peer.snoise3([&x, &y, &z], black_box(&mut out)),
+                    Family::Simplex4 => peer.snoise4([&x, &y, &z, &w], black_box(&mut out)),
+                })
+            });
+        }
+        g.finish();
+    }
+}
+
+fn ground(c: &mut Criterion) {
+    let pts = sphere_points();
+    let mut out = vec![0.0f32; pts.len()];
+    let mut g = group(c, "ground_noise_1025x1025", pts.len());
 
     let field = GroundField::new(&Params::default());
-    group.bench_function("little-planet", |b| {
-        b.iter(|| field.elevation_batch(&pts, black_box(&mut out)))
-    });
-
-    #[cfg(target_arch = "x86_64")]
-    if std::arch::is_x86_feature_detected!("avx2") && std::arch::is_x86_feature_detected!("fma") {
-        group.bench_function("simdnoise-avx2", |b| {
-            b.iter(|| unsafe { simdnoise_ground(&pts, black_box(&mut out)) })
+    for isa in available() {
+        let v = choice::choice(isa, Family::Simplex3).variant;
+        g.bench_function(format!("little-planet/{} ({v})", isa.label()), |b| {
+            b.iter(|| with_isa(isa, || field.elevation_batch(&pts, black_box(&mut out))))
+        });
+    }
+    for peer in peers() {
+        g.bench_function(peer.name, |b| {
+            b.iter(|| peer.ground(&pts, black_box(&mut out)))
         });
     }
 
     let mut fnl = fastnoise_lite::FastNoiseLite::new();
     fnl.set_noise_type(Some(fastnoise_lite::NoiseType::OpenSimplex2));
     fnl.set_frequency(Some(1.0));
-    group.bench_function("fastnoise-lite", |b| {
+    g.bench_function("fastnoise-lite", |b| {
         b.iter(|| {
             for (o, p) in out.iter_mut().zip(&pts) {
                 let mut sum = 0.0;
                 for k in 1..=9 {
-                    let f = S * k as f32;
+                    let f = GROUND_STEP * k as f32;
                     sum += (1.0 / k as f32) * fnl.get_noise_3d(f * p[0], f * p[1], f * p[2]);
                 }
                 *o = sum;
@@ -67,12 +115,12 @@ fn peers(c: &mut Criterion) {
     });
 
     let simplex = noise::Simplex::new(0);
-    group.bench_function("noise-rs", |b| {
+    g.bench_function("noise-rs", |b| {
         b.iter(|| {
             for (o, p) in out.iter_mut().zip(&pts) {
                 let mut sum = 0.0;
                 for k in 1..=9 {
-                    let f = (S * k as f32) as f64;
+                    let f = (GROUND_STEP * k as f32) as f64;
                     sum += (1.0 / k as f64)
                         * simplex.get([f * p[0] as f64, f * p[1] as f64, f * p[2] as f64]);
                 }
@@ -81,32 +129,8 @@ fn peers(c: &mut Criterion) {
             black_box(&mut out);
         })
     });
-    group.finish();
+    g.finish();
 }
 
-#[cfg(target_arch = "x86_64")]
-#[target_feature(enable = "avx2,fma")]
-unsafe fn simdnoise_ground(pts: &[[f32; 3]], out: &mut [f32]) {
-    use std::arch::x86_64::*;
-    for (chunk, o) in pts.chunks(8).zip(out.chunks_mut(8)) {
-        let mut xyz = [[0.0f32; 8]; 3];
-        for (l, p) in chunk.iter().enumerate() {
-            for a in 0..3 {
-                xyz[a][l] = p[a];
-            }
-        }
-        let mut sum = _mm256_setzero_ps();
-        for k in 1..=9 {
-            let f = _mm256_set1_ps(S * k as f32);
-            let [x, y, z] = xyz.map(|v| unsafe { _mm256_mul_ps(_mm256_loadu_ps(v.as_ptr()), f) });
-            let v = unsafe { simdnoise::avx2::simplex_3d(x, y, z, 0) };
-            sum = _mm256_add_ps(sum, _mm256_mul_ps(_mm256_set1_ps(1.0 / k as f32), v));
-        }
-        let mut tmp = [0.0f32; 8];
-        unsafe { _mm256_storeu_ps(tmp.as_mut_ptr(), sum) };
-        o.copy_from_slice(&tmp[..o.len()]);
-    }
-}
-
-criterion_group!(benches, peers);
+criterion_group!(benches, kernels, ground);
 criterion_main!(benches);

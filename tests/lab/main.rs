@@ -9,6 +9,7 @@ mod blender;
 mod figures;
 #[path = "../suite/measure.rs"]
 mod measure;
+mod ops;
 #[path = "../suite/tools.rs"]
 mod tools;
 
@@ -48,6 +49,16 @@ enum Task {
     /// Write tests/images/blender-addon.png: the add-on's planet and panel in Blender's
     /// window under xvfb-run (needs out/little_planet_blender.zip: src/python/build.sh).
     AddonImage,
+    /// Count the vector operations of one noise sample, by kind, per kernel variant.
+    OpCount,
+    /// Build the ground at `segments` `runs` times and print each time (a target for
+    /// `perf record`: PERFORMANCE.md, "Noise per instruction set").
+    GroundProfile {
+        #[arg(long, default_value_t = 1024)]
+        segments: u32,
+        #[arg(long, default_value_t = 20)]
+        runs: usize,
+    },
 }
 
 /// The `planet` binary beside this example (`target/<profile>/planet`), built if missing.
@@ -83,6 +94,11 @@ pub fn tmp(name: &str) -> PathBuf {
 
 fn main() {
     let lab = Lab::parse();
+    match lab.task {
+        Task::GroundProfile { segments, runs } => return ground_profile(segments, runs),
+        Task::OpCount => return ops::op_count(),
+        _ => {}
+    }
     // The lab needs its tools: a missing one is a failure here, not a skip.
     // SAFETY: set before any thread is started.
     unsafe { std::env::set_var("LITTLE_PLANET_REQUIRE_TOOLS", "1") };
@@ -99,10 +115,29 @@ fn main() {
             &blender(),
             &tools::need(tools::Tool::AddonZip).expect("required above"),
         ),
+        Task::GroundProfile { .. } | Task::OpCount => unreachable!("handled above"),
         Task::Eevee => blender::eevee(
             gpu(),
             &tools::need(tools::Tool::XvfbRun).expect("required above"),
             &blender(),
         ),
+    }
+}
+
+fn ground_profile(segments: u32, runs: usize) {
+    use little_planet::{Params, Shell, shells, sphere::BaseSphere};
+    let p = Params {
+        segments,
+        ..Params::default()
+    };
+    let base = BaseSphere::new(p.sphere, segments);
+    let mut buffers = shells::ShellBuffers::default();
+    for _ in 0..runs {
+        let t = std::time::Instant::now();
+        shells::build_into(Shell::Ground, &p, &base, &mut buffers);
+        println!(
+            "ground {segments}: {:.1} ms",
+            t.elapsed().as_secs_f64() * 1e3
+        );
     }
 }

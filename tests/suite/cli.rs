@@ -356,17 +356,28 @@ fn a_failed_write_leaves_the_earlier_export() {
     );
 }
 
+/// The same files on every instruction set this CPU has, and as every kernel variant
+/// (`LITTLE_PLANET_KERNEL`) on the best one.
 #[test]
 fn exports_are_identical_on_every_instruction_set() {
+    use little_planet::simd::Variant;
     let dir = common::temp_dir("cli-isa");
     let mut outputs = Vec::new();
     let isas = little_planet::simd::available();
     assert!(isas.contains(&little_planet::simd::Isa::Baseline));
-    for isa in &isas {
-        let name = isa.label();
-        let o = Command::new(env!("CARGO_BIN_EXE_planet"))
-            .current_dir(&dir)
-            .env("LITTLE_PLANET_ISA", name)
+    let runs: Vec<(&str, Option<Variant>)> = isas
+        .iter()
+        .map(|i| (i.label(), None))
+        .chain(Variant::ALL.map(|v| (isas[0].label(), Some(v))))
+        .collect();
+    for (k, &(isa, variant)) in runs.iter().enumerate() {
+        let out = format!("run{k}");
+        let mut cmd = Command::new(env!("CARGO_BIN_EXE_planet"));
+        cmd.current_dir(&dir).env("LITTLE_PLANET_ISA", isa);
+        if let Some(v) = variant {
+            cmd.env("LITTLE_PLANET_KERNEL", v.name());
+        }
+        let o = cmd
             .args([
                 "export",
                 "--segments",
@@ -374,7 +385,7 @@ fn exports_are_identical_on_every_instruction_set() {
                 "--format",
                 "all",
                 "--out",
-                name,
+                &out,
             ])
             .output()
             .unwrap();
@@ -382,21 +393,20 @@ fn exports_are_identical_on_every_instruction_set() {
         // The summary line names the instruction set the export ran on.
         let summary = String::from_utf8_lossy(&o.stdout);
         assert!(
-            summary.trim_end().ends_with(&format!(" on {name}")),
-            "LITTLE_PLANET_ISA={name} ran elsewhere: {summary}"
+            summary.trim_end().ends_with(&format!(" on {isa}")),
+            "LITTLE_PLANET_ISA={isa} ran elsewhere: {summary}"
         );
-        let files: Vec<Vec<u8>> = snapshot(&dir.join(name))
+        let files: Vec<Vec<u8>> = snapshot(&dir.join(&out))
             .into_iter()
             .map(|(_, b)| b)
             .collect();
         outputs.push(files);
     }
-    for (isa, files) in isas.iter().zip(&outputs) {
+    for (run, files) in runs.iter().zip(&outputs) {
         assert!(
             *files == outputs[0],
-            "the export on {} differs from {}'s",
-            isa.name(),
-            isas[0].name()
+            "the export on {run:?} differs from {:?}'s",
+            runs[0]
         );
     }
 }

@@ -1,25 +1,35 @@
 //! The batch (SIMD) kernels give the scalar kernels' bits on every instruction set this
-//! CPU has, for any slice length.
+//! CPU has, as every kernel variant (`simd::variant`), for any slice length.
 
 use little_planet::noise::batch;
+use little_planet::noise::choice::with_variant;
 use little_planet::noise::{cnoise3, cnoise4, snoise3, snoise3_grad, snoise4, snoise4_grad};
-use little_planet::simd::{Isa, available, with_isa};
+use little_planet::simd::{Isa, Variant, available, with_isa};
 
-fn same(a: &[f32], b: &[f32], what: &str, isa: Isa) {
+fn same(a: &[f32], b: &[f32], what: &str, on: impl std::fmt::Display) {
     for (i, (x, y)) in a.iter().zip(b).enumerate() {
         assert_eq!(
             x.to_bits(),
             y.to_bits(),
-            "{what} on {}: lane {i}: {x} vs {y}",
-            isa.name()
+            "{what} on {on}: lane {i}: {x} vs {y}"
         );
+    }
+}
+
+/// Every instruction set this CPU has, as every variant: `f` runs on each, with its name.
+fn on_every_kernel(mut f: impl FnMut(&str)) {
+    for isa in available() {
+        for v in Variant::ALL {
+            let name = format!("{isa} {v}");
+            with_isa(isa, || with_variant(v, || f(&name)));
+        }
     }
 }
 
 #[test]
 fn batches_match_the_scalar_kernels_bit_for_bit() {
     assert!(available().contains(&Isa::Baseline));
-    for isa in available() {
+    {
         // Lengths that leave every possible tail, and coordinates from lattice scale to
         // the planet's, up to the 2^22 below which the hashes are exact (noise::common).
         let lattice = |s: usize| -> Vec<f32> {
@@ -46,7 +56,7 @@ fn batches_match_the_scalar_kernels_bit_for_bit() {
             });
             let mut out = vec![0.0; n];
             let mut g = vec![vec![0.0f32; n]; 4];
-            with_isa(isa, || {
+            on_every_kernel(|isa| {
                 batch::snoise3_batch(&x, &y, &z, &mut out);
                 let want: Vec<f32> = (0..n).map(|i| snoise3([x[i], y[i], z[i]])).collect();
                 same(&out, &want, "snoise3", isa);
@@ -185,8 +195,8 @@ fn pairwise_ties_keep_the_originals_value_on_every_path() {
     );
     let [x, y, z] = [0, 1, 2].map(|k| pts.iter().map(|p| p[k]).collect::<Vec<f32>>());
     let n = pts.len();
-    for isa in available() {
-        with_isa(isa, || {
+    {
+        on_every_kernel(|isa| {
             let mut out = vec![0.0; n];
             batch::snoise3_batch(&x, &y, &z, &mut out);
             same(&out, &want, "snoise3 batch against the original", isa);
