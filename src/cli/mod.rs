@@ -43,6 +43,11 @@ enum Command {
     /// Measure each normal method's angular error against the true surface normal.
     Accuracy(accuracy::AccuracyArgs),
     /// Measure this machine: noise per sample, ground, per-frame update, export.
+    ///
+    /// The noise rows: every instruction set and kernel variant this CPU runs, beside
+    /// simdnoise's at the same register width, and the variant chosen for each kernel
+    /// (LITTLE_PLANET_KERNEL=pair-table|pair-computed|single-table|single-computed forces
+    /// one; every variant gives the same bits).
     Bench(bench::BenchArgs),
     /// Render the planet to a PNG with the original's shading, without a window
     /// (default: out/planet.png, the original's camera, 1024x1024).
