@@ -228,6 +228,12 @@ type BaselineOne = sse2::F32x4;
 type BaselineOne = neon::F32x4;
 #[cfg(not(any(target_arch = "x86_64", target_arch = "aarch64")))]
 type BaselineOne = lanes::Lanes<4>;
+/// What [`dispatch`] runs the baseline as: a pair of explicit vectors; the portable
+/// `Lanes<4>` alone (a pair doubles its loops, which LLVM's loop passes pay for).
+#[cfg(any(target_arch = "x86_64", target_arch = "aarch64"))]
+type Baseline = Pair<BaselineOne>;
+#[cfg(not(any(target_arch = "x86_64", target_arch = "aarch64")))]
+type Baseline = BaselineOne;
 
 #[inline(never)]
 fn run_baseline<V: Simd, F: LaneFn>(f: F) -> F::Output {
@@ -243,7 +249,7 @@ pub fn dispatch<F: LaneFn>(f: F) -> F::Output {
         Isa::Avx512 => unsafe { run_avx512::<Pair<F32x16>, F>(f) },
         #[cfg(target_arch = "x86_64")]
         Isa::Avx2 => unsafe { run_avx2::<Pair<F32x8>, F>(f) },
-        _ => run_baseline::<Pair<BaselineOne>, F>(f),
+        _ => run_baseline::<Baseline, F>(f),
     }
 }
 
