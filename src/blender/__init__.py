@@ -156,8 +156,9 @@ FACE_OFFSETS = None  # whether set_triangle_offsets may write the offsets in pla
 def face_offsets_in_place():
     """Whether this Blender keeps a mesh's faces as one int array of offsets (4.0 and
     later), the one `polygons[0].as_pointer()` points at, so that the triangles' offsets
-    can be written in one copy: 0.1 ms for 40 000 faces, where `polygons.foreach_set(
-    "loop_start")`, which goes face by face in 4.x, takes 4 ms (and 60 at 1024 segments).
+    can be written in one copy: 0.4 ms for the clouds' 39 000 faces at 256 segments and
+    4 ms for 533 000 at 1024, where `polygons.foreach_set("loop_start")`, which goes face
+    by face in 4.x, takes 7.7 and 163 ms.
     Checked once, on a probe mesh whose faces must then read back as written."""
     global FACE_OFFSETS
     if FACE_OFFSETS is None:
@@ -211,7 +212,7 @@ def set_mesh(me, m, topology, exact):
         write(me, ".corner_vert", "value", me.loops, "vertex_index", idx.astype(np.int32))
         set_triangle_offsets(me, t)
         # The edges too: Blender would find them itself in Mesh.update, the larger share
-        # of a new topology's cost (180 of 200 ms for the clouds at 1024 segments in 4.5).
+        # of a new topology's cost (172-189 ms for the clouds at 1024 segments in 4.5).
         edge_verts, corner_edges = lp.edges(idx)
         me.edges.add(len(edge_verts))
         write(me, ".edge_verts", "value", me.edges, "vertices", edge_verts.ravel())

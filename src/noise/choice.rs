@@ -5,8 +5,9 @@
 //!
 //! The calibration times each variant on [`CALIBRATION_SAMPLES`] samples of the family's
 //! kernel, [`CALIBRATION_ROUNDS`] rounds interleaved (so that a disturbance hits every
-//! variant alike), and keeps the fastest best round: about 0.3 ms for 3D and 0.6 ms for 4D
-//! on AVX2, once per process. Where two variants are within [`CALIBRATION_TIE`] of each
+//! variant alike), and keeps the fastest best round: once per process and instruction
+//! set, about 1 ms for 3D and 2 ms for 4D on a 2.0 GHz Skylake-SP core's AVX-512 (from the
+//! rounds' times `planet bench` prints). Where two variants are within [`CALIBRATION_TIE`] of each
 //! other it keeps the earlier one of `Variant::ALL` (pair before single, table before
 //! computed), so that a noisy measurement does not flip between equals.
 

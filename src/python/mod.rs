@@ -351,8 +351,8 @@ fn edges<'py>(
 }
 
 /// The base sphere of `p`'s kind and segment count, kept for the next call with the same
-/// ones: a frame handler asks for the same sphere every frame, and making it (directions,
-/// texture coordinates, triangles) is a fifth of a frame at 256 segments.
+/// ones: a frame handler asks for the same sphere every frame, and need not make it
+/// (directions, texture coordinates, triangles) again each time.
 fn base_sphere(p: &Params) -> Arc<BaseSphere> {
     static LAST: std::sync::Mutex<Option<(crate::SphereKind, u32, Arc<BaseSphere>)>> =
         std::sync::Mutex::new(None);
