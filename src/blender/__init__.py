@@ -193,6 +193,78 @@ def set_triangle_offsets(me, t):
         me.polygons.foreach_set("loop_start", offsets[:-1])
 
 
+LEGACY_STRUCTS = None  # whether set_legacy_triangles may write the structs in place
+
+# Blender 3.0 to 3.5 keep a mesh's corners as MLoop {uint v, e} and its faces as MPoly
+# {int loopstart, totloop; short mat_nr; char flag, _pad}, ME_SMOOTH = 1 in the flag
+# (DNA_meshdata_types.h). 3.6 and 4.0 replaced both with attributes and offsets.
+LOOP_STRUCT = [("v", "<u4"), ("e", "<u4")]
+POLY_STRUCT = [
+    ("loopstart", "<i4"),
+    ("totloop", "<i4"),
+    ("mat_nr", "<i2"),
+    ("flag", "u1"),
+    ("pad", "u1"),
+]
+ME_SMOOTH = 1
+
+
+def structs_of(me, collection, fields, count):
+    """The first `count` elements of `collection` of mesh `me` (its loops or polygons) as a
+    numpy array of `fields` over Blender's own memory."""
+    import numpy as np
+
+    dtype = np.dtype(fields)
+    raw = (ctypes.c_uint8 * (dtype.itemsize * count)).from_address(collection[0].as_pointer())
+    return np.ctypeslib.as_array(raw).view(dtype)
+
+
+def legacy_structs_in_place():
+    """Whether this Blender (3.0 to 3.5) keeps corners and faces as the arrays of MLoop and
+    MPoly above, so that the triangles go in with one copy each: in 3.4, for the clouds at
+    256 segments, MeshLoop.vertex_index and MeshPolygon's loop_start, loop_total and
+    use_smooth through foreach_set, element by element, take 22, 7.5, 5.5 and 3 ms.
+    Checked once, on a probe mesh whose corners and faces must read back as written."""
+    global LEGACY_STRUCTS
+    if LEGACY_STRUCTS is None:
+        LEGACY_STRUCTS = False
+        if (3, 0, 0) <= bpy.app.version < (3, 6, 0):
+            me = bpy.data.meshes.new(".little_planet_probe")
+            try:
+                me.vertices.add(4)
+                me.loops.add(6)
+                me.polygons.add(2)
+                loop, poly = (
+                    me.loops[1].as_pointer() - me.loops[0].as_pointer(),
+                    me.polygons[1].as_pointer() - me.polygons[0].as_pointer(),
+                )
+                if (loop, poly) == (8, 12):
+                    set_legacy_triangles(me, [0, 1, 2, 2, 1, 3], 2)
+                    corners = [c.vertex_index for c in me.loops]
+                    faces = [(f.loop_start, f.loop_total, f.use_smooth) for f in me.polygons]
+                    LEGACY_STRUCTS = corners == [0, 1, 2, 2, 1, 3] and faces == [
+                        (0, 3, True),
+                        (3, 3, True),
+                    ]
+            finally:
+                bpy.data.meshes.remove(me)
+    return LEGACY_STRUCTS
+
+
+def set_legacy_triangles(me, idx, t):
+    """Faces 0..t of mesh `me` (just added, with their 3t corners) become smooth triangles
+    of corners 3i..3i+2, on the vertices `idx`, written into the MLoop and MPoly arrays.
+    The corners' edges are left for Mesh.update to find."""
+    import numpy as np
+
+    loops = structs_of(me, me.loops, LOOP_STRUCT, 3 * t)
+    loops["v"] = idx
+    polys = structs_of(me, me.polygons, POLY_STRUCT, t)
+    polys["loopstart"] = np.arange(0, 3 * t, 3, dtype=np.int32)
+    polys["totloop"] = 3
+    polys["flag"] |= ME_SMOOTH
+
+
 def set_mesh(me, m, topology, exact):
     """Mesh `me` takes the Rust mesh `m` (a dict of numpy arrays): positions, the normals
     (`exact`: the mesh's own as custom split normals; else Blender's smooth ones), the
@@ -209,19 +281,28 @@ def set_mesh(me, m, topology, exact):
         me.vertices.add(n)
         me.loops.add(3 * t)
         me.polygons.add(t)
-        write(me, ".corner_vert", "value", me.loops, "vertex_index", idx.astype(np.int32))
-        set_triangle_offsets(me, t)
-        # The edges too: Blender would find them itself in Mesh.update, the larger share
-        # of a new topology's cost (172-189 ms for the clouds at 1024 segments in 4.5).
-        edge_verts, corner_edges = lp.edges(idx)
-        me.edges.add(len(edge_verts))
-        write(me, ".edge_verts", "value", me.edges, "vertices", edge_verts.ravel())
-        write(me, ".corner_edge", "value", me.loops, "edge_index", corner_edges)
-        if bpy.app.version < (4, 0, 0):
-            me.polygons.foreach_set("loop_total", np.full(t, 3, dtype=np.int32))
-        if bpy.app.version < (4, 1, 0):
-            me.polygons.foreach_set("use_smooth", np.ones(t, dtype=bool))
-        # From 4.1 a face is smooth unless its "sharp_face" is set, and new faces have none.
+        if t and legacy_structs_in_place():
+            set_legacy_triangles(me, idx, t)
+        else:
+            # The uint32 indices as Blender's int32, without a copy (vertex numbers < 2^31).
+            write(me, ".corner_vert", "value", me.loops, "vertex_index", idx.view(np.int32))
+            set_triangle_offsets(me, t)
+            if bpy.app.version < (4, 0, 0):
+                me.polygons.foreach_set("loop_total", np.full(t, 3, dtype=np.int32))
+            if bpy.app.version < (4, 1, 0):
+                me.polygons.foreach_set("use_smooth", np.ones(t, dtype=bool))
+            # From 4.1 a face is smooth unless its "sharp_face" is set; new faces have none.
+        if bpy.app.version >= (4, 0, 0):
+            # The edges too, as the attributes 4.0 keeps them in: Mesh.update would find
+            # them itself, the larger share of a new topology's cost (172-189 ms for the
+            # clouds at 1024 segments in 4.5; little_planet.edges: 21 ms). Before 4.0 the
+            # only way in is MeshEdge and MeshLoop, element by element (37 ms for the
+            # clouds at 256 segments in 3.4), and Mesh.update's own search is quicker
+            # (13 ms): it finds them when the mesh has faces and no edges.
+            edge_verts, corner_edges = lp.edges(idx)
+            me.edges.add(len(edge_verts))
+            write(me, ".edge_verts", "value", me.edges, "vertices", edge_verts.ravel())
+            write(me, ".corner_edge", "value", me.loops, "edge_index", corner_edges)
         if m["colors"] is not None:
             attr = me.color_attributes.new("Col", "FLOAT_COLOR", "POINT")
             rgba = np.ones((n, 4), dtype=np.float32)
