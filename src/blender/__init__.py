@@ -195,9 +195,10 @@ def set_triangle_offsets(me, t):
 
 LEGACY_STRUCTS = None  # whether set_legacy_triangles may write the structs in place
 
-# Blender 3.0 to 3.5 keep a mesh's corners as MLoop {uint v, e} and its faces as MPoly
+# Blender 3.x keeps a mesh's corners as MLoop {uint v, e} and its faces as MPoly
 # {int loopstart, totloop; short mat_nr; char flag, _pad}, ME_SMOOTH = 1 in the flag
-# (DNA_meshdata_types.h). 3.6 and 4.0 replaced both with attributes and offsets.
+# (DNA_meshdata_types.h), until the 2023 refactors moved both to attributes and offsets.
+# Only 3.4 is tested; the range below is a fence, and the probe is the check.
 LOOP_STRUCT = [("v", "<u4"), ("e", "<u4")]
 POLY_STRUCT = [
     ("loopstart", "<i4"),
@@ -296,7 +297,7 @@ def set_mesh(me, m, topology, exact):
             # The edges too, as the attributes 4.0 keeps them in: Mesh.update would find
             # them itself, the larger share of a new topology's cost (172-189 ms for the
             # clouds at 1024 segments in 4.5; little_planet.edges: 21 ms). Before 4.0 the
-            # only way in is MeshEdge and MeshLoop, element by element (37 ms for the
+            # edges go in through MeshEdge and MeshLoop, element by element (37 ms for the
             # clouds at 256 segments in 3.4), and Mesh.update's own search is quicker
             # (13 ms): it finds them when the mesh has faces and no edges.
             edge_verts, corner_edges = lp.edges(idx)
