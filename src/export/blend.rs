@@ -1,8 +1,9 @@
 //! `planet.blend`: the planet as a ready Blender scene, made by the user's Blender from the
 //! same `.glb` the glTF export writes. Blender runs in the background with the embedded
-//! script `blender_scene.py` (what it builds, and why, is at its top); this side finds
-//! Blender, hands it the `.glb` and a `scene.json`, and returns the `.blend`'s bytes, so
-//! that the export writes it atomically with the other files.
+//! scripts `blender_scene.py` and `blender_mesh.py` (what they build, and why, is at their
+//! top), the scene builder the add-on uses too; this side finds Blender, hands it the
+//! `.glb` and a `scene.json`, and returns the `.blend`'s bytes, so that the export writes
+//! it atomically with the other files.
 
 use super::TEXTURE_NAMES;
 use super::gltf::{Additions, encode_glb, frame_name};
@@ -18,6 +19,8 @@ use std::process::Command;
 
 /// The script Blender runs (`src/export/blender_scene.py`).
 pub const SCRIPT: &str = include_str!("blender_scene.py");
+/// The mesh writer it imports (`src/export/blender_mesh.py`).
+pub const MESH_SCRIPT: &str = include_str!("blender_mesh.py");
 
 /// What the scene is rendered with when the user presses F12.
 #[derive(Clone, Debug, PartialEq)]
@@ -61,7 +64,8 @@ pub fn find_blender(explicit: Option<&Path>) -> Result<PathBuf, ExportError> {
 /// The `scene.json` the script reads: everything it needs to know of the planet, so that
 /// it names no shell, texture or frame and repeats no rule of its own: the render
 /// settings; per shell its objects (the shell's node, or its frames' nodes in an
-/// animation), whether it casts shadows and its material (the Phong constants with their
+/// animation), where it sits (the light's position or null), whether it casts shadows and
+/// its material (the Phong constants with their
 /// roughness and glossy scale, the blending, whether colours multiply it); the baked
 /// maps' image names when the `.glb` carries them; the parameters.
 pub fn scene_json(
@@ -83,6 +87,7 @@ pub fn scene_json(
             serde_json::json!({
                 "name": s.name(),
                 "objects": objects,
+                "location": s.at_light().then_some(LIGHT_POSITION),
                 "casts_shadow": s.casts_shadow(),
                 "material": {
                     "ambient": m.ambient,
@@ -104,8 +109,8 @@ pub fn scene_json(
         "size": [opts.size.0, opts.size.1],
         "samples": opts.samples,
         "fov_y_deg": CAMERA_FOV_Y_DEG,
-        // The original's camera and light, in the planet's Y-up frame (the add-on places
-        // them; the glTF carries them for the `.blend`).
+        // The original's camera and light, in the planet's Y-up frame (`new_planet`
+        // places them, for the `.blend` and the add-on alike).
         "camera": {"position": CAMERA_POSITION, "near": CAMERA_NEAR, "far": CAMERA_FAR},
         "light": {"position": LIGHT_POSITION, "strength": std::f32::consts::PI},
         "shells": shells,
@@ -167,11 +172,8 @@ pub fn encode_blend(
         std::fs::write(&path, bytes).map_err(|source| ExportError::Write { path, source })
     };
     // Streamed to the file: an animation's frames are built as they are written. The
-    // script sets the sun's strength itself; Blender's convention keeps the import right.
-    let add = Additions {
-        light: super::gltf::Light::Blender,
-        ..add
-    };
+    // script reads the meshes, images and flipbook keys; the light and camera come from
+    // `scene.json`.
     let glb = encode_glb(planet, params, add)?;
     let glb_path = tmp.0.join("planet.glb");
     std::fs::File::create(&glb_path)
@@ -197,6 +199,7 @@ pub fn encode_blend(
         .as_bytes(),
     )?;
     write("blender_scene.py", SCRIPT.as_bytes())?;
+    write("blender_mesh.py", MESH_SCRIPT.as_bytes())?;
     let blend = tmp.0.join("planet.blend");
     let out = Command::new(&opts.blender)
         .args([

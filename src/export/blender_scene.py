@@ -1,28 +1,37 @@
-"""Builds a ready Blender scene (`planet.blend`) from little-planet's `planet.glb`.
+"""The planet as a Blender scene: the one scene builder of little-planet's Blender side.
 
-`planet export --format blend` embeds this file and runs it in the user's Blender (3.4 or
-later) in the background:
+`planet export --format blend` embeds this file and `blender_mesh.py` and runs them in the
+user's Blender (3.4 or later) in the background:
 
     blender --background --factory-startup --python-exit-code 1 \
         --python blender_scene.py -- PLANET.glb OUT.blend SCENE.json
 
-SCENE.json (written by `src/export/blend.rs`, `scene_json`) holds everything the script
-knows of the planet: the render settings; per shell its objects, whether it casts shadows
-and its material (the Phong constants of `src/material.rs` with the roughness and glossy
-scale Rust derives from them, the blending, whether colours multiply it); the baked maps'
-image names; the parameters. The script names no shell, texture or frame, and derives no
-constant: a change on the Rust side reaches it through that file. It imports the glTF as
-File > Import would, then turns it into the original's picture:
+The add-on (`src/blender`) ships both beside itself and builds its live planet with the
+same functions: `new_planet` (the collection, the shells' objects, light, camera, render
+settings), `blender_mesh.set_mesh` (the geometry) and `set_materials`. The export reads the
+meshes from the `.glb`'s own buffers (`Glb`), the add-on from `little_planet`; what Blender
+then holds is the same.
 
+SCENE.json (written by `src/export/blend.rs`, `scene_json`) holds everything the script
+knows of the planet: the render settings, the camera and light; per shell its objects (the
+shell, or its frames in an animation), where it sits, whether it casts shadows and its
+material (the Phong constants of `src/material.rs` with the roughness and glossy scale Rust
+derives from them, the blending, whether colours multiply it); the baked maps' image
+names; the parameters. The script names no shell, texture or frame, and derives no
+constant: a change on the Rust side reaches it through that file. The scene is the
+original's picture:
+
+- Frame: the planet's meshes keep Rust's numbers in the original's Y-up frame; the
+  collection's root, an empty `little planet`, turns it to Blender's Z up (as the glTF
+  importer turns glTF's (x, y, z) to (x, -z, y)).
 - Colour: the original lit in display space, `(ambient + dot(n, l)) * colour` on 8-bit
   display values. Blender lights in linear space and its view transforms (Filmic, AgX,
   Standard) re-encode the result, which brightens every mid-tone. So the view transform is
   Raw (the render is the shader's value as it is) and every colour in the node trees is a
   display value: the vertex colours (linear in glTF) go back through the sRGB curve.
-- Light: the glTF's sun arrives at strength pi (the file says pi * 683 lux, and Blender
-  divides by 683); a white Lambertian surface under a sun of strength pi renders at
-  dot(n, l), the original's diffuse term. The materials are lit by Blender's lights: move
-  or add a light and the planet follows. Only the ambient terms are emission.
+- Light: a sun of strength pi (SCENE.json's light); a white Lambertian surface under it
+  renders at dot(n, l), the original's diffuse term. The materials are lit by Blender's
+  lights: move or add a light and the planet follows. Only the ambient terms are emission.
 - Specular: the original's Phong lobe (r.v)^n becomes a Glossy BSDF of the roughness glTF
   uses for the same shininess, its colour scaled by the material's `glossy_scale` so that
   the highlight's energy matches (`Phong::glossy_scale`).
@@ -33,29 +42,30 @@ File > Import would, then turns it into the original's picture:
   does not bounce: the original had neither.
 - Textures (`--texture`): the baked colour map replaces the vertex colours, the normal
   map feeds the ground's Diffuse BSDF through a tangent-space Normal Map node.
-- Animation (`--animate`): the frames are flipbook objects (a shell's `objects`) whose
-  scale steps between 0 and 1; the scene's rate is the animation's and it plays frames 1
-  to N, so Play shows the moving water and clouds (and, with `--loop`, cycles without a
-  jump).
-- Scene: the imported camera is the scene camera, the background is black, the render size
-  and samples are SCENE.json's, the parameters are the scene's custom property
+- Animation (`--animate`): the frames are flipbook objects (a shell's `objects`, under an
+  empty named for the shell) whose scale steps between 0 and 1 as the `.glb`'s animation
+  says, glTF time t at frame 1 + t * fps; the scene's rate is the animation's and it plays
+  frames 1 to N, so Play shows the moving water and clouds (and, with `--loop`, cycles
+  without a jump).
+- Scene: the original's camera is the scene camera, the background is black, the render
+  size and samples are SCENE.json's, the parameters are the scene's custom property
   `little_planet`.
 """
 
 import json
 import math
+import os
+import struct
 import sys
 
 import bpy
+import numpy as np
 
-def import_gltf(path):
-    # Blender 3.4's importer uses numpy.bool, gone from numpy 1.24 to 1.26
-    # (KhronosGroup/glTF-Blender-IO#1844, fixed in Blender 3.5).
-    import numpy
-
-    if "bool" not in numpy.__dict__:
-        numpy.bool = bool
-    bpy.ops.import_scene.gltf(filepath=path)
+if __package__:  # inside the add-on
+    from . import blender_mesh
+else:  # run by --python, beside it
+    sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+    import blender_mesh
 
 
 class Tree:
@@ -233,27 +243,6 @@ def fcurves_of(obj):
     return list(action.fcurves)
 
 
-def start_at_frame_one(frame_end):
-    """The importer puts glTF time 0 at frame 0; Blender's timelines start at 1, and the
-    frames are named from 1 (water_0001 is the first). Every key moves one frame later,
-    once, and the scene plays frames 1 to `frame_end` (with a loop, the frame after the
-    last is the first again)."""
-    done = set()
-    for obj in bpy.context.scene.objects:
-        for curve in fcurves_of(obj):
-            if curve.as_pointer() in done:
-                continue
-            done.add(curve.as_pointer())
-            for key in curve.keyframe_points:
-                key.co.x += 1.0
-                key.handle_left.x += 1.0
-                key.handle_right.x += 1.0
-    scene = bpy.context.scene
-    scene.frame_start = 1
-    scene.frame_end = frame_end
-    scene.frame_set(1)
-
-
 def setup_render(scene, cfg):
     scene.render.engine = "CYCLES"
     scene.cycles.device = "CPU"
@@ -278,52 +267,185 @@ def setup_render(scene, cfg):
     scene.world = world
 
 
-def main():
-    glb, blend, cfg_path = sys.argv[sys.argv.index("--") + 1 :][:3]
-    with open(cfg_path, encoding="utf-8") as f:
-        cfg = json.load(f)
-    bpy.ops.wm.read_factory_settings(use_empty=True)
-    scene = bpy.context.scene
-    animation = cfg.get("animation")
-    if animation:
-        # The importer reads glTF seconds at the scene's rate.
-        scene.render.fps = animation["fps"]
-        scene.render.fps_base = 1.0
-    import_gltf(glb)
-    if animation:
-        start_at_frame_one(animation["frame_end"])
-    for obj in scene.objects:
-        if obj.type == "CAMERA":
-            scene.camera = obj
-            obj.data.sensor_fit = "VERTICAL"
-            obj.data.angle_y = math.radians(cfg["fov_y_deg"])
-        elif obj.type == "LIGHT":
-            obj.data.energy = math.pi
-    made = []  # one material per shell, shared by its frames
+def new_planet(scene, cfg):
+    """A collection "Little Planet" in `scene`: the root empty `little planet` (the planet's
+    Y up turned to Blender's Z up), under it the shells of SCENE.json `cfg` (each of a
+    shell's `objects` an empty mesh object, a flipbook's frames under an empty named for
+    the shell), the light and the original's camera, which becomes the scene camera; the
+    render settings. Returns the root and, per shell, its mesh objects."""
+    from mathutils import Vector
+
+    coll = bpy.data.collections.new("Little Planet")
+    scene.collection.children.link(coll)
+
+    def add(name, data, parent, location=None):
+        obj = bpy.data.objects.new(name, data)
+        obj.parent = parent
+        if location is not None:
+            obj.location = location
+        coll.objects.link(obj)
+        return obj
+
+    root = add("little planet", None, None)
+    root.empty_display_size = 100.0
+    root.rotation_euler = (math.pi / 2, 0.0, 0.0)
+    shells = {}
     for shell in cfg["shells"]:
-        mat = None
-        for obj in (bpy.data.objects[name] for name in shell["objects"]):
-            if mat is None:
-                mat = material(shell["name"], shell["material"], obj.data, cfg["textures"])
-                made.append((shell["name"], mat))
-            obj.data.materials.clear()
-            obj.data.materials.append(mat)
+        names = shell["objects"]
+        flipbook = names != [shell["name"]]
+        top = add(shell["name"], None, root, shell["location"]) if flipbook else root
+        objs = []
+        for name in names:
+            obj = add(name, bpy.data.meshes.new(name), top, None if flipbook else shell["location"])
             if not shell["casts_shadow"]:
                 if hasattr(obj, "visible_shadow"):
                     obj.visible_shadow = False
                 else:
                     obj.cycles_visibility.shadow = False
-    # The importer's materials are unused now: drop them, and give ours their names.
-    for old in [m for m in bpy.data.materials if m.users == 0]:
-        bpy.data.materials.remove(old)
-    for name, mat in made:
-        mat.name = name
+            objs.append(obj)
+        shells[shell["name"]] = objs
+    sun = bpy.data.lights.new("light", "SUN")
+    sun.energy = cfg["light"]["strength"]
+    light = add("light", sun, root, cfg["light"]["position"])
+    light.rotation_mode = "QUATERNION"
+    light.rotation_quaternion = (-Vector(cfg["light"]["position"])).to_track_quat("-Z", "Y")
+    cam_data = bpy.data.cameras.new("camera")
+    cam_data.sensor_fit = "VERTICAL"
+    cam_data.angle_y = math.radians(cfg["fov_y_deg"])
+    cam_data.clip_start = cfg["camera"]["near"]
+    cam_data.clip_end = cfg["camera"]["far"]
+    scene.camera = add("camera", cam_data, root, cfg["camera"]["position"])
     setup_render(scene, cfg)
+    return root, shells
+
+
+def set_materials(shells, cfg, textures):
+    """Each shell's material from SCENE.json `cfg`, one per shell, shared by its frames,
+    named for the shell; `shells` maps a shell to its mesh objects (`new_planet`). The
+    materials they had are removed when nothing else uses them."""
+    for shell in cfg["shells"]:
+        objs = shells.get(shell["name"])
+        if not objs:
+            continue
+        old = {m for o in objs for m in o.data.materials if m is not None}
+        mat = material(shell["name"], shell["material"], objs[0].data, textures)
+        for obj in objs:
+            obj.data.materials.clear()
+            obj.data.materials.append(mat)
+        for m in old:
+            if m.users == 0:
+                bpy.data.materials.remove(m)
+        mat.name = shell["name"]
+
+
+class Glb:
+    """The arrays of a binary glTF (`.glb`) as little-planet writes it: float positions,
+    normals, colours and texture coordinates, integer indices, tightly packed."""
+
+    COMPONENTS = {5121: np.uint8, 5123: np.uint16, 5125: np.uint32, 5126: np.float32}
+    WIDTH = {"SCALAR": 1, "VEC2": 2, "VEC3": 3, "VEC4": 4}
+
+    def __init__(self, path):
+        with open(path, "rb") as f:
+            data = bytearray(f.read())
+        magic, version, _ = struct.unpack_from("<4sII", data, 0)
+        if magic != b"glTF" or version != 2:
+            raise ValueError(f"{path} is not a binary glTF 2.0 file")
+        n, kind = struct.unpack_from("<I4s", data, 12)
+        self.json = json.loads(bytes(data[20 : 20 + n]))
+        m, _ = struct.unpack_from("<I4s", data, 20 + n)
+        self.bin = memoryview(data)[28 + n : 28 + n + m]
+        self.nodes = {node.get("name"): node for node in self.json["nodes"]}
+
+    def view(self, i):
+        v = self.json["bufferViews"][i]
+        start = v.get("byteOffset", 0)
+        return self.bin[start : start + v["byteLength"]]
+
+    def accessor(self, i):
+        a = self.json["accessors"][i]
+        width = self.WIDTH[a["type"]]
+        if "byteStride" in self.json["bufferViews"][a["bufferView"]]:
+            raise ValueError("interleaved glTF buffers are not little-planet's")
+        out = np.frombuffer(
+            self.view(a["bufferView"]),
+            self.COMPONENTS[a["componentType"]],
+            a["count"] * width,
+            a.get("byteOffset", 0),
+        )
+        return out.reshape(a["count"], width) if width > 1 else out
+
+    def shell(self, node):
+        """Node `node`'s mesh as `blender_mesh.set_mesh` takes it."""
+        prim = self.json["meshes"][self.nodes[node]["mesh"]]["primitives"][0]
+        attrs = prim["attributes"]
+        get = lambda key: self.accessor(attrs[key]) if key in attrs else None
+        uv = get("TEXCOORD_0")
+        if uv is not None:  # glTF's v runs down the image, Blender's up
+            uv = np.column_stack([uv[:, 0], 1.0 - uv[:, 1]]).astype(np.float32)
+        return {
+            "positions": get("POSITION"),
+            "normals": get("NORMAL"),
+            "colors": get("COLOR_0"),
+            "texcoords": uv,
+            "indices": self.accessor(prim["indices"]).astype(np.uint32),
+        }
+
+    def images(self, folder):
+        """The file's images as packed Blender images of their names."""
+        for image in self.json.get("images", []):
+            path = os.path.join(folder, image["name"] + ".png")
+            with open(path, "wb") as f:
+                f.write(self.view(image["bufferView"]))
+            img = bpy.data.images.load(path)
+            img.name = image["name"]
+            img.pack()
+
+    def scale_keys(self, fps):
+        """The animation's scale keys, glTF time t at frame 1 + t * fps (Blender's
+        timelines start at 1, and the frames are named from 1), as constant keyframes."""
+        names = [node.get("name") for node in self.json["nodes"]]
+        for anim in self.json.get("animations", []):
+            for ch in anim["channels"]:
+                if ch["target"]["path"] != "scale":
+                    continue
+                sampler = anim["samplers"][ch["sampler"]]
+                obj = bpy.data.objects[names[ch["target"]["node"]]]
+                times = self.accessor(sampler["input"])
+                values = self.accessor(sampler["output"])
+                for t, v in zip(times, values):
+                    obj.scale = [float(c) for c in v]
+                    obj.keyframe_insert("scale", frame=1 + round(float(t) * fps))
+                for curve in fcurves_of(obj):
+                    for key in curve.keyframe_points:
+                        key.interpolation = "CONSTANT"
+
+
+def main():
+    glb_path, blend, cfg_path = sys.argv[sys.argv.index("--") + 1 :][:3]
+    with open(cfg_path, encoding="utf-8") as f:
+        cfg = json.load(f)
+    bpy.ops.wm.read_factory_settings(use_empty=True)
+    scene = bpy.context.scene
+    glb = Glb(glb_path)
+    _, shells = new_planet(scene, cfg)
+    for shell in cfg["shells"]:
+        for name, obj in zip(shell["objects"], shells[shell["name"]]):
+            blender_mesh.set_mesh(obj.data, glb.shell(name), True, True)
+    glb.images(os.path.dirname(os.path.abspath(glb_path)))
+    set_materials(shells, cfg, cfg["textures"])
+    animation = cfg.get("animation")
+    if animation:
+        scene.render.fps = animation["fps"]
+        scene.render.fps_base = 1.0
+        glb.scale_keys(animation["fps"])
+        scene.frame_start = 1
+        scene.frame_end = animation["frame_end"]
+        scene.frame_set(1)
     scene["little_planet"] = cfg["params"]
     bpy.ops.wm.save_as_mainfile(filepath=blend, compress=True)
 
 
-# Run by `planet export --format blend`; imported by the add-on (src/blender), which
-# builds its materials and render settings with the same functions.
+# Run by `planet export --format blend`; imported by the add-on (src/blender).
 if __name__ == "__main__":
     main()

@@ -13,8 +13,8 @@ mkdir -p "$pkg"
 cp src/python/little_planet/__init__.py src/python/little_planet/__init__.pyi \
   src/python/little_planet/py.typed "$pkg/"
 cp target/release/liblittle_planet.so "$pkg/_native.abi3.so"
-# The add-on: its own files, the scene-building script `--format blend` runs, and the
-# package, in one folder `little_planet_blender` (a legacy add-on for Blender 3.4, an
+# The add-on: its own files, the scene builder `--format blend` runs (blender_scene.py,
+# blender_mesh.py), and the package, in one folder `little_planet_blender` (a legacy add-on for Blender 3.4, an
 # extension with blender_manifest.toml for 4.2 and later).
 python3 - <<'PY'
 import pathlib, zipfile
@@ -26,7 +26,8 @@ with zipfile.ZipFile(tmp, "w", zipfile.ZIP_DEFLATED) as z:
     for f in sorted(pathlib.Path("src/blender").glob("*")):
         if f.suffix in (".py", ".toml"):
             z.write(f, a + f.name)
-    z.write("src/export/blender_scene.py", a + "blender_scene.py")
+    for f in ("blender_scene.py", "blender_mesh.py"):
+        z.write("src/export/" + f, a + f)
     for f in sorted(pathlib.Path("target/python/little_planet").iterdir()):
         z.write(f, a + "little_planet/" + f.name)
 tmp.replace(root / "little_planet_blender.zip")

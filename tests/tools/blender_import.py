@@ -21,7 +21,8 @@ for obj in bpy.data.objects:
     entry = {"type": obj.type}
     if obj.type == "MESH":
         mesh = obj.data
-        mesh.calc_normals_split()
+        if hasattr(mesh, "calc_normals_split"):  # before 4.1; later, always current
+            mesh.calc_normals_split()
         entry["vertices"] = len(mesh.vertices)
         entry["polygons"] = len(mesh.polygons)
         entry["custom_normals"] = bool(mesh.has_custom_normals)
@@ -37,6 +38,9 @@ for obj in bpy.data.objects:
         if mat is not None:
             entry["material"] = mat.name
             entry["blend_method"] = mat.blend_method
+            if hasattr(mat, "surface_render_method"):  # 4.2 and later: Eevee's own setting
+                transparent = mat.surface_render_method == "BLENDED"
+                entry["blend_method"] = "BLEND" if transparent else "OPAQUE"
             bsdf = next((n for n in mat.node_tree.nodes if n.type == "BSDF_PRINCIPLED"), None)
             if bsdf is not None:
                 entry["base_color"] = list(bsdf.inputs["Base Color"].default_value)[:3]

@@ -1,0 +1,220 @@
+"""Writes a planet's shell into a Blender mesh, as fast as each Blender version allows: the
+one mesh writer of little-planet's Blender side, used by the add-on (`src/blender`, per
+frame, from `little_planet`'s arrays) and by `planet export --format blend`
+(`blender_scene.py`, once, from the `.glb`'s buffers).
+
+A shell arrives as a dict of numpy arrays (`positions` (N, 3), `normals` (N, 3), `colors`
+(N, 3, linear) or None, `texcoords` (N, 2, Blender's v up) or None, `indices` (3T,) uint32)
+and becomes T smooth triangles. Where a Blender keeps an array in one block (generic
+attributes, face offsets, 3.x's MLoop / MPoly structs), it is written in one copy: the
+per-element RNA paths (`foreach_set` on MeshLoop, MeshPolygon) cost more than the rest of a
+frame. Each in-place path is checked once on a probe mesh before it is used.
+"""
+
+import ctypes
+
+import bpy
+import numpy as np
+
+# Blender 4.5 and later keep a mesh's custom normals as its attribute "custom_normal", and
+# take a float3 one on the points as the normals themselves: exact, and one copy (0.3 ms
+# for a 32 514-vertex sphere in 4.5, where normals_split_custom_set_from_vertices, which
+# encodes them per corner, takes 70).
+FREE_NORMALS = bpy.app.version >= (4, 5, 0)
+
+
+def set_free_normals(me, normals):
+    attr = me.attributes.get("custom_normal")
+    if attr is not None and (attr.data_type, attr.domain) != ("FLOAT_VECTOR", "POINT"):
+        me.attributes.remove(attr)
+        attr = None
+    if attr is None:
+        attr = me.attributes.new("custom_normal", "FLOAT_VECTOR", "POINT")
+    attr.data.foreach_set("vector", normals.ravel())
+
+
+def write(me, attribute, field, collection, prop, values):
+    """Writes `values` into the mesh's generic `attribute` where Blender has it (one copy;
+    "position" from 3.5, ".corner_vert" from 4.0), else through `collection`'s `prop`, which
+    goes element by element (11 ms for the clouds' 120 000 corners in 4.5, 0.2 ms as the
+    attribute)."""
+    attr = me.attributes.get(attribute)
+    if attr is not None:
+        attr.data.foreach_set(field, values)
+    else:
+        collection.foreach_set(prop, values)
+
+
+FACE_OFFSETS = None  # whether set_triangle_offsets may write the offsets in place
+
+
+def face_offsets_in_place():
+    """Whether this Blender keeps a mesh's faces as one int array of offsets (4.0 and
+    later), the one `polygons[0].as_pointer()` points at, so that the triangles' offsets
+    can be written in one copy: 0.4 ms for the clouds' 39 000 faces at 256 segments and
+    4 ms for 533 000 at 1024, where `polygons.foreach_set("loop_start")`, which goes face
+    by face in 4.x, takes 7.7 and 163 ms.
+    Checked once, on a probe mesh whose faces must then read back as written."""
+    global FACE_OFFSETS
+    if FACE_OFFSETS is None:
+        FACE_OFFSETS = False
+        if bpy.app.version >= (4, 0, 0):
+            me = bpy.data.meshes.new(".little_planet_probe")
+            try:
+                me.vertices.add(3)
+                me.loops.add(6)
+                me.polygons.add(2)
+                ptr = me.polygons[0].as_pointer()
+                if me.polygons[1].as_pointer() - ptr == ctypes.sizeof(ctypes.c_int):
+                    (ctypes.c_int * 3).from_address(ptr)[:] = [0, 3, 6]
+                    faces = [(f.loop_start, f.loop_total) for f in me.polygons]
+                    FACE_OFFSETS = faces == [(0, 3), (3, 3)]
+            finally:
+                bpy.data.meshes.remove(me)
+    return FACE_OFFSETS
+
+
+def set_triangle_offsets(me, t):
+    """Faces 0..t of mesh `me`, just added, become the triangles of corners 3i..3i+2."""
+    offsets = np.arange(0, 3 * t + 1, 3, dtype=np.int32)
+    if t and face_offsets_in_place():
+        # The t + 1 offsets (the last is the corner count) of a mesh whose faces were just
+        # added, so that the array is the mesh's own (not shared with an undo step).
+        dst = (ctypes.c_int * (t + 1)).from_address(me.polygons[0].as_pointer())
+        np.ctypeslib.as_array(dst)[:] = offsets
+    else:
+        me.polygons.foreach_set("loop_start", offsets[:-1])
+
+
+LEGACY_STRUCTS = None  # whether set_legacy_triangles may write the structs in place
+
+# Blender 3.x keeps a mesh's corners as MLoop {uint v, e} and its faces as MPoly
+# {int loopstart, totloop; short mat_nr; char flag, _pad}, ME_SMOOTH = 1 in the flag
+# (DNA_meshdata_types.h), until the 2023 refactors moved both to attributes and offsets.
+# Only 3.4 is tested; the range below is a fence, and the probe is the check.
+LOOP_STRUCT = [("v", "<u4"), ("e", "<u4")]
+POLY_STRUCT = [
+    ("loopstart", "<i4"),
+    ("totloop", "<i4"),
+    ("mat_nr", "<i2"),
+    ("flag", "u1"),
+    ("pad", "u1"),
+]
+ME_SMOOTH = 1
+
+
+def structs_of(me, collection, fields, count):
+    """The first `count` elements of `collection` of mesh `me` (its loops or polygons) as a
+    numpy array of `fields` over Blender's own memory."""
+    dtype = np.dtype(fields)
+    raw = (ctypes.c_uint8 * (dtype.itemsize * count)).from_address(collection[0].as_pointer())
+    return np.ctypeslib.as_array(raw).view(dtype)
+
+
+def legacy_structs_in_place():
+    """Whether this Blender (3.0 to 3.5) keeps corners and faces as the arrays of MLoop and
+    MPoly above, so that the triangles go in with one copy each: in 3.4, for the clouds at
+    256 segments, MeshLoop.vertex_index and MeshPolygon's loop_start, loop_total and
+    use_smooth through foreach_set, element by element, take 22, 7.5, 5.5 and 3 ms.
+    Checked once, on a probe mesh whose corners and faces must read back as written."""
+    global LEGACY_STRUCTS
+    if LEGACY_STRUCTS is None:
+        LEGACY_STRUCTS = False
+        if (3, 0, 0) <= bpy.app.version < (3, 6, 0):
+            me = bpy.data.meshes.new(".little_planet_probe")
+            try:
+                me.vertices.add(4)
+                me.loops.add(6)
+                me.polygons.add(2)
+                loop, poly = (
+                    me.loops[1].as_pointer() - me.loops[0].as_pointer(),
+                    me.polygons[1].as_pointer() - me.polygons[0].as_pointer(),
+                )
+                if (loop, poly) == (8, 12):
+                    set_legacy_triangles(me, [0, 1, 2, 2, 1, 3], 2)
+                    corners = [c.vertex_index for c in me.loops]
+                    faces = [(f.loop_start, f.loop_total, f.use_smooth) for f in me.polygons]
+                    LEGACY_STRUCTS = corners == [0, 1, 2, 2, 1, 3] and faces == [
+                        (0, 3, True),
+                        (3, 3, True),
+                    ]
+            finally:
+                bpy.data.meshes.remove(me)
+    return LEGACY_STRUCTS
+
+
+def set_legacy_triangles(me, idx, t):
+    """Faces 0..t of mesh `me` (just added, with their 3t corners) become smooth triangles
+    of corners 3i..3i+2, on the vertices `idx`, written into the MLoop and MPoly arrays.
+    The corners' edges are left for Mesh.update to find."""
+    loops = structs_of(me, me.loops, LOOP_STRUCT, 3 * t)
+    loops["v"] = idx
+    polys = structs_of(me, me.polygons, POLY_STRUCT, t)
+    polys["loopstart"] = np.arange(0, 3 * t, 3, dtype=np.int32)
+    polys["totloop"] = 3
+    polys["flag"] |= ME_SMOOTH
+
+
+def set_mesh(me, m, topology, exact, edges=None):
+    """Mesh `me` takes the shell `m` (the dict of numpy arrays above): positions, the
+    normals (`exact`: the shell's own as custom normals; else Blender's smooth ones), the
+    colours where there are, and the triangles when `topology` (a new mesh or the clouds'
+    cut, which changes every frame). `edges(indices)` -> (edge vertices (E, 2), each
+    corner's edge (3T,)) is `little_planet.edges` in the add-on; without it, or before
+    Blender 4.0, Mesh.update finds the edges itself."""
+    pos = m["positions"]
+    idx = m["indices"]
+    n, t = len(pos), len(idx) // 3
+    stale = not exact and me.has_custom_normals  # only a new topology drops them
+    if topology or stale or len(me.vertices) != n or len(me.polygons) != t:
+        me.clear_geometry()
+        me.vertices.add(n)
+        me.loops.add(3 * t)
+        me.polygons.add(t)
+        if t and legacy_structs_in_place():
+            set_legacy_triangles(me, idx, t)
+        else:
+            # The uint32 indices as Blender's int32, without a copy (vertex numbers < 2^31).
+            write(me, ".corner_vert", "value", me.loops, "vertex_index", idx.view(np.int32))
+            set_triangle_offsets(me, t)
+            if bpy.app.version < (4, 0, 0):
+                me.polygons.foreach_set("loop_total", np.full(t, 3, dtype=np.int32))
+            if bpy.app.version < (4, 1, 0):
+                me.polygons.foreach_set("use_smooth", np.ones(t, dtype=bool))
+            # From 4.1 a face is smooth unless its "sharp_face" is set; new faces have none.
+        if edges is not None and bpy.app.version >= (4, 0, 0):
+            # The edges too, as the attributes 4.0 keeps them in: Mesh.update would find
+            # them itself, the larger share of a new topology's cost (172-189 ms for the
+            # clouds at 1024 segments in 4.5; little_planet.edges: 21 ms). Before 4.0 the
+            # edges go in through MeshEdge and MeshLoop, element by element (37 ms for the
+            # clouds at 256 segments in 3.4), and Mesh.update's own search is quicker
+            # (13 ms): it finds them when the mesh has faces and no edges.
+            edge_verts, corner_edges = edges(idx)
+            me.edges.add(len(edge_verts))
+            write(me, ".edge_verts", "value", me.edges, "vertices", edge_verts.ravel())
+            write(me, ".corner_edge", "value", me.loops, "edge_index", corner_edges)
+        if m["colors"] is not None:
+            attr = me.color_attributes.new("Col", "FLOAT_COLOR", "POINT")
+            rgba = np.ones((n, 4), dtype=np.float32)
+            rgba[:, :3] = m["colors"]
+            attr.data.foreach_set("color", rgba.ravel())
+        if m["texcoords"] is not None:
+            corners = np.take(m["texcoords"], idx, axis=0).ravel()
+            if bpy.app.version >= (3, 5, 0):  # a UV map is a float2 corner attribute
+                uv = me.attributes.new("UVMap", "FLOAT2", "CORNER")
+                uv.data.foreach_set("vector", corners)
+            else:
+                me.uv_layers.new(name="UVMap").data.foreach_set("uv", corners)
+    elif m["colors"] is not None and me.color_attributes:
+        rgba = np.ones((n, 4), dtype=np.float32)
+        rgba[:, :3] = m["colors"]
+        me.color_attributes[0].data.foreach_set("color", rgba.ravel())
+    write(me, "position", "vector", me.vertices, "co", pos.ravel())
+    if n and exact and FREE_NORMALS:
+        set_free_normals(me, m["normals"])
+    me.update()
+    if hasattr(me, "use_auto_smooth"):  # Blender before 4.1
+        me.use_auto_smooth = exact
+    if n and exact and not FREE_NORMALS:
+        me.normals_split_custom_set_from_vertices(m["normals"])
+
