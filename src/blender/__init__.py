@@ -32,6 +32,7 @@ bl_info = {
 
 import json
 import math
+import threading
 
 import bpy
 from bpy.app.handlers import persistent
@@ -121,6 +122,27 @@ def frame_index(scene):
     return scene.frame_current - scene.frame_start, fps
 
 
+class Background(threading.Thread):
+    """`f(*args)` on its own thread; `result()` waits for it (and raises what it raised)."""
+
+    def __init__(self, f, *args):
+        super().__init__(daemon=True)
+        self.f, self.args, self.value, self.error = f, args, None, None
+        self.start()
+
+    def run(self):
+        try:
+            self.value = self.f(*self.args)
+        except BaseException as e:  # re-raised on the caller's thread
+            self.error = e
+
+    def result(self):
+        self.join()
+        if self.error is not None:
+            raise self.error
+        return self.value
+
+
 def shells_of(root):
     return {c["little_planet_shell"]: c for c in root.children if "little_planet_shell" in c}
 
@@ -139,9 +161,13 @@ def rebuild(root, names, scene, params):
         p = dict(params, time=lp.frame_time(params, k, fps))
         meshes.update(lp.build(p, rest))
     exact = root.little_planet.exact_normals
+    # The clouds' new topology (edges, corner UVs) is found on another thread while Blender
+    # takes the other shells.
+    clouds = Background(blender_mesh.topology_of, meshes["clouds"], lp.edges) if "clouds" in meshes else None
     for name in names:
         if name in objs:
-            blender_mesh.set_mesh(objs[name].data, meshes[name], name == "clouds", exact, lp.edges)
+            prepared = clouds.result if name == "clouds" else None
+            blender_mesh.set_mesh(objs[name].data, meshes[name], name == "clouds", exact, lp.edges, prepared)
     root["little_planet_built"] = json.dumps(dict(params, exact_normals=exact))
 
 

@@ -155,18 +155,34 @@ def set_legacy_triangles(me, idx, t):
     polys["flag"] |= ME_SMOOTH
 
 
-def set_mesh(me, m, topology, exact, edges=None):
+def topology_of(m, edges=None):
+    """What a new topology of shell `m` needs beside its arrays, from them alone: its edges
+    (`edges(indices)`, given to Blender from 4.0; see `set_mesh`) and its corners' texture
+    coordinates. It touches no Blender data, and numpy and `little_planet` release the GIL,
+    so it may run on another thread while Blender takes the other shells."""
+    out = {"edges": None, "corner_texcoords": None}
+    if edges is not None and bpy.app.version >= (4, 0, 0):
+        out["edges"] = edges(m["indices"])
+    if m["texcoords"] is not None:
+        out["corner_texcoords"] = np.take(m["texcoords"], m["indices"], axis=0).ravel()
+    return out
+
+
+def set_mesh(me, m, topology, exact, edges=None, prepared=None):
     """Mesh `me` takes the shell `m` (the dict of numpy arrays above): positions, the
     normals (`exact`: the shell's own as custom normals; else Blender's smooth ones), the
     colours where there are, and the triangles when `topology` (a new mesh or the clouds'
     cut, which changes every frame). `edges(indices)` -> (edge vertices (E, 2), each
     corner's edge (3T,)) is `little_planet.edges` in the add-on; without it, or before
-    Blender 4.0, Mesh.update finds the edges itself."""
+    Blender 4.0, Mesh.update finds the edges itself. `prepared()`, if given, returns
+    `topology_of(m, edges)` (computed on another thread, say); it is called last, after
+    everything that does not need it is written."""
     pos = m["positions"]
     idx = m["indices"]
     n, t = len(pos), len(idx) // 3
     stale = not exact and me.has_custom_normals  # only a new topology drops them
-    if topology or stale or len(me.vertices) != n or len(me.polygons) != t:
+    new = topology or stale or len(me.vertices) != n or len(me.polygons) != t
+    if new:
         me.clear_geometry()
         me.vertices.add(n)
         me.loops.add(3 * t)
@@ -182,36 +198,35 @@ def set_mesh(me, m, topology, exact, edges=None):
             if bpy.app.version < (4, 1, 0):
                 me.polygons.foreach_set("use_smooth", np.ones(t, dtype=bool))
             # From 4.1 a face is smooth unless its "sharp_face" is set; new faces have none.
-        if edges is not None and bpy.app.version >= (4, 0, 0):
-            # The edges too, as the attributes 4.0 keeps them in: Mesh.update would find
-            # them itself, the larger share of a new topology's cost (172-189 ms for the
-            # clouds at 1024 segments in 4.5; little_planet.edges: 21 ms). Before 4.0 the
-            # edges go in through MeshEdge and MeshLoop, element by element (37 ms for the
-            # clouds at 256 segments in 3.4), and Mesh.update's own search is quicker
-            # (13 ms): it finds them when the mesh has faces and no edges.
-            edge_verts, corner_edges = edges(idx)
-            me.edges.add(len(edge_verts))
-            write(me, ".edge_verts", "value", me.edges, "vertices", edge_verts.ravel())
-            write(me, ".corner_edge", "value", me.loops, "edge_index", corner_edges)
-        if m["colors"] is not None:
-            attr = me.color_attributes.new("Col", "FLOAT_COLOR", "POINT")
-            rgba = np.ones((n, 4), dtype=np.float32)
-            rgba[:, :3] = m["colors"]
-            attr.data.foreach_set("color", rgba.ravel())
-        if m["texcoords"] is not None:
-            corners = np.take(m["texcoords"], idx, axis=0).ravel()
-            if bpy.app.version >= (3, 5, 0):  # a UV map is a float2 corner attribute
-                uv = me.attributes.new("UVMap", "FLOAT2", "CORNER")
-                uv.data.foreach_set("vector", corners)
-            else:
-                me.uv_layers.new(name="UVMap").data.foreach_set("uv", corners)
-    elif m["colors"] is not None and me.color_attributes:
+    if m["colors"] is not None and (new or me.color_attributes):
+        if new:
+            me.color_attributes.new("Col", "FLOAT_COLOR", "POINT")
         rgba = np.ones((n, 4), dtype=np.float32)
         rgba[:, :3] = m["colors"]
         me.color_attributes[0].data.foreach_set("color", rgba.ravel())
     write(me, "position", "vector", me.vertices, "co", pos.ravel())
     if n and exact and FREE_NORMALS:
         set_free_normals(me, m["normals"])
+    if new:
+        prep = prepared() if prepared is not None else topology_of(m, edges)
+        if prep["edges"] is not None:
+            # The edges too, as the attributes 4.0 keeps them in: Mesh.update would find
+            # them itself, the larger share of a new topology's cost (172-189 ms for the
+            # clouds at 1024 segments in 4.5; little_planet.edges: 21 ms). Before 4.0 the
+            # edges go in through MeshEdge and MeshLoop, element by element (37 ms for the
+            # clouds at 256 segments in 3.4), and Mesh.update's own search is quicker
+            # (13 ms): it finds them when the mesh has faces and no edges.
+            edge_verts, corner_edges = prep["edges"]
+            me.edges.add(len(edge_verts))
+            write(me, ".edge_verts", "value", me.edges, "vertices", edge_verts.ravel())
+            write(me, ".corner_edge", "value", me.loops, "edge_index", corner_edges)
+        corners = prep["corner_texcoords"]
+        if corners is not None:
+            if bpy.app.version >= (3, 5, 0):  # a UV map is a float2 corner attribute
+                uv = me.attributes.new("UVMap", "FLOAT2", "CORNER")
+                uv.data.foreach_set("vector", corners)
+            else:
+                me.uv_layers.new(name="UVMap").data.foreach_set("uv", corners)
     me.update()
     if hasattr(me, "use_auto_smooth"):  # Blender before 4.1
         me.use_auto_smooth = exact
