@@ -266,3 +266,65 @@ fn undo_restores_the_parameters_and_the_meshes_together() {
         assert_eq!(r[key], true, "{key}: {r}");
     }
 }
+
+/// `planet export --format blend` and the add-on are one scene builder
+/// (`blender_scene.py`, `blender_mesh.py`): the same objects under the same parents and
+/// transforms, the same meshes (vertices bit for bit, counts, normals, colour and UV
+/// layers) and the same materials, node for node.
+#[test]
+fn the_blend_and_the_addon_build_the_same_scene() {
+    let Some(blender) = blender() else { return };
+    let Some(zip) = need(Tool::AddonZip) else {
+        return;
+    };
+    let dir = crate::common::temp_dir("blend-and-addon");
+    let (blend, addon) = (dir.join("blend"), dir.join("addon"));
+    for d in [&blend, &addon] {
+        std::fs::create_dir_all(d).unwrap();
+    }
+    let out = Command::new(env!("CARGO_BIN_EXE_planet"))
+        .args([
+            "export",
+            "--format",
+            "blend",
+            "--segments",
+            "48",
+            "--quiet",
+            "--out",
+        ])
+        .arg(&blend)
+        .arg("--blender")
+        .arg(&blender)
+        .output()
+        .unwrap();
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let dump = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/tools/scene_dump.py");
+    let mut cmd = fresh_blender(&blender, &dir);
+    cmd.arg(blend.join("planet.blend"))
+        .arg("--python")
+        .arg(&dump)
+        .arg("--")
+        .arg(&blend);
+    let from_blend: serde_json::Value = serde_json::from_str(result_of(&run(cmd))).unwrap();
+    let mut cmd = fresh_blender(&blender, &dir);
+    cmd.arg("--python")
+        .arg(&dump)
+        .arg("--")
+        .arg(&addon)
+        .arg(&zip)
+        .arg("48");
+    let from_addon: serde_json::Value = serde_json::from_str(result_of(&run(cmd))).unwrap();
+    assert_eq!(from_blend, from_addon, "the scenes differ");
+    for shell in ["ground", "water", "clouds", "atmosphere", "sun"] {
+        let name = format!("{shell}.bin");
+        let a = f32s(&blend.join(&name));
+        assert!(!a.is_empty(), "{shell} has vertices");
+        assert_eq!(a, f32s(&addon.join(&name)), "the vertices of {shell}");
+    }
+    assert_eq!(from_blend["sun"]["parent"], "little planet");
+    std::fs::remove_dir_all(&dir).unwrap();
+}
