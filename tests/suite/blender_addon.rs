@@ -277,40 +277,27 @@ fn the_blend_and_the_addon_build_the_same_scene() {
     let Some(zip) = need(Tool::AddonZip) else {
         return;
     };
-    let dir = crate::common::temp_dir("blend-and-addon");
-    let (blend, addon) = (dir.join("blend"), dir.join("addon"));
-    for d in [&blend, &addon] {
-        std::fs::create_dir_all(d).unwrap();
-    }
-    let out = Command::new(env!("CARGO_BIN_EXE_planet"))
-        .args([
-            "export",
+    let blend = crate::common::export_into(
+        "blend-and-addon",
+        &[
             "--format",
             "blend",
             "--segments",
             "48",
-            "--quiet",
-            "--out",
-        ])
-        .arg(&blend)
-        .arg("--blender")
-        .arg(&blender)
-        .output()
-        .unwrap();
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
+            "--blender",
+            blender.to_str().unwrap(),
+        ],
     );
+    let addon = crate::common::temp_dir("blend-and-addon-live");
     let dump = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/tools/scene_dump.py");
-    let mut cmd = fresh_blender(&blender, &dir);
+    let mut cmd = fresh_blender(&blender, &addon);
     cmd.arg(blend.join("planet.blend"))
         .arg("--python")
         .arg(&dump)
         .arg("--")
         .arg(&blend);
     let from_blend: serde_json::Value = serde_json::from_str(result_of(&run(cmd))).unwrap();
-    let mut cmd = fresh_blender(&blender, &dir);
+    let mut cmd = fresh_blender(&blender, &addon);
     cmd.arg("--python")
         .arg(&dump)
         .arg("--")
@@ -326,5 +313,7 @@ fn the_blend_and_the_addon_build_the_same_scene() {
         assert_eq!(a, f32s(&addon.join(&name)), "the vertices of {shell}");
     }
     assert_eq!(from_blend["sun"]["parent"], "little planet");
-    std::fs::remove_dir_all(&dir).unwrap();
+    for d in [blend, addon] {
+        std::fs::remove_dir_all(d).unwrap();
+    }
 }
