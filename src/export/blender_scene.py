@@ -346,12 +346,13 @@ class Glb:
     WIDTH = {"SCALAR": 1, "VEC2": 2, "VEC3": 3, "VEC4": 4}
 
     def __init__(self, path):
+        data = bytearray(os.path.getsize(path))  # read in place: an animation's file is large
         with open(path, "rb") as f:
-            data = bytearray(f.read())
+            f.readinto(data)
         magic, version, _ = struct.unpack_from("<4sII", data, 0)
         if magic != b"glTF" or version != 2:
             raise ValueError(f"{path} is not a binary glTF 2.0 file")
-        n, kind = struct.unpack_from("<I4s", data, 12)
+        n, _ = struct.unpack_from("<I4s", data, 12)
         self.json = json.loads(bytes(data[20 : 20 + n]))
         m, _ = struct.unpack_from("<I4s", data, 20 + n)
         self.bin = memoryview(data)[28 + n : 28 + n + m]
