@@ -30,9 +30,9 @@ bl_info = {
     "category": "Add Mesh",
 }
 
+import concurrent.futures
 import json
 import math
-import threading
 
 import bpy
 from bpy.app.handlers import persistent
@@ -122,25 +122,8 @@ def frame_index(scene):
     return scene.frame_current - scene.frame_start, fps
 
 
-class Background(threading.Thread):
-    """`f(*args)` on its own thread; `result()` waits for it (and raises what it raised)."""
-
-    def __init__(self, f, *args):
-        super().__init__(daemon=True)
-        self.f, self.args, self.value, self.error = f, args, None, None
-        self.start()
-
-    def run(self):
-        try:
-            self.value = self.f(*self.args)
-        except BaseException as e:  # re-raised on the caller's thread
-            self.error = e
-
-    def result(self):
-        self.join()
-        if self.error is not None:
-            raise self.error
-        return self.value
+# The clouds' new topology is found here while Blender takes the other shells.
+TOPOLOGY = concurrent.futures.ThreadPoolExecutor(max_workers=1)
 
 
 def shells_of(root):
@@ -163,7 +146,7 @@ def rebuild(root, names, scene, params):
     exact = root.little_planet.exact_normals
     # The clouds' new topology (edges, corner UVs) is found on another thread while Blender
     # takes the other shells.
-    clouds = Background(blender_mesh.topology_of, meshes["clouds"], lp.edges) if "clouds" in meshes else None
+    clouds = TOPOLOGY.submit(blender_mesh.topology_of, meshes["clouds"], lp.edges) if "clouds" in meshes else None
     for name in names:
         if name in objs:
             prepared = clouds.result if name == "clouds" else None
