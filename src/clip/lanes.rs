@@ -4,12 +4,19 @@
 //! Illinois variant of regula falsi (Dowell and Jarratt, BIT 11, 1971) on the true field,
 //! so the cut lies on the iso-line itself rather than on a linear guess. `ROOT_STEPS` = 8
 //! was tuned on the default clouds at 96 segments: 4 steps left level errors up to 5e-3,
-//! 6 up to 2e-4, 8 under 3e-6.
+//! 6 up to 2e-4, 8 under 3e-6. A group of lanes stops as soon as all have converged
+//! (`ROOT_TOLERANCE`): the steps left would change none of their bits.
 
 use super::IsoSurface;
 use crate::simd::{LaneFn, Real, Simd, gather_each, gather3_by, to_arrays};
 
 const ROOT_STEPS: usize = 8;
+/// A lane has converged when its level is this close to the limit. It was 1e-7, under the
+/// f32 noise's own rounding: at 1024 segments 897 of the default clouds' 945 groups of
+/// 16 crossings then ran all 8 steps; at 1e-6, 831 are done after 4, and the cut points
+/// take 4.9 ms where they took 7.9 (`little_planet.build` of the clouds, 2 threads). A
+/// level error of 1e-6 moves a cut point by 1e-6 / |f(a) - f(b)| of its edge `a -> b`.
+const ROOT_TOLERANCE: f32 = 1e-6;
 
 #[inline(always)]
 fn lerp_unit<R: Real>(a: [R; 3], b: [R; 3], t: R) -> [R; 3] {
@@ -25,9 +32,9 @@ fn lerp_unit<R: Real>(a: [R; 3], b: [R; 3], t: R) -> [R; 3] {
 /// The parameter `t` in [0, 1] along arc `a -> b` where the field reaches `limit`, given
 /// the values `fa = va - limit >= 0 > fb` (or the other way round) at the ends. Written
 /// with masks so that lanes converge independently (a lane that has converged keeps its
-/// `t`).
+/// `t`); once all have, the steps left would change no bit, and are skipped.
 #[inline(always)]
-fn root<R: Real>(field: &impl IsoSurface, a: [R; 3], b: [R; 3], fa: R, fb: R, limit: R) -> R {
+fn root<R: Simd>(field: &impl IsoSurface, a: [R; 3], b: [R; 3], fa: R, fb: R, limit: R) -> R {
     let (zero, one, half) = (R::splat(0.0), R::splat(1.0), R::splat(0.5));
     let (mut t0, mut t1) = (zero, one);
     let (mut f0, mut f1) = (fa, fb);
@@ -37,7 +44,7 @@ fn root<R: Real>(field: &impl IsoSurface, a: [R; 3], b: [R; 3], fa: R, fb: R, li
     let mut done = zero;
     for _ in 0..ROOT_STEPS {
         let ft = field.level(lerp_unit(a, b, t)) - limit;
-        done = done.max(R::splat(1e-7).gt(ft.abs()));
+        done = done.max(R::splat(ROOT_TOLERANCE).gt(ft.abs()));
         let pos_t = ft.gt(zero);
         let pos_0 = f0.gt(zero);
         let same = one - (pos_t - pos_0).abs();
@@ -56,6 +63,9 @@ fn root<R: Real>(field: &impl IsoSurface, a: [R; 3], b: [R; 3], fa: R, fb: R, li
         f1 = done.select(f1, nf1);
         side = done.select(side, nside);
         t = done.select(t, nt);
+        if done.to_array()[..R::LANES].iter().all(|&d| d != 0.0) {
+            break;
+        }
     }
     t.max(zero).min(one)
 }

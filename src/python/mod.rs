@@ -312,7 +312,7 @@ fn build<'py>(
         let base = base_sphere(&p);
         wanted
             .iter()
-            .map(|&s| (s, shells::build(s, &p, &base)))
+            .map(|&s| (s, build_shell(s, &p, &base)))
             .collect()
     });
     let d = PyDict::new(py);
@@ -369,6 +369,30 @@ fn base_sphere(p: &Params) -> Arc<BaseSphere> {
     }
 }
 
+/// `shell` for `p` over `base`, as `shells::build` builds it, with the buffers the last
+/// build of `shell` left (the clouds' cut scratch: its edge maps, flags and renumbering,
+/// which a fresh build would allocate and grow again every frame). A build that finds
+/// them taken by another thread's uses new ones.
+fn build_shell(shell: Shell, p: &Params, base: &BaseSphere) -> Mesh {
+    static KEPT: std::sync::Mutex<Vec<(Shell, shells::ShellBuffers)>> =
+        std::sync::Mutex::new(Vec::new());
+    let kept = || KEPT.lock().unwrap_or_else(|e| e.into_inner());
+    let mut buffers = {
+        let mut k = kept();
+        match k.iter().position(|(s, _)| *s == shell) {
+            Some(i) => k.swap_remove(i).1,
+            None => shells::ShellBuffers::default(),
+        }
+    };
+    shells::build_into(shell, p, base, &mut buffers);
+    let mesh = buffers.take_mesh();
+    let mut k = kept();
+    if !k.iter().any(|(s, _)| *s == shell) {
+        k.push((shell, buffers));
+    }
+    mesh
+}
+
 /// `frame_time(params, frame, fps=24.0)`: the time tau of animation frame `frame` (from
 /// 0 at `params.time`): `time + 4 frame / fps`, as `planet export --animate` computes it.
 #[pyfunction(name = "frame_time")]
@@ -410,8 +434,8 @@ fn frame<'py>(
     let (w, c) = py.detach(|| {
         let base = base_sphere(&p);
         rayon::join(
-            || shells::build(Shell::Water, &p, &base),
-            || shells::build(Shell::Clouds, &p, &base),
+            || build_shell(Shell::Water, &p, &base),
+            || build_shell(Shell::Clouds, &p, &base),
         )
     });
     PyTuple::new(py, [mesh_dict(py, w)?, mesh_dict(py, c)?])

@@ -55,6 +55,17 @@ impl ShellBuffers {
         }
     }
 
+    /// The shell as last built, moved out: the buffers keep the rest (the cut's scratch,
+    /// the base sphere's shared buffers) for the next [`build_into`], which must come
+    /// before [`ShellBuffers::mesh`] is asked again.
+    pub fn take_mesh(&mut self) -> Mesh {
+        std::mem::take(match self.result {
+            Which::Displaced => &mut self.displaced,
+            Which::Cut => &mut self.cut,
+            Which::Flat => &mut self.flat,
+        })
+    }
+
     /// The shell as last built, taken out of the buffers.
     pub fn into_mesh(self) -> Mesh {
         match self.result {

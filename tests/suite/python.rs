@@ -85,6 +85,8 @@ fn build_and_frame_give_the_librarys_meshes_bit_for_bit() {
          open('w5.pos', 'wb').write(w['positions'].tobytes())\n\
          open('c5.pos', 'wb').write(c['positions'].tobytes())\n\
          open('c5.idx', 'wb').write(c['indices'].tobytes())\n\
+         w, c = lp.frame(p, 2, 30)\n\
+         open('c2.pos', 'wb').write(c['positions'].tobytes())\n\
          written = lp.export(p, 'exp', 'glb')\n\
          assert lp.Params.from_toml('exp/planet.toml') == p\n\
          assert p.replace(sea_level=0) != p and p.sea_level == 12.5\n\
@@ -133,6 +135,11 @@ fn build_and_frame_give_the_librarys_meshes_bit_for_bit() {
     assert!(
         !c.positions.is_empty(),
         "the clouds of frame 5 have vertices"
+    );
+    // A frame after another: the module keeps the cut's scratch between builds.
+    assert_eq!(
+        f32s(&std::fs::read(dir.join("c2.pos")).unwrap()),
+        frames.frame(2).1.positions.concat()
     );
     assert_ne!(w.positions, planet[Shell::Water].positions, "frame 5 moved");
     assert_eq!(printed.trim(), "['planet.glb', 'planet.toml']");

@@ -209,3 +209,25 @@ fn the_animator_gives_the_same_water_and_clouds_as_a_fresh_build() {
         );
     }
 }
+
+#[test]
+fn buffers_whose_mesh_was_taken_build_the_same_shells_again() {
+    use little_planet::shells::{ShellBuffers, build as build_shell, build_into};
+    // The Python module's path: each build's mesh is taken out, the cut's scratch kept.
+    let mut p = small_params();
+    let base = base_for(&p);
+    let mut kept: Vec<ShellBuffers> = (0..2).map(|_| ShellBuffers::default()).collect();
+    let mut cloud_vertices = 0;
+    for t in [0.0f32, 3.7, 0.4, 11.0] {
+        p.time = t;
+        for (shell, buffers) in [Shell::Water, Shell::Clouds].into_iter().zip(&mut kept) {
+            build_into(shell, &p, &base, buffers);
+            let mesh = buffers.take_mesh();
+            assert_eq!(mesh, build_shell(shell, &p, &base), "{shell} at t={t}");
+            if shell == Shell::Clouds {
+                cloud_vertices += mesh.positions.len();
+            }
+        }
+    }
+    assert!(cloud_vertices > 0, "some frame has clouds to cut");
+}
