@@ -66,15 +66,6 @@ impl ShellBuffers {
         })
     }
 
-    /// The shell as last built, taken out of the buffers.
-    pub fn into_mesh(self) -> Mesh {
-        match self.result {
-            Which::Displaced => self.displaced,
-            Which::Cut => self.cut,
-            Which::Flat => self.flat,
-        }
-    }
-
     /// Makes `source`'s mesh the shell, with `method`'s normals. Averaging is only asked
     /// of the displaced mesh (the clouds average theirs before the cut).
     fn finish(&mut self, method: NormalMethod, source: Which) {
@@ -111,7 +102,7 @@ fn displaced_over<'a>(m: &'a mut Mesh, shell: Shell, base: &BaseSphere) -> &'a m
 pub fn build(shell: Shell, params: &Params, base: &BaseSphere) -> Mesh {
     let mut buffers = ShellBuffers::default();
     build_into(shell, params, base, &mut buffers);
-    buffers.into_mesh()
+    buffers.take_mesh()
 }
 
 /// [`build`] into `buffers`, reusing them; returns the shell.
