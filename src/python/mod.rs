@@ -339,7 +339,17 @@ fn edges<'py>(
             idx.len()
         )));
     }
-    let (e, c) = py.detach(|| crate::mesh::triangle_edges(&idx));
+    let (e, c) = py.detach(|| {
+        // The scratch of the last call (a handler asks every frame), or new where another
+        // thread holds it.
+        static KEPT: std::sync::Mutex<Option<crate::mesh::EdgeScratch>> =
+            std::sync::Mutex::new(None);
+        let kept = || KEPT.lock().unwrap_or_else(|e| e.into_inner());
+        let mut scratch = kept().take().unwrap_or_default();
+        let found = crate::mesh::triangle_edges(&mut scratch, &idx);
+        kept().get_or_insert(scratch);
+        found
+    });
     let e: Vec<u32> = bytemuck::allocation::cast_vec(e);
     PyTuple::new(
         py,

@@ -1,94 +1,31 @@
-//! The mesh every shell is built into and every exporter writes.
+//! The edges of a triangle mesh as Blender keeps them (`.edge_verts`, `.corner_edge`):
+//! the add-on gives them with each new topology of the clouds, so that Blender need not
+//! find them itself (about 180 ms for the clouds at 1024 segments in Blender 4.5).
+//!
+//! Linear in the corners: a counting sort of the corners by their edge's lower vertex (a
+//! bucket per vertex), then each bucket, a handful of corners, sorted by (higher vertex,
+//! corner) and its runs numbered, ranges of buckets in parallel. The result does not
+//! depend on the thread count, nor on the scratch it is given. The buckets and counters
+//! are scratch a caller keeps ([`EdgeScratch`]): a frame handler that asked with fresh
+//! buffers every frame would have them allocated, zeroed and faulted in again each time.
 
-use glam::Vec3;
-use std::sync::Arc;
+use rayon::prelude::*;
 
-/// A buffer that meshes share with their base sphere (the triangles, texture coordinates
-/// and weld map of the displaced shells are the sphere's own): cloning it is free, and a
-/// mesh that builds its own (the cloud cut) takes its buffer back with `Arc::try_unwrap`
-/// when no one else holds it.
-pub type Shared<T> = Arc<Vec<T>>;
-
-/// An indexed triangle mesh with per-vertex attributes.
-#[derive(Clone, Debug, Default, PartialEq)]
-pub struct Mesh {
-    /// The shell's name: the glTF node and mesh name, the OBJ file's stem.
-    pub name: String,
-    pub positions: Vec<[f32; 3]>,
-    /// Unit vertex normals.
-    pub normals: Vec<[f32; 3]>,
-    /// Linear RGB vertex colours, where the shell has them (the ground).
-    pub colors: Option<Vec<[f32; 3]>>,
-    /// TEXCOORD_0, where the base sphere has them (the UV sphere).
-    pub texcoords: Option<Shared<[f32; 2]>>,
-    /// Counter-clockwise triangles.
-    pub indices: Shared<u32>,
-    /// For each vertex, the first vertex at the same position (`None`: all distinct).
-    pub weld: Option<Shared<u32>>,
-}
-
-impl Mesh {
-    /// A mesh with no vertices, named `name`.
-    pub fn empty(name: &str) -> Mesh {
-        Mesh {
-            name: name.to_string(),
-            positions: Vec::new(),
-            normals: Vec::new(),
-            colors: None,
-            texcoords: None,
-            indices: Shared::default(),
-            weld: None,
-        }
-    }
-
-    pub fn vertex_count(&self) -> usize {
-        self.positions.len()
-    }
-
-    pub fn triangle_count(&self) -> usize {
-        self.indices.len() / 3
-    }
-
-    /// Component-wise minimum and maximum of the positions (glTF POSITION min/max).
-    pub fn bounds(&self) -> ([f32; 3], [f32; 3]) {
-        let mut min = [f32::INFINITY; 3];
-        let mut max = [f32::NEG_INFINITY; 3];
-        for p in &self.positions {
-            for k in 0..3 {
-                min[k] = min[k].min(p[k]);
-                max[k] = max[k].max(p[k]);
-            }
-        }
-        (min, max)
-    }
-}
-
-/// `v / |v|`, computed in f64 so the result is unit length to f32 precision; `(0, 1, 0)`
-/// for a zero vector.
-#[inline]
-pub fn normalize(v: [f32; 3]) -> [f32; 3] {
-    let v = Vec3::from(v).as_dvec3();
-    let len = v.length();
-    if len > 0.0 && len.is_finite() {
-        (v / len).as_vec3().to_array()
-    } else {
-        [0.0, 1.0, 0.0]
-    }
+/// The buffers [`triangle_edges`] works in, kept for the next call: per-chunk
+/// counters (chunks x vertices), the bucket offsets, and the buckets (a u64 per corner).
+/// Plain memory, no state: any scratch gives the same result.
+#[derive(Debug, Default)]
+pub struct EdgeScratch {
+    counts: Vec<Vec<u32>>,
+    start: Vec<u32>,
+    keys: Vec<u64>,
 }
 
 /// The undirected edges of the triangles `indices` (three per triangle), each once, sorted
 /// by (lower, higher) vertex, and each corner's edge: corner `c` of a triangle joins its
-/// vertex to the next corner's. This is how Blender keeps a mesh's edges (`.edge_verts`,
-/// `.corner_edge`); the add-on gives them with a new topology, so that Blender need not
-/// find them itself (about 180 ms for the clouds at 1024 segments in Blender 4.5).
-///
-/// Linear in the corners: a counting sort of the corners by their edge's lower vertex (a
-/// bucket per vertex), then each bucket, a handful of corners, sorted by (higher vertex,
-/// corner) and its runs numbered, ranges of buckets in parallel. The result does not
-/// depend on the thread count.
-#[cfg(any(feature = "python", test))]
-pub fn triangle_edges(indices: &[u32]) -> (Vec<[u32; 2]>, Vec<u32>) {
-    use rayon::prelude::*;
+/// vertex to the next corner's. It works in `scratch`'s buffers, and leaves them grown for
+/// the next call.
+pub fn triangle_edges(scratch: &mut EdgeScratch, indices: &[u32]) -> (Vec<[u32; 2]>, Vec<u32>) {
     assert!(
         indices.len().is_multiple_of(3),
         "triangle_edges: three indices a triangle"
@@ -123,15 +60,22 @@ pub fn triangle_edges(indices: &[u32]) -> (Vec<[u32; 2]>, Vec<u32>) {
         .max(1)
         * 3;
     let chunks: Vec<&[u32]> = indices.chunks(chunk).collect();
-    let mut slots: Vec<Vec<u32>> = chunks
-        .par_iter()
-        .map(|part| {
-            let mut n = vec![0u32; vertices];
+    let EdgeScratch {
+        counts: slots,
+        start,
+        keys,
+    } = scratch;
+    slots.resize_with(chunks.len(), Vec::new);
+    slots
+        .par_iter_mut()
+        .zip(chunks.par_iter())
+        .for_each(|(n, part)| {
+            n.clear();
+            n.resize(vertices, 0);
             for_each_edge(part, |_, lo, _| n[lo as usize] += 1);
-            n
-        })
-        .collect();
-    let mut start = vec![0u32; vertices + 1];
+        });
+    start.clear();
+    start.resize(vertices + 1, 0);
     let mut next = 0u32;
     for v in 0..vertices {
         start[v] = next;
@@ -141,7 +85,9 @@ pub fn triangle_edges(indices: &[u32]) -> (Vec<[u32; 2]>, Vec<u32>) {
     }
     start[vertices] = next;
     // The buckets: (higher vertex, corner) each.
-    let mut keys = vec![0u64; indices.len()];
+    // Not zeroed: the scatter writes every one of them.
+    keys.clear();
+    keys.reserve(indices.len());
     let out = Scatter(keys.as_mut_ptr());
     slots
         .par_iter_mut()
@@ -156,11 +102,13 @@ pub fn triangle_edges(indices: &[u32]) -> (Vec<[u32; 2]>, Vec<u32>) {
                 *slot += 1;
             });
         });
-    drop(slots);
+    // SAFETY: the scatter wrote each of the indices.len() slots once (the buckets' sizes
+    // are the corner counts, which sum to indices.len()).
+    unsafe { keys.set_len(indices.len()) };
     // Vertex ranges of about equal corner counts, a few per thread.
-    let ranges = ranges_of(&start, rayon::current_num_threads() * 8);
+    let ranges = ranges_of(start, rayon::current_num_threads() * 8);
     // Each bucket sorted, and its edges counted.
-    let mut rest: &mut [u64] = &mut keys;
+    let mut rest: &mut [u64] = keys;
     let mut pieces = Vec::with_capacity(ranges.len());
     for &(v0, v1) in &ranges {
         let (piece, tail) = rest.split_at_mut((start[v1] - start[v0]) as usize);
@@ -187,10 +135,10 @@ pub fn triangle_edges(indices: &[u32]) -> (Vec<[u32; 2]>, Vec<u32>) {
         total += n;
     }
     // The edges, numbered in (lower, higher) order, and each corner's.
-    let mut edges = vec![[0u32; 2]; total as usize];
-    let mut corner_edge = vec![0u32; indices.len()];
+    let mut edges: Vec<[u32; 2]> = Vec::with_capacity(total as usize);
+    let mut corner_edge: Vec<u32> = Vec::with_capacity(indices.len());
     let to = Scatter(corner_edge.as_mut_ptr());
-    let mut rest: &mut [[u32; 2]] = &mut edges;
+    let mut rest = &mut edges.spare_capacity_mut()[..total as usize];
     let mut outs = Vec::with_capacity(counts.len());
     for &n in &counts {
         let (out, tail) = rest.split_at_mut(n as usize);
@@ -210,7 +158,7 @@ pub fn triangle_edges(indices: &[u32]) -> (Vec<[u32; 2]>, Vec<u32>) {
                 for &key in bucket {
                     let hi = key >> 32;
                     if hi != last {
-                        out[e] = [v as u32, hi as u32];
+                        out[e].write([v as u32, hi as u32]);
                         e += 1;
                         last = hi;
                     }
@@ -219,20 +167,23 @@ pub fn triangle_edges(indices: &[u32]) -> (Vec<[u32; 2]>, Vec<u32>) {
                 }
             }
         });
+    // SAFETY: each piece wrote its `counts` edges (its runs, as counted above), and each
+    // corner, in exactly one bucket, had its edge written.
+    unsafe {
+        edges.set_len(total as usize);
+        corner_edge.set_len(indices.len());
+    }
     (edges, corner_edge)
 }
 
 /// A buffer that threads write at distinct indices, each written once.
-#[cfg(any(feature = "python", test))]
 #[derive(Clone, Copy)]
 struct Scatter<T>(*mut T);
 
 // SAFETY: the writers' indices are disjoint (each `write` says why), and the buffer
 // outlives them (it is read after the parallel pass).
-#[cfg(any(feature = "python", test))]
 unsafe impl<T: Send> Sync for Scatter<T> {}
 
-#[cfg(any(feature = "python", test))]
 impl<T> Scatter<T> {
     /// # Safety
     /// `i` is in bounds of the buffer, and no other thread writes or reads index `i`
@@ -244,7 +195,6 @@ impl<T> Scatter<T> {
 }
 
 /// The number of distinct higher vertices in a sorted bucket.
-#[cfg(any(feature = "python", test))]
 fn runs(bucket: &[u64]) -> u32 {
     let mut n = 0;
     let mut last = u64::MAX;
@@ -259,7 +209,6 @@ fn runs(bucket: &[u64]) -> u32 {
 
 /// `start` (bucket offsets, one more than buckets) split into at most `pieces` ranges of
 /// buckets `(v0, v1)` holding about equal numbers of entries, covering every bucket.
-#[cfg(any(feature = "python", test))]
 fn ranges_of(start: &[u32], pieces: usize) -> Vec<(usize, usize)> {
     let buckets = start.len() - 1;
     let total = start[buckets] as u64;
@@ -282,7 +231,12 @@ fn ranges_of(start: &[u32], pieces: usize) -> Vec<(usize, usize)> {
 
 #[cfg(test)]
 mod tests {
-    use super::triangle_edges;
+    use super::EdgeScratch;
+
+    /// The edges found in fresh scratch.
+    fn triangle_edges(idx: &[u32]) -> (Vec<[u32; 2]>, Vec<u32>) {
+        super::triangle_edges(&mut EdgeScratch::default(), idx)
+    }
 
     /// The edges as a plain sort of every corner's (edge, corner) finds them.
     fn sorted_edges(idx: &[u32]) -> (Vec<[u32; 2]>, Vec<u32>) {
@@ -325,11 +279,16 @@ mod tests {
         cases.push(bytemuck::cast_slice(&shuffled).to_vec());
         cases.push(vec![0, 1, 2, 2, 1, 0, 3, 3, 4, 0, 1, 2, 7, 7, 7]);
         cases.push(Vec::new());
-        for idx in &cases {
+        // One scratch kept through every case, in both orders: larger meshes after
+        // smaller and smaller after larger, as a handler's cut grows and shrinks.
+        let mut scratch = EdgeScratch::default();
+        for idx in cases.iter().chain(cases.iter().rev()) {
+            let plain = sorted_edges(idx);
+            assert_eq!(triangle_edges(idx), plain, "{} corners", idx.len());
             assert_eq!(
-                triangle_edges(idx),
-                sorted_edges(idx),
-                "{} corners",
+                super::triangle_edges(&mut scratch, idx),
+                plain,
+                "{} corners, kept scratch",
                 idx.len()
             );
         }
