@@ -74,6 +74,11 @@ pub mod normals;
 pub mod peers;
 #[cfg(feature = "python")]
 mod python;
+// The Python module's store of what it keeps between calls, beside it; compiled for the
+// tests too, which run without the feature.
+#[cfg(any(feature = "python", test))]
+#[path = "python/kept.rs"]
+mod kept;
 #[doc(hidden)]
 #[path = "python/stub.rs"]
 pub mod python_stub;

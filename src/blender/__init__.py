@@ -51,8 +51,6 @@ except Exception as e:  # a module built for another platform or Python
         "Rebuild the add-on on this machine: bash src/python/build.sh"
     )
 
-ANIMATED = ("water", "clouds")
-
 
 def specs():
     return lp.specs() if lp else []
@@ -73,9 +71,10 @@ def make_props():
         "is_planet": bpy.props.BoolProperty(default=False, options={"HIDDEN"}),
         "exact_normals": bpy.props.BoolProperty(
             name="Exact normals",
-            description="The CPU's exact vertex normals as custom split normals, as every "
-            "export carries them. Off: Blender's own smooth normals (averaged face normals), "
-            "several times faster per frame for scrubbing",
+            description="The CPU's exact vertex normals, as every export carries them: custom "
+            "split normals (before Blender 4.5, the water's and clouds' are an attribute their "
+            "materials shade with, as custom normals would cost most of a frame). Off: "
+            "Blender's own smooth normals (averaged face normals)",
             default=True,
             update=on_edit,
         ),
@@ -136,10 +135,10 @@ def rebuild(root, names, scene, params):
     objs = shells_of(root)
     k, fps = frame_index(scene)
     meshes = {}
-    if any(n in ANIMATED for n in names):
+    if any(n in lp.ANIMATED for n in names):
         water, clouds = lp.frame(params, k, fps)
         meshes.update(water=water, clouds=clouds)
-    rest = [n for n in names if n not in ANIMATED]
+    rest = [n for n in names if n not in lp.ANIMATED]
     if rest:
         p = dict(params, time=lp.frame_time(params, k, fps))
         meshes.update(lp.build(p, rest))
@@ -150,7 +149,9 @@ def rebuild(root, names, scene, params):
     for name in names:
         if name in objs:
             prepared = clouds.result if name == "clouds" else None
-            blender_mesh.set_mesh(objs[name].data, meshes[name], name == "clouds", exact, lp.edges, prepared)
+            blender_mesh.set_mesh(
+                objs[name].data, meshes[name], name == "clouds", exact, lp.edges, prepared, name in lp.ANIMATED
+            )
     root["little_planet_built"] = json.dumps(dict(params, exact_normals=exact))
 
 
@@ -163,7 +164,7 @@ def changes(root, params):
         built = json.loads(root.get("little_planet_built", "{}"))
     except ValueError:
         built = {}
-    names = set(ANIMATED)
+    names = set(lp.ANIMATED)
     if built.get("exact_normals", True) != root.little_planet.exact_normals:
         names.update(lp.SHELLS)
     shading = False

@@ -64,10 +64,11 @@ pub fn find_blender(explicit: Option<&Path>) -> Result<PathBuf, ExportError> {
 /// The `scene.json` the script reads: everything it needs to know of the planet, so that
 /// it names no shell, texture or frame and repeats no rule of its own: the render
 /// settings; per shell its objects (the shell's node, or its frames' nodes in an
-/// animation), where it sits (the light's position or null), whether it casts shadows and
-/// its material (the Phong constants with their
-/// roughness and glossy scale, the blending, whether colours multiply it); the baked
-/// maps' image names when the `.glb` carries them; the parameters.
+/// animation), where it sits (the light's position or null), whether it casts shadows,
+/// whether it is animated (rebuilt every frame by the add-on) and its material (the Phong
+/// constants with their roughness and glossy scale, the blending, whether colours
+/// multiply it); the baked maps' image names when the `.glb` carries them; the
+/// parameters.
 pub fn scene_json(
     params: &Params,
     opts: &BlendOptions,
@@ -89,6 +90,7 @@ pub fn scene_json(
                 "objects": objects,
                 "location": s.at_light().then_some(LIGHT_POSITION),
                 "casts_shadow": s.casts_shadow(),
+                "animated": s.is_animated(),
                 "material": {
                     "ambient": m.ambient,
                     "diffuse": m.diffuse,

@@ -23,14 +23,27 @@ import numpy as np
 FREE_NORMALS = bpy.app.version >= (4, 5, 0)
 
 
-def set_free_normals(me, normals):
-    attr = me.attributes.get("custom_normal")
+# Before 4.5 a mesh's exact normals are custom split normals, which Blender 3.4 encodes per
+# corner (`normals_split_custom_set_from_vertices`: 270 ms for the water at 256 segments)
+# and decodes again whenever it evaluates the mesh (100 ms), in every frame of a shell
+# rebuilt every frame. Such a shell (`animated`: the water, the clouds) carries them there
+# instead as this float3 point attribute, one copy (about 1 ms for the water at 256
+# segments), which its material takes
+# as the shading normal (`blender_scene.shading_normal`); the mesh keeps Blender's own
+# smooth normals.
+NORMAL_ATTRIBUTE = "little_planet_normal"
+
+
+def set_point_vectors(me, name, values):
+    """The float3 point attribute `name` of `me` (made, or remade where it is of another
+    type or domain) takes the (N, 3) `values`, in one copy."""
+    attr = me.attributes.get(name)
     if attr is not None and (attr.data_type, attr.domain) != ("FLOAT_VECTOR", "POINT"):
         me.attributes.remove(attr)
         attr = None
     if attr is None:
-        attr = me.attributes.new("custom_normal", "FLOAT_VECTOR", "POINT")
-    attr.data.foreach_set("vector", normals.ravel())
+        attr = me.attributes.new(name, "FLOAT_VECTOR", "POINT")
+    attr.data.foreach_set("vector", values.ravel())
 
 
 def write(me, attribute, field, collection, prop, values):
@@ -176,11 +189,12 @@ def corner_pairs(values, indices):
     return pairs[indices].view(np.float32)
 
 
-def set_mesh(me, m, topology, exact, edges=None, prepared=None):
+def set_mesh(me, m, topology, exact, edges=None, prepared=None, animated=False):
     """Mesh `me` takes the shell `m` (the dict of numpy arrays above): positions, the
-    normals (`exact`: the shell's own as custom normals; else Blender's smooth ones), the
-    colours where there are, and the triangles when `topology` (a new mesh or the clouds'
-    cut, which changes every frame). `edges(indices)` -> (edge vertices (E, 2), each
+    normals (`exact`: the shell's own as custom normals, or before Blender 4.5 for an
+    `animated` shell, rebuilt every frame, as the attribute NORMAL_ATTRIBUTE; else
+    Blender's smooth ones), the colours where there are, and the triangles when `topology`
+    (a new mesh or the clouds' cut, which changes every frame). `edges(indices)` -> (edge vertices (E, 2), each
     corner's edge (3T,)) is `little_planet.edges` in the add-on; without it, or before
     Blender 4.0, Mesh.update finds the edges itself. `prepared()`, if given, returns
     `topology_of(m, edges)` (computed on another thread, say); it is called last, after
@@ -188,7 +202,8 @@ def set_mesh(me, m, topology, exact, edges=None, prepared=None):
     pos = m["positions"]
     idx = m["indices"]
     n, t = len(pos), len(idx) // 3
-    stale = not exact and me.has_custom_normals  # only a new topology drops them
+    custom = exact and (FREE_NORMALS or not animated)  # the normals as custom normals
+    stale = not custom and me.has_custom_normals  # only a new topology drops them
     new = topology or stale or len(me.vertices) != n or len(me.polygons) != t
     if new:
         me.clear_geometry()
@@ -213,8 +228,12 @@ def set_mesh(me, m, topology, exact, edges=None, prepared=None):
         rgba[:, :3] = m["colors"]
         me.color_attributes[0].data.foreach_set("color", rgba.ravel())
     write(me, "position", "vector", me.vertices, "co", pos.ravel())
-    if n and exact and FREE_NORMALS:
-        set_free_normals(me, m["normals"])
+    if n and custom and FREE_NORMALS:
+        set_point_vectors(me, "custom_normal", m["normals"])
+    if n and exact and not custom:
+        set_point_vectors(me, NORMAL_ATTRIBUTE, m["normals"])
+    elif NORMAL_ATTRIBUTE in me.attributes:  # not exact, or a 3.4 file in a later Blender
+        me.attributes.remove(me.attributes[NORMAL_ATTRIBUTE])
     if new:
         prep = prepared() if prepared is not None else topology_of(m, edges)
         if prep["edges"] is not None:
@@ -237,7 +256,7 @@ def set_mesh(me, m, topology, exact, edges=None, prepared=None):
                 me.uv_layers.new(name="UVMap").data.foreach_set("uv", corners)
     me.update()
     if hasattr(me, "use_auto_smooth"):  # Blender before 4.1
-        me.use_auto_smooth = exact
-    if n and exact and not FREE_NORMALS:
+        me.use_auto_smooth = custom
+    if n and custom and not FREE_NORMALS:
         me.normals_split_custom_set_from_vertices(m["normals"])
 

@@ -14,7 +14,9 @@ then holds is the same.
 
 SCENE.json (written by `src/export/blend.rs`, `scene_json`) holds everything the script
 knows of the planet: the render settings, the camera and light; per shell its objects (the
-shell, or its frames in an animation), where it sits, whether it casts shadows and its
+shell, or its frames in an animation), where it sits, whether it casts shadows, whether it
+is animated (rebuilt every frame by the add-on; before Blender 4.5 its exact normals are
+then a shading attribute, `blender_mesh.NORMAL_ATTRIBUTE`) and its
 material (the Phong constants of `src/material.rs` with the roughness and glossy scale Rust
 derives from them, the blending, whether colours multiply it); the baked maps' image
 names; the parameters. The script names no shell, texture or frame, and derives no
@@ -160,10 +162,45 @@ def scaled(t, colour_node, k):
     return m
 
 
-def phong(t, m, k, colour=None, normal=None):
+def shading_normal(t):
+    """The shading normal of a shell rebuilt every frame, before Blender 4.5: its exact
+    normal, the point attribute `blender_mesh.NORMAL_ATTRIBUTE`, turned to world space,
+    where the mesh has it; else (with "Exact normals" off, the attribute is gone and reads
+    as a zero vector) Blender's own."""
+
+    def math(kind, operation, a, b=None):
+        """Node `kind` doing `operation` on `a` and `b` (output sockets or values)."""
+        n = t.node(kind)
+        n.operation = operation
+        for socket, v in zip(n.inputs, (a, b)):
+            if hasattr(v, "is_linked"):  # an output socket
+                t.links.new(v, socket)
+            elif v is not None:
+                socket.default_value = v
+        return n.outputs["Value" if operation == "LENGTH" else 0]
+
+    attr = t.node("ShaderNodeAttribute")
+    attr.attribute_name = blender_mesh.NORMAL_ATTRIBUTE
+    vector = attr.outputs["Vector"]
+    has = math("ShaderNodeMath", "GREATER_THAN", math("ShaderNodeVectorMath", "LENGTH", vector), 0.5)
+    # Never a zero vector into the transform, which normalises a normal.
+    none = math("ShaderNodeMath", "SUBTRACT", 1.0, has)
+    safe = math("ShaderNodeVectorMath", "ADD", vector, math("ShaderNodeVectorMath", "MULTIPLY", none, (0.0, 0.0, 1.0)))
+    world = t.node("ShaderNodeVectorTransform")
+    world.vector_type, world.convert_from, world.convert_to = "NORMAL", "OBJECT", "WORLD"
+    t.links.new(safe, world.inputs["Vector"])
+    # Blender's normal + has (exact - Blender's)
+    geo = t.node("ShaderNodeNewGeometry").outputs["Normal"]
+    step = math("ShaderNodeVectorMath", "SUBTRACT", world.outputs["Vector"], geo)
+    scaled_step = math("ShaderNodeVectorMath", "MULTIPLY", step, has)
+    return math("ShaderNodeVectorMath", "ADD", geo, scaled_step)
+
+
+def phong(t, m, k, colour=None, normal=None, shading=None):
     """Ambient (emission) + diffuse + specular of Phong constants `m`, all times `k`;
     `colour` (a node) multiplies the ambient and diffuse terms (the ground's colours),
-    `normal` (a node) is the shading normal."""
+    `normal` (a node) is the diffuse term's normal (the ground's normal map), `shading`
+    (an output socket, `shading_normal`'s) both terms'."""
     if colour is not None:
         amb = t.node("ShaderNodeEmission", Color=scaled(t, colour, m["ambient"][0] * k))
         dif = t.node("ShaderNodeBsdfDiffuse", Color=scaled(t, colour, k))
@@ -172,6 +209,8 @@ def phong(t, m, k, colour=None, normal=None):
         dif = t.node("ShaderNodeBsdfDiffuse", Color=rgba(m["diffuse"], k))
     if normal is not None:
         t.links.new(normal.outputs["Normal"], dif.inputs["Normal"])
+    if shading is not None:
+        t.links.new(shading, dif.inputs["Normal"])
     shader = t.add(amb, dif)
     if m["shininess"] is not None:
         spec = t.node(
@@ -180,6 +219,8 @@ def phong(t, m, k, colour=None, normal=None):
             Roughness=m["roughness"],
         )
         spec.distribution = "GGX"
+        if shading is not None:
+            t.links.new(shading, spec.inputs["Normal"])
         shader = t.add(shader, spec)
     return shader
 
@@ -195,10 +236,12 @@ def front_only(t, shader):
     return mix
 
 
-def material(name, m, mesh, textures):
-    """Shell `name`'s material from its entry `m` of SCENE.json."""
+def material(name, m, mesh, textures, animated=False):
+    """Shell `name`'s material from its entry `m` of SCENE.json; an `animated` shell's
+    takes its shading normal from `shading_normal` before Blender 4.5."""
     mat = bpy.data.materials.new(name)
     t = Tree(mat)
+    shading = shading_normal(t) if animated and not blender_mesh.FREE_NORMALS else None
     if m["unlit"]:
         shader = t.node("ShaderNodeEmission", Color=rgba(m["diffuse"]))
     elif m["colored"]:
@@ -206,9 +249,9 @@ def material(name, m, mesh, textures):
         shader = phong(t, m, 1.0, colour, normal_map(t, mesh, textures))
     elif m["blending"] == "additive":
         # What is behind, plus the lit shell times its opacity.
-        shader = t.add(t.node("ShaderNodeBsdfTransparent"), phong(t, m, m["opacity"]))
+        shader = t.add(t.node("ShaderNodeBsdfTransparent"), phong(t, m, m["opacity"], shading=shading))
     else:
-        lit = phong(t, m, 1.0)
+        lit = phong(t, m, 1.0, shading=shading)
         clear = t.node("ShaderNodeBsdfTransparent")
         shader = t.node("ShaderNodeMixShader", Fac=m["opacity"])
         t.links.new(clear.outputs[0], shader.inputs[1])
@@ -328,7 +371,7 @@ def set_materials(shells, cfg, textures):
         if not objs:
             continue
         old = {m for o in objs for m in o.data.materials if m is not None}
-        mat = material(shell["name"], shell["material"], objs[0].data, textures)
+        mat = material(shell["name"], shell["material"], objs[0].data, textures, shell["animated"])
         for obj in objs:
             obj.data.materials.clear()
             obj.data.materials.append(mat)
@@ -432,7 +475,7 @@ def main():
     _, shells = new_planet(scene, cfg)
     for shell in cfg["shells"]:
         for name, obj in zip(shell["objects"], shells[shell["name"]]):
-            blender_mesh.set_mesh(obj.data, glb.shell(name), True, True)
+            blender_mesh.set_mesh(obj.data, glb.shell(name), True, True, animated=shell["animated"])
     glb.images(os.path.dirname(os.path.abspath(glb_path)))
     set_materials(shells, cfg, cfg["textures"])
     animation = cfg.get("animation")

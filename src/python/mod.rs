@@ -10,6 +10,7 @@
 
 use crate::animation::frame_time;
 use crate::export::{ExportOptions, Format};
+use crate::kept::Kept;
 use crate::params::ParamKind;
 use crate::{Mesh, Params, Planet, Shell, shells, sphere::BaseSphere};
 use pyo3::exceptions::{PyOSError, PyValueError};
@@ -342,12 +343,10 @@ fn edges<'py>(
     let (e, c) = py.detach(|| {
         // The scratch of the last call (a handler asks every frame), or new where another
         // thread holds it.
-        static KEPT: std::sync::Mutex<Option<crate::mesh::EdgeScratch>> =
-            std::sync::Mutex::new(None);
-        let kept = || KEPT.lock().unwrap_or_else(|e| e.into_inner());
-        let mut scratch = kept().take().unwrap_or_default();
+        static KEPT: Kept<(), crate::mesh::EdgeScratch, 1> = Kept::new();
+        let mut scratch = KEPT.take(&()).unwrap_or_default();
         let found = crate::mesh::triangle_edges(&mut scratch, &idx);
-        kept().get_or_insert(scratch);
+        KEPT.keep((), scratch);
         found
     });
     let e: Vec<u32> = bytemuck::allocation::cast_vec(e);
@@ -364,19 +363,10 @@ fn edges<'py>(
 /// ones: a frame handler asks for the same sphere every frame, and need not make it
 /// (directions, texture coordinates, triangles) again each time.
 fn base_sphere(p: &Params) -> Arc<BaseSphere> {
-    static LAST: std::sync::Mutex<Option<(crate::SphereKind, u32, Arc<BaseSphere>)>> =
-        std::sync::Mutex::new(None);
-    let mut last = LAST.lock().unwrap_or_else(|e| e.into_inner());
-    match &*last {
-        Some((kind, segments, base)) if *kind == p.sphere && *segments == p.segments => {
-            base.clone()
-        }
-        _ => {
-            let base = Arc::new(BaseSphere::new(p.sphere, p.segments));
-            *last = Some((p.sphere, p.segments, base.clone()));
-            base
-        }
-    }
+    static LAST: Kept<(crate::SphereKind, u32), Arc<BaseSphere>, 1> = Kept::new();
+    LAST.shared((p.sphere, p.segments), || {
+        Arc::new(BaseSphere::new(p.sphere, p.segments))
+    })
 }
 
 /// `shell` for `p` over `base`, as `shells::build` builds it, with the buffers the last
@@ -384,22 +374,11 @@ fn base_sphere(p: &Params) -> Arc<BaseSphere> {
 /// which a fresh build would allocate and grow again every frame). A build that finds
 /// them taken by another thread's uses new ones.
 fn build_shell(shell: Shell, p: &Params, base: &BaseSphere) -> Mesh {
-    static KEPT: std::sync::Mutex<Vec<(Shell, shells::ShellBuffers)>> =
-        std::sync::Mutex::new(Vec::new());
-    let kept = || KEPT.lock().unwrap_or_else(|e| e.into_inner());
-    let mut buffers = {
-        let mut k = kept();
-        match k.iter().position(|(s, _)| *s == shell) {
-            Some(i) => k.swap_remove(i).1,
-            None => shells::ShellBuffers::default(),
-        }
-    };
+    static KEPT: Kept<Shell, shells::ShellBuffers, { Shell::ALL.len() }> = Kept::new();
+    let mut buffers = KEPT.take(&shell).unwrap_or_default();
     shells::build_into(shell, p, base, &mut buffers);
     let mesh = buffers.take_mesh();
-    let mut k = kept();
-    if !k.iter().any(|(s, _)| *s == shell) {
-        k.push((shell, buffers));
-    }
+    KEPT.keep(shell, buffers);
     mesh
 }
 
@@ -583,6 +562,14 @@ fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add(
         "SHELLS",
         Shell::ALL.iter().map(|s| s.name()).collect::<Vec<_>>(),
+    )?;
+    m.add(
+        "ANIMATED",
+        Shell::ALL
+            .iter()
+            .filter(|s| s.is_animated())
+            .map(|s| s.name())
+            .collect::<Vec<_>>(),
     )?;
     Ok(())
 }

@@ -92,6 +92,21 @@ fn the_addon_builds_animates_saves_reopens_and_renders_the_planet() {
             clouds.positions.concat(),
             "the clouds of frame {f}"
         );
+        // And Blender shades them with their exact normals, bit for bit.
+        for (name, mesh) in [("water", &water), ("clouds", &clouds)] {
+            assert_eq!(
+                f32s(&dir.join(format!("{name}_{f}_normals.bin"))),
+                mesh.normals.concat(),
+                "the normals of the {name} of frame {f}"
+            );
+        }
+    }
+    // Blender 4.5 takes them as custom normals; before it the materials read them as an
+    // attribute (custom normals would cost Blender 3.4 most of each frame).
+    let free = r["free_normals"].as_bool().unwrap();
+    for name in ["water", "clouds"] {
+        assert_eq!(r["custom_normals"][name], free, "{name}: {r}");
+        assert_eq!(r["attribute_shading"][name], !free, "{name}: {r}");
     }
     // The keyframed sea level moved the sea by about 30 between frames 1 and 10.
     let (r1, r10) = (r["r1"].as_f64().unwrap(), r["r10"].as_f64().unwrap());

@@ -3,7 +3,9 @@
     blender -b --python-exit-code 1 --python addon_check.py -- ZIP DIR
 
 installs and enables the add-on, adds the planet at 48 segments, steps frames 1, 2 and 4
-and writes the water's and clouds' vertices (DIR/NAME_F.bin, float32), keyframes the sea
+and writes the water's and clouds' vertices (DIR/NAME_F.bin, float32) and the exact
+normals Blender shades them with (DIR/NAME_F_normals.bin: the custom normals of 4.5, or
+before it the shading attribute their materials read), keyframes the sea
 level and measures the sea at frames 1 and 10, then saves DIR/planet.blend set up for a
 small two-frame render. Prints one JSON line, prefixed `RESULT `.
 """
@@ -31,10 +33,35 @@ def coords(name):
     return co
 
 
+blender_mesh = sys.modules["little_planet_blender"].blender_mesh
+# Where Blender keeps the exact normals of a shell rebuilt every frame (blender_mesh.set_mesh).
+NORMALS = "custom_normal" if blender_mesh.FREE_NORMALS else blender_mesh.NORMAL_ATTRIBUTE
+
+
+def normals(name):
+    attr = bpy.data.objects[name].data.attributes[NORMALS]
+    assert (attr.data_type, attr.domain) == ("FLOAT_VECTOR", "POINT"), attr
+    n = np.empty(len(attr.data) * 3, dtype=np.float32)
+    attr.data.foreach_get("vector", n)
+    return n
+
+
+def shades_with_attribute(name):
+    """Whether every BSDF of the shell's material takes its normal from a node chain that
+    reads the normal attribute."""
+    nodes = bpy.data.objects[name].data.materials[0].node_tree.nodes
+    bsdfs = [n for n in nodes if n.type in ("BSDF_DIFFUSE", "BSDF_GLOSSY")]
+    reads = any(n.type == "ATTRIBUTE" and n.attribute_name == blender_mesh.NORMAL_ATTRIBUTE for n in nodes)
+    return bool(bsdfs) and reads and all(b.inputs["Normal"].is_linked for b in bsdfs)
+
+
 for f in (1, 2, 4):
     scene.frame_set(f)
     for name in ("water", "clouds"):
         coords(name).tofile(f"{out}/{name}_{f}.bin")
+        normals(name).tofile(f"{out}/{name}_{f}_normals.bin")
+attribute_shading = {name: shades_with_attribute(name) for name in ("water", "clouds")}
+custom_normals = {name: bpy.data.objects[name].data.has_custom_normals for name in ("water", "clouds")}
 
 radius = lambda: float(np.linalg.norm(coords("water").reshape(-1, 3), axis=1).mean())
 props.sea_level = 0.0
@@ -88,4 +115,6 @@ print("RESULT " + json.dumps({
     "r1": r1, "r10": r10, "ground_vertices": ground_vertices, "held": held,
     "colour_moved": white != red and any(c[1] < 0.01 and c[0] > 0.5 for c in red),
     "materials": sorted(m.name for m in bpy.data.materials if m.users),
+    "free_normals": blender_mesh.FREE_NORMALS, "attribute_shading": attribute_shading,
+    "custom_normals": custom_normals,
 }))

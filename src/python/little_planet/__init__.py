@@ -9,6 +9,7 @@ the water and clouds of any animation frame exactly as `planet export --animate`
 """
 
 from ._native import (
+    ANIMATED,
     SHELLS,
     Params,
     __version__,
@@ -23,6 +24,7 @@ from ._native import (
 )
 
 __all__ = [
+    "ANIMATED",
     "SHELLS",
     "Params",
     "__version__",

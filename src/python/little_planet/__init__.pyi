@@ -9,6 +9,8 @@ import numpy.typing as npt
 __version__: str
 SHELLS: list[str]
 """The shells in export order: ground, water, clouds, atmosphere, sun."""
+ANIMATED: list[str]
+"""The shells that move with time, which `frame` builds: water, clouds."""
 
 class Mesh(TypedDict):
     """One shell's mesh; the arrays view Rust's buffers (read-only, no copy)."""
