@@ -63,8 +63,9 @@ fn f32s(bytes: &[u8]) -> Vec<f32> {
 }
 
 /// `build` and `frame` give the library's meshes, bit for bit: every shell of a planet
-/// with changed parameters, and frame 5 of an animation at 30 fps; `export` writes the
-/// CLI's bytes, and its `planet.toml` reads back as the same parameters.
+/// with changed parameters, and frame 5 of an animation at 30 fps (`frame`'s shells are
+/// `ANIMATED`); `export` writes the CLI's bytes, and its `planet.toml` reads back as the
+/// same parameters.
 #[test]
 fn build_and_frame_give_the_librarys_meshes_bit_for_bit() {
     let Some(py) = tools() else { return };
@@ -82,6 +83,7 @@ fn build_and_frame_give_the_librarys_meshes_bit_for_bit() {
          \x20   open(name + '.nrm', 'wb').write(m['normals'].tobytes())\n\
          \x20   open(name + '.idx', 'wb').write(m['indices'].tobytes())\n\
          w, c = lp.frame(p, 5, 30)\n\
+         assert [w['name'], c['name']] == lp.ANIMATED, lp.ANIMATED\n\
          open('w5.pos', 'wb').write(w['positions'].tobytes())\n\
          open('c5.pos', 'wb').write(c['positions'].tobytes())\n\
          open('c5.idx', 'wb').write(c['indices'].tobytes())\n\
