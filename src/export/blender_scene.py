@@ -89,8 +89,12 @@ class Tree:
         return n
 
     def set(self, n, name, value):
+        """Input `name` (or index) of node `n` takes `value`: a node's first output, an
+        output socket, or a plain value."""
         if hasattr(value, "outputs"):
             self.links.new(value.outputs[0], n.inputs[name])
+        elif hasattr(value, "is_linked"):
+            self.links.new(value, n.inputs[name])
         else:
             n.inputs[name].default_value = value
 
@@ -172,11 +176,9 @@ def shading_normal(t):
         """Node `kind` doing `operation` on `a` and `b` (output sockets or values)."""
         n = t.node(kind)
         n.operation = operation
-        for socket, v in zip(n.inputs, (a, b)):
-            if hasattr(v, "is_linked"):  # an output socket
-                t.links.new(v, socket)
-            elif v is not None:
-                socket.default_value = v
+        for i, v in enumerate((a, b)):
+            if v is not None:
+                t.set(n, i, v)
         return n.outputs["Value" if operation == "LENGTH" else 0]
 
     attr = t.node("ShaderNodeAttribute")

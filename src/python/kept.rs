@@ -36,6 +36,11 @@ impl<K: PartialEq, V, const N: usize> Kept<K, V, N> {
         if slots.iter().any(|(k, _)| *k == key) {
             return;
         }
+        Self::push(&mut slots, key, value);
+    }
+
+    /// Adds `(key, value)` to `slots`, dropping the oldest when `N` are kept.
+    fn push(slots: &mut Vec<(K, V)>, key: K, value: V) {
         if slots.len() == N {
             slots.remove(0);
         }
@@ -52,10 +57,7 @@ impl<K: PartialEq, V: Clone, const N: usize> Kept<K, V, N> {
             return v.clone();
         }
         let v = make();
-        if slots.len() == N {
-            slots.remove(0);
-        }
-        slots.push((key, v.clone()));
+        Self::push(&mut slots, key, v.clone());
         v
     }
 }
