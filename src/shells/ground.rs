@@ -137,16 +137,15 @@ impl GroundField {
     }
 
     /// [`GroundField::color_srgb`] over any [`Real`].
+    ///
+    /// The forest's noise (`cnoise3(q / 2)`) is evaluated only where some lane has a
+    /// forest weight: elsewhere `mix3` adds `0 * (forest - col)` to a positive colour,
+    /// which leaves its bits as they are, so the skip changes no value.
     #[inline(always)]
     pub fn color_srgb_r<R: Real>(&self, q: [R; 3], e: R, t: R) -> [R; 3] {
         let k = R::splat;
         let c = cnoise3_r(q);
         let half = k(0.5);
-        let forest = [
-            k(0.0),
-            k(0.3) + k(0.2) * cnoise3_r([half * q[0], half * q[1], half * q[2]]),
-            k(0.0),
-        ];
         let dim = k(1.0) - k(0.2) * c;
         let sand = [k(0.75) * dim, k(0.68) * dim, k(0.39) * dim];
         let rock = [k(0.3) * dim; 3];
@@ -171,7 +170,14 @@ impl GroundField {
 
         let mut col = rock;
         col = mix3(col, sand, w_sand);
-        col = mix3(col, forest, w_ground);
+        if w_ground.any_nonzero() {
+            let forest = [
+                k(0.0),
+                k(0.3) + k(0.2) * cnoise3_r([half * q[0], half * q[1], half * q[2]]),
+                k(0.0),
+            ];
+            col = mix3(col, forest, w_ground);
+        }
         col = mix3(col, rock, w_rock);
         col = mix3(col, snow, w_snow);
         let (zero, one) = (k(0.0), k(1.0));
@@ -230,5 +236,51 @@ impl RadialField for GroundField {
     #[inline(always)]
     fn color_srgb<R: Real>(&self, q: [R; 3], e: R, t: R) -> [R; 3] {
         self.color_srgb_r(q, e, t)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::simd::Lanes;
+
+    /// The forest skip changes no bit: two lanes, the first in the forest band, so the
+    /// pair mixes the forest into the second lane too (with its zero weight), where the
+    /// scalar colour of that lane alone skips it.
+    #[test]
+    fn skipping_the_forest_noise_changes_no_bit() {
+        for params in [Params::default(), {
+            let mut p = Params::default();
+            p.pole_size = 0.3;
+            p
+        }] {
+            let field = GroundField::new(&params);
+            let (mut skipped, mut seen) = (0, 0);
+            for i in 0..4000 {
+                let f = i as f32;
+                let q = [
+                    170.0 * (0.37 * f).sin(),
+                    170.0 * (0.11 * f).cos(),
+                    170.0 * (0.07 * f).sin(),
+                ];
+                let e = -80.0 + 0.05 * f;
+                let t = (0.013 * f).fract();
+                let lanes = field.color_srgb_r(
+                    [Lanes([q[0]; 2]), Lanes([q[1]; 2]), Lanes([q[2]; 2])],
+                    Lanes([10.0, e]),
+                    Lanes([0.5, t]),
+                );
+                let alone = field.color_srgb(q, e, t);
+                assert_eq!(lanes.map(|c| c.0[1].to_bits()), alone.map(f32::to_bits));
+                let (d, o) = (BAND_ALTITUDE, field.sea_level);
+                let w = band(0.1 * d + o, 0.6 * d + o, 0.1 * d, e);
+                seen += 1;
+                skipped += usize::from(w == 0.0);
+            }
+            assert!(
+                skipped > seen / 4,
+                "the skip is exercised: {skipped} of {seen}"
+            );
+        }
     }
 }

@@ -31,6 +31,13 @@ pub trait Real:
     fn gt(self, o: Self) -> Self;
     /// `a` where `self` (a mask from `ge`/`gt`) is 1.0, else `b`.
     fn select(self, a: Self, b: Self) -> Self;
+    /// Whether some lane is not `0.0` (NaN counts as not zero; `-0.0` as zero): lets a
+    /// kernel skip work whose every lane would be multiplied by zero. `true` where a type
+    /// cannot tell, which only costs the skip.
+    #[inline(always)]
+    fn any_nonzero(self) -> bool {
+        true
+    }
     /// `self * a + b` for operands whose product and sum are exact (integers below 2^24,
     /// as in the hashes): one fused instruction where there is one, and then the same
     /// bits as the two rounded operations, since neither rounds.
@@ -111,6 +118,10 @@ impl Real for f32 {
     #[inline(always)]
     fn select(self, a: Self, b: Self) -> Self {
         if self != 0.0 { a } else { b }
+    }
+    #[inline(always)]
+    fn any_nonzero(self) -> bool {
+        self != 0.0
     }
     #[inline(always)]
     fn lookup<const K: usize>(self, table: &[[f32; 4]]) -> [Self; K] {
@@ -222,6 +233,10 @@ impl<const N: usize> Real for Lanes<N> {
             out[i] = if self.0[i] != 0.0 { a.0[i] } else { b.0[i] };
         }
         Lanes(out)
+    }
+    #[inline(always)]
+    fn any_nonzero(self) -> bool {
+        self.0.iter().any(|&a| a != 0.0)
     }
     #[inline(always)]
     fn lookup<const K: usize>(self, table: &[[f32; 4]]) -> [Self; K] {
@@ -498,6 +513,10 @@ impl<V: Real> Real for Pair<V> {
     #[inline(always)]
     fn select(self, a: Self, b: Self) -> Self {
         Pair(self.0.select(a.0, b.0), self.1.select(a.1, b.1))
+    }
+    #[inline(always)]
+    fn any_nonzero(self) -> bool {
+        self.0.any_nonzero() || self.1.any_nonzero()
     }
     #[inline(always)]
     fn mul_add_exact(self, a: Self, b: Self) -> Self {

@@ -102,6 +102,11 @@ impl Real for F32x4 {
         F32x4(unsafe { vbslq_f32(vceqq_f32(self.0, vdupq_n_f32(0.0)), b.0, a.0) })
     }
     #[inline(always)]
+    fn any_nonzero(self) -> bool {
+        // Some lane's "equal to zero" mask is 0.
+        unsafe { vminvq_u32(vceqq_f32(self.0, vdupq_n_f32(0.0))) == 0 }
+    }
+    #[inline(always)]
     fn mul_add_exact(self, a: Self, b: Self) -> Self {
         F32x4(unsafe { vfmaq_f32(b.0, self.0, a.0) })
     }

@@ -91,6 +91,10 @@ impl Real for F32x4 {
         ))
     }
     #[inline(always)]
+    fn any_nonzero(self) -> bool {
+        unsafe { _mm_movemask_ps(_mm_cmpneq_ps(self.0, _mm_setzero_ps())) != 0 }
+    }
+    #[inline(always)]
     fn lookup<const K: usize>(self, table: &[[f32; 4]]) -> [Self; K] {
         const { assert!(K <= 4) };
         let mut x = [0.0f32; 4];

@@ -161,6 +161,10 @@ impl<V: Real> Real for Computed<V> {
         Computed(self.0.select(a.0, b.0))
     }
     #[inline(always)]
+    fn any_nonzero(self) -> bool {
+        self.0.any_nonzero()
+    }
+    #[inline(always)]
     fn mul_add_exact(self, a: Self, b: Self) -> Self {
         Computed(self.0.mul_add_exact(a.0, b.0))
     }

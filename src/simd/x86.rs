@@ -83,6 +83,10 @@ impl Real for F32x16 {
         }
     }
     #[inline(always)]
+    fn any_nonzero(self) -> bool {
+        unsafe { _mm512_cmp_ps_mask::<_CMP_NEQ_UQ>(self.0, _mm512_setzero_ps()) != 0 }
+    }
+    #[inline(always)]
     fn mul_add_exact(self, a: Self, b: Self) -> Self {
         F32x16(unsafe { _mm512_fmadd_ps(self.0, a.0, b.0) })
     }
@@ -168,6 +172,13 @@ impl Real for F32x8 {
         unsafe {
             let m = _mm256_cmp_ps::<_CMP_NEQ_UQ>(self.0, _mm256_setzero_ps());
             F32x8(_mm256_blendv_ps(b.0, a.0, m))
+        }
+    }
+    #[inline(always)]
+    fn any_nonzero(self) -> bool {
+        unsafe {
+            let m = _mm256_cmp_ps::<_CMP_NEQ_UQ>(self.0, _mm256_setzero_ps());
+            _mm256_movemask_ps(m) != 0
         }
     }
     #[inline(always)]
