@@ -114,6 +114,9 @@ POLY_STRUCT = [
     ("pad", "u1"),
 ]
 ME_SMOOTH = 1
+# ... and its edges as MEdge {uint v1, v2; char crease, bweight; short flag}, the flag set by
+# `edges.add` (ME_EDGEDRAW | ME_EDGERENDER | SELECT).
+EDGE_STRUCT = [("v1", "<u4"), ("v2", "<u4"), ("crease", "u1"), ("bweight", "u1"), ("flag", "<i2")]
 
 
 def structs_of(me, collection, fields, count):
@@ -156,6 +159,54 @@ def legacy_structs_in_place():
     return LEGACY_STRUCTS
 
 
+LEGACY_EDGES = None  # whether set_legacy_edges may write the edges in place
+
+
+def legacy_edges_in_place():
+    """Whether this Blender (3.0 to 3.5, with the structs above) keeps edges as the array of
+    MEdge, so that a new topology's edges, found by `little_planet.edges` on another thread,
+    go in with one copy: 3.4's own search in Mesh.update, which it replaces, takes most of
+    the clouds' update at 1024 segments (about 280 ms). Checked once, on a probe mesh whose
+    edges and corners must read back as written and pass `Mesh.validate`."""
+    global LEGACY_EDGES
+    if LEGACY_EDGES is None:
+        LEGACY_EDGES = False
+        if legacy_structs_in_place():
+            me = bpy.data.meshes.new(".little_planet_probe")
+            try:
+                me.vertices.add(4)
+                me.vertices.foreach_set("co", [0, 0, 0, 1, 0, 0, 0, 1, 0, 1, 1, 0])
+                me.loops.add(6)
+                me.polygons.add(2)
+                me.edges.add(5)
+                if me.edges[1].as_pointer() - me.edges[0].as_pointer() == 12:
+                    set_legacy_triangles(me, [0, 1, 2, 2, 1, 3], 2)
+                    verts = np.array([[0, 1], [1, 2], [0, 2], [1, 3], [2, 3]], dtype=np.int32)
+                    corner_edges = np.array([0, 1, 2, 1, 3, 4], dtype=np.int32)
+                    set_legacy_edges(me, verts, corner_edges)
+                    me.update()
+                    edges = [tuple(e.vertices) for e in me.edges]
+                    corners = [c.edge_index for c in me.loops]
+                    LEGACY_EDGES = (
+                        edges == [tuple(v) for v in verts.tolist()]
+                        and corners == corner_edges.tolist()
+                        and not me.validate(verbose=False)
+                    )
+            finally:
+                bpy.data.meshes.remove(me)
+    return LEGACY_EDGES
+
+
+def set_legacy_edges(me, edge_verts, corner_edges):
+    """Edges 0..E of mesh `me` (just added) take the (E, 2) vertex pairs `edge_verts`, and
+    its corners their edges `corner_edges`, written into the MEdge and MLoop arrays."""
+    if len(edge_verts):
+        edges = structs_of(me, me.edges, EDGE_STRUCT, len(edge_verts))
+        edges["v1"] = edge_verts[:, 0]
+        edges["v2"] = edge_verts[:, 1]
+        structs_of(me, me.loops, LOOP_STRUCT, len(corner_edges))["e"] = corner_edges
+
+
 def set_legacy_triangles(me, idx, t):
     """Faces 0..t of mesh `me` (just added, with their 3t corners) become smooth triangles
     of corners 3i..3i+2, on the vertices `idx`, written into the MLoop and MPoly arrays.
@@ -174,7 +225,8 @@ def topology_of(m, edges=None):
     coordinates. It touches no Blender data, and numpy and `little_planet` release the GIL,
     so it may run on another thread while Blender takes the other shells."""
     out = {"edges": None, "corner_texcoords": None}
-    if edges is not None and bpy.app.version >= (4, 0, 0):
+    v = bpy.app.version
+    if edges is not None and (v >= (4, 0, 0) or (3, 0, 0) <= v < (3, 6, 0)):
         out["edges"] = edges(m["indices"])
     if m["texcoords"] is not None:
         out["corner_texcoords"] = corner_pairs(m["texcoords"], m["indices"])
@@ -198,7 +250,9 @@ def set_mesh(me, m, topology, exact, edges=None, prepared=None, animated=False):
     corner's edge (3T,)) is `little_planet.edges` in the add-on; without it, or before
     Blender 4.0, Mesh.update finds the edges itself. `prepared()`, if given, returns
     `topology_of(m, edges)` (computed on another thread, say); it is called last, after
-    everything that does not need it is written."""
+    everything that does not need it is written. Before 4.0 the edges go in only where
+    they can be written in place (`legacy_edges_in_place`); elsewhere Mesh.update finds
+    them."""
     pos = m["positions"]
     idx = m["indices"]
     n, t = len(pos), len(idx) // 3
@@ -236,17 +290,22 @@ def set_mesh(me, m, topology, exact, edges=None, prepared=None, animated=False):
         me.attributes.remove(me.attributes[NORMAL_ATTRIBUTE])
     if new:
         prep = prepared() if prepared is not None else topology_of(m, edges)
-        if prep["edges"] is not None:
-            # The edges too, as the attributes 4.0 keeps them in: Mesh.update would find
-            # them itself, the larger share of a new topology's cost (172-189 ms for the
-            # clouds at 1024 segments in 4.5; little_planet.edges: 21 ms). Before 4.0 the
-            # edges go in through MeshEdge and MeshLoop, element by element (37 ms for the
-            # clouds at 256 segments in 3.4), and Mesh.update's own search is quicker
-            # (13 ms): it finds them when the mesh has faces and no edges.
+        modern = bpy.app.version >= (4, 0, 0)
+        if prep["edges"] is not None and (modern or legacy_edges_in_place()):
+            # The edges too: Mesh.update would find them itself, the larger share of a new
+            # topology's cost (172-189 ms for the clouds at 1024 segments in 4.5;
+            # little_planet.edges: 21 ms). From 4.0 they go in as the attributes 4.0 keeps
+            # them in, in 3.x as its MEdge structs. Through MeshEdge and MeshLoop, element
+            # by element, they would cost more than Mesh.update's own search (37 ms
+            # against 13 for the clouds at 256 segments in 3.4), which finds them when the
+            # mesh has faces and no edges.
             edge_verts, corner_edges = prep["edges"]
             me.edges.add(len(edge_verts))
-            write(me, ".edge_verts", "value", me.edges, "vertices", edge_verts.ravel())
-            write(me, ".corner_edge", "value", me.loops, "edge_index", corner_edges)
+            if modern:
+                write(me, ".edge_verts", "value", me.edges, "vertices", edge_verts.ravel())
+                write(me, ".corner_edge", "value", me.loops, "edge_index", corner_edges)
+            else:
+                set_legacy_edges(me, edge_verts, corner_edges)
         corners = prep["corner_texcoords"]
         if corners is not None:
             if bpy.app.version >= (3, 5, 0):  # a UV map is a float2 corner attribute

@@ -249,11 +249,11 @@ mod tests {
     /// scalar colour of that lane alone skips it.
     #[test]
     fn skipping_the_forest_noise_changes_no_bit() {
-        for params in [Params::default(), {
-            let mut p = Params::default();
-            p.pole_size = 0.3;
-            p
-        }] {
+        let poles = Params {
+            pole_size: 0.3,
+            ..Params::default()
+        };
+        for params in [Params::default(), poles] {
             let field = GroundField::new(&params);
             let (mut skipped, mut seen) = (0, 0);
             for i in 0..4000 {

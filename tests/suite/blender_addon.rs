@@ -107,6 +107,12 @@ fn the_addon_builds_animates_saves_reopens_and_renders_the_planet() {
     for name in ["water", "clouds"] {
         assert_eq!(r["custom_normals"][name], free, "{name}: {r}");
         assert_eq!(r["attribute_shading"][name], !free, "{name}: {r}");
+        assert_eq!(r["topology_valid"][name], true, "{name}'s edges: {r}");
+    }
+    // Blender 3.4 takes the clouds' edges in place, as its MEdge structs (4.x as attributes).
+    let version = (r["version"][0].as_u64(), r["version"][1].as_u64());
+    if version < (Some(3), Some(6)) {
+        assert_eq!(r["legacy_edges"], true, "{r}");
     }
     // The keyframed sea level moved the sea by about 30 between frames 1 and 10.
     let (r1, r10) = (r["r1"].as_f64().unwrap(), r["r10"].as_f64().unwrap());

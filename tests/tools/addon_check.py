@@ -60,6 +60,20 @@ for f in (1, 2, 4):
     for name in ("water", "clouds"):
         coords(name).tofile(f"{out}/{name}_{f}.bin")
         normals(name).tofile(f"{out}/{name}_{f}_normals.bin")
+
+
+def topology_valid(name):
+    """Whether the shell's edges are its triangles' edges, each once, and every corner names
+    its own (Mesh.validate finds nothing to fix): the edges the add-on writes itself."""
+    me = bpy.data.objects[name].data
+    v = np.empty(len(me.loops), dtype=np.int32)
+    me.loops.foreach_get("vertex_index", v)
+    tri = v.reshape(-1, 3)
+    sides = np.sort(np.stack([tri, np.roll(tri, -1, axis=1)], axis=-1).reshape(-1, 2), axis=1)
+    return len(me.edges) == len(np.unique(sides, axis=0)) and not me.validate(verbose=False)
+
+
+topology = {name: topology_valid(name) for name in ("water", "clouds")}
 attribute_shading = {name: shades_with_attribute(name) for name in ("water", "clouds")}
 custom_normals = {name: bpy.data.objects[name].data.has_custom_normals for name in ("water", "clouds")}
 
@@ -116,5 +130,6 @@ print("RESULT " + json.dumps({
     "colour_moved": white != red and any(c[1] < 0.01 and c[0] > 0.5 for c in red),
     "materials": sorted(m.name for m in bpy.data.materials if m.users),
     "free_normals": blender_mesh.FREE_NORMALS, "attribute_shading": attribute_shading,
-    "custom_normals": custom_normals,
+    "custom_normals": custom_normals, "topology_valid": topology,
+    "legacy_edges": blender_mesh.LEGACY_EDGES, "version": list(bpy.app.version[:2]),
 }))
