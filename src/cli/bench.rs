@@ -47,7 +47,7 @@ fn register_bits(isa: Isa) -> u32 {
     match isa {
         Isa::Avx512 => 512,
         Isa::Avx2 => 256,
-        Isa::Baseline => 128,
+        Isa::Sse41 | Isa::Baseline => 128,
     }
 }
 

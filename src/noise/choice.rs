@@ -85,11 +85,12 @@ pub fn forced() -> Option<Result<Variant, String>> {
 
 /// The choice for `family` on `isa` (which the CPU must have), calibrated on first use.
 pub fn choice(isa: Isa, family: Family) -> &'static Choice {
-    static CHOICES: [[OnceLock<Choice>; 2]; 3] = [const { [const { OnceLock::new() }; 2] }; 3];
+    static CHOICES: [[OnceLock<Choice>; 2]; 4] = [const { [const { OnceLock::new() }; 2] }; 4];
     let i = match isa {
         Isa::Avx512 => 0,
         Isa::Avx2 => 1,
-        Isa::Baseline => 2,
+        Isa::Sse41 => 2,
+        Isa::Baseline => 3,
     };
     let f = match family {
         Family::Simplex3 => 0,

@@ -1,7 +1,7 @@
 //! The number type the noise kernels are written over: `f32` for one sample, a [`Simd`]
 //! vector for many at once. [`Lanes<N>`] is the portable vector, a plain array whose every
 //! operation is a loop over its lanes, for targets without an explicit one; `simd::x86`
-//! has the explicit AVX-512 and AVX2 vectors, `simd::sse2` the x86-64 baseline,
+//! has the explicit AVX-512 and AVX2 vectors, `simd::sse` the SSE4.1 and SSE2 (baseline) ones,
 //! `simd::neon` the aarch64 one, and [`Pair`] runs two vectors as one. Every operation is
 //! an IEEE basic operation (or a bit
 //! operation: abs, compare, select, a table read), and nothing is fused except in

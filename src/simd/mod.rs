@@ -3,8 +3,8 @@
 //!
 //! Kernels are generic over [`Real`]; [`dispatch`] runs a [`LaneFn`] on a [`Simd`] vector
 //! inside a function compiled for the best instruction set the CPU has (chosen once, at
-//! run time): on x86-64 explicit AVX-512 or AVX2 + FMA vectors (`x86`), or SSE2 vectors
-//! (`sse2`) without AVX2; on aarch64 explicit NEON vectors (`neon`); each run in pairs.
+//! run time): on x86-64 explicit AVX-512 or AVX2 + FMA vectors (`x86`), or SSE4.1 or SSE2
+//! vectors (`sse`) without AVX2; on aarch64 explicit NEON vectors (`neon`); each run in pairs.
 //! Other targets run the portable [`Lanes<4>`]. Every path computes the scalar
 //! kernel's bits (see [`lanes`]), so exports are identical on every machine;
 //! `LITTLE_PLANET_ISA=baseline` (or `avx2`) forces a lesser path, which the tests use to
@@ -12,16 +12,16 @@
 //! run on it.
 
 /// `Add`, `Sub`, `Mul` (one intrinsic each) and `Neg` (`-0.0 - x`) for an explicit vector
-/// type `$t` wrapping one register, in the x86-64 vector files (`x86`, `sse2`).
+/// type `$t` wrapping one register, in the x86-64 vector files (`x86`, `sse`).
 #[cfg(target_arch = "x86_64")]
 macro_rules! arith {
-    ($t:ident, $add:ident, $sub:ident, $mul:ident) => {
+    ($t:ty, $add:ident, $sub:ident, $mul:ident) => {
         impl Add for $t {
             type Output = Self;
             #[inline(always)]
             fn add(self, o: Self) -> Self {
                 // SAFETY: see the module docs of the vector's file.
-                $t(unsafe { $add(self.0, o.0) })
+                Self(unsafe { $add(self.0, o.0) })
             }
         }
         impl Sub for $t {
@@ -29,7 +29,7 @@ macro_rules! arith {
             #[inline(always)]
             fn sub(self, o: Self) -> Self {
                 // SAFETY: see the module docs of the vector's file.
-                $t(unsafe { $sub(self.0, o.0) })
+                Self(unsafe { $sub(self.0, o.0) })
             }
         }
         impl Mul for $t {
@@ -37,7 +37,7 @@ macro_rules! arith {
             #[inline(always)]
             fn mul(self, o: Self) -> Self {
                 // SAFETY: see the module docs of the vector's file.
-                $t(unsafe { $mul(self.0, o.0) })
+                Self(unsafe { $mul(self.0, o.0) })
             }
         }
         impl Neg for $t {
@@ -54,17 +54,17 @@ macro_rules! arith {
 /// store (`$loadu`, `$storeu`), and any overrides of the trait's defaults in `{ ... }`.
 #[cfg(target_arch = "x86_64")]
 macro_rules! simd_io {
-    ($t:ident, $n:literal, $loadu:ident, $storeu:ident) => {
+    ($t:ty, $n:literal, $loadu:ident, $storeu:ident) => {
         simd_io!($t, $n, $loadu, $storeu, {});
     };
-    ($t:ident, $n:literal, $loadu:ident, $storeu:ident, { $($extra:tt)* }) => {
+    ($t:ty, $n:literal, $loadu:ident, $storeu:ident, { $($extra:tt)* }) => {
         impl Simd for $t {
             const LANES: usize = $n;
             #[inline(always)]
             fn from_slice(src: &[f32]) -> Self {
                 let src: &[f32; $n] = src.try_into().unwrap();
                 // SAFETY: `src` holds the vector's elements.
-                $t(unsafe { $loadu(src.as_ptr()) })
+                Self(unsafe { $loadu(src.as_ptr()) })
             }
             #[inline(always)]
             fn write_to(self, dst: &mut [f32]) {
@@ -81,7 +81,7 @@ pub mod lanes;
 #[cfg(target_arch = "aarch64")]
 mod neon;
 #[cfg(target_arch = "x86_64")]
-mod sse2;
+mod sse;
 pub mod variant;
 #[cfg(target_arch = "x86_64")]
 mod x86;
@@ -101,12 +101,15 @@ pub enum Isa {
     Avx512,
     /// x86-64 AVX2 with FMA: two ymm registers, 16 lanes.
     Avx2,
+    /// x86-64 SSE4.1 (a rounding instruction and a blend, no FMA): two xmm registers,
+    /// 8 lanes.
+    Sse41,
     /// The compilation target's baseline: NEON on aarch64 (two registers, 8 lanes), the
-    /// portable 4 lanes elsewhere (SSE2 on x86-64).
+    /// portable 4 lanes elsewhere (SSE2 on x86-64, for CPUs without SSE4.1).
     Baseline,
 }
 
-keyword_enum!(Isa { Avx512 = "avx512", Avx2 = "avx2", Baseline = "baseline" });
+keyword_enum!(Isa { Avx512 = "avx512", Avx2 = "avx2", Sse41 = "sse4.1", Baseline = "baseline" });
 
 impl Isa {
     /// The name `planet bench`, the export's summary and `LITTLE_PLANET_ISA` use: the
@@ -133,6 +136,9 @@ fn detect() -> Isa {
         {
             return Isa::Avx2;
         }
+        if std::arch::is_x86_feature_detected!("sse4.1") {
+            return Isa::Sse41;
+        }
     }
     Isa::Baseline
 }
@@ -140,15 +146,16 @@ fn detect() -> Isa {
 fn rank(i: Isa) -> u8 {
     match i {
         Isa::Baseline => 0,
-        Isa::Avx2 => 1,
-        Isa::Avx512 => 2,
+        Isa::Sse41 => 1,
+        Isa::Avx2 => 2,
+        Isa::Avx512 => 3,
     }
 }
 
 /// Every instruction set this CPU can run, best first.
 pub fn available() -> Vec<Isa> {
     let best = rank(detect());
-    [Isa::Avx512, Isa::Avx2, Isa::Baseline]
+    [Isa::Avx512, Isa::Avx2, Isa::Sse41, Isa::Baseline]
         .into_iter()
         .filter(|&i| rank(i) <= best)
         .collect()
@@ -173,7 +180,8 @@ pub fn with_isa<T>(isa: Isa, f: impl FnOnce() -> T) -> T {
 }
 
 /// The instruction set batches run on: the best the CPU has, or a lesser one named by
-/// `LITTLE_PLANET_ISA` (`baseline`, `avx2`, `avx512`; one the CPU lacks gives the best).
+/// `LITTLE_PLANET_ISA` (`baseline`, `sse4.1`, `avx2`, `avx512`; one the CPU lacks gives
+/// the best).
 pub fn isa() -> Isa {
     if let Some(i) = OVERRIDE.with(|o| o.get()) {
         return i;
@@ -220,10 +228,18 @@ unsafe fn run_avx2<V: Simd, F: LaneFn>(f: F) -> F::Output {
     f.call::<V>()
 }
 
+#[cfg(target_arch = "x86_64")]
+/// SSE4.1 runs 8 lanes, a [`Pair`] of xmm registers, with `roundps` and `blendvps` where
+/// SSE2 needs a sequence of masks (AVX2 CPUs have it too; it is for those without).
+#[target_feature(enable = "sse4.1")]
+unsafe fn run_sse41<V: Simd, F: LaneFn>(f: F) -> F::Output {
+    f.call::<V>()
+}
+
 /// The baseline vector: explicit SSE2 on x86-64, explicit NEON on aarch64, else the
 /// portable [`Lanes<4>`], run in pairs as the others.
 #[cfg(target_arch = "x86_64")]
-type BaselineOne = sse2::F32x4;
+type BaselineOne = sse::F32x4<false>;
 #[cfg(target_arch = "aarch64")]
 type BaselineOne = neon::F32x4;
 #[cfg(not(any(target_arch = "x86_64", target_arch = "aarch64")))]
@@ -249,6 +265,8 @@ pub fn dispatch<F: LaneFn>(f: F) -> F::Output {
         Isa::Avx512 => unsafe { run_avx512::<Pair<F32x16>, F>(f) },
         #[cfg(target_arch = "x86_64")]
         Isa::Avx2 => unsafe { run_avx2::<Pair<F32x8>, F>(f) },
+        #[cfg(target_arch = "x86_64")]
+        Isa::Sse41 => unsafe { run_sse41::<Pair<sse::F32x4<true>>, F>(f) },
         _ => run_baseline::<Baseline, F>(f),
     }
 }
@@ -277,6 +295,8 @@ pub fn dispatch_variant<F: LaneFn>(isa: Isa, variant: Variant, f: F) -> F::Outpu
         Isa::Avx512 => unsafe { as_variant!(run_avx512, F32x16) },
         #[cfg(target_arch = "x86_64")]
         Isa::Avx2 => unsafe { as_variant!(run_avx2, F32x8) },
+        #[cfg(target_arch = "x86_64")]
+        Isa::Sse41 => unsafe { as_variant!(run_sse41, sse::F32x4<true>) },
         _ => as_variant!(run_baseline, BaselineOne),
     }
 }

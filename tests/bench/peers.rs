@@ -10,7 +10,8 @@
 //! Rows:
 //! - `little-planet/<isa>`: this project's webgl-noise kernels (bit-exact with the
 //!   original) on every instruction set this CPU runs (`avx512`: 512-bit registers,
-//!   `avx2`: 256, `baseline`: 128, SSE2 or NEON), as the variant `noise::choice` chose for it;
+//!   `avx2`: 256, `sse4.1`: 128, `baseline`: 128, SSE2 or NEON), as the variant
+//!   `noise::choice` chose for it;
 //! - `simdnoise-<isa>` 3.1 (`avx2`: 256-bit, `sse4.1` and `sse2`: 128-bit), its
 //!   `simplex_3d` / `simplex_4d` (`little_planet::peers`);
 //! - for the ground, also `fastnoise-lite` 1.1 (OpenSimplex2 3D, per point) and `noise` 0.9

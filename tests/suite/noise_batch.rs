@@ -29,6 +29,10 @@ fn on_every_kernel(mut f: impl FnMut(&str)) {
 #[test]
 fn batches_match_the_scalar_kernels_bit_for_bit() {
     assert!(available().contains(&Isa::Baseline));
+    #[cfg(target_arch = "x86_64")]
+    if std::arch::is_x86_feature_detected!("sse4.1") {
+        assert!(available().contains(&Isa::Sse41), "{:?}", available());
+    }
     {
         // Lengths that leave every possible tail, and coordinates from lattice scale to
         // the planet's, up to the 2^22 below which the hashes are exact (noise::common).

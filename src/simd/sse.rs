@@ -1,10 +1,14 @@
-//! The explicit x86-64 baseline vector: [`F32x4`], one SSE2 register, for CPUs without
-//! AVX2 (SSE2 is part of every x86-64 CPU, so no detection is needed).
+//! The explicit x86-64 128-bit vectors: [`F32x4`], one xmm register, for CPUs without
+//! AVX2: `F32x4<false>` in SSE2 (the baseline: part of every x86-64 CPU, so no detection
+//! is needed) and `F32x4<true>` in SSE4.1 (created only inside `simd::run_sse41`, after
+//! detection).
 //!
 //! As for the AVX vectors (`x86`), each operation is the IEEE basic operation the `f32`
 //! implementation of [`Real`] performs, so a lane computes exactly the scalar kernel's
-//! bits. SSE2 has no rounding instruction (SSE4.1's `roundps`) and no blend, so `floor` is
-//! `floor_f32`'s sequence in masks and `select` is and / andnot / or. `maxps` / `minps`
+//! bits. SSE2 has no rounding instruction and no blend, so there `floor` is `floor_f32`'s
+//! sequence in masks (14 instructions) and `select` is and / andnot / or; SSE4.1 has both
+//! (`roundps`, `blendvps`), which the kernels' 12 to 50 floors a sample and the hash's
+//! selects use. `maxps` / `minps`
 //! return the second operand unless the first is greater / less, as
 //! `if a > b { a } else { b }` does. The table read has no gather and reads lane by lane.
 //!
@@ -18,29 +22,45 @@ use super::lanes::{Real, Simd, table_index};
 use std::arch::x86_64::*;
 use std::ops::{Add, Mul, Neg, Sub};
 
-/// 4 lanes in an xmm register.
+/// 4 lanes in an xmm register; `SSE41`: whether SSE4.1's `roundps` and `blendvps` may be
+/// used.
 #[derive(Clone, Copy, Debug)]
-pub(crate) struct F32x4(__m128);
+pub(crate) struct F32x4<const SSE41: bool>(__m128);
 
-// SAFETY (every `unsafe` block in this file): SSE2 is a baseline feature of x86-64, and
-// the loads and stores stay inside the arrays and slices they are given.
-arith!(F32x4, _mm_add_ps, _mm_sub_ps, _mm_mul_ps);
+// SAFETY (every `unsafe` block in this file): SSE2 is a baseline feature of x86-64; the
+// SSE4.1 instructions run only in `F32x4<true>`, which exists only inside
+// `simd::run_sse41`, after the feature was detected; the loads and stores stay inside the
+// arrays and slices they are given.
+arith!(F32x4<false>, _mm_add_ps, _mm_sub_ps, _mm_mul_ps);
+arith!(F32x4<true>, _mm_add_ps, _mm_sub_ps, _mm_mul_ps);
 
 /// `a` where `mask` is all ones, else `b`.
 #[inline(always)]
-fn blend(mask: __m128, a: __m128, b: __m128) -> __m128 {
-    unsafe { _mm_or_ps(_mm_and_ps(mask, a), _mm_andnot_ps(mask, b)) }
+fn blend<const SSE41: bool>(mask: __m128, a: __m128, b: __m128) -> __m128 {
+    if SSE41 {
+        unsafe { _mm_blendv_ps(b, a, mask) }
+    } else {
+        unsafe { _mm_or_ps(_mm_and_ps(mask, a), _mm_andnot_ps(mask, b)) }
+    }
 }
 
-impl Real for F32x4 {
+impl<const SSE41: bool> Real for F32x4<SSE41>
+where
+    Self: Add<Output = Self> + Sub<Output = Self> + Mul<Output = Self> + Neg<Output = Self>,
+{
     #[inline(always)]
     fn splat(v: f32) -> Self {
         F32x4(unsafe { _mm_set1_ps(v) })
     }
-    /// `floor_f32`'s sequence, lane by lane: round to nearest by adding and subtracting 2^23 where
-    /// |x| < 2^23 (with x's sign, so -0.0 stays -0.0), then one less where that rounded up.
+    /// SSE4.1's `roundps` toward negative infinity; in SSE2 `floor_f32`'s sequence, lane by
+    /// lane: round to nearest by adding and subtracting 2^23 where |x| < 2^23 (with x's
+    /// sign, so -0.0 stays -0.0), then one less where that rounded up.
     #[inline(always)]
     fn floor(self) -> Self {
+        if SSE41 {
+            return F32x4(unsafe { _mm_floor_ps(self.0) });
+        }
+        let blend = blend::<false>;
         unsafe {
             let x = self.0;
             let sign = _mm_set1_ps(-0.0);
@@ -84,7 +104,7 @@ impl Real for F32x4 {
     /// `a` where `self != 0.0` (NaN included, as in Rust), else `b`.
     #[inline(always)]
     fn select(self, a: Self, b: Self) -> Self {
-        F32x4(blend(
+        F32x4(blend::<SSE41>(
             unsafe { _mm_cmpneq_ps(self.0, _mm_setzero_ps()) },
             a.0,
             b.0,
@@ -98,7 +118,7 @@ impl Real for F32x4 {
     fn lookup<const K: usize>(self, table: &[[f32; 4]]) -> [Self; K] {
         const { assert!(K <= 4) };
         let mut x = [0.0f32; 4];
-        self.write_to(&mut x);
+        unsafe { _mm_storeu_ps(x.as_mut_ptr(), self.0) };
         let last = table.len() - 1;
         let e = [
             table[table_index(x[0], last)],
@@ -114,4 +134,5 @@ impl Real for F32x4 {
     }
 }
 
-simd_io!(F32x4, 4, _mm_loadu_ps, _mm_storeu_ps);
+simd_io!(F32x4<false>, 4, _mm_loadu_ps, _mm_storeu_ps);
+simd_io!(F32x4<true>, 4, _mm_loadu_ps, _mm_storeu_ps);
