@@ -8,9 +8,9 @@
 //! bits. SSE2 has no rounding instruction and no blend, so there `floor` is `floor_f32`'s
 //! sequence in masks (14 instructions) and `select` is and / andnot / or; SSE4.1 has both
 //! (`roundps`, `blendvps`), which the kernels' 12 to 50 floors a sample and the hash's
-//! selects use. `maxps` / `minps`
-//! return the second operand unless the first is greater / less, as
-//! `if a > b { a } else { b }` does. The table read has no gather and reads lane by lane.
+//! selects use. `maxps` / `minps` return the second operand unless the first is greater /
+//! less, as `if a > b { a } else { b }` does. The table read has no gather and reads lane
+//! by lane.
 //!
 //! Why explicit intrinsics rather than the portable [`Lanes<4>`](super::Lanes): the
 //! portable vector is a loop over its lanes in every operation, and a kernel inlined into
