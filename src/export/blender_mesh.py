@@ -6,7 +6,7 @@ frame, from `little_planet`'s arrays) and by `planet export --format blend`
 A shell arrives as a dict of numpy arrays (`positions` (N, 3), `normals` (N, 3), `colors`
 (N, 3, linear) or None, `texcoords` (N, 2, Blender's v up) or None, `indices` (3T,) uint32)
 and becomes T smooth triangles. Where a Blender keeps an array in one block (generic
-attributes, face offsets, 3.x's MLoop / MPoly structs), it is written in one copy: the
+attributes, face offsets, 3.x's MLoop / MPoly / MEdge structs), it is written in one copy: the
 per-element RNA paths (`foreach_set` on MeshLoop, MeshPolygon) cost more than the rest of a
 frame. Each in-place path is checked once on a probe mesh before it is used.
 """
@@ -104,7 +104,10 @@ LEGACY_STRUCTS = None  # whether set_legacy_triangles may write the structs in p
 # Blender 3.x keeps a mesh's corners as MLoop {uint v, e} and its faces as MPoly
 # {int loopstart, totloop; short mat_nr; char flag, _pad}, ME_SMOOTH = 1 in the flag
 # (DNA_meshdata_types.h), until the 2023 refactors moved both to attributes and offsets.
-# Only 3.4 is tested; the range below is a fence, and the probe is the check.
+# Only 3.4 is tested; this range is a fence, and the probes are the check.
+LEGACY_MESH = (3, 0, 0) <= bpy.app.version < (3, 6, 0)
+# From 4.0 a mesh's edges are the attributes ".edge_verts" and ".corner_edge".
+ATTRIBUTE_EDGES = bpy.app.version >= (4, 0, 0)
 LOOP_STRUCT = [("v", "<u4"), ("e", "<u4")]
 POLY_STRUCT = [
     ("loopstart", "<i4"),
@@ -136,7 +139,7 @@ def legacy_structs_in_place():
     global LEGACY_STRUCTS
     if LEGACY_STRUCTS is None:
         LEGACY_STRUCTS = False
-        if (3, 0, 0) <= bpy.app.version < (3, 6, 0):
+        if LEGACY_MESH:
             me = bpy.data.meshes.new(".little_planet_probe")
             try:
                 me.vertices.add(4)
@@ -165,8 +168,8 @@ LEGACY_EDGES = None  # whether set_legacy_edges may write the edges in place
 def legacy_edges_in_place():
     """Whether this Blender (3.0 to 3.5, with the structs above) keeps edges as the array of
     MEdge, so that a new topology's edges, found by `little_planet.edges` on another thread,
-    go in with one copy: 3.4's own search in Mesh.update, which it replaces, takes most of
-    the clouds' update at 1024 segments (about 280 ms). Checked once, on a probe mesh whose
+    go in with one copy: 3.4's own search in Mesh.update, which it replaces, took most of
+    the clouds' update at 1024 segments (186-280 ms, by host). Checked once, on a probe mesh whose
     edges and corners must read back as written and pass `Mesh.validate`."""
     global LEGACY_EDGES
     if LEGACY_EDGES is None:
@@ -221,12 +224,11 @@ def set_legacy_triangles(me, idx, t):
 
 def topology_of(m, edges=None):
     """What a new topology of shell `m` needs beside its arrays, from them alone: its edges
-    (`edges(indices)`, given to Blender from 4.0; see `set_mesh`) and its corners' texture
+    (`edges(indices)`, for the Blenders that take them: see `set_mesh`) and its corners' texture
     coordinates. It touches no Blender data, and numpy and `little_planet` release the GIL,
     so it may run on another thread while Blender takes the other shells."""
     out = {"edges": None, "corner_texcoords": None}
-    v = bpy.app.version
-    if edges is not None and (v >= (4, 0, 0) or (3, 0, 0) <= v < (3, 6, 0)):
+    if edges is not None and (ATTRIBUTE_EDGES or LEGACY_MESH):
         out["edges"] = edges(m["indices"])
     if m["texcoords"] is not None:
         out["corner_texcoords"] = corner_pairs(m["texcoords"], m["indices"])
@@ -247,12 +249,11 @@ def set_mesh(me, m, topology, exact, edges=None, prepared=None, animated=False):
     `animated` shell, rebuilt every frame, as the attribute NORMAL_ATTRIBUTE; else
     Blender's smooth ones), the colours where there are, and the triangles when `topology`
     (a new mesh or the clouds' cut, which changes every frame). `edges(indices)` -> (edge vertices (E, 2), each
-    corner's edge (3T,)) is `little_planet.edges` in the add-on; without it, or before
-    Blender 4.0, Mesh.update finds the edges itself. `prepared()`, if given, returns
+    corner's edge (3T,)) is `little_planet.edges` in the add-on; without it, or in a
+    Blender before 4.0 that cannot take them in place (`legacy_edges_in_place`),
+    Mesh.update finds the edges itself. `prepared()`, if given, returns
     `topology_of(m, edges)` (computed on another thread, say); it is called last, after
-    everything that does not need it is written. Before 4.0 the edges go in only where
-    they can be written in place (`legacy_edges_in_place`); elsewhere Mesh.update finds
-    them."""
+    everything that does not need it is written."""
     pos = m["positions"]
     idx = m["indices"]
     n, t = len(pos), len(idx) // 3
@@ -290,8 +291,7 @@ def set_mesh(me, m, topology, exact, edges=None, prepared=None, animated=False):
         me.attributes.remove(me.attributes[NORMAL_ATTRIBUTE])
     if new:
         prep = prepared() if prepared is not None else topology_of(m, edges)
-        modern = bpy.app.version >= (4, 0, 0)
-        if prep["edges"] is not None and (modern or legacy_edges_in_place()):
+        if prep["edges"] is not None and (ATTRIBUTE_EDGES or legacy_edges_in_place()):
             # The edges too: Mesh.update would find them itself, the larger share of a new
             # topology's cost (172-189 ms for the clouds at 1024 segments in 4.5;
             # little_planet.edges: 21 ms). From 4.0 they go in as the attributes 4.0 keeps
@@ -301,7 +301,7 @@ def set_mesh(me, m, topology, exact, edges=None, prepared=None, animated=False):
             # mesh has faces and no edges.
             edge_verts, corner_edges = prep["edges"]
             me.edges.add(len(edge_verts))
-            if modern:
+            if ATTRIBUTE_EDGES:
                 write(me, ".edge_verts", "value", me.edges, "vertices", edge_verts.ravel())
                 write(me, ".corner_edge", "value", me.loops, "edge_index", corner_edges)
             else:

@@ -60,7 +60,6 @@ where
         if SSE41 {
             return F32x4(unsafe { _mm_floor_ps(self.0) });
         }
-        let blend = blend::<false>;
         unsafe {
             let x = self.0;
             let sign = _mm_set1_ps(-0.0);
@@ -68,9 +67,9 @@ where
             let a = _mm_andnot_ps(sign, x);
             let rounded = _mm_sub_ps(_mm_add_ps(a, two_23), two_23);
             let signed = _mm_or_ps(rounded, _mm_and_ps(sign, x));
-            let r = blend(_mm_cmplt_ps(a, two_23), signed, x);
+            let r = blend::<false>(_mm_cmplt_ps(a, two_23), signed, x);
             let up = _mm_cmpgt_ps(r, x);
-            F32x4(blend(up, _mm_sub_ps(r, _mm_set1_ps(1.0)), r))
+            F32x4(blend::<false>(up, _mm_sub_ps(r, _mm_set1_ps(1.0)), r))
         }
     }
     #[inline(always)]
