@@ -359,6 +359,67 @@ mod tests {
         }
     }
 
+    /// Reads `inputs` from a table, a vector at a time, and returns each lane's entry.
+    struct Read<'a> {
+        inputs: &'a [f32],
+        table: &'a [[f32; 4]],
+    }
+
+    impl LaneFn for Read<'_> {
+        type Output = Vec<[f32; 4]>;
+        #[inline(always)]
+        fn call<V: Simd>(self) -> Vec<[f32; 4]> {
+            let mut out = Vec::new();
+            for chunk in self.inputs.chunks(V::LANES) {
+                let x = V::from_fn(|l| chunk[l.min(chunk.len() - 1)]);
+                let e: [V; 4] = x.lookup(self.table);
+                let e = e.map(|c| c.to_array());
+                out.extend((0..chunk.len()).map(|l| [e[0][l], e[1][l], e[2][l], e[3][l]]));
+            }
+            out
+        }
+    }
+
+    /// Every vector's table read gives each lane the entry the scalar read gives, for
+    /// indices in the table and for inputs outside it (clamped; NaN to entry 0).
+    #[test]
+    fn table_reads_give_the_scalar_entries() {
+        let table: Vec<[f32; 4]> = (0..580)
+            .map(|k| [0.0, 0.25, 0.5, 0.75].map(|f| k as f32 + f))
+            .collect();
+        let mut inputs: Vec<f32> = (0..580).map(|k| ((k * 37) % 580) as f32).collect();
+        inputs.extend([
+            f32::NAN,
+            -1.0,
+            -0.0,
+            -5.5,
+            0.7,
+            578.9,
+            579.0,
+            580.0,
+            1e9,
+            f32::INFINITY,
+            f32::NEG_INFINITY,
+            -f32::NAN,
+        ]);
+        let want: Vec<[f32; 4]> = inputs.iter().map(|&x| x.lookup(&table)).collect();
+        for isa in available() {
+            for v in Variant::ALL {
+                let got = dispatch_variant(
+                    isa,
+                    v,
+                    Read {
+                        inputs: &inputs,
+                        table: &table,
+                    },
+                );
+                for (i, (g, w)) in got.iter().zip(&want).enumerate() {
+                    assert_eq!(g, w, "{isa:?} {v}: input {}", inputs[i]);
+                }
+            }
+        }
+    }
+
     /// The interleaving stores give the lanes in order on every instruction set, for a
     /// whole vector and for every shorter tail.
     #[test]

@@ -4,12 +4,12 @@
 //! As for the x86 vectors (`noise::x86`), each operation is the IEEE basic operation the
 //! `f32` implementation performs, so a lane computes exactly the scalar kernel's bits.
 //! NEON's own `fmax`/`fmin` order +0 above -0, where `if a > b { a } else { b }` returns
-//! the second operand, so `max`/`min` are a compare and a bit select. The table read has
-//! no gather instruction and reads lane by lane.
+//! the second operand, so `max`/`min` are a compare and a bit select. NEON has no gather:
+//! the table read loads each lane's entry whole and transposes the four with zips.
 //!
 //! NEON is part of every aarch64 target Rust supports, so no detection is needed.
 
-use super::lanes::{Real, Simd, table_index};
+use super::lanes::{Real, Simd};
 use std::arch::aarch64::*;
 use std::ops::{Add, Mul, Neg, Sub};
 
@@ -110,13 +110,34 @@ impl Real for F32x4 {
     fn mul_add_exact(self, a: Self, b: Self) -> Self {
         F32x4(unsafe { vfmaq_f32(b.0, self.0, a.0) })
     }
+    /// As on SSE: each lane's entry loaded whole and the four transposed with zips.
     #[inline(always)]
     fn lookup<const K: usize>(self, table: &[[f32; 4]]) -> [Self; K] {
-        let x = self.to_array();
-        let e: [[f32; 4]; 4] = [0, 1, 2, 3].map(|l| table[table_index(x[l], table.len() - 1)]);
+        const { assert!(K <= 4) };
+        let last = Self::splat((table.len() - 1) as f32);
+        let x = self.max(Self::splat(0.0)).min(last);
         let mut out = [Self::splat(0.0); K];
-        for (k, o) in out.iter_mut().enumerate() {
-            *o = Self::from_fn(|l| e[l][k]);
+        unsafe {
+            let i = vcvtq_u32_f32(x.0);
+            // SAFETY: every index is in 0..=last: inside the table.
+            let base = table.as_ptr();
+            let r0 = vld1q_f32(base.add(vgetq_lane_u32::<0>(i) as usize).cast());
+            let r1 = vld1q_f32(base.add(vgetq_lane_u32::<1>(i) as usize).cast());
+            let r2 = vld1q_f32(base.add(vgetq_lane_u32::<2>(i) as usize).cast());
+            let r3 = vld1q_f32(base.add(vgetq_lane_u32::<3>(i) as usize).cast());
+            let t0 = vreinterpretq_f64_f32(vzip1q_f32(r0, r1)); // x0 x1 y0 y1
+            let t1 = vreinterpretq_f64_f32(vzip1q_f32(r2, r3)); // x2 x3 y2 y3
+            let t2 = vreinterpretq_f64_f32(vzip2q_f32(r0, r1)); // z0 z1 w0 w1
+            let t3 = vreinterpretq_f64_f32(vzip2q_f32(r2, r3)); // z2 z3 w2 w3
+            let cols = [
+                vzip1q_f64(t0, t1),
+                vzip2q_f64(t0, t1),
+                vzip1q_f64(t2, t3),
+                vzip2q_f64(t2, t3),
+            ];
+            for (o, c) in out.iter_mut().zip(cols) {
+                o.0 = vreinterpretq_f32_f64(c);
+            }
         }
         out
     }

@@ -9,8 +9,8 @@
 //! sequence in masks (14 instructions) and `select` is and / andnot / or; SSE4.1 has both
 //! (`roundps`, `blendvps`), which the kernels' 12 to 50 floors a sample and the hash's
 //! selects use. `maxps` / `minps` return the second operand unless the first is greater /
-//! less, as `if a > b { a } else { b }` does. The table read has no gather and reads lane
-//! by lane.
+//! less, as `if a > b { a } else { b }` does. SSE has no gather: the table read loads
+//! each lane's entry whole and transposes the four ([`transpose4`]).
 //!
 //! Why explicit intrinsics rather than the portable [`Lanes<4>`](super::Lanes): the
 //! portable vector is a loop over its lanes in every operation, and a kernel inlined into
@@ -18,7 +18,7 @@
 //! (rotation, full unrolling) handle in time that grows with the function: the baseline
 //! paths took most of the crate's release build (PERFORMANCE.md, "Build and CI time").
 
-use super::lanes::{Real, Simd, table_index};
+use super::lanes::{Real, Simd};
 use std::arch::x86_64::*;
 use std::ops::{Add, Mul, Neg, Sub};
 
@@ -113,23 +113,59 @@ where
     fn any_nonzero(self) -> bool {
         unsafe { _mm_movemask_ps(_mm_cmpneq_ps(self.0, _mm_setzero_ps())) != 0 }
     }
+    /// Four row loads and a transpose: SSE has no gather, and reading the rows whole (one
+    /// load an entry) and transposing them in registers (seven or eight shuffles) takes
+    /// about half the instructions of reading each component into its lane.
     #[inline(always)]
     fn lookup<const K: usize>(self, table: &[[f32; 4]]) -> [Self; K] {
         const { assert!(K <= 4) };
-        let mut x = [0.0f32; 4];
-        unsafe { _mm_storeu_ps(x.as_mut_ptr(), self.0) };
-        let last = table.len() - 1;
-        let e = [
-            table[table_index(x[0], last)],
-            table[table_index(x[1], last)],
-            table[table_index(x[2], last)],
-            table[table_index(x[3], last)],
-        ];
+        let last = Self::splat((table.len() - 1) as f32);
+        let x = self.max(Self::splat(0.0)).min(last);
+        let mut at = [0u32; 4];
         let mut out = [Self::splat(0.0); K];
-        for (k, o) in out.iter_mut().enumerate() {
-            *o = F32x4(unsafe { _mm_setr_ps(e[0][k], e[1][k], e[2][k], e[3][k]) });
+        unsafe {
+            // Byte offsets, 16 an entry, as unsigned (no sign extension a lane).
+            let offsets = _mm_slli_epi32::<4>(_mm_cvttps_epi32(x.0));
+            _mm_storeu_si128(at.as_mut_ptr().cast(), offsets);
+            // SAFETY: every index is in 0..=last: inside the table.
+            let row = |l: usize| {
+                table
+                    .as_ptr()
+                    .cast::<u8>()
+                    .add(at[l] as usize)
+                    .cast::<f32>()
+            };
+            let rows = [
+                _mm_loadu_ps(row(0)),
+                _mm_loadu_ps(row(1)),
+                _mm_loadu_ps(row(2)),
+                _mm_loadu_ps(row(3)),
+            ];
+            let cols = transpose4(rows);
+            for (o, c) in out.iter_mut().zip(cols) {
+                o.0 = c;
+            }
         }
         out
+    }
+}
+
+/// The 4x4 transpose of four rows: `out[k]` holds component `k` of `rows[0..4]`, in lane
+/// order (`_MM_TRANSPOSE4_PS`; a component nobody reads costs nothing after inlining).
+#[inline(always)]
+pub(super) fn transpose4(rows: [__m128; 4]) -> [__m128; 4] {
+    let [r0, r1, r2, r3] = rows;
+    unsafe {
+        let t0 = _mm_unpacklo_ps(r0, r1); // x0 x1 y0 y1
+        let t1 = _mm_unpacklo_ps(r2, r3); // x2 x3 y2 y3
+        let t2 = _mm_unpackhi_ps(r0, r1); // z0 z1 w0 w1
+        let t3 = _mm_unpackhi_ps(r2, r3); // z2 z3 w2 w3
+        [
+            _mm_movelh_ps(t0, t1),
+            _mm_movehl_ps(t1, t0),
+            _mm_movelh_ps(t2, t3),
+            _mm_movehl_ps(t3, t2),
+        ]
     }
 }
 

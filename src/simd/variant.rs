@@ -4,10 +4,11 @@
 //! - its [`Width`]: a [`Pair`](super::Pair) of registers a value (two independent chains of
 //!   dependent operations, interleaved: more work in flight, more spills) or one register;
 //! - its [`Gradients`]: the last hash level and the corner's gradient read from a table of
-//!   the 580 inputs the hash can see (`noise::common::hash_table`; a gather a component), or
-//!   computed as the original does (`permute`, then the gradient: about 20 more vector
-//!   operations a corner, and no memory access). Gathers are cheap on some cores and slow
-//!   on others (AVX2's `vgatherdps` is microcoded on many), so neither wins everywhere.
+//!   the 580 inputs the hash can see (`noise::common::hash_table`; each lane's entry is one
+//!   load, and a transpose turns the lanes' entries into components), or computed as the
+//!   original does (`permute`, then the gradient: about 20 more vector operations a
+//!   corner, and no memory access). Which wins depends on the core's loads and shuffles
+//!   against its arithmetic, so neither wins everywhere.
 //!
 //! Every operation of every variant is the IEEE operation the scalar kernel performs, and
 //! the table holds the scalar kernel's own results, so every variant gives the scalar

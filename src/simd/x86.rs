@@ -95,29 +95,43 @@ impl Real for F32x16 {
         const { assert!(K <= 4) };
         let last = Self::splat((table.len() - 1) as f32);
         let x = self.max(Self::splat(0.0)).min(last);
+        let mut at = [0u32; 16];
         let mut out = [Self::splat(0.0); K];
-        // Two components a load: eight 64-bit gathers of pairs cost less than sixteen
-        // 32-bit ones (measured 0.40 against 0.64 ns a lane for four components), and one
-        // permute a component takes the pairs apart.
+        // As for `F32x8`: each lane's entry loaded whole (lanes l, l + 4, l + 8, l + 12
+        // into one register) and the four registers transposed in their quarters.
         unsafe {
-            // Entry offsets in 8-byte units: 2 per entry.
-            let idx = _mm512_slli_epi32::<1>(_mm512_cvttps_epi32(x.0));
-            let (lo, hi) = (
-                _mm512_castsi512_si256(idx),
-                _mm512_extracti64x4_epi64::<1>(idx),
-            );
-            let base = table.as_ptr().cast::<f64>();
-            let pick = [
-                _mm512_setr_epi32(0, 2, 4, 6, 8, 10, 12, 14, 16, 18, 20, 22, 24, 26, 28, 30),
-                _mm512_setr_epi32(1, 3, 5, 7, 9, 11, 13, 15, 17, 19, 21, 23, 25, 27, 29, 31),
+            let offsets = _mm512_slli_epi32::<4>(_mm512_cvttps_epi32(x.0));
+            _mm512_storeu_si512(at.as_mut_ptr().cast(), offsets);
+            // SAFETY: every index is in 0..=last: inside the table.
+            let row = |l: usize| {
+                _mm_loadu_ps(
+                    table
+                        .as_ptr()
+                        .cast::<u8>()
+                        .add(at[l] as usize)
+                        .cast::<f32>(),
+                )
+            };
+            let mut rows = [_mm512_setzero_ps(); 4];
+            for (k, r) in rows.iter_mut().enumerate() {
+                let v = _mm512_castps128_ps512(row(k));
+                let v = _mm512_insertf32x4::<1>(v, row(k + 4));
+                let v = _mm512_insertf32x4::<2>(v, row(k + 8));
+                *r = _mm512_insertf32x4::<3>(v, row(k + 12));
+            }
+            let [r0, r1, r2, r3] = rows;
+            let t0 = _mm512_unpacklo_ps(r0, r1);
+            let t1 = _mm512_unpacklo_ps(r2, r3);
+            let t2 = _mm512_unpackhi_ps(r0, r1);
+            let t3 = _mm512_unpackhi_ps(r2, r3);
+            let cols = [
+                _mm512_shuffle_ps::<0x44>(t0, t1),
+                _mm512_shuffle_ps::<0xEE>(t0, t1),
+                _mm512_shuffle_ps::<0x44>(t2, t3),
+                _mm512_shuffle_ps::<0xEE>(t2, t3),
             ];
-            for pair in 0..K.div_ceil(2) {
-                // SAFETY: idx is at most 2 (len - 1), and pair < 2: inside the table.
-                let a = _mm512_castpd_ps(_mm512_i32gather_pd::<8>(lo, base.add(pair)));
-                let b = _mm512_castpd_ps(_mm512_i32gather_pd::<8>(hi, base.add(pair)));
-                for (k, p) in pick.iter().enumerate().take(K - 2 * pair) {
-                    out[2 * pair + k].0 = _mm512_permutex2var_ps(a, *p, b);
-                }
+            for (o, c) in out.iter_mut().zip(cols) {
+                o.0 = c;
             }
         }
         out
@@ -190,17 +204,54 @@ impl Real for F32x8 {
         const { assert!(K <= 4) };
         let last = Self::splat((table.len() - 1) as f32);
         let x = self.max(Self::splat(0.0)).min(last);
+        let mut at = [0u32; 8];
         let mut out = [Self::splat(0.0); K];
+        // Each lane's entry loaded whole (lanes l and l + 4 into one register) and the
+        // four registers transposed in their halves: eight loads and seven or eight
+        // shuffles, where gathers (microcoded on many cores) take one a component.
         unsafe {
-            // Entry offsets in f32 units: 4 per entry.
-            let idx = _mm256_slli_epi32::<2>(_mm256_cvttps_epi32(x.0));
-            let base = table.as_ptr().cast::<f32>();
-            for (k, o) in out.iter_mut().enumerate() {
-                // SAFETY: idx is at most 4 (len - 1), and k < K <= 4.
-                o.0 = _mm256_i32gather_ps::<4>(base.add(k), idx);
+            // Byte offsets, 16 an entry, as unsigned (no sign extension a lane).
+            let offsets = _mm256_slli_epi32::<4>(_mm256_cvttps_epi32(x.0));
+            _mm256_storeu_si256(at.as_mut_ptr().cast(), offsets);
+            // SAFETY: every index is in 0..=last: inside the table.
+            let row = |l: usize| {
+                table
+                    .as_ptr()
+                    .cast::<u8>()
+                    .add(at[l] as usize)
+                    .cast::<f32>()
+            };
+            let rows = [
+                _mm256_loadu2_m128(row(4), row(0)),
+                _mm256_loadu2_m128(row(5), row(1)),
+                _mm256_loadu2_m128(row(6), row(2)),
+                _mm256_loadu2_m128(row(7), row(3)),
+            ];
+            for (o, c) in out.iter_mut().zip(transpose4x2(rows)) {
+                o.0 = c;
             }
         }
         out
+    }
+}
+
+/// [`super::sse::transpose4`] in each 128-bit half: `out[k]` holds component `k` of the
+/// rows in the low halves, then of those in the high halves.
+#[inline(always)]
+fn transpose4x2(rows: [__m256; 4]) -> [__m256; 4] {
+    let [r0, r1, r2, r3] = rows;
+    // SAFETY: see the module docs.
+    unsafe {
+        let t0 = _mm256_unpacklo_ps(r0, r1);
+        let t1 = _mm256_unpacklo_ps(r2, r3);
+        let t2 = _mm256_unpackhi_ps(r0, r1);
+        let t3 = _mm256_unpackhi_ps(r2, r3);
+        [
+            _mm256_shuffle_ps::<0x44>(t0, t1),
+            _mm256_shuffle_ps::<0xEE>(t0, t1),
+            _mm256_shuffle_ps::<0x44>(t2, t3),
+            _mm256_shuffle_ps::<0xEE>(t2, t3),
+        ]
     }
 }
 

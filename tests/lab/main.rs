@@ -59,6 +59,22 @@ enum Task {
         #[arg(long, default_value_t = 20)]
         runs: usize,
     },
+    /// Run one noise kernel on one instruction set and variant over `runs` x 65 536
+    /// samples, `planet bench`'s inputs (a target for `valgrind --tool=callgrind`, whose
+    /// count over the samples is the instructions a sample).
+    NoiseProfile {
+        /// `snoise3` or `snoise4`.
+        #[arg(long, default_value = "snoise3")]
+        kernel: String,
+        /// `avx512`, `avx2`, `sse4.1` or `baseline`.
+        #[arg(long, default_value = "sse4.1")]
+        isa: String,
+        /// `pair-table`, `pair-computed`, `single-table` or `single-computed`.
+        #[arg(long, default_value = "pair-table")]
+        variant: String,
+        #[arg(long, default_value_t = 20)]
+        runs: usize,
+    },
 }
 
 /// The `planet` binary beside this example (`target/<profile>/planet`), built if missing.
@@ -97,6 +113,12 @@ fn main() {
     match lab.task {
         Task::GroundProfile { segments, runs } => return ground_profile(segments, runs),
         Task::OpCount => return ops::op_count(),
+        Task::NoiseProfile {
+            kernel,
+            isa,
+            variant,
+            runs,
+        } => return noise_profile(&kernel, &isa, &variant, runs),
         _ => {}
     }
     // The lab needs its tools: a missing one is a failure here, not a skip.
@@ -115,7 +137,9 @@ fn main() {
             &blender(),
             &tools::need(tools::Tool::AddonZip).expect("required above"),
         ),
-        Task::GroundProfile { .. } | Task::OpCount => unreachable!("handled above"),
+        Task::GroundProfile { .. } | Task::OpCount | Task::NoiseProfile { .. } => {
+            unreachable!("handled above")
+        }
         Task::Eevee => blender::eevee(
             gpu(),
             &tools::need(tools::Tool::XvfbRun).expect("required above"),
@@ -140,4 +164,28 @@ fn ground_profile(segments: u32, runs: usize) {
             t.elapsed().as_secs_f64() * 1e3
         );
     }
+}
+
+fn noise_profile(kernel: &str, isa: &str, variant: &str, runs: usize) {
+    use little_planet::noise::batch;
+    use little_planet::simd::{Isa, Variant};
+    let isa: Isa = isa.parse().expect("an instruction set this CPU runs");
+    let variant: Variant = variant.parse().expect("a kernel variant");
+    let n = 1 << 16;
+    let [x, y, z, w] = [1, 2, 3, 4].map(|s| batch::sample_coords(n, s, 30.0));
+    let mut out = vec![0.0f32; n];
+    let t = std::time::Instant::now();
+    for _ in 0..runs {
+        match kernel {
+            "snoise3" => batch::snoise3_on(isa, variant, [&x, &y, &z], &mut out),
+            "snoise4" => batch::snoise4_on(isa, variant, [&x, &y, &z, &w], &mut out),
+            other => panic!("no kernel {other}: snoise3 or snoise4"),
+        }
+    }
+    let samples = runs * n;
+    println!(
+        "{kernel} {} {variant}: {samples} samples, {:.2} ns a sample",
+        isa.label(),
+        t.elapsed().as_secs_f64() * 1e9 / samples as f64
+    );
 }
