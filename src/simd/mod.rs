@@ -11,6 +11,27 @@
 //! check exactly that. The noise, the colours, the shells' fields and the cloud cut all
 //! run on it.
 
+/// The 4x4 transpose of four registers in each 128-bit quarter (`_MM_TRANSPOSE4_PS`): with
+/// rows `r0..r3` holding one table entry each (components x, y, z, w), component `k` of
+/// the four, in row order, for `k` = 0..4, quarter by quarter. `$lo` / `$hi` are the
+/// width's `unpacklo_ps` / `unpackhi_ps`, `$shuffle` its `shuffle_ps`; four unpacks and a
+/// shuffle a component (a component nobody reads costs nothing after inlining). The table
+/// reads of the x86-64 vectors (`sse`, `x86`) use it inside their `unsafe` blocks.
+#[cfg(target_arch = "x86_64")]
+macro_rules! transpose4 {
+    ($rows:expr, $lo:ident, $hi:ident, $shuffle:ident) => {{
+        let [r0, r1, r2, r3] = $rows;
+        let (t0, t1) = ($lo(r0, r1), $lo(r2, r3)); // x0 x1 y0 y1, x2 x3 y2 y3
+        let (t2, t3) = ($hi(r0, r1), $hi(r2, r3)); // z0 z1 w0 w1, z2 z3 w2 w3
+        [
+            $shuffle::<0x44>(t0, t1),
+            $shuffle::<0xEE>(t0, t1),
+            $shuffle::<0x44>(t2, t3),
+            $shuffle::<0xEE>(t2, t3),
+        ]
+    }};
+}
+
 /// `Add`, `Sub`, `Mul` (one intrinsic each) and `Neg` (`-0.0 - x`) for an explicit vector
 /// type `$t` wrapping one register, in the x86-64 vector files (`x86`, `sse`).
 #[cfg(target_arch = "x86_64")]

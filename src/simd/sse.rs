@@ -10,7 +10,7 @@
 //! (`roundps`, `blendvps`), which the kernels' 12 to 50 floors a sample and the hash's
 //! selects use. `maxps` / `minps` return the second operand unless the first is greater /
 //! less, as `if a > b { a } else { b }` does. SSE has no gather: the table read loads
-//! each lane's entry whole and transposes the four ([`transpose4`]).
+//! each lane's entry whole and transposes the four (`transpose4!`).
 //!
 //! Why explicit intrinsics rather than the portable [`Lanes<4>`](super::Lanes): the
 //! portable vector is a loop over its lanes in every operation, and a kernel inlined into
@@ -114,8 +114,9 @@ where
         unsafe { _mm_movemask_ps(_mm_cmpneq_ps(self.0, _mm_setzero_ps())) != 0 }
     }
     /// Four row loads and a transpose: SSE has no gather, and reading the rows whole (one
-    /// load an entry) and transposing them in registers (seven or eight shuffles) takes
-    /// about half the instructions of reading each component into its lane.
+    /// load an entry) and transposing them in registers (seven or eight shuffles,
+    /// `transpose4!`) takes about half the instructions of reading each component into its
+    /// lane.
     #[inline(always)]
     fn lookup<const K: usize>(self, table: &[[f32; 4]]) -> [Self; K] {
         const { assert!(K <= 4) };
@@ -141,31 +142,12 @@ where
                 _mm_loadu_ps(row(2)),
                 _mm_loadu_ps(row(3)),
             ];
-            let cols = transpose4(rows);
+            let cols = transpose4!(rows, _mm_unpacklo_ps, _mm_unpackhi_ps, _mm_shuffle_ps);
             for (o, c) in out.iter_mut().zip(cols) {
                 o.0 = c;
             }
         }
         out
-    }
-}
-
-/// The 4x4 transpose of four rows: `out[k]` holds component `k` of `rows[0..4]`, in lane
-/// order (`_MM_TRANSPOSE4_PS`; a component nobody reads costs nothing after inlining).
-#[inline(always)]
-pub(super) fn transpose4(rows: [__m128; 4]) -> [__m128; 4] {
-    let [r0, r1, r2, r3] = rows;
-    unsafe {
-        let t0 = _mm_unpacklo_ps(r0, r1); // x0 x1 y0 y1
-        let t1 = _mm_unpacklo_ps(r2, r3); // x2 x3 y2 y3
-        let t2 = _mm_unpackhi_ps(r0, r1); // z0 z1 w0 w1
-        let t3 = _mm_unpackhi_ps(r2, r3); // z2 z3 w2 w3
-        [
-            _mm_movelh_ps(t0, t1),
-            _mm_movehl_ps(t1, t0),
-            _mm_movelh_ps(t2, t3),
-            _mm_movehl_ps(t3, t2),
-        ]
     }
 }
 

@@ -119,17 +119,12 @@ impl Real for F32x16 {
                 let v = _mm512_insertf32x4::<2>(v, row(k + 8));
                 *r = _mm512_insertf32x4::<3>(v, row(k + 12));
             }
-            let [r0, r1, r2, r3] = rows;
-            let t0 = _mm512_unpacklo_ps(r0, r1);
-            let t1 = _mm512_unpacklo_ps(r2, r3);
-            let t2 = _mm512_unpackhi_ps(r0, r1);
-            let t3 = _mm512_unpackhi_ps(r2, r3);
-            let cols = [
-                _mm512_shuffle_ps::<0x44>(t0, t1),
-                _mm512_shuffle_ps::<0xEE>(t0, t1),
-                _mm512_shuffle_ps::<0x44>(t2, t3),
-                _mm512_shuffle_ps::<0xEE>(t2, t3),
-            ];
+            let cols = transpose4!(
+                rows,
+                _mm512_unpacklo_ps,
+                _mm512_unpackhi_ps,
+                _mm512_shuffle_ps
+            );
             for (o, c) in out.iter_mut().zip(cols) {
                 o.0 = c;
             }
@@ -227,31 +222,17 @@ impl Real for F32x8 {
                 _mm256_loadu2_m128(row(6), row(2)),
                 _mm256_loadu2_m128(row(7), row(3)),
             ];
-            for (o, c) in out.iter_mut().zip(transpose4x2(rows)) {
+            let cols = transpose4!(
+                rows,
+                _mm256_unpacklo_ps,
+                _mm256_unpackhi_ps,
+                _mm256_shuffle_ps
+            );
+            for (o, c) in out.iter_mut().zip(cols) {
                 o.0 = c;
             }
         }
         out
-    }
-}
-
-/// [`super::sse::transpose4`] in each 128-bit half: `out[k]` holds component `k` of the
-/// rows in the low halves, then of those in the high halves.
-#[inline(always)]
-fn transpose4x2(rows: [__m256; 4]) -> [__m256; 4] {
-    let [r0, r1, r2, r3] = rows;
-    // SAFETY: see the module docs.
-    unsafe {
-        let t0 = _mm256_unpacklo_ps(r0, r1);
-        let t1 = _mm256_unpacklo_ps(r2, r3);
-        let t2 = _mm256_unpackhi_ps(r0, r1);
-        let t3 = _mm256_unpackhi_ps(r2, r3);
-        [
-            _mm256_shuffle_ps::<0x44>(t0, t1),
-            _mm256_shuffle_ps::<0xEE>(t0, t1),
-            _mm256_shuffle_ps::<0x44>(t2, t3),
-            _mm256_shuffle_ps::<0xEE>(t2, t3),
-        ]
     }
 }
 

@@ -96,7 +96,7 @@ impl<const T: bool> Real for Ops<T> {
     }
     fn lookup<const K: usize>(self, table: &[[f32; 4]]) -> [Self; K] {
         // Every vector reads a corner's entry as one row load a lane and a transpose of
-        // K components (`simd::sse::transpose4`): lane-count loads and K + 4 shuffles.
+        // K components (`transpose4!` in `simd`): lane-count loads and K + 4 shuffles.
         count("table reads (a corner: a row a lane, then a transpose)", 1);
         count("table index (clamp, convert, store)", 4);
         Real::lookup::<K>(self.0, table).map(Ops)
