@@ -54,6 +54,25 @@ pub trait Real:
     const TABLE_GRADIENTS: bool = true;
 }
 
+/// The entry of `table` at byte offset `offset` (16 an entry), as the vectors' table reads
+/// compute it: offsets in the vector, read back as unsigned, so that no lane needs a sign
+/// extension or a shift.
+///
+/// # Safety
+/// `offset` is 16 times an index below `table.len()`.
+#[cfg(target_arch = "x86_64")]
+#[inline(always)]
+pub(super) unsafe fn entry_at(table: &[[f32; 4]], offset: u32) -> *const f32 {
+    // SAFETY: the caller's: the offset is inside the table.
+    unsafe {
+        table
+            .as_ptr()
+            .cast::<u8>()
+            .add(offset as usize)
+            .cast::<f32>()
+    }
+}
+
 /// The table index `x` stands for: `x` clamped to `0..=last` (NaN to 0), truncated.
 #[inline(always)]
 pub fn table_index(x: f32, last: usize) -> usize {

@@ -18,7 +18,7 @@
 //! (rotation, full unrolling) handle in time that grows with the function: the baseline
 //! paths took most of the crate's release build (PERFORMANCE.md, "Build and CI time").
 
-use super::lanes::{Real, Simd};
+use super::lanes::{Real, Simd, entry_at};
 use std::arch::x86_64::*;
 use std::ops::{Add, Mul, Neg, Sub};
 
@@ -129,13 +129,7 @@ where
             let offsets = _mm_slli_epi32::<4>(_mm_cvttps_epi32(x.0));
             _mm_storeu_si128(at.as_mut_ptr().cast(), offsets);
             // SAFETY: every index is in 0..=last: inside the table.
-            let row = |l: usize| {
-                table
-                    .as_ptr()
-                    .cast::<u8>()
-                    .add(at[l] as usize)
-                    .cast::<f32>()
-            };
+            let row = |l: usize| entry_at(table, at[l]);
             let rows = [
                 _mm_loadu_ps(row(0)),
                 _mm_loadu_ps(row(1)),

@@ -13,7 +13,7 @@
 //! inside `simd::run_avx512` / `simd::run_avx2`, which run only after the features were
 //! detected, and the types are private to the crate.
 
-use super::lanes::{Real, Simd};
+use super::lanes::{Real, Simd, entry_at};
 use std::arch::x86_64::*;
 use std::ops::{Add, Mul, Neg, Sub};
 
@@ -103,15 +103,7 @@ impl Real for F32x16 {
             let offsets = _mm512_slli_epi32::<4>(_mm512_cvttps_epi32(x.0));
             _mm512_storeu_si512(at.as_mut_ptr().cast(), offsets);
             // SAFETY: every index is in 0..=last: inside the table.
-            let row = |l: usize| {
-                _mm_loadu_ps(
-                    table
-                        .as_ptr()
-                        .cast::<u8>()
-                        .add(at[l] as usize)
-                        .cast::<f32>(),
-                )
-            };
+            let row = |l: usize| _mm_loadu_ps(entry_at(table, at[l]));
             let mut rows = [_mm512_setzero_ps(); 4];
             for (k, r) in rows.iter_mut().enumerate() {
                 let v = _mm512_castps128_ps512(row(k));
@@ -209,13 +201,7 @@ impl Real for F32x8 {
             let offsets = _mm256_slli_epi32::<4>(_mm256_cvttps_epi32(x.0));
             _mm256_storeu_si256(at.as_mut_ptr().cast(), offsets);
             // SAFETY: every index is in 0..=last: inside the table.
-            let row = |l: usize| {
-                table
-                    .as_ptr()
-                    .cast::<u8>()
-                    .add(at[l] as usize)
-                    .cast::<f32>()
-            };
+            let row = |l: usize| entry_at(table, at[l]);
             let rows = [
                 _mm256_loadu2_m128(row(4), row(0)),
                 _mm256_loadu2_m128(row(5), row(1)),
