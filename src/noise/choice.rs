@@ -85,13 +85,10 @@ pub fn forced() -> Option<Result<Variant, String>> {
 
 /// The choice for `family` on `isa` (which the CPU must have), calibrated on first use.
 pub fn choice(isa: Isa, family: Family) -> &'static Choice {
-    static CHOICES: [[OnceLock<Choice>; 2]; 4] = [const { [const { OnceLock::new() }; 2] }; 4];
-    let i = match isa {
-        Isa::Avx512 => 0,
-        Isa::Avx2 => 1,
-        Isa::Sse41 => 2,
-        Isa::Baseline => 3,
-    };
+    const ISAS: usize = Isa::ALL.len();
+    static CHOICES: [[OnceLock<Choice>; 2]; ISAS] =
+        [const { [const { OnceLock::new() }; 2] }; ISAS];
+    let i = isa.index();
     let f = match family {
         Family::Simplex3 => 0,
         Family::Simplex4 => 1,

@@ -164,22 +164,26 @@ fn detect() -> Isa {
     Isa::Baseline
 }
 
-fn rank(i: Isa) -> u8 {
-    match i {
-        Isa::Baseline => 0,
-        Isa::Sse41 => 1,
-        Isa::Avx2 => 2,
-        Isa::Avx512 => 3,
+impl Isa {
+    /// This instruction set's place in [`Isa::ALL`], which lists them best first: the one
+    /// order that ranks them, lists them and indexes per-instruction-set tables.
+    pub fn index(self) -> usize {
+        Isa::ALL
+            .iter()
+            .position(|&i| i == self)
+            .expect("every Isa is in ALL")
     }
+}
+
+/// Higher is better: the reverse of [`Isa::index`].
+fn rank(i: Isa) -> usize {
+    Isa::ALL.len() - 1 - i.index()
 }
 
 /// Every instruction set this CPU can run, best first.
 pub fn available() -> Vec<Isa> {
     let best = rank(detect());
-    [Isa::Avx512, Isa::Avx2, Isa::Sse41, Isa::Baseline]
-        .into_iter()
-        .filter(|&i| rank(i) <= best)
-        .collect()
+    Isa::ALL.into_iter().filter(|&i| rank(i) <= best).collect()
 }
 
 thread_local! {

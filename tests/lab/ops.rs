@@ -98,7 +98,7 @@ impl<const T: bool> Real for Ops<T> {
         // Every vector reads a corner's entry as one row load a lane and a transpose of
         // K components (`transpose4!` in `simd`): lane-count loads and K + 4 shuffles.
         count("table reads (a corner: a row a lane, then a transpose)", 1);
-        count("table index (clamp, convert, store)", 4);
+        count("table index (clamp, convert, shift, store)", 5);
         Real::lookup::<K>(self.0, table).map(Ops)
     }
 }
