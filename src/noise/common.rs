@@ -41,10 +41,16 @@ pub fn hash_table<const K: usize>(f: impl Fn(f32) -> [f32; K]) -> Vec<[f32; 4]> 
 /// The hashes feed it integers in `-1..=578` (see [`HASH_INPUTS`]), and up to 701
 /// `(34x + 1) x` and `q * 289` are integers below 2^24: exact, so the fused forms give the
 /// unfused bits.
+///
+/// For any kernel input, the coordinates past 2^22 included, `x` is an integer (never
+/// -0.0), an infinity or NaN: a sum of `mod289` results (`x - floor(x / 289) * 289`, of an
+/// integer `floor`: an integer, +0.0 where the difference is zero), `permute` results (the
+/// same form) and offsets 0 or 1. So `(34x + 1) x` is +0.0 (x = 0), positive (34x + 1 and x
+/// have one sign), +inf or NaN, and the quotient's floor is a [`Real::floor_nonneg`].
 #[inline(always)]
 pub fn permute<R: Real>(x: R) -> R {
     let p = x.mul_add_exact(c(34.0), c(1.0)) * x;
-    let q = (p * c(INV_289)).floor();
+    let q = (p * c(INV_289)).floor_nonneg();
     q.mul_add_exact(c(-289.0), p)
 }
 
@@ -116,6 +122,43 @@ mod tests {
             let h = permute(x);
             assert!((0.0..=288.0).contains(&h), "permute({x}) = {h}");
             assert_eq!(h.fract(), 0.0);
+        }
+    }
+
+    /// What `permute`'s use of `floor_nonneg` rests on, for any input, past 2^22
+    /// included: `mod289` and `permute` take integers (never -0.0; `mod289` also the
+    /// skewed cell's -0.0), infinities and NaN to the same, and permute's quotient is then
+    /// +0.0 or more, or NaN (fused or not).
+    #[test]
+    fn permutes_quotient_is_never_negative() {
+        let mut ints = vec![0.0f32, f32::INFINITY, f32::NEG_INFINITY, f32::NAN];
+        for k in 0..=127 {
+            for odd in [1.0f32, 3.0, 5.0, 7.0, 9.0] {
+                let v = odd * 2f32.powi(k);
+                ints.extend([v, -v, v + 1.0, -v - 1.0, v - 1.0, 1.0 - v]);
+            }
+        }
+        ints.extend((-1..600).map(|i| i as f32));
+        let ints: Vec<f32> = ints
+            .into_iter()
+            .filter(|x| !x.is_finite() || x.fract() == 0.0)
+            .collect();
+        let integer_or_special = |x: f32, what: &str, of: f32| {
+            assert!(
+                x.is_nan() || x.is_infinite() || x.fract() == 0.0,
+                "{what}({of}) = {x}"
+            );
+            assert!(x.to_bits() != (-0.0f32).to_bits(), "{what}({of}) = -0");
+        };
+        for &x in ints.iter().chain([-0.0f32].iter()) {
+            integer_or_special(mod289(x), "mod289", x);
+        }
+        for &x in &ints {
+            integer_or_special(permute(x), "permute", x);
+            for p in [(x * 34.0 + 1.0) * x, x.mul_add(34.0, 1.0) * x] {
+                let q = p * INV_289;
+                assert!(q.is_nan() || q.is_sign_positive(), "quotient {q} at {x}");
+            }
         }
         assert_eq!(HASH_INPUTS as f32 - 2.0, 288.0 + 289.0 + 1.0);
     }

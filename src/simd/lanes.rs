@@ -17,6 +17,13 @@ pub trait Real:
     fn splat(v: f32) -> Self;
     /// `f32::floor`, bit for bit (see `floor_f32`).
     fn floor(self) -> Self;
+    /// `f32::floor` for `self >= +0.0`, `+inf` and NaN, the only inputs `permute`'s floor
+    /// sees (`noise::common::permute`); for negative inputs and `-0.0` a type whose exact
+    /// `floor` is costly (SSE2) may return something else.
+    #[inline(always)]
+    fn floor_nonneg(self) -> Self {
+        self.floor()
+    }
     fn abs(self) -> Self;
     /// GLSL `max`/`min` (the kernels never see NaN).
     fn max(self, o: Self) -> Self;
@@ -527,7 +534,7 @@ impl<V: Real> Real for Pair<V> {
     fn splat(v: f32) -> Self {
         Pair(V::splat(v), V::splat(v))
     }
-    pair_unary!(floor, abs, sqrt);
+    pair_unary!(floor, floor_nonneg, abs, sqrt);
     pair_binary!(max, min, div, ge, gt);
     #[inline(always)]
     fn select(self, a: Self, b: Self) -> Self {

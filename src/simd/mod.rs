@@ -445,6 +445,90 @@ mod tests {
         }
     }
 
+    /// Applies `Real::floor` (or, `true`, `Real::floor_nonneg`) to the inputs, a vector at
+    /// a time.
+    struct Floor<'a>(&'a [f32], bool);
+
+    impl LaneFn for Floor<'_> {
+        type Output = Vec<f32>;
+        #[inline(always)]
+        fn call<V: Simd>(self) -> Vec<f32> {
+            let mut out = Vec::new();
+            for chunk in self.0.chunks(V::LANES) {
+                let x = V::from_fn(|l| chunk[l.min(chunk.len() - 1)]);
+                let y = if self.1 { x.floor_nonneg() } else { x.floor() };
+                out.extend_from_slice(&y.to_array()[..chunk.len()]);
+            }
+            out
+        }
+    }
+
+    /// Every vector's `floor` is `f32::floor` bit for bit: signed zeros, the edges of the
+    /// integer conversions (2^23, 2^31), infinities and NaN included; and `floor_nonneg`
+    /// is, for the inputs without a sign bit (+0.0 to +inf) and NaN.
+    #[test]
+    fn floors_are_f32_floor_bit_for_bit() {
+        let mut inputs = vec![
+            0.0f32,
+            -0.0,
+            0.5,
+            -0.5,
+            -1.0,
+            -0.99999994,
+            0.99999994,
+            f32::MIN_POSITIVE,
+            -f32::MIN_POSITIVE,
+            8388607.5,
+            -8388607.5,
+            8388608.0,
+            -8388609.0,
+            2147483520.0,
+            -2147483520.0,
+            2147483648.0,
+            -2147483648.0,
+            -2147483904.0,
+            4294967296.0,
+            1e30,
+            -1e30,
+            f32::MAX,
+            f32::MIN,
+            f32::INFINITY,
+            f32::NEG_INFINITY,
+        ];
+        let mut seed = 1u32;
+        for _ in 0..4000 {
+            seed = seed.wrapping_mul(1664525).wrapping_add(1013904223);
+            // Any finite float (bit 23 clear: the exponent is never all ones), and
+            // values near the integers.
+            inputs.push(f32::from_bits(
+                (seed & 0xFF7F_FFFF) | ((seed >> 7) & 1) << 31,
+            ));
+            inputs.push((seed >> 8) as f32 / 512.0 - 16384.0);
+        }
+        let nonneg: Vec<f32> = inputs
+            .iter()
+            .filter(|x| x.is_sign_positive())
+            .copied()
+            .collect();
+        for isa in available() {
+            for v in Variant::ALL {
+                for (inputs, nonneg) in [(&inputs, false), (&nonneg, true)] {
+                    let got = dispatch_variant(isa, v, Floor(inputs, nonneg));
+                    for (g, x) in got.iter().zip(inputs) {
+                        let what = if nonneg { "floor_nonneg" } else { "floor" };
+                        assert_eq!(
+                            g.to_bits(),
+                            x.floor().to_bits(),
+                            "{isa:?} {v}: {what}({x:e})"
+                        );
+                    }
+                    let nan = dispatch_variant(isa, v, Floor(&[f32::NAN, -f32::NAN], nonneg));
+                    assert!(nan.iter().all(|g| g.is_nan()), "{isa:?} {v}: {nan:?}");
+                }
+            }
+        }
+    }
+
     /// The interleaving stores give the lanes in order on every instruction set, for a
     /// whole vector and for every shorter tail.
     #[test]

@@ -5,8 +5,8 @@
 //!
 //! As for the AVX vectors (`x86`), each operation is the IEEE basic operation the `f32`
 //! implementation of [`Real`] performs, so a lane computes exactly the scalar kernel's
-//! bits. SSE2 has no rounding instruction and no blend, so there `floor` is `floor_f32`'s
-//! sequence in masks (14 instructions) and `select` is and / andnot / or; SSE4.1 has both
+//! bits. SSE2 has no rounding instruction and no blend, so there `floor` goes through the
+//! integers (10 instructions) and `select` is and / andnot / or; SSE4.1 has both
 //! (`roundps`, `blendvps`), which the kernels' 12 to 50 floors a sample and the hash's
 //! selects use. `maxps` / `minps` return the second operand unless the first is greater /
 //! less, as `if a > b { a } else { b }` does. SSE has no gather: the table read loads
@@ -52,9 +52,12 @@ where
     fn splat(v: f32) -> Self {
         F32x4(unsafe { _mm_set1_ps(v) })
     }
-    /// SSE4.1's `roundps` toward negative infinity; in SSE2 `floor_f32`'s sequence, lane by
-    /// lane: round to nearest by adding and subtracting 2^23 where |x| < 2^23 (with x's
-    /// sign, so -0.0 stays -0.0), then one less where that rounded up.
+    /// SSE4.1's `roundps` toward negative infinity. In SSE2, 10 instructions: truncate
+    /// through the integers (`cvttps2dq`, `cvtdq2ps`: exact for |x| < 2^31, since larger
+    /// than 2^23 a float is an integer already), one less where that rounded up (x negative
+    /// and not an integer); then x itself where the conversion gave 0x8000_0000 (|x| >= 2^31,
+    /// infinities and NaN, and -2^31, an integer) and x's sign elsewhere (which keeps -0.0;
+    /// a negative x's floor is negative already).
     #[inline(always)]
     fn floor(self) -> Self {
         if SSE41 {
@@ -62,14 +65,29 @@ where
         }
         unsafe {
             let x = self.0;
-            let sign = _mm_set1_ps(-0.0);
-            let two_23 = _mm_set1_ps(8_388_608.0);
-            let a = _mm_andnot_ps(sign, x);
-            let rounded = _mm_sub_ps(_mm_add_ps(a, two_23), two_23);
-            let signed = _mm_or_ps(rounded, _mm_and_ps(sign, x));
-            let r = blend::<false>(_mm_cmplt_ps(a, two_23), signed, x);
-            let up = _mm_cmpgt_ps(r, x);
-            F32x4(blend::<false>(up, _mm_sub_ps(r, _mm_set1_ps(1.0)), r))
+            let int = _mm_cvttps_epi32(x);
+            let t = _mm_cvtepi32_ps(int);
+            let up = _mm_and_ps(_mm_cmpgt_ps(t, x), _mm_set1_ps(1.0));
+            let r = _mm_sub_ps(t, up);
+            let big = _mm_castsi128_ps(_mm_cmpeq_epi32(int, _mm_set1_epi32(i32::MIN)));
+            // x where big, x's sign bit elsewhere; r where not big.
+            let from_x = _mm_and_ps(x, _mm_or_ps(big, _mm_set1_ps(-0.0)));
+            F32x4(_mm_or_ps(from_x, _mm_andnot_ps(big, r)))
+        }
+    }
+    /// In SSE2, 6 instructions: the truncation through the integers, which is the floor of a
+    /// non-negative x below 2^31, and x itself where the conversion gave 0x8000_0000 (x >=
+    /// 2^31, infinity and NaN). (A negative x would truncate toward zero.)
+    #[inline(always)]
+    fn floor_nonneg(self) -> Self {
+        if SSE41 {
+            return self.floor();
+        }
+        unsafe {
+            let x = self.0;
+            let int = _mm_cvttps_epi32(x);
+            let big = _mm_castsi128_ps(_mm_cmpeq_epi32(int, _mm_set1_epi32(i32::MIN)));
+            F32x4(blend::<false>(big, x, _mm_cvtepi32_ps(int)))
         }
     }
     #[inline(always)]

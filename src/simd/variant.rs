@@ -155,7 +155,7 @@ impl<V: Real> Real for Computed<V> {
     fn splat(v: f32) -> Self {
         Computed(V::splat(v))
     }
-    forward!(unary floor, abs, sqrt);
+    forward!(unary floor, floor_nonneg, abs, sqrt);
     forward!(binary max, min, div, ge, gt);
     #[inline(always)]
     fn select(self, a: Self, b: Self) -> Self {
