@@ -4,7 +4,7 @@
 
 use super::choice::{self, Family};
 use super::{classic3::cnoise3_r, classic4::cnoise4_r, simplex3, simplex4};
-use crate::simd::{Isa, LaneFn, Real, Simd, Variant, dispatch, dispatch_variant};
+use crate::simd::{Isa, LaneFn, Real, Simd, Variant, dispatch, dispatch_variant, load_each};
 
 fn check_len(n: usize, lens: &[usize]) {
     assert!(
@@ -34,18 +34,30 @@ impl<K: Kernel<D, OUTS>, const D: usize, const OUTS: usize> LaneFn for Map<'_, K
             outputs,
             kernel,
         } = self;
+        // Every slice cut to the outputs' length `n` (`check_len` made them equal), so that
+        // the whole vectors' reads and writes, `i + LANES <= n`, need no bounds checks in
+        // the loop; the last, partial vector goes through `load` and `store`.
         let n = outputs[0].len();
+        let inputs = inputs.map(|s| &s[..n]);
+        let outputs = outputs.map(|s| &mut s[..n]);
         let mut i = 0;
-        while i < n {
+        while i + V::LANES <= n {
             let mut v = [V::splat(0.0); D];
             for d in 0..D {
-                v[d] = V::load(inputs[d], i);
+                v[d] = V::from_slice(&inputs[d][i..i + V::LANES]);
             }
+            let r = kernel.eval(v);
+            for o in 0..OUTS {
+                r[o].write_to(&mut outputs[o][i..i + V::LANES]);
+            }
+            i += V::LANES;
+        }
+        if i < n {
+            let v = load_each::<V, D>(inputs, i);
             let r = kernel.eval(v);
             for o in 0..OUTS {
                 r[o].store(outputs[o], i);
             }
-            i += V::LANES;
         }
     }
 }

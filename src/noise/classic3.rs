@@ -2,7 +2,7 @@
 //! ground's colour detail uses it.
 
 use super::common::{
-    c, dot3, fade, fract, hash_table, mix, mod289, permute, step, taylor_inv_sqrt,
+    HASH_INPUTS, c, dot3, fade, fract, hash_table, mix, mod289, permute, step, taylor_inv_sqrt,
 };
 use crate::simd::{Real, lanes::arr};
 use std::sync::LazyLock;
@@ -10,7 +10,7 @@ use std::sync::LazyLock;
 const INV_7: f32 = 1.0 / 7.0;
 
 /// The corner gradients by last hash input (see `common::hash_table`).
-static GRADIENTS: LazyLock<Vec<[f32; 4]>> = LazyLock::new(|| hash_table(gradient::<f32>));
+static GRADIENTS: LazyLock<[[f32; 4]; HASH_INPUTS]> = LazyLock::new(|| hash_table(gradient::<f32>));
 
 /// Gradient of hash `h`, webgl-noise's 7x7 mapping, normalised.
 #[inline(always)]

@@ -25,15 +25,14 @@ pub const HASH_INPUTS: usize = 580;
 /// `table[k]` = the first components of `f(permute(k - 1))`, for the [`HASH_INPUTS`]: the
 /// gradient tables, built with the kernels' own `f32` code, so that a read gives the
 /// bits the computation gives.
-pub fn hash_table<const K: usize>(f: impl Fn(f32) -> [f32; K]) -> Vec<[f32; 4]> {
-    (0..HASH_INPUTS)
-        .map(|k| {
-            let g = f(permute(k as f32 - 1.0));
-            let mut e = [0.0; 4];
-            e[..K].copy_from_slice(&g);
-            e
-        })
-        .collect()
+/// A fixed-size array, so that the kernels' reads know its length and address.
+pub fn hash_table<const K: usize>(f: impl Fn(f32) -> [f32; K]) -> [[f32; 4]; HASH_INPUTS] {
+    std::array::from_fn(|k| {
+        let g = f(permute(k as f32 - 1.0));
+        let mut e = [0.0; 4];
+        e[..K].copy_from_slice(&g);
+        e
+    })
 }
 
 /// The permutation polynomial `mod289((34x + 1) x)`.
@@ -52,6 +51,19 @@ pub fn permute<R: Real>(x: R) -> R {
     let p = x.mul_add_exact(c(34.0), c(1.0)) * x;
     let q = (p * c(INV_289)).floor_nonneg();
     q.mul_add_exact(c(-289.0), p)
+}
+
+/// `permute(x) + s`, for `s` a sum of hash values (an integer, never -0.0), computed as
+/// `(p + s) - 289 q` for `p - 289 q`: for the hashes' inputs every term is an integer
+/// below 2^24, so this is exact and gives the bits of `permute(x) + s`, with the addition
+/// beside the quotient instead of after it, off the chain each level of the hash waits
+/// for. Like `permute`'s, its values are integers (never -0.0), infinities or NaN for
+/// any input.
+#[inline(always)]
+pub fn permute_add<R: Real>(x: R, s: R) -> R {
+    let p = x.mul_add_exact(c(34.0), c(1.0)) * x;
+    let q = (p * c(INV_289)).floor_nonneg();
+    q.mul_add_exact(c(-289.0), p + s)
 }
 
 /// First-order Taylor approximation of `1/sqrt(r)` around `r = 0.7`.
@@ -122,6 +134,12 @@ mod tests {
             let h = permute(x);
             assert!((0.0..=288.0).contains(&h), "permute({x}) = {h}");
             assert_eq!(h.fract(), 0.0);
+            // A level's sum, permute + mod289 + offset, in -1..=291: permute_add adds it
+            // exactly.
+            for s in -1..=291 {
+                let s = s as f32;
+                assert_eq!(permute_add(x, s).to_bits(), (h + s).to_bits(), "{x} + {s}");
+            }
         }
     }
 
@@ -155,6 +173,9 @@ mod tests {
         }
         for &x in &ints {
             integer_or_special(permute(x), "permute", x);
+            for s in [0.0, 1.0, 289.0, 290.0, 580.0, 1e9, f32::INFINITY, f32::NAN] {
+                integer_or_special(permute_add(x, s), "permute_add", x);
+            }
             for p in [(x * 34.0 + 1.0) * x, x.mul_add(34.0, 1.0) * x] {
                 let q = p * INV_289;
                 assert!(q.is_nan() || q.is_sign_positive(), "quotient {q} at {x}");

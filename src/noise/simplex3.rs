@@ -15,7 +15,9 @@
 //! (its only rows in the tie set) the fixed function gives the continuous value instead of
 //! the file's.
 
-use super::common::{c, dot3, hash_table, mod289, permute, taylor_inv_sqrt};
+use super::common::{
+    HASH_INPUTS, c, dot3, hash_table, mod289, permute, permute_add, taylor_inv_sqrt,
+};
 use crate::simd::{Real, lanes::arr};
 use std::sync::LazyLock;
 
@@ -25,7 +27,7 @@ const C_Y: f32 = 1.0 / 3.0;
 const N7: f32 = 0.142857142857;
 
 /// The corner gradients by last hash input (see `common::hash_table`).
-static GRADIENTS: LazyLock<Vec<[f32; 4]>> = LazyLock::new(|| hash_table(gradient::<f32>));
+static GRADIENTS: LazyLock<[[f32; 4]; HASH_INPUTS]> = LazyLock::new(|| hash_table(gradient::<f32>));
 
 /// Offsets from the four simplex corners and the corners' normalised gradients.
 struct Corners<R> {
@@ -66,13 +68,6 @@ fn corners<R: Real, const TIE_FIX: bool>(v: [R; 3]) -> Corners<R> {
     let i1 = [gx.min(lz), gy.min(lx), gz.min(ly)];
     let i2 = [gx.max(lz), gy.max(lx), gz.max(ly)];
 
-    let cx = c::<R>(C_X);
-    let cy = c::<R>(C_Y);
-    let x1 = [x0[0] - i1[0] + cx, x0[1] - i1[1] + cx, x0[2] - i1[2] + cx];
-    let x2 = [x0[0] - i2[0] + cy, x0[1] - i2[1] + cy, x0[2] - i2[2] + cy];
-    let half = c::<R>(0.5);
-    let x3 = [x0[0] - half, x0[1] - half, x0[2] - half];
-
     // Hash the corners: permute(permute(permute(i.z + o.z) + i.y + o.y) + i.x + o.x) for
     // the corner offsets o = 0, i1, i2, 1. The z level has only two distinct inputs, so
     // corners 1 and 2 pick theirs; adding a zero offset (corner 0) is left out, which
@@ -85,37 +80,57 @@ fn corners<R: Real, const TIE_FIX: bool>(v: [R; 3]) -> Corners<R> {
         i2[2].select(pz[1], pz[0]),
         pz[1],
     ];
-    let hy = [
-        permute(hz[0] + ii[1]),
-        permute(hz[1] + ii[1] + i1[1]),
-        permute(hz[2] + ii[1] + i2[1]),
-        permute(hz[3] + ii[1] + one),
-    ];
+    // Each level adds i + o to the last level's hash, as h + (i + o) (the sums are exact
+    // integers, so their order changes no bit), and `permute_add` adds the next level's
+    // i + o beside the quotient: a single addition between two levels, on the chain every
+    // sample waits for.
+    let iy = offset_sums(ii[1], [i1[1], i2[1]]);
     // The last level, permute(h + i.x + o.x) and its gradient: a table read at index
-    // h + (i.x + 1) + o.x (exact integers: the order of the sums changes nothing), or, in
-    // the computed variant (`simd::variant`), the computation the table holds.
+    // h + (i.x + 1) + o.x, or, in the computed variant (`simd::variant`), the computation
+    // the table holds.
+    let ix = offset_sums(
+        if R::TABLE_GRADIENTS {
+            ii[0] + one
+        } else {
+            ii[0]
+        },
+        [i1[0], i2[0]],
+    );
+    let hx: [R; 4] = arr!(4, |k| permute_add(hz[k] + iy[k], ix[k]));
     let g = if R::TABLE_GRADIENTS {
         let t = &*GRADIENTS;
-        let ix = ii[0] + one;
         [
-            (hy[0] + ix).lookup(t),
-            (hy[1] + ix + i1[0]).lookup(t),
-            (hy[2] + ix + i2[0]).lookup(t),
-            (hy[3] + ix + one).lookup(t),
+            hx[0].lookup(t),
+            hx[1].lookup(t),
+            hx[2].lookup(t),
+            hx[3].lookup(t),
         ]
     } else {
-        let ix = ii[0];
         [
-            gradient(permute(hy[0] + ix)),
-            gradient(permute(hy[1] + ix + i1[0])),
-            gradient(permute(hy[2] + ix + i2[0])),
-            gradient(permute(hy[3] + ix + one)),
+            gradient(permute(hx[0])),
+            gradient(permute(hx[1])),
+            gradient(permute(hx[2])),
+            gradient(permute(hx[3])),
         ]
     };
+    // The offsets from the other corners, after the hash: fewer vectors live across it
+    // (on SSE's 16 registers, 7% fewer instructions a sample, most of them spills).
+    let cx = c::<R>(C_X);
+    let cy = c::<R>(C_Y);
+    let x1 = [x0[0] - i1[0] + cx, x0[1] - i1[1] + cx, x0[2] - i1[2] + cx];
+    let x2 = [x0[0] - i2[0] + cy, x0[1] - i2[1] + cy, x0[2] - i2[2] + cy];
+    let half = c::<R>(0.5);
+    let x3 = [x0[0] - half, x0[1] - half, x0[2] - half];
     Corners {
         x: [x0, x1, x2, x3],
         g,
     }
+}
+
+/// `i + o` for the four corners' offsets `0, o[0], o[1], 1` on one axis.
+#[inline(always)]
+fn offset_sums<R: Real>(i: R, o: [R; 2]) -> [R; 4] {
+    [i, i + o[0], i + o[1], i + c(1.0)]
 }
 
 /// The gradient of hash `h`: a point of a 7x7 grid on the octahedron, normalised.

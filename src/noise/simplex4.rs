@@ -2,7 +2,9 @@
 //! gradient. The 4D ranking breaks ties with `>=` into distinct ranks, so unlike the 3D
 //! function it needs no fix.
 
-use super::common::{c, dot4, fract, hash_table, mod289, permute, taylor_inv_sqrt};
+use super::common::{
+    HASH_INPUTS, c, dot4, fract, hash_table, mod289, permute, permute_add, taylor_inv_sqrt,
+};
 use crate::simd::{Real, lanes::arr};
 use std::sync::LazyLock;
 
@@ -18,7 +20,7 @@ const G4: [f32; 4] = [
 const IP: [f32; 3] = [1.0 / 294.0, 1.0 / 49.0, 1.0 / 7.0];
 
 /// The corner gradients by last hash input (see `common::hash_table`).
-static GRADIENTS: LazyLock<Vec<[f32; 4]>> = LazyLock::new(|| hash_table(gradient::<f32>));
+static GRADIENTS: LazyLock<[[f32; 4]; HASH_INPUTS]> = LazyLock::new(|| hash_table(gradient::<f32>));
 
 struct Corners<R> {
     x: [[R; 4]; 5],
@@ -46,12 +48,6 @@ fn corners<R: Real>(v: [R; 4]) -> Corners<R> {
     let i2 = arr!(4, |k| clamp01::<R>(r[k] - one));
     let i1 = arr!(4, |k| clamp01::<R>(r[k] - c(2.0)));
 
-    let (g0, g1, g2) = (c::<R>(G4[0]), c::<R>(G4[1]), c::<R>(G4[2]));
-    let x1 = arr!(4, |a| x0[a] - i1[a] + g0);
-    let x2 = arr!(4, |a| x0[a] - i2[a] + g1);
-    let x3 = arr!(4, |a| x0[a] - i3[a] + g2);
-    let x4 = arr!(4, |k| x0[k] + c(G4[3]));
-
     // Hash the corners: permute(permute(permute(permute(i.w + o.w) + i.z + o.z) + i.y
     // + o.y) + i.x + o.x) for the offsets o = 0, i1, i2, i3, 1. The w level has two
     // distinct inputs, which corners 1 to 3 pick from; a zero offset (corner 0) is left
@@ -65,50 +61,67 @@ fn corners<R: Real>(v: [R; 4]) -> Corners<R> {
         i3[3].select(pw[1], pw[0]),
         pw[1],
     ];
-    let hz = hash_level(hw, ii[2], [i1[2], i2[2], i3[2]]);
-    let hy = hash_level(hz, ii[1], [i1[1], i2[1], i3[1]]);
-    // The last level, permute(h + i.x + o.x) and its gradient: a table read at index
-    // h + (i.x + 1) + o.x (exact integers: the order of the sums changes nothing), or, in
-    // the computed variant (`simd::variant`), the computation the table holds.
+    // Each level adds i + o to the last level's hash as h + (i + o) (the sums are exact
+    // integers, so their order changes no bit), and `permute_add` adds the next level's
+    // i + o beside the quotient: a single addition between two levels, on the chain every
+    // sample waits for. The last level, permute(h + i.x + o.x), and its gradient are a
+    // table read at index h + (i.x + 1) + o.x or, in the computed variant
+    // (`simd::variant`), the computation the table holds.
+    let iz = offset_sums(ii[2], [i1[2], i2[2], i3[2]]);
+    let iy = offset_sums(ii[1], [i1[1], i2[1], i3[1]]);
+    let ix = offset_sums(
+        if R::TABLE_GRADIENTS {
+            ii[0] + one
+        } else {
+            ii[0]
+        },
+        [i1[0], i2[0], i3[0]],
+    );
+    let hy = hash_level(arr!(5, |k| hw[k] + iz[k]), iy);
+    let hx = hash_level(hy, ix);
     let g = if R::TABLE_GRADIENTS {
         let t = &*GRADIENTS;
-        let ix = ii[0] + one;
         [
-            (hy[0] + ix).lookup(t),
-            (hy[1] + ix + i1[0]).lookup(t),
-            (hy[2] + ix + i2[0]).lookup(t),
-            (hy[3] + ix + i3[0]).lookup(t),
-            (hy[4] + ix + one).lookup(t),
+            hx[0].lookup(t),
+            hx[1].lookup(t),
+            hx[2].lookup(t),
+            hx[3].lookup(t),
+            hx[4].lookup(t),
         ]
     } else {
         // Written out: a closure passed to `map` may be compiled outside the instruction
         // set's function, and then every vector operation in it is a call.
-        let h = hash_level(hy, ii[0], [i1[0], i2[0], i3[0]]);
         [
-            gradient(h[0]),
-            gradient(h[1]),
-            gradient(h[2]),
-            gradient(h[3]),
-            gradient(h[4]),
+            gradient(permute(hx[0])),
+            gradient(permute(hx[1])),
+            gradient(permute(hx[2])),
+            gradient(permute(hx[3])),
+            gradient(permute(hx[4])),
         ]
     };
+    // The offsets from the other corners, after the hash: fewer vectors live across it.
+    let (g0, g1, g2) = (c::<R>(G4[0]), c::<R>(G4[1]), c::<R>(G4[2]));
+    let x1 = arr!(4, |a| x0[a] - i1[a] + g0);
+    let x2 = arr!(4, |a| x0[a] - i2[a] + g1);
+    let x3 = arr!(4, |a| x0[a] - i3[a] + g2);
+    let x4 = arr!(4, |k| x0[k] + c(G4[3]));
     Corners {
         x: [x0, x1, x2, x3, x4],
         g,
     }
 }
 
-/// One level of the corner hash, `permute(h[k] + i + o[k])` for the five corners, whose
-/// offsets are 0 (left out), `o[0..3]` and 1.
+/// One level of the corner hash and the next level's sums: `permute(h[k]) + s[k]` for the
+/// five corners.
 #[inline(always)]
-fn hash_level<R: Real>(h: [R; 5], i: R, o: [R; 3]) -> [R; 5] {
-    [
-        permute(h[0] + i),
-        permute(h[1] + i + o[0]),
-        permute(h[2] + i + o[1]),
-        permute(h[3] + i + o[2]),
-        permute(h[4] + i + c(1.0)),
-    ]
+fn hash_level<R: Real>(h: [R; 5], s: [R; 5]) -> [R; 5] {
+    arr!(5, |k| permute_add(h[k], s[k]))
+}
+
+/// `i + o` for the five corners' offsets `0, o[0], o[1], o[2], 1` on one axis.
+#[inline(always)]
+fn offset_sums<R: Real>(i: R, o: [R; 3]) -> [R; 5] {
+    [i, i + o[0], i + o[1], i + o[2], i + c(1.0)]
 }
 
 #[inline(always)]

@@ -10,6 +10,7 @@ mod figures;
 #[path = "../suite/measure.rs"]
 mod measure;
 mod ops;
+mod peer_ratio;
 #[path = "../suite/tools.rs"]
 mod tools;
 
@@ -75,6 +76,21 @@ enum Task {
         #[arg(long, default_value_t = 20)]
         runs: usize,
     },
+    /// Time one noise kernel variant against simdnoise at the same register width, the
+    /// two in alternation, and print the median ratio of `rounds` rounds.
+    NoiseRatio {
+        /// `snoise3` or `snoise4`.
+        #[arg(long, default_value = "snoise3")]
+        kernel: String,
+        /// `avx512`, `avx2`, `sse4.1` or `baseline`.
+        #[arg(long, default_value = "sse4.1")]
+        isa: String,
+        /// `pair-table`, `pair-computed`, `single-table` or `single-computed`.
+        #[arg(long, default_value = "pair-table")]
+        variant: String,
+        #[arg(long, default_value_t = 300)]
+        rounds: usize,
+    },
 }
 
 /// The `planet` binary beside this example (`target/<profile>/planet`), built if missing.
@@ -119,6 +135,12 @@ fn main() {
             variant,
             runs,
         } => return noise_profile(&kernel, &isa, &variant, runs),
+        Task::NoiseRatio {
+            kernel,
+            isa,
+            variant,
+            rounds,
+        } => return peer_ratio::noise_ratio(&kernel, &isa, &variant, rounds),
         _ => {}
     }
     // The lab needs its tools: a missing one is a failure here, not a skip.
@@ -137,7 +159,10 @@ fn main() {
             &blender(),
             &tools::need(tools::Tool::AddonZip).expect("required above"),
         ),
-        Task::GroundProfile { .. } | Task::OpCount | Task::NoiseProfile { .. } => {
+        Task::GroundProfile { .. }
+        | Task::OpCount
+        | Task::NoiseProfile { .. }
+        | Task::NoiseRatio { .. } => {
             unreachable!("handled above")
         }
         Task::Eevee => blender::eevee(
