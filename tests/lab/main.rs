@@ -7,10 +7,10 @@
 
 mod blender;
 mod figures;
+mod kernels;
 #[path = "../suite/measure.rs"]
 mod measure;
 mod ops;
-mod peer_ratio;
 #[path = "../suite/tools.rs"]
 mod tools;
 
@@ -64,30 +64,16 @@ enum Task {
     /// samples, `planet bench`'s inputs (a target for `valgrind --tool=callgrind`, whose
     /// count over the samples is the instructions a sample).
     NoiseProfile {
-        /// `snoise3` or `snoise4`.
-        #[arg(long, default_value = "snoise3")]
-        kernel: String,
-        /// `avx512`, `avx2`, `sse4.1` or `baseline`.
-        #[arg(long, default_value = "sse4.1")]
-        isa: String,
-        /// `pair-table`, `pair-computed`, `single-table` or `single-computed`.
-        #[arg(long, default_value = "pair-table")]
-        variant: String,
+        #[command(flatten)]
+        job: kernels::KernelArgs,
         #[arg(long, default_value_t = 20)]
         runs: usize,
     },
     /// Time one noise kernel variant against simdnoise at the same register width, the
     /// two in alternation, and print the median ratio of `rounds` rounds.
     NoiseRatio {
-        /// `snoise3` or `snoise4`.
-        #[arg(long, default_value = "snoise3")]
-        kernel: String,
-        /// `avx512`, `avx2`, `sse4.1` or `baseline`.
-        #[arg(long, default_value = "sse4.1")]
-        isa: String,
-        /// `pair-table`, `pair-computed`, `single-table` or `single-computed`.
-        #[arg(long, default_value = "pair-table")]
-        variant: String,
+        #[command(flatten)]
+        job: kernels::KernelArgs,
         #[arg(long, default_value_t = 300)]
         rounds: usize,
     },
@@ -129,18 +115,8 @@ fn main() {
     match lab.task {
         Task::GroundProfile { segments, runs } => return ground_profile(segments, runs),
         Task::OpCount => return ops::op_count(),
-        Task::NoiseProfile {
-            kernel,
-            isa,
-            variant,
-            runs,
-        } => return noise_profile(&kernel, &isa, &variant, runs),
-        Task::NoiseRatio {
-            kernel,
-            isa,
-            variant,
-            rounds,
-        } => return peer_ratio::noise_ratio(&kernel, &isa, &variant, rounds),
+        Task::NoiseProfile { job, runs } => return kernels::noise_profile(job, runs),
+        Task::NoiseRatio { job, rounds } => return kernels::noise_ratio(job, rounds),
         _ => {}
     }
     // The lab needs its tools: a missing one is a failure here, not a skip.
@@ -189,28 +165,4 @@ fn ground_profile(segments: u32, runs: usize) {
             t.elapsed().as_secs_f64() * 1e3
         );
     }
-}
-
-fn noise_profile(kernel: &str, isa: &str, variant: &str, runs: usize) {
-    use little_planet::noise::batch;
-    use little_planet::simd::{Isa, Variant};
-    let isa: Isa = isa.parse().expect("an instruction set this CPU runs");
-    let variant: Variant = variant.parse().expect("a kernel variant");
-    let n = 1 << 16;
-    let [x, y, z, w] = [1, 2, 3, 4].map(|s| batch::sample_coords(n, s, 30.0));
-    let mut out = vec![0.0f32; n];
-    let t = std::time::Instant::now();
-    for _ in 0..runs {
-        match kernel {
-            "snoise3" => batch::snoise3_on(isa, variant, [&x, &y, &z], &mut out),
-            "snoise4" => batch::snoise4_on(isa, variant, [&x, &y, &z, &w], &mut out),
-            other => panic!("no kernel {other}: snoise3 or snoise4"),
-        }
-    }
-    let samples = runs * n;
-    println!(
-        "{kernel} {} {variant}: {samples} samples, {:.2} ns a sample",
-        isa.label(),
-        t.elapsed().as_secs_f64() * 1e9 / samples as f64
-    );
 }
