@@ -151,15 +151,25 @@ pub struct MeshInfo {
     pub indices: usize,
     pub bounds: ([f32; 3], [f32; 3]),
     pub texcoords: bool,
+    /// Whether the frame's triangles and texture coordinates are the base sphere's own,
+    /// which every such frame shares (the water, unless its normals are flat and unweld it).
+    pub base_topology: bool,
 }
 
 impl MeshInfo {
-    pub fn of(m: &Mesh) -> MeshInfo {
+    /// What the exporters must know of `m`, a mesh displaced from `base`.
+    pub fn of(m: &Mesh, base: &BaseSphere) -> MeshInfo {
         MeshInfo {
             vertices: m.vertex_count(),
             indices: m.indices.len(),
             bounds: m.bounds(),
             texcoords: m.texcoords.is_some(),
+            base_topology: std::sync::Arc::ptr_eq(&m.indices, &base.indices)
+                && match (&m.texcoords, &base.uv) {
+                    (Some(a), Some(b)) => std::sync::Arc::ptr_eq(a, b),
+                    (None, None) => true,
+                    _ => false,
+                },
         }
     }
 }
@@ -205,7 +215,7 @@ impl Frames {
             .map(|k| {
                 let (w, c) = f.frame(k);
                 progress(k);
-                [MeshInfo::of(&w), MeshInfo::of(&c)]
+                [MeshInfo::of(&w, &f.base), MeshInfo::of(&c, &f.base)]
             })
             .collect();
         f.info = info;

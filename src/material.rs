@@ -57,7 +57,9 @@ pub const fn blending(shell: Shell) -> Blending {
 /// (Walter et al., "Microfacet models for refraction", EGSR 2007), and glTF's (and
 /// Blender's) `roughness` is `sqrt(alpha)`.
 pub fn roughness_from_shininess(n: f32) -> f32 {
-    (2.0 / (n + 2.0)).powf(0.25)
+    // The fourth root as two f64 square roots, correctly rounded on every target: `powf` is
+    // the platform's libm, and wasm's is a bit off glibc's, which would change the bytes.
+    ((2.0 / (n + 2.0)) as f64).sqrt().sqrt() as f32
 }
 
 impl Phong {

@@ -22,8 +22,13 @@ pub fn estimate_bytes(segments: u32) -> u64 {
     base_vertices(segments) * BYTES_PER_VERTEX
 }
 
-/// Memory available to this process: `MemAvailable` of /proc/meminfo where there is one.
+/// Memory available to this process: `MemAvailable` of /proc/meminfo where there is one;
+/// on WebAssembly, half of the 32-bit address space (the module's heap grows into it, and
+/// a page holds copies of what it shows).
 pub fn available_bytes() -> Option<u64> {
+    if cfg!(target_arch = "wasm32") {
+        return Some(2 << 30);
+    }
     let text = std::fs::read_to_string("/proc/meminfo").ok()?;
     let line = text.lines().find(|l| l.starts_with("MemAvailable:"))?;
     let kib: u64 = line.split_whitespace().nth(1)?.parse().ok()?;

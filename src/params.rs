@@ -219,6 +219,20 @@ pub struct ParamSpec {
 }
 
 impl ParamSpec {
+    /// Whether `value` (as [`ParamValue::as_number`] gives it) lies in the range, bounds
+    /// included. A bound is rounded to the parameter's own type first, as every value
+    /// written for it is: `0.1` written as a value and `0.1` the bound are the same `f32`.
+    pub fn admits(&self, value: f64) -> bool {
+        let Some((lo, hi)) = self.range else {
+            return true;
+        };
+        let (lo, hi) = match self.kind {
+            ParamKind::Number => (lo as f32 as f64, hi as f32 as f64),
+            _ => (lo, hi),
+        };
+        (lo..=hi).contains(&value)
+    }
+
     /// What is allowed, in words, as error messages and `planet params` state it.
     pub fn range_text(&self) -> String {
         match (self.kind, self.range) {
@@ -414,13 +428,26 @@ impl Params {
             .ok_or_else(|| unknown_key(key))
     }
 
+    /// Sets one parameter from `key=value`, as `--set` writes it (spaces around the key
+    /// and the value are ignored). Checks the type; ranges are [`Params::validate`]'s.
+    pub fn set_assignment(&mut self, assignment: &str) -> Result<(), ParamError> {
+        let Some((key, value)) = assignment.split_once('=') else {
+            return Err(ParamError::invalid(
+                assignment,
+                "",
+                "KEY=VALUE, e.g. --set altitude=60",
+            ));
+        };
+        self.set(key.trim(), value.trim())
+    }
+
     /// Checks every value against its range, once, where parameters enter. A pure
     /// function of the values: whether the machine has the memory for the meshes is
     /// `memory::check`'s question, asked where a build is requested.
     pub fn validate(&self) -> Result<(), ParamError> {
         for (spec, v) in Self::specs().iter().zip(self.numbers()) {
-            if let (Some(v), Some((lo, hi))) = (v, spec.range)
-                && !(lo..=hi).contains(&v)
+            if let Some(v) = v
+                && !spec.admits(v)
             {
                 return Err(ParamError::invalid(
                     spec.key,

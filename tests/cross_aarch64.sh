@@ -25,10 +25,12 @@ cargo test --release --no-default-features --target "$target" --test suite -- no
 cargo build --release --no-default-features --target "$target" --bin planet
 cargo build --release --bin planet
 
+# Wherever CARGO_TARGET_DIR puts the builds.
+target_dir=$(cargo metadata --format-version 1 --no-deps | python3 -c 'import json, sys; print(json.load(sys.stdin)["target_directory"])')
 out=$(mktemp -d)
 trap 'rm -rf "$out"' EXIT
-target/release/planet export --quiet --out "$out/x86_64"
-$CARGO_TARGET_AARCH64_UNKNOWN_LINUX_GNU_RUNNER "target/$target/release/planet" export --quiet --out "$out/aarch64"
+"$target_dir/release/planet" export --quiet --out "$out/x86_64"
+$CARGO_TARGET_AARCH64_UNKNOWN_LINUX_GNU_RUNNER "$target_dir/$target/release/planet" export --quiet --out "$out/aarch64"
 if cmp "$out/x86_64/planet.glb" "$out/aarch64/planet.glb"; then
   echo "tests/cross_aarch64.sh: ok: the aarch64 (NEON) export is byte-identical to the x86-64 one"
 else

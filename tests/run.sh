@@ -73,4 +73,9 @@ RUSTDOCFLAGS="-D warnings" cargo doc --release --no-deps --quiet
 # The Python package and the Blender add-on that tests/suite/python.rs and
 # blender_addon.rs use (target/python, out/little_planet_blender.zip).
 bash src/python/build.sh
+# The core for JavaScript (out/web/little-planet) that tests/suite/web_core.rs runs under
+# Node; its crate lints clean for wasm32 too.
+bash src/web/build.sh
+CARGO_TARGET_WASM32_UNKNOWN_UNKNOWN_RUSTFLAGS="-C target-feature=+simd128" \
+  cargo clippy --release -p little-planet-web --target wasm32-unknown-unknown -- -D warnings
 cargo test --release

@@ -66,16 +66,8 @@ impl ParamArgs {
                 p.set(key, v)?;
             }
         }
-        for kv in &self.set {
-            let Some((k, v)) = kv.split_once('=') else {
-                return Err(little_planet::ParamError::invalid(
-                    kv.clone(),
-                    String::new(),
-                    "KEY=VALUE, e.g. --set altitude=60",
-                )
-                .into());
-            };
-            p.set(k.trim(), v.trim())?;
+        for assignment in &self.set {
+            p.set_assignment(assignment)?;
         }
         p.validate()?;
         little_planet::memory::check(&p)?;

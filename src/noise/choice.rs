@@ -11,9 +11,11 @@
 //! other it keeps the earlier one of `Variant::ALL` (pair before single, table before
 //! computed), so that a noisy measurement does not flip between equals.
 
+#[cfg(not(target_arch = "wasm32"))]
 use super::batch;
 use crate::simd::{Isa, LaneFn, Variant, dispatch_variant, isa};
 use std::sync::OnceLock;
+#[cfg(not(target_arch = "wasm32"))]
 use std::time::Instant;
 
 /// The kernels a variant is chosen for; their costs differ (4D has five corners of
@@ -116,6 +118,17 @@ pub fn dispatch<F: LaneFn>(family: Family, f: F) -> F::Output {
     dispatch_variant(isa(), chosen(family), f)
 }
 
+/// WebAssembly has no clock without the host's (`Instant` panics there): the default.
+#[cfg(target_arch = "wasm32")]
+fn calibrate(_: Isa, _: Family) -> Choice {
+    Choice {
+        variant: Variant::DEFAULT,
+        ns_per_sample: Vec::new(),
+        forced: false,
+    }
+}
+
+#[cfg(not(target_arch = "wasm32"))]
 fn calibrate(isa: Isa, family: Family) -> Choice {
     let n = CALIBRATION_SAMPLES;
     let [x, y, z, w] = [11, 12, 13, 14].map(|s| batch::sample_coords(n, s, 30.0));

@@ -1,23 +1,38 @@
 #!/usr/bin/env bash
 # Builds, from this checkout and with cargo alone (no pip, no maturin):
-#   target/python/little_planet/     the Python package (PYTHONPATH=target/python)
+#   target/python/little_planet/     the Python package (PYTHONPATH=target/python; under
+#                                    CARGO_TARGET_DIR where that is set)
 #   out/little_planet_blender.zip    the Blender add-on, the package inside it
 # README.md, "Live in Blender", installs the zip. `pip install .` builds the same
 # package as a wheel with maturin instead.
 set -euo pipefail
 cd "$(dirname "$0")/../.."
-cargo rustc --release --lib --no-default-features --features python --crate-type cdylib --quiet
-pkg=target/python/little_planet
-rm -rf target/python
+# The library cargo just built, wherever CARGO_TARGET_DIR or .cargo/config puts it: the
+# artifact path cargo prints, not a guess at target/.
+native=$(cargo rustc --release --lib --no-default-features --features python --crate-type cdylib \
+  --quiet --message-format=json-render-diagnostics | python3 -c '
+import json, sys
+found = []
+for line in sys.stdin:
+    m = json.loads(line)
+    if m.get("reason") == "compiler-artifact" and m["target"]["name"] == "little_planet":
+        found = [f for f in m["filenames"] if f.endswith((".so", ".dylib", ".dll", ".pyd"))]
+if not found:
+    sys.exit("src/python/build.sh: cargo built no library for the Python module")
+print(found[0])
+')
+target_dir=$(cargo metadata --format-version 1 --no-deps | python3 -c 'import json, sys; print(json.load(sys.stdin)["target_directory"])')
+pkg="$target_dir/python/little_planet"
+rm -rf "$target_dir/python"
 mkdir -p "$pkg"
 cp src/python/little_planet/__init__.py src/python/little_planet/__init__.pyi \
   src/python/little_planet/py.typed "$pkg/"
-cp target/release/liblittle_planet.so "$pkg/_native.abi3.so"
+cp "$native" "$pkg/_native.abi3.so"
 # The add-on: its own files, the scene builder `--format blend` runs (blender_scene.py,
 # blender_mesh.py), and the package, in one folder `little_planet_blender` (a legacy add-on for Blender 3.4, an
 # extension with blender_manifest.toml for 4.2 and later).
-python3 - <<'PY'
-import pathlib, zipfile
+python3 - "$pkg" <<'PY'
+import pathlib, sys, zipfile
 root = pathlib.Path("out")
 root.mkdir(exist_ok=True)
 tmp = root / "little_planet_blender.zip.part"
@@ -28,8 +43,8 @@ with zipfile.ZipFile(tmp, "w", zipfile.ZIP_DEFLATED) as z:
             z.write(f, a + f.name)
     for f in ("blender_scene.py", "blender_mesh.py"):
         z.write("src/export/" + f, a + f)
-    for f in sorted(pathlib.Path("target/python/little_planet").iterdir()):
+    for f in sorted(pathlib.Path(sys.argv[1]).iterdir()):
         z.write(f, a + "little_planet/" + f.name)
 tmp.replace(root / "little_planet_blender.zip")
-print("built target/python/little_planet and out/little_planet_blender.zip")
+print(f"built {sys.argv[1]} and out/little_planet_blender.zip")
 PY

@@ -4,8 +4,9 @@
 //! Kernels are generic over [`Real`]; [`dispatch`] runs a [`LaneFn`] on a [`Simd`] vector
 //! inside a function compiled for the best instruction set the CPU has (chosen once, at
 //! run time): on x86-64 explicit AVX-512 or AVX2 + FMA vectors (`x86`), or SSE4.1 or SSE2
-//! vectors (`sse`) without AVX2; on aarch64 explicit NEON vectors (`neon`); each run in pairs.
-//! Other targets run the portable [`Lanes<4>`]. Every path computes the scalar
+//! vectors (`sse`) without AVX2; on aarch64 explicit NEON vectors (`neon`); on WebAssembly
+//! with `simd128` explicit `v128` vectors (`wasm`); each run in pairs. Other targets run the
+//! portable [`Lanes<4>`]. Every path computes the scalar
 //! kernel's bits (see [`lanes`]), so exports are identical on every machine;
 //! `LITTLE_PLANET_ISA=baseline` (or `avx2`) forces a lesser path, which the tests use to
 //! check exactly that. The noise, the colours, the shells' fields and the cloud cut all
@@ -104,12 +105,15 @@ mod neon;
 #[cfg(target_arch = "x86_64")]
 mod sse;
 pub mod variant;
+#[cfg(all(target_arch = "wasm32", target_feature = "simd128"))]
+mod wasm;
 #[cfg(target_arch = "x86_64")]
 mod x86;
 
 use crate::keyword::keyword_enum;
 pub use lanes::{Lanes, MAX_LANES, Pair, Real, Simd, floor_f32, load_each, splat_each, to_arrays};
 use std::sync::OnceLock;
+#[cfg(not(target_arch = "wasm32"))]
 use variant::Computed;
 pub use variant::{Gradients, Variant, Width};
 #[cfg(target_arch = "x86_64")]
@@ -125,8 +129,9 @@ pub enum Isa {
     /// x86-64 SSE4.1 (a rounding instruction and a blend, no FMA): two xmm registers,
     /// 8 lanes.
     Sse41,
-    /// The compilation target's baseline: NEON on aarch64 (two registers, 8 lanes), the
-    /// portable 4 lanes elsewhere (SSE2 on x86-64, for CPUs without SSE4.1).
+    /// The compilation target's baseline, two registers (8 lanes): SSE2 on x86-64 (for
+    /// CPUs without SSE4.1), NEON on aarch64, simd128 on WebAssembly; the portable 4 lanes
+    /// elsewhere.
     Baseline,
 }
 
@@ -134,10 +139,13 @@ keyword_enum!(Isa { Avx512 = "avx512", Avx2 = "avx2", Sse41 = "sse4.1", Baseline
 
 impl Isa {
     /// The name `planet bench`, the export's summary and `LITTLE_PLANET_ISA` use: the
-    /// keyword, but `neon` for the baseline on aarch64.
+    /// keyword, but `neon` for the baseline on aarch64 and `simd128` on WebAssembly.
     pub fn label(self) -> &'static str {
         match self {
             Isa::Baseline if cfg!(target_arch = "aarch64") => "neon",
+            Isa::Baseline if cfg!(all(target_arch = "wasm32", target_feature = "simd128")) => {
+                "simd128"
+            }
             other => other.name(),
         }
     }
@@ -261,19 +269,33 @@ unsafe fn run_sse41<V: Simd, F: LaneFn>(f: F) -> F::Output {
     f.call::<V>()
 }
 
-/// The baseline vector: explicit SSE2 on x86-64, explicit NEON on aarch64, else the
-/// portable [`Lanes<4>`], run in pairs as the others.
+/// The baseline vector: explicit SSE2 on x86-64, NEON on aarch64, simd128 on WebAssembly,
+/// else the portable [`Lanes<4>`], run in pairs as the others.
 #[cfg(target_arch = "x86_64")]
 type BaselineOne = sse::F32x4<false>;
 #[cfg(target_arch = "aarch64")]
 type BaselineOne = neon::F32x4;
-#[cfg(not(any(target_arch = "x86_64", target_arch = "aarch64")))]
+#[cfg(all(target_arch = "wasm32", target_feature = "simd128"))]
+type BaselineOne = wasm::F32x4;
+#[cfg(not(any(
+    target_arch = "x86_64",
+    target_arch = "aarch64",
+    all(target_arch = "wasm32", target_feature = "simd128")
+)))]
 type BaselineOne = lanes::Lanes<4>;
 /// What [`dispatch`] runs the baseline as: a pair of explicit vectors; the portable
 /// `Lanes<4>` alone (a pair doubles its loops, which LLVM's loop passes pay for).
-#[cfg(any(target_arch = "x86_64", target_arch = "aarch64"))]
+#[cfg(any(
+    target_arch = "x86_64",
+    target_arch = "aarch64",
+    all(target_arch = "wasm32", target_feature = "simd128")
+))]
 type Baseline = Pair<BaselineOne>;
-#[cfg(not(any(target_arch = "x86_64", target_arch = "aarch64")))]
+#[cfg(not(any(
+    target_arch = "x86_64",
+    target_arch = "aarch64",
+    all(target_arch = "wasm32", target_feature = "simd128")
+)))]
 type Baseline = BaselineOne;
 
 #[inline(never)]
@@ -304,6 +326,7 @@ pub fn dispatch_variant<F: LaneFn>(isa: Isa, variant: Variant, f: F) -> F::Outpu
         "this CPU cannot run {}",
         isa.name()
     );
+    #[cfg(not(target_arch = "wasm32"))]
     macro_rules! as_variant {
         ($run:ident, $v:ty) => {
             match (variant.width, variant.gradients) {
@@ -313,6 +336,15 @@ pub fn dispatch_variant<F: LaneFn>(isa: Isa, variant: Variant, f: F) -> F::Outpu
                 (Width::Single, Gradients::Computed) => $run::<Computed<$v>, F>(f),
             }
         };
+    }
+    // WebAssembly has no clock to choose a variant by (`noise::choice`): it compiles the
+    // default alone, the same bits in a quarter of the kernels' code.
+    #[cfg(target_arch = "wasm32")]
+    macro_rules! as_variant {
+        ($run:ident, $v:ty) => {{
+            let _ = variant;
+            $run::<Pair<$v>, F>(f)
+        }};
     }
     match isa {
         // SAFETY: the assertion above: the CPU has `isa`.

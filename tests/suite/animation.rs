@@ -285,3 +285,51 @@ fn the_blend_plays_frames_one_to_n() {
         assert!(text.contains(&want), "{want}: {text}");
     }
 }
+
+/// Flat normals unweld the water, so its frames are not on the base sphere's topology:
+/// each frame's texture coordinates and triangles are its own (they were the base
+/// sphere's, whose counts differ: 25 validator errors, and triangles over the wrong
+/// vertices).
+#[test]
+fn flat_water_frames_carry_their_own_topology() {
+    let dir = export(
+        "anim-flat",
+        &[
+            "--normals",
+            "flat",
+            "--animate",
+            "0.25",
+            "--fps",
+            "8",
+            "--segments",
+            "12",
+        ],
+    );
+    let mut p = params(12);
+    p.time = 0.0;
+    p.normals = little_planet::NormalMethod::Flat;
+    let frames = Frames::new(&p, Animation::new(0.25, 8, false).unwrap(), |_| {});
+    let (doc, buffers, _) = gltf::import(dir.join("planet.glb")).unwrap();
+    for k in 0..frames.animation.frame_count() {
+        let want = frames.mesh(Shell::Water, k);
+        let name = format!("water_{:04}", k + 1);
+        let node = doc.nodes().find(|n| n.name() == Some(&name)).unwrap();
+        let prim = node.mesh().unwrap().primitives().next().unwrap();
+        let r = prim.reader(|b| Some(&buffers[b.index()]));
+        let pos: Vec<[f32; 3]> = r.read_positions().unwrap().collect();
+        let uv: Vec<[f32; 2]> = r.read_tex_coords(0).unwrap().into_f32().collect();
+        let indices: Vec<u32> = r.read_indices().unwrap().into_u32().collect();
+        assert!(pos == want.positions, "{name} positions");
+        assert_eq!(
+            uv.len(),
+            pos.len(),
+            "{name}: a texture coordinate per vertex"
+        );
+        assert_eq!(
+            Some(uv.len()),
+            want.texcoords.as_ref().map(|t| t.len()),
+            "{name} uv"
+        );
+        assert!(indices == *want.indices, "{name} triangles");
+    }
+}

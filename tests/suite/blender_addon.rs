@@ -126,6 +126,8 @@ fn the_addon_builds_animates_saves_reopens_and_renders_the_planet() {
         "a keyframed cloud colour reaches the material"
     );
     assert_eq!(r["held"], 3, "the property's limit holds segments: {r}");
+    assert_eq!(r["bounds_refused"], serde_json::json!([]), "{r}");
+    assert!(r["bounds_built"].as_u64() >= Some(30), "{r}");
     for shell in ["atmosphere", "clouds", "ground", "sun", "water"] {
         assert!(
             r["materials"]

@@ -422,3 +422,37 @@ fn readme_documents_every_parameter_as_planet_params_does() {
     assert!(readme.starts_with("# little-planet\n\n```sh\ncargo run --release -- export"));
     assert!(readme.contains("bash tests/run.sh"));
 }
+
+/// Every bound of the table passes `--set` as written (all lower bounds in one planet,
+/// all upper ones in another, at few segments), and the nearest `f32` beyond a bound is
+/// refused with the table's message. `surface_intensity=0.1` was refused before.
+#[test]
+fn every_bound_passes_set_as_written() {
+    for (name, pick) in [("lower", 0usize), ("upper", 1)] {
+        let mut args = vec!["export".to_string(), "--quiet".into()];
+        for spec in little_planet::Params::specs() {
+            let Some((lo, hi)) = spec.range else { continue };
+            let bound = [lo, hi][pick];
+            // The largest sphere would not fit in memory: its bound is the memory check's.
+            let value = if spec.key == "segments" && pick == 1 {
+                8.0
+            } else {
+                bound
+            };
+            args.extend(["--set".into(), format!("{}={value}", spec.key)]);
+        }
+        let dir = common::temp_dir(&format!("bounds-{name}"));
+        let args: Vec<&str> = args.iter().map(String::as_str).collect();
+        let o = planet(&dir, &args);
+        assert!(o.status.success(), "{name} bounds: {}", stderr(&o));
+        let mut p = little_planet::Params::default();
+        let toml = std::fs::read_to_string(dir.join("out/planet.toml")).unwrap();
+        p.apply_toml(&toml, "planet.toml").unwrap();
+        assert_eq!(p.surface_intensity, [0.0, 0.1][pick], "{toml}");
+    }
+    rejects(
+        "bounds-beyond",
+        &["export", "--set", "surface_intensity=0.10000001"],
+        &["parameter `surface_intensity` = `0.10000001` is not allowed: expected 0 to 0.1"],
+    );
+}

@@ -58,7 +58,23 @@ fn validator_reports_no_errors_and_no_warnings() {
             "cloud_limit=1",
         ],
     );
+    // Flat normals unweld the water: its frames have their own texture coordinates and
+    // triangles, not the base sphere's (their counts differed, 25 errors).
+    let flat_animated = export_all(
+        "validator-flat-animated",
+        &[
+            "--normals",
+            "flat",
+            "--animate",
+            "0.5",
+            "--fps",
+            "4",
+            "--segments",
+            "16",
+        ],
+    );
     let mut files = gltf_files(&default);
+    files.extend(gltf_files(&flat_animated));
     files.extend(gltf_files(&no_clouds));
     files.extend(gltf_files(&ico_flat));
     files.extend(gltf_files(&average));

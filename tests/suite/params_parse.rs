@@ -99,3 +99,115 @@ fn a_table_is_an_unknown_parameter() {
         .unwrap_err();
     assert!(e.to_string().contains("`altitude`"), "{e}");
 }
+
+/// Each bound of the table as its text form writes it, and the nearest value beyond it in
+/// the parameter's own type (the next `f32`, or the next whole number where there is one).
+fn bounds_and_beyond(spec: &little_planet::params::ParamSpec) -> Vec<(String, Option<String>)> {
+    use little_planet::params::ParamKind;
+    let Some((lo, hi)) = spec.range else {
+        return Vec::new();
+    };
+    [(lo, -1.0), (hi, 1.0)]
+        .into_iter()
+        .map(|(bound, outward)| {
+            let beyond = match spec.kind {
+                ParamKind::Number => {
+                    let b = bound as f32;
+                    Some(
+                        if outward > 0.0 {
+                            b.next_up()
+                        } else {
+                            b.next_down()
+                        }
+                        .to_string(),
+                    )
+                }
+                _ => {
+                    let next = bound + outward;
+                    (0.0..=u32::MAX as f64)
+                        .contains(&next)
+                        .then(|| (next as u32).to_string())
+                }
+            };
+            (bound.to_string(), beyond)
+        })
+        .collect()
+}
+
+/// A value equal to a bound of the table passes, by `--set` and by TOML; the nearest
+/// value beyond it is refused with the table's message (`surface_intensity = 0.1` was
+/// refused: the bound was compared in f64 with the value rounded to f32).
+#[test]
+fn every_bound_of_every_parameter_is_accepted_as_written() {
+    let mut checked = 0;
+    for spec in Params::specs() {
+        for (bound, beyond) in bounds_and_beyond(spec) {
+            let mut p = Params::default();
+            p.set(spec.key, &bound).unwrap();
+            p.validate()
+                .unwrap_or_else(|e| panic!("{} = {bound}: {e}", spec.key));
+            let mut q = Params::default();
+            q.apply_toml(&format!("{} = {bound}\n", spec.key), "bounds.toml")
+                .and_then(|_| q.validate())
+                .unwrap_or_else(|e| panic!("TOML {} = {bound}: {e}", spec.key));
+            assert_eq!(p, q, "{}", spec.key);
+            checked += 1;
+            let Some(beyond) = beyond else { continue };
+            let mut p = Params::default();
+            p.set(spec.key, &beyond).unwrap();
+            let e = p.validate().expect_err(&format!("{} = {beyond}", spec.key));
+            assert_eq!(
+                e.to_string(),
+                format!(
+                    "parameter `{}` = `{}` is not allowed: expected {}",
+                    spec.key,
+                    p.value_text(spec.key),
+                    spec.range_text()
+                )
+            );
+        }
+    }
+    assert!(checked >= 30, "{checked} bounds");
+}
+
+/// What the fuzz targets (src/fuzz) check of one input: valid parameters, which come back
+/// from their `planet.toml` as they were, or one line of the table's message.
+fn holds(input: &[u8], parse: impl Fn(&mut Params, &str) -> Result<(), ParamError>) {
+    let Ok(text) = std::str::from_utf8(input) else {
+        return;
+    };
+    let mut p = Params::default();
+    match parse(&mut p, text).and_then(|()| p.validate()) {
+        Ok(()) => {
+            let mut q = Params::default();
+            q.apply_toml(&p.to_toml_string(), "planet.toml").unwrap();
+            assert_eq!(
+                p, q,
+                "{text:?}: planet.toml does not give the parameters back"
+            );
+        }
+        Err(e) => assert!(!e.to_string().contains('\n'), "{text:?}: {e}"),
+    }
+}
+
+/// The fuzzers' corpus (tests/data/fuzz, grown by `bash src/fuzz/run.sh`), replayed through
+/// the parsers as the fuzz targets run them.
+#[test]
+fn the_fuzz_corpus_replays_through_the_parsers() {
+    let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/data/fuzz");
+    type Parse = fn(&mut Params, &str) -> Result<(), ParamError>;
+    let targets: [(&str, Parse); 2] = [
+        ("toml_config", |p, t| p.apply_toml(t, "fuzz.toml")),
+        ("set_assignment", |p, t| p.set_assignment(t)),
+    ];
+    for (target, parse) in targets {
+        let inputs: Vec<_> = std::fs::read_dir(root.join(target))
+            .unwrap()
+            .map(|e| e.unwrap().path())
+            .collect();
+        assert!(inputs.len() >= 10, "{target}: {} inputs", inputs.len());
+        for input in inputs {
+            holds(&std::fs::read(&input).unwrap(), parse);
+        }
+    }
+}

@@ -223,3 +223,21 @@ fn builds_release_the_gil() {
         "the builds ran one after the other: {out}"
     );
 }
+
+/// `Params` takes every bound of the table as written and refuses the nearest value beyond
+/// it with the table's message (`Params(surface_intensity=0.1)` was refused); the planet
+/// builds at all lower and all upper bounds (tests/tools/python_bounds.py).
+#[test]
+fn every_bound_is_taken_as_written() {
+    let Some(py) = tools() else { return };
+    let dir = crate::common::temp_dir("python-bounds");
+    let script = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/tools/python_bounds.py");
+    let printed = python(&py, &std::fs::read_to_string(script).unwrap(), &dir);
+    let checked: usize = printed
+        .lines()
+        .find_map(|l| l.strip_prefix("RESULT "))
+        .expect("the script's result")
+        .parse()
+        .unwrap();
+    assert!(checked >= 30, "{checked} bounds");
+}

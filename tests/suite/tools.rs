@@ -36,6 +36,9 @@ pub enum Tool {
     /// A Python with Blender 4.2 or later as a module (PyPI `bpy`, 4.5.17), whose USD
     /// importer Debian's Blender 3.4 lacks: the same venv.
     BpyPython,
+    /// The core for JavaScript, `out/web/little-planet` (`src/web/build.sh`), and node to
+    /// run it.
+    WebCore,
     /// A Python 3.11 or later with numpy (`python3` on PATH, else Debian's
     /// `/usr/bin/python3`, which Blender uses).
     PythonNumpy,
@@ -56,6 +59,7 @@ impl Tool {
                 "python3.11 -m venv target/venv && target/venv/bin/pip install usd-core==26.11 bpy==4.5.17 (tests/run.sh does it)"
             }
             Tool::ThreeJs => "three.js: npm ci --prefix tests/tools",
+            Tool::WebCore => "the JavaScript module: bash src/web/build.sh (and node)",
         }
     }
 
@@ -69,10 +73,8 @@ impl Tool {
             }
             Tool::XvfbRun => which("xvfb-run"),
             Tool::PythonPackage => {
-                let dir = std::env::var_os("LITTLE_PLANET_PYTHONPATH").map_or_else(
-                    || Path::new(env!("CARGO_MANIFEST_DIR")).join("target/python"),
-                    PathBuf::from,
-                );
+                let dir = std::env::var_os("LITTLE_PLANET_PYTHONPATH")
+                    .map_or_else(|| target_dir().join("python"), PathBuf::from);
                 dir.join("little_planet/_native.abi3.so")
                     .is_file()
                     .then_some(dir)
@@ -91,6 +93,10 @@ impl Tool {
                     .join("tests/tools/node_modules/three/build/three.module.js");
                 three.is_file().then_some(three)
             }
+            Tool::WebCore => {
+                let pkg = Path::new(env!("CARGO_MANIFEST_DIR")).join("out/web/little-planet");
+                (pkg.join("index.js").is_file() && which("node").is_some()).then_some(pkg)
+            }
             Tool::PythonNumpy => [which("python3"), Some(PathBuf::from("/usr/bin/python3"))]
                 .into_iter()
                 .flatten()
@@ -105,6 +111,15 @@ impl Tool {
                 }),
         }
     }
+}
+
+/// Cargo's target directory, where src/python/build.sh puts the package: the integration
+/// tests' `CARGO_TARGET_TMPDIR`'s parent (the lab, an example, has none: `target`).
+fn target_dir() -> PathBuf {
+    option_env!("CARGO_TARGET_TMPDIR").map_or_else(
+        || Path::new(env!("CARGO_MANIFEST_DIR")).join("target"),
+        |tmp| Path::new(tmp).parent().unwrap().to_path_buf(),
+    )
 }
 
 /// The test venv's Python (`LITTLE_PLANET_VENV`, else `target/venv`), where `check` runs.

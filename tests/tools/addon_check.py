@@ -108,6 +108,22 @@ props.segments = 1
 held = props.segments
 props.segments = 48
 
+# Every number at each bound of the table rebuilds the planet with it: the properties'
+# limits are the table's, and a bound is allowed as written (surface_intensity's maximum
+# was refused, the planet left as it was).
+bounds_built, bounds_refused = 0, []
+for s in sys.modules["little_planet_blender"].lp.specs():
+    if s["kind"] != "number":
+        continue
+    for bound in (s["min"], s["max"]):
+        setattr(props, s["key"], bound)
+        built = json.loads(root["little_planet_built"])
+        if built[s["key"]] == float(getattr(props, s["key"])):
+            bounds_built += 1
+        else:
+            bounds_refused.append(f"{s['key']} = {bound}")
+    setattr(props, s["key"], s["default"])
+
 scene.render.resolution_x = scene.render.resolution_y = 48
 scene.cycles.samples = 2
 scene.cycles.seed = 7
@@ -127,6 +143,7 @@ scene.frame_set(3)  # no handler is left behind
 assert {o.name: len(o.data.vertices) for o in bpy.data.objects if o.type == "MESH"} == counts
 print("RESULT " + json.dumps({
     "r1": r1, "r10": r10, "ground_vertices": ground_vertices, "held": held,
+    "bounds_built": bounds_built, "bounds_refused": bounds_refused,
     "colour_moved": white != red and any(c[1] < 0.01 and c[0] > 0.5 for c in red),
     "materials": sorted(m.name for m in bpy.data.materials if m.users),
     "free_normals": blender_mesh.FREE_NORMALS, "attribute_shading": attribute_shading,

@@ -32,8 +32,9 @@ impl<'a> Builder<'a> {
     }
 
     /// Frame `k`'s mesh of `shell`, its bytes made when written: POSITION (with the
-    /// bounds [`Frames::new`] measured) and NORMAL per frame; the water's indices and
-    /// texture coordinates are the base sphere's, written once for every frame.
+    /// bounds [`Frames::new`] measured) and NORMAL per frame; a frame on the base sphere's
+    /// topology (the water, unless flat) shares its indices and texture coordinates, written
+    /// once for every frame.
     fn frame_mesh(
         &mut self,
         shell: Shell,
@@ -63,7 +64,7 @@ impl<'a> Builder<'a> {
         let mut attributes = BTreeMap::new();
         attributes.insert(Valid(json::mesh::Semantic::Positions), positions);
         attributes.insert(Valid(json::mesh::Semantic::Normals), normals);
-        let shared = shell == Shell::Water;
+        let shared = info.base_topology;
         if info.texcoords {
             let uv = if shared {
                 self.shared_texcoords(frames.base.uv.as_ref().expect("a UV sphere"))

@@ -224,8 +224,9 @@ fn frames_mesh(shell: Shell, f: &Frames) -> Prim<'_> {
         "float3[]",
         vec![("timeSamples", Value::Samples(extents))],
     );
-    // The water's triangles and texture coordinates are the base sphere's, for every frame.
-    let shared = shell == Shell::Water;
+    // A shell whose every frame is on the base sphere's topology (the water, unless flat)
+    // writes its triangles and texture coordinates once.
+    let shared = info.iter().all(|i| i.base_topology);
     if shared {
         let indices: &[u32] = &f.base.indices;
         prim.attr("faceVertexCounts", "int[]", face_counts(indices.len() / 3));

@@ -1,0 +1,24 @@
+// little-planet for JavaScript: the planet of "My Little Planet" as typed arrays and the
+// CLI's export bytes, from the same Rust core, compiled to WebAssembly. Call `await load()`
+// once (in Node, `await load(bytes)` with the .wasm file's bytes), then the rest.
+import init from "./little_planet_core.js";
+
+export {
+  specs,
+  params,
+  build,
+  frame,
+  exportGlb,
+  exportUsd,
+  toml,
+  noise,
+  isa,
+} from "./little_planet_core.js";
+
+let ready;
+
+/** Loads the module once: from `source` (bytes, a URL, a Response), or beside this file. */
+export function load(source) {
+  ready ??= init(source === undefined ? undefined : { module_or_path: source });
+  return ready.then(() => undefined);
+}

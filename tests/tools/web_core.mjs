@@ -1,0 +1,77 @@
+// The core for JavaScript (out/web/little-planet, built by src/web/build.sh) as a web
+// developer calls it under Node: run by tests/suite/web_core.rs, which compares what this
+// writes with the native build.
+//   node web_core.mjs PACKAGE_DIR OUT_DIR
+// Writes into OUT_DIR: noise_<kernel>.bin (the kernel on the rows of tests/data/noise_<kernel>.csv),
+// <case>_<shell>_<attr>.bin for build(), frame_<shell>_positions.bin for frame(3, 8),
+// <case>.glb, <case>.usdc and <case>.toml, and report.json (the isa, the errors thrown).
+import assert from "node:assert/strict";
+import { readFile, writeFile, mkdir } from "node:fs/promises";
+import path from "node:path";
+import { pathToFileURL } from "node:url";
+
+const [pkg, out] = process.argv.slice(2).map((p) => path.resolve(p));
+await mkdir(out, { recursive: true });
+const lp = await import(pathToFileURL(path.join(pkg, "index.js")));
+await lp.load(await readFile(path.join(pkg, "little_planet_core_bg.wasm")));
+const data = path.join(path.dirname(new URL(import.meta.url).pathname), "../data");
+const bin = (name, array) => writeFile(path.join(out, name), new Uint8Array(array.buffer, array.byteOffset, array.byteLength));
+
+// The noise kernels on the reference rows (coordinates as float32, as the files say).
+for (const kernel of ["snoise3", "snoise4", "cnoise3", "cnoise4"]) {
+  const rows = (await readFile(path.join(data, `noise_${kernel}.csv`), "utf8")).trim().split("\n").slice(1);
+  const dims = kernel.endsWith("3") ? 3 : 4;
+  const coords = Array.from({ length: dims }, (_, d) => Float32Array.from(rows, (r) => Number(r.split(",")[d])));
+  await bin(`noise_${kernel}.bin`, lp.noise(kernel, coords));
+}
+
+// The cases tests/suite/web_core.rs builds natively too.
+const cases = {
+  default48: { segments: 48 },
+  other: { segments: 40, seed: 7, sea_level: 10, normals: "average", cloud_color: "#ddccbb", surface_intensity: 0.1 },
+  ico: { segments: 20, sphere: "ico", octaves: "listing", altitude: 80 },
+};
+for (const [name, values] of Object.entries(cases)) {
+  const planet = lp.build(values);
+  assert.deepEqual(Object.keys(planet), ["ground", "water", "clouds", "atmosphere", "sun"]);
+  for (const [shell, m] of Object.entries(planet)) {
+    assert.ok(m.positions instanceof Float32Array && m.indices instanceof Uint32Array);
+    assert.equal(m.positions.length, m.normals.length);
+    for (const attr of ["positions", "normals", "indices"]) await bin(`${name}_${shell}_${attr}.bin`, m[attr]);
+  }
+  await writeFile(path.join(out, `${name}.glb`), lp.exportGlb(values, name === "other" ? "viewer" : undefined));
+  await writeFile(path.join(out, `${name}.usdc`), lp.exportUsd(values));
+  await writeFile(path.join(out, `${name}.toml`), lp.toml(values));
+}
+const f = lp.frame({ segments: 24, time: 1.5 }, 3, 8);
+for (const shell of ["water", "clouds"]) await bin(`frame_${shell}_positions.bin`, f[shell].positions);
+
+// The table's refusals, as Errors with the CLI's message; the module keeps working after them.
+const refused = {};
+for (const [key, value] of [
+  ["surface_intensity", 0.10000001],
+  ["altitude", "high"],
+  ["altitude", true],
+  ["altitud", 3],
+  ["segments", 2],
+  ["cloud_color", "#fff"],
+  ["sphere", "cube"],
+]) {
+  assert.throws(() => lp.params({ [key]: value }), (err) => {
+    assert.ok(err instanceof Error, `${key}: an Error`);
+    refused[`${key}=${value}`] = err.message;
+    return true;
+  });
+}
+assert.throws(() => lp.frame({}, 1, 0), Error);
+assert.throws(() => lp.build([1, 2]), /an object of parameters/);
+// At the bounds, as written.
+for (const s of lp.specs().filter((s) => s.min !== undefined && s.key !== "segments")) {
+  assert.equal(Math.fround(lp.params({ [s.key]: s.max })[s.key]), Math.fround(s.max), s.key);
+  assert.equal(Math.fround(lp.params({ [s.key]: s.min })[s.key]), Math.fround(s.min), s.key);
+}
+const p = lp.params({ seed: 7 });
+assert.equal(p.seed, 7);
+assert.equal(p.sphere, "uv");
+await writeFile(path.join(out, "report.json"), JSON.stringify({ isa: lp.isa(), refused, specs: lp.specs().length }));
+console.log(`web_core.mjs: ${lp.isa()}, ${Object.keys(cases).length} planets, ${Object.keys(refused).length} refusals`);
