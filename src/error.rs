@@ -43,11 +43,28 @@ impl ParamError {
         allowed: impl Into<String>,
     ) -> Self {
         ParamError::Invalid {
-            key: key.into(),
-            value: value.to_string(),
+            key: one_line(key.into()),
+            value: one_line(value.to_string()),
             allowed: allowed.into(),
         }
     }
+}
+
+/// `text` on one line, as every message is: control characters (a newline inside a TOML
+/// string, found by the fuzzer) written as escapes.
+pub(crate) fn one_line(text: String) -> String {
+    if !text.chars().any(char::is_control) {
+        return text;
+    }
+    text.chars()
+        .map(|c| {
+            if c.is_control() {
+                c.escape_default().to_string()
+            } else {
+                c.to_string()
+            }
+        })
+        .collect()
 }
 
 /// An export that could not be written. Nothing was changed on disk.

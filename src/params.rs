@@ -330,7 +330,7 @@ macro_rules! define_params {
 
 fn unknown_key(key: &str) -> ParamError {
     ParamError::UnknownKey {
-        key: key.into(),
+        key: crate::error::one_line(key.into()),
         known: Params::specs()
             .iter()
             .map(|s| s.key)
@@ -529,7 +529,7 @@ impl Params {
         name.parse::<Preset>()
             .map(Preset::params)
             .map_err(|_| ParamError::UnknownPreset {
-                name: name.into(),
+                name: crate::error::one_line(name.into()),
                 known: Preset::NAMES.join(", "),
             })
     }
