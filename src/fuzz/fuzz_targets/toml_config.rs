@@ -16,6 +16,9 @@ fuzz_target!(|data: &[u8]| {
             q.apply_toml(&p.to_toml_string(), "planet.toml").unwrap();
             assert_eq!(p, q, "planet.toml does not give the parameters back");
         }
-        Err(e) => assert!(!e.to_string().contains('\n'), "a message of more than one line: {e}"),
+        Err(e) => assert!(
+            !e.to_string().contains('\n'),
+            "a message of more than one line: {e}"
+        ),
     }
 });
