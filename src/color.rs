@@ -69,12 +69,14 @@ pub fn srgb_to_linear3(c: [f32; 3]) -> [f32; 3] {
 }
 
 /// The inverse of [`srgb_to_linear`] (linear to display value), to within f32 rounding.
+/// In f64, rounded once: f32 `powf` differs between libms (WebAssembly's and glibc's), and
+/// the OBJ colours must be the same bytes in the browser as on the desktop.
 pub fn linear_to_srgb(c: f32) -> f32 {
     let c = c.clamp(0.0, 1.0);
     let s = if c <= 0.0031308 {
         c * 12.92
     } else {
-        1.055 * c.powf(1.0 / 2.4) - 0.055
+        (1.055 * (c as f64).powf(1.0 / 2.4) - 0.055) as f32
     };
     debug_assert!((srgb_to_linear(s) - c).abs() < 1e-4);
     s

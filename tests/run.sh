@@ -19,7 +19,8 @@ ls /usr/share/vulkan/icd.d/lvp_icd*.json >/dev/null 2>&1 || missing+=(mesa-vulka
 ldconfig -p 2>/dev/null | grep -c libvulkan.so.1 >/dev/null || missing+=(libvulkan1)
 command -v xvfb-run >/dev/null 2>&1 || missing+=(xvfb)
 command -v xauth >/dev/null 2>&1 || missing+=(xauth)
-# The web test: headless Chromium with software WebGL (three.js comes from npm, below).
+# The web tests: headless Chromium with software WebGL (three.js and playwright-core, which
+# drives it without downloading a browser of its own, come from npm, below).
 command -v chromium >/dev/null 2>&1 || missing+=(chromium)
 if [ ${#missing[@]} -gt 0 ]; then
   echo "tests/run.sh: installing ${missing[*]}"
@@ -30,8 +31,9 @@ fi
 for component in rustfmt clippy; do
   rustup component list --installed 2>/dev/null | grep -q "^$component" || rustup component add "$component"
 done
-if [ ! -d tests/tools/node_modules/gltf-validator ] || [ ! -d tests/tools/node_modules/three ]; then
-  echo "tests/run.sh: installing the glTF-Validator and three.js (npm ci --prefix tests/tools)"
+if [ ! -d tests/tools/node_modules/gltf-validator ] || [ ! -d tests/tools/node_modules/three ] \
+  || [ ! -d tests/tools/node_modules/playwright-core ]; then
+  echo "tests/run.sh: installing the glTF-Validator, three.js and playwright-core (npm ci --prefix tests/tools)"
   npm ci --prefix tests/tools --no-audit --no-fund --loglevel=error
 fi
 
@@ -73,9 +75,12 @@ RUSTDOCFLAGS="-D warnings" cargo doc --release --no-deps --quiet
 # The Python package and the Blender add-on that tests/suite/python.rs and
 # blender_addon.rs use (target/python, out/little_planet_blender.zip).
 bash src/python/build.sh
-# The core for JavaScript (out/web/little-planet) that tests/suite/web_core.rs runs under
-# Node; its crate lints clean for wasm32 too.
+# The site (out/web: the viewer's page, and the core for JavaScript in out/web/little-planet)
+# that tests/suite/web_viewer.rs opens in Chromium and web_core.rs runs under Node; its
+# crates lint clean for wasm32 too.
 bash src/web/build.sh
-CARGO_TARGET_WASM32_UNKNOWN_UNKNOWN_RUSTFLAGS="-C target-feature=+simd128" \
-  cargo clippy --release -p little-planet-web --target wasm32-unknown-unknown -- -D warnings
+for crate in little-planet-web little-planet-viewer; do
+  CARGO_TARGET_WASM32_UNKNOWN_UNKNOWN_RUSTFLAGS="-C target-feature=+simd128" \
+    cargo clippy --release -p "$crate" --target wasm32-unknown-unknown -- -D warnings
+done
 cargo test --release

@@ -1,6 +1,6 @@
 //! The wgpu device every render path shares: one instance, adapter, device and queue,
-//! found headless (for `planet render` and `planet compare`) or compatible with a window's
-//! surface (for `planet view`).
+//! found headless (for `planet render` and `planet compare`), or the one eframe made for
+//! the viewer's window or canvas (`planet view`, the page).
 
 use crate::error::RenderError;
 
@@ -13,6 +13,7 @@ pub struct Gpu {
 }
 
 /// What to install when no adapter is found, by platform.
+#[cfg(not(target_arch = "wasm32"))]
 const INSTALL_HINT: &str = if cfg!(target_os = "linux") {
     "install a Vulkan driver: your GPU's, or Mesa's software one (Debian/Ubuntu: \
      `apt-get install mesa-vulkan-drivers`)"
@@ -32,6 +33,7 @@ impl Gpu {
         wgpu::Instance::new(desc)
     }
 
+    #[cfg(not(target_arch = "wasm32"))]
     /// A device with no window: any adapter, hardware preferred, software (lavapipe,
     /// WARP) accepted.
     pub fn headless() -> Result<Gpu, RenderError> {
@@ -39,6 +41,7 @@ impl Gpu {
         Self::with_instance(instance, None)
     }
 
+    #[cfg(not(target_arch = "wasm32"))]
     /// A device for `instance` that can present to `surface` when one is given.
     pub fn with_instance(
         instance: wgpu::Instance,
@@ -57,7 +60,7 @@ impl Gpu {
         let (device, queue) = pollster::block_on(adapter.request_device(&wgpu::DeviceDescriptor {
             label: Some("little-planet"),
             required_features: wgpu::Features::empty(),
-            required_limits: wgpu::Limits::default().using_resolution(adapter.limits()),
+            required_limits: Self::limits(&adapter),
             experimental_features: wgpu::ExperimentalFeatures::disabled(),
             memory_hints: wgpu::MemoryHints::Performance,
             trace: wgpu::Trace::Off,
@@ -69,6 +72,27 @@ impl Gpu {
             device,
             queue,
         })
+    }
+
+    /// The device eframe made for the viewer (its window's or its canvas's).
+    pub fn of_eframe(state: &egui_wgpu::RenderState) -> Gpu {
+        Gpu {
+            instance: state.instance.clone(),
+            adapter: state.adapter.clone(),
+            device: state.device.clone(),
+            queue: state.queue.clone(),
+        }
+    }
+
+    /// The limits the renderer asks of `adapter`: the defaults, or WebGL2's where the
+    /// backend is GL, at the adapter's resolution.
+    pub fn limits(adapter: &wgpu::Adapter) -> wgpu::Limits {
+        let base = if adapter.get_info().backend == wgpu::Backend::Gl {
+            wgpu::Limits::downlevel_webgl2_defaults()
+        } else {
+            wgpu::Limits::default()
+        };
+        base.using_resolution(adapter.limits())
     }
 
     /// The adapter in words: name, backend and device type.

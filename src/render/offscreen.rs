@@ -27,8 +27,20 @@ pub fn check_size(width: u32, height: u32) -> Result<(), RenderError> {
 
 /// A `size` texture that can be rendered into and copied out.
 pub fn target_texture(gpu: &Gpu, size: [u32; 2], format: wgpu::TextureFormat) -> wgpu::Texture {
+    let usage = wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::COPY_SRC;
+    texture(gpu, size, format, usage, "offscreen")
+}
+
+/// A plain 2D `size` texture (one sample, one level) for `usage`.
+pub fn texture(
+    gpu: &Gpu,
+    size: [u32; 2],
+    format: wgpu::TextureFormat,
+    usage: wgpu::TextureUsages,
+    label: &str,
+) -> wgpu::Texture {
     gpu.device.create_texture(&wgpu::TextureDescriptor {
-        label: Some("offscreen"),
+        label: Some(label),
         size: wgpu::Extent3d {
             width: size[0],
             height: size[1],
@@ -38,7 +50,7 @@ pub fn target_texture(gpu: &Gpu, size: [u32; 2], format: wgpu::TextureFormat) ->
         sample_count: 1,
         dimension: wgpu::TextureDimension::D2,
         format,
-        usage: wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::COPY_SRC,
+        usage,
         view_formats: &[],
     })
 }

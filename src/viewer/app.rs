@@ -1,46 +1,101 @@
-//! The window: winit events, the surface, egui, and the frame loop. `App::init` makes
-//! the window and GPU resources, a resize reconfigures the surface, and each frame
-//! `App::redraw` updates (polls the background builders, runs the panel and the
-//! controls, asks for the next water and clouds), then renders the planet with the
-//! shared [`Renderer`] into the surface texture and egui over it, and reads the frame
-//! back when a screenshot is due.
+//! The viewer: one eframe app for the window (`planet view`, [`super::native`]) and the page
+//! (src/web/viewer, `super::web`). Each frame [`Viewer::frame`] advances the clock, takes
+//! finished builds, runs the panel and the controls, asks for the next water and clouds,
+//! and draws the planet with the shared [`Renderer`] into a texture that egui shows right
+//! of the panel. What differs between a window and a page (where exports and screenshots
+//! go, what the page is told) is the [`Host`].
 
+use super::link;
 use super::panel::{self, Actions, ExportRequest, PanelState, Timings};
 use super::state::UiState;
 use super::worker::Latest;
 use crate::animation::{Animation, Frames};
-use crate::error::RenderError;
-use crate::export::{self, ExportOptions};
+use crate::error::ExportError;
+use crate::export::gltf::Light;
+use crate::export::{self, ExportOptions, Format};
 use crate::mesh::Mesh;
 use crate::params::Params;
 use crate::planet::Planet;
-use crate::render::offscreen::read_texture;
+use crate::render::offscreen::texture;
 use crate::render::{Gpu, Look, Renderer, RgbaImage, Target};
 use crate::scene::OrbitCamera;
 use crate::shell::{Shell, ShellSet};
 use crate::shells;
 use crate::sphere::BaseSphere;
-use std::path::PathBuf;
-use std::sync::Arc;
-use std::sync::mpsc::{Receiver, channel};
-use std::time::Instant;
-use winit::application::ApplicationHandler;
-use winit::event::WindowEvent;
-use winit::event_loop::{ActiveEventLoop, ControlFlow, EventLoop};
-use winit::window::{Window, WindowId};
+use std::sync::{Arc, Mutex};
+use web_time::Instant;
 
-/// What `planet view` was asked for.
-#[derive(Clone, Debug)]
-pub struct ViewerOptions {
+/// The texture the planet is drawn into, shown by egui: values straight to the screen,
+/// as the original's canvas did (egui passes a non-sRGB texture through unchanged).
+pub(crate) const VIEW_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba8Unorm;
+
+/// An export to make: the planet at `params`, and the animation's frames when there is one.
+pub(crate) struct ExportJob {
     pub params: Params,
-    pub view: crate::render::View,
-    /// Initial window size, physical pixels.
-    pub size: (u32, u32),
-    /// Render this many frames, then exit (with `screenshot`: write the last one).
-    pub frames: Option<u32>,
-    pub screenshot: Option<PathBuf>,
-    /// Where exports and F12 screenshots go.
-    pub out_dir: PathBuf,
+    pub animation: Option<Animation>,
+    pub format: Format,
+    pub light: Light,
+}
+
+impl ExportJob {
+    /// The export's files as the command line writes them, by name (the page's downloads).
+    #[cfg_attr(not(target_arch = "wasm32"), allow(dead_code))]
+    pub fn encode(&self) -> Result<Vec<(String, Vec<u8>)>, ExportError> {
+        self.with_planet(|planet, opts| {
+            export::encode_with(planet, &self.params, self.format, opts)
+                .map(|files| files.iter().map(|f| (f.name.clone(), f.bytes())).collect())
+        })
+    }
+
+    /// `f` of the job's planet and the options the command line would give it.
+    pub fn with_planet<T>(&self, f: impl FnOnce(&Planet, &ExportOptions) -> T) -> T {
+        let planet = Planet::build(&self.params, |_| {});
+        let frames = self.animation.map(|a| Frames::new(&self.params, a, |_| {}));
+        let opts = ExportOptions {
+            frames: frames.as_ref(),
+            light: self.light,
+            ..ExportOptions::default()
+        };
+        f(&planet, &opts)
+    }
+}
+
+/// Something from outside the panel: the page's link, a `planet.toml` dropped or picked.
+/// Only the page makes them (a window has no link and reads dropped files at once).
+#[cfg_attr(not(target_arch = "wasm32"), allow(dead_code))]
+pub(crate) enum Request {
+    Link(String),
+    Toml {
+        name: String,
+        text: String,
+    },
+    Export(Format, Light),
+    /// A message for the status line (a file that could not be read).
+    Status(String),
+}
+
+/// Where the viewer runs: a window (files into `--out`) or a page (downloads).
+pub(crate) trait Host {
+    /// Starts `job`; the status line for now.
+    fn export(&mut self, job: ExportJob) -> String;
+    /// The status line of an export that finished since the last call.
+    fn finished(&mut self) -> Option<String>;
+    /// Keeps a screenshot (F12); the status line.
+    fn screenshot(&mut self, img: &RgbaImage) -> String;
+    /// Requests from outside the panel since the last frame.
+    fn requests(&mut self) -> Vec<Request> {
+        Vec::new()
+    }
+    /// After each frame: what the viewer shows (the state, frames drawn, the 3D view's
+    /// rectangle in points; the water-and-clouds build, the ground build and the last
+    /// edit in ms), for the page around it.
+    fn shown(&mut self, _state: &UiState, _drawn: u64, _view: egui::Rect, _times: [f64; 3]) {}
+    /// The export button's words.
+    fn export_label(&self) -> String;
+    /// Opens a file picker for a `planet.toml` (the page's); false where there is none.
+    fn pick_toml(&mut self) -> bool {
+        false
+    }
 }
 
 /// Shells built off the UI thread, with the time it took.
@@ -81,35 +136,54 @@ fn merge(a: (Params, ShellSet), b: (Params, ShellSet)) -> (Params, ShellSet) {
     (b.0, a.1.union(b.1))
 }
 
-/// GPU and window resources; created when the event loop resumes.
+/// The planet's texture and its egui id, for one size in pixels.
+struct ViewTexture {
+    size: [u32; 2],
+    view: wgpu::TextureView,
+    id: egui::TextureId,
+}
+
+/// The GPU side: eframe's device, the renderer and the texture it draws into.
 struct Gfx {
-    window: Arc<Window>,
-    surface: wgpu::Surface<'static>,
-    config: wgpu::SurfaceConfiguration,
     gpu: Gpu,
     renderer: Renderer,
-    egui_ctx: egui::Context,
-    egui_state: egui_winit::State,
-    egui_renderer: egui_wgpu::Renderer,
+    texture: Option<ViewTexture>,
+    egui: Arc<egui::mutex::RwLock<egui_wgpu::Renderer>>,
 }
 
 impl Gfx {
-    /// Reconfigures the surface for a new window size (a minimised window has none).
-    fn resize(&mut self, size: winit::dpi::PhysicalSize<u32>) {
-        if size.width > 0 && size.height > 0 {
-            self.config.width = size.width;
-            self.config.height = size.height;
-            self.surface.configure(&self.gpu.device, &self.config);
+    /// The texture for `size`, made (and given to egui) when the size changes.
+    fn texture(&mut self, size: [u32; 2]) -> &ViewTexture {
+        if self.texture.as_ref().is_none_or(|t| t.size != size) {
+            let usage =
+                wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::TEXTURE_BINDING;
+            let texture = texture(&self.gpu, size, VIEW_FORMAT, usage, "planet view");
+            let view = texture.create_view(&Default::default());
+            let mut egui = self.egui.write();
+            let filter = wgpu::FilterMode::Nearest;
+            let id = match self.texture.take() {
+                Some(old) => {
+                    egui.update_egui_texture_from_wgpu_texture(
+                        &self.gpu.device,
+                        &view,
+                        filter,
+                        old.id,
+                    );
+                    old.id
+                }
+                None => egui.register_native_texture(&self.gpu.device, &view, filter),
+            };
+            self.texture = Some(ViewTexture { size, view, id });
         }
+        self.texture.as_ref().unwrap()
     }
 }
 
-struct App {
-    opts: ViewerOptions,
-    state: UiState,
+pub(crate) struct Viewer {
+    pub state: UiState,
     panel: PanelState,
     timings: Timings,
-    gfx: Option<Gfx>,
+    gfx: Gfx,
     /// The ground and atmosphere (slow at high resolution).
     statics: Latest<(Params, ShellSet), Built>,
     /// The water and clouds (both, from the animator), every frame while playing.
@@ -118,25 +192,52 @@ struct App {
     shown: Params,
     /// The time tau of the water and clouds on screen (they lag the clock by a build).
     shown_tau: f32,
-    export_rx: Option<Receiver<String>>,
-    frame: u32,
     last: Instant,
-    error: Option<RenderError>,
+    /// When the edit whose ground or atmosphere is being rebuilt was taken, and whether
+    /// this frame draws its result.
+    edit: Option<Instant>,
+    edit_drawn: bool,
+    /// Frames drawn so far.
+    pub drawn: u64,
+    /// A screenshot on its way back from eframe.
+    shot: Arc<Mutex<Option<RgbaImage>>>,
+    host: Box<dyn Host>,
 }
 
-impl App {
-    fn new(opts: ViewerOptions) -> App {
-        let state = UiState::new(opts.params.clone(), opts.view.clone());
-        App {
+impl Viewer {
+    /// The viewer on eframe's device (the window's or the canvas's), the first planet
+    /// built before the first frame (load time); later ones as edits come.
+    pub fn new(
+        cc: &eframe::CreationContext<'_>,
+        state: UiState,
+        host: Box<dyn Host>,
+    ) -> Result<Viewer, crate::error::RenderError> {
+        let rs = cc.wgpu_render_state.as_ref().ok_or_else(|| {
+            crate::error::RenderError::Window("eframe gave no wgpu device".into())
+        })?;
+        // The original's page was dark, whatever the system's theme.
+        cc.egui_ctx.set_theme(egui::Theme::Dark);
+        let gpu = Gpu::of_eframe(rs);
+        let samples = gpu.msaa_samples(VIEW_FORMAT, 4);
+        let mut renderer = Renderer::new(&gpu, VIEW_FORMAT, samples);
+        let first = state.params_now();
+        renderer.set_planet(&gpu, &Planet::build(&first, |_| {}));
+        let panel = PanelState {
+            export_label: host.export_label(),
+            ..PanelState::default()
+        };
+        Ok(Viewer {
             shown: state.params.clone(),
-            shown_tau: state.tau(),
+            shown_tau: first.time,
             state,
-            panel: PanelState {
-                out_dir: opts.out_dir.display().to_string(),
-                ..PanelState::default()
-            },
+            panel,
             timings: Timings::default(),
-            gfx: None,
+            gfx: Gfx {
+                gpu,
+                renderer,
+                texture: None,
+                egui: rs.renderer.clone(),
+            },
             statics: Latest::spawn("statics", |(p, s): (Params, ShellSet)| build_statics(&p, s)),
             frames_job: {
                 // The per-frame update keeps its buffers between frames.
@@ -145,94 +246,28 @@ impl App {
                     let t = Instant::now();
                     let a = animator.get_or_insert_with(|| shells::Animator::new(&p));
                     let (water, clouds) = a.update(&p);
-                    let meshes = vec![
-                        (Shell::Water, water.clone()),
-                        (Shell::Clouds, clouds.clone()),
-                    ];
                     Built {
-                        meshes,
+                        meshes: vec![
+                            (Shell::Water, water.clone()),
+                            (Shell::Clouds, clouds.clone()),
+                        ],
                         ms: t.elapsed().as_secs_f64() * 1e3,
                         tau: p.time,
                     }
                 })
             },
-            export_rx: None,
-            frame: 0,
             last: Instant::now(),
-            error: None,
-            opts,
-        }
-    }
-
-    fn init(&mut self, event_loop: &ActiveEventLoop) -> Result<(), RenderError> {
-        let (w, h) = self.opts.size;
-        let attrs = Window::default_attributes()
-            .with_title("little planet")
-            .with_inner_size(winit::dpi::PhysicalSize::new(w, h));
-        let window = Arc::new(
-            event_loop
-                .create_window(attrs)
-                .map_err(|e| RenderError::Window(e.to_string()))?,
-        );
-        let instance = Gpu::instance();
-        let surface = instance
-            .create_surface(window.clone())
-            .map_err(|e| RenderError::Window(e.to_string()))?;
-        let gpu = Gpu::with_instance(instance, Some(&surface))?;
-        let size = window.inner_size();
-        let mut config = surface
-            .get_default_config(&gpu.adapter, size.width.max(1), size.height.max(1))
-            .ok_or_else(|| {
-                RenderError::Window("the surface is not supported by the adapter".into())
-            })?;
-        // Display values straight to the screen, as the original's canvas did.
-        let caps = surface.get_capabilities(&gpu.adapter);
-        if let Some(f) = caps.formats.iter().find(|f| !f.is_srgb()) {
-            config.format = *f;
-        }
-        config.usage = wgpu::TextureUsages::RENDER_ATTACHMENT;
-        surface.configure(&gpu.device, &config);
-
-        let samples = gpu.msaa_samples(config.format, 4);
-        let mut renderer = Renderer::new(&gpu, config.format, samples);
-        // The first planet is built before the first frame (load time); later ones in
-        // the background.
-        let first = self.state.params_now();
-        let planet = Planet::build(&first, |_| {});
-        renderer.set_planet(&gpu, &planet);
-        self.shown = self.state.params.clone();
-        self.shown_tau = first.time;
-
-        let egui_ctx = egui::Context::default();
-        let egui_state = egui_winit::State::new(
-            egui_ctx.clone(),
-            egui::ViewportId::ROOT,
-            &window,
-            Some(window.scale_factor() as f32),
-            None,
-            Some(gpu.device.limits().max_texture_dimension_2d as usize),
-        );
-        let egui_renderer = egui_wgpu::Renderer::new(
-            &gpu.device,
-            config.format,
-            egui_wgpu::RendererOptions::default(),
-        );
-        self.gfx = Some(Gfx {
-            window,
-            surface,
-            config,
-            gpu,
-            renderer,
-            egui_ctx,
-            egui_state,
-            egui_renderer,
-        });
-        Ok(())
+            edit: None,
+            edit_drawn: false,
+            drawn: 0,
+            shot: Arc::default(),
+            host,
+        })
     }
 
     /// Takes finished builds and uploads them.
     fn poll_builds(&mut self) {
-        let Some(g) = self.gfx.as_mut() else { return };
+        let g = &mut self.gfx;
         if let Some(b) = self.statics.poll() {
             for (s, m) in &b.meshes {
                 g.renderer.set_shell(&g.gpu, *s, m);
@@ -240,6 +275,8 @@ impl App {
             if b.meshes.iter().any(|(s, _)| *s == Shell::Ground) {
                 self.timings.ground_ms = b.ms;
             }
+            // The newest edit's shells, once no later request is waiting.
+            self.edit_drawn = self.edit.is_some() && !self.statics.busy();
         }
         if let Some(b) = self.frames_job.poll() {
             for (s, m) in &b.meshes {
@@ -248,11 +285,8 @@ impl App {
             self.shown_tau = b.tau;
             self.timings.cpu_update_ms = b.ms;
         }
-        if let Some(rx) = &self.export_rx
-            && let Ok(msg) = rx.try_recv()
-        {
+        if let Some(msg) = self.host.finished() {
             self.state.status = msg;
-            self.export_rx = None;
         }
     }
 
@@ -264,6 +298,7 @@ impl App {
             if !s.is_empty() {
                 self.statics
                     .submit_merged((self.state.params.clone(), s), merge);
+                self.edit.get_or_insert_with(Instant::now);
             }
             let a = changed.intersection(animated());
             if !a.is_empty() {
@@ -278,8 +313,8 @@ impl App {
         }
     }
 
+    /// Checks an export the panel or the page asks for, then hands it to the host.
     fn start_export(&mut self, request: ExportRequest) {
-        let format = request.format;
         let animation = match request
             .animation
             .map(|(s, fps, l)| Animation::new(s, fps, l))
@@ -291,252 +326,182 @@ impl App {
             Some(Ok(a)) => Some(a),
             None => None,
         };
+        let params = self.state.params_now();
         if let Some(a) = &animation
-            && let Err(e) =
-                export::check_animation(a, &self.state.params_now(), format, &self.opts.out_dir)
+            && let Err(e) = export::check_animation(a, &params, request.format, ".".as_ref())
         {
             self.state.status = format!("export refused: {e}");
             return;
         }
-        let params = self.state.params_now();
         let params = animation.map_or(params.clone(), |a| a.params(&params));
-        let dir = self.opts.out_dir.clone();
-        let (tx, rx) = channel();
-        self.state.status = format!("exporting {format} into {} ...", dir.display());
-        std::thread::spawn(move || {
-            let t = Instant::now();
-            let planet = Planet::build(&params, |_| {});
-            let frames = animation.map(|a| Frames::new(&params, a, |_| {}));
-            let opts = ExportOptions {
-                frames: frames.as_ref(),
-                ..ExportOptions::default()
-            };
-            let msg = match export::write_with(&planet, &params, format, &dir, &opts) {
-                Ok(files) => format!(
-                    "exported {} in {:.0} ms",
-                    files
-                        .iter()
-                        .map(|p| p.display().to_string())
-                        .collect::<Vec<_>>()
-                        .join(", "),
-                    t.elapsed().as_secs_f64() * 1e3
-                ),
-                Err(e) => format!("export failed: {e}"),
-            };
-            let _ = tx.send(msg);
+        self.state.status = self.host.export(ExportJob {
+            params,
+            animation,
+            format: request.format,
+            light: request.light,
         });
-        self.export_rx = Some(rx);
     }
 
-    /// One frame: update, then render into the surface (and into a read-back texture
-    /// when a screenshot is due). Returns the screenshot if one was taken.
-    fn redraw(&mut self, capture: bool) -> Result<Option<RgbaImage>, RenderError> {
+    /// Sets the panel from a `planet.toml`'s text; a refused file keeps the planet.
+    fn load_toml(&mut self, name: &str, text: &str) {
+        let mut p = Params::default();
+        match p
+            .apply_toml(text, name)
+            .and_then(|_| crate::memory::check(&p))
+        {
+            Ok(()) => {
+                self.state.params = p;
+                self.state.time_s = self.state.params.time / crate::scene::TAU_PER_SECOND;
+                self.state.status = format!("loaded {name}");
+            }
+            Err(e) => self.state.status = e.to_string(),
+        }
+    }
+
+    /// What came from outside the panel: the page's requests and dropped files.
+    fn take_requests(&mut self, ctx: &egui::Context) {
+        for r in self.host.requests() {
+            match r {
+                Request::Link(hash) => {
+                    let errors = link::read(&mut self.state, &hash);
+                    self.state.status = errors.join("; ");
+                }
+                Request::Toml { name, text } => self.load_toml(&name, &text),
+                Request::Status(text) => self.state.status = text,
+                Request::Export(format, light) => self.start_export(ExportRequest {
+                    format,
+                    animation: None,
+                    light,
+                }),
+            }
+        }
+        for file in ctx.input(|i| i.raw.dropped_files.clone()) {
+            let name = file
+                .path()
+                .file_name()
+                .map(|n| n.to_string_lossy().into_owned())
+                .unwrap_or_default();
+            // The browser reads a file asynchronously: it comes back as a request.
+            #[cfg(target_arch = "wasm32")]
+            super::web::read_dropped(name, file);
+            #[cfg(not(target_arch = "wasm32"))]
+            match file.bytes() {
+                Ok(bytes) => self.load_bytes(&name, bytes),
+                Err(e) => self.state.status = format!("{name}: {e}"),
+            }
+        }
+    }
+
+    /// A dropped file's contents, as a `planet.toml`.
+    #[cfg(not(target_arch = "wasm32"))]
+    fn load_bytes(&mut self, name: &str, bytes: Vec<u8>) {
+        match String::from_utf8(bytes) {
+            Ok(text) => self.load_toml(name, &text),
+            Err(_) => self.state.status = format!("{name}: not a planet.toml (not text)"),
+        }
+    }
+
+    /// A screenshot of the next frame, whole window, into `self.shot`.
+    pub fn request_screenshot(&self, ctx: &egui::Context) {
+        let shot = self.shot.clone();
+        let ctx2 = ctx.clone();
+        ctx.request_screenshot(move |img| {
+            *shot.lock().unwrap() = Some(RgbaImage {
+                width: img.size[0] as u32,
+                height: img.size[1] as u32,
+                pixels: img.pixels.iter().map(|c| c.to_array()).collect(),
+            });
+            ctx2.request_repaint();
+        });
+    }
+
+    /// A screenshot requested earlier, once it has arrived.
+    pub fn take_screenshot(&self) -> Option<RgbaImage> {
+        self.shot.lock().unwrap().take()
+    }
+
+    /// One frame: update, the panel, the controls, and the planet drawn right of it.
+    /// With `keep_shot`, a screenshot that arrives stays for [`Viewer::take_screenshot`].
+    pub fn frame(&mut self, ui: &mut egui::Ui, keep_shot: bool) -> Actions {
         let now = Instant::now();
         let dt = now.duration_since(self.last).as_secs_f32();
         self.last = now;
         self.timings.frame_ms = self.timings.frame_ms * 0.9 + dt as f64 * 1e3 * 0.1;
+        let ctx = ui.ctx().clone();
         self.state.tick(dt);
+        self.take_requests(&ctx);
         self.poll_builds();
-        let Some(ui) = self.update_ui() else {
-            return Ok(None);
-        };
-        if ui.actions.reset_camera {
+        if !keep_shot && let Some(img) = self.take_screenshot() {
+            self.state.status = self.host.screenshot(&img);
+        }
+        let state = &mut self.state;
+        let (panel_state, timings) = (&mut self.panel, self.timings);
+        let mut actions = Actions::default();
+        egui::Panel::left("parameters")
+            .default_size(330.0)
+            .resizable(true)
+            .show(ui, |ui| {
+                actions = panel::show(ui, state, panel_state, &timings);
+            });
+        let rect = ui.available_rect_before_wrap();
+        orbit_controls(ui, rect, state);
+        keys(ui, state, &mut actions);
+        if actions.reset_camera {
             self.state.view.camera = OrbitCamera::default();
         }
-        if let Some(r) = ui.actions.export {
+        if let Some(r) = actions.export {
             self.start_export(r);
         }
+        if actions.screenshot {
+            self.request_screenshot(&ctx);
+        }
+        if actions.load && !self.host.pick_toml() {
+            self.state.status = "drop a planet.toml on the window to load it".into();
+        }
         self.request_builds();
-        self.render(&ui)?;
-        let shot = if capture || ui.actions.screenshot {
-            let img = self.read_back(&ui)?;
-            if ui.actions.screenshot {
-                self.state.status = self.save_screenshot(&img);
-            }
-            Some(img)
-        } else {
-            None
-        };
-        let g = self.gfx.as_mut().unwrap();
-        for id in &ui.output.textures_delta.free {
-            g.egui_renderer.free_texture(id);
-        }
-        Ok(shot)
-    }
-
-    /// Runs the panel and the mouse and key controls on this frame's input.
-    fn update_ui(&mut self) -> Option<FrameUi> {
-        let g = self.gfx.as_mut()?;
-        let raw = g.egui_state.take_egui_input(&g.window);
-        let state = &mut self.state;
-        let panel_state = &mut self.panel;
-        let timings = self.timings;
-        let mut actions = Actions::default();
-        let mut view_rect = egui::Rect::NOTHING;
-        let output = g.egui_ctx.run_ui(raw, |ui| {
-            egui::Panel::left("parameters")
-                .default_size(330.0)
-                .resizable(true)
-                .show(ui, |ui| {
-                    actions = panel::show(ui, state, panel_state, &timings);
-                });
-            view_rect = ui.available_rect_before_wrap();
-            orbit_controls(ui, view_rect, state);
-            keys(ui, state, &mut actions);
-        });
-        g.egui_state
-            .handle_platform_output(&g.window, output.platform_output.clone());
-        let ppp = output.pixels_per_point;
-        let paint = g.egui_ctx.tessellate(output.shapes.clone(), ppp);
-        for (id, deltas) in &output.textures_delta.set {
-            for delta in deltas {
-                g.egui_renderer
-                    .update_texture(&g.gpu.device, &g.gpu.queue, *id, delta);
-            }
-        }
-        let size = [g.config.width, g.config.height];
-        Some(FrameUi {
-            viewport: viewport_pixels(view_rect, ppp, size),
-            screen: egui_wgpu::ScreenDescriptor {
-                size_in_pixels: size,
-                pixels_per_point: ppp,
-            },
-            actions,
-            paint,
-            output,
-        })
-    }
-
-    /// Draws the planet and the UI into `target`.
-    fn draw(&mut self, ui: &FrameUi, target: &wgpu::TextureView) {
-        let look = Look::new(&self.state.drawn_params(self.shown_tau));
-        let g = self.gfx.as_mut().unwrap();
-        let mut encoder = g.gpu.device.create_command_encoder(&Default::default());
-        let t = Target {
-            view: target,
-            size: ui.screen.size_in_pixels,
-            viewport: ui.viewport,
-        };
-        g.renderer
-            .encode(&g.gpu, &mut encoder, t, &self.state.view, &look);
-        let extra = g.egui_renderer.update_buffers(
-            &g.gpu.device,
-            &g.gpu.queue,
-            &mut encoder,
-            &ui.paint,
-            &ui.screen,
-        );
+        // In the browser the builders run at a poll: this frame draws what it asked for.
+        self.poll_builds();
+        self.draw(ui, rect);
+        self.drawn += 1;
+        if self.edit_drawn
+            && let Some(t) = self.edit.take()
         {
-            let mut pass = encoder
-                .begin_render_pass(&wgpu::RenderPassDescriptor {
-                    label: Some("egui"),
-                    color_attachments: &[Some(wgpu::RenderPassColorAttachment {
-                        view: target,
-                        depth_slice: None,
-                        resolve_target: None,
-                        ops: wgpu::Operations {
-                            load: wgpu::LoadOp::Load,
-                            store: wgpu::StoreOp::Store,
-                        },
-                    })],
-                    depth_stencil_attachment: None,
-                    timestamp_writes: None,
-                    occlusion_query_set: None,
-                    multiview_mask: None,
-                })
-                .forget_lifetime();
-            g.egui_renderer.render(&mut pass, &ui.paint, &ui.screen);
+            self.timings.edit_ms = t.elapsed().as_secs_f64() * 1e3;
+            self.edit_drawn = false;
         }
-        g.gpu
-            .queue
-            .submit(extra.into_iter().chain([encoder.finish()]));
+        let times = [
+            self.timings.cpu_update_ms,
+            self.timings.ground_ms,
+            self.timings.edit_ms,
+        ];
+        self.host.shown(&self.state, self.drawn, rect, times);
+        ctx.request_repaint();
+        actions
     }
 
-    /// Renders the frame into the window's surface and presents it.
-    fn render(&mut self, ui: &FrameUi) -> Result<(), RenderError> {
-        let g = self.gfx.as_mut().unwrap();
-        let frame = match g.surface.get_current_texture() {
-            wgpu::CurrentSurfaceTexture::Success(t)
-            | wgpu::CurrentSurfaceTexture::Suboptimal(t) => t,
-            wgpu::CurrentSurfaceTexture::Outdated | wgpu::CurrentSurfaceTexture::Lost => {
-                g.surface.configure(&g.gpu.device, &g.config);
-                return Ok(());
-            }
-            _ => return Ok(()),
-        };
-        let view = frame.texture.create_view(&Default::default());
-        self.draw(ui, &view);
-        self.gfx.as_ref().unwrap().gpu.queue.present(frame);
-        Ok(())
-    }
-
-    /// The same frame again, into a texture that can be read back.
-    fn read_back(&mut self, ui: &FrameUi) -> Result<RgbaImage, RenderError> {
-        let size = ui.screen.size_in_pixels;
-        let format = self.gfx.as_ref().unwrap().config.format;
-        let tex = {
-            let gpu = &self.gfx.as_ref().unwrap().gpu;
-            crate::render::offscreen::target_texture(gpu, size, format)
-        };
-        let view = tex.create_view(&Default::default());
-        self.draw(ui, &view);
-        let bytes = read_texture(&self.gfx.as_ref().unwrap().gpu, &tex, 4)?;
-        let bgra = matches!(
-            format,
-            wgpu::TextureFormat::Bgra8Unorm | wgpu::TextureFormat::Bgra8UnormSrgb
+    /// Draws the planet into the view's texture and shows it over `rect`.
+    fn draw(&mut self, ui: &mut egui::Ui, rect: egui::Rect) {
+        let ppp = ui.ctx().pixels_per_point();
+        let size = [
+            ((rect.width() * ppp).round() as u32).max(1),
+            ((rect.height() * ppp).round() as u32).max(1),
+        ];
+        let look = Look::new(&self.state.drawn_params(self.shown_tau));
+        let g = &mut self.gfx;
+        let view = g.texture(size).view.clone();
+        let id = g.texture.as_ref().unwrap().id;
+        let mut encoder = g.gpu.device.create_command_encoder(&Default::default());
+        g.renderer.encode(
+            &g.gpu,
+            &mut encoder,
+            Target::full(&view, size),
+            &self.state.view,
+            &look,
         );
-        let pixels = bytes
-            .chunks_exact(4)
-            .map(|c| {
-                if bgra {
-                    [c[2], c[1], c[0], 255]
-                } else {
-                    [c[0], c[1], c[2], 255]
-                }
-            })
-            .collect();
-        Ok(RgbaImage {
-            width: size[0],
-            height: size[1],
-            pixels,
-        })
+        g.gpu.queue.submit([encoder.finish()]);
+        let uv = egui::Rect::from_min_max(egui::pos2(0.0, 0.0), egui::pos2(1.0, 1.0));
+        ui.painter().image(id, rect, uv, egui::Color32::WHITE);
     }
-
-    /// Saves an F12 screenshot into the output folder; the status line to show.
-    fn save_screenshot(&self, img: &RgbaImage) -> String {
-        let secs = std::time::SystemTime::now()
-            .duration_since(std::time::UNIX_EPOCH)
-            .map(|d| d.as_secs())
-            .unwrap_or(0);
-        let path = self.opts.out_dir.join(format!("screenshot-{secs}.png"));
-        match crate::atomic::prepare_dir(&self.opts.out_dir).and_then(|_| img.write_png(&path)) {
-            Ok(()) => format!("saved {}", path.display()),
-            Err(e) => format!("screenshot failed: {e}"),
-        }
-    }
-}
-
-/// What one frame's UI produced: the egui output to paint and the panel's requests.
-struct FrameUi {
-    output: egui::FullOutput,
-    paint: Vec<egui::ClippedPrimitive>,
-    screen: egui_wgpu::ScreenDescriptor,
-    /// The 3D view's area, in pixels.
-    viewport: crate::render::Viewport,
-    actions: Actions,
-}
-
-/// The 3D view: the area right of the panel, in pixels, kept inside the surface.
-fn viewport_pixels(rect: egui::Rect, ppp: f32, size: [u32; 2]) -> crate::render::Viewport {
-    let (sw, sh) = (size[0] as f32, size[1] as f32);
-    let x = (rect.min.x * ppp).clamp(0.0, sw - 1.0);
-    let y = (rect.min.y * ppp).clamp(0.0, sh - 1.0);
-    [
-        x,
-        y,
-        (rect.width() * ppp).clamp(1.0, sw - x),
-        (rect.height() * ppp).clamp(1.0, sh - y),
-    ]
 }
 
 /// OrbitControls over the 3D view: left drag rotates, right drag pans, the wheel zooms.
@@ -581,65 +546,22 @@ fn keys(ui: &mut egui::Ui, state: &mut UiState, actions: &mut Actions) {
     });
 }
 
-impl ApplicationHandler for App {
-    fn resumed(&mut self, event_loop: &ActiveEventLoop) {
-        if self.gfx.is_none()
-            && let Err(e) = self.init(event_loop)
-        {
-            self.error = Some(e);
-            event_loop.exit();
-        }
+/// eframe's device for the renderer: the backends this build has, the limits
+/// [`Gpu::limits`] asks (WebGL2's on GL), no dithering of the planet's colours.
+pub(crate) fn wgpu_options() -> egui_wgpu::WgpuConfiguration {
+    let mut setup = egui_wgpu::WgpuSetupCreateNew::without_display_handle();
+    #[cfg(not(target_arch = "wasm32"))]
+    {
+        setup.instance_descriptor.backends =
+            wgpu::Backends::from_env().unwrap_or(wgpu::Backends::PRIMARY);
     }
-
-    fn window_event(&mut self, event_loop: &ActiveEventLoop, _: WindowId, event: WindowEvent) {
-        let Some(g) = self.gfx.as_mut() else { return };
-        let _ = g.egui_state.on_window_event(&g.window, &event);
-        match event {
-            WindowEvent::CloseRequested => event_loop.exit(),
-            WindowEvent::Resized(size) => g.resize(size),
-            WindowEvent::RedrawRequested => {
-                self.frame += 1;
-                let last = self.opts.frames.is_some_and(|n| self.frame >= n);
-                let capture = last && self.opts.screenshot.is_some();
-                match self.redraw(capture) {
-                    Ok(Some(img)) if capture => {
-                        let path = self.opts.screenshot.clone().unwrap();
-                        if let Err(e) = img.write_png(&path) {
-                            self.error = Some(RenderError::Device(e.to_string()));
-                        }
-                    }
-                    Ok(_) => {}
-                    Err(e) => {
-                        self.error = Some(e);
-                        event_loop.exit();
-                    }
-                }
-                if last {
-                    event_loop.exit();
-                }
-            }
-            _ => {}
-        }
-    }
-
-    fn about_to_wait(&mut self, _: &ActiveEventLoop) {
-        if let Some(g) = &self.gfx {
-            g.window.request_redraw();
-        }
-    }
-}
-
-/// Opens the viewer window and runs until it is closed (or `frames` have been drawn).
-/// Returns the number of frames drawn.
-pub fn run(opts: ViewerOptions) -> Result<u32, RenderError> {
-    let event_loop = EventLoop::new().map_err(|e| RenderError::Window(e.to_string()))?;
-    event_loop.set_control_flow(ControlFlow::Poll);
-    let mut app = App::new(opts);
-    event_loop
-        .run_app(&mut app)
-        .map_err(|e| RenderError::Window(e.to_string()))?;
-    match app.error {
-        Some(e) => Err(e),
-        None => Ok(app.frame),
+    setup.device_descriptor = Arc::new(|adapter| wgpu::DeviceDescriptor {
+        label: Some("little-planet"),
+        required_limits: Gpu::limits(adapter),
+        ..Default::default()
+    });
+    egui_wgpu::WgpuConfiguration {
+        wgpu_setup: egui_wgpu::WgpuSetup::CreateNew(setup),
+        ..Default::default()
     }
 }

@@ -1,11 +1,18 @@
-//! `planet view`: an interactive window over the shared renderer. The UI state is plain
-//! data ([`state`]), the panel is built from the parameter specs ([`panel`]), shells are
-//! rebuilt off the UI thread with the newest request winning ([`worker`]), and the window
-//! loop lives in [`app`].
+//! `planet view` and the page: one eframe app (`app`) in a window (`native`) and in the
+//! browser (`web`, started by src/web/viewer). The UI state is plain data ([`state`]), the
+//! panel is built from the parameter specs ([`panel`]), the page's link from the table's
+//! keys ([`link`]), and shells are rebuilt off the UI thread with the newest request
+//! winning ([`worker`]).
 
-pub mod app;
+pub(crate) mod app;
+pub mod link;
+#[cfg(not(target_arch = "wasm32"))]
+mod native;
 pub mod panel;
 pub mod state;
+#[cfg(target_arch = "wasm32")]
+pub mod web;
 pub mod worker;
 
-pub use app::{ViewerOptions, run};
+#[cfg(not(target_arch = "wasm32"))]
+pub use native::{ViewerOptions, run};

@@ -6,6 +6,7 @@
 
 use super::state::UiState;
 use crate::export::Format;
+use crate::export::gltf::Light;
 use crate::params::{Color, Group, Panel, ParamKind, ParamSpec, Params};
 use crate::render::Shading;
 use crate::shell::Shell;
@@ -16,6 +17,8 @@ pub struct Actions {
     pub export: Option<ExportRequest>,
     pub screenshot: bool,
     pub reset_camera: bool,
+    /// Load a `planet.toml` (the page's file picker).
+    pub load: bool,
 }
 
 /// An export the panel asks for: the format, and the animation to export from the time
@@ -25,6 +28,8 @@ pub struct ExportRequest {
     pub format: Format,
     /// Seconds, frames per second, looped.
     pub animation: Option<(f32, u32, bool)>,
+    /// The glTF light (`--light`).
+    pub light: Light,
 }
 
 /// Timings shown in the panel, milliseconds.
@@ -33,6 +38,9 @@ pub struct Timings {
     pub frame_ms: f64,
     pub cpu_update_ms: f64,
     pub ground_ms: f64,
+    /// The last edit of the ground or atmosphere: from the frame that took it to the end
+    /// of the frame that drew the rebuilt shells.
+    pub edit_ms: f64,
 }
 
 /// The panel's edit state that is not a parameter.
@@ -44,8 +52,10 @@ pub struct PanelState {
     /// The exported animation's frames per second.
     pub fps: u32,
     pub looped: bool,
-    /// The folder exports and screenshots go to (`--out`), as the panel names it.
-    pub out_dir: String,
+    /// The glTF light of an export (`--light`).
+    pub light: Light,
+    /// Where exports and screenshots go (`--out`, or downloads), as the button says it.
+    pub export_label: String,
 }
 
 impl Default for PanelState {
@@ -55,7 +65,8 @@ impl Default for PanelState {
             animate_seconds: 0.0,
             fps: crate::animation::DEFAULT_FPS,
             looped: false,
-            out_dir: "out".into(),
+            light: Light::default(),
+            export_label: "export to out".into(),
         }
     }
 }
@@ -150,8 +161,8 @@ pub fn show(
     let mut actions = Actions::default();
     ui.heading("little planet");
     ui.label(format!(
-        "frame {:.1} ms · CPU update {:.2} ms (water + clouds) · ground {:.0} ms",
-        timings.frame_ms, timings.cpu_update_ms, timings.ground_ms
+        "frame {:.1} ms · CPU update {:.2} ms (water + clouds) · ground {:.0} ms · edit {:.0} ms",
+        timings.frame_ms, timings.cpu_update_ms, timings.ground_ms, timings.edit_ms
     ));
     ui.separator();
     egui::ScrollArea::vertical().show(ui, |ui| {
@@ -241,12 +252,21 @@ fn output_controls(ui: &mut egui::Ui, panel: &mut PanelState, actions: &mut Acti
                             ui.selectable_value(&mut panel.export_format, f, f.name());
                         }
                     });
-                if ui.button(format!("export to {}", panel.out_dir)).clicked() {
+                if ui.button(&panel.export_label).clicked() {
                     let a = panel.animate_seconds;
                     actions.export = Some(ExportRequest {
                         format: panel.export_format,
                         animation: (a > 0.0).then_some((a, panel.fps, panel.looped)),
+                        light: panel.light,
                     });
+                }
+            });
+            ui.horizontal(|ui| {
+                ui.label("glTF light").on_hover_text(
+                    "blender: pi x 683 lux for Blender's importer; viewer: pi lux for three.js and the web's viewers",
+                );
+                for l in Light::ALL {
+                    ui.radio_value(&mut panel.light, l, l.name());
                 }
             });
             ui.horizontal(|ui| {
@@ -265,8 +285,17 @@ fn output_controls(ui: &mut egui::Ui, panel: &mut PanelState, actions: &mut Acti
                 );
                 ui.checkbox(&mut panel.looped, "loop");
             });
-            if ui.button("screenshot (F12)").clicked() {
-                actions.screenshot = true;
-            }
+            ui.horizontal(|ui| {
+                if ui.button("screenshot (F12)").clicked() {
+                    actions.screenshot = true;
+                }
+                if ui
+                    .button("load planet.toml")
+                    .on_hover_text("or drop one on the planet")
+                    .clicked()
+                {
+                    actions.load = true;
+                }
+            });
         });
 }

@@ -1,7 +1,10 @@
 #!/usr/bin/env bash
 # Builds the web from this checkout:
+#   out/web/index.html       the viewer: `planet view` in the browser (src/web/viewer)
+#   out/web/viewer/          its WebAssembly module and JavaScript
 #   out/web/little-planet/   the planet's core for JavaScript, an npm package folder: the
 #                            WebAssembly module (simd128), its ES module and typed index.d.ts
+# Any static server serves the folder: python3 -m http.server -d out/web
 # Installs the wasm32 target, and wasm-bindgen-cli pinned to the crate's version into the
 # target directory, when they are missing; runs wasm-opt where binaryen is installed.
 #   bash src/web/build.sh
@@ -28,8 +31,11 @@ fi
 # The kernels' simd128 tier needs the feature at compile time: WebAssembly has no run-time
 # detection. Every browser and Node 16.4+ run it.
 export CARGO_TARGET_WASM32_UNKNOWN_UNKNOWN_RUSTFLAGS="-C target-feature=+simd128"
+# Two builds: in one, cargo would unify the core's features with the viewer's (the GPU stack).
 cargo build --release --locked -p little-planet-web --lib --target "$target" --quiet
+cargo build --release --locked -p little-planet-viewer --lib --target "$target" --quiet
 wasm="$target_dir/$target/release/little_planet_web.wasm"
+viewer_wasm="$target_dir/$target/release/little_planet_viewer.wasm"
 
 pkg=out/web/little-planet
 rm -rf "$pkg.part"
@@ -39,11 +45,13 @@ mkdir -p "$pkg.part"
 if [ ! -x src/web/node_modules/.bin/wasm-opt ]; then
   npm ci --prefix src/web --no-audit --no-fund --loglevel=error
 fi
+wasm_opt() {
+  src/web/node_modules/.bin/wasm-opt -O3 --enable-simd --enable-bulk-memory \
+    --enable-nontrapping-float-to-int --enable-sign-ext --enable-mutable-globals \
+    --enable-reference-types --enable-multivalue "$1" -o "$1"
+}
 bytes_bindgen=$(stat -c %s "$pkg.part/little_planet_core_bg.wasm")
-src/web/node_modules/.bin/wasm-opt -O3 --enable-simd --enable-bulk-memory \
-  --enable-nontrapping-float-to-int --enable-sign-ext --enable-mutable-globals \
-  --enable-reference-types --enable-multivalue \
-  "$pkg.part/little_planet_core_bg.wasm" -o "$pkg.part/little_planet_core_bg.wasm"
+wasm_opt "$pkg.part/little_planet_core_bg.wasm"
 cp src/web/index.js "$pkg.part/"
 cat > "$pkg.part/package.json" <<JSON
 {
@@ -65,3 +73,18 @@ mv "$pkg.part" "$pkg"
 size=$(stat -c %s "$pkg/little_planet_core_bg.wasm")
 gz=$(gzip -9 -c "$pkg/little_planet_core_bg.wasm" | wc -c)
 echo "src/web/build.sh: $pkg: the module $(stat -c %s "$wasm") bytes from cargo, $bytes_bindgen from wasm-bindgen, $size from wasm-opt, $gz gzipped"
+
+# The viewer: the page and its module.
+site=out/web
+rm -rf "$site/viewer.part"
+"$bindgen_root/bin/wasm-bindgen" "$viewer_wasm" --target web --no-typescript \
+  --out-dir "$site/viewer.part" --out-name little_planet_viewer
+viewer_bindgen=$(stat -c %s "$site/viewer.part/little_planet_viewer_bg.wasm")
+wasm_opt "$site/viewer.part/little_planet_viewer_bg.wasm"
+rm -f "$site/viewer.part/.gitignore"
+rm -rf "$site/viewer"
+mv "$site/viewer.part" "$site/viewer"
+cp src/web/viewer/index.html "$site/index.html"
+size=$(stat -c %s "$site/viewer/little_planet_viewer_bg.wasm")
+gz=$(gzip -9 -c "$site/viewer/little_planet_viewer_bg.wasm" | wc -c)
+echo "src/web/build.sh: $site/index.html: the viewer $(stat -c %s "$viewer_wasm") bytes from cargo, $viewer_bindgen from wasm-bindgen, $size from wasm-opt, $gz gzipped"

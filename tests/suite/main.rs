@@ -34,3 +34,4 @@ mod sphere;
 mod usd;
 mod web;
 mod web_core;
+mod web_viewer;

@@ -39,6 +39,10 @@ pub enum Tool {
     /// The core for JavaScript, `out/web/little-planet` (`src/web/build.sh`), and node to
     /// run it.
     WebCore,
+    /// playwright-core (npm, `tests/tools`), which drives Chromium through the page.
+    Playwright,
+    /// The site, `out/web/index.html` and its viewer (`src/web/build.sh`), and node.
+    WebSite,
     /// A Python 3.11 or later with numpy (`python3` on PATH, else Debian's
     /// `/usr/bin/python3`, which Blender uses).
     PythonNumpy,
@@ -60,6 +64,8 @@ impl Tool {
             }
             Tool::ThreeJs => "three.js: npm ci --prefix tests/tools",
             Tool::WebCore => "the JavaScript module: bash src/web/build.sh (and node)",
+            Tool::Playwright => "playwright-core: npm ci --prefix tests/tools",
+            Tool::WebSite => "the site: bash src/web/build.sh (and node)",
         }
     }
 
@@ -96,6 +102,18 @@ impl Tool {
             Tool::WebCore => {
                 let pkg = Path::new(env!("CARGO_MANIFEST_DIR")).join("out/web/little-planet");
                 (pkg.join("index.js").is_file() && which("node").is_some()).then_some(pkg)
+            }
+            Tool::Playwright => {
+                let pw = Path::new(env!("CARGO_MANIFEST_DIR"))
+                    .join("tests/tools/node_modules/playwright-core/package.json");
+                pw.is_file().then_some(pw)
+            }
+            Tool::WebSite => {
+                let site = Path::new(env!("CARGO_MANIFEST_DIR")).join("out/web");
+                (site.join("index.html").is_file()
+                    && site.join("viewer/little_planet_viewer_bg.wasm").is_file()
+                    && which("node").is_some())
+                .then_some(site)
             }
             Tool::PythonNumpy => [which("python3"), Some(PathBuf::from("/usr/bin/python3"))]
                 .into_iter()

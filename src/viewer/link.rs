@@ -1,0 +1,199 @@
+//! The page's link: the parameters that differ from the defaults, as the table's keys, and
+//! the view's own keys (`shading`, `wireframe`, `play`), in a URL fragment such as
+//! `#seed=7&sea_level=10&shading=pixel`. Reading one applies each assignment by the table's
+//! rules; a refused one keeps the default and gives the table's message.
+
+use super::state::UiState;
+use crate::params::Params;
+use crate::render::{Shading, View};
+
+/// The view's keys beside the table's.
+const VIEW_KEYS: [&str; 3] = ["shading", "wireframe", "play"];
+
+/// `text` with the characters that a fragment's `key=value&...` cannot hold as `%XX`.
+fn escape(text: &str) -> String {
+    let mut out = String::new();
+    for b in text.bytes() {
+        match b {
+            b'A'..=b'Z' | b'a'..=b'z' | b'0'..=b'9' | b'-' | b'_' | b'.' | b'~' | b'+' => {
+                out.push(b as char)
+            }
+            _ => out.push_str(&format!("%{b:02X}")),
+        }
+    }
+    out
+}
+
+/// `%XX` decoded (a malformed escape stays as written).
+fn unescape(text: &str) -> String {
+    let bytes = text.as_bytes();
+    let mut out = Vec::with_capacity(bytes.len());
+    let mut i = 0;
+    while i < bytes.len() {
+        let hex = bytes.get(i + 1..i + 3).and_then(|h| {
+            std::str::from_utf8(h)
+                .ok()
+                .and_then(|h| u8::from_str_radix(h, 16).ok())
+        });
+        match (bytes[i], hex) {
+            (b'%', Some(b)) => {
+                out.push(b);
+                i += 3;
+            }
+            (b, _) => {
+                out.push(b);
+                i += 1;
+            }
+        }
+    }
+    String::from_utf8_lossy(&out).into_owned()
+}
+
+/// The fragment (without `#`) for what `state` shows.
+pub fn write(state: &UiState) -> String {
+    let defaults = Params::default();
+    let mut parts = Vec::new();
+    for spec in Params::specs() {
+        let now = state.params.value_text(spec.key);
+        if now != defaults.value_text(spec.key) {
+            parts.push(format!("{}={}", spec.key, escape(&now)));
+        }
+    }
+    let view = View::default();
+    if state.view.shading != view.shading {
+        parts.push(format!("shading={}", state.view.shading.name()));
+    }
+    if state.view.wireframe {
+        parts.push("wireframe=on".into());
+    }
+    if !state.playing {
+        parts.push("play=off".into());
+    }
+    parts.join("&")
+}
+
+/// `on` / `off` (also `true` / `false`, `1` / `0`).
+fn switch(key: &str, value: &str) -> Result<bool, String> {
+    match value {
+        "on" | "true" | "1" => Ok(true),
+        "off" | "false" | "0" => Ok(false),
+        _ => Err(format!(
+            "`{key}` = `{value}` is not allowed: expected on or off"
+        )),
+    }
+}
+
+/// Applies the fragment `link` (with or without `#`) to the defaults: `state`'s parameters
+/// and view become the link's. Each refused assignment keeps its default; their messages,
+/// in the link's order.
+pub fn read(state: &mut UiState, link: &str) -> Vec<String> {
+    let link = link.strip_prefix('#').unwrap_or(link);
+    let mut params = Params::default();
+    let mut view = View {
+        camera: state.view.camera,
+        ..View::default()
+    };
+    let mut playing = true;
+    let mut errors = Vec::new();
+    for part in link.split('&').filter(|p| !p.is_empty()) {
+        let (key, value) = match part.split_once('=') {
+            Some((k, v)) => (unescape(k), unescape(v)),
+            None => (unescape(part), String::new()),
+        };
+        let done = match key.as_str() {
+            "shading" => value
+                .parse::<Shading>()
+                .map(|s| view.shading = s)
+                .map_err(|_| {
+                    format!(
+                        "`shading` = `{value}` is not allowed: expected {}",
+                        Shading::NAMES.join(", ")
+                    )
+                }),
+            "wireframe" => switch(&key, &value).map(|on| view.wireframe = on),
+            "play" => switch(&key, &value).map(|on| playing = on),
+            _ => {
+                let mut p = params.clone();
+                p.set(&key, &value)
+                    .and_then(|_| p.validate())
+                    .and_then(|_| crate::memory::check(&p))
+                    .map(|_| params = p)
+                    .map_err(|e| e.to_string())
+            }
+        };
+        if let Err(e) = done {
+            errors.push(e);
+        }
+    }
+    debug_assert!(VIEW_KEYS.iter().all(|k| Params::spec(k).is_err()));
+    state.params = params;
+    state.view = view;
+    state.playing = playing;
+    state.time_s = state.params.time / crate::scene::TAU_PER_SECOND;
+    errors
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn state() -> UiState {
+        UiState::new(Params::default(), View::default())
+    }
+
+    #[test]
+    fn a_link_carries_what_differs_and_comes_back_unchanged() {
+        let mut s = state();
+        assert_eq!(write(&s), "");
+        s.params.set("seed", "7").unwrap();
+        s.params.set("sea_level", "10").unwrap();
+        s.params.set("cloud_color", "#102030").unwrap();
+        s.view.shading = Shading::Pixel;
+        s.playing = false;
+        let link = write(&s);
+        for key in [
+            "seed=7",
+            "sea_level=10",
+            "cloud_color=%23102030",
+            "shading=pixel",
+            "play=off",
+        ] {
+            assert!(link.contains(key), "{link}");
+        }
+        let mut t = state();
+        assert!(read(&mut t, &format!("#{link}")).is_empty());
+        assert_eq!(t.params, s.params);
+        assert_eq!(t.view, s.view);
+        assert!(!t.playing);
+    }
+
+    #[test]
+    fn a_refused_value_keeps_its_default_with_the_tables_message() {
+        let mut s = state();
+        let errors = read(&mut s, "#seed=7&sea_level=1e9&shading=x&wireframe=on");
+        assert_eq!(s.params.seed, 7);
+        assert_eq!(s.params.sea_level, Params::default().sea_level);
+        assert!(s.view.wireframe);
+        assert_eq!(s.view.shading, Shading::Cpu);
+        let mut p = Params::default();
+        let want = p
+            .set("sea_level", "1e9")
+            .and_then(|_| p.validate())
+            .unwrap_err()
+            .to_string();
+        assert_eq!(errors[0], want);
+        assert!(
+            errors[1].starts_with("`shading` = `x` is not allowed"),
+            "{errors:?}"
+        );
+        assert_eq!(errors.len(), 2);
+    }
+
+    #[test]
+    fn escapes_round_trip() {
+        for text in ["#a0b1c2", "a b&c=d%", "plain"] {
+            assert_eq!(unescape(&escape(text)), text);
+        }
+        assert_eq!(unescape("%zz%4"), "%zz%4");
+    }
+}
