@@ -92,6 +92,11 @@ pub(crate) trait Host {
     fn shown(&mut self, _state: &UiState, _drawn: u64, _view: egui::Rect, _times: [f64; 3]) {}
     /// The export button's words.
     fn export_label(&self) -> String;
+    /// The folder whose disk an animation's export must fit on (the window's `--out`; the
+    /// page has none, and downloads have no disk to ask about).
+    fn out_dir(&self) -> &std::path::Path {
+        std::path::Path::new("")
+    }
     /// Opens a file picker for a `planet.toml` (the page's); false where there is none.
     fn pick_toml(&mut self) -> bool {
         false
@@ -328,7 +333,7 @@ impl Viewer {
         };
         let params = self.state.params_now();
         if let Some(a) = &animation
-            && let Err(e) = export::check_animation(a, &params, request.format, ".".as_ref())
+            && let Err(e) = export::check_animation(a, &params, request.format, self.host.out_dir())
         {
             self.state.status = format!("export refused: {e}");
             return;

@@ -81,6 +81,10 @@ impl Host for Folder {
     fn export_label(&self) -> String {
         format!("export to {}", self.out_dir.display())
     }
+
+    fn out_dir(&self) -> &std::path::Path {
+        &self.out_dir
+    }
 }
 
 /// The window's app: the viewer, and the `--frames` / `--screenshot` count.
