@@ -27,6 +27,9 @@ pub const MIN_FPS: u32 = 1;
 pub const MAX_FPS: u32 = 240;
 /// The default frame rate (Blender's and the glTF importer's default scene rate).
 pub const DEFAULT_FPS: u32 = 24;
+/// The number of an animation's frame 0 in every file: Blender's first frame (a flipbook's
+/// `water_0001`, USD's time code, the `.blend`'s start).
+pub const FIRST_FRAME: usize = 1;
 
 /// The time tau of frame `k` (from 0; negative before the start) of an animation that
 /// starts at `time` and plays `fps` frames a second: `time + 4 k / fps`, in f64, rounded
@@ -96,7 +99,8 @@ impl Animation {
     pub fn params(&self, params: &Params) -> Params {
         let mut p = params.clone();
         if self.looped {
-            p.loop_period = (self.steps() as f64 / self.fps as f64 * TAU_PER_SECOND as f64) as f32;
+            // The loop is as long as the animation's last frame is from its first.
+            p.loop_period = frame_time(0.0, self.steps() as f64, self.fps as f64);
         }
         p
     }

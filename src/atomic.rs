@@ -22,7 +22,7 @@
 //! Ctrl-C removes the temporaries at once ([`remove_pending`]).
 //!
 //! The test hook `LITTLE_PLANET_KILL_AT=N` makes the process kill itself with SIGKILL at
-//! the N-th step of a commit (`tests/atomic.rs` kills at every step).
+//! the N-th step of a commit (`tests/suite/atomic.rs` kills at every step).
 
 use crate::error::ExportError;
 use std::borrow::Cow;

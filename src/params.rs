@@ -339,14 +339,19 @@ fn unknown_key(key: &str) -> ParamError {
     }
 }
 
+/// The weather the paper's planet has: at this temperature and humidity the sea level and
+/// cloud density are the parameters' own (the defaults of `temperature` and `humidity`).
+pub const REFERENCE_TEMPERATURE: f32 = 18.0;
+pub const REFERENCE_HUMIDITY: f32 = 80.0;
+
 define_params! {
     Weather {
         /// Average temperature in degrees C. Raising it raises the sea level by the same
         /// amount (sea level used = sea_level + temperature - 18).
-        temperature: f32 = 18.0, range: Some((-100.0, 100.0)), rebuilds: [Water];
+        temperature: f32 = REFERENCE_TEMPERATURE, range: Some((-100.0, 100.0)), rebuilds: [Water];
         /// Humidity in percent. Raising it raises the cloud density by the same amount / 100,
         /// clamped to 0..1 (density used = cloud_density + (humidity - 80) / 100).
-        humidity: f32 = 80.0, range: Some((0.0, 100.0)), rebuilds: [];
+        humidity: f32 = REFERENCE_HUMIDITY, range: Some((0.0, 100.0)), rebuilds: [];
     }
     Planet {
         /// Mountain altitude A: the elevation is A times the nine-octave noise sum.
@@ -574,12 +579,12 @@ impl Params {
 
     /// The sea level the shells use: `sea_level + (temperature - 18)`.
     pub fn effective_sea_level(&self) -> f32 {
-        self.sea_level + (self.temperature - 18.0)
+        self.sea_level + (self.temperature - REFERENCE_TEMPERATURE)
     }
 
     /// The cloud density the shells use: `clamp(cloud_density + (humidity - 80) / 100, 0, 1)`.
     pub fn effective_cloud_density(&self) -> f32 {
-        (self.cloud_density + (self.humidity - 80.0) / 100.0).clamp(0.0, 1.0)
+        (self.cloud_density + (self.humidity - REFERENCE_HUMIDITY) / 100.0).clamp(0.0, 1.0)
     }
 }
 

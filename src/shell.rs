@@ -48,18 +48,24 @@ impl Shell {
         self as usize
     }
 
-    /// Whether the shell moves with time (the original's tau): water and clouds.
     /// Whether the shell casts shadows: only the ground did in the original (the Blender
     /// scene turns the others' shadows off).
     pub const fn casts_shadow(self) -> bool {
         matches!(self, Shell::Ground)
     }
 
+    /// Whether the shell moves with time (the original's tau): water and clouds.
     pub const fn is_animated(self) -> bool {
         match self {
             Shell::Water | Shell::Clouds => true,
             Shell::Ground | Shell::Atmosphere | Shell::Sun => false,
         }
+    }
+
+    /// Whether the shell's triangles change with time: the clouds, cut along the cloud
+    /// limit (Blender can motion-blur only a mesh whose topology stays).
+    pub const fn changes_topology(self) -> bool {
+        matches!(self, Shell::Clouds)
     }
 
     /// Whether an OBJ export holds the shell: the sun is only in glTF, beside its light.

@@ -15,9 +15,20 @@ Blender's Z up, so that the meshes hold Rust's numbers as they are.
   `planet export --animate`, bit for bit.
 - Each frame depends only on the file and its frame number: a render farm may split the
   frames over processes.
+- Motion blur: at a subframe the handler moves only the shells whose topology stays (the
+  water, at frame + subframe); the clouds, cut anew each frame, stay the frame's and
+  render sharp.
+- Adding a planet turns on Render > Lock Interface: the handler changes meshes while a
+  render reads them, which Blender allows only with the interface locked
+  (`bpy.app.handlers`, "Note on Altering Data"). The panel warns where it is off.
+- A value the parameter table or the memory check refuses shows in the panel (and in a
+  popup where a window is open); the planet keeps its last good state.
+- Linked duplicates (Alt+D) share the shells' meshes, so they share the parameters too:
+  an edit of one is copied to the others. Full duplicates (Shift+D) and appended planets
+  are planets of their own.
 - The collection, the meshes, materials and render settings come from the scene builder
-  `planet export --format blend` runs (`blender_scene.py` and `blender_mesh.py`, shipped
-  beside this file): one copy, not two.
+  `planet export --format blend` runs (`blender_scene.py` and `blender_mesh.py`, modules
+  of this add-on): one copy, not two.
 """
 
 bl_info = {
@@ -31,25 +42,42 @@ bl_info = {
 }
 
 import concurrent.futures
+import importlib
+import importlib.util
 import json
 import math
 
 import bpy
 from bpy.app.handlers import persistent
 
-try:
-    from . import little_planet as lp
-    from . import blender_mesh, blender_scene
+from . import blender_mesh, blender_scene
 
+
+def load_module():
+    """`little_planet`: inside the legacy add-on's folder (Blender 3.x), or installed by
+    Blender from the extension's wheel for this platform (4.2 and later)."""
+    inside = __name__ + ".little_planet"
+    if importlib.util.find_spec(inside) is not None:
+        return importlib.import_module(inside)
+    return importlib.import_module("little_planet")
+
+
+try:
+    lp = load_module()
     IMPORT_ERROR = None
 except Exception as e:  # a module built for another platform or Python
     lp = None
-    blender_mesh = blender_scene = None
     IMPORT_ERROR = (
         "Little Planet's native module does not load in this Blender "
-        f"({e}); it needs a 64-bit Linux Blender with Python 3.11 or later. "
-        "Rebuild the add-on on this machine: bash src/python/build.sh"
+        f"({e}); it needs Python 3.11 or later and the add-on's zip for this platform "
+        "(README.md, \"In Blender\"). Or build the add-on on this machine: bash src/python/build.sh"
     )
+
+# What scene.json says of the shells: whose triangles change with time (the clouds, cut
+# anew each frame), and which a motion-blur subframe moves (animated, one topology).
+SHELLS = json.loads(lp.scene_json(None))["shells"] if lp else []
+CHANGING = [s["name"] for s in SHELLS if s["topology_changes"]]
+BLURRED = [s["name"] for s in SHELLS if s["animated"] and not s["topology_changes"]]
 
 
 def specs():
@@ -69,6 +97,8 @@ def make_props():
     default and effect (as the tooltip) come from the table."""
     ann = {
         "is_planet": bpy.props.BoolProperty(default=False, options={"HIDDEN"}),
+        # The last refusal (the table's or the memory check's message), shown by the panel.
+        "error": bpy.props.StringProperty(default="", options={"HIDDEN"}),
         "exact_normals": bpy.props.BoolProperty(
             name="Exact normals",
             description="The CPU's exact vertex normals, as every export carries them: custom "
@@ -117,11 +147,13 @@ def params_of(props):
 
 
 def frame_index(scene):
+    """The animation's frame number (0 at the scene's start; a motion-blur step adds its
+    subframe) and the frame rate."""
     fps = scene.render.fps / scene.render.fps_base
-    return scene.frame_current - scene.frame_start, fps
+    return scene.frame_current - scene.frame_start + scene.frame_subframe, fps
 
 
-# The clouds' new topology is found here while Blender takes the other shells.
+# A changing shell's new topology is found here while Blender takes the other shells.
 TOPOLOGY = concurrent.futures.ThreadPoolExecutor(max_workers=1)
 
 
@@ -129,30 +161,35 @@ def shells_of(root):
     return {c["little_planet_shell"]: c for c in root.children if "little_planet_shell" in c}
 
 
-def rebuild(root, names, scene, params):
-    """Rebuilds shells `names` of planet `root` from `params` (`params_of`) at the scene's
-    current frame."""
-    objs = shells_of(root)
+def meshes_at(params, names, scene):
+    """Shells `names` of `params` at the scene's frame, all built before any is written."""
     k, fps = frame_index(scene)
     meshes = {}
-    if any(n in lp.ANIMATED for n in names):
-        water, clouds = lp.frame(params, k, fps)
-        meshes.update(water=water, clouds=clouds)
-    rest = [n for n in names if n not in lp.ANIMATED]
+    if all(n in names for n in lp.ANIMATED):
+        meshes.update(zip(lp.ANIMATED, lp.frame(params, k, fps)))
+    rest = [n for n in names if n not in meshes]
     if rest:
-        p = dict(params, time=lp.frame_time(params, k, fps))
-        meshes.update(lp.build(p, rest))
+        meshes.update(lp.build(dict(params, time=lp.frame_time(params, k, fps)), rest))
+    return meshes
+
+
+def rebuild(root, names, scene, params, record=True):
+    """Rebuilds shells `names` of planet `root` from `params` (`params_of`) at the scene's
+    current frame; `record`: remember `params` as what the planet was built with."""
+    objs = shells_of(root)
+    meshes = meshes_at(params, names, scene)
     exact = root.little_planet.exact_normals
-    # The clouds' new topology (edges, corner UVs) is found on another thread while Blender
-    # takes the other shells.
-    clouds = TOPOLOGY.submit(blender_mesh.topology_of, meshes["clouds"], lp.edges) if "clouds" in meshes else None
+    # A new topology (edges, corner UVs) is found on another thread while Blender takes the
+    # other shells.
+    pending = {n: TOPOLOGY.submit(blender_mesh.topology_of, meshes[n], lp.edges) for n in CHANGING if n in meshes}
     for name in names:
         if name in objs:
-            prepared = clouds.result if name == "clouds" else None
+            prepared = pending[name].result if name in pending else None
             blender_mesh.set_mesh(
-                objs[name].data, meshes[name], name == "clouds", exact, lp.edges, prepared, name in lp.ANIMATED
+                objs[name].data, meshes[name], name in CHANGING, exact, lp.edges, prepared, name in lp.ANIMATED
             )
-    root["little_planet_built"] = json.dumps(dict(params, exact_normals=exact))
+    if record:
+        root["little_planet_built"] = json.dumps(dict(params, exact_normals=exact))
 
 
 def changes(root, params):
@@ -179,14 +216,51 @@ def follow(root, scene):
     """Brings planet `root` up to its parameters' values now. Raises ValueError, with the
     parameter table's message, for values the table refuses."""
     params = params_of(root.little_planet)
+    if scene.frame_subframe:
+        # A motion-blur step: only the shells that keep their topology move.
+        rebuild(root, BLURRED, scene, params, record=False)
+        return
     names, shading = changes(root, params)
     rebuild(root, names, scene, params)
     if shading:
         update_materials(root, params)
+    root.little_planet.error = ""
 
 
 def planets(scene):
-    return [o for o in scene.objects if o.type == "EMPTY" and o.little_planet.is_planet]
+    """The planets in `scene`, one per set of shell meshes: a linked duplicate shares its
+    original's meshes and parameters, and is built once."""
+    seen, out = set(), []
+    for o in scene.objects:
+        if o.type == "EMPTY" and o.little_planet.is_planet:
+            data = meshes_key(o)
+            if data not in seen:
+                seen.add(data)
+                out.append(o)
+    return out
+
+
+def meshes_key(root):
+    return tuple(sorted(obj.data.as_pointer() for obj in shells_of(root).values()))
+
+
+def twins(root):
+    """The other planets whose shells are `root`'s meshes (linked duplicates)."""
+    key = meshes_key(root)
+    return [
+        o
+        for o in bpy.data.objects
+        if o != root and o.type == "EMPTY" and o.little_planet.is_planet and meshes_key(o) == key
+    ]
+
+
+def refuse(root, message, popup):
+    """Shows a refusal where the user looks: the panel, and a popup where a window is open."""
+    root.little_planet.error = message
+    print(f"Little Planet: {root.name}: {message}")
+    wm = bpy.context.window_manager
+    if popup and wm is not None and wm.windows and not bpy.app.background:
+        wm.popup_menu(lambda menu, _: menu.layout.label(text=message), title="Little Planet", icon="ERROR")
 
 
 def update_materials(root, params):
@@ -195,14 +269,29 @@ def update_materials(root, params):
     blender_scene.set_materials(shells, json.loads(lp.scene_json(params)), None)
 
 
+# Set while an edit is copied to a planet's linked duplicates, whose updates then wait.
+SYNCING = []
+
+
 def on_edit(props, context):
     root = props.id_data
-    if lp is None or not props.is_planet or getattr(root, "type", None) != "EMPTY":
+    if lp is None or SYNCING or not props.is_planet or getattr(root, "type", None) != "EMPTY":
         return
+    scene = context.scene if context and context.scene else bpy.context.scene
     try:
-        follow(root, context.scene if context and context.scene else bpy.context.scene)
-    except ValueError as e:  # held by the properties' limits; this is the table's word
-        print(f"Little Planet: {e}")
+        follow(root, scene)
+    except ValueError as e:  # the table's or the memory check's word
+        refuse(root, str(e), popup=True)
+        return
+    SYNCING.append(root)
+    try:
+        for twin in twins(root):
+            for key in ["exact_normals"] + [s["key"] for s in specs()]:
+                setattr(twin.little_planet, key, getattr(props, key))
+            twin["little_planet_built"] = root["little_planet_built"]
+            twin.little_planet.error = ""
+    finally:
+        SYNCING.clear()
 
 
 @persistent
@@ -213,7 +302,7 @@ def on_frame(scene, depsgraph=None):
         try:
             follow(root, scene)
         except ValueError as e:
-            print(f"Little Planet: frame {scene.frame_current}: {e}")
+            refuse(root, f"frame {scene.frame_current}: {e}", popup=False)
 
 
 @persistent
@@ -230,12 +319,28 @@ def add_planet(context):
     """The planet (`blender_scene.new_planet`, as `--format blend` builds it), made live:
     its root holds the parameters, and every shell and material is built now."""
     scene = context.scene
-    root, shells = blender_scene.new_planet(scene, json.loads(lp.scene_json(None)))
+    cfg = json.loads(lp.scene_json(None))
+    root, shells = blender_scene.new_planet(scene, cfg)
     root.little_planet.is_planet = True
-    for name, objs in shells.items():
-        objs[0]["little_planet_shell"] = name
+    for shell in cfg["shells"]:
+        obj = shells[shell["name"]][0]
+        obj["little_planet_shell"] = shell["name"]
+        if shell["topology_changes"] and hasattr(obj, "cycles"):
+            obj.cycles.use_deform_motion = False  # sharp: its topology differs at a subframe
+        elif shell["name"] in BLURRED:
+            # Cycles blurs the deformation only of a mesh with an enabled deforming modifier;
+            # this one moves by (1 - mid level) * strength = 0, so the handler's vertices render.
+            blur = obj.modifiers.new("motion blur", "DISPLACE")
+            blur.direction, blur.mid_level, blur.strength = "X", 1.0, 1.0
+    scene.render.use_lock_interface = True
     follow(root, scene)  # nothing built yet: every shell and material
     return root
+
+
+LOCK_WHY = (
+    "Render > Lock Interface is on: the planet's water and clouds change every frame, "
+    "and the viewport must not draw them while a render reads them"
+)
 
 
 class LITTLEPLANET_OT_add(bpy.types.Operator):
@@ -250,6 +355,7 @@ class LITTLEPLANET_OT_add(bpy.types.Operator):
             self.report({"ERROR"}, IMPORT_ERROR)
             return {"CANCELLED"}
         root = add_planet(context)
+        self.report({"INFO"}, LOCK_WHY)
         for o in context.view_layer.objects:
             o.select_set(False)
         root.select_set(True)
@@ -283,6 +389,17 @@ class LITTLEPLANET_PT_panel(bpy.types.Panel):
             self.layout.label(text=IMPORT_ERROR, icon="ERROR")
             return
         props = planet_of(context.object).little_planet
+        if props.error:
+            box = self.layout.box()
+            box.label(text="Refused; the planet shows its last good values:", icon="ERROR")
+            for line in wrap(props.error):
+                box.label(text=line)
+        render = context.scene.render
+        if not render.use_lock_interface:
+            box = self.layout.box()
+            box.label(text="Lock Interface is off: rendering may crash Blender", icon="ERROR")
+            box.label(text="(the planet's meshes change every frame)")
+            box.prop(render, "use_lock_interface")
         self.layout.prop(props, "exact_normals")
         group = None
         col = self.layout
@@ -293,6 +410,13 @@ class LITTLEPLANET_PT_panel(bpy.types.Panel):
                 box.label(text=group)
                 col = box.column()
             col.prop(props, s["key"])
+
+
+def wrap(text, width=60):
+    """`text` in lines of the panel's width."""
+    import textwrap
+
+    return textwrap.wrap(text, width) or [""]
 
 
 def menu(self, context):

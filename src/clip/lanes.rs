@@ -11,11 +11,10 @@ use super::IsoSurface;
 use crate::simd::{LaneFn, Real, Simd, gather_each, gather3_by, to_arrays};
 
 const ROOT_STEPS: usize = 8;
-/// A lane has converged when its level is this close to the limit. At 1e-7, about the
-/// f32 noise's own rounding, 897 of the default clouds' 945 groups of 16 crossings ran all
-/// 8 steps in a frame at 1024 segments; at 1e-6, 831 are done after 4, and that frame's
-/// cut points took 4.9 ms instead of 7.9 (`little_planet.build` of the clouds, 2 threads).
-/// A level error of 1e-6 moves a cut point by 1e-6 / |f(a) - f(b)| of its edge `a -> b`.
+/// A lane has converged when its level is this close to the limit: at 1e-7, about the f32
+/// noise's own rounding, nearly every group ran all 8 steps; at 1e-6 most stop after 4
+/// (PERFORMANCE.md, "Live in Blender, 2026-12-18"). A level error of 1e-6 moves a cut point by
+/// 1e-6 / |f(a) - f(b)| of its edge `a -> b`.
 const ROOT_TOLERANCE: f32 = 1e-6;
 
 #[inline(always)]

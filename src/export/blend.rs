@@ -17,10 +17,10 @@ use crate::shell::Shell;
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
-/// The script Blender runs (`src/export/blender_scene.py`).
-pub const SCRIPT: &str = include_str!("blender_scene.py");
-/// The mesh writer it imports (`src/export/blender_mesh.py`).
-pub const MESH_SCRIPT: &str = include_str!("blender_mesh.py");
+/// The script Blender runs (`src/blender/blender_scene.py`, a module of the add-on).
+pub const SCRIPT: &str = include_str!("../blender/blender_scene.py");
+/// The mesh writer it imports (`src/blender/blender_mesh.py`).
+pub const MESH_SCRIPT: &str = include_str!("../blender/blender_mesh.py");
 
 /// What the scene is rendered with when the user presses F12.
 #[derive(Clone, Debug, PartialEq)]
@@ -65,7 +65,8 @@ pub fn find_blender(explicit: Option<&Path>) -> Result<PathBuf, ExportError> {
 /// it names no shell, texture or frame and repeats no rule of its own: the render
 /// settings; per shell its objects (the shell's node, or its frames' nodes in an
 /// animation), where it sits (the light's position or null), whether it casts shadows,
-/// whether it is animated (rebuilt every frame by the add-on) and its material (the Phong
+/// whether it is animated (rebuilt every frame by the add-on), whether its triangles change
+/// with time (the add-on motion-blurs only the shells whose do not) and its material (the Phong
 /// constants with their roughness and glossy scale, the blending, whether colours
 /// multiply it); the baked maps' image names when the `.glb` carries them; the
 /// parameters.
@@ -91,6 +92,7 @@ pub fn scene_json(
                 "location": s.at_light().then_some(LIGHT_POSITION),
                 "casts_shadow": s.casts_shadow(),
                 "animated": s.is_animated(),
+                "topology_changes": s.changes_topology(),
                 "material": {
                     "ambient": m.ambient,
                     "diffuse": m.diffuse,
@@ -122,7 +124,8 @@ pub fn scene_json(
         // reads glTF seconds at the scene's rate, set before the import.
         "animation": animation.map(|a| serde_json::json!({
             "fps": a.fps,
-            "frame_end": if a.looped { a.steps() } else { a.frame_count() },
+            "frame_start": crate::animation::FIRST_FRAME,
+            "frame_end": crate::animation::FIRST_FRAME - 1 + if a.looped { a.steps() } else { a.frame_count() },
         })),
     })
 }

@@ -1,6 +1,7 @@
 //! The edges of a triangle mesh as Blender keeps them (`.edge_verts`, `.corner_edge`):
 //! the add-on gives them with each new topology of the clouds, so that Blender need not
-//! find them itself (about 180 ms for the clouds at 1024 segments in Blender 4.5).
+//! find them itself, which costs it most of the clouds' update (PERFORMANCE.md, "Live in
+//! Blender, 2026-12-18").
 //!
 //! Linear in the corners: a counting sort of the corners by their edge's lower vertex (a
 //! bucket per vertex), then each bucket, a handful of corners, sorted by (higher vertex,

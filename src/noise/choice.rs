@@ -6,8 +6,7 @@
 //! The calibration times each variant on [`CALIBRATION_SAMPLES`] samples of the family's
 //! kernel, [`CALIBRATION_ROUNDS`] rounds interleaved (so that a disturbance hits every
 //! variant alike), and keeps the fastest best round: once per process and instruction
-//! set, about 1 ms for 3D and 2 ms for 4D on a 2.0 GHz Skylake-SP core's AVX-512 (from the
-//! rounds' times `planet bench` prints). Where two variants are within [`CALIBRATION_TIE`] of each
+//! set, in a few milliseconds (`planet bench` prints the rounds' times). Where two variants are within [`CALIBRATION_TIE`] of each
 //! other it keeps the earlier one of `Variant::ALL` (pair before single, table before
 //! computed), so that a noisy measurement does not flip between equals.
 
@@ -39,8 +38,8 @@ impl Family {
     }
 }
 
-/// Samples a calibration round evaluates: 2^11, so that a round (5-20 us) is long against
-/// the timer and short against a time slice.
+/// Samples a calibration round evaluates: 2^11, so that a round is long against the timer
+/// and short against a time slice.
 pub const CALIBRATION_SAMPLES: usize = 1 << 11;
 /// Rounds per variant; the best is kept.
 pub const CALIBRATION_ROUNDS: usize = 5;

@@ -28,9 +28,10 @@ mkdir -p "$pkg"
 cp src/python/little_planet/__init__.py src/python/little_planet/__init__.pyi \
   src/python/little_planet/py.typed "$pkg/"
 cp "$native" "$pkg/_native.abi3.so"
-# The add-on: its own files, the scene builder `--format blend` runs (blender_scene.py,
-# blender_mesh.py), and the package, in one folder `little_planet_blender` (a legacy add-on for Blender 3.4, an
-# extension with blender_manifest.toml for 4.2 and later).
+# The add-on: its folder src/blender (the add-on, the scene builder and mesh writer that
+# `--format blend` embeds too, the manifest) and the package, in one folder
+# `little_planet_blender` (a legacy add-on for Blender 3.4, an extension with
+# blender_manifest.toml for 4.2 and later). src/python/dist.sh makes both for every platform.
 python3 - "$pkg" <<'PY'
 import pathlib, sys, zipfile
 root = pathlib.Path("out")
@@ -41,8 +42,6 @@ with zipfile.ZipFile(tmp, "w", zipfile.ZIP_DEFLATED) as z:
     for f in sorted(pathlib.Path("src/blender").glob("*")):
         if f.suffix in (".py", ".toml"):
             z.write(f, a + f.name)
-    for f in ("blender_scene.py", "blender_mesh.py"):
-        z.write("src/export/" + f, a + f)
     for f in sorted(pathlib.Path(sys.argv[1]).iterdir()):
         z.write(f, a + "little_planet/" + f.name)
 tmp.replace(root / "little_planet_blender.zip")

@@ -385,7 +385,7 @@ fn build_shell(shell: Shell, p: &Params, base: &BaseSphere) -> Mesh {
 /// `frame_time(params, frame, fps=24.0)`: the time tau of animation frame `frame` (from
 /// 0 at `params.time`): `time + 4 frame / fps`, as `planet export --animate` computes it.
 #[pyfunction(name = "frame_time")]
-#[pyo3(signature = (params, frame, fps = 24.0))]
+#[pyo3(signature = (params, frame, fps = crate::animation::DEFAULT_FPS as f64))]
 fn frame_time_of(params: Option<&Bound<'_, PyAny>>, frame: f64, fps: f64) -> PyResult<f32> {
     Ok(frame_time(
         given_params(params)?.time,
@@ -411,7 +411,7 @@ fn checked_fps(fps: f64) -> PyResult<f64> {
 /// exactly as frame `frame` of `planet export --animate` (same parameters, same fps),
 /// as `(water, clouds)` mesh dicts. The GIL is released while Rust builds.
 #[pyfunction]
-#[pyo3(signature = (params, frame, fps = 24.0))]
+#[pyo3(signature = (params, frame, fps = crate::animation::DEFAULT_FPS as f64))]
 fn frame<'py>(
     py: Python<'py>,
     params: Option<&Bound<'py, PyAny>>,

@@ -65,7 +65,11 @@ pub fn python_stub() -> String {
     s.push_str(
         &STUB_TAIL
             .replace("FORMATS", &literal(&formats))
-            .replace("LIGHTS", &literal(Light::NAMES)),
+            .replace("LIGHTS", &literal(Light::NAMES))
+            .replace(
+                "DEFAULT_FPS",
+                &format!("{:.1}", crate::animation::DEFAULT_FPS as f64),
+            ),
     );
     s
 }
@@ -118,7 +122,7 @@ const STUB_TAIL: &str = r#"
 def build(params: Params | dict[str, float | int | str] | None = None, shells: list[str] | None = None) -> dict[str, Mesh]:
     """The planet's shells (all, or those named), keyed by name. Releases the GIL."""
 
-def frame(params: Params | dict[str, float | int | str] | None, frame: float, fps: float = 24.0) -> tuple[Mesh, Mesh]:
+def frame(params: Params | dict[str, float | int | str] | None, frame: float, fps: float = DEFAULT_FPS) -> tuple[Mesh, Mesh]:
     """The water and clouds of animation frame `frame`: frame `frame` of
     `planet export --animate` at `fps`, bit for bit. Releases the GIL."""
 
@@ -126,7 +130,7 @@ def edges(indices: npt.NDArray[np.uint32]) -> tuple[npt.NDArray[np.int32], npt.N
     """The edges of triangles `indices` as Blender keeps them: (E, 2) vertex pairs, each
     edge once, and each corner's edge (to the next corner). Releases the GIL."""
 
-def frame_time(params: Params | dict[str, float | int | str] | None, frame: float, fps: float = 24.0) -> float:
+def frame_time(params: Params | dict[str, float | int | str] | None, frame: float, fps: float = DEFAULT_FPS) -> float:
     """The time tau of animation frame `frame`: time + 4 frame / fps."""
 
 def export(params: Params | dict[str, float | int | str] | None = None, out: str | os.PathLike[str] = "out", format: FORMATS = "glb", texture: int | None = None, light: LIGHTS = "blender") -> list[str]:

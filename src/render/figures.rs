@@ -223,7 +223,7 @@ pub struct Figure {
     pub canvas: (u32, u32, u32, u32),
     /// The atmosphere's disc in the figure (`fit_disc` of the file); `None` for the close-up.
     pub disc: Option<Disc>,
-    /// The land / sea agreement measured for this camera (`tests/figures.rs` keeps it).
+    /// The land / sea agreement measured for this camera (`tests/suite/figures.rs` keeps it).
     pub agreement: f64,
 }
 

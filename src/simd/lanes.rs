@@ -315,7 +315,7 @@ pub fn to_arrays<V: Simd, const K: usize>(v: [V; K]) -> [[f32; MAX_LANES]; K] {
 }
 
 /// A vector of lanes that the batch paths run the kernels on: [`Lanes`] (portable), an
-/// explicit vector (`noise::x86`, `noise::neon`) or a [`Pair`]. Every implementation
+/// explicit vector (`simd::x86`, `simd::neon`, `simd::wasm`) or a [`Pair`]. Every implementation
 /// computes, lane by lane, exactly the bits of the `f32` implementation of [`Real`].
 /// Implementations give the full-width load and store; the padded forms for a slice's
 /// tail are built on them here.

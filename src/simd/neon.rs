@@ -1,7 +1,7 @@
 //! The explicit aarch64 vector for the batch paths: [`F32x4`], one NEON register,
 //! implementing [`Real`] with one intrinsic (or a compare and a bit select) per operation.
 //!
-//! As for the x86 vectors (`noise::x86`), each operation is the IEEE basic operation the
+//! As for the x86 vectors (`simd::x86`), each operation is the IEEE basic operation the
 //! `f32` implementation performs, so a lane computes exactly the scalar kernel's bits.
 //! NEON's own `fmax`/`fmin` order +0 above -0, where `if a > b { a } else { b }` returns
 //! the second operand, so `max`/`min` are a compare and a bit select. NEON has no gather:

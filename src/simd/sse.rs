@@ -133,8 +133,8 @@ where
     }
     /// Four row loads and a transpose: SSE has no gather, and reading the rows whole (one
     /// load an entry) and transposing them in registers (seven or eight shuffles,
-    /// `transpose4!`) made `snoise3` about 1.5x faster than reading each component into
-    /// its lane (PERFORMANCE.md, "Table reads without gathers").
+    /// `transpose4!`) beat reading each component into its lane (PERFORMANCE.md, "Table
+    /// reads without gathers").
     #[inline(always)]
     fn lookup<const K: usize>(self, table: &[[f32; 4]]) -> [Self; K] {
         const { assert!(K <= 4) };

@@ -33,7 +33,7 @@ keyword_enum!(Width { Pair = "pair", Single = "single" });
 /// Where the noise kernels take a corner's last hash level and gradient from.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Gradients {
-    /// A table read (gathers).
+    /// Read from the permutation and gradient tables.
     Table,
     /// Computed in the lanes.
     Computed,

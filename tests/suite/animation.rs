@@ -205,24 +205,12 @@ fn the_animation_validates_and_obj_is_a_sequence() {
 fn blender_plays_the_animation() {
     let Some(blender) = blender() else { return };
     let dir = export("anim-blender", &common::SHORT_LOOP);
-    let script = format!(
-        "import bpy, numpy\n\
-         if 'bool' not in numpy.__dict__: numpy.bool = bool\n\
-         bpy.ops.wm.read_factory_settings(use_empty=True)\n\
-         s = bpy.context.scene\n\
-         s.render.fps = 8\n\
-         bpy.ops.import_scene.gltf(filepath={glb:?})\n\
-         for f in range(0, 5):\n\
-         \x20   s.frame_set(f)\n\
-         \x20   dg = bpy.context.evaluated_depsgraph_get()\n\
-         \x20   vis = sorted(o.name for o in s.objects if o.name.split('_')[0] in ('water', 'clouds') and '_' in o.name\n\
-         \x20                and o.matrix_world.to_scale().x > 0.5)\n\
-         \x20   w = [o for o in s.objects if o.name.startswith('water_') and o.matrix_world.to_scale().x > 0.5][0]\n\
-         \x20   v = w.evaluated_get(dg).data.vertices[100].co\n\
-         \x20   print('LP_FRAME', f, ' '.join(vis), round(v.x, 4), round(v.y, 4), round(v.z, 4))\n",
-        glb = dir.join("planet.glb")
+    let text = common::run_blender_script(
+        &blender,
+        None,
+        "gltf_frames.py",
+        &[dir.join("planet.glb").as_os_str()],
     );
-    let text = common::run_blender(&blender, None, &script);
     let lines: Vec<Vec<&str>> = text
         .lines()
         .filter_map(|l| l.strip_prefix("LP_FRAME "))
@@ -271,14 +259,12 @@ fn the_blend_plays_frames_one_to_n() {
         ]
         .concat(),
     );
-    let expr = "import bpy\n\
-        s = bpy.context.scene\n\
-        print('LP_RANGE', s.frame_start, s.frame_end, s.render.fps)\n\
-        for f in range(1, 5):\n\
-        \x20   s.frame_set(f)\n\
-        \x20   vis = sorted(o.name for o in s.objects if '_' in o.name and o.matrix_world.to_scale().x > 0.5)\n\
-        \x20   print('LP_FRAME', f, ' '.join(vis))\n";
-    let text = common::run_blender(&blender, Some(&dir.join("planet.blend")), expr);
+    let text = common::run_blender_script(
+        &blender,
+        Some(&dir.join("planet.blend")),
+        "blend_frames.py",
+        &[],
+    );
     assert!(text.contains("LP_RANGE 1 4 8"), "{text}");
     for f in 1..=4 {
         let want = format!("LP_FRAME {f} clouds_{f:04} water_{f:04}");

@@ -340,3 +340,155 @@ fn the_blend_and_the_addon_build_the_same_scene() {
         std::fs::remove_dir_all(d).unwrap();
     }
 }
+
+/// Planets as an artist multiplies them (tests/tools/addon_planets.py): two in one scene
+/// edited apart, one shown in a second scene at another frame, a linked duplicate that
+/// shares the meshes and so the parameters, a full duplicate of its own, a planet appended
+/// from another file; each shell the module's own at its frame. A value the memory check
+/// refuses reaches the panel and leaves the meshes as they were; adding a planet turns on
+/// Lock Interface and says why.
+#[test]
+fn planets_in_scenes_duplicates_and_appends_stay_right() {
+    let Some(blender) = blender() else { return };
+    let Some(zip) = need(Tool::AddonZip) else {
+        return;
+    };
+    let dir = crate::common::temp_dir("blender-addon-planets");
+    let mut cmd = fresh_blender(&blender, &dir);
+    addon_script(&mut cmd, "addon_planets.py", &zip, &dir);
+    let text = run(cmd);
+    let r: serde_json::Value = serde_json::from_str(result_of(&text)).unwrap();
+    for key in [
+        "lock_interface",
+        "two_planets_independent",
+        "two_planets_frame",
+        "second_scene",
+        "back_in_first_scene",
+        "linked_shares_meshes",
+        "linked_edit_reaches_original",
+        "linked_frame",
+        "full_duplicate_independent",
+        "kept_after_refusal",
+        "error_cleared",
+        "appended_frame",
+        "appended_edit",
+    ] {
+        assert_eq!(r[key], true, "{key}: {r}");
+    }
+    let memory = "parameter `segments` = 65000 would need about";
+    let refused = r["refused_memory"].as_str().unwrap();
+    assert!(
+        refused.starts_with(memory) && refused.contains("allowed: at most"),
+        "{r}"
+    );
+    assert!(
+        r["refused_on_frame"]
+            .as_str()
+            .unwrap()
+            .starts_with(&format!("frame 7: {memory}")),
+        "{r}"
+    );
+    assert!(
+        text.contains("Render > Lock Interface is on"),
+        "the add operator says why it locks the interface:\n{text}"
+    );
+}
+
+/// Motion blur in Cycles (tests/tools/addon_blur.py): at each subframe the water is the
+/// module's water at frame + subframe and the clouds (whose topology changes) stay the
+/// frame's; the moving water renders otherwise than the same water held still, and the
+/// clouds render.
+#[test]
+fn motion_blur_moves_the_water_and_keeps_the_clouds_sharp() {
+    let Some(blender) = blender() else { return };
+    let Some(zip) = need(Tool::AddonZip) else {
+        return;
+    };
+    let dir = crate::common::temp_dir("blender-addon-blur");
+    let mut cmd = fresh_blender(&blender, &dir);
+    addon_script(&mut cmd, "addon_blur.py", &zip, &dir);
+    let text = run(cmd);
+    let r: serde_json::Value = serde_json::from_str(result_of(&text)).unwrap();
+    assert_eq!(r["subframes"], serde_json::json!([2.5, 3.5]), "{r}");
+    for key in [
+        "water_at_subframes",
+        "clouds_sharp",
+        "water_deform_motion",
+        "water_after",
+    ] {
+        assert_eq!(r[key], true, "{key}: {r}");
+    }
+    assert_eq!(r["clouds_deform_motion"], false, "{r}");
+    let share = |k: &str| r[k].as_f64().unwrap();
+    assert!(
+        share("moving_vs_still") > 0.002,
+        "the water's blur does not show: {r}"
+    );
+    assert!(share("blurred_vs_sharp") > 0.002, "{r}");
+    assert!(
+        share("clouds_vs_none") > 0.01,
+        "the clouds do not render: {r}"
+    );
+    // Nothing fails after the install (whose first enable reports the add-on as missing).
+    let after = text
+        .split("Modules Installed")
+        .nth(1)
+        .expect("the install's line");
+    assert!(
+        !after.contains("Traceback")
+            && !after.contains("Error")
+            && !after.contains("Little Planet:"),
+        "{text}"
+    );
+}
+
+/// Render > Render Animation in Blender's window under xvfb-run, the viewport looking at
+/// the planet through the camera (tests/tools/addon_interactive.py): Lock Interface is on,
+/// Blender finishes and quits, and each frame is the background render's (`blender -b
+/// FILE -a`), pixel for pixel; the planet moves between them.
+#[cfg(feature = "gpu")]
+#[test]
+fn render_animation_in_the_window_is_the_background_render() {
+    use little_planet::render::RgbaImage;
+    let Some(blender) = blender() else { return };
+    let Some(xvfb_run) = need(Tool::XvfbRun) else {
+        return;
+    };
+    let Some(zip) = need(Tool::AddonZip) else {
+        return;
+    };
+    let dir = crate::common::temp_dir("blender-addon-interactive");
+    let mut cmd = with_user_folders(&xvfb_run, &dir);
+    cmd.args(["-a", "-s", "-screen 0 1280x800x24"])
+        .arg(&blender)
+        .args(["--factory-startup", "--python-exit-code", "1"]);
+    addon_script(&mut cmd, "addon_interactive.py", &zip, &dir);
+    let text = run(cmd);
+    let r: serde_json::Value = serde_json::from_str(result_of(&text)).unwrap();
+    assert_eq!(r["events"], serde_json::json!(["complete"]), "{r}");
+    assert_eq!(r["lock_interface"], true, "{r}");
+    assert_eq!(r["viewport_through_camera"], true, "{r}");
+    assert_eq!(r["error"], "", "{r}");
+    let mut cmd = fresh_blender(&blender, &dir);
+    cmd.arg(dir.join("interactive.blend"))
+        .arg("-o")
+        .arg(dir.join("background_"))
+        .arg("-a");
+    run(cmd);
+    let read = |name: String| {
+        RgbaImage::read_png(&dir.join(&name)).unwrap_or_else(|e| panic!("{name}: {e}"))
+    };
+    for f in 1..=3 {
+        let window = read(format!("interactive_{f:04}.png"));
+        let background = read(format!("background_{f:04}.png"));
+        assert!(
+            window.width == 48 && window.pixels == background.pixels,
+            "frame {f}: the window's render differs from the background's"
+        );
+    }
+    assert_ne!(
+        read("interactive_0001.png".into()).pixels,
+        read("interactive_0003.png".into()).pixels,
+        "the planet does not move over the animation"
+    );
+}

@@ -8,7 +8,9 @@ use std::process::{Command, Output};
 
 #[cfg(feature = "gpu")]
 pub use crate::tools::gpu;
-pub use crate::tools::{Tool, need, run_blender, validate};
+#[cfg(feature = "gpu")]
+pub use crate::tools::run_blender;
+pub use crate::tools::{Tool, need, run_blender_script, validate};
 
 /// Runs the `planet` binary in `dir` with `args`.
 pub fn planet(dir: &Path, args: &[&str]) -> Output {

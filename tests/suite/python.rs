@@ -32,13 +32,19 @@ fn the_stub_is_the_parameter_tables() {
     }
 }
 
-/// Runs `script` with the package on the path; its stdout. Fails the test when it fails.
-fn python(python: &Path, script: &str, dir: &Path) -> String {
+/// Runs tests/tools/`script` with `args`, the package on the path, in `dir`; its stdout.
+/// Fails the test when it fails.
+fn python(python: &Path, script: &str, args: &[&str], dir: &Path) -> String {
     let package = need(Tool::PythonPackage).expect("checked by the caller");
     let out = Command::new(python)
         .env("PYTHONPATH", package)
         .current_dir(dir)
-        .args(["-c", script])
+        .arg(
+            Path::new(env!("CARGO_MANIFEST_DIR"))
+                .join("tests/tools")
+                .join(script),
+        )
+        .args(args)
         .output()
         .unwrap();
     let text = String::from_utf8_lossy(&out.stdout).into_owned();
@@ -70,31 +76,7 @@ fn f32s(bytes: &[u8]) -> Vec<f32> {
 fn build_and_frame_give_the_librarys_meshes_bit_for_bit() {
     let Some(py) = tools() else { return };
     let dir = crate::common::temp_dir("python-arrays");
-    let printed = python(
-        &py,
-        "import little_planet as lp, numpy as np\n\
-         p = lp.Params(segments=40, sea_level=12.5, cloud_color='#ddccbb', sphere='uv')\n\
-         planet = lp.build(p)\n\
-         assert list(planet) == lp.SHELLS, list(planet)\n\
-         for name, m in planet.items():\n\
-         \x20   assert m['positions'].dtype == np.float32 and m['positions'].shape[1] == 3\n\
-         \x20   assert not m['positions'].flags.writeable and not m['positions'].flags.owndata\n\
-         \x20   open(name + '.pos', 'wb').write(m['positions'].tobytes())\n\
-         \x20   open(name + '.nrm', 'wb').write(m['normals'].tobytes())\n\
-         \x20   open(name + '.idx', 'wb').write(m['indices'].tobytes())\n\
-         w, c = lp.frame(p, 5, 30)\n\
-         assert [w['name'], c['name']] == lp.ANIMATED, lp.ANIMATED\n\
-         open('w5.pos', 'wb').write(w['positions'].tobytes())\n\
-         open('c5.pos', 'wb').write(c['positions'].tobytes())\n\
-         open('c5.idx', 'wb').write(c['indices'].tobytes())\n\
-         w, c = lp.frame(p, 2, 30)\n\
-         open('c2.pos', 'wb').write(c['positions'].tobytes())\n\
-         written = lp.export(p, 'exp', 'glb')\n\
-         assert lp.Params.from_toml('exp/planet.toml') == p\n\
-         assert p.replace(sea_level=0) != p and p.sea_level == 12.5\n\
-         print(sorted(str(w).split('/')[-1] for w in written))\n",
-        &dir,
-    );
+    let printed = python(&py, "python_arrays.py", &[], &dir);
     let mut params = Params::default();
     for (k, v) in [
         ("segments", "40"),
@@ -186,15 +168,7 @@ fn bad_values_raise_the_clis_message() {
         ("colour=1", cli(&["export", "--set", "colour=1"])),
     ];
     for (kw, want) in cases {
-        let got = python(
-            &py,
-            &format!(
-                "import little_planet as lp\n\
-                 try:\n    lp.Params({kw})\nexcept ValueError as e:\n    print(e)\n\
-                 else:\n    raise SystemExit('accepted')\n"
-            ),
-            &dir,
-        );
+        let got = python(&py, "python_refuse.py", &[kw], &dir);
         assert_eq!(got.trim(), want, "{kw}");
     }
 }
@@ -205,19 +179,7 @@ fn bad_values_raise_the_clis_message() {
 fn builds_release_the_gil() {
     let Some(py) = tools() else { return };
     let dir = crate::common::temp_dir("python-gil");
-    let out = python(
-        &py,
-        "import little_planet as lp, threading, time\n\
-         p = lp.Params(segments=384)\n\
-         spans = []\n\
-         def run():\n\
-         \x20   t0 = time.perf_counter(); lp.build(p, ['ground']); spans.append((t0, time.perf_counter()))\n\
-         ts = [threading.Thread(target=run) for _ in range(2)]\n\
-         [t.start() for t in ts]; [t.join() for t in ts]\n\
-         (a0, a1), (b0, b1) = spans\n\
-         print(max(a0, b0) < min(a1, b1), a1 - a0, b1 - b0)\n",
-        &dir,
-    );
+    let out = python(&py, "python_gil.py", &[], &dir);
     assert!(
         out.starts_with("True"),
         "the builds ran one after the other: {out}"
@@ -231,8 +193,7 @@ fn builds_release_the_gil() {
 fn every_bound_is_taken_as_written() {
     let Some(py) = tools() else { return };
     let dir = crate::common::temp_dir("python-bounds");
-    let script = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/tools/python_bounds.py");
-    let printed = python(&py, &std::fs::read_to_string(script).unwrap(), &dir);
+    let printed = python(&py, "python_bounds.py", &[], &dir);
     let checked: usize = printed
         .lines()
         .find_map(|l| l.strip_prefix("RESULT "))

@@ -215,6 +215,39 @@ pub fn run_blender(blender: &Path, file: Option<&Path>, expr: &str) -> String {
     text
 }
 
+/// Runs Blender in the background on `file` (or none) with the script tests/tools/`script`
+/// and its `args`; its output, stdout then stderr. Fails the test when Blender fails.
+pub fn run_blender_script(
+    blender: &Path,
+    file: Option<&Path>,
+    script: &str,
+    args: &[&std::ffi::OsStr],
+) -> String {
+    let mut cmd = Command::new(blender);
+    cmd.args([
+        "--background",
+        "--factory-startup",
+        "--python-exit-code",
+        "1",
+    ]);
+    if let Some(f) = file {
+        cmd.arg(f);
+    }
+    let path = Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("tests/tools")
+        .join(script);
+    let out = cmd
+        .arg("--python")
+        .arg(path)
+        .arg("--")
+        .args(args)
+        .output()
+        .unwrap();
+    let text = String::from_utf8_lossy(&[out.stdout, out.stderr].concat()).into_owned();
+    assert!(out.status.success(), "Blender failed:\n{text}");
+    text
+}
+
 /// The Khronos glTF-Validator (`tests/tools`) reports 0 errors and 0 warnings for each
 /// of `files`; skipped (by the policy) without it.
 pub fn validate(files: &[PathBuf]) {

@@ -178,5 +178,5 @@ impl<'a> Builder<'a> {
 
 /// The name of frame `k` (from 0) of `shell`: `water_0001` for frame 0.
 pub fn frame_name(shell: Shell, k: usize) -> String {
-    format!("{shell}_{:04}", k + 1)
+    format!("{shell}_{:04}", k + crate::animation::FIRST_FRAME)
 }

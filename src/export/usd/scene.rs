@@ -105,7 +105,7 @@ pub fn layer<'a>(
 
 /// The time code of frame `k` (from 0).
 pub fn time_code(k: usize) -> f64 {
-    k as f64 + 1.0
+    (k + crate::animation::FIRST_FRAME) as f64
 }
 
 fn params_dictionary(params: &Params) -> Value<'static> {

@@ -8,7 +8,8 @@ A shell arrives as a dict of numpy arrays (`positions` (N, 3), `normals` (N, 3),
 and becomes T smooth triangles. Where a Blender keeps an array in one block (generic
 attributes, face offsets, 3.x's MLoop / MPoly / MEdge structs), it is written in one copy: the
 per-element RNA paths (`foreach_set` on MeshLoop, MeshPolygon) cost more than the rest of a
-frame. Each in-place path is checked once on a probe mesh before it is used.
+frame. Each in-place path is checked once on a probe mesh before it is used. The figures
+behind each choice: PERFORMANCE.md, "Live in Blender, 2026-12-17" and "2026-12-18".
 """
 
 import ctypes
@@ -17,20 +18,17 @@ import bpy
 import numpy as np
 
 # Blender 4.5 and later keep a mesh's custom normals as its attribute "custom_normal", and
-# take a float3 one on the points as the normals themselves: exact, and one copy (0.3 ms
-# for a 32 514-vertex sphere in 4.5, where normals_split_custom_set_from_vertices, which
-# encodes them per corner, takes 70).
+# take a float3 one on the points as the normals themselves: exact, and one copy, where
+# normals_split_custom_set_from_vertices encodes them per corner.
 FREE_NORMALS = bpy.app.version >= (4, 5, 0)
 
 
 # Before 4.5 a mesh's exact normals are custom split normals, which Blender 3.4 encodes per
-# corner (`normals_split_custom_set_from_vertices`: 270 ms for the water at 256 segments)
-# and decodes again whenever it evaluates the mesh (100 ms), in every frame of a shell
-# rebuilt every frame. Such a shell (`animated`: the water, the clouds) carries them there
-# instead as this float3 point attribute, one copy (about 1 ms for the water at 256
-# segments), which its material takes
-# as the shading normal (`blender_scene.shading_normal`); the mesh keeps Blender's own
-# smooth normals.
+# corner and decodes again whenever it evaluates the mesh: most of a frame, in every frame
+# of a shell rebuilt every frame. Such a shell (`animated`: the water, the clouds) carries
+# them instead as this float3 point attribute, one copy, which its material takes as the
+# shading normal (`blender_scene.shading_normal`); the mesh keeps Blender's own smooth
+# normals.
 NORMAL_ATTRIBUTE = "little_planet_normal"
 
 
@@ -49,8 +47,7 @@ def set_point_vectors(me, name, values):
 def write(me, attribute, field, collection, prop, values):
     """Writes `values` into the mesh's generic `attribute` where Blender has it (one copy;
     "position" from 3.5, ".corner_vert" from 4.0), else through `collection`'s `prop`, which
-    goes element by element (11 ms for the clouds' 120 000 corners in 4.5, 0.2 ms as the
-    attribute)."""
+    goes element by element, dozens of times slower."""
     attr = me.attributes.get(attribute)
     if attr is not None:
         attr.data.foreach_set(field, values)
@@ -64,10 +61,8 @@ FACE_OFFSETS = None  # whether set_triangle_offsets may write the offsets in pla
 def face_offsets_in_place():
     """Whether this Blender keeps a mesh's faces as one int array of offsets (4.0 and
     later), the one `polygons[0].as_pointer()` points at, so that the triangles' offsets
-    can be written in one copy: 0.4 ms for the clouds' 39 000 faces at 256 segments and
-    4 ms for 533 000 at 1024, where `polygons.foreach_set("loop_start")`, which goes face
-    by face in 4.x, takes 7.7 and 163 ms.
-    Checked once, on a probe mesh whose faces must then read back as written."""
+    can be written in one copy, where `polygons.foreach_set("loop_start")` goes face by face
+    in 4.x, about 20 times slower. Checked once, on a probe mesh whose faces must then read back as written."""
     global FACE_OFFSETS
     if FACE_OFFSETS is None:
         FACE_OFFSETS = False
@@ -132,10 +127,8 @@ def structs_of(me, collection, fields, count):
 
 def legacy_structs_in_place():
     """Whether this Blender (3.0 to 3.5) keeps corners and faces as the arrays of MLoop and
-    MPoly above, so that the triangles go in with one copy each: in 3.4, for the clouds at
-    256 segments, MeshLoop.vertex_index and MeshPolygon's loop_start, loop_total and
-    use_smooth through foreach_set, element by element, take 22, 7.5, 5.5 and 3 ms.
-    Checked once, on a probe mesh whose corners and faces must read back as written."""
+    MPoly above, so that the triangles go in with one copy each, not element by element
+    through MeshLoop and MeshPolygon, which took most of 3.4's frame. Checked once, on a probe mesh whose corners and faces must read back as written."""
     global LEGACY_STRUCTS
     if LEGACY_STRUCTS is None:
         LEGACY_STRUCTS = False
@@ -169,7 +162,7 @@ def legacy_edges_in_place():
     """Whether this Blender (3.0 to 3.5, with the structs above) keeps edges as the array of
     MEdge, so that a new topology's edges, found by `little_planet.edges` on another thread,
     go in with one copy: 3.4's own search in Mesh.update, which it replaces, took most of
-    the clouds' update at 1024 segments (186-280 ms, by host). Checked once, on a probe mesh whose
+    the clouds' update. Checked once, on a probe mesh whose
     edges and corners must read back as written and pass `Mesh.validate`."""
     global LEGACY_EDGES
     if LEGACY_EDGES is None:
@@ -238,7 +231,7 @@ def topology_of(m, edges=None):
 def corner_pairs(values, indices):
     """`values[indices]` flattened, for (N, 2) float `values`: a corner's texture coordinates
     from its vertex's. Gathered as one 8-byte element a pair, which takes half the time of
-    `np.take(values, indices, axis=0)` (the clouds at 1024 segments: 9 ms against 18)."""
+    `np.take(values, indices, axis=0)`."""
     pairs = np.ascontiguousarray(values, dtype=np.float32).view(np.uint64).ravel()
     return pairs[indices].view(np.float32)
 
@@ -293,12 +286,10 @@ def set_mesh(me, m, topology, exact, edges=None, prepared=None, animated=False):
         prep = prepared() if prepared is not None else topology_of(m, edges)
         if prep["edges"] is not None and (ATTRIBUTE_EDGES or legacy_edges_in_place()):
             # The edges too: Mesh.update would find them itself, the larger share of a new
-            # topology's cost (172-189 ms for the clouds at 1024 segments in 4.5;
-            # little_planet.edges: 21 ms). From 4.0 they go in as the attributes 4.0 keeps
-            # them in, in 3.x as its MEdge structs. Through MeshEdge and MeshLoop, element
-            # by element, they would cost more than Mesh.update's own search (37 ms
-            # against 13 for the clouds at 256 segments in 3.4), which finds them when the
-            # mesh has faces and no edges.
+            # topology's cost, where little_planet.edges takes a tenth of it. From 4.0 they go
+            # in as the attributes 4.0 keeps them in, in 3.x as its MEdge structs. Through
+            # MeshEdge and MeshLoop, element by element, they would cost more than
+            # Mesh.update's own search, which finds them when the mesh has faces and no edges.
             edge_verts, corner_edges = prep["edges"]
             me.edges.add(len(edge_verts))
             if ATTRIBUTE_EDGES:

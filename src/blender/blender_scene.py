@@ -6,9 +6,9 @@ user's Blender (3.4 or later) in the background:
     blender --background --factory-startup --python-exit-code 1 \
         --python blender_scene.py -- PLANET.glb OUT.blend SCENE.json
 
-The add-on (`src/blender`) ships both beside itself and builds its live planet with the
-same functions: `new_planet` (the collection, the shells' objects, light, camera, render
-settings), `blender_mesh.set_mesh` (the geometry) and `set_materials`. The export reads the
+This file and `blender_mesh.py` are modules of the add-on (`src/blender`), which builds its
+live planet with the same functions: `new_planet` (the collection, the shells' objects,
+light, camera, render settings), `blender_mesh.set_mesh` (the geometry) and `set_materials`. The export reads the
 meshes from the `.glb`'s own buffers (`Glb`), the add-on from `little_planet`; what Blender
 then holds is the same.
 
@@ -485,9 +485,9 @@ def main():
         scene.render.fps = animation["fps"]
         scene.render.fps_base = 1.0
         glb.scale_keys(animation["fps"])
-        scene.frame_start = 1
+        scene.frame_start = animation["frame_start"]
         scene.frame_end = animation["frame_end"]
-        scene.frame_set(1)
+        scene.frame_set(scene.frame_start)
     scene["little_planet"] = cfg["params"]
     bpy.ops.wm.save_as_mainfile(filepath=blend, compress=True)
 
