@@ -1,4 +1,4 @@
-// The original's shading, shell by shell (`../shared/paper/ORIGINAL.md`), with the shading
+// The original's shading, shell by shell (`MODEL.md`), with the shading
 // normal switchable between the mesh's CPU normals and the paper's screen-space derivative
 // normal `normalize(cross(dFdx(q), dFdy(q)))`. Loaded after `noise.wgsl` (cnoise3).
 //
@@ -161,14 +161,14 @@ fn phong(q: vec3<f32>, n: vec3<f32>, m: Material) -> vec4<f32> {
 }
 
 fn srgb_to_linear(c: vec3<f32>) -> vec3<f32> {
-    let lo = c / 12.92;
-    let hi = pow((c + 0.055) / 1.055, vec3<f32>(2.4));
-    return select(hi, lo, c <= vec3<f32>(0.04045));
+    let lo = c / SRGB_SLOPE;
+    let hi = pow((c + SRGB_OFFSET) / SRGB_SCALE, vec3<f32>(SRGB_GAMMA));
+    return select(hi, lo, c <= vec3<f32>(SRGB_DISPLAY_KNEE));
 }
 
 fn output(rgb: vec3<f32>, a: f32) -> vec4<f32> {
     let c = clamp(rgb, vec3<f32>(0.0), vec3<f32>(1.0));
-    if view.modes.y == 1u {
+    if view.modes.y == TARGET_SRGB {
         return vec4<f32>(srgb_to_linear(c), a);
     }
     return vec4<f32>(c, a);
@@ -180,27 +180,32 @@ fn sstep(e0: f32, e1: f32, x: f32) -> f32 {
     return h * h * (3.0 - 2.0 * h);
 }
 
-fn band(a: f32, b: f32, w: f32, e: f32) -> f32 {
+// The weight at elevation e of the colour band ab d + o (band altitude d, sea level o) with
+// blend width w.
+fn band(ab: vec2<f32>, d: f32, o: f32, w: f32, e: f32) -> f32 {
+    let a = ab.x * d + o;
+    let b = ab.y * d + o;
     return sstep(a - w, a, e) - sstep(b - w, b, e);
 }
 
 // The original's ground colour at displaced point q with elevation e and pole coordinate t,
-// per pixel: the same formulas as `GroundField::color_srgb` on the CPU.
+// per pixel: the same formulas as `GroundField::color_srgb` on the CPU, with its palette
+// (`shells::ground::palette`, the prelude's GROUND_*).
 fn ground_color(q: vec3<f32>, e: f32, t: f32) -> vec3<f32> {
     let c = cnoise3(q);
-    let forest = vec3<f32>(0.0, 0.3 + 0.2 * cnoise3(0.5 * q), 0.0);
-    let dim = 1.0 - 0.2 * c;
-    let sand = vec3<f32>(0.75, 0.68, 0.39) * dim;
-    let rock = vec3<f32>(0.3) * dim;
-    let snow = vec3<f32>(1.0 - 0.1 * c);
+    let forest = vec3<f32>(0.0, GROUND_FOREST + GROUND_FOREST_NOISE * cnoise3(GROUND_FOREST_SCALE * q), 0.0);
+    let dim = 1.0 - GROUND_DIM * c;
+    let sand = GROUND_SAND * dim;
+    let rock = vec3<f32>(GROUND_ROCK) * dim;
+    let snow = vec3<f32>(1.0 - GROUND_SNOW_DIM * c);
 
     let d = view.ground.z;
     let o = view.ground.x;
-    let w = 0.1 * d;
-    var w_sand = sstep(-0.5 * d, 0.1 * d, e);
-    var w_ground = band(0.1 * d + o, 0.6 * d + o, w, e);
-    var w_rock = band(0.6 * d + o, 0.8 * d + o, w, e);
-    var w_snow = band(0.8 * d + o, 10.0 * d + o, w, e);
+    let w = GROUND_BLEND * d;
+    var w_sand = sstep(GROUND_SAND_BAND.x * d, GROUND_SAND_BAND.y * d, e);
+    var w_ground = band(GROUND_FOREST_BAND, d, o, w, e);
+    var w_rock = band(GROUND_ROCK_BAND, d, o, w, e);
+    var w_snow = band(GROUND_SNOW_BAND, d, o, w, e);
 
     let p = view.ground.y;
     let pd = sstep(0.5 - p, 0.0, abs(0.5 - t)) + (p / 2.0) * c;
@@ -311,8 +316,8 @@ fn fs_probe(p: ProbeOut) -> ProbeTargets {
     v.normal = p.normal;
     v.aux = p.aux;
     var out: ProbeTargets;
-    // aux.x is the shell's index + 1 (`probe::unindexed`), interpolated: rounded back.
-    out.normal = vec4<f32>(shading_normal(v, u32(round(p.aux.x)) - 1u), p.aux.x);
+    // aux.x is the shell's index + PROBE_SHELL_BASE (`probe::unindexed`), interpolated: rounded back.
+    out.normal = vec4<f32>(shading_normal(v, u32(round(p.aux.x)) - PROBE_SHELL_BASE), p.aux.x);
     out.position = vec4<f32>(p.q, f32(p.triangle));
     return out;
 }

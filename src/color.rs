@@ -22,6 +22,19 @@ pub fn mix3<R: Real>(a: [R; 3], b: [R; 3], w: R) -> [R; 3] {
     ]
 }
 
+/// The sRGB curve's constants (IEC 61966-2-1): the one source of this file's curves, the
+/// WGSL prelude's `SRGB_*` and the Blender scene's (`scene.json`'s `srgb`). Above the knee
+/// a display value `v` is `SCALE l^(1 / GAMMA) - OFFSET` of linear `l`; below, `SLOPE l`.
+pub mod srgb {
+    pub const GAMMA: f64 = 2.4;
+    pub const SCALE: f64 = 1.055;
+    pub const OFFSET: f64 = 0.055;
+    pub const SLOPE: f64 = 12.92;
+    /// The knee as a display value, and as a linear one.
+    pub const DISPLAY_KNEE: f64 = 0.04045;
+    pub const LINEAR_KNEE: f64 = 0.0031308;
+}
+
 /// The sRGB electro-optical transfer function (IEC 61966-2-1): display value to linear.
 /// The original wrote its colours straight to an 8-bit sRGB display; glTF colours are
 /// linear, so this makes Blender show the original's colours.
@@ -56,10 +69,10 @@ pub fn srgb_to_linear_r<R: Real>(c: R) -> R {
 
 /// The sRGB curve in f64, from its definition.
 pub fn srgb_to_linear_exact(c: f64) -> f64 {
-    if c <= 0.04045 {
-        c / 12.92
+    if c <= srgb::DISPLAY_KNEE {
+        c / srgb::SLOPE
     } else {
-        ((c + 0.055) / 1.055).powf(2.4)
+        ((c + srgb::OFFSET) / srgb::SCALE).powf(srgb::GAMMA)
     }
 }
 
@@ -73,10 +86,11 @@ pub fn srgb_to_linear3(c: [f32; 3]) -> [f32; 3] {
 /// the OBJ colours must be the same bytes in the browser as on the desktop.
 pub fn linear_to_srgb(c: f32) -> f32 {
     let c = c.clamp(0.0, 1.0);
-    let s = if c <= 0.0031308 {
-        c * 12.92
+    // The f64 constants as f32 are the f32 literals they replace (each the nearest f32).
+    let s = if c <= srgb::LINEAR_KNEE as f32 {
+        c * srgb::SLOPE as f32
     } else {
-        (1.055 * (c as f64).powf(1.0 / 2.4) - 0.055) as f32
+        (srgb::SCALE * (c as f64).powf(1.0 / srgb::GAMMA) - srgb::OFFSET) as f32
     };
     debug_assert!((srgb_to_linear(s) - c).abs() < 1e-4);
     s

@@ -1,4 +1,4 @@
-//! The shells' materials: the original's Phong constants shell by shell (`ORIGINAL.md`),
+//! The shells' materials: the original's Phong constants shell by shell (`MODEL.md`),
 //! how each shell is composited, and the GGX terms derived from them; one table that the
 //! exporters, the renderer and the Blender scene read, so every client carries the same
 //! look. (Where the renderer's shading *normal* comes from is `render::Shading`.)

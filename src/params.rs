@@ -1,6 +1,6 @@
 //! The planet's parameters: plain data with named defaults, ranges and documented effects.
 //!
-//! Every key of the original's panel (as `ORIGINAL.md`, the paper's program stated as
+//! Every key of the original's panel (as `MODEL.md`, the original program stated as
 //! math, gives them) with the original's default and range, plus the keys of this re-make
 //! (`octaves`, `segments`, `sphere`, `normals`, `time`, `seed`). Parameters enter through [`Params::set`] (one `key=value`), a TOML
 //! table ([`Params::apply_toml`]) or a preset, and are checked once by
@@ -64,7 +64,7 @@ pub enum NormalMethod {
     Flat,
 }
 
-/// Which octave loop of the original shapes the ground (`ORIGINAL.md`, ground).
+/// Which octave loop of the original shapes the ground (`MODEL.md`, "Ground").
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Octaves {
     /// `sum_k (1/k) S3((s/k) p + o)`: the loop as it was when the paper's figures were

@@ -241,8 +241,8 @@ def set_mesh(me, m, topology, exact, edges=None, prepared=None, animated=False):
     normals (`exact`: the shell's own as custom normals, or before Blender 4.5 for an
     `animated` shell, rebuilt every frame, as the attribute NORMAL_ATTRIBUTE; else
     Blender's smooth ones), the colours where there are, and the triangles when `topology`
-    (a new mesh or the clouds' cut, which changes every frame). `edges(indices)` -> (edge vertices (E, 2), each
-    corner's edge (3T,)) is `little_planet.edges` in the add-on; without it, or in a
+    (a new mesh or the clouds' cut, which changes every frame). `edges(indices)` -> (edge
+    vertices (E, 2), each corner's edge (3T,)) is `little_planet.edges` in the add-on; without it, or in a
     Blender before 4.0 that cannot take them in place (`legacy_edges_in_place`),
     Mesh.update finds the edges itself. `prepared()`, if given, returns
     `topology_of(m, edges)` (computed on another thread, say); it is called last, after
@@ -254,59 +254,79 @@ def set_mesh(me, m, topology, exact, edges=None, prepared=None, animated=False):
     stale = not custom and me.has_custom_normals  # only a new topology drops them
     new = topology or stale or len(me.vertices) != n or len(me.polygons) != t
     if new:
-        me.clear_geometry()
-        me.vertices.add(n)
-        me.loops.add(3 * t)
-        me.polygons.add(t)
-        if t and legacy_structs_in_place():
-            set_legacy_triangles(me, idx, t)
-        else:
-            # The uint32 indices as Blender's int32, without a copy (vertex numbers < 2^31).
-            write(me, ".corner_vert", "value", me.loops, "vertex_index", idx.view(np.int32))
-            set_triangle_offsets(me, t)
-            if bpy.app.version < (4, 0, 0):
-                me.polygons.foreach_set("loop_total", np.full(t, 3, dtype=np.int32))
-            if bpy.app.version < (4, 1, 0):
-                me.polygons.foreach_set("use_smooth", np.ones(t, dtype=bool))
-            # From 4.1 a face is smooth unless its "sharp_face" is set; new faces have none.
+        set_triangles(me, idx, n, t)
     if m["colors"] is not None and (new or me.color_attributes):
-        if new:
-            me.color_attributes.new("Col", "FLOAT_COLOR", "POINT")
-        rgba = np.ones((n, 4), dtype=np.float32)
-        rgba[:, :3] = m["colors"]
-        me.color_attributes[0].data.foreach_set("color", rgba.ravel())
+        set_colors(me, m["colors"], new)
     write(me, "position", "vector", me.vertices, "co", pos.ravel())
-    if n and custom and FREE_NORMALS:
-        set_point_vectors(me, "custom_normal", m["normals"])
-    if n and exact and not custom:
-        set_point_vectors(me, NORMAL_ATTRIBUTE, m["normals"])
-    elif NORMAL_ATTRIBUTE in me.attributes:  # not exact, or a 3.4 file in a later Blender
-        me.attributes.remove(me.attributes[NORMAL_ATTRIBUTE])
+    set_normal_attributes(me, m["normals"], custom, exact)
     if new:
-        prep = prepared() if prepared is not None else topology_of(m, edges)
-        if prep["edges"] is not None and (ATTRIBUTE_EDGES or legacy_edges_in_place()):
-            # The edges too: Mesh.update would find them itself, the larger share of a new
-            # topology's cost, where little_planet.edges takes a tenth of it. From 4.0 they go
-            # in as the attributes 4.0 keeps them in, in 3.x as its MEdge structs. Through
-            # MeshEdge and MeshLoop, element by element, they would cost more than
-            # Mesh.update's own search, which finds them when the mesh has faces and no edges.
-            edge_verts, corner_edges = prep["edges"]
-            me.edges.add(len(edge_verts))
-            if ATTRIBUTE_EDGES:
-                write(me, ".edge_verts", "value", me.edges, "vertices", edge_verts.ravel())
-                write(me, ".corner_edge", "value", me.loops, "edge_index", corner_edges)
-            else:
-                set_legacy_edges(me, edge_verts, corner_edges)
-        corners = prep["corner_texcoords"]
-        if corners is not None:
-            if bpy.app.version >= (3, 5, 0):  # a UV map is a float2 corner attribute
-                uv = me.attributes.new("UVMap", "FLOAT2", "CORNER")
-                uv.data.foreach_set("vector", corners)
-            else:
-                me.uv_layers.new(name="UVMap").data.foreach_set("uv", corners)
+        set_edges_and_uvs(me, prepared() if prepared is not None else topology_of(m, edges))
     me.update()
     if hasattr(me, "use_auto_smooth"):  # Blender before 4.1
         me.use_auto_smooth = custom
     if n and custom and not FREE_NORMALS:
         me.normals_split_custom_set_from_vertices(m["normals"])
+
+
+def set_triangles(me, idx, n, t):
+    """A new topology: `n` vertices and the `t` smooth triangles `idx`, nothing else yet."""
+    me.clear_geometry()
+    me.vertices.add(n)
+    me.loops.add(3 * t)
+    me.polygons.add(t)
+    if t and legacy_structs_in_place():
+        set_legacy_triangles(me, idx, t)
+        return
+    # The uint32 indices as Blender's int32, without a copy (vertex numbers < 2^31).
+    write(me, ".corner_vert", "value", me.loops, "vertex_index", idx.view(np.int32))
+    set_triangle_offsets(me, t)
+    if bpy.app.version < (4, 0, 0):
+        me.polygons.foreach_set("loop_total", np.full(t, 3, dtype=np.int32))
+    if bpy.app.version < (4, 1, 0):
+        me.polygons.foreach_set("use_smooth", np.ones(t, dtype=bool))
+    # From 4.1 a face is smooth unless its "sharp_face" is set; new faces have none.
+
+
+def set_colors(me, colors, new):
+    """The (N, 3) linear `colors` as the mesh's point colour attribute (made when `new`)."""
+    if new:
+        me.color_attributes.new("Col", "FLOAT_COLOR", "POINT")
+    rgba = np.ones((len(colors), 4), dtype=np.float32)
+    rgba[:, :3] = colors
+    me.color_attributes[0].data.foreach_set("color", rgba.ravel())
+
+
+def set_normal_attributes(me, normals, custom, exact):
+    """The exact `normals` where an attribute holds them: 4.5's custom normals (`custom`),
+    or NORMAL_ATTRIBUTE (`exact` but not `custom`), which goes when not wanted."""
+    if len(normals) and custom and FREE_NORMALS:
+        set_point_vectors(me, "custom_normal", normals)
+    if len(normals) and exact and not custom:
+        set_point_vectors(me, NORMAL_ATTRIBUTE, normals)
+    elif NORMAL_ATTRIBUTE in me.attributes:  # not exact, or a 3.4 file in a later Blender
+        me.attributes.remove(me.attributes[NORMAL_ATTRIBUTE])
+
+
+def set_edges_and_uvs(me, prep):
+    """A new topology's edges and corner texture coordinates (`topology_of`'s `prep`)."""
+    if prep["edges"] is not None and (ATTRIBUTE_EDGES or legacy_edges_in_place()):
+        # The edges too: Mesh.update would find them itself, the larger share of a new
+        # topology's cost, where little_planet.edges takes a tenth of it. From 4.0 they go
+        # in as the attributes 4.0 keeps them in, in 3.x as its MEdge structs. Through
+        # MeshEdge and MeshLoop, element by element, they would cost more than
+        # Mesh.update's own search, which finds them when the mesh has faces and no edges.
+        edge_verts, corner_edges = prep["edges"]
+        me.edges.add(len(edge_verts))
+        if ATTRIBUTE_EDGES:
+            write(me, ".edge_verts", "value", me.edges, "vertices", edge_verts.ravel())
+            write(me, ".corner_edge", "value", me.loops, "edge_index", corner_edges)
+        else:
+            set_legacy_edges(me, edge_verts, corner_edges)
+    corners = prep["corner_texcoords"]
+    if corners is not None:
+        if bpy.app.version >= (3, 5, 0):  # a UV map is a float2 corner attribute
+            uv = me.attributes.new("UVMap", "FLOAT2", "CORNER")
+            uv.data.foreach_set("vector", corners)
+        else:
+            me.uv_layers.new(name="UVMap").data.foreach_set("uv", corners)
 

@@ -113,11 +113,11 @@ def rgba(c, k=1.0):
     return (c[0] * k, c[1] * k, c[2] * k, 1.0)
 
 
-def display_colour(t, mesh, textures):
+def display_colour(t, mesh, textures, srgb):
     """A coloured shell's colour on the display scale: the baked colour map (`--texture`)
     if the file carries one, else the vertex colours. Both are linear in Blender (the map
-    is an sRGB image), so both go back through the sRGB curve, 1.055 v^(1/2.4) - 0.055 (its
-    linear toe, below 0.0031, differs by under 0.0003)."""
+    is an sRGB image), so both go back through SCENE.json's sRGB curve `srgb`, scale
+    v^(1/gamma) - offset (its linear toe, below 0.0031, differs by under 0.0003)."""
     image = bpy.data.images.get(textures["color"]) if textures else None
     if image is not None:
         source = t.node("ShaderNodeTexImage")
@@ -126,13 +126,13 @@ def display_colour(t, mesh, textures):
     else:
         source = t.node("ShaderNodeVertexColor")
         source.layer_name = mesh.color_attributes[0].name
-    gamma = t.node("ShaderNodeGamma", Gamma=1.0 / 2.4)
+    gamma = t.node("ShaderNodeGamma", Gamma=1.0 / srgb["gamma"])
     t.links.new(source.outputs["Color"], gamma.inputs["Color"])
     scale = t.node("ShaderNodeVectorMath")
     scale.operation = "MULTIPLY_ADD"
     t.links.new(gamma.outputs[0], scale.inputs[0])
-    scale.inputs[1].default_value = (1.055, 1.055, 1.055)
-    scale.inputs[2].default_value = (-0.055, -0.055, -0.055)
+    scale.inputs[1].default_value = (srgb["scale"],) * 3
+    scale.inputs[2].default_value = (-srgb["offset"],) * 3
     clamp = t.node("ShaderNodeVectorMath")
     clamp.operation = "MAXIMUM"
     t.links.new(scale.outputs[0], clamp.inputs[0])
@@ -238,16 +238,17 @@ def front_only(t, shader):
     return mix
 
 
-def material(name, m, mesh, textures, animated=False):
-    """Shell `name`'s material from its entry `m` of SCENE.json; an `animated` shell's
-    takes its shading normal from `shading_normal` before Blender 4.5."""
+def material(name, m, mesh, textures, srgb, animated=False):
+    """Shell `name`'s material from its entry `m` of SCENE.json (`srgb`: its sRGB curve);
+    an `animated` shell's takes its shading normal from `shading_normal` before Blender
+    4.5."""
     mat = bpy.data.materials.new(name)
     t = Tree(mat)
     shading = shading_normal(t) if animated and not blender_mesh.FREE_NORMALS else None
     if m["unlit"]:
         shader = t.node("ShaderNodeEmission", Color=rgba(m["diffuse"]))
     elif m["colored"]:
-        colour = display_colour(t, mesh, textures)
+        colour = display_colour(t, mesh, textures, srgb)
         shader = phong(t, m, 1.0, colour, normal_map(t, mesh, textures))
     elif m["blending"] == "additive":
         # What is behind, plus the lit shell times its opacity.
@@ -373,7 +374,7 @@ def set_materials(shells, cfg, textures):
         if not objs:
             continue
         old = {m for o in objs for m in o.data.materials if m is not None}
-        mat = material(shell["name"], shell["material"], objs[0].data, textures, shell["animated"])
+        mat = material(shell["name"], shell["material"], objs[0].data, textures, cfg["srgb"], shell["animated"])
         for obj in objs:
             obj.data.materials.clear()
             obj.data.materials.append(mat)

@@ -8,6 +8,7 @@
 use super::TEXTURE_NAMES;
 use super::gltf::{Additions, encode_glb, frame_name};
 use crate::animation::Animation;
+use crate::color::srgb;
 use crate::error::ExportError;
 use crate::material::phong;
 use crate::params::Params;
@@ -113,6 +114,8 @@ pub fn scene_json(
         "size": [opts.size.0, opts.size.1],
         "samples": opts.samples,
         "fov_y_deg": CAMERA_FOV_Y_DEG,
+        // The sRGB curve, which the materials apply to linear colours (`display_colour`).
+        "srgb": {"gamma": srgb::GAMMA, "scale": srgb::SCALE, "offset": srgb::OFFSET},
         // The original's camera and light, in the planet's Y-up frame (`new_planet`
         // places them, for the `.blend` and the add-on alike).
         "camera": {"position": CAMERA_POSITION, "near": CAMERA_NEAR, "far": CAMERA_FAR},

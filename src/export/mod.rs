@@ -195,36 +195,7 @@ pub fn encode_with<'a>(
         ));
     }
     if matches!(format, Format::Obj | Format::All) {
-        for (shell, mesh) in planet.iter().filter(|(s, _)| s.in_obj()) {
-            let mtl = format!("{shell}.mtl");
-            match opts.frames.filter(|f| f.info_of(shell).is_some()) {
-                // A sequence: water_0001.obj, ..., one per frame, each built as it is
-                // written.
-                Some(frames) => {
-                    for k in 0..frames.animation.frame_count() {
-                        let name = format!("{}.obj", gltf::frame_name(shell, k));
-                        let obj = ObjFrame {
-                            frames,
-                            shell,
-                            k,
-                            mtl: mtl.clone(),
-                        };
-                        files.push(EncodedFile::new(name, obj));
-                    }
-                }
-                None => files.push(EncodedFile::owned(
-                    format!("{shell}.obj"),
-                    obj_text(mesh, &mtl).into_bytes(),
-                )),
-            }
-            let maps = (shell == Shell::Ground && textures.is_some())
-                .then(|| TEXTURE_NAMES.map(texture_file));
-            let maps = maps.as_ref().map(|[c, n]| (c.as_str(), n.as_str()));
-            files.push(EncodedFile::owned(
-                mtl,
-                obj::encode_mtl_with_maps(shell, params, maps).into_bytes(),
-            ));
-        }
+        files.extend(obj_set(planet, params, opts.frames, textures.is_some()));
     }
     // The baked maps beside the files that name them (the OBJ set's MTL, the USD's
     // textures), once.
@@ -238,6 +209,46 @@ pub fn encode_with<'a>(
         params.to_toml_string().into_bytes(),
     ));
     Ok(files)
+}
+
+/// The OBJ set: each shell's `.obj` (an animated shell's sequence `water_0001.obj`, ...,
+/// each frame built as it is written) and `.mtl`, the ground's naming the baked maps when
+/// `textured`.
+fn obj_set<'a>(
+    planet: &'a Planet,
+    params: &Params,
+    frames: Option<&'a Frames>,
+    textured: bool,
+) -> Vec<EncodedFile<'a>> {
+    let mut files = Vec::new();
+    for (shell, mesh) in planet.iter().filter(|(s, _)| s.in_obj()) {
+        let mtl = format!("{shell}.mtl");
+        match frames.filter(|f| f.info_of(shell).is_some()) {
+            Some(frames) => {
+                for k in 0..frames.animation.frame_count() {
+                    let name = format!("{}.obj", gltf::frame_name(shell, k));
+                    let obj = ObjFrame {
+                        frames,
+                        shell,
+                        k,
+                        mtl: mtl.clone(),
+                    };
+                    files.push(EncodedFile::new(name, obj));
+                }
+            }
+            None => files.push(EncodedFile::owned(
+                format!("{shell}.obj"),
+                obj_text(mesh, &mtl).into_bytes(),
+            )),
+        }
+        let maps = (shell == Shell::Ground && textured).then(|| TEXTURE_NAMES.map(texture_file));
+        let maps = maps.as_ref().map(|[c, n]| (c.as_str(), n.as_str()));
+        files.push(EncodedFile::owned(
+            mtl,
+            obj::encode_mtl_with_maps(shell, params, maps).into_bytes(),
+        ));
+    }
+    files
 }
 
 /// Frame `k`'s `.obj` of an animated shell, built when written.

@@ -35,9 +35,10 @@ ADDON_ID = "little_planet_blender"
 # What a module may link, per system: the C library and what every install has.
 LINUX = {"libc.so.6", "libm.so.6", "libgcc_s.so.1", "libpthread.so.0", "libdl.so.2", "librt.so.1",
          "ld-linux-x86-64.so.2", "ld-linux-aarch64.so.1"}
+# (MSVC's build adds the C runtime: vcruntime140 ships with every Python and Blender, and
+# the api-ms-win-* sets are Windows 10's own.)
 WINDOWS = {"python3.dll", "kernel32.dll", "ntdll.dll", "msvcrt.dll", "advapi32.dll", "bcrypt.dll",
-           "bcryptprimitives.dll", "userenv.dll", "ws2_32.dll", "api-ms-win-core-synch-l1-2-0.dll",
-           "api-ms-win-crt-runtime-l1-1-0.dll"}
+           "bcryptprimitives.dll", "userenv.dll", "ws2_32.dll", "vcruntime140.dll", "vcruntime140_1.dll"}
 MACOS_DIRS = ("/usr/lib/", "/System/Library/Frameworks/")
 # The wheel tag's architecture as each reader names it.
 ARCH = {
@@ -99,7 +100,7 @@ def check(out, llvm):
                     text += readobj(llvm, "--coff-imports", "--coff-exports", path)
                     libs = re.findall(r"^\s*Name: (\S+\.dll)\s*$", text, re.M | re.I)
                     exported = re.search(r"^\s*Name: PyInit__native\s*$", text, re.M)
-                    bad = {lib for lib in libs if lib.lower() not in WINDOWS}
+                    bad = {lib for lib in libs if lib.lower() not in WINDOWS and not lib.lower().startswith("api-ms-win-")}
                 elif system == "macos":
                     # LC_LOAD_DYLIB only (readobj's list also names the module's own LC_ID_DYLIB).
                     headers = subprocess.run(

@@ -7,6 +7,7 @@ use super::gpu::Gpu;
 use super::gpu_mesh::Vertex;
 use super::offscreen::{check_size, read_texture, target_texture};
 use super::renderer::Renderer;
+use super::wgsl::PROBE_SHELL_BASE;
 use super::{DEPTH_FORMAT, View};
 use crate::error::RenderError;
 use crate::mesh::Mesh;
@@ -23,7 +24,8 @@ pub const MEASURED: [Shell; 3] = [Shell::Ground, Shell::Water, Shell::Clouds];
 pub struct ProbeBuffers {
     pub width: u32,
     pub height: u32,
-    /// Shading normal (xyz) and shell id + 1 (w; 0 where no measured shell was hit).
+    /// Shading normal (xyz) and the shell's index + `render::wgsl::PROBE_SHELL_BASE` (w; 0 where no
+    /// measured shell was hit).
     pub normal: Vec<[f32; 4]>,
     /// The interpolated surface point `q` (xyz) and the triangle number + 1 within its
     /// shell (w; 0: none).
@@ -33,8 +35,12 @@ pub struct ProbeBuffers {
 impl ProbeBuffers {
     /// The shell hit at pixel `i`, if any.
     pub fn shell(&self, i: usize) -> Option<Shell> {
+        // The measured shells: ground, water and clouds.
+        let base = PROBE_SHELL_BASE as usize;
         let id = self.normal[i][3].round() as usize;
-        (1..=3).contains(&id).then(|| Shell::ALL[id - 1])
+        (base..base + 3)
+            .contains(&id)
+            .then(|| Shell::ALL[id - base])
     }
 
     /// The triangle hit at pixel `i` (0: none).
@@ -50,7 +56,7 @@ fn unindexed(mesh: &Mesh, shell: Shell) -> Vec<Vertex> {
         .map(|&i| Vertex {
             position: mesh.positions[i as usize],
             normal: mesh.normals[i as usize],
-            aux: [shell as usize as f32 + 1.0, 0.0],
+            aux: [(shell.index() as u32 + PROBE_SHELL_BASE) as f32, 0.0],
         })
         .collect()
 }

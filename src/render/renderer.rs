@@ -407,7 +407,16 @@ impl Renderer {
                 BAND_ALTITUDE,
                 0.0,
             ],
-            modes: [view.shading.code(), self.format.is_srgb() as u32, 0, 0],
+            modes: [
+                view.shading.code(),
+                if self.format.is_srgb() {
+                    super::wgsl::TARGET_SRGB
+                } else {
+                    0
+                },
+                0,
+                0,
+            ],
             wire: WIRE_COLOR,
             materials: look.materials.each_ref().map(material),
             fields: FieldsUniform::new(look),

@@ -10,8 +10,10 @@
 //! the two agree by construction; a naga test checks the sizes anyway.
 
 use super::Shading;
+use crate::color::srgb;
 use crate::keyword::Keyword;
 use crate::shell::Shell;
+use crate::shells::palette;
 use crate::shells::{CLOUD_RADIUS, OCTAVES, PLANET_RADIUS};
 use std::fmt::Write;
 
@@ -116,7 +118,9 @@ fn const_name(word: &str) -> String {
 }
 
 /// The prelude's constants: `SHELL_*` (`Shell::index`), `SHADING_*` (`Shading::code`),
-/// the radii, `OCTAVES` and `SHELL_COUNT` (the material slots).
+/// the radii, `OCTAVES`, `SHELL_COUNT` (the material slots), the ground's palette
+/// (`GROUND_*`), the sRGB curve (`SRGB_*`), the sRGB target's mode and the probe's shell
+/// tag.
 pub fn constants() -> String {
     let mut s = String::from("// Generated from the Rust definitions (`render::wgsl`).\n");
     for shell in Shell::ALL {
@@ -139,5 +143,39 @@ pub fn constants() -> String {
     let _ = writeln!(s, "const PLANET_RADIUS: f32 = {PLANET_RADIUS:?};");
     let _ = writeln!(s, "const CLOUD_RADIUS: f32 = {CLOUD_RADIUS:?};");
     let _ = writeln!(s, "const OCTAVES: u32 = {OCTAVES}u;");
+    for (name, values) in palette::ALL {
+        let list = values
+            .iter()
+            .map(|v| format!("{v:?}"))
+            .collect::<Vec<_>>()
+            .join(", ");
+        let ty = match values.len() {
+            1 => "f32".to_string(),
+            n => format!("vec{n}<f32>"),
+        };
+        let value = if values.len() == 1 {
+            list
+        } else {
+            format!("{ty}({list})")
+        };
+        let _ = writeln!(s, "const GROUND_{name}: {ty} = {value};");
+    }
+    for (name, v) in [
+        ("GAMMA", srgb::GAMMA),
+        ("SCALE", srgb::SCALE),
+        ("OFFSET", srgb::OFFSET),
+        ("SLOPE", srgb::SLOPE),
+        ("DISPLAY_KNEE", srgb::DISPLAY_KNEE),
+    ] {
+        let _ = writeln!(s, "const SRGB_{name}: f32 = {:?};", v as f32);
+    }
+    let _ = writeln!(s, "const TARGET_SRGB: u32 = {TARGET_SRGB}u;");
+    let _ = writeln!(s, "const PROBE_SHELL_BASE: u32 = {PROBE_SHELL_BASE}u;");
     s
 }
+
+/// `modes.y` when the target is sRGB: the shader writes linear values, which the target
+/// encodes (0: the shader's values are stored as they are).
+pub(crate) const TARGET_SRGB: u32 = 1;
+/// The probe's shell tag: the shell's index plus this, so that 0 is "no shell hit".
+pub(crate) const PROBE_SHELL_BASE: u32 = 1;

@@ -1,6 +1,6 @@
 //! The original's scene around the shells: the light, the camera and the clock. Plain
 //! constants and plain data, read by the shells, the exporters, the renderer and the
-//! viewer alike (`ORIGINAL.md`, "Scene").
+//! viewer alike (`MODEL.md`, "Scene").
 
 mod orbit;
 

@@ -1,4 +1,4 @@
-//! The per-frame update of the animated shells, water and clouds (ORIGINAL.md: tau moves
+//! The per-frame update of the animated shells, water and clouds (`MODEL.md`: tau moves
 //! both), with their normals. Each shell is built by [`build_into`] into buffers that
 //! persist between frames, so a frame allocates nothing once they have grown; the meshes
 //! are those of [`super::build`].

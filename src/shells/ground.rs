@@ -15,6 +15,47 @@ pub const OCTAVES: usize = 9;
 /// `D`: the default altitude, which fixes the colour bands (it does not follow `altitude`).
 pub const BAND_ALTITUDE: f32 = 40.0;
 
+/// The ground's palette and bands (`MODEL.md`, "Ground"): the one source of the CPU's
+/// colour and the per-pixel one in WGSL, whose prelude declares each as `GROUND_<NAME>`
+/// (`render::wgsl::constants`).
+pub mod palette {
+    /// Sand, before the noise dims it.
+    pub const SAND: [f32; 3] = [0.75, 0.68, 0.39];
+    /// Rock, and the bottom below every band: a grey.
+    pub const ROCK: f32 = 0.3;
+    /// The forest's green, and how far the half-frequency noise moves it.
+    pub const FOREST: f32 = 0.3;
+    pub const FOREST_NOISE: f32 = 0.2;
+    /// The noise's frequency for the forest, relative to the colour noise's.
+    pub const FOREST_SCALE: f32 = 0.5;
+    /// How far the colour noise dims sand and rock, and snow.
+    pub const DIM: f32 = 0.2;
+    pub const SNOW_DIM: f32 = 0.1;
+    /// Sand's weight rises over this range, in band altitudes (not moved by the sea).
+    pub const SAND_BAND: [f32; 2] = [-0.5, 0.1];
+    /// The bands forest, rock and snow hold, in band altitudes above the sea level.
+    pub const FOREST_BAND: [f32; 2] = [0.1, 0.6];
+    pub const ROCK_BAND: [f32; 2] = [0.6, 0.8];
+    pub const SNOW_BAND: [f32; 2] = [0.8, 10.0];
+    /// A band's blend width, in band altitudes.
+    pub const BLEND: f32 = 0.1;
+    /// Every constant by its WGSL name, for the prelude.
+    pub const ALL: [(&str, &[f32]); 12] = [
+        ("SAND", &SAND),
+        ("ROCK", &[ROCK]),
+        ("FOREST", &[FOREST]),
+        ("FOREST_NOISE", &[FOREST_NOISE]),
+        ("FOREST_SCALE", &[FOREST_SCALE]),
+        ("DIM", &[DIM]),
+        ("SNOW_DIM", &[SNOW_DIM]),
+        ("SAND_BAND", &SAND_BAND),
+        ("FOREST_BAND", &FOREST_BAND),
+        ("ROCK_BAND", &ROCK_BAND),
+        ("SNOW_BAND", &SNOW_BAND),
+        ("BLEND", &[BLEND]),
+    ];
+}
+
 /// The ground's elevation and colour as functions of the parameters.
 #[derive(Clone, Debug)]
 pub struct GroundField {
@@ -143,21 +184,22 @@ impl GroundField {
     /// which leaves its bits as they are, so the skip changes no value.
     #[inline(always)]
     pub fn color_srgb_r<R: Real>(&self, q: [R; 3], e: R, t: R) -> [R; 3] {
+        use palette::*;
         let k = R::splat;
         let c = cnoise3_r(q);
         let half = k(0.5);
-        let dim = k(1.0) - k(0.2) * c;
-        let sand = [k(0.75) * dim, k(0.68) * dim, k(0.39) * dim];
-        let rock = [k(0.3) * dim; 3];
-        let snow = [k(1.0) - k(0.1) * c; 3];
+        let dim = k(1.0) - k(DIM) * c;
+        let sand = SAND.map(|s| k(s) * dim);
+        let rock = [k(ROCK) * dim; 3];
+        let snow = [k(1.0) - k(SNOW_DIM) * c; 3];
 
         let d = BAND_ALTITUDE;
         let o = self.sea_level;
-        let w = 0.1 * d;
-        let mut w_sand = smoothstep(k(-0.5 * d), k(0.1 * d), e);
-        let mut w_ground = band(0.1 * d + o, 0.6 * d + o, w, e);
-        let mut w_rock = band(0.6 * d + o, 0.8 * d + o, w, e);
-        let mut w_snow = band(0.8 * d + o, 10.0 * d + o, w, e);
+        let w = BLEND * d;
+        let mut w_sand = smoothstep(k(SAND_BAND[0] * d), k(SAND_BAND[1] * d), e);
+        let mut w_ground = band(FOREST_BAND, d, o, w, e);
+        let mut w_rock = band(ROCK_BAND, d, o, w, e);
+        let mut w_snow = band(SNOW_BAND, d, o, w, e);
 
         let p = self.pole_size;
         let pd = smoothstep(k(0.5 - p), k(0.0), (half - t).abs()) + k(p / 2.0) * c;
@@ -171,9 +213,10 @@ impl GroundField {
         let mut col = rock;
         col = mix3(col, sand, w_sand);
         if w_ground.any_nonzero() {
+            let s = k(FOREST_SCALE);
             let forest = [
                 k(0.0),
-                k(0.3) + k(0.2) * cnoise3_r([half * q[0], half * q[1], half * q[2]]),
+                k(FOREST) + k(FOREST_NOISE) * cnoise3_r([s * q[0], s * q[1], s * q[2]]),
                 k(0.0),
             ];
             col = mix3(col, forest, w_ground);
@@ -210,9 +253,11 @@ impl LaneFn for ElevationRun<'_> {
     }
 }
 
-/// The weight of colour band `[a, b]` with blend width `w` at elevation `e`.
+/// The weight at elevation `e` of the colour band `[a, b] d + o` (band altitude `d`, sea
+/// level `o`) with blend width `w`.
 #[inline(always)]
-fn band<R: Real>(a: f32, b: f32, w: f32, e: R) -> R {
+fn band<R: Real>([a, b]: [f32; 2], d: f32, o: f32, w: f32, e: R) -> R {
+    let (a, b) = (a * d + o, b * d + o);
     smoothstep(R::splat(a - w), R::splat(a), e) - smoothstep(R::splat(b - w), R::splat(b), e)
 }
 
@@ -273,7 +318,7 @@ mod tests {
                 let alone = field.color_srgb(q, e, t);
                 assert_eq!(lanes.map(|c| c.0[1].to_bits()), alone.map(f32::to_bits));
                 let (d, o) = (BAND_ALTITUDE, field.sea_level);
-                let w = band(0.1 * d + o, 0.6 * d + o, 0.1 * d, e);
+                let w = band(palette::FOREST_BAND, d, o, palette::BLEND * d, e);
                 seen += 1;
                 skipped += usize::from(w == 0.0);
             }

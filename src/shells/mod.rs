@@ -1,4 +1,4 @@
-//! The planet's shells, displaced on the CPU as `ORIGINAL.md` states: each shell is a
+//! The planet's shells, displaced on the CPU as `MODEL.md` states: each shell is a
 //! field (a pure function of the parameters giving displacement, gradient and colour at a
 //! base point, one file each), evaluated over a base sphere in parallel chunks
 //! ([`displace`]) and given its normals by [`build()`], the one place each shell's normal
@@ -18,7 +18,7 @@ pub use animate::Animator;
 pub use build::{ShellBuffers, build, build_into};
 pub use clouds::CloudField;
 pub use field::{RadialField, Sample, displace, displace_into, exact_normal};
-pub use ground::{BAND_ALTITUDE, GroundField, OCTAVES};
+pub use ground::{BAND_ALTITUDE, GroundField, OCTAVES, palette};
 pub use looping::{Fade, TimeInputs};
 pub use sun::SUN_RADIUS;
 pub use water::WaterField;

@@ -101,6 +101,16 @@ fn the_shader_files_repeat_no_rust_constant() {
         "< 9u",
         "300.0",
         "350.0",
+        "const GROUND_",
+        "const SRGB_",
+        "const TARGET_SRGB",
+        "const PROBE_SHELL_BASE",
+        "0.75, 0.68",
+        "12.92",
+        "1.055",
+        "0.04045",
+        "modes.y == 1u",
+        ") - 1u",
     ];
     let mut files = 0;
     for entry in std::fs::read_dir(&dir).unwrap() {
@@ -173,4 +183,22 @@ fn the_shaders_constants_match_the_rust_side() {
         wgsl_const(&module, "CLOUD_RADIUS"),
         naga::Literal::F32(CLOUD_RADIUS)
     );
+    // The ground's palette and the sRGB curve, as the CPU's colours use them.
+    use little_planet::color::srgb;
+    use little_planet::shells::palette;
+    for (name, want) in [
+        ("GROUND_ROCK", palette::ROCK),
+        ("GROUND_FOREST", palette::FOREST),
+        ("GROUND_DIM", palette::DIM),
+        ("GROUND_BLEND", palette::BLEND),
+        ("SRGB_GAMMA", srgb::GAMMA as f32),
+        ("SRGB_SLOPE", srgb::SLOPE as f32),
+        ("SRGB_DISPLAY_KNEE", srgb::DISPLAY_KNEE as f32),
+    ] {
+        assert_eq!(
+            wgsl_const(&module, name),
+            naga::Literal::F32(want),
+            "{name}"
+        );
+    }
 }

@@ -1,4 +1,4 @@
-//! The shells (`src/shells/`) lie where ORIGINAL.md's formulas put them, build the same
+//! The shells (`src/shells/`) lie where `MODEL.md`'s formulas put them, build the same
 //! on any thread count, and follow the seed.
 
 #![allow(clippy::field_reassign_with_default)]
@@ -28,7 +28,7 @@ fn ground_vertices_lie_at_p_plus_n_times_elevation() {
     }
 }
 
-/// The elevation of the original program at `p`, written out from `ORIGINAL.md` with the
+/// The elevation of the original program at `p`, written out from `MODEL.md` with the
 /// unmodified original noise (`snoise3_webgl`): `A sum_k (1/k) S3(f_k p + o)`, `f_k` the
 /// float32 `s / k` (figures) or `s k` (listing).
 fn original_elevation(params: &Params, p: [f32; 3]) -> f32 {

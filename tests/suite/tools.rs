@@ -199,20 +199,9 @@ pub fn which(name: &str) -> Option<PathBuf> {
 /// Runs Blender in the background on `file` (or none) with a Python expression; its
 /// output, stdout then stderr. Fails the test when Blender fails.
 pub fn run_blender(blender: &Path, file: Option<&Path>, expr: &str) -> String {
-    let mut cmd = Command::new(blender);
-    cmd.args([
-        "--background",
-        "--factory-startup",
-        "--python-exit-code",
-        "1",
-    ]);
-    if let Some(f) = file {
-        cmd.arg(f);
-    }
-    let out = cmd.args(["--python-expr", expr]).output().unwrap();
-    let text = String::from_utf8_lossy(&[out.stdout, out.stderr].concat()).into_owned();
-    assert!(out.status.success(), "Blender failed:\n{text}");
-    text
+    let mut cmd = background_blender(blender, file);
+    cmd.args(["--python-expr", expr]);
+    blender_output(cmd)
 }
 
 /// Runs Blender in the background on `file` (or none) with the script tests/tools/`script`
@@ -223,6 +212,16 @@ pub fn run_blender_script(
     script: &str,
     args: &[&std::ffi::OsStr],
 ) -> String {
+    let mut cmd = background_blender(blender, file);
+    let path = Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("tests/tools")
+        .join(script);
+    cmd.arg("--python").arg(path).arg("--").args(args);
+    blender_output(cmd)
+}
+
+/// Blender in the background with its factory settings, on `file` (or none).
+fn background_blender(blender: &Path, file: Option<&Path>) -> Command {
     let mut cmd = Command::new(blender);
     cmd.args([
         "--background",
@@ -230,19 +229,13 @@ pub fn run_blender_script(
         "--python-exit-code",
         "1",
     ]);
-    if let Some(f) = file {
-        cmd.arg(f);
-    }
-    let path = Path::new(env!("CARGO_MANIFEST_DIR"))
-        .join("tests/tools")
-        .join(script);
-    let out = cmd
-        .arg("--python")
-        .arg(path)
-        .arg("--")
-        .args(args)
-        .output()
-        .unwrap();
+    cmd.args(file);
+    cmd
+}
+
+/// `cmd`'s output, stdout then stderr; fails the test when it fails.
+fn blender_output(mut cmd: Command) -> String {
+    let out = cmd.output().unwrap();
     let text = String::from_utf8_lossy(&[out.stdout, out.stderr].concat()).into_owned();
     assert!(out.status.success(), "Blender failed:\n{text}");
     text

@@ -6,29 +6,8 @@
 use crate::common::{Tool, export_into, need};
 use little_planet::Shell;
 use little_planet::animation::{Animation, Frames};
-use little_planet::export::usd::{code_ints, lz4_literals};
 use std::path::Path;
 use std::process::Command;
-
-/// Pixar's own example of the crate format's integer coding (`integerCoding.cpp`):
-/// [123, 124, 125, 100125, 100125, 100126, 100126] codes as the common delta 1, the codes
-/// 01 00 00 11 01 00 01, then int8(123) int32(100000) int8(0) int8(0).
-#[test]
-fn integers_code_as_pixars_example() {
-    let values = [123, 124, 125, 100125, 100125, 100126, 100126];
-    let mut want = 1i32.to_le_bytes().to_vec();
-    want.extend([0b1100_0001, 0b0001_0001]);
-    want.push(123);
-    want.extend(100000i32.to_le_bytes());
-    want.extend([0, 0]);
-    assert_eq!(code_ints(&values, 4), want);
-    // An LZ4 block of literals: the token's high nibble and the length's extra bytes.
-    assert_eq!(lz4_literals(b"abc"), b"\x30abc");
-    let long = vec![7u8; 15 + 255 + 3];
-    let block = lz4_literals(&long);
-    assert_eq!(&block[..3], &[0xf0, 255, 3]);
-    assert_eq!(&block[3..], &long[..]);
-}
 
 /// Runs a tests/tools script with `python` on `file`; returns its report.
 fn run(python: &Path, script: &str, file: &Path, out: &Path) -> serde_json::Value {

@@ -563,7 +563,7 @@ fn doubles(v: &[f64]) -> Vec<u8> {
 /// The crate format's integer coding, for integers `width` bytes wide (4 or 8): the most
 /// common delta, two bits per integer (0: the common delta, 1, 2, 3: a delta of a
 /// quarter, half or the full width follows), then the deltas.
-pub fn code_ints(values: &[i64], width: usize) -> Vec<u8> {
+fn code_ints(values: &[i64], width: usize) -> Vec<u8> {
     if values.is_empty() {
         return Vec::new();
     }
@@ -614,7 +614,7 @@ pub fn code_ints(values: &[i64], width: usize) -> Vec<u8> {
 }
 
 /// An LZ4 block that holds `data` as literals only: a valid block for any LZ4 decoder.
-pub fn lz4_literals(data: &[u8]) -> Vec<u8> {
+fn lz4_literals(data: &[u8]) -> Vec<u8> {
     let n = data.len();
     let mut out = Vec::with_capacity(n + n / 255 + 2);
     out.push((n.min(15) as u8) << 4);
@@ -628,4 +628,29 @@ pub fn lz4_literals(data: &[u8]) -> Vec<u8> {
     }
     out.extend_from_slice(data);
     out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::{code_ints, lz4_literals};
+
+    /// Pixar's own example of the crate format's integer coding (`integerCoding.cpp`):
+    /// [123, 124, 125, 100125, 100125, 100126, 100126] codes as the common delta 1, the codes
+    /// 01 00 00 11 01 00 01, then int8(123) int32(100000) int8(0) int8(0).
+    #[test]
+    fn integers_code_as_pixars_example() {
+        let values = [123, 124, 125, 100125, 100125, 100126, 100126];
+        let mut want = 1i32.to_le_bytes().to_vec();
+        want.extend([0b1100_0001, 0b0001_0001]);
+        want.push(123);
+        want.extend(100000i32.to_le_bytes());
+        want.extend([0, 0]);
+        assert_eq!(code_ints(&values, 4), want);
+        // An LZ4 block of literals: the token's high nibble and the length's extra bytes.
+        assert_eq!(lz4_literals(b"abc"), b"\x30abc");
+        let long = vec![7u8; 15 + 255 + 3];
+        let block = lz4_literals(&long);
+        assert_eq!(&block[..3], &[0xf0, 255, 3]);
+        assert_eq!(&block[3..], &long[..]);
+    }
 }

@@ -14,8 +14,6 @@ mod crate_file;
 pub mod layer;
 pub mod scene;
 
-pub use crate_file::{code_ints, lz4_literals};
-
 use crate::animation::Frames;
 use crate::bake::GroundTextures;
 use crate::export::stream::Stream;
