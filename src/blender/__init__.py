@@ -75,9 +75,9 @@ except Exception as e:  # a module built for another platform or Python
 
 # What scene.json says of the shells: whose triangles change with time (the clouds, cut
 # anew each frame), and which a motion-blur subframe moves (animated, one topology).
-SHELLS = json.loads(lp.scene_json(None))["shells"] if lp else []
-CHANGING = [s["name"] for s in SHELLS if s["topology_changes"]]
-BLURRED = [s["name"] for s in SHELLS if s["animated"] and not s["topology_changes"]]
+SCENE_SHELLS = json.loads(lp.scene_json(None))["shells"] if lp else []
+CHANGING = [s["name"] for s in SCENE_SHELLS if s["topology_changes"]]
+BLURRED = [s["name"] for s in SCENE_SHELLS if s["animated"] and not s["topology_changes"]]
 
 
 def specs():

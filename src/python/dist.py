@@ -54,9 +54,14 @@ def fail(msg):
     sys.exit(f"src/python/dist.py: {msg}")
 
 
+def platform_tag(wheel):
+    """A wheel's (first) platform tag: `manylinux2014_aarch64`, `win_amd64`, ..."""
+    return wheel.name[: -len(".whl")].split("-")[-1].split(".")[0]
+
+
 def wheel_platform(wheel):
     """(system, machine) of a wheel's file name, e.g. ('linux', 'aarch64')."""
-    tag = wheel.name[: -len(".whl")].split("-")[-1].split(".")[0]
+    tag = platform_tag(wheel)
     if tag.startswith("win_"):
         return "windows", tag[4:]
     machine = re.sub(r"^(many)?linux(_\d+_\d+|\d+)?_|^macosx_\d+_\d+_", "", tag)
@@ -117,7 +122,8 @@ def check(out, llvm):
                     libs = re.findall(r"^\s+(\S+)\s*$", text.split("NeededLibraries [", 1)[1].split("]", 1)[0], re.M)
                 if system != "windows":
                     symbols = subprocess.run(
-                        [str(llvm / "llvm-nm"), "-g", "--defined-only", "-D" if system == "linux" else "-g", path],
+                        # An ELF module's exports are its dynamic symbols.
+                        [str(llvm / "llvm-nm"), "-g", "--defined-only", *(["-D"] if system == "linux" else []), path],
                         check=True, capture_output=True, text=True,
                     ).stdout
                     exported = re.search(r" T _?PyInit__native$", symbols, re.M)
@@ -161,8 +167,7 @@ def addons(out, builder):
     ext = load_builder(builder)
     per_wheel = {}
     for w in wheels:
-        plat = w.name[: -len(".whl")].split("-")[-1].split(".")[0]
-        per_wheel[w] = ext.blender_platforms_from_wheel_platform(plat)
+        per_wheel[w] = ext.blender_platforms_from_wheel_platform(platform_tag(w))
     platforms = sorted({p for ps in per_wheel.values() for p in ps})
     with tempfile.TemporaryDirectory() as tmp:
         stage = pathlib.Path(tmp) / ADDON_ID
