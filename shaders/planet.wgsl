@@ -7,7 +7,7 @@
 // stored bytes stay the same.
 
 // `Material`, `Fields`, `View`, the `SHELL_*` and `SHADING_*` codes, the radii and
-// `OCTAVES` come from the generated prelude (`src/render/wgsl.rs`).
+// `OCTAVES` with their `OCTAVE_WEIGHTS` come from the generated prelude (`src/render/wgsl.rs`).
 
 // The 4D noise with gradient at `x` (time coordinate `x.w`), cross-faded with the second
 // window (time coordinate `w_b`) where the loop asks for it.
@@ -104,7 +104,7 @@ fn pixel_normal(q: vec3<f32>, shell: u32, fallback: vec3<f32>) -> vec3<f32> {
             for (var k = 0u; k < OCTAVES; k++) {
                 let fk = f.frequencies[k / 4u][k % 4u];
                 let s = snoise3_grad(fk * p + f.ground.xyz);
-                let w = 1.0 / f32(k + 1u);
+                let w = OCTAVE_WEIGHTS[k];
                 e += w * s.x;
                 g += (w * fk) * s.yzw;
             }

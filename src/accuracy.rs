@@ -46,7 +46,7 @@ fn surface(field: &GroundField, n: [f64; 3]) -> [f64; 3] {
 
 /// The true unit normal of the ground at unit direction `n`, or `None` where the
 /// difference stencil crosses a simplex face of some octave.
-pub fn true_normal(field: &GroundField, n: [f64; 3]) -> Option<[f64; 3]> {
+pub(crate) fn true_normal(field: &GroundField, n: [f64; 3]) -> Option<[f64; 3]> {
     let n = DVec3::from(n).normalize();
     let helper = if n.y.abs() < 0.9 { DVec3::Y } else { DVec3::X };
     let t1 = helper.cross(n).normalize();

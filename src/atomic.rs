@@ -16,7 +16,7 @@
 //!
 //! A process killed (SIGKILL, power loss) before step 3 leaves the old set whole, with
 //! stray temporaries; killed after it, a set whose renames the journal still lists.
-//! [`recover`], which [`prepare_dir`] runs before every export into a folder, completes
+//! `recover`, which [`prepare_dir`] runs before every export into a folder, completes
 //! such a commit (roll forward) and removes the strays of dead processes, so the next
 //! look at the folder through `planet` finds the old set or the new one, never a mix.
 //! Ctrl-C removes the temporaries at once ([`remove_pending`]).
@@ -79,7 +79,7 @@ fn folder_of(path: &Path) -> &Path {
 }
 
 /// Checks that `dir` is, or can be made, a folder this process can write in, and
-/// completes or cleans up any commit a killed process left there ([`recover`]).
+/// completes or cleans up any commit a killed process left there (`recover`).
 pub fn prepare_dir(dir: &Path) -> Result<(), ExportError> {
     let err = |reason: String| ExportError::OutDir {
         path: dir.to_path_buf(),
@@ -213,7 +213,7 @@ fn rename_all(
 /// Completes the commits that killed processes left in `dir` (every rename their journal
 /// lists whose temporary is still there), then removes their temporaries, backups and
 /// journals.
-pub fn recover(dir: &Path) -> io::Result<()> {
+pub(crate) fn recover(dir: &Path) -> io::Result<()> {
     let mine = std::process::id();
     let mut strays = Vec::new();
     let mut journals = Vec::new();
@@ -352,7 +352,7 @@ fn clear_pending() {
 
 /// Removes the temporaries of a commit that has not reached its journal: call it from an
 /// interrupt handler. (Once the journal is written, the temporaries are already renamed
-/// or about to be, and [`recover`] completes the set.)
+/// or about to be, and `recover` completes the set.)
 pub fn remove_pending() {
     let pending = std::mem::take(&mut *PENDING.lock().unwrap_or_else(|e| e.into_inner()));
     for t in pending {

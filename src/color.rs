@@ -7,14 +7,14 @@ use std::sync::LazyLock;
 /// GLSL `smoothstep(e0, e1, x)`: `h^2 (3 - 2h)`, `h = clamp((x - e0) / (e1 - e0), 0, 1)`,
 /// also for `e0 > e1` (a falling edge), as the original's pole rule uses it.
 #[inline(always)]
-pub fn smoothstep<R: Real>(e0: R, e1: R, x: R) -> R {
+pub(crate) fn smoothstep<R: Real>(e0: R, e1: R, x: R) -> R {
     let h = (x - e0).div(e1 - e0).max(R::splat(0.0)).min(R::splat(1.0));
     h * h * (R::splat(3.0) - R::splat(2.0) * h)
 }
 
 /// GLSL `mix(a, b, w) = a + w (b - a)`, per component, `w` not clamped.
 #[inline(always)]
-pub fn mix3<R: Real>(a: [R; 3], b: [R; 3], w: R) -> [R; 3] {
+pub(crate) fn mix3<R: Real>(a: [R; 3], b: [R; 3], w: R) -> [R; 3] {
     [
         a[0] + w * (b[0] - a[0]),
         a[1] + w * (b[1] - a[1]),
@@ -27,12 +27,12 @@ pub fn mix3<R: Real>(a: [R; 3], b: [R; 3], w: R) -> [R; 3] {
 /// a display value `v` is `SCALE l^(1 / GAMMA) - OFFSET` of linear `l`; below, `SLOPE l`.
 pub mod srgb {
     pub const GAMMA: f64 = 2.4;
-    pub const SCALE: f64 = 1.055;
-    pub const OFFSET: f64 = 0.055;
+    pub(crate) const SCALE: f64 = 1.055;
+    pub(crate) const OFFSET: f64 = 0.055;
     pub const SLOPE: f64 = 12.92;
     /// The knee as a display value, and as a linear one.
     pub const DISPLAY_KNEE: f64 = 0.04045;
-    pub const LINEAR_KNEE: f64 = 0.0031308;
+    pub(crate) const LINEAR_KNEE: f64 = 0.0031308;
 }
 
 /// The sRGB electro-optical transfer function (IEC 61966-2-1): display value to linear.
@@ -60,7 +60,7 @@ static SRGB_TABLE: LazyLock<Vec<[f32; 4]>> = LazyLock::new(|| {
 
 /// [`srgb_to_linear`] over any [`Real`] (SIMD lanes read the table with a gather).
 #[inline(always)]
-pub fn srgb_to_linear_r<R: Real>(c: R) -> R {
+pub(crate) fn srgb_to_linear_r<R: Real>(c: R) -> R {
     let x = c.max(R::splat(0.0)).min(R::splat(1.0)) * R::splat(STEPS as f32);
     let i = x.floor().min(R::splat((STEPS - 1) as f32));
     let [a, b] = i.lookup(&SRGB_TABLE);
@@ -84,7 +84,7 @@ pub fn srgb_to_linear3(c: [f32; 3]) -> [f32; 3] {
 /// The inverse of [`srgb_to_linear`] (linear to display value), to within f32 rounding.
 /// In f64, rounded once: f32 `powf` differs between libms (WebAssembly's and glibc's), and
 /// the OBJ colours must be the same bytes in the browser as on the desktop.
-pub fn linear_to_srgb(c: f32) -> f32 {
+pub(crate) fn linear_to_srgb(c: f32) -> f32 {
     let c = c.clamp(0.0, 1.0);
     // The f64 constants as f32 are the f32 literals they replace (each the nearest f32).
     let s = if c <= srgb::LINEAR_KNEE as f32 {

@@ -32,10 +32,11 @@
 
 // Index loops over small fixed arrays read like the formulas they implement.
 #![allow(clippy::needless_range_loop)]
+#![warn(unreachable_pub)]
 
-// The public surface (ARCHITECTURE.md, "The public surface"): the parameters, the
-// planet and its shells, the animation's frames, the baked maps, the exports, the paper's
-// noise, and the errors.
+// The API (ARCHITECTURE.md, "The public surface"): the parameters, the planet and its
+// shells, the animation's frames, the baked maps, the exports, the paper's noise, and the
+// errors.
 pub mod animation;
 pub mod bake;
 mod error;
@@ -52,47 +53,29 @@ pub use params::{NormalMethod, Octaves, Params, Preset, SphereKind};
 pub use planet::Planet;
 pub use shell::{Shell, ShellSet};
 
-// Not the API: the layers below and beside it, which the `planet` binary, the tests and
-// the benchmarks reach into. Hidden from the documentation; no stability promise.
-#[doc(hidden)]
+// The layers the API stands on, public for the `planet` binary, the benchmarks and whoever
+// builds their own pipeline from the parts: the shells' fields and builders, the base
+// spheres, the SIMD tiers, the scene, colours, the file sets, the memory check, the normals'
+// accuracy, the keyword enums and the peer benchmarks.
 pub mod accuracy;
-#[doc(hidden)]
 pub mod atomic;
-#[doc(hidden)]
-pub mod clip;
-#[doc(hidden)]
 pub mod color;
-#[doc(hidden)]
 pub mod keyword;
-#[doc(hidden)]
-pub mod material;
-#[doc(hidden)]
 pub mod memory;
-#[doc(hidden)]
-pub mod normals;
-#[doc(hidden)]
 pub mod peers;
-#[cfg(feature = "python")]
-mod python;
-// The Python module's store of what it keeps between calls, beside it; compiled for the
-// tests too, which run without the feature.
-#[cfg(any(feature = "python", test))]
-#[path = "python/kept.rs"]
-mod kept;
-#[doc(hidden)]
-#[path = "python/stub.rs"]
-pub mod python_stub;
-#[cfg(feature = "gpu")]
-#[doc(hidden)]
-pub mod render;
-#[doc(hidden)]
 pub mod scene;
-#[doc(hidden)]
 pub mod shells;
-#[doc(hidden)]
 pub mod simd;
-#[doc(hidden)]
 pub mod sphere;
+// The GPU stack (feature `gpu`): the renderer and the viewer, for the window and the page.
 #[cfg(feature = "gpu")]
-#[doc(hidden)]
+pub mod render;
+#[cfg(feature = "gpu")]
 pub mod viewer;
+
+// Inside the walls: the cloud cut, the materials, the mesh-only normals and the Python
+// module, reached through the layers above.
+mod clip;
+mod material;
+mod normals;
+mod python;

@@ -9,7 +9,7 @@ use crate::shell::Shell;
 /// A shell's Phong material, in the original's terms. Colours are sRGB display values, as
 /// the original's shaders used them.
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Phong {
+pub(crate) struct Phong {
     /// Ambient term: the original's ambient intensity times its colour.
     pub ambient: [f32; 3],
     /// Diffuse colour (intensity 1 in every shell); the ground's vertex colours multiply it.
@@ -32,7 +32,7 @@ pub struct Phong {
 /// How a shell is composited, as the original's three.js materials were.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize)]
 #[serde(rename_all = "lowercase")]
-pub enum Blending {
+pub(crate) enum Blending {
     /// Drawn as it is (the ground, the sun).
     Opaque,
     /// `AdditiveBlending`: the lit colour times the opacity, added to what is behind (the
@@ -44,7 +44,7 @@ pub enum Blending {
 
 /// How `shell` is composited (the renderer's pipelines and the Blender scene's node trees
 /// read this).
-pub const fn blending(shell: Shell) -> Blending {
+pub(crate) const fn blending(shell: Shell) -> Blending {
     match shell {
         Shell::Ground | Shell::Sun => Blending::Opaque,
         Shell::Water => Blending::Additive,
@@ -56,7 +56,7 @@ pub const fn blending(shell: Shell) -> Blending {
 /// Phong lobe `(r.v)^n` matches a Beckmann / GGX distribution of `alpha^2 = 2 / (n + 2)`
 /// (Walter et al., "Microfacet models for refraction", EGSR 2007), and glTF's (and
 /// Blender's) `roughness` is `sqrt(alpha)`.
-pub fn roughness_from_shininess(n: f32) -> f32 {
+pub(crate) fn roughness_from_shininess(n: f32) -> f32 {
     // The fourth root as two f64 square roots, correctly rounded on every target: `powf` is
     // the platform's libm, and wasm's is a bit off glibc's, which would change the bytes.
     ((2.0 / (n + 2.0)) as f64).sqrt().sqrt() as f32
@@ -64,20 +64,20 @@ pub fn roughness_from_shininess(n: f32) -> f32 {
 
 impl Phong {
     /// The roughness of the specular lobe ([`roughness_from_shininess`]; 1 without one).
-    pub fn roughness(&self) -> f32 {
+    pub(crate) fn roughness(&self) -> f32 {
         self.shininess.map_or(1.0, roughness_from_shininess)
     }
 
     /// The factor on the specular colour that gives a normalized GGX lobe the Phong lobe's
     /// energy: the Phong lobe holds `2 pi / (n + 1)` of radiance over the sphere, a
     /// normalized lobe under a sun of strength pi about pi (0 without a lobe).
-    pub fn glossy_scale(&self) -> f32 {
+    pub(crate) fn glossy_scale(&self) -> f32 {
         self.shininess.map_or(0.0, |n| 2.0 / (n + 1.0))
     }
 }
 
 /// The Phong material of `shell` for `params`.
-pub fn phong(shell: Shell, params: &Params) -> Phong {
+pub(crate) fn phong(shell: Shell, params: &Params) -> Phong {
     let scale = |c: [f32; 3], k: f32| c.map(|v| v * k);
     match shell {
         Shell::Ground => Phong {

@@ -9,23 +9,23 @@ use crate::params::Params;
 /// again), for ground, water, clouds and atmosphere. Deliberately on the safe side: a
 /// `.glb` export measured 290 bytes a vertex at peak (`tests/bench/scaling.sh`, 2048
 /// segments); `--format all` and `--normals flat` need more.
-pub const BYTES_PER_VERTEX: u64 = 4 * 2 * (44 + 24);
+pub(crate) const BYTES_PER_VERTEX: u64 = 4 * 2 * (44 + 24);
 
 /// Vertices of the base sphere for `segments` (the UV sphere's count; ico is close).
-pub fn base_vertices(segments: u32) -> u64 {
+pub(crate) fn base_vertices(segments: u32) -> u64 {
     let s = segments as u64 + 1;
     s * s
 }
 
 /// Estimated peak bytes for a planet with `segments`.
-pub fn estimate_bytes(segments: u32) -> u64 {
+pub(crate) fn estimate_bytes(segments: u32) -> u64 {
     base_vertices(segments) * BYTES_PER_VERTEX
 }
 
 /// Memory available to this process: `MemAvailable` of /proc/meminfo where there is one;
 /// on WebAssembly, half of the 32-bit address space (the module's heap grows into it, and
 /// a page holds copies of what it shows).
-pub fn available_bytes() -> Option<u64> {
+pub(crate) fn available_bytes() -> Option<u64> {
     if cfg!(target_arch = "wasm32") {
         return Some(2 << 30);
     }
@@ -36,7 +36,7 @@ pub fn available_bytes() -> Option<u64> {
 }
 
 /// Formats bytes as KiB/MiB/GiB.
-pub fn human_bytes(b: u64) -> String {
+pub(crate) fn human_bytes(b: u64) -> String {
     let b = b as f64;
     if b >= 1024.0 * 1024.0 * 1024.0 {
         format!("{:.1} GiB", b / (1024.0 * 1024.0 * 1024.0))
@@ -71,7 +71,7 @@ pub fn check(params: &Params) -> Result<(), ParamError> {
 
 /// Free disk bytes for writing into `dir` (or its nearest existing ancestor, for a folder
 /// an export would create); `None` where the system cannot say.
-pub fn free_disk_bytes(dir: &std::path::Path) -> Option<u64> {
+pub(crate) fn free_disk_bytes(dir: &std::path::Path) -> Option<u64> {
     let mut d = dir;
     while !d.exists() {
         d = d.parent()?;

@@ -207,11 +207,11 @@ pub struct ParamSpec {
     pub default: String,
     /// Inclusive range of a number.
     pub range: Option<(f64, f64)>,
-    /// The meshes the viewer rebuilds on a change (an export builds every mesh anyway).
+    /// The meshes a change rebuilds (an export builds every mesh anyway).
     /// Colours, opacities, the cloud density and the ground's colour bands are shading
     /// inputs (uniforms), so changing them rebuilds nothing; the sea level moves the water
     /// and, through the uniforms, the ground's bands.
-    pub viewer_rebuilds: ShellSet,
+    pub rebuilds: ShellSet,
     /// Whether a change makes a new base sphere (its memory is checked).
     pub base_sphere: bool,
     pub panel: Panel,
@@ -219,6 +219,16 @@ pub struct ParamSpec {
 }
 
 impl ParamSpec {
+    /// The shells a change rebuilds, as the Python module and JavaScript list them: its
+    /// meshes, or every shell where it makes a new base sphere.
+    pub fn rebuilt_shells(&self) -> ShellSet {
+        if self.base_sphere {
+            ShellSet::filter(|_| true)
+        } else {
+            self.rebuilds
+        }
+    }
+
     /// Whether `value` (as [`ParamValue::as_number`] gives it) lies in the range, bounds
     /// included. A bound is rounded to the parameter's own type first, as every value
     /// written for it is: `0.1` written as a value and `0.1` the bound are the same `f32`.
@@ -272,7 +282,7 @@ macro_rules! define_params {
                 kind: <$ty as ParamValue>::KIND,
                 default: d.$field.to_string(),
                 range: $range,
-                viewer_rebuilds: ShellSet::of(&[$(Shell::$shell),*]),
+                rebuilds: ShellSet::of(&[$(Shell::$shell),*]),
                 base_sphere: false $(|| $base)?,
                 panel: define_params!(@panel $($panel)?),
                 effect: concat!($($doc),+).trim(),
@@ -474,12 +484,12 @@ impl Params {
             .collect()
     }
 
-    /// The meshes the viewer rebuilds when the parameters go from `self` to `other`.
-    pub fn viewer_rebuilds(&self, other: &Params) -> ShellSet {
+    /// The meshes a change from `self` to `other` rebuilds.
+    pub fn rebuilds(&self, other: &Params) -> ShellSet {
         self.changed_keys(other)
             .into_iter()
             .filter_map(|k| Self::spec(k).ok())
-            .fold(ShellSet::NONE, |s, spec| s.union(spec.viewer_rebuilds))
+            .fold(ShellSet::NONE, |s, spec| s.union(spec.rebuilds))
     }
 }
 

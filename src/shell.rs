@@ -76,6 +76,11 @@ impl Shell {
         }
     }
 
+    /// Whether the shell is the same mesh for every parameter set: the sun, a fixed sphere.
+    pub const fn is_fixed(self) -> bool {
+        matches!(self, Shell::Sun)
+    }
+
     /// Whether the shell's node sits at the light (the sun); every other shell is centred
     /// on the origin.
     pub const fn at_light(self) -> bool {
@@ -91,16 +96,16 @@ impl fmt::Display for Shell {
 
 /// One value per shell, indexed by [`Shell`].
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
-pub struct PerShell<T>(pub [T; 5]);
+pub(crate) struct PerShell<T>(pub [T; 5]);
 
 impl<T> PerShell<T> {
     /// The value of each shell from `f`.
-    pub fn from_fn(mut f: impl FnMut(Shell) -> T) -> PerShell<T> {
+    pub(crate) fn from_fn(mut f: impl FnMut(Shell) -> T) -> PerShell<T> {
         PerShell(Shell::ALL.map(&mut f))
     }
 
     /// `(shell, value)` in [`Shell::ALL`] order.
-    pub fn iter(&self) -> impl Iterator<Item = (Shell, &T)> {
+    pub(crate) fn iter(&self) -> impl Iterator<Item = (Shell, &T)> {
         Shell::ALL.into_iter().zip(self.0.iter())
     }
 }

@@ -23,8 +23,8 @@ pub struct BaseSphere {
     /// `weld[i]`: the lowest-numbered vertex at exactly the same position as vertex `i`.
     pub weld: Shared<u32>,
     /// The UV sphere's grid, whose triangles (`indices`) can be computed instead of read.
-    pub grid: Option<UvGrid>,
-    /// `dirs` as three arrays of components, made on first use ([`BaseSphere::dir_columns`]).
+    pub(crate) grid: Option<UvGrid>,
+    /// `dirs` as three arrays of components, made on first use (`BaseSphere::dir_columns`).
     pub columns: OnceLock<[Vec<f32>; 3]>,
 }
 
@@ -44,7 +44,7 @@ impl BaseSphere {
     /// The directions' x, y and z components, each an array: the lane kernels load them
     /// a vector at a time instead of gathering them (at 1024 segments, gathering the
     /// clouds' directions cost a third of their noise).
-    pub fn dir_columns(&self) -> &[Vec<f32>; 3] {
+    pub(crate) fn dir_columns(&self) -> &[Vec<f32>; 3] {
         self.columns
             .get_or_init(|| std::array::from_fn(|k| self.dirs.iter().map(|d| d[k]).collect()))
     }
@@ -55,7 +55,7 @@ impl BaseSphere {
 /// sphere's index buffer, can be computed rather than read (the cloud cut walks them
 /// every frame, and at 1024 segments reading the 25 MB index buffer was most of its time).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub struct UvGrid {
+pub(crate) struct UvGrid {
     /// Cells per row (at least 3).
     pub width: u32,
     /// Rows (at least 2).
@@ -63,7 +63,7 @@ pub struct UvGrid {
 }
 
 impl UvGrid {
-    pub fn new(width: u32, height: u32) -> UvGrid {
+    pub(crate) fn new(width: u32, height: u32) -> UvGrid {
         UvGrid {
             width: width.max(3),
             height: height.max(2),
@@ -73,7 +73,7 @@ impl UvGrid {
     /// The vertex number of grid point (`row`, `column`), `row` in `0..=height`: the two
     /// pole vertices no triangle uses are left out.
     #[inline(always)]
-    pub fn vertex(&self, row: u32, column: u32) -> u32 {
+    pub(crate) fn vertex(&self, row: u32, column: u32) -> u32 {
         let (w, h) = (self.width, self.height);
         if row == 0 {
             column
@@ -87,7 +87,11 @@ impl UvGrid {
     /// Calls `f` with the triangles of the cells of `rows`, in index-buffer order (see
     /// [`uv_cell_triangles`]).
     #[inline(always)]
-    pub fn for_each_triangle(&self, rows: std::ops::Range<u32>, mut f: impl FnMut([u32; 3])) {
+    pub(crate) fn for_each_triangle(
+        &self,
+        rows: std::ops::Range<u32>,
+        mut f: impl FnMut([u32; 3]),
+    ) {
         for row in rows {
             self.for_each_triangle_in(row, 0..self.width, &mut f);
         }
@@ -95,7 +99,7 @@ impl UvGrid {
 
     /// Calls `f` with the triangles of cells `columns` of `row`, in index-buffer order.
     #[inline(always)]
-    pub fn for_each_triangle_in(
+    pub(crate) fn for_each_triangle_in(
         &self,
         row: u32,
         columns: std::ops::Range<u32>,

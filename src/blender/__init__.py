@@ -31,10 +31,10 @@ Blender's Z up, so that the meshes hold Rust's numbers as they are.
   of this add-on): one copy, not two.
 """
 
+# "version" is the crate's (Cargo.toml), written in by src/python/dist.py (`addon_files`).
 bl_info = {
     "name": "Little Planet",
     "author": "little-planet",
-    "version": (0, 1, 0),
     "blender": (3, 4, 0),
     "location": "View3D > Add > Mesh > Little Planet",
     "description": "The planet of 'My Little Planet', built live, every parameter animatable",

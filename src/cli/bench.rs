@@ -55,6 +55,23 @@ pub fn run(args: BenchArgs) -> anyhow::Result<()> {
     if let Some(Err(why)) = choice::forced() {
         eprintln!("planet bench: {why}");
     }
+    let rows = noise_rows();
+    let isa = simd::isa();
+    let chosen: Vec<(Family, &choice::Choice)> = Family::ALL
+        .iter()
+        .map(|&f| (f, choice::choice(isa, f)))
+        .collect();
+    let shells = shell_times();
+    if args.json {
+        print_json(isa, &rows, &chosen, &shells);
+    } else {
+        print_table(isa, &rows, &chosen, &shells);
+    }
+    Ok(())
+}
+
+/// The noise table: every instruction set and kernel variant this CPU runs, then the peers.
+fn noise_rows() -> Vec<Row> {
     // The kernels on 65 536 samples (1-1.25 MiB of inputs and outputs, in L2), one thread.
     let n = 1 << 16;
     let [x, y, z, w] = [1, 2, 3, 4].map(|s| batch::sample_coords(n, s, 30.0));
@@ -85,7 +102,7 @@ pub fn run(args: BenchArgs) -> anyhow::Result<()> {
                 })
             }));
             rows.push(Row {
-                name: format!("little-planet {} {v}", isa.label()),
+                name: format!("little-planet {} {v}", isa.target_name()),
                 width: register_bits(isa),
                 snoise3,
                 snoise4,
@@ -105,77 +122,88 @@ pub fn run(args: BenchArgs) -> anyhow::Result<()> {
             ground,
         });
     }
+    rows
+}
 
-    let isa = simd::isa();
-    let chosen: Vec<(Family, &choice::Choice)> = Family::ALL
-        .iter()
-        .map(|&f| (f, choice::choice(isa, f)))
-        .collect();
+/// The shells' times, milliseconds, all cores.
+struct ShellTimes {
+    ground_1024: f64,
+    /// The viewer's per-frame update: water and clouds, buffers kept between frames.
+    frame_256: f64,
+    export_default: f64,
+}
 
+fn shell_times() -> ShellTimes {
     let p1024 = Params {
         segments: 1024,
         ..Params::default()
     };
     let base1024 = BaseSphere::new(p1024.sphere, 1024);
-    let ground_1024_ms = best(3, || shells::build(Shell::Ground, &p1024, &base1024)) * 1e3;
+    let ground_1024 = best(3, || shells::build(Shell::Ground, &p1024, &base1024)) * 1e3;
 
-    // The viewer's per-frame update: water and clouds, buffers kept between frames.
     let mut p256 = Params::default();
     let mut animator = shells::Animator::new(&p256);
-    let frame_256_ms = best(20, || {
+    let frame_256 = best(20, || {
         p256.time += 0.0667;
         animator.update(&p256).1.vertex_count()
     }) * 1e3;
 
     let params = Params::default();
     let dir = std::env::temp_dir().join(format!("little-planet-bench-{}", std::process::id()));
-    let export_default_ms = best(5, || {
+    let export_default = best(5, || {
         let planet = Planet::build(&params, |_| {});
         little_planet::export::write(&planet, &params, little_planet::export::Format::Glb, &dir)
     }) * 1e3;
     let _ = std::fs::remove_dir_all(&dir);
-
-    let threads = rayon::current_num_threads();
-    if args.json {
-        let rows: Vec<_> = rows
-            .iter()
-            .map(|r| {
-                json!({"name": r.name, "width": r.width, "snoise3_ns": r.snoise3,
-                       "snoise4_ns": r.snoise4, "ground_noise_ns": r.ground})
-            })
-            .collect();
-        let chosen: serde_json::Map<_, _> = chosen
-            .iter()
-            .map(|(f, c)| (f.name().to_string(), json!(c.variant.name())))
-            .collect();
-        println!(
-            "{}",
-            json!({
-                "isa": isa.label(),
-                "threads": threads,
-                "noise": rows,
-                "chosen": chosen,
-                "ground_1024_ms": ground_1024_ms,
-                "frame_256_ms": frame_256_ms,
-                "export_default_ms": export_default_ms,
-            })
-        );
-        return Ok(());
+    ShellTimes {
+        ground_1024,
+        frame_256,
+        export_default,
     }
+}
+
+fn print_json(isa: Isa, rows: &[Row], chosen: &[(Family, &choice::Choice)], t: &ShellTimes) {
+    let rows: Vec<_> = rows
+        .iter()
+        .map(|r| {
+            json!({"name": r.name, "width": r.width, "snoise3_ns": r.snoise3,
+                   "snoise4_ns": r.snoise4, "ground_noise_ns": r.ground})
+        })
+        .collect();
+    let chosen: serde_json::Map<_, _> = chosen
+        .iter()
+        .map(|(f, c)| (f.name().to_string(), json!(c.variant.name())))
+        .collect();
     println!(
-        "planet bench ({}, {threads} threads; best of several runs)",
-        isa.label()
+        "{}",
+        json!({
+            "isa": isa.target_name(),
+            "threads": rayon::current_num_threads(),
+            "noise": rows,
+            "chosen": chosen,
+            "ground_1024_ms": t.ground_1024,
+            "frame_256_ms": t.frame_256,
+            "export_default_ms": t.export_default,
+        })
+    );
+}
+
+fn print_table(isa: Isa, rows: &[Row], chosen: &[(Family, &choice::Choice)], t: &ShellTimes) {
+    println!(
+        "planet bench ({}, {} threads; best of several runs)",
+        isa.target_name(),
+        rayon::current_num_threads()
     );
     println!(
         "  noise, one thread, ns per sample        bits  snoise3  snoise4  ground (9 octaves)"
     );
-    for r in &rows {
+    for r in rows {
         println!(
             "    {:36} {:4} {:8.2} {:8.2} {:8.2}",
             r.name, r.width, r.snoise3, r.snoise4, r.ground
         );
     }
-    for (f, c) in &chosen {
+    for (f, c) in chosen {
         let how = if c.forced {
             "LITTLE_PLANET_KERNEL".to_string()
         } else {
@@ -186,10 +214,20 @@ pub fn run(args: BenchArgs) -> anyhow::Result<()> {
                 .collect();
             format!("calibrated: {} ns", ns.join(", "))
         };
-        println!("  {} runs {} {} ({how})", f.name(), isa.label(), c.variant);
+        println!(
+            "  {} runs {} {} ({how})",
+            f.name(),
+            isa.target_name(),
+            c.variant
+        );
     }
-    println!("  ground, 1024 segments, all cores {ground_1024_ms:8.1} ms");
-    println!("  water + clouds frame, 256        {frame_256_ms:8.2} ms");
-    println!("  default export (.glb), in process{export_default_ms:8.1} ms");
-    Ok(())
+    println!(
+        "  ground, 1024 segments, all cores {:8.1} ms",
+        t.ground_1024
+    );
+    println!("  water + clouds frame, 256        {:8.2} ms", t.frame_256);
+    println!(
+        "  default export (.glb), in process{:8.1} ms",
+        t.export_default
+    );
 }

@@ -148,7 +148,7 @@ pub fn run(args: ExportArgs) -> anyhow::Result<()> {
             names.join(", "),
             shells.join(", "),
             start.elapsed().as_secs_f64() * 1000.0,
-            little_planet::simd::isa().label()
+            little_planet::simd::isa().target_name()
         );
     }
     Ok(())

@@ -12,9 +12,8 @@
 //! evaluating the level at every vertex, and the cut is unchanged
 //! (`anchored_flags_are_the_evaluated_flags` checks it).
 //!
-//! `ANCHOR_ROWS` = 8 was tuned on the default clouds: see the figures in PERFORMANCE.md,
-//! "The viewer's frame under 20 ms". An anchor (value and gradient) costs about 1.5 plain
-//! evaluations.
+//! `ANCHOR_ROWS` was tuned on the default clouds (PERFORMANCE.md, "The viewer's frame
+//! under 20 ms").
 
 use super::IsoSurface;
 use crate::simd::{LaneFn, MAX_LANES, Simd, dispatch, gather_each, load_each};
@@ -33,7 +32,7 @@ const LEVEL_RUN: usize = 2048;
 /// terms allow for fields that are not smooth everywhere (the 4D simplex noise has small
 /// jumps at its simplices' faces) and for rounding.
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub struct TaylorBound {
+pub(crate) struct TaylorBound {
     pub quadratic: f32,
     pub linear: f32,
     pub constant: f32,
@@ -59,14 +58,44 @@ pub(super) fn inside_flags<F: IsoSurface>(
 ) -> usize {
     let n = columns[0].len();
     inside.resize(n, 0);
-    let bound = field.level_taylor();
-    let (Some(grid), Some(bound)) = (grid, bound) else {
-        return exact(field, columns.each_ref().map(|c| &c[..]), limit, inside);
-    };
-    if grid.height < 2 * ANCHOR_ROWS || grid.vertex(grid.height, grid.width) as usize + 1 != n {
-        return exact(field, columns.each_ref().map(|c| &c[..]), limit, inside);
+    match (grid, field.level_taylor()) {
+        (Some(grid), Some(bound))
+            if grid.height >= 2 * ANCHOR_ROWS
+                && grid.vertex(grid.height, grid.width) as usize + 1 == n =>
+        {
+            let grid = GridRows { columns, grid };
+            anchored(field, grid, limit, bound, scratch, inside)
+        }
+        _ => exact(field, columns.each_ref().map(|c| &c[..]), limit, inside),
     }
-    let (w, h) = (grid.width as usize, grid.height);
+}
+
+/// The vertices' direction components, by row of their UV grid.
+#[derive(Clone, Copy)]
+struct GridRows<'a> {
+    columns: &'a [Vec<f32>; 3],
+    grid: UvGrid,
+}
+
+impl<'a> GridRows<'a> {
+    /// The first `len` vertices of row `r` (the south pole's are its columns 1..=w).
+    fn row(&self, r: u32, len: usize) -> [&'a [f32]; 3] {
+        let start = self.grid.vertex(r, (r == self.grid.height) as u32) as usize;
+        self.columns.each_ref().map(|c| &c[start..start + len])
+    }
+}
+
+/// The flags on a UV grid: the anchor rows evaluated with their gradients, every other row
+/// decided from its nearest anchor where the Taylor bound allows, and evaluated where not.
+fn anchored<F: IsoSurface>(
+    field: &F,
+    grid: GridRows<'_>,
+    limit: f32,
+    bound: TaylorBound,
+    scratch: &mut LevelScratch,
+    inside: &mut [u8],
+) -> usize {
+    let (w, h) = (grid.grid.width as usize, grid.grid.height);
     // Rows 0 and h (the poles) have w vertices, rows 1..h the w + 1 of a full circle.
     let mut lengths = vec![w + 1; h as usize + 1];
     lengths[0] = w;
@@ -75,45 +104,68 @@ pub(super) fn inside_flags<F: IsoSurface>(
     let anchors: Vec<u32> = (1..h)
         .filter(|&r| (r - 1) % ANCHOR_ROWS == 0 || r == h - 1)
         .collect();
-    // The south pole's vertices are its columns 1..=w.
-    let start = |r: u32| grid.vertex(r, (r == h) as u32) as usize;
-    let row_columns = |r: u32, len: usize| columns.each_ref().map(|c| &c[start(r)..start(r) + len]);
+    evaluate_anchors(field, grid, &anchors, limit, scratch, &mut rows);
+    certify_rows(field, grid, &anchors, limit, bound, scratch, rows)
+}
 
+/// The anchor rows' flags, levels and gradients (into `scratch`), one row per task.
+fn evaluate_anchors<F: IsoSurface>(
+    field: &F,
+    grid: GridRows<'_>,
+    anchors: &[u32],
+    limit: f32,
+    scratch: &mut LevelScratch,
+    rows: &mut [&mut [u8]],
+) {
+    let stride = grid.grid.width as usize + 1;
     let LevelScratch { value, grad } = scratch;
-    let stride = w + 1;
     value.resize(anchors.len() * stride, 0.0);
     for g in grad.iter_mut() {
         g.resize(anchors.len() * stride, 0.0);
     }
-    {
-        let [gx, gy, gz] = grad;
-        let mut anchor_rows: Vec<&mut [u8]> = Vec::with_capacity(anchors.len());
-        let mut k = 0;
-        for (r, row) in rows.iter_mut().enumerate() {
-            if anchors.get(k) == Some(&(r as u32)) {
-                anchor_rows.push(row);
-                k += 1;
-            }
+    let [gx, gy, gz] = grad;
+    let mut anchor_rows: Vec<&mut [u8]> = Vec::with_capacity(anchors.len());
+    let mut k = 0;
+    for (r, row) in rows.iter_mut().enumerate() {
+        if anchors.get(k) == Some(&(r as u32)) {
+            anchor_rows.push(row);
+            k += 1;
         }
-        anchor_rows
-            .into_par_iter()
-            .zip(value.par_chunks_mut(stride))
-            .zip(gx.par_chunks_mut(stride))
-            .zip(gy.par_chunks_mut(stride))
-            .zip(gz.par_chunks_mut(stride))
-            .zip(anchors.par_iter())
-            .for_each(|(((((inside, value), gx), gy), gz), &r)| {
-                dispatch(AnchorRun {
-                    field,
-                    columns: row_columns(r, stride),
-                    limit,
-                    inside,
-                    value,
-                    grad: [gx, gy, gz],
-                })
-            });
     }
-    let (value, grad) = (&*value, grad.each_ref().map(|g| &g[..]));
+    anchor_rows
+        .into_par_iter()
+        .zip(value.par_chunks_mut(stride))
+        .zip(gx.par_chunks_mut(stride))
+        .zip(gy.par_chunks_mut(stride))
+        .zip(gz.par_chunks_mut(stride))
+        .zip(anchors.par_iter())
+        .for_each(|(((((inside, value), gx), gy), gz), &r)| {
+            dispatch(AnchorRun {
+                field,
+                columns: grid.row(r, stride),
+                limit,
+                inside,
+                value,
+                grad: [gx, gy, gz],
+            })
+        });
+}
+
+/// Every other row's flags: the poles evaluated, the rest certified from the nearest
+/// anchor row and their open vertices evaluated. How many levels were evaluated, the
+/// anchors' included.
+fn certify_rows<F: IsoSurface>(
+    field: &F,
+    grid: GridRows<'_>,
+    anchors: &[u32],
+    limit: f32,
+    bound: TaylorBound,
+    scratch: &LevelScratch,
+    rows: Vec<&mut [u8]>,
+) -> usize {
+    let h = grid.grid.height;
+    let stride = grid.grid.width as usize + 1;
+    let (value, grad) = (&scratch.value[..], scratch.grad.each_ref().map(|g| &g[..]));
     let nearest = |r: u32| {
         let below = anchors.partition_point(|&a| a <= r) - 1;
         match anchors.get(below + 1) {
@@ -121,13 +173,12 @@ pub(super) fn inside_flags<F: IsoSurface>(
             _ => below,
         }
     };
-    let evaluated: usize = rows
-        .into_par_iter()
+    rows.into_par_iter()
         .enumerate()
         .map_init(Vec::new, |open, (r, inside)| {
             let r = r as u32;
             if r == 0 || r == h {
-                return exact(field, row_columns(r, inside.len()), limit, inside);
+                return exact(field, grid.row(r, inside.len()), limit, inside);
             }
             if anchors.binary_search(&r).is_ok() {
                 return stride;
@@ -136,8 +187,8 @@ pub(super) fn inside_flags<F: IsoSurface>(
             let slot = a * stride..(a + 1) * stride;
             open.clear();
             dispatch(CertifyRun {
-                columns: row_columns(r, stride),
-                anchor: row_columns(anchors[a], stride),
+                columns: grid.row(r, stride),
+                anchor: grid.row(anchors[a], stride),
                 value: &value[slot.clone()],
                 grad: grad.map(|g| &g[slot.clone()]),
                 limit,
@@ -147,15 +198,14 @@ pub(super) fn inside_flags<F: IsoSurface>(
             });
             dispatch(OpenRun {
                 field,
-                columns: row_columns(r, stride),
+                columns: grid.row(r, stride),
                 ids: open,
                 limit,
                 inside,
             });
             open.len()
         })
-        .sum();
-    evaluated
+        .sum()
 }
 
 /// The flags of `inside`, whose vertices' directions are `columns`, by evaluating every

@@ -2,11 +2,11 @@
 //!
 //! Each triangle is clipped against `level >= limit` (Sutherland-Hodgman against one
 //! plane in value space). Where an edge crosses the limit, the cut point is found on the
-//! true field by root finding (`lanes`), so the cut lies on the iso-line itself rather
+//! true field by root finding (`kernels`), so the cut lies on the iso-line itself rather
 //! than on a linear guess.
 //!
 //! Six passes, all but the second in parallel over chunks of triangles or vertices:
-//! 1. evaluate the field's level at every vertex (`lanes`), then classify each chunk's
+//! 1. evaluate the field's level at every vertex (`kernels`), then classify each chunk's
 //!    triangles: kept whole (their corners marked used), dropped, or crossing, which
 //!    become polygons with the chunk's crossing edges;
 //! 2. number the crossing edges once per welded edge, in order of first use;
@@ -24,7 +24,7 @@
 //! Every pass is a pure function of its input, so the result is the same for any number
 //! of threads.
 
-mod lanes;
+mod kernels;
 mod levels;
 mod walk;
 
@@ -32,8 +32,8 @@ use crate::mesh::{Mesh, Shared};
 use crate::simd::{Real, dispatch};
 use crate::sphere::UvGrid;
 use glam::Vec3;
-use lanes::{CUT_RUN, Crossing, CutPoint, CutRun, KeptRun};
-pub use levels::TaylorBound;
+use kernels::{CUT_RUN, Crossing, CutPoint, CutRun, KeptRun};
+pub(crate) use levels::TaylorBound;
 use levels::{LevelScratch, inside_flags};
 use rayon::prelude::*;
 use std::collections::HashMap;
@@ -70,7 +70,7 @@ type EdgeMap = HashMap<(u32, u32), u32, BuildHasherDefault<EdgeHasher>>;
 
 /// The field a mesh is cut by, evaluated at unit directions of the base sphere, over any
 /// [`Real`].
-pub trait IsoSurface: Sync {
+pub(crate) trait IsoSurface: Sync {
     /// The scalar the limit applies to.
     fn level<R: Real>(&self, dir: [R; 3]) -> R;
     /// The level (the bits of [`IsoSurface::level`]) and its gradient with respect to
@@ -117,7 +117,7 @@ fn split_lengths<'a, T>(mut v: &'a mut [T], lengths: &[usize]) -> Vec<&'a mut [T
 /// every frame allocates none of its large buffers once they have grown (only the passes'
 /// small lists: chunk lengths, the level pass's rows and anchors, a few kilobytes).
 #[derive(Default)]
-pub struct ClipScratch {
+pub(crate) struct ClipScratch {
     /// For each vertex: 1 where the field's level is at or above the limit, else 0.
     inside: Vec<u8>,
     levels: LevelScratch,
@@ -348,7 +348,7 @@ impl EdgeChunk {
 
 /// Where a cut's vertices get their positions and normals.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum CutVertices {
+pub(crate) enum CutVertices {
     /// Displaced by the cut, with the field's exact normal ([`IsoSurface::point`]): only
     /// the kept vertices are displaced, and the mesh's positions and normals are not read
     /// (it may have none).
@@ -360,7 +360,7 @@ pub enum CutVertices {
 
 /// A cut of `mesh` along `level = limit`, keeping the part where the field's level
 /// ([`IsoSurface::level`]) at the vertex's direction is at least `limit`.
-pub struct Cut<'a, F> {
+pub(crate) struct Cut<'a, F> {
     /// The triangles, texture coordinates, colours and weld map (and with
     /// [`CutVertices::FromMesh`], positions and normals) of the shell being cut.
     pub mesh: &'a Mesh,
@@ -379,7 +379,7 @@ pub struct Cut<'a, F> {
 
 impl<F: IsoSurface> Cut<'_, F> {
     /// The cut mesh, into `out`, reusing its buffers and `scratch`'s.
-    pub fn clip_into(&self, scratch: &mut ClipScratch, out: &mut Mesh) {
+    pub(crate) fn clip_into(&self, scratch: &mut ClipScratch, out: &mut Mesh) {
         self.find_crossings(scratch);
         self.cut_points(scratch);
         self.triangulate(scratch);
@@ -686,5 +686,63 @@ impl<F: IsoSurface> Cut<'_, F> {
             }
         }
         out.weld = Some(Arc::new(weld));
+    }
+}
+
+#[cfg(test)]
+#[allow(clippy::field_reassign_with_default)]
+mod tests {
+    use super::{ClipScratch, Cut, CutVertices};
+    use crate::shells::CloudField;
+    use crate::sphere::BaseSphere;
+    use crate::{Mesh, Params, Shell, SphereKind};
+
+    #[test]
+    fn the_cut_walks_the_uv_grid_as_it_reads_the_index_buffer() {
+        // On a UV sphere the cut computes the triangles from the grid (with its shortcuts for
+        // runs of cells wholly in or out of the clouds); without the grid it reads the index
+        // buffer (which `uv_sphere_is_three_js_sphere_geometry` checks): the same mesh either
+        // way. A limit of -2 keeps the whole shell (every run of cells is whole, the pole rows'
+        // too), 2 keeps nothing.
+        for (segments, time, limit) in [
+            (64, 0.0, None),
+            (100, 3.5, None),
+            (256, 11.0, None),
+            (40, 0.0, Some(-2.0)),
+            (40, 0.0, Some(2.0)),
+        ] {
+            let mut p = Params::default();
+            p.segments = segments;
+            p.time = time;
+            if let Some(l) = limit {
+                p.cloud_limit = l;
+            }
+            let base = BaseSphere::new(SphereKind::Uv, segments);
+            let field = CloudField::new(&p);
+            let shell = crate::shells::displace(Shell::Clouds, &base, &field);
+            for vertices in [CutVertices::Exact, CutVertices::FromMesh] {
+                let cut = |grid| {
+                    let mut out = Mesh::default();
+                    Cut {
+                        mesh: &shell,
+                        dirs: &base.dirs,
+                        columns: base.dir_columns(),
+                        limit: p.cloud_limit,
+                        field: &field,
+                        vertices,
+                        grid,
+                    }
+                    .clip_into(&mut ClipScratch::default(), &mut out);
+                    out
+                };
+                let (computed, read) = (cut(base.grid), cut(None));
+                match limit {
+                    Some(l) if l < 0.0 => assert_eq!(read.triangle_count(), base.indices.len() / 3),
+                    Some(_) => assert_eq!(read.triangle_count(), 0),
+                    None => assert!(read.triangle_count() > 100),
+                }
+                assert_eq!(computed, read, "{segments} segments, {vertices:?}");
+            }
+        }
     }
 }

@@ -16,7 +16,7 @@ use rayon::prelude::*;
 /// counters (chunks x vertices), the bucket offsets, and the buckets (a u64 per corner).
 /// Plain memory, no state: any scratch gives the same result.
 #[derive(Debug, Default)]
-pub struct EdgeScratch {
+pub(crate) struct EdgeScratch {
     counts: Vec<Vec<u32>>,
     start: Vec<u32>,
     keys: Vec<u64>,
@@ -26,7 +26,10 @@ pub struct EdgeScratch {
 /// by (lower, higher) vertex, and each corner's edge: corner `c` of a triangle joins its
 /// vertex to the next corner's. It works in `scratch`'s buffers, and leaves them grown for
 /// the next call.
-pub fn triangle_edges(scratch: &mut EdgeScratch, indices: &[u32]) -> (Vec<[u32; 2]>, Vec<u32>) {
+pub(crate) fn triangle_edges(
+    scratch: &mut EdgeScratch,
+    indices: &[u32],
+) -> (Vec<[u32; 2]>, Vec<u32>) {
     assert!(
         indices.len().is_multiple_of(3),
         "triangle_edges: three indices a triangle"
@@ -35,18 +38,6 @@ pub fn triangle_edges(scratch: &mut EdgeScratch, indices: &[u32]) -> (Vec<[u32; 
         indices.len() < u32::MAX as usize,
         "triangle_edges: corners are numbered in u32"
     );
-    /// `f(corner, lower, higher)` for each corner's edge, in corner order.
-    #[inline(always)]
-    fn for_each_edge(indices: &[u32], mut f: impl FnMut(usize, u32, u32)) {
-        for (t, v) in indices.chunks_exact(3).enumerate() {
-            for (k, (a, b)) in [(v[0], v[1]), (v[1], v[2]), (v[2], v[0])]
-                .into_iter()
-                .enumerate()
-            {
-                f(3 * t + k, a.min(b), a.max(b));
-            }
-        }
-    }
     let vertices = indices
         .par_iter()
         .copied()
@@ -66,6 +57,30 @@ pub fn triangle_edges(scratch: &mut EdgeScratch, indices: &[u32]) -> (Vec<[u32; 
         start,
         keys,
     } = scratch;
+    count_corners(&chunks, vertices, slots);
+    bucket_offsets(slots, vertices, start);
+    fill_buckets(&chunks, chunk, slots, indices.len(), keys);
+    // Vertex ranges of about equal corner counts, a few per thread.
+    let ranges = ranges_of(start, rayon::current_num_threads() * 8);
+    let (pieces, counts) = sort_buckets(keys, start, &ranges);
+    number_edges(&pieces, &counts, start, indices.len())
+}
+
+/// `f(corner, lower, higher)` for each corner's edge, in corner order.
+#[inline(always)]
+fn for_each_edge(indices: &[u32], mut f: impl FnMut(usize, u32, u32)) {
+    for (t, v) in indices.chunks_exact(3).enumerate() {
+        for (k, (a, b)) in [(v[0], v[1]), (v[1], v[2]), (v[2], v[0])]
+            .into_iter()
+            .enumerate()
+        {
+            f(3 * t + k, a.min(b), a.max(b));
+        }
+    }
+}
+
+/// Each chunk's corner count per lower vertex, into `slots[chunk][vertex]`.
+fn count_corners(chunks: &[&[u32]], vertices: usize, slots: &mut Vec<Vec<u32>>) {
     slots.resize_with(chunks.len(), Vec::new);
     slots
         .par_iter_mut()
@@ -75,6 +90,11 @@ pub fn triangle_edges(scratch: &mut EdgeScratch, indices: &[u32]) -> (Vec<[u32; 
             n.resize(vertices, 0);
             for_each_edge(part, |_, lo, _| n[lo as usize] += 1);
         });
+}
+
+/// The buckets' offsets into `start` (one more than vertices), and each chunk's counts
+/// turned into its first slot in each bucket, after the earlier chunks'.
+fn bucket_offsets(slots: &mut [Vec<u32>], vertices: usize, start: &mut Vec<u32>) {
     start.clear();
     start.resize(vertices + 1, 0);
     let mut next = 0u32;
@@ -85,10 +105,20 @@ pub fn triangle_edges(scratch: &mut EdgeScratch, indices: &[u32]) -> (Vec<[u32; 
         }
     }
     start[vertices] = next;
-    // The buckets: (higher vertex, corner) each.
+}
+
+/// The buckets, `corners` keys of (higher vertex, corner) each, filled by every chunk in
+/// parallel at its slots.
+fn fill_buckets(
+    chunks: &[&[u32]],
+    chunk: usize,
+    slots: &mut [Vec<u32>],
+    corners: usize,
+    keys: &mut Vec<u64>,
+) {
     // Not zeroed: the scatter writes every one of them.
     keys.clear();
-    keys.reserve(indices.len());
+    keys.reserve(corners);
     let out = Scatter(keys.as_mut_ptr());
     slots
         .par_iter_mut()
@@ -97,21 +127,29 @@ pub fn triangle_edges(scratch: &mut EdgeScratch, indices: &[u32]) -> (Vec<[u32; 
         .for_each(|(k, (at, part))| {
             for_each_edge(part, |c, lo, hi| {
                 let slot = &mut at[lo as usize];
-                // SAFETY: the slots of all chunks are distinct and below indices.len():
-                // chunk k's slots for vertex v are its own range of v's bucket.
+                // SAFETY: the slots of all chunks are distinct and below `corners`: chunk
+                // k's slots for vertex v are its own range of v's bucket.
                 unsafe { out.write(*slot as usize, (hi as u64) << 32 | (k * chunk + c) as u64) };
                 *slot += 1;
             });
         });
-    // SAFETY: the scatter wrote each of the indices.len() slots once (the buckets' sizes
-    // are the corner counts, which sum to indices.len()).
-    unsafe { keys.set_len(indices.len()) };
-    // Vertex ranges of about equal corner counts, a few per thread.
-    let ranges = ranges_of(start, rayon::current_num_threads() * 8);
-    // Each bucket sorted, and its edges counted.
-    let mut rest: &mut [u64] = keys;
+    // SAFETY: the scatter wrote each of the `corners` slots once (the buckets' sizes are
+    // the corner counts, which sum to `corners`).
+    unsafe { keys.set_len(corners) };
+}
+
+/// A range of buckets `(v0, v1)` and its keys.
+type Piece<'a> = (usize, usize, &'a mut [u64]);
+
+/// Each bucket sorted, by ranges of buckets in parallel; each range's edge count.
+fn sort_buckets<'a>(
+    keys: &'a mut [u64],
+    start: &[u32],
+    ranges: &[(usize, usize)],
+) -> (Vec<Piece<'a>>, Vec<u32>) {
+    let mut rest = keys;
     let mut pieces = Vec::with_capacity(ranges.len());
-    for &(v0, v1) in &ranges {
+    for &(v0, v1) in ranges {
         let (piece, tail) = rest.split_at_mut((start[v1] - start[v0]) as usize);
         pieces.push((v0, v1, piece));
         rest = tail;
@@ -129,19 +167,29 @@ pub fn triangle_edges(scratch: &mut EdgeScratch, indices: &[u32]) -> (Vec<[u32; 
             edges
         })
         .collect();
+    (pieces, counts)
+}
+
+/// The edges, numbered in (lower, higher) order from the sorted buckets, and each of the
+/// `corners` corners' edge.
+fn number_edges(
+    pieces: &[Piece<'_>],
+    counts: &[u32],
+    start: &[u32],
+    corners: usize,
+) -> (Vec<[u32; 2]>, Vec<u32>) {
     let mut first = Vec::with_capacity(counts.len());
     let mut total = 0u32;
-    for &n in &counts {
+    for &n in counts {
         first.push(total);
         total += n;
     }
-    // The edges, numbered in (lower, higher) order, and each corner's.
     let mut edges: Vec<[u32; 2]> = Vec::with_capacity(total as usize);
-    let mut corner_edge: Vec<u32> = Vec::with_capacity(indices.len());
+    let mut corner_edge: Vec<u32> = Vec::with_capacity(corners);
     let to = Scatter(corner_edge.as_mut_ptr());
     let mut rest = &mut edges.spare_capacity_mut()[..total as usize];
     let mut outs = Vec::with_capacity(counts.len());
-    for &n in &counts {
+    for &n in counts {
         let (out, tail) = rest.split_at_mut(n as usize);
         outs.push(out);
         rest = tail;
@@ -172,7 +220,7 @@ pub fn triangle_edges(scratch: &mut EdgeScratch, indices: &[u32]) -> (Vec<[u32; 
     // corner, in exactly one bucket, had its edge written.
     unsafe {
         edges.set_len(total as usize);
-        corner_edge.set_len(indices.len());
+        corner_edge.set_len(corners);
     }
     (edges, corner_edge)
 }

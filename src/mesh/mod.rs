@@ -4,7 +4,7 @@
 mod edges;
 
 #[cfg(feature = "python")]
-pub use edges::{EdgeScratch, triangle_edges};
+pub(crate) use edges::{EdgeScratch, triangle_edges};
 use glam::Vec3;
 use std::sync::Arc;
 
@@ -71,7 +71,7 @@ impl Mesh {
 /// `v / |v|`, computed in f64 so the result is unit length to f32 precision; `(0, 1, 0)`
 /// for a zero vector.
 #[inline]
-pub fn normalize(v: [f32; 3]) -> [f32; 3] {
+pub(crate) fn normalize(v: [f32; 3]) -> [f32; 3] {
     let v = Vec3::from(v).as_dvec3();
     let len = v.length();
     if len > 0.0 && len.is_finite() {

@@ -11,7 +11,7 @@
 //! computed), so that a noisy measurement does not flip between equals.
 
 #[cfg(not(target_arch = "wasm32"))]
-use super::batch;
+use super::map;
 use crate::simd::{Isa, LaneFn, Variant, dispatch_variant, isa};
 use std::sync::OnceLock;
 #[cfg(not(target_arch = "wasm32"))]
@@ -113,7 +113,7 @@ pub fn chosen(family: Family) -> Variant {
 
 /// Runs `f`, whose kernels are of `family`, on [`isa`] as the [`chosen`] variant.
 #[inline]
-pub fn dispatch<F: LaneFn>(family: Family, f: F) -> F::Output {
+pub(crate) fn run_chosen<F: LaneFn>(family: Family, f: F) -> F::Output {
     dispatch_variant(isa(), chosen(family), f)
 }
 
@@ -130,15 +130,15 @@ fn calibrate(_: Isa, _: Family) -> Choice {
 #[cfg(not(target_arch = "wasm32"))]
 fn calibrate(isa: Isa, family: Family) -> Choice {
     let n = CALIBRATION_SAMPLES;
-    let [x, y, z, w] = [11, 12, 13, 14].map(|s| batch::sample_coords(n, s, 30.0));
+    let [x, y, z, w] = [11, 12, 13, 14].map(|s| map::sample_coords(n, s, 30.0));
     let mut out = vec![0.0f32; n];
     let mut best = [f64::INFINITY; 4];
     for round in 0..=CALIBRATION_ROUNDS {
         for (k, &v) in Variant::ALL.iter().enumerate() {
             let t = Instant::now();
             match family {
-                Family::Simplex3 => batch::snoise3_on(isa, v, [&x, &y, &z], &mut out),
-                Family::Simplex4 => batch::snoise4_on(isa, v, [&x, &y, &z, &w], &mut out),
+                Family::Simplex3 => map::snoise3_on(isa, v, [&x, &y, &z], &mut out),
+                Family::Simplex4 => map::snoise4_on(isa, v, [&x, &y, &z, &w], &mut out),
             }
             std::hint::black_box(&mut out);
             // Round 0 warms the caches and the table; it is not counted.

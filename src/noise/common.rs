@@ -6,13 +6,13 @@ use crate::simd::Real;
 const INV_289: f32 = 1.0 / 289.0;
 
 #[inline(always)]
-pub fn c<R: Real>(v: f32) -> R {
+pub(crate) fn c<R: Real>(v: f32) -> R {
     R::splat(v)
 }
 
 /// `x - floor(x * (1/289)) * 289`: exact for every integer the kernels hash.
 #[inline(always)]
-pub fn mod289<R: Real>(x: R) -> R {
+pub(crate) fn mod289<R: Real>(x: R) -> R {
     x - (x * c(INV_289)).floor() * c(289.0)
 }
 
@@ -20,13 +20,13 @@ pub fn mod289<R: Real>(x: R) -> R {
 /// 0..=288, plus a `mod289` result, -1..=289, plus an offset of 0 or 1, for coordinates
 /// below 2^22 in magnitude). Gradient tables hold one entry for each, input `x` at index
 /// `x + 1`.
-pub const HASH_INPUTS: usize = 580;
+pub(crate) const HASH_INPUTS: usize = 580;
 
 /// `table[k]` = the first components of `f(permute(k - 1))`, for the [`HASH_INPUTS`]: the
 /// gradient tables, built with the kernels' own `f32` code, so that a read gives the
 /// bits the computation gives.
 /// A fixed-size array, so that the kernels' reads know its length and address.
-pub fn hash_table<const K: usize>(f: impl Fn(f32) -> [f32; K]) -> [[f32; 4]; HASH_INPUTS] {
+pub(crate) fn hash_table<const K: usize>(f: impl Fn(f32) -> [f32; K]) -> [[f32; 4]; HASH_INPUTS] {
     std::array::from_fn(|k| {
         let g = f(permute(k as f32 - 1.0));
         let mut e = [0.0; 4];
@@ -47,7 +47,7 @@ pub fn hash_table<const K: usize>(f: impl Fn(f32) -> [f32; K]) -> [[f32; 4]; HAS
 /// same form) and offsets 0 or 1. So `(34x + 1) x` is +0.0 (x = 0), positive (34x + 1 and x
 /// have one sign), +inf or NaN, and the quotient's floor is a [`Real::floor_nonneg`].
 #[inline(always)]
-pub fn permute<R: Real>(x: R) -> R {
+pub(crate) fn permute<R: Real>(x: R) -> R {
     let p = x.mul_add_exact(c(34.0), c(1.0)) * x;
     let q = (p * c(INV_289)).floor_nonneg();
     q.mul_add_exact(c(-289.0), p)
@@ -60,7 +60,7 @@ pub fn permute<R: Real>(x: R) -> R {
 /// for. Like `permute`'s, its values are integers (never -0.0), infinities or NaN for
 /// any input.
 #[inline(always)]
-pub fn permute_add<R: Real>(x: R, s: R) -> R {
+pub(crate) fn permute_add<R: Real>(x: R, s: R) -> R {
     let p = x.mul_add_exact(c(34.0), c(1.0)) * x;
     let q = (p * c(INV_289)).floor_nonneg();
     q.mul_add_exact(c(-289.0), p + s)
@@ -70,43 +70,43 @@ pub fn permute_add<R: Real>(x: R, s: R) -> R {
 /// The constants are webgl-noise's, rounded to f32 as the GLSL compiler rounds them.
 #[inline(always)]
 #[allow(clippy::excessive_precision)]
-pub fn taylor_inv_sqrt<R: Real>(r: R) -> R {
+pub(crate) fn taylor_inv_sqrt<R: Real>(r: R) -> R {
     c::<R>(1.79284291400159) - c::<R>(0.85373472095314) * r
 }
 
 /// GLSL `fract`: `x - floor(x)` (may return exactly 1.0 for tiny negative `x`).
 #[inline(always)]
-pub fn fract<R: Real>(x: R) -> R {
+pub(crate) fn fract<R: Real>(x: R) -> R {
     x - x.floor()
 }
 
 /// GLSL `step(edge, x)`: 1.0 where `x >= edge`, else 0.0.
 #[inline(always)]
-pub fn step<R: Real>(edge: R, x: R) -> R {
+pub(crate) fn step<R: Real>(edge: R, x: R) -> R {
     x.ge(edge)
 }
 
 /// Quintic fade `t^3 (t (6t - 15) + 10)` of classic Perlin noise.
 #[inline(always)]
-pub fn fade<R: Real>(t: R) -> R {
+pub(crate) fn fade<R: Real>(t: R) -> R {
     t * t * t * (t * (t * c(6.0) - c(15.0)) + c(10.0))
 }
 
 /// GLSL `mix(a, b, t) = a + t (b - a)`.
 #[inline(always)]
-pub fn mix<R: Real>(a: R, b: R, t: R) -> R {
+pub(crate) fn mix<R: Real>(a: R, b: R, t: R) -> R {
     a + t * (b - a)
 }
 
 /// Mesa's association of a 3-component dot product.
 #[inline(always)]
-pub fn dot3<R: Real>(a: [R; 3], b: [R; 3]) -> R {
+pub(crate) fn dot3<R: Real>(a: [R; 3], b: [R; 3]) -> R {
     a[0] * b[0] + (a[1] * b[1] + a[2] * b[2])
 }
 
 /// Mesa's association of a 4-component dot product.
 #[inline(always)]
-pub fn dot4<R: Real>(a: [R; 4], b: [R; 4]) -> R {
+pub(crate) fn dot4<R: Real>(a: [R; 4], b: [R; 4]) -> R {
     a[0] * b[0] + (a[1] * b[1] + (a[2] * b[2] + a[3] * b[3]))
 }
 

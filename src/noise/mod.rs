@@ -24,6 +24,7 @@ pub mod choice;
 mod classic3;
 mod classic4;
 mod common;
+mod map;
 mod simplex3;
 mod simplex4;
 

@@ -21,7 +21,10 @@ if not found:
     sys.exit("src/python/build.sh: cargo built no library for the Python module")
 print(found[0])
 ')
-target_dir=$(cargo metadata --format-version 1 --no-deps | python3 -c 'import json, sys; print(json.load(sys.stdin)["target_directory"])')
+read -r target_dir version < <(cargo metadata --format-version 1 --no-deps | python3 -c '
+import json, sys
+m = json.load(sys.stdin)
+print(m["target_directory"], next(p["version"] for p in m["packages"] if p["name"] == "little-planet"))')
 pkg="$target_dir/python/little_planet"
 rm -rf "$target_dir/python"
 mkdir -p "$pkg"
@@ -32,18 +35,6 @@ cp "$native" "$pkg/_native.abi3.so"
 # `--format blend` embeds too, the manifest) and the package, in one folder
 # `little_planet_blender` (a legacy add-on for Blender 3.4, an extension with
 # blender_manifest.toml for 4.2 and later). src/python/dist.sh makes both for every platform.
-python3 - "$pkg" <<'PY'
-import pathlib, sys, zipfile
-root = pathlib.Path("out")
-root.mkdir(exist_ok=True)
-tmp = root / "little_planet_blender.zip.part"
-with zipfile.ZipFile(tmp, "w", zipfile.ZIP_DEFLATED) as z:
-    a = "little_planet_blender/"
-    for f in sorted(pathlib.Path("src/blender").glob("*")):
-        if f.suffix in (".py", ".toml"):
-            z.write(f, a + f.name)
-    for f in sorted(pathlib.Path(sys.argv[1]).iterdir()):
-        z.write(f, a + "little_planet/" + f.name)
-tmp.replace(root / "little_planet_blender.zip")
-print(f"built {sys.argv[1]} and out/little_planet_blender.zip")
-PY
+mkdir -p out
+python3 src/python/dist.py zip "$pkg" out/little_planet_blender.zip --version "$version"
+echo "built $pkg and out/little_planet_blender.zip"

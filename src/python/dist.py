@@ -2,6 +2,7 @@
 
     python3 dist.py check OUT --llvm DIR       every wheel in OUT, checked as far as files allow
     python dist.py addons OUT --builder PATH   the Blender add-ons made from OUT's wheels
+    python3 dist.py zip PACKAGE OUT.zip --version V   this machine's add-on (src/python/build.sh)
 
 `check` reads each wheel's native module with LLVM's readers (rustup's llvm-tools: ELF, PE
 and Mach-O alike): its format and architecture are the wheel tag's, it exports
@@ -52,6 +53,40 @@ ARCH = {
 
 def fail(msg):
     sys.exit(f"src/python/dist.py: {msg}")
+
+
+def addon_files(version):
+    """The add-on's files from src/blender, name to text, with the crate's `version` (one
+    source: Cargo.toml, which maturin and cargo metadata read) written into the manifest
+    and `bl_info`."""
+    files = {}
+    for f in sorted(ADDON.glob("*")):
+        if f.suffix not in (".py", ".toml"):
+            continue
+        text = f.read_text()
+        if f.name == "blender_manifest.toml":
+            text, n = re.subn(r"^(id = .*)$", rf'\1\nversion = "{version}"', text, count=1, flags=re.M)
+        elif f.name == "__init__.py":
+            numbers = ", ".join(str(int(p)) for p in version.split("."))
+            text, n = re.subn(r"^bl_info = \{\n", f'bl_info = {{\n    "version": ({numbers}),\n', text, count=1, flags=re.M)
+        else:
+            n = 1
+        if n != 1:
+            fail(f"{f.name}: no place for the version")
+        files[f.name] = text
+    return files
+
+
+def addon_zip(package, version, out):
+    """`out`: the add-on for this machine, as src/python/build.sh makes it: src/blender's
+    files and `package` (the Python package) in one folder, written whole or not at all."""
+    tmp = out.with_name(out.name + ".part")
+    with zipfile.ZipFile(tmp, "w", zipfile.ZIP_DEFLATED) as z:
+        for name, text in addon_files(version).items():
+            z.writestr(f"{ADDON_ID}/{name}", text)
+        for f in sorted(package.iterdir()):
+            z.write(f, f"{ADDON_ID}/little_planet/{f.name}")
+    tmp.replace(out)
 
 
 def platform_tag(wheel):
@@ -158,12 +193,12 @@ def addons(out, builder):
     wheels = sorted(out.glob("*.whl"))
     if not wheels:
         fail(f"no wheels in {out}")
-    version = {w.name.split("-")[1] for w in wheels}
-    manifest = (ADDON / "blender_manifest.toml").read_text()
-    declared = tomllib.loads(manifest)["version"]
-    bl_info = re.search(r'"version": \((\d+), (\d+), (\d+)\)', (ADDON / "__init__.py").read_text())
-    if version != {declared} or ".".join(bl_info.groups()) != declared:
-        fail(f"versions differ: wheels {sorted(version)}, blender_manifest.toml {declared}, bl_info {bl_info.groups()}")
+    versions = {w.name.split("-")[1] for w in wheels}
+    if len(versions) != 1:
+        fail(f"wheels of several versions: {sorted(versions)}")
+    (declared,) = versions
+    files = addon_files(declared)
+    manifest = files.pop("blender_manifest.toml")
     ext = load_builder(builder)
     per_wheel = {}
     for w in wheels:
@@ -172,8 +207,8 @@ def addons(out, builder):
     with tempfile.TemporaryDirectory() as tmp:
         stage = pathlib.Path(tmp) / ADDON_ID
         (stage / "wheels").mkdir(parents=True)
-        for f in sorted(ADDON.glob("*.py")):
-            shutil.copy(f, stage)
+        for name, text in files.items():
+            (stage / name).write_text(text)
         for w in wheels:
             shutil.copy(w, stage / "wheels")
         listed = ", ".join(f'"./wheels/{w.name}"' for w in wheels)
@@ -186,8 +221,8 @@ def addons(out, builder):
         for plat in plats:
             legacy = out / f"{ADDON_ID}_legacy-{declared}-{plat.replace('-', '_')}.zip"
             with zipfile.ZipFile(w) as src, zipfile.ZipFile(legacy, "w", zipfile.ZIP_DEFLATED) as z:
-                for f in sorted(ADDON.glob("*.py")):
-                    z.write(f, f"{ADDON_ID}/{f.name}")
+                for name, text in files.items():
+                    z.writestr(f"{ADDON_ID}/{name}", text)
                 z.writestr(f"{ADDON_ID}/blender_manifest.toml",
                            re.sub(r"^platforms = .*$", f'platforms = ["{plat}"]', manifest, flags=re.M))
                 for name in src.namelist():
@@ -216,11 +251,17 @@ def main():
     a = sub.add_parser("addons")
     a.add_argument("out", type=pathlib.Path)
     a.add_argument("--builder", type=pathlib.Path, required=True, help="Blender's blender_ext.py")
+    z = sub.add_parser("zip")
+    z.add_argument("package", type=pathlib.Path, help="the Python package's folder")
+    z.add_argument("out", type=pathlib.Path)
+    z.add_argument("--version", required=True)
     args = ap.parse_args()
     if args.cmd == "check":
         check(args.out, args.llvm)
-    else:
+    elif args.cmd == "addons":
         addons(args.out, args.builder)
+    else:
+        addon_zip(args.package, args.version, args.out)
 
 
 if __name__ == "__main__":

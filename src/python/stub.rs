@@ -24,7 +24,7 @@ fn literal(names: &[&str]) -> String {
 }
 
 /// The text of `__init__.pyi`.
-pub fn python_stub() -> String {
+pub(crate) fn python_stub() -> String {
     let mut s = String::from(STUB_HEAD);
     s.push_str("class Params:\n");
     s.push_str(
@@ -74,8 +74,8 @@ pub fn python_stub() -> String {
     s
 }
 
-const STUB_HEAD: &str = r#"# Generated from the parameter table by `little_planet::python_stub::python_stub`
-# (src/python/stub.rs); a test keeps it in step. Do not edit by hand.
+const STUB_HEAD: &str = r#"# Generated from the parameter table by src/python/stub.rs; a unit test keeps it in step.
+# Do not edit by hand.
 import os
 from typing import Literal, TypedDict
 
@@ -145,3 +145,34 @@ def scene_json(params: Params | dict[str, float | int | str] | None = None) -> s
 def specs() -> list[Spec]:
     """The parameter table, in panel order."""
 "#;
+
+#[cfg(test)]
+mod tests {
+    use super::python_stub;
+    use crate::params::Params;
+    use std::path::Path;
+
+    /// The stub file is what the parameter table writes (`LITTLE_PLANET_BLESS=1` rewrites it).
+    #[test]
+    fn the_stub_is_the_parameter_tables() {
+        let path =
+            Path::new(env!("CARGO_MANIFEST_DIR")).join("src/python/little_planet/__init__.pyi");
+        let want = python_stub();
+        if std::env::var_os("LITTLE_PLANET_BLESS").is_some() {
+            std::fs::write(&path, &want).unwrap();
+        }
+        let have = std::fs::read_to_string(&path).unwrap_or_default();
+        assert!(
+            have == want,
+            "{} is stale: run LITTLE_PLANET_BLESS=1 cargo test --release --lib python",
+            path.display()
+        );
+        for spec in Params::specs() {
+            assert!(
+                have.contains(&format!("        {}: ", spec.key)),
+                "{}",
+                spec.key
+            );
+        }
+    }
+}

@@ -9,14 +9,14 @@ use crate::shells::PLANET_RADIUS;
 use glam::Vec3;
 
 /// How many times the inset enlarges its region.
-pub const INSET_ZOOM: u32 = 3;
+pub(crate) const INSET_ZOOM: u32 = 3;
 const FRAME: [u8; 4] = [255, 220, 0, 255];
 const TEXT: [u8; 4] = [255, 255, 255, 255];
 
 /// The inset's source region, `(x, y, side)` in pixels: a square of a tenth of the image
 /// height around the surface point halfway between the camera's and the light's
 /// directions (lit, and facing the camera), clamped inside the image.
-pub fn inset_region(camera: &OrbitCamera, width: u32, height: u32) -> (u32, u32, u32) {
+pub(crate) fn inset_region(camera: &OrbitCamera, width: u32, height: u32) -> (u32, u32, u32) {
     let side = (height / 10).max(4);
     let to_eye = (camera.eye() - camera.target).normalize();
     let to_light = Vec3::from(LIGHT_POSITION).normalize();
@@ -84,7 +84,7 @@ fn glyph(c: char) -> [u8; 7] {
 }
 
 /// Draws `text` (capitals from `glyph`) at `(x, y)`, each font pixel `scale` pixels.
-pub fn draw_text(img: &mut RgbaImage, text: &str, x: u32, y: u32, scale: u32, c: [u8; 4]) {
+pub(crate) fn draw_text(img: &mut RgbaImage, text: &str, x: u32, y: u32, scale: u32, c: [u8; 4]) {
     for (k, ch) in text.chars().enumerate() {
         let rows = glyph(ch);
         let gx = x + k as u32 * 6 * scale;

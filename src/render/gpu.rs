@@ -26,7 +26,9 @@ const INSTALL_HINT: &str = if cfg!(target_os = "linux") {
 impl Gpu {
     /// A new instance for the backends this build has (Vulkan, Metal, DX12); `WGPU_BACKEND`
     /// and the other wgpu environment variables apply.
-    pub fn instance() -> wgpu::Instance {
+    // The page takes eframe's instance (`of_eframe`).
+    #[cfg_attr(target_arch = "wasm32", allow(dead_code))]
+    pub(crate) fn instance() -> wgpu::Instance {
         let mut desc = wgpu::InstanceDescriptor::new_without_display_handle();
         desc.backends = wgpu::Backends::from_env().unwrap_or(wgpu::Backends::PRIMARY);
         desc.flags = wgpu::InstanceFlags::from_env_or_default();
@@ -43,7 +45,7 @@ impl Gpu {
 
     #[cfg(not(target_arch = "wasm32"))]
     /// A device for `instance` that can present to `surface` when one is given.
-    pub fn with_instance(
+    pub(crate) fn with_instance(
         instance: wgpu::Instance,
         surface: Option<&wgpu::Surface<'_>>,
     ) -> Result<Gpu, RenderError> {
@@ -75,7 +77,7 @@ impl Gpu {
     }
 
     /// The device eframe made for the viewer (its window's or its canvas's).
-    pub fn of_eframe(state: &egui_wgpu::RenderState) -> Gpu {
+    pub(crate) fn of_eframe(state: &egui_wgpu::RenderState) -> Gpu {
         Gpu {
             instance: state.instance.clone(),
             adapter: state.adapter.clone(),
@@ -86,7 +88,7 @@ impl Gpu {
 
     /// The limits the renderer asks of `adapter`: the defaults, or WebGL2's where the
     /// backend is GL, at the adapter's resolution.
-    pub fn limits(adapter: &wgpu::Adapter) -> wgpu::Limits {
+    pub(crate) fn limits(adapter: &wgpu::Adapter) -> wgpu::Limits {
         let base = if adapter.get_info().backend == wgpu::Backend::Gl {
             wgpu::Limits::downlevel_webgl2_defaults()
         } else {

@@ -8,7 +8,7 @@ use bytemuck::{Pod, Zeroable};
 /// One vertex as `planet.wgsl` reads it.
 #[repr(C)]
 #[derive(Clone, Copy, Debug, Default, Pod, Zeroable)]
-pub struct Vertex {
+pub(crate) struct Vertex {
     pub position: [f32; 3],
     pub normal: [f32; 3],
     /// Ground: elevation `e` and pole coordinate `t`; probe meshes: the shell id.
@@ -16,7 +16,7 @@ pub struct Vertex {
 }
 
 impl Vertex {
-    pub const LAYOUT: wgpu::VertexBufferLayout<'static> = wgpu::VertexBufferLayout {
+    pub(crate) const LAYOUT: wgpu::VertexBufferLayout<'static> = wgpu::VertexBufferLayout {
         array_stride: std::mem::size_of::<Vertex>() as u64,
         step_mode: wgpu::VertexStepMode::Vertex,
         attributes: &wgpu::vertex_attr_array![0 => Float32x3, 1 => Float32x3, 2 => Float32x2],
@@ -26,7 +26,7 @@ impl Vertex {
 /// The ground's per-pixel colour inputs at displaced vertex `q`: the elevation
 /// `e = |q| - R` and the pole coordinate `t = 1 - acos(n.y) / pi` of its direction (the
 /// UV sphere's texture `v`; the same formula on the ico sphere).
-pub fn ground_aux(q: [f32; 3]) -> [f32; 2] {
+pub(crate) fn ground_aux(q: [f32; 3]) -> [f32; 2] {
     let len = (q[0] * q[0] + q[1] * q[1] + q[2] * q[2]).sqrt();
     let ny = if len > 0.0 { q[1] / len } else { 1.0 };
     [
@@ -36,7 +36,7 @@ pub fn ground_aux(q: [f32; 3]) -> [f32; 2] {
 }
 
 /// The mesh's vertices, with the ground's colour inputs when `ground`.
-pub fn pack(mesh: &Mesh, ground: bool) -> Vec<Vertex> {
+pub(crate) fn pack(mesh: &Mesh, ground: bool) -> Vec<Vertex> {
     mesh.positions
         .iter()
         .zip(&mesh.normals)
@@ -54,7 +54,7 @@ pub fn pack(mesh: &Mesh, ground: bool) -> Vec<Vertex> {
 
 /// Each triangle's three edges as a line list (shared edges drawn twice; the wireframe
 /// looks the same and needs no hash of edges).
-pub fn edges(indices: &[u32]) -> Vec<u32> {
+pub(crate) fn edges(indices: &[u32]) -> Vec<u32> {
     let mut out = Vec::with_capacity(indices.len() * 2);
     for t in indices.chunks_exact(3) {
         out.extend_from_slice(&[t[0], t[1], t[1], t[2], t[2], t[0]]);
@@ -95,7 +95,7 @@ impl GrowBuffer {
 }
 
 /// One shell on the GPU.
-pub struct GpuMesh {
+pub(crate) struct GpuMesh {
     vertices: GrowBuffer,
     indices: GrowBuffer,
     lines: GrowBuffer,
@@ -107,7 +107,7 @@ pub struct GpuMesh {
 }
 
 impl GpuMesh {
-    pub fn new() -> GpuMesh {
+    pub(crate) fn new() -> GpuMesh {
         use wgpu::BufferUsages as U;
         GpuMesh {
             vertices: GrowBuffer::new("vertices", U::VERTEX),
@@ -121,7 +121,7 @@ impl GpuMesh {
     }
 
     /// Uploads `vertices` and the triangle list `indices`.
-    pub fn upload(
+    pub(crate) fn upload(
         &mut self,
         device: &wgpu::Device,
         queue: &wgpu::Queue,
@@ -139,7 +139,7 @@ impl GpuMesh {
     }
 
     /// Makes the wireframe index buffer current (only built when the wireframe is shown).
-    pub fn prepare_lines(&mut self, device: &wgpu::Device, queue: &wgpu::Queue) {
+    pub(crate) fn prepare_lines(&mut self, device: &wgpu::Device, queue: &wgpu::Queue) {
         if self.lines_stale {
             let lines = edges(&self.triangles);
             self.lines
@@ -149,13 +149,13 @@ impl GpuMesh {
         }
     }
 
-    pub fn vertex_buffer(&self) -> Option<&wgpu::Buffer> {
+    pub(crate) fn vertex_buffer(&self) -> Option<&wgpu::Buffer> {
         self.vertices.buffer.as_ref()
     }
-    pub fn index_buffer(&self) -> Option<&wgpu::Buffer> {
+    pub(crate) fn index_buffer(&self) -> Option<&wgpu::Buffer> {
         self.indices.buffer.as_ref()
     }
-    pub fn line_buffer(&self) -> Option<&wgpu::Buffer> {
+    pub(crate) fn line_buffer(&self) -> Option<&wgpu::Buffer> {
         (!self.lines_stale)
             .then_some(())
             .and(self.lines.buffer.as_ref())

@@ -78,7 +78,7 @@ impl RgbaImage {
     }
 
     /// A `thickness`-pixel rectangle outline.
-    pub fn outline(&mut self, x: u32, y: u32, w: u32, h: u32, thickness: u32, c: [u8; 4]) {
+    pub(crate) fn outline(&mut self, x: u32, y: u32, w: u32, h: u32, thickness: u32, c: [u8; 4]) {
         for t in 0..thickness {
             for i in 0..w {
                 self.put(x + i, y + t, c);

@@ -36,14 +36,14 @@ pub struct NormalStats {
 }
 
 /// The exact surface normal of each measured shell, at a displaced point.
-pub struct ExactNormals {
+pub(crate) struct ExactNormals {
     ground: GroundField,
     water: WaterField,
     clouds: CloudField,
 }
 
 impl ExactNormals {
-    pub fn new(params: &Params) -> ExactNormals {
+    pub(crate) fn new(params: &Params) -> ExactNormals {
         ExactNormals {
             ground: GroundField::new(params),
             water: WaterField::new(params),
@@ -52,7 +52,7 @@ impl ExactNormals {
     }
 
     /// The exact normal of `shell` at (or radially nearest to) point `q`.
-    pub fn at(&self, shell: Shell, q: [f32; 3]) -> [f32; 3] {
+    pub(crate) fn at(&self, shell: Shell, q: [f32; 3]) -> [f32; 3] {
         fn of<F: RadialField>(f: &F, q: [f32; 3]) -> [f32; 3] {
             let dir = crate::mesh::normalize(q);
             let r = f.radius();

@@ -7,7 +7,7 @@
 pub mod compare;
 pub mod figures;
 pub mod gpu;
-pub mod gpu_mesh;
+pub(crate) mod gpu_mesh;
 pub mod image;
 pub mod metrics;
 pub mod offscreen;
@@ -19,7 +19,8 @@ use crate::scene::OrbitCamera;
 use crate::shell::ShellSet;
 pub use gpu::Gpu;
 pub use image::RgbaImage;
-pub use renderer::{Look, Renderer, Target, Viewport};
+pub(crate) use renderer::Target;
+pub use renderer::{Look, Renderer};
 
 use crate::keyword::keyword_enum;
 
@@ -41,7 +42,7 @@ pub fn shader_source() -> String {
 }
 
 /// The depth buffer's format.
-pub const DEPTH_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Depth32Float;
+pub(crate) const DEPTH_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Depth32Float;
 
 /// Where the shading normal comes from (`--shading`): the mesh's normals, or the paper's
 /// screen-space derivatives. Which normals the mesh holds is the parameter `normals`.

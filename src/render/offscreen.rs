@@ -13,7 +13,7 @@ pub const FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba8Unorm;
 pub const MAX_SIDE: u32 = crate::scene::MAX_IMAGE_SIDE;
 
 /// Checks an image size where it enters.
-pub fn check_size(width: u32, height: u32) -> Result<(), RenderError> {
+pub(crate) fn check_size(width: u32, height: u32) -> Result<(), RenderError> {
     if (16..=MAX_SIDE).contains(&width) && (16..=MAX_SIDE).contains(&height) {
         Ok(())
     } else {
@@ -26,7 +26,11 @@ pub fn check_size(width: u32, height: u32) -> Result<(), RenderError> {
 }
 
 /// A `size` texture that can be rendered into and copied out.
-pub fn target_texture(gpu: &Gpu, size: [u32; 2], format: wgpu::TextureFormat) -> wgpu::Texture {
+pub(crate) fn target_texture(
+    gpu: &Gpu,
+    size: [u32; 2],
+    format: wgpu::TextureFormat,
+) -> wgpu::Texture {
     let usage = wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::COPY_SRC;
     texture(gpu, size, format, usage, "offscreen")
 }
@@ -56,7 +60,7 @@ pub fn texture(
 }
 
 /// Copies `texture` (`bytes_per_pixel` per texel) back to memory, rows packed tightly.
-pub fn read_texture(
+pub(crate) fn read_texture(
     gpu: &Gpu,
     texture: &wgpu::Texture,
     bytes_per_pixel: u32,

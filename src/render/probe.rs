@@ -17,7 +17,7 @@ use wgpu::util::DeviceExt;
 
 /// The shells the probe measures: the displaced ones (the atmosphere is a plain sphere in
 /// front of them and is left out, as is the sun).
-pub const MEASURED: [Shell; 3] = [Shell::Ground, Shell::Water, Shell::Clouds];
+pub(crate) const MEASURED: [Shell; 3] = [Shell::Ground, Shell::Water, Shell::Clouds];
 
 /// What the probe read back, row-major, top row first.
 #[derive(Clone, Debug)]

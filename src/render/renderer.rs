@@ -1,5 +1,5 @@
 //! The one renderer behind `planet render`, `planet compare` and `planet view`: pipelines
-//! for the original's five shells, their meshes on the GPU, and [`Renderer::encode`],
+//! for the original's five shells, their meshes on the GPU, and `Renderer::encode`,
 //! which draws a frame into any texture view (an offscreen texture or a window's surface
 //! texture) in the original's draw order.
 
@@ -59,7 +59,7 @@ uniform_struct! {
 #[derive(Clone, Debug)]
 pub struct Look {
     /// The shells' Phong materials, in [`Shell`] order (the exporters' table).
-    pub materials: [Phong; 5],
+    pub(crate) materials: [Phong; 5],
     pub ground: GroundField,
     pub water: WaterField,
     pub clouds: CloudField,
@@ -79,7 +79,7 @@ impl Look {
 uniform_struct! {
     /// The shells' fields, for the per-fragment normal of the `pixel` mode, as the CPU's
     /// fields compute them.
-    pub struct FieldsUniform as "Fields" {
+    pub(crate) struct FieldsUniform as "Fields" {
         /// The ground's octave frequencies f_1..f_9 (x, y, z, w of each; three unused).
         frequencies: [[f32; 4]; OCTAVES.div_ceil(4)],
         /// xyz: the ground's noise offset; w: its altitude A.
@@ -122,12 +122,12 @@ impl FieldsUniform {
 }
 
 /// Pixels of the target to draw into: `[x, y, width, height]`.
-pub type Viewport = [f32; 4];
+pub(crate) type Viewport = [f32; 4];
 
 /// Where a frame goes: a view of a `size` texture in [`Renderer::format`], drawn inside
 /// `viewport` (the window's area right of the panel, or the whole texture).
 #[derive(Clone, Copy)]
-pub struct Target<'a> {
+pub(crate) struct Target<'a> {
     pub view: &'a wgpu::TextureView,
     pub size: [u32; 2],
     pub viewport: Viewport,
@@ -135,7 +135,7 @@ pub struct Target<'a> {
 
 impl<'a> Target<'a> {
     /// The whole of a `size` texture.
-    pub fn full(view: &'a wgpu::TextureView, size: [u32; 2]) -> Target<'a> {
+    pub(crate) fn full(view: &'a wgpu::TextureView, size: [u32; 2]) -> Target<'a> {
         Target {
             view,
             size,
@@ -152,7 +152,7 @@ struct Targets {
 }
 
 pub struct Renderer {
-    /// The format of the views [`Renderer::encode`] draws into.
+    /// The format of the views `Renderer::encode` draws into.
     pub format: wgpu::TextureFormat,
     /// MSAA samples per pixel (1: none).
     pub samples: u32,
@@ -369,7 +369,7 @@ impl Renderer {
     }
 
     /// Uploads one shell's mesh (every frame for the animated water and clouds).
-    pub fn set_shell(&mut self, gpu: &Gpu, shell: Shell, mesh: &crate::Mesh) {
+    pub(crate) fn set_shell(&mut self, gpu: &Gpu, shell: Shell, mesh: &crate::Mesh) {
         let vertices = pack(mesh, shell == Shell::Ground);
         self.meshes[shell].upload(&gpu.device, &gpu.queue, &vertices, &mesh.indices);
     }
@@ -462,7 +462,7 @@ impl Renderer {
     /// Records a frame of `view` into `target`, cleared to the original's black: the
     /// ground and the sun, then water, clouds and atmosphere blended in that order, each
     /// shell's wireframe after it, and the split view's divider last.
-    pub fn encode(
+    pub(crate) fn encode(
         &mut self,
         gpu: &Gpu,
         encoder: &mut wgpu::CommandEncoder,

@@ -4,7 +4,7 @@
 //!
 //! The pattern is Bevy's `ShaderType` derive and shader defs, in a few lines: a uniform
 //! struct is declared once with `uniform_struct!`, which makes the `#[repr(C)]` Rust
-//! struct and its WGSL text from the same field list, and [`WgslType`] maps each Rust
+//! struct and its WGSL text from the same field list, and `WgslType` maps each Rust
 //! field type to its WGSL type. Field types are only those whose `repr(C)` layout is the
 //! WGSL uniform layout (16-byte vectors and matrices, arrays of them, structs of them), so
 //! the two agree by construction; a naga test checks the sizes anyway.
@@ -14,11 +14,11 @@ use crate::color::srgb;
 use crate::keyword::Keyword;
 use crate::shell::Shell;
 use crate::shells::palette;
-use crate::shells::{CLOUD_RADIUS, OCTAVES, PLANET_RADIUS};
+use crate::shells::{CLOUD_RADIUS, OCTAVE_WEIGHTS, OCTAVES, PLANET_RADIUS};
 use std::fmt::Write;
 
 /// A Rust type with a WGSL uniform counterpart of the same size and layout.
-pub trait WgslType {
+pub(crate) trait WgslType {
     /// The WGSL type, e.g. `vec4<f32>`.
     fn wgsl_type() -> String;
 }
@@ -49,7 +49,7 @@ impl<const N: usize> WgslType for [[f32; 4]; N] {
 }
 
 /// A struct declared with `uniform_struct!`.
-pub trait WgslStruct {
+pub(crate) trait WgslStruct {
     /// The struct's WGSL declaration.
     fn wgsl_struct() -> String;
 }
@@ -61,7 +61,7 @@ pub trait WgslStruct {
 macro_rules! uniform_struct {
     (
         $(#[doc = $doc:literal])*
-        pub struct $name:ident as $wgsl:literal {
+        $vis:vis struct $name:ident as $wgsl:literal {
             $(
                 $(#[doc = $fdoc:literal])*
                 $field:ident : $ty:ty
@@ -72,7 +72,7 @@ macro_rules! uniform_struct {
         #[doc = concat!("\n\nIn WGSL: `", $wgsl, "` (generated, see `render::wgsl`).")]
         #[repr(C)]
         #[derive(Clone, Copy, Debug, bytemuck::Pod, bytemuck::Zeroable)]
-        pub struct $name {
+        $vis struct $name {
             $(
                 $(#[doc = $fdoc])*
                 pub(crate) $field: $ty,
@@ -118,7 +118,7 @@ fn const_name(word: &str) -> String {
 }
 
 /// The prelude's constants: `SHELL_*` (`Shell::index`), `SHADING_*` (`Shading::code`),
-/// the radii, `OCTAVES`, `SHELL_COUNT` (the material slots), the ground's palette
+/// the radii, `OCTAVES` and their weights, `SHELL_COUNT` (the material slots), the ground's palette
 /// (`GROUND_*`), the sRGB curve (`SRGB_*`), the sRGB target's mode and the probe's shell
 /// tag.
 pub fn constants() -> String {
@@ -143,6 +143,12 @@ pub fn constants() -> String {
     let _ = writeln!(s, "const PLANET_RADIUS: f32 = {PLANET_RADIUS:?};");
     let _ = writeln!(s, "const CLOUD_RADIUS: f32 = {CLOUD_RADIUS:?};");
     let _ = writeln!(s, "const OCTAVES: u32 = {OCTAVES}u;");
+    let weights: Vec<String> = OCTAVE_WEIGHTS.iter().map(|w| format!("{w:?}")).collect();
+    let _ = writeln!(
+        s,
+        "const OCTAVE_WEIGHTS: array<f32, {OCTAVES}> = array<f32, {OCTAVES}>({});",
+        weights.join(", ")
+    );
     for (name, values) in palette::ALL {
         let list = values
             .iter()

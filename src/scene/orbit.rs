@@ -10,7 +10,7 @@ use super::{
 
 /// OrbitControls' zoom speed in the original: each wheel step scales the distance by
 /// `0.95^ZOOM_SPEED`.
-pub const ZOOM_SPEED: f32 = 0.1;
+pub(crate) const ZOOM_SPEED: f32 = 0.1;
 
 /// An orbit camera: a target point, a distance from it and two angles.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -39,7 +39,7 @@ impl Default for OrbitCamera {
 
 impl OrbitCamera {
     /// The camera position.
-    pub fn eye(&self) -> Vec3 {
+    pub(crate) fn eye(&self) -> Vec3 {
         let (yaw, pitch) = (self.yaw_deg.to_radians(), self.pitch_deg.to_radians());
         self.target
             + self.distance
@@ -51,7 +51,7 @@ impl OrbitCamera {
     }
 
     /// World to clip space for a `width / height` viewport (wgpu depth 0..1).
-    pub fn view_proj(&self, aspect: f32) -> Mat4 {
+    pub(crate) fn view_proj(&self, aspect: f32) -> Mat4 {
         // wgpu's clip space: NDC z in 0..1 and y up, glam's "directx" convention.
         let proj =
             glam::camera::rh::proj::directx::perspective(FOV_Y_DEG.to_radians(), aspect, NEAR, FAR);

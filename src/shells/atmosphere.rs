@@ -8,7 +8,7 @@ use crate::shell::Shell;
 use crate::sphere::BaseSphere;
 
 /// The atmosphere shell (normals: the sphere's; `build` applies the normal rule).
-pub fn atmosphere(params: &Params, base: &BaseSphere) -> Mesh {
+pub(crate) fn atmosphere(params: &Params, base: &BaseSphere) -> Mesh {
     let r = PLANET_RADIUS + params.atmosphere_altitude;
     Mesh {
         name: Shell::Atmosphere.name().into(),

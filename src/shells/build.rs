@@ -164,3 +164,45 @@ pub fn build_into<'a>(
     }
     buffers.mesh()
 }
+
+#[cfg(test)]
+#[allow(clippy::field_reassign_with_default)]
+mod tests {
+    use super::angle_weighted;
+    use crate::shells::{CloudField, displace};
+    use crate::sphere::BaseSphere;
+    use crate::{NormalMethod, Params, Planet, Shell};
+
+    #[test]
+    fn averaged_cloud_normals_are_taken_over_the_whole_shell() {
+        let mut params = Params::default();
+        params.segments = 64;
+        params.normals = NormalMethod::Average;
+        let planet = Planet::build(&params, |_| {});
+        let base = BaseSphere::new(params.sphere, params.segments);
+        let field = CloudField::new(&params);
+        let mut shell = displace(Shell::Clouds, &base, &field);
+        shell.normals = angle_weighted(&shell);
+        let by_position: std::collections::HashMap<[u32; 3], [f32; 3]> = shell
+            .positions
+            .iter()
+            .zip(&shell.normals)
+            .map(|(p, n)| (p.map(f32::to_bits), *n))
+            .collect();
+        let mut kept = 0;
+        for (p, n) in planet[Shell::Clouds]
+            .positions
+            .iter()
+            .zip(&planet[Shell::Clouds].normals)
+        {
+            if let Some(want) = by_position.get(&p.map(f32::to_bits)) {
+                kept += 1;
+                assert_eq!(
+                    n, want,
+                    "a kept cloud vertex keeps the whole shell's averaged normal"
+                );
+            }
+        }
+        assert!(kept > 100, "{kept} kept vertices");
+    }
+}

@@ -24,7 +24,7 @@ pub struct CloudField {
     pub offset: [f32; 4],
     /// The loop's cross-fade (`Params::loop_period`), if looping: its times are `tau`s,
     /// scaled by `ca` like `w`.
-    pub fade: Option<Fade>,
+    pub(crate) fade: Option<Fade>,
     /// `ca`, for the fade's times.
     pub animation: f32,
 }
@@ -48,7 +48,7 @@ impl CloudField {
 
     /// The time coordinates of the cloud noise, `cv (tau ca)` (of each window when
     /// looping).
-    pub fn time_inputs(&self) -> TimeInputs {
+    pub(crate) fn time_inputs(&self) -> TimeInputs {
         let (cv, ca) = (self.variation, self.animation);
         TimeInputs::new(cv * self.w, self.fade, |tau| cv * (tau * ca))
     }
@@ -70,7 +70,7 @@ impl CloudField {
 
     /// [`CloudField::cover_grad`] over any [`Real`].
     #[inline(always)]
-    pub fn cover_grad_r<R: Real>(&self, p: [R; 3]) -> (R, [R; 3]) {
+    pub(crate) fn cover_grad_r<R: Real>(&self, p: [R; 3]) -> (R, [R; 3]) {
         let cv = R::splat(self.variation);
         let t = self.time_inputs();
         let (f, g) = match self.fade {
@@ -96,7 +96,7 @@ impl CloudField {
     /// The cloud noise `f` alone (the value [`CloudField::cover_grad_r`] gives, bit for
     /// bit, without the gradient's work).
     #[inline(always)]
-    pub fn cover_r<R: Real>(&self, p: [R; 3]) -> R {
+    pub(crate) fn cover_r<R: Real>(&self, p: [R; 3]) -> R {
         let t = self.time_inputs();
         match self.fade {
             None => snoise4_r(self.input(p, t.w[0])),

@@ -117,7 +117,7 @@ impl<F: RadialField> LaneFn for Chunk<'_, F> {
 /// Displaces `base` by `field`: positions, exact normals, and linear colours if the field
 /// has them. Deterministic for any thread count and instruction set: every vertex is a
 /// pure function of its base point.
-pub fn displace<F: RadialField>(shell: Shell, base: &BaseSphere, field: &F) -> Mesh {
+pub(crate) fn displace<F: RadialField>(shell: Shell, base: &BaseSphere, field: &F) -> Mesh {
     let mut mesh = Mesh {
         name: shell.name().to_string(),
         positions: Vec::new(),
@@ -134,7 +134,7 @@ pub fn displace<F: RadialField>(shell: Shell, base: &BaseSphere, field: &F) -> M
 /// [`displace`] into an existing mesh made by [`displace`] from the same `base`: only the
 /// vertex attributes are rewritten, in place, so an animated shell allocates nothing per
 /// frame (the index, weld and texture-coordinate buffers are kept).
-pub fn displace_into<F: RadialField>(base: &BaseSphere, field: &F, mesh: &mut Mesh) {
+pub(crate) fn displace_into<F: RadialField>(base: &BaseSphere, field: &F, mesh: &mut Mesh) {
     let n = base.vertex_count();
     let has_color = field.has_color();
     mesh.positions.resize(n, [0.0; 3]);
@@ -164,6 +164,6 @@ pub fn displace_into<F: RadialField>(base: &BaseSphere, field: &F, mesh: &mut Me
                 nor,
                 col,
             };
-            choice::dispatch(F::NOISE, chunk);
+            choice::run_chosen(F::NOISE, chunk);
         });
 }

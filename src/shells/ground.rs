@@ -12,31 +12,43 @@ use crate::simd::{LaneFn, Real, Simd, gather3, splat_each};
 
 /// Octaves of the elevation sum, as the paper's loop (`i = 1..9`).
 pub const OCTAVES: usize = 9;
+
+/// Each octave's weight in the sum: `1/k` for octave `k` = 1..9, as the original's loop
+/// divided (one division each, correctly rounded, so the same bits wherever it is made).
+pub const OCTAVE_WEIGHTS: [f32; OCTAVES] = {
+    let mut w = [0.0; OCTAVES];
+    let mut k = 0;
+    while k < OCTAVES {
+        w[k] = 1.0 / (k + 1) as f32;
+        k += 1;
+    }
+    w
+};
 /// `D`: the default altitude, which fixes the colour bands (it does not follow `altitude`).
-pub const BAND_ALTITUDE: f32 = 40.0;
+pub(crate) const BAND_ALTITUDE: f32 = 40.0;
 
 /// The ground's palette and bands (`MODEL.md`, "Ground"): the one source of the CPU's
 /// colour and the per-pixel one in WGSL, whose prelude declares each as `GROUND_<NAME>`
 /// (`render::wgsl::constants`).
 pub mod palette {
     /// Sand, before the noise dims it.
-    pub const SAND: [f32; 3] = [0.75, 0.68, 0.39];
+    pub(crate) const SAND: [f32; 3] = [0.75, 0.68, 0.39];
     /// Rock, and the bottom below every band: a grey.
     pub const ROCK: f32 = 0.3;
     /// The forest's green, and how far the half-frequency noise moves it.
     pub const FOREST: f32 = 0.3;
-    pub const FOREST_NOISE: f32 = 0.2;
+    pub(crate) const FOREST_NOISE: f32 = 0.2;
     /// The noise's frequency for the forest, relative to the colour noise's.
-    pub const FOREST_SCALE: f32 = 0.5;
+    pub(crate) const FOREST_SCALE: f32 = 0.5;
     /// How far the colour noise dims sand and rock, and snow.
     pub const DIM: f32 = 0.2;
-    pub const SNOW_DIM: f32 = 0.1;
+    pub(crate) const SNOW_DIM: f32 = 0.1;
     /// Sand's weight rises over this range, in band altitudes (not moved by the sea).
-    pub const SAND_BAND: [f32; 2] = [-0.5, 0.1];
+    pub(crate) const SAND_BAND: [f32; 2] = [-0.5, 0.1];
     /// The bands forest, rock and snow hold, in band altitudes above the sea level.
-    pub const FOREST_BAND: [f32; 2] = [0.1, 0.6];
-    pub const ROCK_BAND: [f32; 2] = [0.6, 0.8];
-    pub const SNOW_BAND: [f32; 2] = [0.8, 10.0];
+    pub(crate) const FOREST_BAND: [f32; 2] = [0.1, 0.6];
+    pub(crate) const ROCK_BAND: [f32; 2] = [0.6, 0.8];
+    pub(crate) const SNOW_BAND: [f32; 2] = [0.8, 10.0];
     /// A band's blend width, in band altitudes.
     pub const BLEND: f32 = 0.1;
     /// Every constant by its WGSL name, for the prelude.
@@ -104,7 +116,7 @@ impl GroundField {
     }
 
     /// The simplex of every octave that contains `p` (see `noise::snoise3_simplex`).
-    pub fn simplices(&self, p: [f32; 3]) -> [([f32; 3], [f32; 3]); OCTAVES] {
+    pub(crate) fn simplices(&self, p: [f32; 3]) -> [([f32; 3], [f32; 3]); OCTAVES] {
         std::array::from_fn(|k| snoise3_simplex(self.octave_point(p, k + 1)))
     }
 
@@ -122,19 +134,19 @@ impl GroundField {
                 points,
                 out,
             };
-            choice::dispatch(Family::Simplex3, run);
+            choice::run_chosen(Family::Simplex3, run);
         }
     }
 
     /// `e(p)` over any [`Real`].
     #[inline(always)]
-    pub fn elevation_r<R: Real>(&self, p: [R; 3]) -> R {
+    pub(crate) fn elevation_r<R: Real>(&self, p: [R; 3]) -> R {
         let mut sum = R::splat(0.0);
         let o: [R; _] = splat_each(self.offset);
         for k in 1..=OCTAVES {
             let f = R::splat(self.frequencies[k - 1]);
             let x = [f * p[0] + o[0], f * p[1] + o[1], f * p[2] + o[2]];
-            sum = sum + R::splat(1.0 / k as f32) * snoise3_r(x);
+            sum = sum + R::splat(OCTAVE_WEIGHTS[k - 1]) * snoise3_r(x);
         }
         R::splat(self.altitude) * sum
     }
@@ -146,7 +158,7 @@ impl GroundField {
 
     /// `e(p)` and its gradient over any [`Real`] (one point, or SIMD lanes).
     #[inline(always)]
-    pub fn elevation_grad_r<R: Real>(&self, p: [R; 3]) -> (R, [R; 3]) {
+    pub(crate) fn elevation_grad_r<R: Real>(&self, p: [R; 3]) -> (R, [R; 3]) {
         let zero = R::splat(0.0);
         let mut sum = zero;
         let mut g = [zero; 3];
@@ -155,7 +167,7 @@ impl GroundField {
             let f = R::splat(self.frequencies[k - 1]);
             let x = [f * p[0] + o[0], f * p[1] + o[1], f * p[2] + o[2]];
             let (v, d) = snoise3_grad_r(x);
-            let w = R::splat(1.0 / k as f32);
+            let w = R::splat(OCTAVE_WEIGHTS[k - 1]);
             sum = sum + w * v;
             let wf = w * f;
             for a in 0..3 {
@@ -183,7 +195,7 @@ impl GroundField {
     /// forest weight: elsewhere `mix3` adds `0 * (forest - col)` to a positive colour,
     /// which leaves its bits as they are, so the skip changes no value.
     #[inline(always)]
-    pub fn color_srgb_r<R: Real>(&self, q: [R; 3], e: R, t: R) -> [R; 3] {
+    pub(crate) fn color_srgb_r<R: Real>(&self, q: [R; 3], e: R, t: R) -> [R; 3] {
         use palette::*;
         let k = R::splat;
         let c = cnoise3_r(q);

@@ -19,7 +19,7 @@ use crate::color::smoothstep;
 
 /// The two time windows of a looped field at one moment, and their weights.
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Fade {
+pub(crate) struct Fade {
     /// `tau'` and `tau' - T`.
     pub times: [f32; 2],
     /// `a` and `b`.
@@ -29,7 +29,7 @@ pub struct Fade {
 impl Fade {
     /// The fade at time `tau` for a loop of `period`; `None` for `period` 0 (no loop:
     /// the original's field at `tau`).
-    pub fn new(tau: f32, period: f32) -> Option<Fade> {
+    pub(crate) fn new(tau: f32, period: f32) -> Option<Fade> {
         if period <= 0.0 {
             return None;
         }
@@ -48,7 +48,7 @@ impl Fade {
 /// needs to agree with the CPU bit for bit. Without a loop one window at weight 1 (the
 /// second is 0 at weight 0); with one, the fade's two windows.
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub struct TimeInputs {
+pub(crate) struct TimeInputs {
     /// The fourth noise coordinate of each window.
     pub w: [f32; 2],
     /// The windows' weights.
@@ -58,7 +58,7 @@ pub struct TimeInputs {
 impl TimeInputs {
     /// The inputs of a field whose fourth coordinate is `now` without a loop, and
     /// `scale(t)` at each window's time `t` of `fade` with one.
-    pub fn new(now: f32, fade: Option<Fade>, scale: impl Fn(f32) -> f32) -> TimeInputs {
+    pub(crate) fn new(now: f32, fade: Option<Fade>, scale: impl Fn(f32) -> f32) -> TimeInputs {
         match fade {
             None => TimeInputs {
                 w: [now, 0.0],

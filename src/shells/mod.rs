@@ -1,7 +1,7 @@
 //! The planet's shells, displaced on the CPU as `MODEL.md` states: each shell is a
 //! field (a pure function of the parameters giving displacement, gradient and colour at a
 //! base point, one file each), evaluated over a base sphere in parallel chunks
-//! ([`displace`]) and given its normals by [`build()`], the one place each shell's normal
+//! (`displace`) and given its normals by [`build()`], the one place each shell's normal
 //! rule is written.
 
 mod animate;
@@ -17,10 +17,11 @@ mod water;
 pub use animate::Animator;
 pub use build::{ShellBuffers, build, build_into};
 pub use clouds::CloudField;
-pub use field::{RadialField, Sample, displace, displace_into, exact_normal};
-pub use ground::{BAND_ALTITUDE, GroundField, OCTAVES, palette};
-pub use looping::{Fade, TimeInputs};
-pub use sun::SUN_RADIUS;
+pub(crate) use field::displace;
+pub use field::{RadialField, Sample, exact_normal};
+#[cfg(feature = "gpu")]
+pub(crate) use ground::BAND_ALTITUDE;
+pub use ground::{GroundField, OCTAVE_WEIGHTS, OCTAVES, palette};
 pub use water::WaterField;
 
 /// The planet radius `R` of the original.
@@ -31,7 +32,7 @@ pub const CLOUD_RADIUS: f32 = PLANET_RADIUS + 50.0;
 /// original), otherwise each component a multiple of 1/64 in [0, 100), from a SplitMix64
 /// hash of the seed and the shell's number. Offsets stay small so the f32 noise keeps its
 /// precision (the reference tolerance grows with |coordinate|).
-pub fn seed_offset<const N: usize>(seed: u32, shell: u64) -> [f32; N] {
+pub(crate) fn seed_offset<const N: usize>(seed: u32, shell: u64) -> [f32; N] {
     if seed == 0 {
         return [0.0; N];
     }

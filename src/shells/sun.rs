@@ -5,10 +5,10 @@ use crate::shell::Shell;
 use crate::sphere::uv_sphere;
 
 /// The sun sphere's radius.
-pub const SUN_RADIUS: f32 = 20.0;
+pub(crate) const SUN_RADIUS: f32 = 20.0;
 
 /// The sun sphere, centred on the origin (its node is placed at the light position).
-pub fn sun() -> Mesh {
+pub(crate) fn sun() -> Mesh {
     let base = uv_sphere(10, 10);
     Mesh {
         name: Shell::Sun.name().into(),

@@ -23,7 +23,7 @@ pub struct WaterField {
     /// The seed's offset of the 4D noise input.
     pub offset: [f32; 4],
     /// The loop's cross-fade at `time` (`Params::loop_period`), if looping.
-    pub fade: Option<Fade>,
+    pub(crate) fade: Option<Fade>,
 }
 
 impl WaterField {
@@ -39,7 +39,7 @@ impl WaterField {
     }
 
     /// The time coordinates of the wave noise, `k tau` (of each window when looping).
-    pub fn time_inputs(&self) -> TimeInputs {
+    pub(crate) fn time_inputs(&self) -> TimeInputs {
         let k = self.intensity;
         TimeInputs::new(k * self.time, self.fade, |tau| k * tau)
     }

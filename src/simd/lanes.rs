@@ -1,8 +1,8 @@
-//! The number type the noise kernels are written over: `f32` for one sample, a [`Simd`]
+//! The number type the noise kernels are written over: `f32` for one sample, a `Simd`
 //! vector for many at once. [`Lanes<N>`] is the portable vector, a plain array whose every
 //! operation is a loop over its lanes, for targets without an explicit one; `simd::x86`
 //! has the explicit AVX-512 and AVX2 vectors, `simd::sse` the SSE4.1 and SSE2 (baseline) ones,
-//! `simd::neon` the aarch64 one, and [`Pair`] runs two vectors as one. Every operation is
+//! `simd::neon` the aarch64 one, and `Pair` runs two vectors as one. Every operation is
 //! an IEEE basic operation (or a bit
 //! operation: abs, compare, select, a table read), and nothing is fused except in
 //! [`Real::mul_add_exact`], whose operands make the fused and the unfused result the same
@@ -82,7 +82,7 @@ pub(super) unsafe fn entry_at(table: &[[f32; 4]], offset: u32) -> *const f32 {
 
 /// The table index `x` stands for: `x` clamped to `0..=last` (NaN to 0), truncated.
 #[inline(always)]
-pub fn table_index(x: f32, last: usize) -> usize {
+pub(crate) fn table_index(x: f32, last: usize) -> usize {
     Real::min(Real::max(x, 0.0), last as f32) as usize
 }
 
@@ -278,7 +278,7 @@ impl<const N: usize> Real for Lanes<N> {
 }
 
 /// The most lanes any [`Simd`] type has.
-pub const MAX_LANES: usize = 32;
+pub(crate) const MAX_LANES: usize = 32;
 
 /// `[V::load(columns[0], i), ...]`, written as a loop: an array `map`'s closure does not
 /// inherit the instruction set of the function it ends up in, so the SIMD calls inside it
@@ -286,7 +286,7 @@ pub const MAX_LANES: usize = 32;
 /// alone). Kernels use these helpers, not
 /// `map`, on vectors.
 #[inline(always)]
-pub fn load_each<V: Simd, const K: usize>(columns: [&[f32]; K], i: usize) -> [V; K] {
+pub(crate) fn load_each<V: Simd, const K: usize>(columns: [&[f32]; K], i: usize) -> [V; K] {
     let mut out = [V::splat(0.0); K];
     for k in 0..K {
         out[k] = V::load(columns[k], i);
@@ -296,7 +296,7 @@ pub fn load_each<V: Simd, const K: usize>(columns: [&[f32]; K], i: usize) -> [V;
 
 /// `[R::splat(v[0]), ...]` (see [`load_each`]).
 #[inline(always)]
-pub fn splat_each<R: Real, const K: usize>(v: [f32; K]) -> [R; K] {
+pub(crate) fn splat_each<R: Real, const K: usize>(v: [f32; K]) -> [R; K] {
     let mut out = [R::splat(0.0); K];
     for k in 0..K {
         out[k] = R::splat(v[k]);
@@ -306,7 +306,7 @@ pub fn splat_each<R: Real, const K: usize>(v: [f32; K]) -> [R; K] {
 
 /// `[v[0].to_array(), ...]` (see [`load_each`]).
 #[inline(always)]
-pub fn to_arrays<V: Simd, const K: usize>(v: [V; K]) -> [[f32; MAX_LANES]; K] {
+pub(crate) fn to_arrays<V: Simd, const K: usize>(v: [V; K]) -> [[f32; MAX_LANES]; K] {
     let mut out = [[0.0; MAX_LANES]; K];
     for k in 0..K {
         out[k] = v[k].to_array();
@@ -319,7 +319,7 @@ pub fn to_arrays<V: Simd, const K: usize>(v: [V; K]) -> [[f32; MAX_LANES]; K] {
 /// computes, lane by lane, exactly the bits of the `f32` implementation of [`Real`].
 /// Implementations give the full-width load and store; the padded forms for a slice's
 /// tail are built on them here.
-pub trait Simd: Real {
+pub(crate) trait Simd: Real {
     /// How many samples one value holds (at most [`MAX_LANES`]).
     const LANES: usize;
     /// The vector of `src`, which holds exactly [`Simd::LANES`] elements.
@@ -480,7 +480,7 @@ pub(crate) use arr;
 /// Two vectors run as one: every operation on both halves, one after the other, so that
 /// the two halves' dependency chains interleave.
 #[derive(Clone, Copy, Debug)]
-pub struct Pair<V>(pub V, pub V);
+pub(crate) struct Pair<V>(pub V, pub V);
 
 impl<V: Real> Add for Pair<V> {
     type Output = Self;

@@ -1,7 +1,7 @@
 //! The SIMD layer every per-vertex computation runs on: the [`Real`] number trait (one
-//! point, or N lanes), the [`Simd`] vectors, and the run-time choice of instruction set.
+//! point, or N lanes), the `Simd` vectors, and the run-time choice of instruction set.
 //!
-//! Kernels are generic over [`Real`]; [`dispatch`] runs a [`LaneFn`] on a [`Simd`] vector
+//! Kernels are generic over [`Real`]; `dispatch` runs a `LaneFn` on a `Simd` vector
 //! inside a function compiled for the best instruction set the CPU has (chosen once, at
 //! run time): on x86-64 explicit AVX-512 or AVX2 + FMA vectors (`x86`), or SSE4.1 or SSE2
 //! vectors (`sse`) without AVX2; on aarch64 explicit NEON vectors (`neon`); on WebAssembly
@@ -111,7 +111,8 @@ mod wasm;
 mod x86;
 
 use crate::keyword::keyword_enum;
-pub use lanes::{Lanes, MAX_LANES, Pair, Real, Simd, floor_f32, load_each, splat_each, to_arrays};
+pub use lanes::{Lanes, Real, floor_f32};
+pub(crate) use lanes::{MAX_LANES, Pair, Simd, load_each, splat_each, to_arrays};
 use std::sync::OnceLock;
 #[cfg(not(target_arch = "wasm32"))]
 use variant::Computed;
@@ -140,7 +141,7 @@ keyword_enum!(Isa { Avx512 = "avx512", Avx2 = "avx2", Sse41 = "sse4.1", Baseline
 impl Isa {
     /// The name `planet bench`, the export's summary and `LITTLE_PLANET_ISA` use: the
     /// keyword, but `neon` for the baseline on aarch64 and `simd128` on WebAssembly.
-    pub fn label(self) -> &'static str {
+    pub fn target_name(self) -> &'static str {
         match self {
             Isa::Baseline if cfg!(target_arch = "aarch64") => "neon",
             Isa::Baseline if cfg!(all(target_arch = "wasm32", target_feature = "simd128")) => {
@@ -238,7 +239,7 @@ pub fn isa() -> Isa {
 /// A computation written once for any lane count; [`dispatch`] runs it compiled for the
 /// chosen instruction set. Implementations mark `call` `#[inline(always)]` so that it is
 /// compiled inside the instruction set's function.
-pub trait LaneFn {
+pub(crate) trait LaneFn {
     type Output;
     fn call<V: Simd>(self) -> Self::Output;
 }
@@ -305,7 +306,7 @@ fn run_baseline<V: Simd, F: LaneFn>(f: F) -> F::Output {
 
 /// Runs `f` on the instruction set of [`isa`], as [`Variant::DEFAULT`] (a pair of
 /// registers, table gradients).
-pub fn dispatch<F: LaneFn>(f: F) -> F::Output {
+pub(crate) fn dispatch<F: LaneFn>(f: F) -> F::Output {
     match isa() {
         // SAFETY: `isa` only returns an instruction set the CPU was detected to have.
         #[cfg(target_arch = "x86_64")]
@@ -320,7 +321,7 @@ pub fn dispatch<F: LaneFn>(f: F) -> F::Output {
 
 /// Runs `f` on instruction set `isa` as `variant` (every variant gives the same bits; see
 /// [`variant`]). Panics if the CPU lacks `isa`.
-pub fn dispatch_variant<F: LaneFn>(isa: Isa, variant: Variant, f: F) -> F::Output {
+pub(crate) fn dispatch_variant<F: LaneFn>(isa: Isa, variant: Variant, f: F) -> F::Output {
     assert!(
         rank(isa) <= rank(detect()),
         "this CPU cannot run {}",
@@ -361,7 +362,7 @@ pub fn dispatch_variant<F: LaneFn>(isa: Isa, variant: Variant, f: F) -> F::Outpu
 /// Gathers `V::LANES` 3-component points from `points`, starting at `i` (the last point
 /// repeated past the end): structure of arrays from an array of structures.
 #[inline(always)]
-pub fn gather3<V: Simd>(points: &[[f32; 3]], i: usize) -> [V; 3] {
+pub(crate) fn gather3<V: Simd>(points: &[[f32; 3]], i: usize) -> [V; 3] {
     let last = points.len() - 1;
     gather3_by(points, |l| (i + l).min(last) as u32)
 }
@@ -369,7 +370,7 @@ pub fn gather3<V: Simd>(points: &[[f32; 3]], i: usize) -> [V; 3] {
 /// Gathers `columns[k][index(l)]` into lane `l` of vector `k`: the points of a
 /// structure of arrays, picked by index.
 #[inline(always)]
-pub fn gather_each<V: Simd, const K: usize>(
+pub(crate) fn gather_each<V: Simd, const K: usize>(
     columns: [&[f32]; K],
     index: impl Fn(usize) -> u32,
 ) -> [V; K] {
@@ -382,7 +383,7 @@ pub fn gather_each<V: Simd, const K: usize>(
 
 /// Gathers the 3-component points `points[index(l)]` for each lane `l`.
 #[inline(always)]
-pub fn gather3_by<V: Simd>(points: &[[f32; 3]], index: impl Fn(usize) -> u32) -> [V; 3] {
+pub(crate) fn gather3_by<V: Simd>(points: &[[f32; 3]], index: impl Fn(usize) -> u32) -> [V; 3] {
     let at = |l: usize| points[index(l) as usize];
     [
         V::from_fn(|l| at(l)[0]),

@@ -1,7 +1,7 @@
 //! The noise kernels' variants: one computation, several instruction mixes, the same bits.
 //!
-//! A [`Variant`] picks, for the kernels that [`super::dispatch_variant`] runs:
-//! - its [`Width`]: a [`Pair`](super::Pair) of registers a value (two independent chains of
+//! A [`Variant`] picks, for the kernels that `super::dispatch_variant` runs:
+//! - its [`Width`]: a `Pair` of registers a value (two independent chains of
 //!   dependent operations, interleaved: more work in flight, more spills) or one register;
 //! - its [`Gradients`]: the last hash level and the corner's gradient read from a table of
 //!   the 580 inputs the hash can see (`noise::common::hash_table`; each lane's entry is one
@@ -51,7 +51,7 @@ pub struct Variant {
 impl Variant {
     /// What the kernels ran before variants existed, and what the other lane computations
     /// (the cloud cut, the colours) always run.
-    pub const DEFAULT: Variant = Variant {
+    pub(crate) const DEFAULT: Variant = Variant {
         width: Width::Pair,
         gradients: Gradients::Table,
     };
@@ -102,8 +102,10 @@ impl std::str::FromStr for Variant {
 
 /// `V` with the noise kernels' gradients computed instead of read ([`Gradients::Computed`]):
 /// every operation is `V`'s.
+// wasm32 runs the default variant only.
+#[cfg_attr(target_arch = "wasm32", allow(dead_code))]
 #[derive(Clone, Copy, Debug)]
-pub struct Computed<V>(pub V);
+pub(crate) struct Computed<V>(pub V);
 
 impl<V: Real> Add for Computed<V> {
     type Output = Self;

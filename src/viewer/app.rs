@@ -40,7 +40,7 @@ pub(crate) struct ExportJob {
 impl ExportJob {
     /// The export's files as the command line writes them, by name (the page's downloads).
     #[cfg_attr(not(target_arch = "wasm32"), allow(dead_code))]
-    pub fn encode(&self) -> Result<Vec<(String, Vec<u8>)>, ExportError> {
+    pub(crate) fn encode(&self) -> Result<Vec<(String, Vec<u8>)>, ExportError> {
         self.with_planet(|planet, opts| {
             export::encode_with(planet, &self.params, self.format, opts)
                 .map(|files| files.iter().map(|f| (f.name.clone(), f.bytes())).collect())
@@ -48,7 +48,7 @@ impl ExportJob {
     }
 
     /// `f` of the job's planet and the options the command line would give it.
-    pub fn with_planet<T>(&self, f: impl FnOnce(&Planet, &ExportOptions) -> T) -> T {
+    pub(crate) fn with_planet<T>(&self, f: impl FnOnce(&Planet, &ExportOptions) -> T) -> T {
         let planet = Planet::build(&self.params, |_| {});
         let frames = self.animation.map(|a| Frames::new(&self.params, a, |_| {}));
         let opts = ExportOptions {
@@ -118,7 +118,7 @@ fn animated() -> ShellSet {
 
 /// The shells the static builder makes: the others but the sun, which never changes.
 fn statics() -> ShellSet {
-    ShellSet::filter(|s| !s.is_animated() && !s.at_light())
+    ShellSet::filter(|s| !s.is_animated() && !s.is_fixed())
 }
 
 /// Builds the requested static shells of `params`.
@@ -212,7 +212,7 @@ pub(crate) struct Viewer {
 impl Viewer {
     /// The viewer on eframe's device (the window's or the canvas's), the first planet
     /// built before the first frame (load time); later ones as edits come.
-    pub fn new(
+    pub(crate) fn new(
         cc: &eframe::CreationContext<'_>,
         state: UiState,
         host: Box<dyn Host>,
@@ -297,7 +297,7 @@ impl Viewer {
 
     /// Sends parameter changes and the animation's next step to the builders.
     fn request_builds(&mut self) {
-        let changed = self.shown.viewer_rebuilds(&self.state.params);
+        let changed = self.shown.rebuilds(&self.state.params);
         if !changed.is_empty() {
             let s = changed.intersection(statics());
             if !s.is_empty() {
@@ -407,7 +407,7 @@ impl Viewer {
     }
 
     /// A screenshot of the next frame, whole window, into `self.shot`.
-    pub fn request_screenshot(&self, ctx: &egui::Context) {
+    pub(crate) fn request_screenshot(&self, ctx: &egui::Context) {
         let shot = self.shot.clone();
         let ctx2 = ctx.clone();
         ctx.request_screenshot(move |img| {
@@ -421,13 +421,13 @@ impl Viewer {
     }
 
     /// A screenshot requested earlier, once it has arrived.
-    pub fn take_screenshot(&self) -> Option<RgbaImage> {
+    pub(crate) fn take_screenshot(&self) -> Option<RgbaImage> {
         self.shot.lock().unwrap().take()
     }
 
     /// One frame: update, the panel, the controls, and the planet drawn right of it.
     /// With `keep_shot`, a screenshot that arrives stays for [`Viewer::take_screenshot`].
-    pub fn frame(&mut self, ui: &mut egui::Ui, keep_shot: bool) -> Actions {
+    pub(crate) fn frame(&mut self, ui: &mut egui::Ui, keep_shot: bool) -> Actions {
         let now = Instant::now();
         let dt = now.duration_since(self.last).as_secs_f32();
         self.last = now;

@@ -11,6 +11,8 @@ use crate::render::{Shading, View};
 const VIEW_KEYS: [&str; 3] = ["shading", "wireframe", "play"];
 
 /// `text` with the characters that a fragment's `key=value&...` cannot hold as `%XX`.
+// The page writes its link; the window only reads one.
+#[cfg_attr(not(any(target_arch = "wasm32", test)), allow(dead_code))]
 fn escape(text: &str) -> String {
     let mut out = String::new();
     for b in text.bytes() {
@@ -50,7 +52,9 @@ fn unescape(text: &str) -> String {
 }
 
 /// The fragment (without `#`) for what `state` shows.
-pub fn write(state: &UiState) -> String {
+// The page writes its link; the window only reads one.
+#[cfg_attr(not(any(target_arch = "wasm32", test)), allow(dead_code))]
+pub(crate) fn write(state: &UiState) -> String {
     let defaults = Params::default();
     let mut parts = Vec::new();
     for spec in Params::specs() {
@@ -86,7 +90,7 @@ fn switch(key: &str, value: &str) -> Result<bool, String> {
 /// Applies the fragment `link` (with or without `#`) to the defaults: `state`'s parameters
 /// and view become the link's. Each refused assignment keeps its default; their messages,
 /// in the link's order.
-pub fn read(state: &mut UiState, link: &str) -> Vec<String> {
+pub(crate) fn read(state: &mut UiState, link: &str) -> Vec<String> {
     let link = link.strip_prefix('#').unwrap_or(link);
     let mut params = Params::default();
     let mut view = View {

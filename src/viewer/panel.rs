@@ -13,7 +13,7 @@ use crate::shell::Shell;
 
 /// What the panel asks the window to do this frame.
 #[derive(Clone, Debug, Default, PartialEq)]
-pub struct Actions {
+pub(crate) struct Actions {
     pub export: Option<ExportRequest>,
     pub screenshot: bool,
     pub reset_camera: bool,
@@ -24,7 +24,7 @@ pub struct Actions {
 /// An export the panel asks for: the format, and the animation to export from the time
 /// shown (`None`: the frame shown).
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub struct ExportRequest {
+pub(crate) struct ExportRequest {
     pub format: Format,
     /// Seconds, frames per second, looped.
     pub animation: Option<(f32, u32, bool)>,
@@ -34,7 +34,7 @@ pub struct ExportRequest {
 
 /// Timings shown in the panel, milliseconds.
 #[derive(Clone, Copy, Debug, Default)]
-pub struct Timings {
+pub(crate) struct Timings {
     pub frame_ms: f64,
     pub cpu_update_ms: f64,
     pub ground_ms: f64,
@@ -45,7 +45,7 @@ pub struct Timings {
 
 /// The panel's edit state that is not a parameter.
 #[derive(Clone, Debug)]
-pub struct PanelState {
+pub(crate) struct PanelState {
     pub export_format: Format,
     /// Seconds of animation to export (0: the frame shown).
     pub animate_seconds: f32,
@@ -152,7 +152,7 @@ fn param_row(ui: &mut egui::Ui, state: &mut UiState, spec: &ParamSpec, current: 
 
 /// The whole panel: the timings, then the parameters and the view, animation and output
 /// controls in a scrolling column.
-pub fn show(
+pub(crate) fn show(
     ui: &mut egui::Ui,
     state: &mut UiState,
     panel: &mut PanelState,

@@ -7,7 +7,7 @@ use crate::scene::TAU_PER_SECOND;
 
 /// Everything the panel and the controls change.
 #[derive(Clone, Debug, PartialEq)]
-pub struct UiState {
+pub(crate) struct UiState {
     /// The parameters being edited (always valid: edits are validated as they enter).
     pub params: Params,
     pub view: View,
@@ -22,7 +22,7 @@ pub struct UiState {
 }
 
 impl UiState {
-    pub fn new(params: Params, view: View) -> UiState {
+    pub(crate) fn new(params: Params, view: View) -> UiState {
         UiState {
             time_s: params.time / TAU_PER_SECOND,
             params,
@@ -34,19 +34,19 @@ impl UiState {
     }
 
     /// Advances the animation clock by `dt` seconds of wall time.
-    pub fn tick(&mut self, dt: f32) {
+    pub(crate) fn tick(&mut self, dt: f32) {
         if self.playing {
             self.time_s += dt * self.speed;
         }
     }
 
     /// The original's time tau at the animation clock.
-    pub fn tau(&self) -> f32 {
+    pub(crate) fn tau(&self) -> f32 {
         self.time_s * TAU_PER_SECOND
     }
 
     /// The parameters at the current animation time (`time` = tau), kept in its range.
-    pub fn params_now(&self) -> Params {
+    pub(crate) fn params_now(&self) -> Params {
         let mut p = self.params.clone();
         let (lo, hi) = Params::spec("time")
             .ok()
@@ -63,7 +63,7 @@ impl UiState {
     /// fragment, so they must be the fields the meshes were built from, at the meshes'
     /// time, not the edited `time` (the animation's start) nor the clock (ahead of the
     /// meshes by the build in flight).
-    pub fn drawn_params(&self, shown_tau: f32) -> Params {
+    pub(crate) fn drawn_params(&self, shown_tau: f32) -> Params {
         let mut p = self.params.clone();
         p.time = shown_tau;
         p
@@ -80,15 +80,15 @@ mod tests {
         let a = Params::default();
         let mut b = a.clone();
         b.altitude = 60.0;
-        assert_eq!(a.viewer_rebuilds(&b), ShellSet::of(&[Shell::Ground]));
+        assert_eq!(a.rebuilds(&b), ShellSet::of(&[Shell::Ground]));
         b.cloud_color = crate::params::Color([1, 2, 3]);
-        assert_eq!(a.viewer_rebuilds(&b), ShellSet::of(&[Shell::Ground]));
+        assert_eq!(a.rebuilds(&b), ShellSet::of(&[Shell::Ground]));
         let mut c = a.clone();
         c.pole_size = 0.3;
-        assert!(a.viewer_rebuilds(&c).is_empty());
-        assert!(a.viewer_rebuilds(&a).is_empty());
+        assert!(a.rebuilds(&c).is_empty());
+        assert!(a.rebuilds(&a).is_empty());
         c.segments = 64;
-        assert_eq!(a.viewer_rebuilds(&c), ShellSet::filter(|s| s != Shell::Sun));
+        assert_eq!(a.rebuilds(&c), ShellSet::filter(|s| s != Shell::Sun));
     }
 
     #[test]

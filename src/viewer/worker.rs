@@ -5,9 +5,9 @@
 //! poll instead, on the page's thread, with the same newest-wins mailbox.
 
 #[cfg(target_arch = "wasm32")]
-pub use inline::Latest;
+pub(crate) use inline::Latest;
 #[cfg(not(target_arch = "wasm32"))]
-pub use threaded::Latest;
+pub(crate) use threaded::Latest;
 
 #[cfg(not(target_arch = "wasm32"))]
 mod threaded {
@@ -21,7 +21,7 @@ mod threaded {
     }
 
     /// A thread that runs `f` on the newest submitted input.
-    pub struct Latest<In, Out> {
+    pub(crate) struct Latest<In, Out> {
         mailbox: Arc<(Mutex<Mailbox<In>>, Condvar)>,
         results: Receiver<Out>,
         thread: Option<JoinHandle<()>>,
@@ -30,7 +30,7 @@ mod threaded {
     }
 
     impl<In: Send + 'static, Out: Send + 'static> Latest<In, Out> {
-        pub fn spawn(name: &str, mut f: impl FnMut(In) -> Out + Send + 'static) -> Self {
+        pub(crate) fn spawn(name: &str, mut f: impl FnMut(In) -> Out + Send + 'static) -> Self {
             let mailbox = Arc::new((
                 Mutex::new(Mailbox {
                     request: None,
@@ -71,7 +71,7 @@ mod threaded {
 
         /// Submits `input`, replacing a request that has not started; `merge(old, new)`
         /// combines them when one is waiting.
-        pub fn submit_merged(&mut self, input: In, merge: impl FnOnce(In, In) -> In) {
+        pub(crate) fn submit_merged(&mut self, input: In, merge: impl FnOnce(In, In) -> In) {
             let (lock, cv) = &*self.mailbox;
             let mut m = lock.lock().unwrap();
             match m.request.take() {
@@ -85,17 +85,17 @@ mod threaded {
         }
 
         /// Submits `input`, replacing a request that has not started.
-        pub fn submit(&mut self, input: In) {
+        pub(crate) fn submit(&mut self, input: In) {
             self.submit_merged(input, |_, new| new);
         }
 
         /// Whether a submitted request has not delivered its result yet.
-        pub fn busy(&self) -> bool {
+        pub(crate) fn busy(&self) -> bool {
             self.in_flight > 0
         }
 
         /// The newest finished result, if any (older ones are dropped).
-        pub fn poll(&mut self) -> Option<Out> {
+        pub(crate) fn poll(&mut self) -> Option<Out> {
             let mut last = None;
             while let Ok(out) = self.results.try_recv() {
                 self.in_flight = self.in_flight.saturating_sub(1);
@@ -105,7 +105,8 @@ mod threaded {
         }
 
         /// Waits for the result of every request submitted so far; the newest one.
-        pub fn wait(&mut self) -> Option<Out> {
+        #[cfg(test)]
+        pub(crate) fn wait(&mut self) -> Option<Out> {
             let mut last = None;
             while self.in_flight > 0 {
                 match self.results.recv() {
@@ -138,35 +139,35 @@ mod threaded {
 #[cfg(target_arch = "wasm32")]
 mod inline {
     /// `f` run on the newest submitted input at the next [`Latest::poll`].
-    pub struct Latest<In, Out> {
+    pub(crate) struct Latest<In, Out> {
         f: Box<dyn FnMut(In) -> Out>,
         request: Option<In>,
     }
 
     impl<In: 'static, Out: 'static> Latest<In, Out> {
-        pub fn spawn(_name: &str, f: impl FnMut(In) -> Out + 'static) -> Self {
+        pub(crate) fn spawn(_name: &str, f: impl FnMut(In) -> Out + 'static) -> Self {
             Latest {
                 f: Box::new(f),
                 request: None,
             }
         }
 
-        pub fn submit_merged(&mut self, input: In, merge: impl FnOnce(In, In) -> In) {
+        pub(crate) fn submit_merged(&mut self, input: In, merge: impl FnOnce(In, In) -> In) {
             self.request = Some(match self.request.take() {
                 Some(old) => merge(old, input),
                 None => input,
             });
         }
 
-        pub fn submit(&mut self, input: In) {
+        pub(crate) fn submit(&mut self, input: In) {
             self.request = Some(input);
         }
 
-        pub fn busy(&self) -> bool {
+        pub(crate) fn busy(&self) -> bool {
             self.request.is_some()
         }
 
-        pub fn poll(&mut self) -> Option<Out> {
+        pub(crate) fn poll(&mut self) -> Option<Out> {
             self.request.take().map(&mut self.f)
         }
     }

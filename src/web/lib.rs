@@ -124,7 +124,7 @@ pub fn specs() -> Array {
             }
             let rebuilds: Array = Shell::ALL
                 .iter()
-                .filter(|&&sh| s.viewer_rebuilds.has(sh) || s.base_sphere)
+                .filter(|&&sh| s.rebuilt_shells().has(sh))
                 .map(|sh| JsValue::from(sh.name()))
                 .collect();
             set(&obj, "rebuilds", rebuilds);
@@ -274,5 +274,5 @@ pub fn noise(kernel: &str, coords: Vec<Float32Array>) -> Result<Float32Array, Js
 /// The instruction set the kernels run on here: `simd128`, or `baseline` without it.
 #[wasm_bindgen]
 pub fn isa() -> String {
-    little_planet::simd::isa().label().into()
+    little_planet::simd::isa().target_name().into()
 }

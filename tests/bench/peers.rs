@@ -57,7 +57,7 @@ fn kernels(c: &mut Criterion) {
         let mut g = group(c, &format!("{}_65536", family.name()), n);
         for isa in available() {
             let v = choice::choice(isa, family).variant;
-            g.bench_function(format!("little-planet/{} ({v})", isa.label()), |b| {
+            g.bench_function(format!("little-planet/{} ({v})", isa.target_name()), |b| {
                 b.iter(|| match family {
                     Family::Simplex3 => {
                         batch::snoise3_on(isa, v, [&x, &y, &z], black_box(&mut out))
@@ -88,7 +88,7 @@ fn ground(c: &mut Criterion) {
     let field = GroundField::new(&Params::default());
     for isa in available() {
         let v = choice::choice(isa, Family::Simplex3).variant;
-        g.bench_function(format!("little-planet/{} ({v})", isa.label()), |b| {
+        g.bench_function(format!("little-planet/{} ({v})", isa.target_name()), |b| {
             b.iter(|| with_isa(isa, || field.elevation_batch(&pts, black_box(&mut out))))
         });
     }

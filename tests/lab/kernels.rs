@@ -66,7 +66,12 @@ impl Job {
         }
     }
     fn name(&self) -> String {
-        format!("{} {} {}", self.kernel, self.isa.label(), self.variant)
+        format!(
+            "{} {} {}",
+            self.kernel,
+            self.isa.target_name(),
+            self.variant
+        )
     }
 }
 

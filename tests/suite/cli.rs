@@ -367,8 +367,8 @@ fn exports_are_identical_on_every_instruction_set() {
     assert!(isas.contains(&little_planet::simd::Isa::Baseline));
     let runs: Vec<(&str, Option<Variant>)> = isas
         .iter()
-        .map(|i| (i.label(), None))
-        .chain(Variant::ALL.map(|v| (isas[0].label(), Some(v))))
+        .map(|i| (i.target_name(), None))
+        .chain(Variant::ALL.map(|v| (isas[0].target_name(), Some(v))))
         .collect();
     for (k, &(isa, variant)) in runs.iter().enumerate() {
         let out = format!("run{k}");

@@ -1,15 +1,14 @@
-//! The cloud cut (`src/clip/`): the clouds are cut along the iso-line of the cloud limit,
-//! and the UV grid's walk gives the triangles the index buffer holds.
+//! The cloud cut (`src/clip/`, whose walk of the UV grid its unit tests check): the clouds
+//! are cut along the iso-line of the cloud limit.
 
 #![allow(clippy::field_reassign_with_default)]
 
 use crate::common;
 
 use common::{build, length};
+use little_planet::Params;
 use little_planet::Shell;
 use little_planet::shells::{CLOUD_RADIUS, CloudField};
-use little_planet::sphere::BaseSphere;
-use little_planet::{Mesh, Params, SphereKind};
 
 #[test]
 fn clouds_are_cut_along_the_cloud_limit() {
@@ -60,56 +59,6 @@ fn clouds_are_cut_along_the_cloud_limit() {
                     "open edge off the cut: f = {f}"
                 );
             }
-        }
-    }
-}
-
-#[test]
-fn the_cut_walks_the_uv_grid_as_it_reads_the_index_buffer() {
-    use little_planet::clip::{ClipScratch, Cut, CutVertices};
-    // On a UV sphere the cut computes the triangles from the grid (with its shortcuts for
-    // runs of cells wholly in or out of the clouds); without the grid it reads the index
-    // buffer (which `uv_sphere_is_three_js_sphere_geometry` checks): the same mesh either
-    // way. A limit of -2 keeps the whole shell (every run of cells is whole, the pole rows'
-    // too), 2 keeps nothing.
-    for (segments, time, limit) in [
-        (64, 0.0, None),
-        (100, 3.5, None),
-        (256, 11.0, None),
-        (40, 0.0, Some(-2.0)),
-        (40, 0.0, Some(2.0)),
-    ] {
-        let mut p = Params::default();
-        p.segments = segments;
-        p.time = time;
-        if let Some(l) = limit {
-            p.cloud_limit = l;
-        }
-        let base = BaseSphere::new(SphereKind::Uv, segments);
-        let field = CloudField::new(&p);
-        let shell = little_planet::shells::displace(Shell::Clouds, &base, &field);
-        for vertices in [CutVertices::Exact, CutVertices::FromMesh] {
-            let cut = |grid| {
-                let mut out = Mesh::default();
-                Cut {
-                    mesh: &shell,
-                    dirs: &base.dirs,
-                    columns: base.dir_columns(),
-                    limit: p.cloud_limit,
-                    field: &field,
-                    vertices,
-                    grid,
-                }
-                .clip_into(&mut ClipScratch::default(), &mut out);
-                out
-            };
-            let (computed, read) = (cut(base.grid), cut(None));
-            match limit {
-                Some(l) if l < 0.0 => assert_eq!(read.triangle_count(), base.indices.len() / 3),
-                Some(_) => assert_eq!(read.triangle_count(), 0),
-                None => assert!(read.triangle_count() > 100),
-            }
-            assert_eq!(computed, read, "{segments} segments, {vertices:?}");
         }
     }
 }

@@ -9,7 +9,7 @@ use common::{angle_deg, base_for, build, length, small_params};
 use glam::Vec3;
 use little_planet::Shell;
 use little_planet::shells::{GroundField, PLANET_RADIUS, exact_normal};
-use little_planet::{Mesh, NormalMethod, Params};
+use little_planet::{Mesh, NormalMethod};
 
 fn check_welded_normals_agree(mesh: &Mesh) {
     let weld = mesh.weld.as_ref().unwrap();
@@ -85,37 +85,4 @@ fn flat_normals_are_one_per_triangle() {
         let face = (p[1] - p[0]).cross(p[2] - p[0]).to_array();
         assert!(angle_deg(face, n[0]) < 0.1);
     }
-}
-
-#[test]
-fn averaged_cloud_normals_are_taken_over_the_whole_shell() {
-    let mut params = Params::default();
-    params.segments = 64;
-    params.normals = NormalMethod::Average;
-    let planet = build(&params);
-    let base = base_for(&params);
-    let field = little_planet::shells::CloudField::new(&params);
-    let mut shell = little_planet::shells::displace(Shell::Clouds, &base, &field);
-    shell.normals = little_planet::normals::angle_weighted(&shell);
-    let by_position: std::collections::HashMap<[u32; 3], [f32; 3]> = shell
-        .positions
-        .iter()
-        .zip(&shell.normals)
-        .map(|(p, n)| (p.map(f32::to_bits), *n))
-        .collect();
-    let mut kept = 0;
-    for (p, n) in planet[Shell::Clouds]
-        .positions
-        .iter()
-        .zip(&planet[Shell::Clouds].normals)
-    {
-        if let Some(want) = by_position.get(&p.map(f32::to_bits)) {
-            kept += 1;
-            assert_eq!(
-                n, want,
-                "a kept cloud vertex keeps the whole shell's averaged normal"
-            );
-        }
-    }
-    assert!(kept > 100, "{kept} kept vertices");
 }

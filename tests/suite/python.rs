@@ -1,6 +1,6 @@
 //! The Python module `little_planet` (src/python) as a Python user runs it: its arrays are
-//! the library's meshes bit for bit, its errors are the CLI's, it releases the GIL, and its
-//! type stub is the parameter table's. The package is `src/python/build.sh`'s
+//! the library's meshes bit for bit, its errors are the CLI's, and it releases the GIL (its
+//! type stub is the parameter table's: a unit test of `src/python/stub.rs`). The package is `src/python/build.sh`'s
 //! (`tests/run.sh` builds it); without it, the tools' policy skips.
 
 use crate::common::{Tool, need};
@@ -8,29 +8,6 @@ use little_planet::animation::Animation;
 use little_planet::{Params, Planet, Shell};
 use std::path::{Path, PathBuf};
 use std::process::Command;
-
-/// The stub file is what the parameter table writes (`LITTLE_PLANET_BLESS=1` rewrites it).
-#[test]
-fn the_stub_is_the_parameter_tables() {
-    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("src/python/little_planet/__init__.pyi");
-    let want = little_planet::python_stub::python_stub();
-    if std::env::var_os("LITTLE_PLANET_BLESS").is_some() {
-        std::fs::write(&path, &want).unwrap();
-    }
-    let have = std::fs::read_to_string(&path).unwrap_or_default();
-    assert!(
-        have == want,
-        "{} is stale: run LITTLE_PLANET_BLESS=1 cargo test --release --test suite python::",
-        path.display()
-    );
-    for spec in Params::specs() {
-        assert!(
-            have.contains(&format!("        {}: ", spec.key)),
-            "{}",
-            spec.key
-        );
-    }
-}
 
 /// Runs tests/tools/`script` with `args`, the package on the path, in `dir`; its stdout.
 /// Fails the test when it fails.

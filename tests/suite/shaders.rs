@@ -90,6 +90,8 @@ fn the_shader_files_repeat_no_rust_constant() {
         "const PLANET_RADIUS",
         "const CLOUD_RADIUS",
         "const OCTAVES",
+        "const OCTAVE_WEIGHTS",
+        "1.0 / f32(k",
         "struct View",
         "struct Material",
         "struct Fields",

@@ -2,7 +2,7 @@
 //! as they are, and the one rule for index widths. The `.glb` (or `.bin`) is written by
 //! [`crate::export::stream::Stream`], which builds animation frames as it goes.
 
-pub use crate::export::stream::{Attr, Piece, Stream as GlbStream, f32_bytes, flip_v};
+pub(crate) use crate::export::stream::{Attr, Piece, f32_bytes, flip_v};
 use gltf::json::accessor::ComponentType;
 use std::borrow::Cow;
 
@@ -10,7 +10,7 @@ use std::borrow::Cow;
 /// be written as they are (f32 arrays on little-endian machines), so an export copies the
 /// mesh data once, into the file.
 #[derive(Default)]
-pub struct Bin<'a> {
+pub(crate) struct Bin<'a> {
     pub parts: Vec<Piece<'a>>,
     pub len: usize,
 }

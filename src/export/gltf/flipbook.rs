@@ -2,7 +2,7 @@
 //! are built when the file is written, and one animation that shows each on its frame.
 
 use super::buffer::{Attr, IndexWidth, Piece, f32_bytes};
-use super::document::Builder;
+use super::builder::Builder;
 use crate::animation::{Frames, MeshInfo};
 use crate::shell::Shell;
 use gltf::json;

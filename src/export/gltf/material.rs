@@ -1,7 +1,7 @@
 //! The shells' glTF materials: the Phong look of `crate::material` as far as glTF's
 //! metallic-roughness model goes, and the ground's baked maps as textures.
 
-use super::document::Builder;
+use super::builder::Builder;
 use crate::bake::GroundTextures;
 use crate::color::srgb_to_linear3;
 use crate::material::phong;

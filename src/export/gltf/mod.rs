@@ -7,16 +7,17 @@
 //! `light` (KHR_lights_punctual) and the camera `camera`, all as the original placed them.
 //! The full parameter set is the asset's `extras.little_planet`.
 //!
-//! By concern: `buffer` (the bytes, the index rule, the stream), `document` (views,
-//! accessors, meshes, the scene), `material` (materials and textures), `flipbook` (the
-//! animation).
+//! By concern: `buffer` (the bytes, the index rule), `builder` (views, accessors,
+//! meshes), `material` (materials and textures, through the builder), `document` (the
+//! scene, from both), `flipbook` (the animation).
 
 mod buffer;
+mod builder;
 mod document;
 mod flipbook;
 mod material;
 
-pub use buffer::{GlbStream, IndexWidth};
+pub use buffer::IndexWidth;
 
 pub use flipbook::frame_name;
 
@@ -25,6 +26,7 @@ use document::document;
 use crate::animation::Frames;
 use crate::bake::GroundTextures;
 use crate::error::ExportError;
+use crate::export::stream::Stream;
 use crate::params::Params;
 use crate::planet::Planet;
 use gltf::json;
@@ -84,7 +86,7 @@ pub fn encode_glb<'a>(
     planet: &'a Planet,
     params: &Params,
     add: Additions<'_, 'a>,
-) -> Result<GlbStream<'a>, ExportError> {
+) -> Result<Stream<'a>, ExportError> {
     let (root, bin) = document(planet, params, None, add);
     let mut json = json::serialize::to_vec(&root).expect("glTF JSON always serialises");
     // GLB: a 12-byte header, then chunks of (length, type, data), each 4-byte aligned;
@@ -109,7 +111,7 @@ pub fn encode_glb<'a>(
     head.extend_from_slice(&json);
     head.extend_from_slice(&(bin.len as u32).to_le_bytes());
     head.extend_from_slice(b"BIN\0");
-    Ok(GlbStream {
+    Ok(Stream {
         head,
         pieces: bin.parts,
         frames: add.frames,
@@ -127,10 +129,10 @@ pub fn encode_gltf<'a>(
     params: &Params,
     bin_name: &str,
     add: Additions<'_, 'a>,
-) -> (Vec<u8>, GlbStream<'a>) {
+) -> (Vec<u8>, Stream<'a>) {
     let (root, bin) = document(planet, params, Some(bin_name), add);
     let json = json::serialize::to_vec_pretty(&root).expect("glTF JSON always serialises");
-    let bin = GlbStream {
+    let bin = Stream {
         head: Vec::new(),
         pieces: bin.parts,
         frames: add.frames,

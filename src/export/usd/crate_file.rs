@@ -13,7 +13,7 @@
 //! ([`crate::export::stream::Stream`]). Token 0 is `;-)`, as Pixar's writer has it, so no
 //! property's name is token 0 (property path elements are negative token indices).
 
-use super::layer::{Data, Elem, Layer, Prim, Value};
+use super::layer::{Elem, Layer, Prim, Value};
 use crate::export::stream::Piece;
 use std::borrow::Cow;
 use std::collections::HashMap;
@@ -107,7 +107,7 @@ struct Writer<'a> {
 
 /// The `.usdc` of `layer`: the bootstrap and the pieces of the file after it (the frames'
 /// attributes among them, to be built when written).
-pub fn encode(layer: Layer<'_>) -> (Vec<u8>, Vec<Piece<'_>>) {
+pub(crate) fn encode(layer: Layer<'_>) -> (Vec<u8>, Vec<Piece<'_>>) {
     let mut w = Writer {
         pieces: Vec::new(),
         pending: Vec::new(),
@@ -389,7 +389,7 @@ impl<'a> Writer<'a> {
         rep(ty, 0, at as u64)
     }
 
-    fn array(&mut self, elem: Elem, count: usize, data: &mut Data<'a>) -> u64 {
+    fn array(&mut self, elem: Elem, count: usize, data: &mut Piece<'a>) -> u64 {
         let ty = match elem {
             Elem::Int => Type::Int,
             Elem::Float => Type::Float,
@@ -403,12 +403,15 @@ impl<'a> Writer<'a> {
         let at = self.pos();
         self.u64(count as u64);
         let len = count * elem.size();
+        // An array's bytes, borrowed or owned, or frame `k`'s attribute, made when written.
         match data {
-            Data::Bytes(b) => {
+            Piece::Bytes(b) => {
                 debug_assert_eq!(b.len(), len);
                 self.piece(Piece::Bytes(std::mem::take(b)), len);
             }
-            &mut Data::Frame { shell, k, attr } => self.piece(Piece::Frame { shell, k, attr }, len),
+            &mut Piece::Frame { shell, k, attr } => {
+                self.piece(Piece::Frame { shell, k, attr }, len)
+            }
         }
         rep(ty, ARRAY, at as u64)
     }

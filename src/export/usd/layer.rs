@@ -3,7 +3,7 @@
 //! meshes, or are an animation frame's attribute built when the file is written. The
 //! crate writer (`super::crate_file`) walks it; [`super::scene`] builds it.
 
-use crate::export::stream::Attr;
+use crate::export::stream::{Attr, Piece};
 use crate::shell::Shell;
 use std::borrow::Cow;
 
@@ -24,13 +24,6 @@ impl Elem {
             Elem::Vec3f => 12,
         }
     }
-}
-
-/// An array's little-endian element bytes: borrowed or owned, or an attribute of frame `k`
-/// of an animated shell, made when written.
-pub enum Data<'a> {
-    Bytes(Cow<'a, [u8]>),
-    Frame { shell: Shell, k: usize, attr: Attr },
 }
 
 /// The values the scene writes. Strings are tokens, strings or asset paths by their
@@ -60,7 +53,7 @@ pub enum Value<'a> {
     Array {
         elem: Elem,
         count: usize,
-        data: Data<'a>,
+        data: Piece<'a>,
     },
     /// `primChildren` and `properties`: names in order.
     TokenVector(Vec<String>),
@@ -84,9 +77,9 @@ impl<'a> Value<'a> {
         let count = values.len() * std::mem::size_of::<T>() / elem.size();
         let data = match values {
             Cow::Borrowed(b) if cfg!(target_endian = "little") => {
-                Data::Bytes(Cow::Borrowed(bytemuck::cast_slice(b)))
+                Piece::Bytes(Cow::Borrowed(bytemuck::cast_slice(b)))
             }
-            v => Data::Bytes(Cow::Owned(little_endian(bytemuck::cast_slice(&v)))),
+            v => Piece::Bytes(Cow::Owned(little_endian(bytemuck::cast_slice(&v)))),
         };
         Value::Array { elem, count, data }
     }
@@ -96,7 +89,7 @@ impl<'a> Value<'a> {
         Value::Array {
             elem,
             count,
-            data: Data::Frame { shell, k, attr },
+            data: Piece::Frame { shell, k, attr },
         }
     }
 }

@@ -1,5 +1,5 @@
-# Generated from the parameter table by `little_planet::python_stub::python_stub`
-# (src/python/stub.rs); a test keeps it in step. Do not edit by hand.
+# Generated from the parameter table by src/python/stub.rs; a unit test keeps it in step.
+# Do not edit by hand.
 import os
 from typing import Literal, TypedDict
 

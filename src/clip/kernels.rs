@@ -2,19 +2,18 @@
 //!
 //! Where an edge crosses the limit, the cut point is found on the base sphere's arc by the
 //! Illinois variant of regula falsi (Dowell and Jarratt, BIT 11, 1971) on the true field,
-//! so the cut lies on the iso-line itself rather than on a linear guess. `ROOT_STEPS` = 8
-//! was tuned on the default clouds at 96 segments: 4 steps left level errors up to 5e-3,
-//! 6 up to 2e-4, 8 under 3e-6. A group of lanes stops as soon as all have converged
-//! (`ROOT_TOLERANCE`): the steps left would change none of their bits.
+//! so the cut lies on the iso-line itself rather than on a linear guess; `ROOT_STEPS` was
+//! tuned on the default clouds (PERFORMANCE.md, "Cloud cut"). A group of lanes stops as
+//! soon as all have converged (`ROOT_TOLERANCE`): the steps left would change none of
+//! their bits.
 
 use super::IsoSurface;
 use crate::simd::{LaneFn, Real, Simd, gather_each, gather3_by, to_arrays};
 
 const ROOT_STEPS: usize = 8;
-/// A lane has converged when its level is this close to the limit: at 1e-7, about the f32
-/// noise's own rounding, nearly every group ran all 8 steps; at 1e-6 most stop after 4
-/// (PERFORMANCE.md, "Live in Blender, 2026-12-18"). A level error of 1e-6 moves a cut point by
-/// 1e-6 / |f(a) - f(b)| of its edge `a -> b`.
+/// A lane has converged when its level is this close to the limit, just above the f32
+/// noise's own rounding (PERFORMANCE.md, "Cloud cut"). A level error of
+/// 1e-6 moves a cut point by 1e-6 / |f(a) - f(b)| of its edge `a -> b`.
 const ROOT_TOLERANCE: f32 = 1e-6;
 
 #[inline(always)]

@@ -1,0 +1,575 @@
+//! The Python module `little_planet` (feature `python`): pyo3 bindings over the library,
+//! built by maturin (`pip install .`) as one abi3 wheel for CPython 3.11 and later, which
+//! serves Blender 3.4 to 4.5 and plain Python alike.
+//!
+//! This is the native half, `little_planet._native`; the package beside it
+//! (`src/python/little_planet/`) re-exports it and holds the typed stub. Parameters are
+//! checked by the same table as the CLI ([`Params::specs`]), and a bad value raises
+//! `ValueError` with the CLI's message. Meshes come back as numpy arrays that view the
+//! Rust buffers (no copy), and every build releases the GIL.
+
+use super::kept::Kept;
+use crate::animation::frame_time;
+use crate::export::{ExportOptions, Format};
+use crate::params::ParamKind;
+use crate::{Mesh, Params, Planet, Shell, shells, sphere::BaseSphere};
+use pyo3::exceptions::{PyOSError, PyValueError};
+use pyo3::prelude::*;
+use pyo3::types::{PyDict, PyList, PyTuple};
+use std::ffi::c_int;
+use std::sync::Arc;
+
+fn value_error(e: impl std::fmt::Display) -> PyErr {
+    PyValueError::new_err(e.to_string())
+}
+
+/// The planet's parameters: the paper's defaults, a preset, a TOML file or keywords, each
+/// value checked by the CLI's table.
+#[pyclass(name = "Params", module = "little_planet", skip_from_py_object)]
+#[derive(Clone)]
+struct PyParams {
+    inner: Params,
+}
+
+/// A Python value as the table's text form (`--set key=value`).
+fn value_text(key: &str, value: &Bound<'_, PyAny>) -> PyResult<String> {
+    if let Ok(b) = value.extract::<bool>() {
+        let allowed = Params::spec(key).map_err(value_error)?.range_text();
+        return Err(value_error(crate::ParamError::invalid(key, b, allowed)));
+    }
+    if let Ok(f) = value.extract::<f64>() {
+        // f32 values come back from Python as the f64 nearest; their shortest form
+        // round-trips to the same f32.
+        return Ok(if f.fract() == 0.0 && f.abs() < 1e15 {
+            format!("{}", f as i64)
+        } else {
+            format!("{}", f as f32)
+        });
+    }
+    Ok(value.str()?.to_cow()?.into_owned())
+}
+
+#[pymethods]
+impl PyParams {
+    /// `Params(preset=None, **values)`: the paper's default planet (or `preset`), then
+    /// each keyword set as `planet export --set key=value` sets it, then validated.
+    #[new]
+    #[pyo3(signature = (preset = None, **values))]
+    fn new(preset: Option<&str>, values: Option<&Bound<'_, PyDict>>) -> PyResult<Self> {
+        let inner = match preset {
+            Some(name) => Params::preset(name).map_err(value_error)?,
+            None => Params::default(),
+        };
+        PyParams::with_values(inner, values)
+    }
+
+    /// The parameters of a TOML file (`planet.toml`, `--config`), over the defaults.
+    #[staticmethod]
+    fn from_toml(path: std::path::PathBuf) -> PyResult<Self> {
+        let text = std::fs::read_to_string(&path)
+            .map_err(|e| PyOSError::new_err(format!("{}: {e}", path.display())))?;
+        let mut inner = Params::default();
+        inner
+            .apply_toml(&text, &path.display().to_string())
+            .map_err(value_error)?;
+        inner.validate().map_err(value_error)?;
+        Ok(PyParams { inner })
+    }
+
+    /// A copy with `values` set and validated; this one is unchanged.
+    #[pyo3(signature = (**values))]
+    fn replace(&self, values: Option<&Bound<'_, PyDict>>) -> PyResult<Self> {
+        let inner = self.inner.clone();
+        PyParams::with_values(inner, values)
+    }
+
+    /// Every parameter as a dict, in the table's order: numbers as float or int,
+    /// colours as "#rrggbb", keywords as str.
+    fn to_dict<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
+        let d = PyDict::new(py);
+        for spec in Params::specs() {
+            d.set_item(spec.key, self.get(py, spec.key)?)?;
+        }
+        Ok(d)
+    }
+
+    /// The parameters as `planet.toml` writes them.
+    fn to_toml(&self) -> String {
+        self.inner.to_toml_string()
+    }
+
+    fn __getattr__(&self, py: Python<'_>, key: &str) -> PyResult<Py<PyAny>> {
+        self.get(py, key)
+            .map_err(|_| pyo3::exceptions::PyAttributeError::new_err(key.to_string()))
+    }
+
+    fn __eq__(&self, other: &Self) -> bool {
+        self.inner.to_toml_table() == other.inner.to_toml_table()
+    }
+
+    /// `Params(key=value, ...)` with the values that differ from the defaults.
+    fn __repr__(&self, py: Python<'_>) -> PyResult<String> {
+        let mut items = Vec::new();
+        for k in self.inner.changed_keys(&Params::default()) {
+            items.push(format!("{k}={}", self.get(py, k)?.bind(py).repr()?));
+        }
+        Ok(format!("Params({})", items.join(", ")))
+    }
+}
+
+impl PyParams {
+    /// `inner` with each of `values` set as `--set key=value` sets it, then validated.
+    fn with_values(mut inner: Params, values: Option<&Bound<'_, PyDict>>) -> PyResult<Self> {
+        if let Some(values) = values {
+            for (k, v) in values.iter() {
+                let key: String = k.extract()?;
+                Params::spec(&key).map_err(value_error)?;
+                inner
+                    .set(&key, &value_text(&key, &v)?)
+                    .map_err(value_error)?;
+            }
+        }
+        inner.validate().map_err(value_error)?;
+        Ok(PyParams { inner })
+    }
+
+    fn get(&self, py: Python<'_>, key: &str) -> PyResult<Py<PyAny>> {
+        let spec = Params::spec(key).map_err(value_error)?;
+        let text = self.inner.value_text(key);
+        Ok(match spec.kind {
+            ParamKind::Number => text
+                .parse::<f64>()
+                .expect("a number")
+                .into_pyobject(py)?
+                .into_any()
+                .unbind(),
+            ParamKind::Integer => text
+                .parse::<i64>()
+                .expect("an integer")
+                .into_pyobject(py)?
+                .into_any()
+                .unbind(),
+            ParamKind::Color | ParamKind::Keyword(_) => text.into_pyobject(py)?.into_any().unbind(),
+        })
+    }
+}
+
+/// `params` as given (a `Params`, a dict of values, or `None` for the defaults), checked
+/// against this machine's memory as the CLI checks them before a build.
+fn params_of(params: Option<&Bound<'_, PyAny>>) -> PyResult<Params> {
+    let p = given_params(params)?;
+    crate::memory::check(&p).map_err(value_error)?;
+    Ok(p)
+}
+
+fn given_params(params: Option<&Bound<'_, PyAny>>) -> PyResult<Params> {
+    match params {
+        None => Ok(Params::default()),
+        Some(p) => {
+            if let Ok(p) = p.extract::<PyRef<PyParams>>() {
+                return Ok(p.inner.clone());
+            }
+            let d = p.cast::<PyDict>().map_err(|_| {
+                pyo3::exceptions::PyTypeError::new_err("params: a little_planet.Params or a dict")
+            })?;
+            Ok(PyParams::new(None, Some(d))?.inner)
+        }
+    }
+}
+
+/// The bytes a numpy array views: owned by Rust, read-only, kept alive by the array.
+#[pyclass(frozen)]
+struct Buffer {
+    data: Data,
+}
+
+enum Data {
+    F32(Vec<f32>),
+    U32(Arc<Vec<u32>>),
+    F32x2(Arc<Vec<[f32; 2]>>),
+}
+
+impl Data {
+    fn bytes(&self) -> &[u8] {
+        match self {
+            Data::F32(v) => bytemuck::cast_slice(v),
+            Data::U32(v) => bytemuck::cast_slice(v),
+            Data::F32x2(v) => bytemuck::cast_slice(v),
+        }
+    }
+}
+
+#[pymethods]
+impl Buffer {
+    unsafe fn __getbuffer__(
+        slf: Bound<'_, Self>,
+        view: *mut pyo3::ffi::Py_buffer,
+        flags: c_int,
+    ) -> PyResult<()> {
+        if flags & pyo3::ffi::PyBUF_WRITABLE == pyo3::ffi::PyBUF_WRITABLE {
+            return Err(pyo3::exceptions::PyBufferError::new_err("read-only"));
+        }
+        let bytes = slf.get().data.bytes();
+        // SAFETY: the buffer lives in this frozen object, which the view holds a reference
+        // to (`obj`), so the pointer stays valid as long as the view.
+        let r = unsafe {
+            pyo3::ffi::PyBuffer_FillInfo(
+                view,
+                slf.as_ptr(),
+                bytes.as_ptr() as *mut _,
+                bytes.len() as pyo3::ffi::Py_ssize_t,
+                1,
+                flags,
+            )
+        };
+        if r == -1 {
+            return Err(PyErr::fetch(slf.py()));
+        }
+        Ok(())
+    }
+}
+
+/// A numpy array of `shape` and `dtype` over `data`, without a copy.
+fn array<'py>(
+    py: Python<'py>,
+    data: Data,
+    dtype: &str,
+    width: usize,
+) -> PyResult<Bound<'py, PyAny>> {
+    let np = py.import("numpy")?;
+    let buf = Bound::new(py, Buffer { data })?;
+    let a = np.call_method1("frombuffer", (buf, dtype))?;
+    if width > 1 {
+        a.call_method1("reshape", ((-1i64, width as i64),))
+    } else {
+        Ok(a)
+    }
+}
+
+fn flat3(v: Vec<[f32; 3]>) -> Vec<f32> {
+    // [f32; 3] and f32 share alignment: the same allocation, no copy.
+    bytemuck::allocation::cast_vec(v)
+}
+
+/// One shell's mesh as a dict of numpy arrays: `positions` (N, 3), `normals` (N, 3),
+/// `colors` (N, 3, linear) or None, `texcoords` (N, 2) or None, `indices` (M,) uint32,
+/// three per triangle, counter-clockwise.
+fn mesh_dict<'py>(py: Python<'py>, mesh: Mesh) -> PyResult<Bound<'py, PyDict>> {
+    let d = PyDict::new(py);
+    d.set_item("name", &mesh.name)?;
+    d.set_item(
+        "positions",
+        array(py, Data::F32(flat3(mesh.positions)), "float32", 3)?,
+    )?;
+    d.set_item(
+        "normals",
+        array(py, Data::F32(flat3(mesh.normals)), "float32", 3)?,
+    )?;
+    match mesh.colors {
+        Some(c) => d.set_item("colors", array(py, Data::F32(flat3(c)), "float32", 3)?)?,
+        None => d.set_item("colors", py.None())?,
+    }
+    match mesh.texcoords {
+        Some(t) => d.set_item("texcoords", array(py, Data::F32x2(t), "float32", 2)?)?,
+        None => d.set_item("texcoords", py.None())?,
+    }
+    d.set_item("indices", array(py, Data::U32(mesh.indices), "uint32", 1)?)?;
+    Ok(d)
+}
+
+/// The shells named by `shells` (all when None).
+fn shells_of(shells: Option<Vec<String>>) -> PyResult<Vec<Shell>> {
+    match shells {
+        None => Ok(Shell::ALL.to_vec()),
+        Some(names) => names
+            .iter()
+            .map(|n| {
+                Shell::ALL
+                    .iter()
+                    .copied()
+                    .find(|s| s.name() == n)
+                    .ok_or_else(|| {
+                        let all: Vec<&str> = Shell::ALL.iter().map(|s| s.name()).collect();
+                        value_error(format!("invalid shell {n:?}: one of {}", all.join(", ")))
+                    })
+            })
+            .collect(),
+    }
+}
+
+/// `build(params=None, shells=None)`: the planet's shells (all, or those named), each a
+/// dict of numpy arrays (see `mesh`), keyed by shell name. The GIL is released while
+/// Rust builds.
+#[pyfunction]
+#[pyo3(signature = (params = None, shells = None))]
+fn build<'py>(
+    py: Python<'py>,
+    params: Option<&Bound<'py, PyAny>>,
+    shells: Option<Vec<String>>,
+) -> PyResult<Bound<'py, PyDict>> {
+    let p = params_of(params)?;
+    let wanted = shells_of(shells)?;
+    let meshes: Vec<(Shell, Mesh)> = py.detach(|| {
+        let base = base_sphere(&p);
+        wanted
+            .iter()
+            .map(|&s| (s, build_shell(s, &p, &base)))
+            .collect()
+    });
+    let d = PyDict::new(py);
+    for (s, m) in meshes {
+        d.set_item(s.name(), mesh_dict(py, m)?)?;
+    }
+    Ok(d)
+}
+
+/// `edges(indices)`: the edges of triangles `indices` (a uint32 buffer, three per
+/// triangle, as a mesh's `indices`), as Blender keeps them: `(edge_verts, corner_edges)`,
+/// an (E, 2) int32 array of vertex pairs, each edge once, and a (len(indices),) int32 array,
+/// corner `c`'s edge (to the next corner of its triangle). The GIL is released while Rust
+/// works.
+#[pyfunction]
+fn edges<'py>(
+    py: Python<'py>,
+    indices: pyo3::buffer::PyBuffer<u32>,
+) -> PyResult<Bound<'py, PyTuple>> {
+    let idx = indices.to_vec(py)?;
+    if !idx.len().is_multiple_of(3) {
+        return Err(value_error(format!(
+            "invalid indices: {} is not three a triangle",
+            idx.len()
+        )));
+    }
+    let (e, c) = py.detach(|| {
+        // The scratch of the last call (a handler asks every frame), or new where another
+        // thread holds it.
+        static KEPT: Kept<(), crate::mesh::EdgeScratch, 1> = Kept::new();
+        let mut scratch = KEPT.take(&()).unwrap_or_default();
+        let found = crate::mesh::triangle_edges(&mut scratch, &idx);
+        KEPT.keep((), scratch);
+        found
+    });
+    let e: Vec<u32> = bytemuck::allocation::cast_vec(e);
+    PyTuple::new(
+        py,
+        [
+            array(py, Data::U32(Arc::new(e)), "int32", 2)?,
+            array(py, Data::U32(Arc::new(c)), "int32", 1)?,
+        ],
+    )
+}
+
+/// The base sphere of `p`'s kind and segment count, kept for the next call with the same
+/// ones: a frame handler asks for the same sphere every frame, and need not make it
+/// (directions, texture coordinates, triangles) again each time.
+fn base_sphere(p: &Params) -> Arc<BaseSphere> {
+    static LAST: Kept<(crate::SphereKind, u32), Arc<BaseSphere>, 1> = Kept::new();
+    LAST.shared((p.sphere, p.segments), || {
+        Arc::new(BaseSphere::new(p.sphere, p.segments))
+    })
+}
+
+/// `shell` for `p` over `base`, as `shells::build` builds it, with the buffers the last
+/// build of `shell` left (the clouds' cut scratch: its edge maps, flags and renumbering,
+/// which a fresh build would allocate and grow again every frame). A build that finds
+/// them taken by another thread's uses new ones.
+fn build_shell(shell: Shell, p: &Params, base: &BaseSphere) -> Mesh {
+    static KEPT: Kept<Shell, shells::ShellBuffers, { Shell::ALL.len() }> = Kept::new();
+    let mut buffers = KEPT.take(&shell).unwrap_or_default();
+    shells::build_into(shell, p, base, &mut buffers);
+    let mesh = buffers.take_mesh();
+    KEPT.keep(shell, buffers);
+    mesh
+}
+
+/// `frame_time(params, frame, fps=24.0)`: the time tau of animation frame `frame` (from
+/// 0 at `params.time`): `time + 4 frame / fps`, as `planet export --animate` computes it.
+#[pyfunction(name = "frame_time")]
+#[pyo3(signature = (params, frame, fps = crate::animation::DEFAULT_FPS as f64))]
+fn frame_time_of(params: Option<&Bound<'_, PyAny>>, frame: f64, fps: f64) -> PyResult<f32> {
+    Ok(frame_time(
+        given_params(params)?.time,
+        frame,
+        checked_fps(fps)?,
+    ))
+}
+
+/// `fps` where it is a positive finite number.
+fn checked_fps(fps: f64) -> PyResult<f64> {
+    if fps.is_finite() && fps > 0.0 {
+        Ok(fps)
+    } else {
+        Err(value_error(crate::ParamError::invalid(
+            "fps",
+            fps,
+            "a positive number",
+        )))
+    }
+}
+
+/// `frame(params, frame, fps=24.0)`: the water and clouds of animation frame `frame`,
+/// exactly as frame `frame` of `planet export --animate` (same parameters, same fps),
+/// as `(water, clouds)` mesh dicts. The GIL is released while Rust builds.
+#[pyfunction]
+#[pyo3(signature = (params, frame, fps = crate::animation::DEFAULT_FPS as f64))]
+fn frame<'py>(
+    py: Python<'py>,
+    params: Option<&Bound<'py, PyAny>>,
+    frame: f64,
+    fps: f64,
+) -> PyResult<Bound<'py, PyTuple>> {
+    let mut p = params_of(params)?;
+    p.time = frame_time(p.time, frame, checked_fps(fps)?);
+    let (w, c) = py.detach(|| {
+        let base = base_sphere(&p);
+        rayon::join(
+            || build_shell(Shell::Water, &p, &base),
+            || build_shell(Shell::Clouds, &p, &base),
+        )
+    });
+    PyTuple::new(py, [mesh_dict(py, w)?, mesh_dict(py, c)?])
+}
+
+/// `export(params=None, out="out", format="glb", texture=None, light="blender")`: writes
+/// the planet as `planet export` does (all files or none) and returns the paths written.
+#[pyfunction]
+#[pyo3(signature = (params = None, out = std::path::PathBuf::from("out"), format = "glb", texture = None, light = "blender"))]
+fn export(
+    py: Python<'_>,
+    params: Option<&Bound<'_, PyAny>>,
+    out: std::path::PathBuf,
+    format: &str,
+    texture: Option<u32>,
+    light: &str,
+) -> PyResult<Vec<std::path::PathBuf>> {
+    let light = light
+        .parse::<crate::export::gltf::Light>()
+        .map_err(|allowed| value_error(format!("invalid light {light:?}: {allowed}")))?;
+    let p = params_of(params)?;
+    let fmt = format
+        .parse::<Format>()
+        .map_err(|allowed| value_error(format!("invalid format {format:?}: {allowed}")))?;
+    if fmt == Format::Blend {
+        return Err(value_error(
+            "invalid format \"blend\" here: inside Blender, use the add-on; elsewhere, planet export --format blend",
+        ));
+    }
+    if let Some(n) = texture {
+        crate::bake::check_texture(n, &p).map_err(value_error)?;
+    }
+    py.detach(|| {
+        let planet = Planet::build(&p, |_| {});
+        let opts = ExportOptions {
+            texture,
+            light,
+            ..ExportOptions::default()
+        };
+        crate::export::write_with(&planet, &p, fmt, &out, &opts)
+    })
+    .map_err(|e| PyOSError::new_err(e.to_string()))
+}
+
+/// `bake(params=None, width=1024)`: the ground's colour and normal maps, `width` x
+/// `width / 2`, as `(color, normal)` PNG bytes, the maps `--texture` writes.
+#[pyfunction]
+#[pyo3(signature = (params = None, width = 1024))]
+fn bake<'py>(
+    py: Python<'py>,
+    params: Option<&Bound<'py, PyAny>>,
+    width: u32,
+) -> PyResult<Bound<'py, PyTuple>> {
+    let p = params_of(params)?;
+    crate::bake::check_texture(width, &p).map_err(value_error)?;
+    let t = py.detach(|| {
+        let base = base_sphere(&p);
+        let ground = shells::build(Shell::Ground, &p, &base);
+        crate::bake::bake_ground(&p, &ground, width)
+    });
+    PyTuple::new(
+        py,
+        [
+            pyo3::types::PyBytes::new(py, &t.color_png),
+            pyo3::types::PyBytes::new(py, &t.normal_png),
+        ],
+    )
+}
+
+/// `specs()`: the parameter table, one dict per parameter in panel order: `key`, `group`
+/// (the original's panel heading), `kind` ("number", "integer", "color", "keyword"),
+/// `default` (typed), `min` / `max` (None without a range), `names` (a keyword's
+/// choices), `rebuilds` (the shells a change rebuilds) and `effect` (its documentation).
+#[pyfunction]
+fn specs(py: Python<'_>) -> PyResult<Bound<'_, PyList>> {
+    let defaults = PyParams {
+        inner: Params::default(),
+    };
+    let out = PyList::empty(py);
+    for s in Params::specs() {
+        let d = PyDict::new(py);
+        d.set_item("key", s.key)?;
+        d.set_item("group", s.group.name())?;
+        let (kind, names): (&str, Option<&[&str]>) = match s.kind {
+            ParamKind::Number => ("number", None),
+            ParamKind::Integer => ("integer", None),
+            ParamKind::Color => ("color", None),
+            ParamKind::Keyword(n) => ("keyword", Some(n)),
+        };
+        d.set_item("kind", kind)?;
+        d.set_item("default", defaults.get(py, s.key)?)?;
+        d.set_item("min", s.range.map(|r| r.0))?;
+        d.set_item("max", s.range.map(|r| r.1))?;
+        d.set_item("names", names.map(|n| n.to_vec()))?;
+        let rebuilds: Vec<&str> = Shell::ALL
+            .iter()
+            .filter(|&&sh| s.rebuilt_shells().has(sh))
+            .map(|sh| sh.name())
+            .collect();
+        d.set_item("rebuilds", rebuilds)?;
+        d.set_item("effect", s.effect)?;
+        out.append(d)?;
+    }
+    Ok(out)
+}
+
+/// `scene_json(params=None)`: the `scene.json` that `--format blend`'s script reads (the
+/// shells' materials, the render settings, the camera and light), as JSON text: the add-on
+/// builds its scene from it with the same script.
+#[pyfunction]
+#[pyo3(signature = (params = None))]
+fn scene_json(params: Option<&Bound<'_, PyAny>>) -> PyResult<String> {
+    let p = params_of(params)?;
+    let opts = crate::export::BlendOptions {
+        blender: std::path::PathBuf::new(),
+        size: crate::export::blend::DEFAULT_SIZE,
+        samples: crate::export::blend::DEFAULT_SAMPLES,
+    };
+    Ok(crate::export::blend::scene_json(&p, &opts, None, false).to_string())
+}
+
+/// The native module, `little_planet._native`.
+#[pymodule]
+fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
+    m.add_class::<PyParams>()?;
+    m.add_function(wrap_pyfunction!(build, m)?)?;
+    m.add_function(wrap_pyfunction!(frame, m)?)?;
+    m.add_function(wrap_pyfunction!(edges, m)?)?;
+    m.add_function(wrap_pyfunction!(frame_time_of, m)?)?;
+    m.add_function(wrap_pyfunction!(export, m)?)?;
+    m.add_function(wrap_pyfunction!(bake, m)?)?;
+    m.add_function(wrap_pyfunction!(specs, m)?)?;
+    m.add_function(wrap_pyfunction!(scene_json, m)?)?;
+    m.add("__version__", env!("CARGO_PKG_VERSION"))?;
+    m.add(
+        "SHELLS",
+        Shell::ALL.iter().map(|s| s.name()).collect::<Vec<_>>(),
+    )?;
+    m.add(
+        "ANIMATED",
+        Shell::ALL
+            .iter()
+            .filter(|s| s.is_animated())
+            .map(|s| s.name())
+            .collect::<Vec<_>>(),
+    )?;
+    Ok(())
+}
