@@ -382,7 +382,7 @@ fn build_shell(shell: Shell, p: &Params, base: &BaseSphere) -> Mesh {
     mesh
 }
 
-/// `frame_time(params, frame, fps=24.0)`: the time tau of animation frame `frame` (from
+/// `frame_time(params, frame, fps=DEFAULT_FPS)`: the time tau of animation frame `frame` (from
 /// 0 at `params.time`): `time + 4 frame / fps`, as `planet export --animate` computes it.
 #[pyfunction(name = "frame_time")]
 #[pyo3(signature = (params, frame, fps = crate::animation::DEFAULT_FPS as f64))]
@@ -407,7 +407,7 @@ fn checked_fps(fps: f64) -> PyResult<f64> {
     }
 }
 
-/// `frame(params, frame, fps=24.0)`: the water and clouds of animation frame `frame`,
+/// `frame(params, frame, fps=DEFAULT_FPS)`: the water and clouds of animation frame `frame`,
 /// exactly as frame `frame` of `planet export --animate` (same parameters, same fps),
 /// as `(water, clouds)` mesh dicts. The GIL is released while Rust builds.
 #[pyfunction]

@@ -169,7 +169,7 @@ pub fn build(values: JsValue) -> Result<Object, JsValue> {
     Ok(obj)
 }
 
-/// `frame(values, k, fps = 24)`: the water and clouds of frame `k` of `planet export
+/// `frame(values, k, fps = DEFAULT_FPS)`: the water and clouds of frame `k` of `planet export
 /// --animate` with these parameters at `fps` frames a second.
 #[wasm_bindgen]
 pub fn frame(values: JsValue, k: f64, fps: Option<f64>) -> Result<Object, JsValue> {

@@ -33,14 +33,7 @@ pub(crate) fn document<'a>(
         shared: BTreeMap::new(),
     };
     let textures = add.textures;
-    b.root.asset = json::Asset {
-        copyright: None,
-        extensions: None,
-        extras: raw_extras(&serde_json::json!({ "little_planet": params.to_toml_table() })),
-        generator: Some(concat!("little-planet ", env!("CARGO_PKG_VERSION")).into()),
-        min_version: None,
-        version: "2.0".into(),
-    };
+    b.root.asset = asset(params);
     let maps = textures.map(|t| b.textures(t));
     let mut nodes = Vec::new();
     let mut flipbooks = Vec::new();
@@ -88,21 +81,45 @@ pub(crate) fn document<'a>(
     nodes.push(b.light_node(add.light));
     nodes.push(b.camera_node());
 
-    let scene = b.root.push(json::Scene {
+    b.finish(nodes, bin_uri)
+}
+
+/// The asset block: the generator, and the parameters as extras so that a reader can
+/// rebuild the planet.
+fn asset(params: &Params) -> json::Asset {
+    json::Asset {
+        copyright: None,
         extensions: None,
-        extras: None,
-        name: Some("little planet".into()),
-        nodes,
-    });
-    b.root.scene = Some(scene);
-    b.root.push(json::Buffer {
-        byte_length: USize64::from(b.bin.len),
-        extensions: None,
-        extras: None,
-        name: None,
-        uri: bin_uri.map(Into::into),
-    });
-    (b.root, b.bin)
+        extras: raw_extras(&serde_json::json!({ "little_planet": params.to_toml_table() })),
+        generator: Some(concat!("little-planet ", env!("CARGO_PKG_VERSION")).into()),
+        min_version: None,
+        version: "2.0".into(),
+    }
+}
+
+impl<'a> Builder<'a> {
+    /// The scene of `nodes` and the one buffer: the document is complete.
+    fn finish(
+        mut self,
+        nodes: Vec<json::Index<json::Node>>,
+        bin_uri: Option<&str>,
+    ) -> (json::Root, Bin<'a>) {
+        let scene = self.root.push(json::Scene {
+            extensions: None,
+            extras: None,
+            name: Some("little planet".into()),
+            nodes,
+        });
+        self.root.scene = Some(scene);
+        self.root.push(json::Buffer {
+            byte_length: USize64::from(self.bin.len),
+            extensions: None,
+            extras: None,
+            name: None,
+            uri: bin_uri.map(Into::into),
+        });
+        (self.root, self.bin)
+    }
 }
 
 impl Builder<'_> {
