@@ -559,6 +559,7 @@ fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(specs, m)?)?;
     m.add_function(wrap_pyfunction!(scene_json, m)?)?;
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;
+    m.add("DEFAULT_FPS", crate::animation::DEFAULT_FPS as f64)?;
     m.add(
         "SHELLS",
         Shell::ALL.iter().map(|s| s.name()).collect::<Vec<_>>(),

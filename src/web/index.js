@@ -8,6 +8,7 @@ export {
   params,
   build,
   frame,
+  defaultFps,
   exportGlb,
   exportUsd,
   toml,

@@ -169,8 +169,8 @@ pub fn build(values: JsValue) -> Result<Object, JsValue> {
     Ok(obj)
 }
 
-/// `frame(values, k, fps = DEFAULT_FPS)`: the water and clouds of frame `k` of `planet export
-/// --animate` with these parameters at `fps` frames a second.
+/// `frame(values, k, fps = defaultFps())`: the water and clouds of frame `k` of `planet
+/// export --animate` with these parameters at `fps` frames a second.
 #[wasm_bindgen]
 pub fn frame(values: JsValue, k: f64, fps: Option<f64>) -> Result<Object, JsValue> {
     let mut p = params_of(&values)?;
@@ -190,6 +190,13 @@ pub fn frame(values: JsValue, k: f64, fps: Option<f64>) -> Result<Object, JsValu
         set(&obj, shell.name(), mesh_object(&mesh));
     }
     Ok(obj)
+}
+
+/// `defaultFps()`: the frames a second of `frame` where `fps` is omitted, `planet export
+/// --fps`'s default.
+#[wasm_bindgen(js_name = defaultFps)]
+pub fn default_fps() -> f64 {
+    little_planet::animation::DEFAULT_FPS as f64
 }
 
 /// The bytes of `name` among the files `format` encodes.

@@ -76,8 +76,10 @@ export function specs(): ParamSpec[];
 export function params(values?: Partial<Params>): Params;
 /** Every shell of the planet, as \`planet export\` builds them. */
 export function build(values?: Partial<Params>): Planet;
-/** The water and clouds of frame \`k\` of \`planet export --animate\` at \`fps\` (omitted: the default of \`planet export --fps\`). */
+/** The water and clouds of frame \`k\` of \`planet export --animate\` at \`fps\` (omitted: ${lp.defaultFps()}, \`defaultFps()\`). */
 export function frame(values: Partial<Params> | undefined, k: number, fps?: number): { water: Shell; clouds: Shell };
+/** The frames a second of \`frame\` where \`fps\` is omitted: \`planet export --fps\`'s default. */
+export function defaultFps(): number;
 /** \`planet export\`'s planet.glb, byte for byte (\`light\` as --light). */
 export function exportGlb(values?: Partial<Params>, light?: "blender" | "viewer"): Uint8Array;
 /** \`planet export --format usd\`'s planet.usdc, byte for byte. */

@@ -53,7 +53,8 @@ fn f32s(bytes: &[u8]) -> Vec<f32> {
 fn build_and_frame_give_the_librarys_meshes_bit_for_bit() {
     let Some(py) = tools() else { return };
     let dir = crate::common::temp_dir("python-arrays");
-    let printed = python(&py, "python_arrays.py", &[], &dir);
+    let fps = little_planet::animation::DEFAULT_FPS.to_string();
+    let printed = python(&py, "python_arrays.py", &[&fps], &dir);
     let mut params = Params::default();
     for (k, v) in [
         ("segments", "40"),

@@ -83,6 +83,11 @@ fn the_javascript_module_is_the_native_core() {
     let read = |name: &str| std::fs::read(out.join(name)).unwrap_or_else(|e| panic!("{name}: {e}"));
     let report: serde_json::Value = serde_json::from_slice(&read("report.json")).unwrap();
     assert_eq!(report["isa"], "simd128", "the kernels' tier in wasm");
+    assert_eq!(
+        report["default_fps"],
+        little_planet::animation::DEFAULT_FPS,
+        "an omitted fps is the CLI's default"
+    );
 
     for kernel in ["snoise3", "snoise4", "cnoise3", "cnoise4"] {
         assert!(

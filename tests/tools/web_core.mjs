@@ -4,7 +4,7 @@
 //   node web_core.mjs PACKAGE_DIR OUT_DIR
 // Writes into OUT_DIR: noise_<kernel>.bin (the kernel on the rows of tests/data/noise_<kernel>.csv),
 // <case>_<shell>_<attr>.bin for build(), frame_<shell>_positions.bin for frame(3, 8),
-// <case>.glb, <case>.usdc and <case>.toml, and report.json (the isa, the errors thrown).
+// <case>.glb, <case>.usdc and <case>.toml, and report.json (the isa, the default fps, the errors thrown).
 import assert from "node:assert/strict";
 import { readFile, writeFile, mkdir } from "node:fs/promises";
 import path from "node:path";
@@ -64,6 +64,8 @@ for (const [key, value] of [
   });
 }
 assert.throws(() => lp.frame({}, 1, 0), Error);
+// An omitted fps is defaultFps(), the CLI's default (report.json, checked against Rust).
+assert.deepStrictEqual(lp.frame({ segments: 12 }, 2).clouds.positions, lp.frame({ segments: 12 }, 2, lp.defaultFps()).clouds.positions);
 assert.throws(() => lp.build([1, 2]), /an object of parameters/);
 // At the bounds, as written.
 for (const s of lp.specs().filter((s) => s.min !== undefined && s.key !== "segments")) {
@@ -73,5 +75,5 @@ for (const s of lp.specs().filter((s) => s.min !== undefined && s.key !== "segme
 const p = lp.params({ seed: 7 });
 assert.equal(p.seed, 7);
 assert.equal(p.sphere, "uv");
-await writeFile(path.join(out, "report.json"), JSON.stringify({ isa: lp.isa(), refused, specs: lp.specs().length }));
+await writeFile(path.join(out, "report.json"), JSON.stringify({ isa: lp.isa(), default_fps: lp.defaultFps(), refused, specs: lp.specs().length }));
 console.log(`web_core.mjs: ${lp.isa()}, ${Object.keys(cases).length} planets, ${Object.keys(refused).length} refusals`);

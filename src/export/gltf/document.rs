@@ -120,9 +120,7 @@ impl<'a> Builder<'a> {
         });
         (self.root, self.bin)
     }
-}
 
-impl Builder<'_> {
     /// The light, as the KHR_lights_punctual extension declares it, and its node; the
     /// extensions the document uses.
     pub(super) fn light_node(&mut self, light: Light) -> json::Index<json::Node> {

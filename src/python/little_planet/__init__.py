@@ -10,6 +10,7 @@ the water and clouds of any animation frame exactly as `planet export --animate`
 
 from ._native import (
     ANIMATED,
+    DEFAULT_FPS,
     SHELLS,
     Params,
     __version__,
@@ -25,6 +26,7 @@ from ._native import (
 
 __all__ = [
     "ANIMATED",
+    "DEFAULT_FPS",
     "SHELLS",
     "Params",
     "__version__",

@@ -11,6 +11,8 @@ SHELLS: list[str]
 """The shells in export order: ground, water, clouds, atmosphere, sun."""
 ANIMATED: list[str]
 """The shells that move with time, which `frame` builds: water, clouds."""
+DEFAULT_FPS: float
+"""The frames a second of `frame` and `frame_time` where `fps` is not given: `planet export --fps`'s default."""
 
 class Mesh(TypedDict):
     """One shell's mesh; the arrays view Rust's buffers (read-only, no copy)."""
