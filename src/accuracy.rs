@@ -15,8 +15,7 @@
 use crate::mesh::{Mesh, normalize};
 use crate::normals;
 use crate::params::{NormalMethod, Params};
-use crate::shell::Shell;
-use crate::shells::{GroundField, PLANET_RADIUS, displace};
+use crate::shells::{GroundField, PLANET_RADIUS, displace_ground};
 use crate::sphere::BaseSphere;
 use glam::DVec3;
 use rayon::prelude::*;
@@ -75,7 +74,7 @@ fn angle_deg(a: [f32; 3], b: Option<[f64; 3]>) -> Option<f64> {
 pub fn measure(params: &Params, segments: u32, method: NormalMethod) -> Accuracy {
     let base = BaseSphere::new(params.sphere, segments);
     let field = GroundField::new(params);
-    let mut mesh: Mesh = displace(Shell::Ground, &base, &field);
+    let mut mesh: Mesh = displace_ground(&base, &field);
     let errors: Vec<Option<f64>> = match method {
         NormalMethod::Analytic | NormalMethod::Average => {
             if method == NormalMethod::Average {

@@ -10,7 +10,7 @@
 //! `seconds`; with a loop the last is built with the first's parameters (so it equals it,
 //! bit for bit), and players show frames 0 to `N - 1` in a cycle.
 
-use crate::error::ParamError;
+use crate::ParamError;
 use crate::memory::{base_vertices, human_bytes};
 use crate::mesh::Mesh;
 use crate::params::Params;

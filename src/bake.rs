@@ -20,8 +20,7 @@
 use crate::color::linear_to_srgb;
 use crate::mesh::Mesh;
 use crate::params::Params;
-use crate::shell::Shell;
-use crate::shells::{GroundField, displace};
+use crate::shells::{GroundField, displace_ground};
 use crate::sphere::{BaseSphere, uv_cell_triangles};
 use glam::{Mat3, Vec3};
 use rayon::prelude::*;
@@ -199,16 +198,11 @@ pub fn bake_ground(params: &Params, ground: &Mesh, width: u32) -> GroundTextures
         let coords: Vec<(f64, f64)> = (y0..y1)
             .flat_map(|y| (0..width).map(move |x| texel_uv(x, y, width, height)))
             .collect();
-        let band = BaseSphere {
-            dirs: coords.iter().map(|&(u, t)| uv_direction(u, t)).collect(),
-            pole_t: coords.iter().map(|&(_, t)| t as f32).collect(),
-            uv: None,
-            indices: Default::default(),
-            weld: Default::default(),
-            grid: None,
-            columns: Default::default(),
-        };
-        let mesh = displace(Shell::Ground, &band, &field);
+        let band = BaseSphere::points(
+            coords.iter().map(|&(u, t)| uv_direction(u, t)).collect(),
+            coords.iter().map(|&(_, t)| t as f32).collect(),
+        );
+        let mesh = displace_ground(&band, &field);
         let start = y0 as usize * width as usize * 3;
         let end = y1 as usize * width as usize * 3;
         let colors = mesh.colors.as_ref().expect("the ground has colours");

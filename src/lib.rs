@@ -1,5 +1,5 @@
 //! little-planet: the planet of "My Little Planet" (Klas Eskilson, TNM084) computed on the
-//! CPU with smooth normals, and exported as glTF 2.0 and OBJ.
+//! CPU with smooth normals, and exported as glTF 2.0, OBJ, USD and `.blend`.
 //!
 //! Settings are plain data ([`Params`], checked by one table, [`Params::specs`]); every
 //! shell is a pure function of them, built by [`Planet::build`] into a [`Mesh`] with smooth
@@ -41,17 +41,16 @@ pub mod animation;
 pub mod bake;
 mod error;
 pub mod export;
-mod mesh;
-pub mod noise;
-pub mod params;
 mod planet;
-mod shell;
+// The kernels and the plain data they read: a crate of their own (src/core), built once.
+pub(crate) use little_planet_core::{mesh, shell};
+pub use little_planet_core::{noise, params};
 
-pub use error::{ExportError, ParamError, RenderError};
-pub use mesh::{Mesh, Shared};
-pub use params::{NormalMethod, Octaves, Params, Preset, SphereKind};
+pub use error::{ExportError, RenderError};
+pub use little_planet_core::{
+    Mesh, NormalMethod, Octaves, ParamError, Params, Preset, Shared, Shell, ShellSet, SphereKind,
+};
 pub use planet::Planet;
-pub use shell::{Shell, ShellSet};
 
 // The layers the API stands on, public for the `planet` binary, the benchmarks and whoever
 // builds their own pipeline from the parts: the shells' fields and builders, the base
@@ -59,23 +58,19 @@ pub use shell::{Shell, ShellSet};
 // accuracy, the keyword enums and the peer benchmarks.
 pub mod accuracy;
 pub mod atomic;
-pub mod color;
-pub mod keyword;
 pub mod memory;
+#[cfg(feature = "peers")]
 pub mod peers;
 pub mod scene;
-pub mod shells;
-pub mod simd;
-pub mod sphere;
+pub use little_planet_core::{color, keyword, shells, simd, sphere};
 // The GPU stack (feature `gpu`): the renderer and the viewer, for the window and the page.
 #[cfg(feature = "gpu")]
 pub mod render;
 #[cfg(feature = "gpu")]
 pub mod viewer;
 
-// Inside the walls: the cloud cut, the materials, the mesh-only normals and the Python
-// module, reached through the layers above.
-mod clip;
+// Inside the walls: the materials, the mesh-only normals and the Python module, reached
+// through the layers above.
 mod material;
-mod normals;
 mod python;
+pub(crate) use little_planet_core::normals;

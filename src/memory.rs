@@ -1,6 +1,6 @@
 //! How much memory a planet's meshes need, checked before any is built.
 
-use crate::error::ParamError;
+use crate::ParamError;
 use crate::params::Params;
 
 /// Bytes one base-sphere vertex costs at peak, over all shells: the displaced mesh

@@ -1,4 +1,4 @@
-//! The cloud cut (`src/clip/`, whose walk of the UV grid its unit tests check): the clouds
+//! The cloud cut (`src/core/src/clip/`, whose walk of the UV grid its unit tests check): the clouds
 //! are cut along the iso-line of the cloud limit.
 
 #![allow(clippy::field_reassign_with_default)]

@@ -1,4 +1,4 @@
-//! The colour curves (`src/color.rs`).
+//! The colour curves (`src/core/src/color.rs`).
 
 #[test]
 fn the_srgb_table_is_the_srgb_curve() {

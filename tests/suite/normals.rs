@@ -1,4 +1,4 @@
-//! The normal methods (`src/normals.rs` and the fields' exact normals): each gives what it
+//! The normal methods (`src/core/src/normals.rs` and the fields' exact normals): each gives what it
 //! promises, and welded vertices share one normal.
 
 #![allow(clippy::field_reassign_with_default)]

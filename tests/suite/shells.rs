@@ -1,4 +1,4 @@
-//! The shells (`src/shells/`) lie where `MODEL.md`'s formulas put them, build the same
+//! The shells (`src/core/src/shells/`) lie where `MODEL.md`'s formulas put them, build the same
 //! on any thread count, and follow the seed.
 
 #![allow(clippy::field_reassign_with_default)]

@@ -1,4 +1,4 @@
-//! The base spheres (`src/sphere.rs`): the UV sphere is three.js's `SphereGeometry`, the
+//! The base spheres (`src/core/src/sphere.rs`): the UV sphere is three.js's `SphereGeometry`, the
 //! ico sphere is closed, and every triangle faces outwards.
 
 #![allow(clippy::field_reassign_with_default)]

@@ -16,7 +16,7 @@ use rayon::prelude::*;
 /// counters (chunks x vertices), the bucket offsets, and the buckets (a u64 per corner).
 /// Plain memory, no state: any scratch gives the same result.
 #[derive(Debug, Default)]
-pub(crate) struct EdgeScratch {
+pub struct EdgeScratch {
     counts: Vec<Vec<u32>>,
     start: Vec<u32>,
     keys: Vec<u64>,
@@ -26,10 +26,7 @@ pub(crate) struct EdgeScratch {
 /// by (lower, higher) vertex, and each corner's edge: corner `c` of a triangle joins its
 /// vertex to the next corner's. It works in `scratch`'s buffers, and leaves them grown for
 /// the next call.
-pub(crate) fn triangle_edges(
-    scratch: &mut EdgeScratch,
-    indices: &[u32],
-) -> (Vec<[u32; 2]>, Vec<u32>) {
+pub fn triangle_edges(scratch: &mut EdgeScratch, indices: &[u32]) -> (Vec<[u32; 2]>, Vec<u32>) {
     assert!(
         indices.len().is_multiple_of(3),
         "triangle_edges: three indices a triangle"

@@ -27,12 +27,12 @@ pub(crate) fn mix3<R: Real>(a: [R; 3], b: [R; 3], w: R) -> [R; 3] {
 /// a display value `v` is `SCALE l^(1 / GAMMA) - OFFSET` of linear `l`; below, `SLOPE l`.
 pub mod srgb {
     pub const GAMMA: f64 = 2.4;
-    pub(crate) const SCALE: f64 = 1.055;
-    pub(crate) const OFFSET: f64 = 0.055;
+    pub const SCALE: f64 = 1.055;
+    pub const OFFSET: f64 = 0.055;
     pub const SLOPE: f64 = 12.92;
     /// The knee as a display value, and as a linear one.
     pub const DISPLAY_KNEE: f64 = 0.04045;
-    pub(crate) const LINEAR_KNEE: f64 = 0.0031308;
+    pub const LINEAR_KNEE: f64 = 0.0031308;
 }
 
 /// The sRGB electro-optical transfer function (IEC 61966-2-1): display value to linear.
@@ -84,7 +84,7 @@ pub fn srgb_to_linear3(c: [f32; 3]) -> [f32; 3] {
 /// The inverse of [`srgb_to_linear`] (linear to display value), to within f32 rounding.
 /// In f64, rounded once: f32 `powf` differs between libms (WebAssembly's and glibc's), and
 /// the OBJ colours must be the same bytes in the browser as on the desktop.
-pub(crate) fn linear_to_srgb(c: f32) -> f32 {
+pub fn linear_to_srgb(c: f32) -> f32 {
     let c = c.clamp(0.0, 1.0);
     // The f64 constants as f32 are the f32 literals they replace (each the nearest f32).
     let s = if c <= srgb::LINEAR_KNEE as f32 {

@@ -29,6 +29,20 @@ pub struct BaseSphere {
 }
 
 impl BaseSphere {
+    /// Bare points on the unit sphere, without triangles: the texels a bake displaces at
+    /// their directions `dirs`, with their pole coordinates `pole_t`.
+    pub fn points(dirs: Vec<[f32; 3]>, pole_t: Vec<f32>) -> BaseSphere {
+        BaseSphere {
+            dirs,
+            pole_t,
+            uv: None,
+            indices: Default::default(),
+            weld: Default::default(),
+            grid: None,
+            columns: Default::default(),
+        }
+    }
+
     /// The base sphere of `kind` for `segments` (see `Params::segments`).
     pub fn new(kind: SphereKind, segments: u32) -> BaseSphere {
         match kind {

@@ -168,18 +168,19 @@ pub fn build_into<'a>(
 #[cfg(test)]
 #[allow(clippy::field_reassign_with_default)]
 mod tests {
-    use super::angle_weighted;
-    use crate::shells::{CloudField, displace};
+    use super::{angle_weighted, build};
+    use crate::shells::CloudField;
+    use crate::shells::field::displace;
     use crate::sphere::BaseSphere;
-    use crate::{NormalMethod, Params, Planet, Shell};
+    use crate::{NormalMethod, Params, Shell};
 
     #[test]
     fn averaged_cloud_normals_are_taken_over_the_whole_shell() {
         let mut params = Params::default();
         params.segments = 64;
         params.normals = NormalMethod::Average;
-        let planet = Planet::build(&params, |_| {});
         let base = BaseSphere::new(params.sphere, params.segments);
+        let clouds = build(Shell::Clouds, &params, &base);
         let field = CloudField::new(&params);
         let mut shell = displace(Shell::Clouds, &base, &field);
         shell.normals = angle_weighted(&shell);
@@ -190,11 +191,7 @@ mod tests {
             .map(|(p, n)| (p.map(f32::to_bits), *n))
             .collect();
         let mut kept = 0;
-        for (p, n) in planet[Shell::Clouds]
-            .positions
-            .iter()
-            .zip(&planet[Shell::Clouds].normals)
-        {
+        for (p, n) in clouds.positions.iter().zip(&clouds.normals) {
             if let Some(want) = by_position.get(&p.map(f32::to_bits)) {
                 kept += 1;
                 assert_eq!(

@@ -24,7 +24,9 @@ pub trait Keyword: Copy + Sized + 'static {
 }
 
 /// `keyword_enum!(Type { Variant = "name", ... })`: [`Keyword`], `FromStr` (the error is
-/// [`Keyword::allowed`]), `Display`, and the inherent `NAMES`, `ALL` and `name`.
+/// [`Keyword::allowed`]), `Display`, and the inherent `NAMES`, `ALL` and `name`. Exported
+/// for little-planet's own keyword enums (its formats, shading modes and lights).
+#[macro_export]
 macro_rules! keyword_enum {
     ($ty:ident { $($variant:ident = $name:literal),* $(,)? }) => {
         impl $crate::keyword::Keyword for $ty {
@@ -58,4 +60,4 @@ macro_rules! keyword_enum {
         }
     };
 }
-pub(crate) use keyword_enum;
+pub use crate::keyword_enum;

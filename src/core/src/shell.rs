@@ -96,16 +96,16 @@ impl fmt::Display for Shell {
 
 /// One value per shell, indexed by [`Shell`].
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
-pub(crate) struct PerShell<T>(pub [T; 5]);
+pub struct PerShell<T>(pub [T; 5]);
 
 impl<T> PerShell<T> {
     /// The value of each shell from `f`.
-    pub(crate) fn from_fn(mut f: impl FnMut(Shell) -> T) -> PerShell<T> {
+    pub fn from_fn(mut f: impl FnMut(Shell) -> T) -> PerShell<T> {
         PerShell(Shell::ALL.map(&mut f))
     }
 
     /// `(shell, value)` in [`Shell::ALL`] order.
-    pub(crate) fn iter(&self) -> impl Iterator<Item = (Shell, &T)> {
+    pub fn iter(&self) -> impl Iterator<Item = (Shell, &T)> {
         Shell::ALL.into_iter().zip(self.0.iter())
     }
 }

@@ -1,10 +1,8 @@
 //! The mesh every shell is built into and every exporter writes.
 
-#[cfg(any(feature = "python", test))]
 mod edges;
 
-#[cfg(feature = "python")]
-pub(crate) use edges::{EdgeScratch, triangle_edges};
+pub use edges::{EdgeScratch, triangle_edges};
 use glam::Vec3;
 use std::sync::Arc;
 
@@ -71,7 +69,7 @@ impl Mesh {
 /// `v / |v|`, computed in f64 so the result is unit length to f32 precision; `(0, 1, 0)`
 /// for a zero vector.
 #[inline]
-pub(crate) fn normalize(v: [f32; 3]) -> [f32; 3] {
+pub fn normalize(v: [f32; 3]) -> [f32; 3] {
     let v = Vec3::from(v).as_dvec3();
     let len = v.length();
     if len > 0.0 && len.is_finite() {

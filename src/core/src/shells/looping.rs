@@ -48,7 +48,7 @@ impl Fade {
 /// needs to agree with the CPU bit for bit. Without a loop one window at weight 1 (the
 /// second is 0 at weight 0); with one, the fade's two windows.
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub(crate) struct TimeInputs {
+pub struct TimeInputs {
     /// The fourth noise coordinate of each window.
     pub w: [f32; 2],
     /// The windows' weights.

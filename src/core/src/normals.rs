@@ -13,7 +13,7 @@ use glam::Vec3;
 use std::sync::Arc;
 
 /// Angle-weighted vertex normals over welded positions.
-pub(crate) fn angle_weighted(mesh: &Mesh) -> Vec<[f32; 3]> {
+pub fn angle_weighted(mesh: &Mesh) -> Vec<[f32; 3]> {
     let n = mesh.vertex_count();
     let weld = |i: u32| mesh.weld.as_ref().map_or(i, |w| w[i as usize]) as usize;
     let mut acc = vec![[0.0f64; 3]; n];
@@ -39,7 +39,7 @@ pub(crate) fn angle_weighted(mesh: &Mesh) -> Vec<[f32; 3]> {
 }
 
 /// The unit normal of each triangle.
-pub(crate) fn face_normals(mesh: &Mesh) -> Vec<[f32; 3]> {
+pub fn face_normals(mesh: &Mesh) -> Vec<[f32; 3]> {
     mesh.indices
         .chunks_exact(3)
         .map(|t| {
@@ -50,7 +50,7 @@ pub(crate) fn face_normals(mesh: &Mesh) -> Vec<[f32; 3]> {
 }
 
 /// The mesh unwelded into three vertices per triangle, each with its face's normal.
-pub(crate) fn flat(mesh: &Mesh) -> Mesh {
+pub fn flat(mesh: &Mesh) -> Mesh {
     let faces = face_normals(mesh);
     let idx = &mesh.indices;
     let pick = |v: &Vec<[f32; 3]>| idx.iter().map(|&i| v[i as usize]).collect::<Vec<_>>();

@@ -25,7 +25,7 @@ pub const OCTAVE_WEIGHTS: [f32; OCTAVES] = {
     w
 };
 /// `D`: the default altitude, which fixes the colour bands (it does not follow `altitude`).
-pub(crate) const BAND_ALTITUDE: f32 = 40.0;
+pub const BAND_ALTITUDE: f32 = 40.0;
 
 /// The ground's palette and bands (`MODEL.md`, "Ground"): the one source of the CPU's
 /// colour and the per-pixel one in WGSL, whose prelude declares each as `GROUND_<NAME>`
@@ -116,7 +116,7 @@ impl GroundField {
     }
 
     /// The simplex of every octave that contains `p` (see `noise::snoise3_simplex`).
-    pub(crate) fn simplices(&self, p: [f32; 3]) -> [([f32; 3], [f32; 3]); OCTAVES] {
+    pub fn simplices(&self, p: [f32; 3]) -> [([f32; 3], [f32; 3]); OCTAVES] {
         std::array::from_fn(|k| snoise3_simplex(self.octave_point(p, k + 1)))
     }
 

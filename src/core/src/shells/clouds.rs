@@ -48,7 +48,7 @@ impl CloudField {
 
     /// The time coordinates of the cloud noise, `cv (tau ca)` (of each window when
     /// looping).
-    pub(crate) fn time_inputs(&self) -> TimeInputs {
+    pub fn time_inputs(&self) -> TimeInputs {
         let (cv, ca) = (self.variation, self.animation);
         TimeInputs::new(cv * self.w, self.fade, |tau| cv * (tau * ca))
     }

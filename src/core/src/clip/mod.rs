@@ -719,7 +719,7 @@ mod tests {
             }
             let base = BaseSphere::new(SphereKind::Uv, segments);
             let field = CloudField::new(&p);
-            let shell = crate::shells::displace(Shell::Clouds, &base, &field);
+            let shell = crate::shells::field::displace(Shell::Clouds, &base, &field);
             for vertices in [CutVertices::Exact, CutVertices::FromMesh] {
                 let cut = |grid| {
                     let mut out = Mesh::default();

@@ -8,7 +8,7 @@ mod animate;
 mod atmosphere;
 mod build;
 mod clouds;
-mod field;
+pub(crate) mod field;
 mod ground;
 mod looping;
 mod sun;
@@ -17,11 +17,11 @@ mod water;
 pub use animate::Animator;
 pub use build::{ShellBuffers, build, build_into};
 pub use clouds::CloudField;
-pub(crate) use field::displace;
+pub use field::displace_ground;
 pub use field::{RadialField, Sample, exact_normal};
-#[cfg(feature = "gpu")]
-pub(crate) use ground::BAND_ALTITUDE;
+pub use ground::BAND_ALTITUDE;
 pub use ground::{GroundField, OCTAVE_WEIGHTS, OCTAVES, palette};
+pub use looping::TimeInputs;
 pub use water::WaterField;
 
 /// The planet radius `R` of the original.

@@ -117,6 +117,13 @@ impl<F: RadialField> LaneFn for Chunk<'_, F> {
 /// Displaces `base` by `field`: positions, exact normals, and linear colours if the field
 /// has them. Deterministic for any thread count and instruction set: every vertex is a
 /// pure function of its base point.
+/// The ground of `field` displaced from `base`, with its exact normals: `displace`
+/// instantiated here, in the kernels' crate, for the callers outside it (the texture bake,
+/// the accuracy measure), which would otherwise compile the SIMD kernels again.
+pub fn displace_ground(base: &BaseSphere, field: &super::GroundField) -> Mesh {
+    displace(Shell::Ground, base, field)
+}
+
 pub(crate) fn displace<F: RadialField>(shell: Shell, base: &BaseSphere, field: &F) -> Mesh {
     let mut mesh = Mesh {
         name: shell.name().to_string(),

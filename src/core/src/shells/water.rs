@@ -39,7 +39,7 @@ impl WaterField {
     }
 
     /// The time coordinates of the wave noise, `k tau` (of each window when looping).
-    pub(crate) fn time_inputs(&self) -> TimeInputs {
+    pub fn time_inputs(&self) -> TimeInputs {
         let k = self.intensity;
         TimeInputs::new(k * self.time, self.fade, |tau| k * tau)
     }
