@@ -112,11 +112,12 @@ impl Animation {
         p
     }
 
-    /// About how many bytes the frames take, in memory and in a `.glb`: per frame the
-    /// water's vertices (position and normal, 24 bytes each) and the clouds' (at most about
-    /// as many again with their indices). An upper estimate, to refuse what cannot fit.
+    /// About how many bytes the frames take, in memory and in a `.glb`: per frame each
+    /// animated shell's [`frame_bytes_per_vertex`]. An upper estimate, to refuse what
+    /// cannot fit.
     pub fn estimate_bytes(&self, params: &Params) -> u64 {
-        self.frame_count() as u64 * base_vertices(params.segments) * 56
+        let per_vertex: u64 = Shell::ANIMATED.map(frame_bytes_per_vertex).iter().sum();
+        self.frame_count() as u64 * base_vertices(params.segments) * per_vertex
     }
 
     /// Fails with the estimate when `copies` times the frames would not fit in `available`
@@ -144,6 +145,23 @@ impl Animation {
             )),
             _ => Ok(()),
         }
+    }
+}
+
+/// The name of frame `k` (from 0) of `shell`, in every format: `water_0001` for frame 0
+/// (the glTF's flipbook nodes, the OBJ sequence's files, the `.blend`'s objects).
+pub fn frame_name(shell: Shell, k: usize) -> String {
+    format!("{shell}_{:04}", k + FIRST_FRAME)
+}
+
+/// At most how many bytes a frame of `shell` takes per base-sphere vertex: the water's
+/// vertices (position and normal, 24 bytes each), the clouds' (at most about as many
+/// again with their indices); nothing for a shell that does not move.
+const fn frame_bytes_per_vertex(shell: Shell) -> u64 {
+    match shell {
+        Shell::Water => 24,
+        Shell::Clouds => 32,
+        Shell::Ground | Shell::Atmosphere | Shell::Sun => 0,
     }
 }
 
@@ -191,17 +209,14 @@ pub struct Frames {
     /// The base sphere every frame is displaced from: its triangles and texture
     /// coordinates are the water frames' own.
     pub base: BaseSphere,
-    /// Per frame: the water's and the clouds' counts and bounds.
-    pub info: Vec<[MeshInfo; 2]>,
+    /// Per frame: each animated shell's counts and bounds, in [`Shell::ANIMATED`] order.
+    pub info: Vec<[MeshInfo; Shell::ANIMATED_COUNT]>,
 }
 
-/// The slot of a shell in [`Frames::info`]: water 0, clouds 1; `None` for the others.
+/// The slot of a shell in [`Frames::info`]: its place in [`Shell::ANIMATED`]; `None` for a
+/// shell that is not animated.
 fn slot(shell: Shell) -> Option<usize> {
-    match shell {
-        Shell::Water => Some(0),
-        Shell::Clouds => Some(1),
-        _ => None,
-    }
+    Shell::ANIMATED.iter().position(|&s| s == shell)
 }
 
 impl Frames {
@@ -214,12 +229,12 @@ impl Frames {
             base: BaseSphere::new(params.sphere, params.segments),
             info: Vec::new(),
         };
-        let info: Vec<[MeshInfo; 2]> = (0..animation.frame_count())
+        let info: Vec<[MeshInfo; Shell::ANIMATED_COUNT]> = (0..animation.frame_count())
             .into_par_iter()
             .map(|k| {
-                let (w, c) = f.frame(k);
+                let meshes = f.frame(k);
                 progress(k);
-                [MeshInfo::of(&w, &f.base), MeshInfo::of(&c, &f.base)]
+                meshes.each_ref().map(|(_, m)| MeshInfo::of(m, &f.base))
             })
             .collect();
         f.info = info;
@@ -243,18 +258,15 @@ impl Frames {
         self.animation.frame_params(&self.start, k)
     }
 
-    /// Frame `k`'s mesh of `shell` (water or clouds).
+    /// Frame `k`'s mesh of `shell` (an animated shell).
     pub fn mesh(&self, shell: Shell, k: usize) -> Mesh {
         build(shell, &self.frame_params(k), &self.base)
     }
 
-    /// Frame `k`'s water and clouds.
-    pub fn frame(&self, k: usize) -> (Mesh, Mesh) {
+    /// Frame `k`'s animated shells, in [`Shell::ANIMATED`] order.
+    pub fn frame(&self, k: usize) -> [(Shell, Mesh); Shell::ANIMATED_COUNT] {
         let p = self.frame_params(k);
-        (
-            build(Shell::Water, &p, &self.base),
-            build(Shell::Clouds, &p, &self.base),
-        )
+        Shell::ANIMATED.map(|shell| (shell, build(shell, &p, &self.base)))
     }
 
     /// Frames `ks` of `shell`, built in parallel.

@@ -58,6 +58,7 @@ pub use planet::Planet;
 // accuracy, the keyword enums and the peer benchmarks.
 pub mod accuracy;
 pub mod atomic;
+pub mod link;
 pub mod memory;
 #[cfg(feature = "peers")]
 pub mod peers;

@@ -145,7 +145,11 @@ fn shell_times() -> ShellTimes {
     let mut animator = shells::Animator::new(&p256);
     let frame_256 = best(20, || {
         p256.time += 0.0667;
-        animator.update(&p256).1.vertex_count()
+        animator
+            .update(&p256)
+            .iter()
+            .map(|(_, m)| m.vertex_count())
+            .sum::<usize>()
     }) * 1e3;
 
     let params = Params::default();

@@ -17,12 +17,8 @@ pub struct ExportArgs {
     params: ParamArgs,
     #[command(flatten)]
     normals: NormalsArg,
-    /// What to write: glb (planet.glb), gltf (planet.gltf + planet.bin), obj (one .obj and
-    /// .mtl per shell), usd (planet.usdc: binary USD, an animation as time samples, for
-    /// Blender's USD importer, Houdini, Omniverse), all (those four), or blend
-    /// (planet.blend: a ready Blender scene, built by your Blender from the .glb).
-    /// planet.toml is always written beside them.
-    #[arg(long, value_name = "FORMAT", default_value = "glb", value_parser = super::keyword::<Format>())]
+    // The help names each format's files as the formats do.
+    #[arg(long, value_name = "FORMAT", default_value = "glb", value_parser = super::keyword::<Format>(), help = Format::help())]
     format: Format,
     /// Bake the ground's colour and tangent-space normal map, N x N/2 (e.g. 2048 or
     /// 4096), into every format: glTF (baseColorTexture, normalTexture, TANGENT), OBJ
@@ -98,7 +94,7 @@ pub fn run(args: ExportArgs) -> anyhow::Result<()> {
     little_planet::atomic::prepare_dir(&args.out)?;
 
     let frames_len = animation.map_or(0, |a| a.frame_count() as u64);
-    let bar = progress(Shell::ALL.len() as u64 + 1 + frames_len, args.quiet);
+    let bar = progress(Shell::COUNT as u64 + 1 + frames_len, args.quiet);
     bar.set_message(Shell::ALL[0].name());
     let planet = Planet::build(&params, |shell| {
         bar.inc(1);

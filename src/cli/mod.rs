@@ -21,7 +21,7 @@ pub fn keyword<K: Keyword + Send + Sync>() -> impl TypedValueParser<Value = K> {
 }
 
 /// The planet of "My Little Planet", computed on the CPU with smooth normals and exported
-/// as glTF 2.0 and OBJ for Blender.
+/// as glTF 2.0, OBJ, USD and .blend.
 #[derive(Parser, Debug)]
 #[command(name = "planet", version, about, long_about = None)]
 pub struct Cli {
@@ -31,7 +31,7 @@ pub struct Cli {
 
 #[derive(Subcommand, Debug)]
 enum Command {
-    /// Build the planet and write it as glTF and/or OBJ (default: out/planet.glb).
+    /// Build the planet and write it as glTF, OBJ, USD or a .blend (default: out/planet.glb).
     ///
     /// Parameters come from, later ones winning: the defaults, --preset, --config, the
     /// shorthands (--normals, --segments, --sphere, --seed), then each --set in order.

@@ -1,6 +1,5 @@
 //! `planet params`, and the parameter options every planet-making command shares.
 
-use anyhow::Context;
 use clap::Args;
 use little_planet::Params;
 use little_planet::params::{Preset, params_markdown, params_table};
@@ -52,9 +51,7 @@ impl ParamArgs {
     pub fn resolve_with(&self, extra: &[(&str, &Option<String>)]) -> anyhow::Result<Params> {
         let mut p = self.preset.params();
         if let Some(path) = &self.config {
-            let text = std::fs::read_to_string(path)
-                .with_context(|| format!("cannot read config file {}", path.display()))?;
-            p.apply_toml(&text, &path.display().to_string())?;
+            p.apply_toml_file(path)?;
         }
         let shared = [
             ("segments", &self.segments),

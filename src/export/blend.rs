@@ -6,8 +6,9 @@
 //! it atomically with the other files.
 
 use super::TEXTURE_NAMES;
-use super::gltf::{Additions, encode_glb, frame_name};
+use super::gltf::{Additions, encode_glb};
 use crate::animation::Animation;
+use crate::animation::frame_name;
 use crate::color::srgb;
 use crate::error::ExportError;
 use crate::material::phong;
@@ -164,6 +165,20 @@ fn tail(bytes: &[u8], n: usize) -> String {
     let text = String::from_utf8_lossy(bytes);
     let lines: Vec<&str> = text.lines().filter(|l| !l.trim().is_empty()).collect();
     lines[lines.len().saturating_sub(n)..].join("\n  ")
+}
+
+/// The Blender scene's file.
+pub const FILE: &str = "planet.blend";
+
+/// `--format blend`'s file, made by the Blender of the job's options.
+pub(crate) fn files<'a>(
+    job: &super::Job<'_, 'a>,
+) -> Result<Vec<super::EncodedFile<'a>>, ExportError> {
+    let blend = job
+        .blend
+        .ok_or_else(|| ExportError::Blender("--format blend needs a Blender to run".into()))?;
+    let bytes = encode_blend(job.planet, job.params, blend, job.add)?;
+    Ok(vec![super::EncodedFile::owned(FILE, bytes)])
 }
 
 /// Builds `planet.blend` in Blender and returns its bytes. Nothing is written outside a

@@ -38,7 +38,6 @@ pub struct ExportOptions<'a> {
 
 use crate::animation::{Animation, Frames};
 use crate::atomic;
-use crate::color::linear_to_srgb;
 use crate::error::ExportError;
 use crate::keyword::keyword_enum;
 use crate::params::Params;
@@ -47,45 +46,191 @@ use crate::shell::Shell;
 use std::borrow::Cow;
 use std::path::{Path, PathBuf};
 
-/// What `planet export --format` writes.
+/// One file format, encoded by its own module: it says which files it writes and writes
+/// them ([`FileFormat::encode`]). What `--format` names is a [`Format`]: one of these, or
+/// `all` of those that need no other program.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum FileFormat {
+    Glb,
+    Gltf,
+    Usd,
+    Obj,
+    Blend,
+}
+
+impl FileFormat {
+    /// Every file format, in the order `all` writes them (then the `.blend`).
+    pub const ALL: [FileFormat; 5] = [
+        FileFormat::Glb,
+        FileFormat::Gltf,
+        FileFormat::Usd,
+        FileFormat::Obj,
+        FileFormat::Blend,
+    ];
+    /// The file formats that need no other program, which `all` writes.
+    const STANDALONE: [FileFormat; 4] = [
+        FileFormat::Glb,
+        FileFormat::Gltf,
+        FileFormat::Usd,
+        FileFormat::Obj,
+    ];
+
+    /// The format's `--format` keyword.
+    pub fn name(self) -> &'static str {
+        self.choice().name()
+    }
+
+    /// The [`Format`] that names this format alone.
+    pub fn choice(self) -> Format {
+        match self {
+            FileFormat::Glb => Format::Glb,
+            FileFormat::Gltf => Format::Gltf,
+            FileFormat::Usd => Format::Usd,
+            FileFormat::Obj => Format::Obj,
+            FileFormat::Blend => Format::Blend,
+        }
+    }
+
+    /// The one file the format writes (beside `planet.toml` and, for some, the baked
+    /// maps), where it writes one: the OBJ set has a file per shell (and per frame).
+    pub fn file(self) -> Option<&'static str> {
+        match self {
+            FileFormat::Glb => Some(gltf::GLB_FILE),
+            FileFormat::Gltf => Some(gltf::GLTF_FILE),
+            FileFormat::Usd => Some(usd::FILE),
+            FileFormat::Obj => None,
+            FileFormat::Blend => Some(blend::FILE),
+        }
+    }
+
+    /// What the format writes, as `--format`'s help says it.
+    pub fn describe(self) -> String {
+        match self {
+            FileFormat::Glb => gltf::GLB_FILE.to_string(),
+            FileFormat::Gltf => format!("{} + {}", gltf::GLTF_FILE, gltf::BIN_FILE),
+            FileFormat::Usd => format!(
+                "{}: binary USD, an animation as time samples, for Blender's USD importer, \
+                 Houdini, Omniverse",
+                usd::FILE
+            ),
+            FileFormat::Obj => "one .obj and .mtl per shell".to_string(),
+            FileFormat::Blend => format!(
+                "{}: a ready Blender scene, built by your Blender from the .glb",
+                blend::FILE
+            ),
+        }
+    }
+
+    /// Whether the format needs another program to write (the `.blend`: Blender).
+    pub fn needs_blender(self) -> bool {
+        match self {
+            FileFormat::Blend => true,
+            FileFormat::Glb | FileFormat::Gltf | FileFormat::Usd | FileFormat::Obj => false,
+        }
+    }
+
+    /// About how many times an animation's frame data the format's files take: OBJ text
+    /// is about three times the binary.
+    fn copies(self) -> u64 {
+        match self {
+            FileFormat::Glb | FileFormat::Gltf | FileFormat::Usd | FileFormat::Blend => 1,
+            FileFormat::Obj => 3,
+        }
+    }
+
+    /// Whether the baked maps go beside the format's files as PNGs (those that name them
+    /// by file: the OBJ set's MTL, the USD's textures); glTF embeds them.
+    fn maps_beside(self) -> bool {
+        match self {
+            FileFormat::Usd | FileFormat::Obj => true,
+            FileFormat::Glb | FileFormat::Gltf | FileFormat::Blend => false,
+        }
+    }
+
+    /// The format's files of `job`, encoded by its module.
+    fn encode<'a>(self, job: &Job<'_, 'a>) -> Result<Vec<EncodedFile<'a>>, ExportError> {
+        match self {
+            FileFormat::Glb => gltf::glb_files(job),
+            FileFormat::Gltf => Ok(gltf::gltf_files(job)),
+            FileFormat::Usd => Ok(usd::files(job)),
+            FileFormat::Obj => Ok(obj::files(job)),
+            FileFormat::Blend => blend::files(job),
+        }
+    }
+}
+
+/// What `planet export --format` names: one [`FileFormat`], or `all`, the list of those
+/// that need no other program.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Format {
-    /// `planet.glb`: binary glTF, one file.
     Glb,
-    /// `planet.gltf` with its buffer `planet.bin`.
     Gltf,
-    /// `ground.obj`, `water.obj`, `clouds.obj`, `atmosphere.obj`, each with its `.mtl`.
     Obj,
-    /// glb, gltf, obj and usd: every format that needs no other program.
+    /// glb, gltf, usd and obj: every format that needs no other program.
     All,
-    /// `planet.blend`: a ready Blender scene, made by the user's Blender from the `.glb`.
     Blend,
-    /// `planet.usdc`: binary USD, an animation as time samples (a cache that streams).
     Usd,
 }
 
 keyword_enum!(Format { Glb = "glb", Gltf = "gltf", Obj = "obj", All = "all", Blend = "blend", Usd = "usd" });
 
 impl Format {
-    /// About how many times an animation's frame data the format's files take: OBJ text
-    /// is about three times the binary; `all` writes glb, gltf + bin, OBJ and usdc.
-    pub fn copies(self) -> u64 {
+    /// The file formats this choice writes, in order.
+    pub fn file_formats(self) -> &'static [FileFormat] {
         match self {
-            Format::Glb | Format::Gltf | Format::Blend | Format::Usd => 1,
-            Format::Obj => 3,
-            Format::All => 6,
+            Format::Glb => &[FileFormat::Glb],
+            Format::Gltf => &[FileFormat::Gltf],
+            Format::Obj => &[FileFormat::Obj],
+            Format::All => &FileFormat::STANDALONE,
+            Format::Blend => &[FileFormat::Blend],
+            Format::Usd => &[FileFormat::Usd],
         }
     }
 
-    /// The formats that need no other program (`all` writes each of the others; the
-    /// viewer's export menu offers these).
-    pub const STANDALONE: [Format; 5] = [
-        Format::Glb,
-        Format::Gltf,
-        Format::Obj,
-        Format::Usd,
-        Format::All,
-    ];
+    /// About how many times an animation's frame data the files take, all formats
+    /// together.
+    pub fn copies(self) -> u64 {
+        self.file_formats().iter().map(|f| f.copies()).sum()
+    }
+
+    /// The choices that need no other program, `all` last (the viewer's export menu
+    /// offers these).
+    pub fn standalone() -> Vec<Format> {
+        let mut list: Vec<Format> = Format::ALL
+            .into_iter()
+            .filter(|f| !f.file_formats().iter().any(|f| f.needs_blender()))
+            .collect();
+        list.sort_by_key(|&f| f == Format::All);
+        list
+    }
+
+    /// `--format`'s help: each choice and the files it writes.
+    pub fn help() -> String {
+        let one = |f: FileFormat| format!("{} ({})", f.name(), f.describe());
+        let standalone: Vec<String> = FileFormat::STANDALONE.into_iter().map(one).collect();
+        let others: Vec<String> = FileFormat::ALL
+            .into_iter()
+            .filter(|f| f.needs_blender())
+            .map(one)
+            .collect();
+        let names: Vec<&str> = FileFormat::STANDALONE.iter().map(|f| f.name()).collect();
+        format!(
+            "What to write: {}, all ({}), or {}. planet.toml is always written beside them.",
+            standalone.join(", "),
+            names.join(", "),
+            others.join(", ")
+        )
+    }
+}
+
+/// What each format's encoder reads: the planet, its parameters and the export's options,
+/// with the maps baked once for every format.
+pub(crate) struct Job<'t, 'a> {
+    pub(crate) planet: &'a Planet,
+    pub(crate) params: &'t Params,
+    /// The frames, maps and light that the glTF document (and the `.blend`'s) adds.
+    pub(crate) add: gltf::Additions<'t, 'a>,
+    pub(crate) blend: Option<&'t BlendOptions>,
 }
 
 /// One file of an export: its name and its contents (pieces borrowed from the meshes, or
@@ -96,14 +241,17 @@ pub struct EncodedFile<'a> {
 }
 
 impl<'a> EncodedFile<'a> {
-    fn owned(name: impl Into<String>, bytes: Vec<u8>) -> EncodedFile<'static> {
+    pub(crate) fn owned(name: impl Into<String>, bytes: Vec<u8>) -> EncodedFile<'static> {
         EncodedFile {
             name: name.into(),
             contents: Box::new(vec![Cow::<[u8]>::Owned(bytes)]),
         }
     }
 
-    fn new(name: impl Into<String>, contents: impl atomic::Contents + 'a) -> EncodedFile<'a> {
+    pub(crate) fn new(
+        name: impl Into<String>,
+        contents: impl atomic::Contents + 'a,
+    ) -> EncodedFile<'a> {
         EncodedFile {
             name: name.into(),
             contents: Box::new(contents),
@@ -151,55 +299,34 @@ pub fn encode<'a>(
 }
 
 /// [`encode`], with the options: the Blender that makes `Format::Blend`, baked textures.
+/// Each of the format's file formats writes its own files; the baked maps go beside those
+/// that name them by file, once.
 pub fn encode_with<'a>(
     planet: &'a Planet,
     params: &Params,
     format: Format,
     opts: &ExportOptions<'a>,
 ) -> Result<Vec<EncodedFile<'a>>, ExportError> {
-    let mut files = Vec::new();
     let baked = opts
         .texture
         .map(|n| crate::bake::bake_ground(params, &planet[Shell::Ground], n));
-    let textures = baked.as_ref();
-    let add = gltf::Additions {
-        textures,
-        frames: opts.frames,
-        light: opts.light,
+    let job = Job {
+        planet,
+        params,
+        add: gltf::Additions {
+            textures: baked.as_ref(),
+            frames: opts.frames,
+            light: opts.light,
+        },
+        blend: opts.blend.as_ref(),
     };
-    if format == Format::Blend {
-        let blend = opts
-            .blend
-            .as_ref()
-            .ok_or_else(|| ExportError::Blender("--format blend needs a Blender to run".into()))?;
-        files.push(EncodedFile::owned(
-            "planet.blend",
-            blend::encode_blend(planet, params, blend, add)?,
-        ));
+    let mut files = Vec::new();
+    for f in format.file_formats() {
+        files.extend(f.encode(&job)?);
     }
-    if matches!(format, Format::Glb | Format::All) {
-        files.push(EncodedFile::new(
-            "planet.glb",
-            gltf::encode_glb(planet, params, add)?,
-        ));
-    }
-    if matches!(format, Format::Gltf | Format::All) {
-        let (json, bin) = gltf::encode_gltf(planet, params, "planet.bin", add);
-        files.push(EncodedFile::owned("planet.gltf", json));
-        files.push(EncodedFile::new("planet.bin", bin));
-    }
-    if matches!(format, Format::Usd | Format::All) {
-        files.push(EncodedFile::new(
-            "planet.usdc",
-            usd::encode_usdc(planet, params, opts.frames, textures),
-        ));
-    }
-    if matches!(format, Format::Obj | Format::All) {
-        files.extend(obj_set(planet, params, opts.frames, textures.is_some()));
-    }
-    // The baked maps beside the files that name them (the OBJ set's MTL, the USD's
-    // textures), once.
-    if let (Some(t), Format::Obj | Format::Usd | Format::All) = (textures, format) {
+    if let Some(t) = &baked
+        && format.file_formats().iter().any(|f| f.maps_beside())
+    {
         let [color, normal] = TEXTURE_NAMES.map(texture_file);
         files.push(EncodedFile::owned(color, t.color_png.clone()));
         files.push(EncodedFile::owned(normal, t.normal_png.clone()));
@@ -209,71 +336,6 @@ pub fn encode_with<'a>(
         params.to_toml_string().into_bytes(),
     ));
     Ok(files)
-}
-
-/// The OBJ set: each shell's `.obj` (an animated shell's sequence `water_0001.obj`, ...,
-/// each frame built as it is written) and `.mtl`, the ground's naming the baked maps when
-/// `textured`.
-fn obj_set<'a>(
-    planet: &'a Planet,
-    params: &Params,
-    frames: Option<&'a Frames>,
-    textured: bool,
-) -> Vec<EncodedFile<'a>> {
-    let mut files = Vec::new();
-    for (shell, mesh) in planet.iter().filter(|(s, _)| s.in_obj()) {
-        let mtl = format!("{shell}.mtl");
-        match frames.filter(|f| f.info_of(shell).is_some()) {
-            Some(frames) => {
-                for k in 0..frames.animation.frame_count() {
-                    let name = format!("{}.obj", gltf::frame_name(shell, k));
-                    let obj = ObjFrame {
-                        frames,
-                        shell,
-                        k,
-                        mtl: mtl.clone(),
-                    };
-                    files.push(EncodedFile::new(name, obj));
-                }
-            }
-            None => files.push(EncodedFile::owned(
-                format!("{shell}.obj"),
-                obj_text(mesh, &mtl).into_bytes(),
-            )),
-        }
-        let maps = (shell == Shell::Ground && textured).then(|| TEXTURE_NAMES.map(texture_file));
-        let maps = maps.as_ref().map(|[c, n]| (c.as_str(), n.as_str()));
-        files.push(EncodedFile::owned(
-            mtl,
-            obj::encode_mtl_with_maps(shell, params, maps).into_bytes(),
-        ));
-    }
-    files
-}
-
-/// Frame `k`'s `.obj` of an animated shell, built when written.
-struct ObjFrame<'a> {
-    frames: &'a Frames,
-    shell: Shell,
-    k: usize,
-    mtl: String,
-}
-
-impl atomic::Contents for ObjFrame<'_> {
-    fn write_to(&self, out: &mut dyn std::io::Write) -> std::io::Result<()> {
-        let mesh = self.frames.mesh(self.shell, self.k);
-        out.write_all(obj_text(&mesh, &self.mtl).as_bytes())
-    }
-}
-
-/// The `.obj` text of `mesh`, its colours back to display values (the mesh holds linear
-/// colours for glTF).
-fn obj_text(mesh: &crate::mesh::Mesh, mtl: &str) -> String {
-    let srgb: Option<Vec<[f32; 3]>> = mesh
-        .colors
-        .as_ref()
-        .map(|c| c.iter().map(|c| c.map(linear_to_srgb)).collect());
-    obj::encode_obj(mesh, mtl, srgb.as_deref())
 }
 
 /// Encodes and writes `planet` into `dir`, all files or none. Returns the paths written.

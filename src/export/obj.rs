@@ -3,11 +3,76 @@
 //! `vt`, `vn`, and `f v/vt/vn`. The MTL carries the Phong constants of the original
 //! (Ka, Kd, Ks, Ns, and d for opacity).
 
+use super::{EncodedFile, Job, TEXTURE_NAMES, texture_file};
+use crate::animation::{Frames, frame_name};
+use crate::atomic;
+use crate::color::linear_to_srgb;
 use crate::material::phong;
 use crate::mesh::Mesh;
 use crate::params::Params;
 use crate::shell::Shell;
 use std::fmt::Write;
+
+/// The OBJ set: each shell's `.obj` (an animated shell's sequence `water_0001.obj`, ...,
+/// each frame built as it is written) and `.mtl`, the ground's naming the baked maps when
+/// there are (`planet export` writes them beside it).
+pub(crate) fn files<'a>(job: &Job<'_, 'a>) -> Vec<EncodedFile<'a>> {
+    let textured = job.add.textures.is_some();
+    let mut files = Vec::new();
+    for (shell, mesh) in job.planet.iter().filter(|(s, _)| s.in_obj()) {
+        let mtl = format!("{shell}.mtl");
+        match job.add.frames.filter(|f| f.info_of(shell).is_some()) {
+            Some(frames) => {
+                for k in 0..frames.animation.frame_count() {
+                    let name = format!("{}.obj", frame_name(shell, k));
+                    let obj = ObjFrame {
+                        frames,
+                        shell,
+                        k,
+                        mtl: mtl.clone(),
+                    };
+                    files.push(EncodedFile::new(name, obj));
+                }
+            }
+            None => files.push(EncodedFile::owned(
+                format!("{shell}.obj"),
+                obj_text(mesh, &mtl).into_bytes(),
+            )),
+        }
+        let maps = (shell == Shell::Ground && textured).then(|| TEXTURE_NAMES.map(texture_file));
+        let maps = maps.as_ref().map(|[c, n]| (c.as_str(), n.as_str()));
+        files.push(EncodedFile::owned(
+            mtl,
+            encode_mtl_with_maps(shell, job.params, maps).into_bytes(),
+        ));
+    }
+    files
+}
+
+/// Frame `k`'s `.obj` of an animated shell, built when written.
+struct ObjFrame<'a> {
+    frames: &'a Frames,
+    shell: Shell,
+    k: usize,
+    mtl: String,
+}
+
+impl atomic::Contents for ObjFrame<'_> {
+    fn write_to(&self, out: &mut dyn std::io::Write) -> std::io::Result<()> {
+        let mesh = self.frames.mesh(self.shell, self.k);
+        out.write_all(obj_text(&mesh, &self.mtl).as_bytes())
+    }
+}
+
+/// The `.obj` text of `mesh`, its colours back to display values (the mesh holds linear
+/// colours for glTF).
+fn obj_text(mesh: &Mesh, mtl: &str) -> String {
+    let srgb: Option<Vec<[f32; 3]>> = mesh
+        .colors
+        .as_ref()
+        .map(|c| c.iter().map(|c| c.map(linear_to_srgb)).collect());
+    encode_obj(mesh, mtl, srgb.as_deref())
+}
 
 /// The `.mtl` text for `shell`.
 pub fn encode_mtl(shell: Shell, params: &Params) -> String {

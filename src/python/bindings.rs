@@ -16,6 +16,7 @@ use crate::{Mesh, Params, Planet, Shell, shells, sphere::BaseSphere};
 use pyo3::exceptions::{PyOSError, PyValueError};
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyList, PyTuple};
+use rayon::prelude::*;
 use std::ffi::c_int;
 use std::sync::Arc;
 
@@ -66,12 +67,8 @@ impl PyParams {
     /// The parameters of a TOML file (`planet.toml`, `--config`), over the defaults.
     #[staticmethod]
     fn from_toml(path: std::path::PathBuf) -> PyResult<Self> {
-        let text = std::fs::read_to_string(&path)
-            .map_err(|e| PyOSError::new_err(format!("{}: {e}", path.display())))?;
         let mut inner = Params::default();
-        inner
-            .apply_toml(&text, &path.display().to_string())
-            .map_err(value_error)?;
+        inner.apply_toml_file(&path).map_err(value_error)?;
         inner.validate().map_err(value_error)?;
         Ok(PyParams { inner })
     }
@@ -374,7 +371,7 @@ fn base_sphere(p: &Params) -> Arc<BaseSphere> {
 /// which a fresh build would allocate and grow again every frame). A build that finds
 /// them taken by another thread's uses new ones.
 fn build_shell(shell: Shell, p: &Params, base: &BaseSphere) -> Mesh {
-    static KEPT: Kept<Shell, shells::ShellBuffers, { Shell::ALL.len() }> = Kept::new();
+    static KEPT: Kept<Shell, shells::ShellBuffers, { Shell::COUNT }> = Kept::new();
     let mut buffers = KEPT.take(&shell).unwrap_or_default();
     shells::build_into(shell, p, base, &mut buffers);
     let mesh = buffers.take_mesh();
@@ -407,9 +404,10 @@ fn checked_fps(fps: f64) -> PyResult<f64> {
     }
 }
 
-/// `frame(params, frame, fps=DEFAULT_FPS)`: the water and clouds of animation frame `frame`,
-/// exactly as frame `frame` of `planet export --animate` (same parameters, same fps),
-/// as `(water, clouds)` mesh dicts. The GIL is released while Rust builds.
+/// `frame(params, frame, fps=DEFAULT_FPS)`: the animated shells of animation frame `frame`,
+/// exactly as frame `frame` of `planet export --animate` (same parameters, same fps), as a
+/// tuple of mesh dicts in `ANIMATED` order (water, clouds). The GIL is released while Rust
+/// builds them, side by side.
 #[pyfunction]
 #[pyo3(signature = (params, frame, fps = crate::animation::DEFAULT_FPS as f64))]
 fn frame<'py>(
@@ -420,14 +418,18 @@ fn frame<'py>(
 ) -> PyResult<Bound<'py, PyTuple>> {
     let mut p = params_of(params)?;
     p.time = frame_time(p.time, frame, checked_fps(fps)?);
-    let (w, c) = py.detach(|| {
+    let meshes: Vec<Mesh> = py.detach(|| {
         let base = base_sphere(&p);
-        rayon::join(
-            || build_shell(Shell::Water, &p, &base),
-            || build_shell(Shell::Clouds, &p, &base),
-        )
+        Shell::ANIMATED
+            .par_iter()
+            .map(|&shell| build_shell(shell, &p, &base))
+            .collect()
     });
-    PyTuple::new(py, [mesh_dict(py, w)?, mesh_dict(py, c)?])
+    let dicts = meshes
+        .into_iter()
+        .map(|m| mesh_dict(py, m))
+        .collect::<PyResult<Vec<_>>>()?;
+    PyTuple::new(py, dicts)
 }
 
 /// `export(params=None, out="out", format="glb", texture=None, light="blender")`: writes
@@ -564,13 +566,6 @@ fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
         "SHELLS",
         Shell::ALL.iter().map(|s| s.name()).collect::<Vec<_>>(),
     )?;
-    m.add(
-        "ANIMATED",
-        Shell::ALL
-            .iter()
-            .filter(|s| s.is_animated())
-            .map(|s| s.name())
-            .collect::<Vec<_>>(),
-    )?;
+    m.add("ANIMATED", Shell::ANIMATED.map(Shell::name).to_vec())?;
     Ok(())
 }

@@ -3,6 +3,7 @@
 //! with its effect, range and default as its docstring. A test keeps the file equal to
 //! [`python_stub`] (`LITTLE_PLANET_BLESS=1` rewrites it).
 
+use crate::Shell;
 use crate::export::Format;
 use crate::export::gltf::Light;
 use crate::params::{ParamKind, Params, Preset};
@@ -25,7 +26,16 @@ fn literal(names: &[&str]) -> String {
 
 /// The text of `__init__.pyi`.
 pub(crate) fn python_stub() -> String {
-    let mut s = String::from(STUB_HEAD);
+    let names = |shells: &[Shell]| {
+        shells
+            .iter()
+            .map(|s| s.name())
+            .collect::<Vec<_>>()
+            .join(", ")
+    };
+    let mut s = STUB_HEAD
+        .replace("ALL_SHELLS", &names(&Shell::ALL))
+        .replace("ANIMATED_SHELLS", &names(&Shell::ANIMATED));
     s.push_str("class Params:\n");
     s.push_str(
         "    \"\"\"The planet's parameters, checked by the CLI's table: a bad value raises\n    \
@@ -61,11 +71,16 @@ pub(crate) fn python_stub() -> String {
             spec.group.name(),
         ));
     }
-    let formats: Vec<&str> = Format::STANDALONE.iter().map(|f| f.name()).collect();
+    let formats: Vec<&str> = Format::standalone().iter().map(|f| f.name()).collect();
     s.push_str(
         &STUB_TAIL
             .replace("FORMATS", &literal(&formats))
             .replace("LIGHTS", &literal(Light::NAMES))
+            .replace(
+                "FRAME_MESHES",
+                &vec!["Mesh"; Shell::ANIMATED_COUNT].join(", "),
+            )
+            .replace("ANIMATED_SHELLS", &names(&Shell::ANIMATED))
             .replace(
                 "DEFAULT_FPS",
                 &format!("{:.1}", crate::animation::DEFAULT_FPS as f64),
@@ -84,9 +99,9 @@ import numpy.typing as npt
 
 __version__: str
 SHELLS: list[str]
-"""The shells in export order: ground, water, clouds, atmosphere, sun."""
+"""The shells in export order: ALL_SHELLS."""
 ANIMATED: list[str]
-"""The shells that move with time, which `frame` builds: water, clouds."""
+"""The shells that move with time, which `frame` builds: ANIMATED_SHELLS."""
 DEFAULT_FPS: float
 """The frames a second of `frame` and `frame_time` where `fps` is not given: `planet export --fps`'s default."""
 
@@ -124,8 +139,8 @@ const STUB_TAIL: &str = r#"
 def build(params: Params | dict[str, float | int | str] | None = None, shells: list[str] | None = None) -> dict[str, Mesh]:
     """The planet's shells (all, or those named), keyed by name. Releases the GIL."""
 
-def frame(params: Params | dict[str, float | int | str] | None, frame: float, fps: float = DEFAULT_FPS) -> tuple[Mesh, Mesh]:
-    """The water and clouds of animation frame `frame`: frame `frame` of
+def frame(params: Params | dict[str, float | int | str] | None, frame: float, fps: float = DEFAULT_FPS) -> tuple[FRAME_MESHES]:
+    """The animated shells (ANIMATED_SHELLS, as `ANIMATED`) of animation frame `frame`: frame `frame` of
     `planet export --animate` at `fps`, bit for bit. Releases the GIL."""
 
 def edges(indices: npt.NDArray[np.uint32]) -> tuple[npt.NDArray[np.int32], npt.NDArray[np.int32]]:

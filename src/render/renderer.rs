@@ -49,7 +49,7 @@ uniform_struct! {
         /// rgba: wireframe colour.
         wire: [f32; 4],
         /// Indexed by `SHELL_*`.
-        materials: [MaterialUniform; Shell::ALL.len()],
+        materials: [MaterialUniform; Shell::COUNT],
         fields: FieldsUniform,
     }
 }
@@ -59,7 +59,7 @@ uniform_struct! {
 #[derive(Clone, Debug)]
 pub struct Look {
     /// The shells' Phong materials, in [`Shell`] order (the exporters' table).
-    pub(crate) materials: [Phong; 5],
+    pub(crate) materials: [Phong; Shell::COUNT],
     pub ground: GroundField,
     pub water: WaterField,
     pub clouds: CloudField,
@@ -160,7 +160,7 @@ pub struct Renderer {
     pub(crate) layout: wgpu::PipelineLayout,
     pub(crate) bind_group: wgpu::BindGroup,
     pub(crate) uniform: wgpu::Buffer,
-    shells: [wgpu::RenderPipeline; 5],
+    shells: [wgpu::RenderPipeline; Shell::COUNT],
     wire: wgpu::RenderPipeline,
     divider: wgpu::RenderPipeline,
     meshes: PerShell<GpuMesh>,
@@ -509,14 +509,7 @@ impl Renderer {
         let [x, y, w, h] = viewport;
         pass.set_viewport(x, y, w, h, 0.0, 1.0);
         pass.set_bind_group(0, &self.bind_group, &[]);
-        const ORDER: [Shell; 5] = [
-            Shell::Ground,
-            Shell::Sun,
-            Shell::Water,
-            Shell::Clouds,
-            Shell::Atmosphere,
-        ];
-        for shell in ORDER {
+        for shell in Shell::DRAW_ORDER {
             let mesh = &self.meshes[shell];
             if !view.visible.has(shell) || mesh.index_count == 0 {
                 continue;

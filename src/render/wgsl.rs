@@ -131,7 +131,7 @@ pub fn constants() -> String {
             shell.index()
         );
     }
-    let _ = writeln!(s, "const SHELL_COUNT: u32 = {}u;", Shell::ALL.len());
+    let _ = writeln!(s, "const SHELL_COUNT: u32 = {}u;", Shell::COUNT);
     for mode in Shading::ALL {
         let _ = writeln!(
             s,

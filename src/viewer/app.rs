@@ -247,15 +247,11 @@ impl Viewer {
             frames_job: {
                 // The per-frame update keeps its buffers between frames.
                 let mut animator: Option<shells::Animator> = None;
-                Latest::spawn("water+clouds", move |(p, _): (Params, ShellSet)| {
+                Latest::spawn("animated shells", move |(p, _): (Params, ShellSet)| {
                     let t = Instant::now();
                     let a = animator.get_or_insert_with(|| shells::Animator::new(&p));
-                    let (water, clouds) = a.update(&p);
                     Built {
-                        meshes: vec![
-                            (Shell::Water, water.clone()),
-                            (Shell::Clouds, clouds.clone()),
-                        ],
+                        meshes: a.update(&p).map(|(s, m)| (s, m.clone())).to_vec(),
                         ms: t.elapsed().as_secs_f64() * 1e3,
                         tau: p.time,
                     }

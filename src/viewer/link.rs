@@ -10,59 +10,11 @@ use crate::render::{Shading, View};
 /// The view's keys beside the table's.
 const VIEW_KEYS: [&str; 3] = ["shading", "wireframe", "play"];
 
-/// `text` with the characters that a fragment's `key=value&...` cannot hold as `%XX`.
-// The page writes its link; the window only reads one.
-#[cfg_attr(not(any(target_arch = "wasm32", test)), allow(dead_code))]
-fn escape(text: &str) -> String {
-    let mut out = String::new();
-    for b in text.bytes() {
-        match b {
-            b'A'..=b'Z' | b'a'..=b'z' | b'0'..=b'9' | b'-' | b'_' | b'.' | b'~' | b'+' => {
-                out.push(b as char)
-            }
-            _ => out.push_str(&format!("%{b:02X}")),
-        }
-    }
-    out
-}
-
-/// `%XX` decoded (a malformed escape stays as written).
-fn unescape(text: &str) -> String {
-    let bytes = text.as_bytes();
-    let mut out = Vec::with_capacity(bytes.len());
-    let mut i = 0;
-    while i < bytes.len() {
-        let hex = bytes.get(i + 1..i + 3).and_then(|h| {
-            std::str::from_utf8(h)
-                .ok()
-                .and_then(|h| u8::from_str_radix(h, 16).ok())
-        });
-        match (bytes[i], hex) {
-            (b'%', Some(b)) => {
-                out.push(b);
-                i += 3;
-            }
-            (b, _) => {
-                out.push(b);
-                i += 1;
-            }
-        }
-    }
-    String::from_utf8_lossy(&out).into_owned()
-}
-
 /// The fragment (without `#`) for what `state` shows.
 // The page writes its link; the window only reads one.
 #[cfg_attr(not(any(target_arch = "wasm32", test)), allow(dead_code))]
 pub(crate) fn write(state: &UiState) -> String {
-    let defaults = Params::default();
-    let mut parts = Vec::new();
-    for spec in Params::specs() {
-        let now = state.params.value_text(spec.key);
-        if now != defaults.value_text(spec.key) {
-            parts.push(format!("{}={}", spec.key, escape(&now)));
-        }
-    }
+    let mut parts = crate::link::write(&state.params);
     let view = View::default();
     if state.view.shading != view.shading {
         parts.push(format!("shading={}", state.view.shading.name()));
@@ -91,19 +43,14 @@ fn switch(key: &str, value: &str) -> Result<bool, String> {
 /// and view become the link's. Each refused assignment keeps its default; their messages,
 /// in the link's order.
 pub(crate) fn read(state: &mut UiState, link: &str) -> Vec<String> {
-    let link = link.strip_prefix('#').unwrap_or(link);
-    let mut params = Params::default();
+    let fragment = crate::link::read(link, &VIEW_KEYS);
     let mut view = View {
         camera: state.view.camera,
         ..View::default()
     };
     let mut playing = true;
-    let mut errors = Vec::new();
-    for part in link.split('&').filter(|p| !p.is_empty()) {
-        let (key, value) = match part.split_once('=') {
-            Some((k, v)) => (unescape(k), unescape(v)),
-            None => (unescape(part), String::new()),
-        };
+    let mut errors = fragment.errors;
+    for (key, value) in &fragment.other {
         let done = match key.as_str() {
             "shading" => value
                 .parse::<Shading>()
@@ -114,23 +61,16 @@ pub(crate) fn read(state: &mut UiState, link: &str) -> Vec<String> {
                         Shading::NAMES.join(", ")
                     )
                 }),
-            "wireframe" => switch(&key, &value).map(|on| view.wireframe = on),
-            "play" => switch(&key, &value).map(|on| playing = on),
-            _ => {
-                let mut p = params.clone();
-                p.set(&key, &value)
-                    .and_then(|_| p.validate())
-                    .and_then(|_| crate::memory::check(&p))
-                    .map(|_| params = p)
-                    .map_err(|e| e.to_string())
-            }
+            "wireframe" => switch(key, value).map(|on| view.wireframe = on),
+            "play" => switch(key, value).map(|on| playing = on),
+            _ => unreachable!("crate::link::read hands back only VIEW_KEYS"),
         };
         if let Err(e) = done {
             errors.push(e);
         }
     }
     debug_assert!(VIEW_KEYS.iter().all(|k| Params::spec(k).is_err()));
-    state.params = params;
+    state.params = fragment.params;
     state.view = view;
     state.playing = playing;
     state.time_s = state.params.time / crate::scene::TAU_PER_SECOND;
@@ -191,13 +131,5 @@ mod tests {
             "{errors:?}"
         );
         assert_eq!(errors.len(), 2);
-    }
-
-    #[test]
-    fn escapes_round_trip() {
-        for text in ["#a0b1c2", "a b&c=d%", "plain"] {
-            assert_eq!(unescape(&escape(text)), text);
-        }
-        assert_eq!(unescape("%zz%4"), "%zz%4");
     }
 }

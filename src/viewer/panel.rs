@@ -248,7 +248,7 @@ fn output_controls(ui: &mut egui::Ui, panel: &mut PanelState, actions: &mut Acti
                 egui::ComboBox::from_id_salt("format")
                     .selected_text(panel.export_format.name())
                     .show_ui(ui, |ui| {
-                        for f in Format::STANDALONE {
+                        for f in Format::standalone() {
                             ui.selectable_value(&mut panel.export_format, f, f.name());
                         }
                     });

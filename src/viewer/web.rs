@@ -192,7 +192,7 @@ impl eframe::App for PageApp {
 pub async fn start(canvas: web_sys::HtmlCanvasElement) -> Result<(), JsValue> {
     std::panic::set_hook(Box::new(|info| {
         let msg = format!("the viewer stopped: {info}");
-        status_line(&crate::error::one_line(msg.clone()));
+        status_line(&little_planet_core::error::one_line(msg.clone()));
         web_sys::console::error_1(&msg.into());
     }));
     let hash = document()

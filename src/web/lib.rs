@@ -8,7 +8,7 @@
 use js_sys::{Array, Float32Array, Object, Reflect, Uint8Array, Uint32Array};
 use little_planet::animation::frame_time;
 use little_planet::export::gltf::Light;
-use little_planet::export::{self, ExportOptions, Format};
+use little_planet::export::{self, ExportOptions, FileFormat};
 use little_planet::params::ParamKind;
 use little_planet::{Mesh, ParamError, Params, Planet, Shell};
 use wasm_bindgen::prelude::*;
@@ -169,7 +169,7 @@ pub fn build(values: JsValue) -> Result<Object, JsValue> {
     Ok(obj)
 }
 
-/// `frame(values, k, fps = defaultFps())`: the water and clouds of frame `k` of `planet
+/// `frame(values, k, fps = defaultFps())`: the animated shells (water, clouds) of frame `k` of `planet
 /// export --animate` with these parameters at `fps` frames a second.
 #[wasm_bindgen]
 pub fn frame(values: JsValue, k: f64, fps: Option<f64>) -> Result<Object, JsValue> {
@@ -185,7 +185,7 @@ pub fn frame(values: JsValue, k: f64, fps: Option<f64>) -> Result<Object, JsValu
     p.time = frame_time(p.time, k, fps);
     let base = little_planet::sphere::BaseSphere::new(p.sphere, p.segments);
     let obj = Object::new();
-    for shell in [Shell::Water, Shell::Clouds] {
+    for shell in Shell::ANIMATED {
         let mesh = little_planet::shells::build(shell, &p, &base);
         set(&obj, shell.name(), mesh_object(&mesh));
     }
@@ -199,20 +199,16 @@ pub fn default_fps() -> f64 {
     little_planet::animation::DEFAULT_FPS as f64
 }
 
-/// The bytes of `name` among the files `format` encodes.
-fn encoded(
-    values: &JsValue,
-    format: Format,
-    name: &str,
-    light: Light,
-) -> Result<Uint8Array, JsValue> {
+/// The bytes of the one file of `format`, as `planet export` encodes it.
+fn encoded(values: &JsValue, format: FileFormat, light: Light) -> Result<Uint8Array, JsValue> {
+    let name = format.file().expect("a format of one file");
     let p = params_of(values)?;
     let planet = Planet::build(&p, |_| {});
     let opts = ExportOptions {
         light,
         ..ExportOptions::default()
     };
-    let files = export::encode_with(&planet, &p, format, &opts).map_err(error)?;
+    let files = export::encode_with(&planet, &p, format.choice(), &opts).map_err(error)?;
     let file = files
         .iter()
         .find(|f| f.name == name)
@@ -230,13 +226,13 @@ pub fn export_glb(values: JsValue, light: Option<String>) -> Result<Uint8Array, 
             .parse()
             .map_err(|allowed| error(ParamError::invalid("light", l, allowed)))?,
     };
-    encoded(&values, Format::Glb, "planet.glb", light)
+    encoded(&values, FileFormat::Glb, light)
 }
 
 /// `exportUsd(values)`: `planet export --format usd`'s `planet.usdc`, byte for byte.
 #[wasm_bindgen(js_name = exportUsd)]
 pub fn export_usd(values: JsValue) -> Result<Uint8Array, JsValue> {
-    encoded(&values, Format::Usd, "planet.usdc", Light::default())
+    encoded(&values, FileFormat::Usd, Light::default())
 }
 
 /// `toml(values)`: the `planet.toml` every export writes beside its files.

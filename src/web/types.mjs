@@ -30,6 +30,8 @@ const fields = lp
   )
   .join("");
 const shells = Object.keys(lp.build({ segments: 3 }));
+// The animated shells, as frame() keys them.
+const animated = Object.keys(lp.frame({ segments: 3 }, 0));
 const d = `// Written by src/web/types.mjs from the parameter table: do not edit.
 
 /** Every parameter of the planet, as the CLI's table defines it. */
@@ -76,8 +78,8 @@ export function specs(): ParamSpec[];
 export function params(values?: Partial<Params>): Params;
 /** Every shell of the planet, as \`planet export\` builds them. */
 export function build(values?: Partial<Params>): Planet;
-/** The water and clouds of frame \`k\` of \`planet export --animate\` at \`fps\` (omitted: ${lp.defaultFps()}, \`defaultFps()\`). */
-export function frame(values: Partial<Params> | undefined, k: number, fps?: number): { water: Shell; clouds: Shell };
+/** The animated shells (${animated.join(", ")}) of frame \`k\` of \`planet export --animate\` at \`fps\` (omitted: ${lp.defaultFps()}, \`defaultFps()\`). */
+export function frame(values: Partial<Params> | undefined, k: number, fps?: number): { ${animated.map((s) => `${s}: Shell`).join("; ")} };
 /** The frames a second of \`frame\` where \`fps\` is omitted: \`planet export --fps\`'s default. */
 export function defaultFps(): number;
 /** \`planet export\`'s planet.glb, byte for byte (\`light\` as --light). */

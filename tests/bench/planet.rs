@@ -85,7 +85,11 @@ fn frame(c: &mut Criterion) {
             b.iter(|| {
                 tau += 0.0667; // one 60 Hz frame at 4 units per second
                 params.time = tau;
-                animator.update(&params).1.vertex_count()
+                animator
+                    .update(&params)
+                    .iter()
+                    .map(|(_, m)| m.vertex_count())
+                    .sum::<usize>()
             })
         });
     }

@@ -81,7 +81,7 @@ fn the_addon_builds_animates_saves_reopens_and_renders_the_planet() {
     };
     let frames = Frames::new(&params, Animation::new(1.0, 24, false).unwrap(), |_| {});
     for f in [1usize, 2, 4] {
-        let (water, clouds) = frames.frame(f - 1);
+        let [(_, water), (_, clouds)] = frames.frame(f - 1);
         assert_eq!(
             f32s(&dir.join(format!("water_{f}.bin"))),
             water.positions.concat(),
@@ -147,7 +147,7 @@ fn the_addon_builds_animates_saves_reopens_and_renders_the_planet() {
         .arg("--")
         .arg(&dir);
     run(cmd);
-    let (water, clouds) = frames.frame(0);
+    let [(_, water), (_, clouds)] = frames.frame(0);
     assert_eq!(
         f32s(&dir.join("water_reopened.bin")),
         water.positions.concat()

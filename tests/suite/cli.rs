@@ -162,6 +162,7 @@ fn rejects_with(code: i32, name: &str, args: &[&str], expect: &[&str]) {
     assert!(o.status.success());
     std::fs::write(dir.join("bad.toml"), "altitude = 50\ncloud_limit = \"x\n").unwrap();
     std::fs::write(dir.join("afile"), "not a folder").unwrap();
+    std::fs::write(dir.join("latin1.toml"), b"cloud_color = \"caf\xe9\"\n").unwrap();
     let before = snapshot(&dir);
     let o = planet(&dir, args);
     assert_eq!(o.status.code(), Some(code), "{args:?}: {}", stderr(&o));
@@ -302,11 +303,21 @@ fn bad_input_is_refused_with_one_clear_message() {
         &["export", "--config", "bad.toml"],
         &["bad.toml:2:", "TOML"],
     );
-    rejects_with(
-        1,
+    // A config the user named that is no TOML text at all is theirs to correct too.
+    rejects(
         "missing-config",
         &["export", "--config", "nope.toml"],
-        &["nope.toml"],
+        &["config file nope.toml", "no such file", "TOML"],
+    );
+    rejects(
+        "folder-config",
+        &["export", "--config", "."],
+        &["config file .", "is a folder", "TOML"],
+    );
+    rejects(
+        "latin1-config",
+        &["export", "--config", "latin1.toml"],
+        &["config file latin1.toml", "not UTF-8", "byte 18"],
     );
     rejects(
         "too-large",

@@ -170,25 +170,9 @@ fn every_bound_of_every_parameter_is_accepted_as_written() {
     assert!(checked >= 30, "{checked} bounds");
 }
 
-/// What the fuzz targets (src/fuzz) check of one input: valid parameters, which come back
-/// from their `planet.toml` as they were, or one line of the table's message.
-fn holds(input: &[u8], parse: impl Fn(&mut Params, &str) -> Result<(), ParamError>) {
-    let Ok(text) = std::str::from_utf8(input) else {
-        return;
-    };
-    let mut p = Params::default();
-    match parse(&mut p, text).and_then(|()| p.validate()) {
-        Ok(()) => {
-            let mut q = Params::default();
-            q.apply_toml(&p.to_toml_string(), "planet.toml").unwrap();
-            assert_eq!(
-                p, q,
-                "{text:?}: planet.toml does not give the parameters back"
-            );
-        }
-        Err(e) => assert!(!e.to_string().contains('\n'), "{text:?}: {e}"),
-    }
-}
+// The fuzz targets' own checks (src/fuzz/src/lib.rs), so that the replay is the fuzzing's.
+#[path = "../../src/fuzz/src/lib.rs"]
+mod fuzz_checks;
 
 /// The fuzzers' corpus (tests/data/fuzz, grown by `bash src/fuzz/run.sh`), replayed through
 /// the parsers as the fuzz targets run them.
@@ -200,14 +184,20 @@ fn the_fuzz_corpus_replays_through_the_parsers() {
         ("toml_config", |p, t| p.apply_toml(t, "fuzz.toml")),
         ("set_assignment", |p, t| p.set_assignment(t)),
     ];
-    for (target, parse) in targets {
+    let inputs_of = |target: &str| -> Vec<std::path::PathBuf> {
         let inputs: Vec<_> = std::fs::read_dir(root.join(target))
             .unwrap()
             .map(|e| e.unwrap().path())
             .collect();
         assert!(inputs.len() >= 10, "{target}: {} inputs", inputs.len());
-        for input in inputs {
-            holds(&std::fs::read(&input).unwrap(), parse);
+        inputs
+    };
+    for input in inputs_of("link_fragment") {
+        fuzz_checks::link_holds(&std::fs::read(&input).unwrap());
+    }
+    for (target, parse) in targets {
+        for input in inputs_of(target) {
+            fuzz_checks::holds(&std::fs::read(&input).unwrap(), parse);
         }
     }
 }

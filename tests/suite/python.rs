@@ -85,7 +85,7 @@ fn build_and_frame_give_the_librarys_meshes_bit_for_bit() {
         Animation::new(1.0, 30, false).unwrap(),
         |_| {},
     );
-    let (w, c) = frames.frame(5);
+    let [(_, w), (_, c)] = frames.frame(5);
     assert_eq!(
         f32s(&std::fs::read(dir.join("w5.pos")).unwrap()),
         w.positions.concat()
@@ -101,7 +101,7 @@ fn build_and_frame_give_the_librarys_meshes_bit_for_bit() {
     // A frame after another: the module keeps the cut's scratch between builds.
     assert_eq!(
         f32s(&std::fs::read(dir.join("c2.pos")).unwrap()),
-        frames.frame(2).1.positions.concat()
+        frames.frame(2)[1].1.positions.concat()
     );
     assert_ne!(w.positions, planet[Shell::Water].positions, "frame 5 moved");
     assert_eq!(printed.trim(), "['planet.glb', 'planet.toml']");

@@ -129,7 +129,7 @@ fn expected(dir: &Path, case: &Case) -> BTreeMap<String, (Shell, Mesh)> {
         match frames.as_ref().filter(|f| f.info_of(shell).is_some()) {
             Some(f) => {
                 for k in 0..f.animation.frame_count() {
-                    let name = little_planet::export::gltf::frame_name(shell, k);
+                    let name = little_planet::animation::frame_name(shell, k);
                     meshes.insert(name, (shell, f.mesh(shell, k)));
                 }
             }

@@ -195,18 +195,16 @@ fn the_animator_gives_the_same_water_and_clouds_as_a_fresh_build() {
         for t in [0.0f32, 3.7, 0.4, 11.0] {
             p.time = t;
             let planet = common::build(&p);
-            let (water, clouds) = animator.update(&p);
-            assert_eq!(water, &planet[Shell::Water], "{method:?} water at t={t}");
-            assert_eq!(clouds, &planet[Shell::Clouds], "{method:?} clouds at t={t}");
+            for (shell, mesh) in animator.update(&p) {
+                assert_eq!(mesh, &planet[shell], "{method:?} {shell} at t={t}");
+            }
         }
         // A new base sphere starts over.
         p.segments = 20;
         let planet = common::build(&p);
-        let (water, clouds) = animator.update(&p);
-        assert_eq!(
-            (water, clouds),
-            (&planet[Shell::Water], &planet[Shell::Clouds])
-        );
+        for (shell, mesh) in animator.update(&p) {
+            assert_eq!(mesh, &planet[shell], "{shell} on the new base sphere");
+        }
     }
 }
 

@@ -153,7 +153,7 @@ fn time_samples_are_the_flipbooks_frames() {
     for k in 0..n {
         let t = k + 1;
         for shell in [Shell::Water, Shell::Clouds] {
-            let name = little_planet::export::gltf::frame_name(shell, k);
+            let name = little_planet::animation::frame_name(shell, k);
             let node = doc.nodes().find(|x| x.name() == Some(&name)).unwrap();
             let prim = node.mesh().unwrap().primitives().next().unwrap();
             let reader = prim.reader(|b| Some(&buffers[b.index()]));

@@ -13,6 +13,10 @@ pub enum ParamError {
     },
     #[error("unknown preset `{name}`; presets: {known}")]
     UnknownPreset { name: String, known: String },
+    #[error(
+        "config file {path}: {reason}; expected a UTF-8 TOML file of parameters (`planet params` lists them)"
+    )]
+    ConfigFile { path: String, reason: String },
     #[error("{file}:{line}:{col}: malformed TOML: {message}")]
     Toml {
         file: String,

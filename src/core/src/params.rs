@@ -549,6 +549,31 @@ impl Params {
             })
     }
 
+    /// Applies the keys of the TOML file at `path` (`--config`, `planet.toml`,
+    /// `Params.from_toml`). A file that cannot be read as one (a folder, a missing file,
+    /// text that is not UTF-8) is the user's to correct: [`ParamError::ConfigFile`].
+    pub fn apply_toml_file(&mut self, path: &std::path::Path) -> Result<(), ParamError> {
+        let origin = crate::error::one_line(path.display().to_string());
+        let refuse = |reason: String| ParamError::ConfigFile {
+            path: origin.clone(),
+            reason,
+        };
+        if path.is_dir() {
+            return Err(refuse("is a folder".into()));
+        }
+        let bytes = std::fs::read(path).map_err(|e| {
+            refuse(match e.kind() {
+                std::io::ErrorKind::NotFound => "no such file".into(),
+                _ => format!("cannot be read ({e})"),
+            })
+        })?;
+        let text = String::from_utf8(bytes).map_err(|e| {
+            let at = e.utf8_error().valid_up_to();
+            refuse(format!("is not UTF-8 text (byte {at} is not)"))
+        })?;
+        self.apply_toml(&text, &origin)
+    }
+
     /// Applies a TOML document's keys (a `--config` file or `planet.toml`).
     pub fn apply_toml(&mut self, text: &str, origin: &str) -> Result<(), ParamError> {
         let table: toml::Table = text.parse().map_err(|e: toml::de::Error| {

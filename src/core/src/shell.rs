@@ -5,43 +5,93 @@
 use std::fmt;
 use std::ops::{Index, IndexMut};
 
-/// One shell of the planet, in the original's order (ground, water, clouds, atmosphere),
-/// then the sun.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
-pub enum Shell {
+/// The one list of shells: the enum, [`Shell::ALL`], [`Shell::COUNT`] and [`Shell::name`]
+/// come from it, and every per-shell table ([`PerShell`], [`ShellSet`]) is sized by it. A
+/// new shell is one line here and an arm in each fact below, which the compiler asks for.
+macro_rules! shells {
+    ($($(#[$doc:meta])* $variant:ident = $name:literal,)*) => {
+        /// One shell of the planet, in the original's order (ground, water, clouds,
+        /// atmosphere), then the sun.
+        #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
+        pub enum Shell {
+            $($(#[$doc])* $variant,)*
+        }
+
+        impl Shell {
+            /// How many shells there are: the length of every per-shell table.
+            pub const COUNT: usize = <[&str]>::len(&[$($name),*]);
+            /// Every shell, in export order.
+            pub const ALL: [Shell; Shell::COUNT] = [$(Shell::$variant),*];
+
+            /// The shell's name: the glTF node and mesh name, the OBJ file's stem, the
+            /// shader's `fs_` suffix, the bindings' key.
+            pub const fn name(self) -> &'static str {
+                match self {
+                    $(Shell::$variant => $name,)*
+                }
+            }
+        }
+    };
+}
+
+shells! {
     /// The displaced ground ("surface"), with the biome colours.
-    Ground = 0,
+    Ground = "ground",
     /// The animated water ("ocean").
-    Water = 1,
+    Water = "water",
     /// The animated clouds, cut along the cloud limit.
-    Clouds = 2,
+    Clouds = "clouds",
     /// The transparent atmosphere sphere.
-    Atmosphere = 3,
+    Atmosphere = "atmosphere",
     /// The small unlit sphere at the light.
-    Sun = 4,
+    Sun = "sun",
 }
 
 impl Shell {
-    /// Every shell, in export order.
-    pub const ALL: [Shell; 5] = [
-        Shell::Ground,
-        Shell::Water,
-        Shell::Clouds,
-        Shell::Atmosphere,
-        Shell::Sun,
-    ];
-
-    /// The shell's name: the glTF node and mesh name, the OBJ file's stem, the shader's
-    /// `fs_` suffix.
-    pub const fn name(self) -> &'static str {
-        match self {
-            Shell::Ground => "ground",
-            Shell::Water => "water",
-            Shell::Clouds => "clouds",
-            Shell::Atmosphere => "atmosphere",
-            Shell::Sun => "sun",
+    /// The animated shells ([`Shell::is_animated`]), in [`Shell::ALL`] order: the shells of
+    /// every frame, of the per-frame update, of the bindings' `frame` and of the add-on's
+    /// keyframes.
+    pub const ANIMATED: [Shell; Shell::ANIMATED_COUNT] = {
+        let mut out = [Shell::Ground; Shell::ANIMATED_COUNT];
+        let (mut i, mut n) = (0, 0);
+        while i < Shell::COUNT {
+            if Shell::ALL[i].is_animated() {
+                out[n] = Shell::ALL[i];
+                n += 1;
+            }
+            i += 1;
         }
-    }
+        out
+    };
+    /// How many shells are animated.
+    pub const ANIMATED_COUNT: usize = {
+        let (mut i, mut n) = (0, 0);
+        while i < Shell::COUNT {
+            if Shell::ALL[i].is_animated() {
+                n += 1;
+            }
+            i += 1;
+        }
+        n
+    };
+    /// The order the renderer draws the shells in ([`Shell::draw_rank`]): the opaque ones
+    /// first, then the transparent ones from the inside out.
+    pub const DRAW_ORDER: [Shell; Shell::COUNT] = {
+        let mut out = Shell::ALL;
+        // An insertion sort: `sort_by_key` is not const.
+        let mut i = 1;
+        while i < Shell::COUNT {
+            let mut j = i;
+            while j > 0 && out[j - 1].draw_rank() > out[j].draw_rank() {
+                let t = out[j];
+                out[j] = out[j - 1];
+                out[j - 1] = t;
+                j -= 1;
+            }
+            i += 1;
+        }
+        out
+    };
 
     /// The shell's position in [`Shell::ALL`] (and in every per-shell array).
     pub const fn index(self) -> usize {
@@ -51,7 +101,10 @@ impl Shell {
     /// Whether the shell casts shadows: only the ground did in the original (the Blender
     /// scene turns the others' shadows off).
     pub const fn casts_shadow(self) -> bool {
-        matches!(self, Shell::Ground)
+        match self {
+            Shell::Ground => true,
+            Shell::Water | Shell::Clouds | Shell::Atmosphere | Shell::Sun => false,
+        }
     }
 
     /// Whether the shell moves with time (the original's tau): water and clouds.
@@ -65,7 +118,10 @@ impl Shell {
     /// Whether the shell's triangles change with time: the clouds, cut along the cloud
     /// limit (Blender can motion-blur only a mesh whose topology stays).
     pub const fn changes_topology(self) -> bool {
-        matches!(self, Shell::Clouds)
+        match self {
+            Shell::Clouds => true,
+            Shell::Ground | Shell::Water | Shell::Atmosphere | Shell::Sun => false,
+        }
     }
 
     /// Whether an OBJ export holds the shell: the sun is only in glTF, beside its light.
@@ -78,13 +134,32 @@ impl Shell {
 
     /// Whether the shell is the same mesh for every parameter set: the sun, a fixed sphere.
     pub const fn is_fixed(self) -> bool {
-        matches!(self, Shell::Sun)
+        match self {
+            Shell::Sun => true,
+            Shell::Ground | Shell::Water | Shell::Clouds | Shell::Atmosphere => false,
+        }
     }
 
     /// Whether the shell's node sits at the light (the sun); every other shell is centred
     /// on the origin.
     pub const fn at_light(self) -> bool {
-        matches!(self, Shell::Sun)
+        match self {
+            Shell::Sun => true,
+            Shell::Ground | Shell::Water | Shell::Clouds | Shell::Atmosphere => false,
+        }
+    }
+
+    /// Where the renderer draws the shell in [`Shell::DRAW_ORDER`], lowest first: the
+    /// opaque ground and sun, then the transparent shells from the inside out, each
+    /// blending over what lies below it.
+    pub const fn draw_rank(self) -> u8 {
+        match self {
+            Shell::Ground => 0,
+            Shell::Sun => 1,
+            Shell::Water => 2,
+            Shell::Clouds => 3,
+            Shell::Atmosphere => 4,
+        }
     }
 }
 
@@ -96,7 +171,7 @@ impl fmt::Display for Shell {
 
 /// One value per shell, indexed by [`Shell`].
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
-pub struct PerShell<T>(pub [T; 5]);
+pub struct PerShell<T>(pub [T; Shell::COUNT]);
 
 impl<T> PerShell<T> {
     /// The value of each shell from `f`.
@@ -128,12 +203,12 @@ impl<T> IndexMut<Shell> for PerShell<T> {
 pub struct ShellSet(PerShell<bool>);
 
 impl ShellSet {
-    pub const NONE: ShellSet = ShellSet(PerShell([false; 5]));
-    pub const ALL: ShellSet = ShellSet(PerShell([true; 5]));
+    pub const NONE: ShellSet = ShellSet(PerShell([false; Shell::COUNT]));
+    pub const ALL: ShellSet = ShellSet(PerShell([true; Shell::COUNT]));
 
     /// The set holding exactly `shells`.
     pub const fn of(shells: &[Shell]) -> ShellSet {
-        let mut s = [false; 5];
+        let mut s = [false; Shell::COUNT];
         let mut i = 0;
         while i < shells.len() {
             s[shells[i].index()] = true;
@@ -183,6 +258,24 @@ mod tests {
         for (i, s) in Shell::ALL.into_iter().enumerate() {
             assert_eq!(s.index(), i);
         }
+    }
+
+    #[test]
+    fn derived_lists_follow_the_facts() {
+        assert_eq!(Shell::ANIMATED, [Shell::Water, Shell::Clouds]);
+        let mut order = Shell::ALL;
+        order.sort_by_key(|s| s.draw_rank());
+        assert_eq!(Shell::DRAW_ORDER, order);
+        assert_eq!(
+            Shell::DRAW_ORDER,
+            [
+                Shell::Ground,
+                Shell::Sun,
+                Shell::Water,
+                Shell::Clouds,
+                Shell::Atmosphere
+            ]
+        );
     }
 
     #[test]

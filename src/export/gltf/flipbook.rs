@@ -25,7 +25,7 @@ impl<'a> Builder<'a> {
         let m = (info.vertices > 0).then(|| self.frame_mesh(shell, k, info, material, frames));
         self.root.push(json::Node {
             mesh: m,
-            name: Some(frame_name(shell, k)),
+            name: Some(crate::animation::frame_name(shell, k)),
             scale: (k != 0).then_some([0.0; 3]),
             ..Default::default()
         })
@@ -174,9 +174,4 @@ impl<'a> Builder<'a> {
             extras: None,
         });
     }
-}
-
-/// The name of frame `k` (from 0) of `shell`: `water_0001` for frame 0.
-pub fn frame_name(shell: Shell, k: usize) -> String {
-    format!("{shell}_{:04}", k + crate::animation::FIRST_FRAME)
 }

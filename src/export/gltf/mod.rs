@@ -19,8 +19,6 @@ mod material;
 
 pub use buffer::IndexWidth;
 
-pub use flipbook::frame_name;
-
 use document::document;
 
 use crate::animation::Frames;
@@ -78,6 +76,29 @@ pub struct Additions<'t, 'f> {
     pub frames: Option<&'f Frames>,
     /// The light's intensity for its clients.
     pub light: Light,
+}
+
+/// The binary glTF's file.
+pub const GLB_FILE: &str = "planet.glb";
+/// The glTF JSON's file, and its buffer's.
+pub const GLTF_FILE: &str = "planet.gltf";
+pub const BIN_FILE: &str = "planet.bin";
+
+/// `--format glb`'s file.
+pub(crate) fn glb_files<'a>(
+    job: &super::Job<'_, 'a>,
+) -> Result<Vec<super::EncodedFile<'a>>, ExportError> {
+    let glb = encode_glb(job.planet, job.params, job.add)?;
+    Ok(vec![super::EncodedFile::new(GLB_FILE, glb)])
+}
+
+/// `--format gltf`'s files: the JSON, and the buffer it names.
+pub(crate) fn gltf_files<'a>(job: &super::Job<'_, 'a>) -> Vec<super::EncodedFile<'a>> {
+    let (json, bin) = encode_gltf(job.planet, job.params, BIN_FILE, job.add);
+    vec![
+        super::EncodedFile::owned(GLTF_FILE, json),
+        super::EncodedFile::new(BIN_FILE, bin),
+    ]
 }
 
 /// The planet as one binary glTF (`.glb`) file: a stream that writes it piece by piece,

@@ -20,6 +20,15 @@ use crate::export::stream::Stream;
 use crate::params::Params;
 use crate::planet::Planet;
 
+/// The binary USD's file.
+pub const FILE: &str = "planet.usdc";
+
+/// `--format usd`'s file (the baked maps it names go beside it).
+pub(crate) fn files<'a>(job: &super::Job<'_, 'a>) -> Vec<super::EncodedFile<'a>> {
+    let usdc = encode_usdc(job.planet, job.params, job.add.frames, job.add.textures);
+    vec![super::EncodedFile::new(FILE, usdc)]
+}
+
 /// The planet as one `.usdc`: a stream that writes it piece by piece, building animation
 /// frames as it goes.
 pub fn encode_usdc<'a>(

@@ -1,6 +1,6 @@
 //! What every fuzz target checks of one input: valid parameters, which come back from
-//! their `planet.toml` unchanged, or one line of the table's message; never a panic.
-//! (tests/suite/params_parse.rs replays the corpus through the same check.)
+//! their `planet.toml` (or their link) unchanged, or one line of the table's message; never
+//! a panic. (tests/suite/params_parse.rs replays the corpus through these same functions.)
 
 use little_planet::{ParamError, Params};
 
@@ -21,4 +21,28 @@ pub fn holds(data: &[u8], parse: impl Fn(&mut Params, &str) -> Result<(), ParamE
             "a message of more than one line: {e}"
         ),
     }
+}
+
+/// Reads `data` (when it is text) as a page's link (`little_planet::link::read`, with the
+/// viewer's keys claimed) and checks it: valid parameters, each refusal one line, and the
+/// link written from the parameters reads back to them without a message.
+pub fn link_holds(data: &[u8]) {
+    let Ok(text) = std::str::from_utf8(data) else {
+        return;
+    };
+    let f = little_planet::link::read(text, &["shading", "wireframe", "play"]);
+    f.params.validate().expect("a link's parameters are valid");
+    for e in &f.errors {
+        assert!(!e.contains('\n'), "a message of more than one line: {e}");
+    }
+    let back = little_planet::link::read(&little_planet::link::write(&f.params).join("&"), &[]);
+    assert_eq!(
+        back.params, f.params,
+        "the written link does not give the parameters back"
+    );
+    assert!(
+        back.errors.is_empty(),
+        "the written link is refused: {:?}",
+        back.errors
+    );
 }

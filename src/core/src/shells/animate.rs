@@ -1,5 +1,5 @@
-//! The per-frame update of the animated shells, water and clouds (`MODEL.md`: tau moves
-//! both), with their normals. Each shell is built by [`build_into`] into buffers that
+//! The per-frame update of the animated shells (`Shell::ANIMATED`: water and clouds;
+//! `MODEL.md`: tau moves both), with their normals. Each shell is built by [`build_into`] into buffers that
 //! persist between frames, so a frame allocates nothing once they have grown; the meshes
 //! are those of [`super::build`].
 
@@ -8,13 +8,14 @@ use crate::mesh::Mesh;
 use crate::params::{Params, SphereKind};
 use crate::shell::Shell;
 use crate::sphere::BaseSphere;
+use rayon::prelude::*;
 
-/// Water and clouds, updated frame by frame.
+/// The animated shells ([`Shell::ANIMATED`]), updated frame by frame.
 pub struct Animator {
     base: BaseSphere,
     sphere: (SphereKind, u32),
-    water: ShellBuffers,
-    clouds: ShellBuffers,
+    /// Each animated shell's buffers, in [`Shell::ANIMATED`] order.
+    buffers: [ShellBuffers; Shell::ANIMATED_COUNT],
 }
 
 impl Animator {
@@ -22,33 +23,40 @@ impl Animator {
         let mut a = Animator {
             base: BaseSphere::new(params.sphere, params.segments),
             sphere: (params.sphere, params.segments),
-            water: ShellBuffers::default(),
-            clouds: ShellBuffers::default(),
+            buffers: Default::default(),
         };
         a.update(params);
         a
     }
 
-    /// The water and the clouds at `params.time`, with `params.normals`. A change of the
-    /// base sphere (`segments`, `sphere`) starts over with new buffers.
-    pub fn update(&mut self, params: &Params) -> (&Mesh, &Mesh) {
+    /// The animated shells at `params.time`, with `params.normals`, in
+    /// [`Shell::ANIMATED`] order. A change of the base sphere (`segments`, `sphere`)
+    /// starts over with new buffers.
+    pub fn update(&mut self, params: &Params) -> [(Shell, &Mesh); Shell::ANIMATED_COUNT] {
         if self.sphere != (params.sphere, params.segments) {
             *self = Animator::new(params);
             return self.meshes();
         }
         let base = &self.base;
-        let (water, clouds) = (&mut self.water, &mut self.clouds);
-        // Water beside clouds: the water's chunks fill the cores while the cut's serial
-        // passes run.
-        rayon::join(
-            || build_into(Shell::Water, params, base, water),
-            || build_into(Shell::Clouds, params, base, clouds),
-        );
+        // The shells side by side: the water's chunks fill the cores while the clouds'
+        // cut runs its serial passes.
+        self.buffers
+            .par_iter_mut()
+            .zip(Shell::ANIMATED)
+            .for_each(|(buffers, shell)| {
+                build_into(shell, params, base, buffers);
+            });
         self.meshes()
     }
 
-    /// The current water and clouds.
-    pub fn meshes(&self) -> (&Mesh, &Mesh) {
-        (self.water.mesh(), self.clouds.mesh())
+    /// The current meshes of the animated shells, in [`Shell::ANIMATED`] order.
+    pub fn meshes(&self) -> [(Shell, &Mesh); Shell::ANIMATED_COUNT] {
+        std::array::from_fn(|i| (Shell::ANIMATED[i], self.buffers[i].mesh()))
+    }
+
+    /// The current mesh of the animated shell `shell`; `None` for a shell that is not.
+    pub fn mesh(&self, shell: Shell) -> Option<&Mesh> {
+        let i = Shell::ANIMATED.iter().position(|&s| s == shell)?;
+        Some(self.buffers[i].mesh())
     }
 }
