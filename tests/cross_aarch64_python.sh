@@ -7,13 +7,11 @@
 #   bash tests/cross_aarch64_python.sh X86_64.whl AARCH64.whl
 set -euo pipefail
 cd "$(dirname "$0")/.."
+source .ci/env.sh
 [ $# -eq 2 ] || { echo "usage: bash tests/cross_aarch64_python.sh X86_64.whl AARCH64.whl" >&2; exit 2; }
 x86=$(realpath "$1"); arm=$(realpath "$2")
-command -v qemu-aarch64-static >/dev/null 2>&1 || {
-  export DEBIAN_FRONTEND=noninteractive
-  apt-get update -qq && apt-get install -y -qq --no-install-recommends qemu-user-static >/dev/null
-}
-target_dir=$(cargo metadata --format-version 1 --no-deps | python3 -c 'import json, sys; print(json.load(sys.stdin)["target_directory"])')
+command -v qemu-aarch64-static >/dev/null 2>&1 || lp_apt tests/cross_aarch64_python.sh qemu-user-static
+target_dir=$(lp_target_dir)
 sysroot="$target_dir/aarch64-python"
 if [ ! -x "$sysroot/root/usr/bin/python3.11" ]; then
   rm -rf "$sysroot"

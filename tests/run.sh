@@ -7,6 +7,7 @@
 # one build serves the tests, the exports and the benchmarks.
 set -euo pipefail
 cd "$(dirname "$0")/.."
+source .ci/env.sh
 
 missing=()
 command -v blender >/dev/null 2>&1 || missing+=(blender)
@@ -22,12 +23,7 @@ command -v xauth >/dev/null 2>&1 || missing+=(xauth)
 # The web tests: headless Chromium with software WebGL (three.js and playwright-core, which
 # drives it without downloading a browser of its own, come from npm, below).
 command -v chromium >/dev/null 2>&1 || missing+=(chromium)
-if [ ${#missing[@]} -gt 0 ]; then
-  echo "tests/run.sh: installing ${missing[*]}"
-  export DEBIAN_FRONTEND=noninteractive
-  apt-get update -qq
-  apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
-fi
+lp_apt tests/run.sh "${missing[@]}"
 for component in rustfmt clippy; do
   rustup component list --installed 2>/dev/null | grep -q "^$component" || rustup component add "$component"
 done
@@ -37,21 +33,10 @@ if [ ! -d tests/tools/node_modules/gltf-validator ] || [ ! -d tests/tools/node_m
   npm ci --prefix tests/tools --no-audit --no-fund --loglevel=error
 fi
 
-# The USD tests: Pixar's library (usd-core, for its validators) and Blender 4.5 as a Python
-# module (bpy, for its USD importer, which Debian's Blender 3.4 is built without), in one
-# Python 3.11 venv, target/venv (about 1 GB; pip's cache makes a second install quick).
-if ! target/venv/bin/python -c "import pxr.UsdValidation, bpy" >/dev/null 2>&1; then
-  python311=$(command -v python3.11 || true)
-  if [ -z "$python311" ]; then
-    export DEBIAN_FRONTEND=noninteractive
-    apt-get install -y -qq --no-install-recommends python3.11 python3.11-venv >/dev/null
-    python311=/usr/bin/python3.11
-  fi
-  echo "tests/run.sh: installing usd-core and bpy into target/venv"
-  rm -rf target/venv
-  "$python311" -m venv target/venv
-  target/venv/bin/pip install -q --disable-pip-version-check usd-core==26.11 bpy==4.5.17
-fi
+# The USD tests and the workflows' check: Pixar's library (usd-core, for its validators),
+# Blender 4.5 as a Python module (bpy, for its USD importer, which Debian's Blender 3.4 is
+# built without) and check-jsonschema, in one Python 3.11 venv under the target directory.
+lp_test_venv tests/run.sh
 
 # Mesa's window-system probing wants a runtime folder; give it one when the session has none.
 if [ -z "${XDG_RUNTIME_DIR:-}" ] || [ ! -d "${XDG_RUNTIME_DIR}" ]; then
@@ -67,7 +52,7 @@ cargo clippy --release --all-targets -- -D warnings
 # The core alone, without the GPU stack: every target must compile, and lint clean, on its
 # own. Its tests are the same code as in the run below, which runs them (with the GPU stack
 # beside them), so a second build and run of everything would test nothing more.
-cargo clippy --release --no-default-features --all-targets -- -D warnings
+cargo clippy --release --no-default-features --features cli --all-targets -- -D warnings
 # The Python module (feature `python`) lints clean too.
 cargo clippy --release --no-default-features --features python --lib -- -D warnings
 # The library's documentation builds without a warning (broken or private links).

@@ -1,8 +1,9 @@
-# The ready-built files of src/python/dist.sh, each built and tested on its own platform:
-# a wheel per platform (abi3: Python 3.11 and later), installed into that runner's Python
-# and tested; the Blender extensions (Blender's builder, --split-platforms) and legacy
-# add-ons made from them; each platform's extension installed into a real Blender 4.5
-# (PyPI's bpy) with the planet added; on a tag, everything attached to the release.
+# The ready-built files, as src/python/dist.sh builds and checks them (on Debian 12, as on
+# the developers' machines: a wheel per platform, abi3 for Python 3.11 and later, linked by
+# zig and MinGW; the Blender extensions by Blender's own builder, --split-platforms; the
+# legacy add-ons), then each tested on its own platform: the wheel in that runner's
+# Python, the extension in a real Blender 4.5 (PyPI's bpy) with the planet added. On a tag,
+# everything is attached to the release.
 name: release
 
 on:
@@ -14,35 +15,43 @@ permissions:
   contents: read
 
 jobs:
+  dist:
+    runs-on: ubuntu-latest
+    container: debian:bookworm
+    steps:
+      - name: What a fresh Debian needs before dist.sh (which installs the rest)
+        run: |
+          apt-get update -qq
+          apt-get install -y -qq --no-install-recommends ca-certificates curl git build-essential pkg-config python3 python3-venv
+      - uses: actions/checkout@v4
+      - uses: dtolnay/rust-toolchain@stable
+      - name: src/python/dist.sh (every platform's wheel, extension and legacy add-on, checked)
+        run: bash src/python/dist.sh
+      - uses: actions/upload-artifact@v4
+        with:
+          name: dist
+          path: |
+            out/dist/*.whl
+            out/dist/*.zip
+
   wheels:
+    needs: dist
     strategy:
       fail-fast: false
       matrix:
-        include:
-          - { os: ubuntu-latest, target: x86_64-unknown-linux-gnu, manylinux: "2014" }
-          - { os: ubuntu-latest, target: aarch64-unknown-linux-gnu, manylinux: "2014" }
-          - { os: windows-latest, target: x86_64-pc-windows-msvc }
-          - { os: macos-13, target: x86_64-apple-darwin }
-          - { os: macos-14, target: aarch64-apple-darwin }
+        # The cross-built aarch64 Linux wheel runs under qemu in dist.sh.
+        os: [ubuntu-latest, windows-latest, macos-15-intel, macos-15]
     runs-on: ${{ matrix.os }}
     steps:
       - uses: actions/checkout@v4
       - uses: actions/setup-python@v5
         with:
           python-version: "3.11"
-      - uses: PyO3/maturin-action@v1
+      - uses: actions/download-artifact@v4
         with:
-          target: ${{ matrix.target }}
-          manylinux: ${{ matrix.manylinux || 'auto' }}
-          args: --release --out out/dist
-      - uses: actions/upload-artifact@v4
-        with:
-          name: wheel-${{ matrix.target }}
-          path: out/dist/*.whl
-      # The wheel in this runner's Python (not for the cross-built aarch64 one: the
-      # addons job checks its binary, and src/python/dist.sh runs it under qemu).
+          name: dist
+          path: out/dist
       - name: Python tests
-        if: matrix.target != 'aarch64-unknown-linux-gnu'
         shell: bash
         run: |
           python -m pip install numpy
@@ -51,42 +60,16 @@ jobs:
           python python_bounds.py
           python wheel_planet.py "$RUNNER_TEMP/planet.bin"
 
-  addons:
-    needs: wheels
-    runs-on: ubuntu-latest
-    steps:
-      - uses: actions/checkout@v4
-      - uses: actions/setup-python@v5
-        with:
-          python-version: "3.11"
-      - uses: actions/download-artifact@v4
-        with:
-          pattern: wheel-*
-          path: out/dist
-          merge-multiple: true
-      - name: Check every binary (format, architecture, exports, libraries)
-        run: |
-          rustup component add llvm-tools
-          python src/python/dist.py check out/dist --llvm "$(rustc --print sysroot)/lib/rustlib/x86_64-unknown-linux-gnu/bin"
-      - name: Blender extensions and legacy add-ons
-        run: |
-          python -m pip install bpy==4.5.17
-          python src/python/dist.py addons out/dist --builder "$(python -c 'import bpy, os; print(os.path.join(bpy.utils.system_resource("SCRIPTS"), "addons_core/bl_pkg/cli/blender_ext.py"))')"
-      - uses: actions/upload-artifact@v4
-        with:
-          name: addons
-          path: out/dist/*.zip
-
   blender:
-    needs: addons
+    needs: dist
     strategy:
       fail-fast: false
       matrix:
         include:
           - { os: ubuntu-latest, platform: linux_x64 }
           - { os: windows-latest, platform: windows_x64 }
-          - { os: macos-13, platform: macos_x64 }
-          - { os: macos-14, platform: macos_arm64 }
+          - { os: macos-15-intel, platform: macos_x64 }
+          - { os: macos-15, platform: macos_arm64 }
     runs-on: ${{ matrix.os }}
     steps:
       - uses: actions/checkout@v4
@@ -95,12 +78,13 @@ jobs:
           python-version: "3.11"
       - uses: actions/download-artifact@v4
         with:
-          name: addons
+          name: dist
           path: out/dist
       - name: The extension in Blender 4.5
         shell: bash
         run: |
-          python -m pip install bpy==4.5.17
+          source .ci/env.sh
+          python -m pip install "bpy==$LP_BPY"
           python tests/tools/extension_install.py out/dist/little_planet_blender-*-${{ matrix.platform }}.zip "$RUNNER_TEMP/blender-user"
 
   # The crate as crates.io would take it: its files only (Cargo.toml's `include`), built
@@ -117,7 +101,7 @@ jobs:
 
   release:
     if: startsWith(github.ref, 'refs/tags/')
-    needs: [wheels, addons, blender, crate]
+    needs: [dist, wheels, blender, crate]
     runs-on: ubuntu-latest
     permissions:
       contents: write

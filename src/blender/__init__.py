@@ -148,9 +148,9 @@ def params_of(props):
 
 def frame_index(scene):
     """The animation's frame number (0 at the scene's start; a motion-blur step adds its
-    subframe) and the frame rate."""
+    subframe; before the start, the first frame holds, as a cache does) and the frame rate."""
     fps = scene.render.fps / scene.render.fps_base
-    return scene.frame_current - scene.frame_start + scene.frame_subframe, fps
+    return max(0.0, scene.frame_current - scene.frame_start + scene.frame_subframe), fps
 
 
 # A changing shell's new topology is found here while Blender takes the other shells.

@@ -9,9 +9,10 @@
 //! Rust buffers (no copy), and every build releases the GIL.
 
 use super::kept::Kept;
-use crate::animation::frame_time;
+use crate::animation::frame_params;
 use crate::export::{ExportOptions, Format};
-use crate::params::ParamKind;
+use crate::keyword::Keyword;
+use crate::params::{ParamKind, Value};
 use crate::{Mesh, Params, Planet, Shell, shells, sphere::BaseSphere};
 use pyo3::exceptions::{PyOSError, PyValueError};
 use pyo3::prelude::*;
@@ -32,22 +33,18 @@ struct PyParams {
     inner: Params,
 }
 
-/// A Python value as the table's text form (`--set key=value`).
-fn value_text(key: &str, value: &Bound<'_, PyAny>) -> PyResult<String> {
+/// A Python value as the core's [`Value`]: `bool` first (it is an `int` in Python).
+fn value_of(value: &Bound<'_, PyAny>) -> PyResult<Value> {
     if let Ok(b) = value.extract::<bool>() {
-        let allowed = Params::spec(key).map_err(value_error)?.range_text();
-        return Err(value_error(crate::ParamError::invalid(key, b, allowed)));
+        return Ok(Value::Other(b.to_string()));
     }
     if let Ok(f) = value.extract::<f64>() {
-        // f32 values come back from Python as the f64 nearest; their shortest form
-        // round-trips to the same f32.
-        return Ok(if f.fract() == 0.0 && f.abs() < 1e15 {
-            format!("{}", f as i64)
-        } else {
-            format!("{}", f as f32)
-        });
+        return Ok(Value::Number(f));
     }
-    Ok(value.str()?.to_cow()?.into_owned())
+    if let Ok(s) = value.extract::<String>() {
+        return Ok(Value::Text(s));
+    }
+    Ok(Value::Other(value.str()?.to_cow()?.into_owned()))
 }
 
 #[pymethods]
@@ -116,17 +113,12 @@ impl PyParams {
 
 impl PyParams {
     /// `inner` with each of `values` set as `--set key=value` sets it, then validated.
-    fn with_values(mut inner: Params, values: Option<&Bound<'_, PyDict>>) -> PyResult<Self> {
-        if let Some(values) = values {
-            for (k, v) in values.iter() {
-                let key: String = k.extract()?;
-                Params::spec(&key).map_err(value_error)?;
-                inner
-                    .set(&key, &value_text(&key, &v)?)
-                    .map_err(value_error)?;
-            }
+    fn with_values(inner: Params, values: Option<&Bound<'_, PyDict>>) -> PyResult<Self> {
+        let mut given = Vec::new();
+        for (k, v) in values.into_iter().flat_map(|d| d.iter()) {
+            given.push((k.extract::<String>()?, value_of(&v)?));
         }
-        inner.validate().map_err(value_error)?;
+        let inner = inner.with_values(given).map_err(value_error)?;
         Ok(PyParams { inner })
     }
 
@@ -384,24 +376,8 @@ fn build_shell(shell: Shell, p: &Params, base: &BaseSphere) -> Mesh {
 #[pyfunction(name = "frame_time")]
 #[pyo3(signature = (params, frame, fps = crate::animation::DEFAULT_FPS as f64))]
 fn frame_time_of(params: Option<&Bound<'_, PyAny>>, frame: f64, fps: f64) -> PyResult<f32> {
-    Ok(frame_time(
-        given_params(params)?.time,
-        frame,
-        checked_fps(fps)?,
-    ))
-}
-
-/// `fps` where it is a positive finite number.
-fn checked_fps(fps: f64) -> PyResult<f64> {
-    if fps.is_finite() && fps > 0.0 {
-        Ok(fps)
-    } else {
-        Err(value_error(crate::ParamError::invalid(
-            "fps",
-            fps,
-            "a positive number",
-        )))
-    }
+    let p = frame_params(&given_params(params)?, frame, fps).map_err(value_error)?;
+    Ok(p.time)
 }
 
 /// `frame(params, frame, fps=DEFAULT_FPS)`: the animated shells of animation frame `frame`,
@@ -416,8 +392,7 @@ fn frame<'py>(
     frame: f64,
     fps: f64,
 ) -> PyResult<Bound<'py, PyTuple>> {
-    let mut p = params_of(params)?;
-    p.time = frame_time(p.time, frame, checked_fps(fps)?);
+    let p = frame_params(&params_of(params)?, frame, fps).map_err(value_error)?;
     let meshes: Vec<Mesh> = py.detach(|| {
         let base = base_sphere(&p);
         Shell::ANIMATED
@@ -444,17 +419,15 @@ fn export(
     texture: Option<u32>,
     light: &str,
 ) -> PyResult<Vec<std::path::PathBuf>> {
-    let light = light
-        .parse::<crate::export::gltf::Light>()
-        .map_err(|allowed| value_error(format!("invalid light {light:?}: {allowed}")))?;
+    let light = crate::export::gltf::Light::parse_arg("light", light).map_err(value_error)?;
     let p = params_of(params)?;
-    let fmt = format
-        .parse::<Format>()
-        .map_err(|allowed| value_error(format!("invalid format {format:?}: {allowed}")))?;
+    let fmt = Format::parse_arg("format", format).map_err(value_error)?;
     if fmt == Format::Blend {
-        return Err(value_error(
-            "invalid format \"blend\" here: inside Blender, use the add-on; elsewhere, planet export --format blend",
-        ));
+        return Err(value_error(crate::ParamError::invalid(
+            "format",
+            format,
+            "glb, gltf, obj, usd or all here: inside Blender, use the add-on; elsewhere, planet export --format blend",
+        )));
     }
     if let Some(n) = texture {
         crate::bake::check_texture(n, &p).map_err(value_error)?;

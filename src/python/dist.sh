@@ -17,6 +17,7 @@
 #   bash src/python/dist.sh [TARGET...]    (default: all five)
 set -euo pipefail
 cd "$(dirname "$0")/../.."
+source .ci/env.sh
 
 all=(x86_64-unknown-linux-gnu aarch64-unknown-linux-gnu x86_64-pc-windows-gnu x86_64-apple-darwin aarch64-apple-darwin)
 targets=("${@:-${all[@]}}")
@@ -27,28 +28,20 @@ out=out/dist
 missing=()
 command -v x86_64-w64-mingw32-gcc >/dev/null 2>&1 || missing+=(gcc-mingw-w64-x86-64)
 command -v qemu-aarch64-static >/dev/null 2>&1 || missing+=(qemu-user-static)
-if [ ${#missing[@]} -gt 0 ]; then
-  export DEBIAN_FRONTEND=noninteractive
-  apt-get update -qq
-  apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
-fi
+lp_apt src/python/dist.sh "${missing[@]}"
 installed=$(rustup target list --installed)
 for t in "${targets[@]}"; do
   grep -qx "$t" <<<"$installed" || rustup target add "$t"
 done
 rustup component list --installed | grep -q '^llvm-tools' || rustup component add llvm-tools
-target_dir=$(cargo metadata --format-version 1 --no-deps | python3 -c 'import json, sys; print(json.load(sys.stdin)["target_directory"])')
+target_dir=$(lp_target_dir)
 tools="$target_dir/dist-tools"
 if ! "$tools/bin/maturin" --version >/dev/null 2>&1 || ! "$tools/bin/python" -m ziglang version >/dev/null 2>&1; then
   python3 -m venv "$tools"
-  "$tools/bin/pip" install -q --disable-pip-version-check maturin==1.16.0 ziglang==0.17.1
+  "$tools/bin/pip" install -q --disable-pip-version-check "maturin==$LP_MATURIN" "ziglang==$LP_ZIGLANG"
 fi
-# Blender 4.5 as a module: its extension builder and the install test (tests/run.sh makes
-# the same venv).
-if ! "$target_dir/venv/bin/python" -c "import bpy" >/dev/null 2>&1; then
-  python3.11 -m venv "$target_dir/venv"
-  "$target_dir/venv/bin/pip" install -q --disable-pip-version-check usd-core==26.11 bpy==4.5.17
-fi
+# Blender 4.5 as a module: its extension builder and the install test (the tests' venv).
+lp_test_venv src/python/dist.sh
 
 rm -rf "$out"
 mkdir -p "$out"

@@ -76,10 +76,7 @@ pub(crate) fn python_stub() -> String {
         &STUB_TAIL
             .replace("FORMATS", &literal(&formats))
             .replace("LIGHTS", &literal(Light::NAMES))
-            .replace(
-                "FRAME_MESHES",
-                &vec!["Mesh"; Shell::ANIMATED_COUNT].join(", "),
-            )
+            .replace("FRAME_MESHES", &["Mesh"; Shell::ANIMATED_COUNT].join(", "))
             .replace("ANIMATED_SHELLS", &names(&Shell::ANIMATED))
             .replace(
                 "DEFAULT_FPS",

@@ -6,7 +6,8 @@
 #                            WebAssembly module (simd128), its ES module and typed index.d.ts
 # Any static server serves the folder: python3 -m http.server -d out/web
 # Installs the wasm32 target, and wasm-bindgen-cli pinned to the crate's version into the
-# target directory, when they are missing; runs wasm-opt where binaryen is installed.
+# target directory, and binaryen's wasm-opt from npm (src/web/package.json), when they are
+# missing.
 #   bash src/web/build.sh
 set -euo pipefail
 cd "$(dirname "$0")/../.."

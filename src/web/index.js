@@ -8,6 +8,7 @@ export {
   params,
   build,
   frame,
+  frameTime,
   defaultFps,
   exportGlb,
   exportUsd,

@@ -6,10 +6,11 @@
 //! by src/web/build.sh from the table) are the package's typed front.
 
 use js_sys::{Array, Float32Array, Object, Reflect, Uint8Array, Uint32Array};
-use little_planet::animation::frame_time;
+use little_planet::animation::frame_params;
 use little_planet::export::gltf::Light;
 use little_planet::export::{self, ExportOptions, FileFormat};
-use little_planet::params::ParamKind;
+use little_planet::keyword::Keyword;
+use little_planet::params::{ParamKind, Value};
 use little_planet::{Mesh, ParamError, Params, Planet, Shell};
 use wasm_bindgen::prelude::*;
 
@@ -23,34 +24,25 @@ fn set(obj: &Object, key: &str, value: impl Into<JsValue>) {
     Reflect::set(obj, &key.into(), &value.into()).expect("an object takes any key");
 }
 
-/// A parameter's value from JavaScript as `--set` writes it: numbers in their shortest form
-/// (whole numbers as integers, others as the `f32` the table keeps), strings as they are.
-fn value_text(key: &str, value: &JsValue) -> Result<String, ParamError> {
+/// A JavaScript value as the core's [`Value`].
+fn given(value: &JsValue) -> Value {
     if let Some(n) = value.as_f64() {
-        return Ok(if n.fract() == 0.0 && n.abs() < 1e15 {
-            format!("{}", n as i64)
-        } else {
-            format!("{}", n as f32)
-        });
+        return Value::Number(n);
     }
     if let Some(s) = value.as_string() {
-        return Ok(s);
+        return Value::Text(s);
     }
     let shown = js_sys::JSON::stringify(value)
         .ok()
         .and_then(|s| s.as_string())
         .unwrap_or_else(|| "?".into());
-    Err(ParamError::invalid(
-        key,
-        shown,
-        Params::spec(key)?.range_text(),
-    ))
+    Value::Other(shown)
 }
 
 /// The parameters `values` gives (an object of the table's keys; `undefined` or `null` for
 /// the defaults), checked by the table and against the module's memory.
 fn params_of(values: &JsValue) -> Result<Params, JsValue> {
-    let mut p = Params::default();
+    let mut pairs = Vec::new();
     if !values.is_undefined() && !values.is_null() {
         let obj: &Object = values
             .dyn_ref()
@@ -58,13 +50,13 @@ fn params_of(values: &JsValue) -> Result<Params, JsValue> {
             .ok_or_else(|| error("params: an object of parameters, e.g. { seed: 7 }"))?;
         for entry in Object::entries(obj) {
             let pair: Array = entry.into();
-            let key = pair.get(0).as_string().unwrap_or_default();
-            Params::spec(&key).map_err(error)?;
-            let text = value_text(&key, &pair.get(1)).map_err(error)?;
-            p.set(&key, &text).map_err(error)?;
+            pairs.push((
+                pair.get(0).as_string().unwrap_or_default(),
+                given(&pair.get(1)),
+            ));
         }
     }
-    p.validate().map_err(error)?;
+    let p = Params::default().with_values(pairs).map_err(error)?;
     little_planet::memory::check(&p).map_err(error)?;
     Ok(p)
 }
@@ -173,16 +165,8 @@ pub fn build(values: JsValue) -> Result<Object, JsValue> {
 /// export --animate` with these parameters at `fps` frames a second.
 #[wasm_bindgen]
 pub fn frame(values: JsValue, k: f64, fps: Option<f64>) -> Result<Object, JsValue> {
-    let mut p = params_of(&values)?;
     let fps = fps.unwrap_or(little_planet::animation::DEFAULT_FPS as f64);
-    if !(fps.is_finite() && fps > 0.0 && k.is_finite()) {
-        return Err(error(ParamError::invalid(
-            "fps",
-            fps,
-            "a positive number of frames a second, and a finite frame",
-        )));
-    }
-    p.time = frame_time(p.time, k, fps);
+    let p = frame_params(&params_of(&values)?, k, fps).map_err(error)?;
     let base = little_planet::sphere::BaseSphere::new(p.sphere, p.segments);
     let obj = Object::new();
     for shell in Shell::ANIMATED {
@@ -190,6 +174,16 @@ pub fn frame(values: JsValue, k: f64, fps: Option<f64>) -> Result<Object, JsValu
         set(&obj, shell.name(), mesh_object(&mesh));
     }
     Ok(obj)
+}
+
+/// `frameTime(values, k, fps = defaultFps())`: the time tau of frame `k` of `planet export
+/// --animate` at `fps` frames a second, `time + 4 k / fps` (Python's `frame_time`).
+#[wasm_bindgen(js_name = frameTime)]
+pub fn frame_time(values: JsValue, k: f64, fps: Option<f64>) -> Result<f32, JsValue> {
+    let fps = fps.unwrap_or(little_planet::animation::DEFAULT_FPS as f64);
+    Ok(frame_params(&params_of(&values)?, k, fps)
+        .map_err(error)?
+        .time)
 }
 
 /// `defaultFps()`: the frames a second of `frame` where `fps` is omitted, `planet export
@@ -222,9 +216,7 @@ fn encoded(values: &JsValue, format: FileFormat, light: Light) -> Result<Uint8Ar
 pub fn export_glb(values: JsValue, light: Option<String>) -> Result<Uint8Array, JsValue> {
     let light = match light.as_deref() {
         None => Light::default(),
-        Some(l) => l
-            .parse()
-            .map_err(|allowed| error(ParamError::invalid("light", l, allowed)))?,
+        Some(l) => Light::parse_arg("light", l).map_err(error)?,
     };
     encoded(&values, FileFormat::Glb, light)
 }

@@ -80,6 +80,8 @@ export function params(values?: Partial<Params>): Params;
 export function build(values?: Partial<Params>): Planet;
 /** The animated shells (${animated.join(", ")}) of frame \`k\` of \`planet export --animate\` at \`fps\` (omitted: ${lp.defaultFps()}, \`defaultFps()\`). */
 export function frame(values: Partial<Params> | undefined, k: number, fps?: number): { ${animated.map((s) => `${s}: Shell`).join("; ")} };
+/** The time tau of frame \`k\` of \`planet export --animate\` at \`fps\`: time + 4 k / fps (Python's \`frame_time\`). */
+export function frameTime(values: Partial<Params> | undefined, k: number, fps?: number): number;
 /** The frames a second of \`frame\` where \`fps\` is omitted: \`planet export --fps\`'s default. */
 export function defaultFps(): number;
 /** \`planet export\`'s planet.glb, byte for byte (\`light\` as --light). */

@@ -43,6 +43,8 @@ pub enum Tool {
     Playwright,
     /// The site, `out/web/index.html` and its viewer (`src/web/build.sh`), and node.
     WebSite,
+    /// check-jsonschema (PyPI, with GitHub's workflow schema vendored) in the same venv.
+    WorkflowSchema,
     /// A Python 3.11 or later with numpy (`python3` on PATH, else Debian's
     /// `/usr/bin/python3`, which Blender uses).
     PythonNumpy,
@@ -59,8 +61,8 @@ impl Tool {
             Tool::PythonNumpy => "Python 3.11+ with numpy: apt-get install python3-numpy",
             Tool::AddonZip => "the add-on: bash src/python/build.sh",
             Tool::Chromium => "Chromium: apt-get install chromium",
-            Tool::UsdPython | Tool::BpyPython => {
-                "python3.11 -m venv target/venv && target/venv/bin/pip install usd-core==26.11 bpy==4.5.17 (tests/run.sh does it)"
+            Tool::UsdPython | Tool::BpyPython | Tool::WorkflowSchema => {
+                "the tests' venv, target/venv: tests/run.sh makes it (lp_test_venv in .ci/env.sh, with the pins)"
             }
             Tool::ThreeJs => "three.js: npm ci --prefix tests/tools",
             Tool::WebCore => "the JavaScript module: bash src/web/build.sh (and node)",
@@ -94,6 +96,7 @@ impl Tool {
             Tool::BpyPython => venv_python(
                 "import bpy; assert bpy.app.version >= (4, 2) and hasattr(bpy.ops.wm, 'usd_import')",
             ),
+            Tool::WorkflowSchema => venv_python("import check_jsonschema"),
             Tool::ThreeJs => {
                 let three = Path::new(env!("CARGO_MANIFEST_DIR"))
                     .join("tests/tools/node_modules/three/build/three.module.js");
@@ -140,12 +143,11 @@ fn target_dir() -> PathBuf {
     )
 }
 
-/// The test venv's Python (`LITTLE_PLANET_VENV`, else `target/venv`), where `check` runs.
+/// The test venv's Python (`LITTLE_PLANET_VENV`, else the target directory's `venv`, which
+/// `tests/run.sh` makes), where `check` runs.
 fn venv_python(check: &str) -> Option<PathBuf> {
-    let venv = std::env::var_os("LITTLE_PLANET_VENV").map_or_else(
-        || Path::new(env!("CARGO_MANIFEST_DIR")).join("target/venv"),
-        PathBuf::from,
-    );
+    let venv = std::env::var_os("LITTLE_PLANET_VENV")
+        .map_or_else(|| target_dir().join("venv"), PathBuf::from);
     let python = venv.join("bin/python");
     Command::new(&python)
         .args(["-c", check])

@@ -21,6 +21,12 @@ pub trait Keyword: Copy + Sized + 'static {
     fn allowed() -> String {
         format!("one of {}", Self::NAMES.join(", "))
     }
+    /// The value spelled `text`, for the argument `key` of a call (the bindings' `light`,
+    /// `format`): a misspelling is the table's message, [`ParamError::invalid`].
+    fn parse_arg(key: &str, text: &str) -> Result<Self, crate::ParamError> {
+        Self::from_keyword(text)
+            .ok_or_else(|| crate::ParamError::invalid(key, text, Self::allowed()))
+    }
 }
 
 /// `keyword_enum!(Type { Variant = "name", ... })`: [`Keyword`], `FromStr` (the error is

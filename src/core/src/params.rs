@@ -630,6 +630,50 @@ fn line_col(text: &str, offset: usize) -> (usize, usize) {
     (line, col)
 }
 
+/// A parameter's value as a binding receives it (Python's `float`, `int`, `str`, `bool`;
+/// JavaScript's number, string, boolean): the bindings say only which it is, and
+/// [`Params::with_values`] applies the table's rules to all of them alike.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Value {
+    Number(f64),
+    Text(String),
+    /// Anything else (a boolean, a list), as the binding shows it: always refused.
+    Other(String),
+}
+
+/// A number as `--set` writes it: whole numbers as integers, others in the shortest form of
+/// the `f32` the table keeps (an `f32` that went through an `f64` comes back as itself).
+pub fn number_text(n: f64) -> String {
+    if n.fract() == 0.0 && n.abs() < 1e15 {
+        format!("{}", n as i64)
+    } else {
+        format!("{}", n as f32)
+    }
+}
+
+impl Params {
+    /// `values` set over these parameters in order, each as `--set` sets it, then
+    /// validated: the bindings' `Params(**values)` and `params(values)`.
+    pub fn with_values(
+        mut self,
+        values: impl IntoIterator<Item = (String, Value)>,
+    ) -> Result<Params, ParamError> {
+        for (key, value) in values {
+            let spec = Params::spec(&key)?;
+            let text = match value {
+                Value::Number(n) => number_text(n),
+                Value::Text(s) => s,
+                Value::Other(shown) => {
+                    return Err(ParamError::invalid(&key, shown, spec.range_text()));
+                }
+            };
+            self.set(&key, &text)?;
+        }
+        self.validate()?;
+        Ok(self)
+    }
+}
+
 /// `planet params`: every key with its default, range and effect, grouped as the panel.
 pub fn params_table() -> String {
     let mut out = String::new();

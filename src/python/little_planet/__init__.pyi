@@ -136,7 +136,7 @@ def build(params: Params | dict[str, float | int | str] | None = None, shells: l
     """The planet's shells (all, or those named), keyed by name. Releases the GIL."""
 
 def frame(params: Params | dict[str, float | int | str] | None, frame: float, fps: float = 24.0) -> tuple[Mesh, Mesh]:
-    """The water and clouds of animation frame `frame`: frame `frame` of
+    """The animated shells (water, clouds, as `ANIMATED`) of animation frame `frame`: frame `frame` of
     `planet export --animate` at `fps`, bit for bit. Releases the GIL."""
 
 def edges(indices: npt.NDArray[np.uint32]) -> tuple[npt.NDArray[np.int32], npt.NDArray[np.int32]]:
