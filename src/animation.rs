@@ -149,7 +149,7 @@ impl Animation {
     }
 
     /// About how many bytes the frames take, in memory and in a `.glb`: per frame each
-    /// animated shell's [`frame_bytes_per_vertex`]. An upper estimate, to refuse what
+    /// animated shell's `frame_bytes_per_vertex`. An upper estimate, to refuse what
     /// cannot fit.
     pub fn estimate_bytes(&self, params: &Params) -> u64 {
         let per_vertex: u64 = Shell::ANIMATED.map(frame_bytes_per_vertex).iter().sum();

@@ -70,7 +70,7 @@ except Exception as e:  # a module built for another platform or Python
     IMPORT_ERROR = (
         "Little Planet's native module does not load in this Blender "
         f"({e}); it needs Python 3.11 or later and the add-on's zip for this platform "
-        "(README.md, \"In Blender\"). Or build the add-on on this machine: bash src/python/build.sh"
+        "(README.md, \"Live in Blender\"). Or build the add-on on this machine: bash src/python/build.sh"
     )
 
 # What scene.json says of the shells: whose triangles change with time (the clouds, cut

@@ -47,7 +47,7 @@ use std::borrow::Cow;
 use std::path::{Path, PathBuf};
 
 /// One file format, encoded by its own module: it says which files it writes and writes
-/// them ([`FileFormat::encode`]). What `--format` names is a [`Format`]: one of these, or
+/// them (its module's `files`). What `--format` names is a [`Format`]: one of these, or
 /// `all` of those that need no other program.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum FileFormat {

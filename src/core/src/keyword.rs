@@ -22,7 +22,7 @@ pub trait Keyword: Copy + Sized + 'static {
         format!("one of {}", Self::NAMES.join(", "))
     }
     /// The value spelled `text`, for the argument `key` of a call (the bindings' `light`,
-    /// `format`): a misspelling is the table's message, [`ParamError::invalid`].
+    /// `format`): a misspelling is the table's message, [`crate::ParamError::invalid`].
     fn parse_arg(key: &str, text: &str) -> Result<Self, crate::ParamError> {
         Self::from_keyword(text)
             .ok_or_else(|| crate::ParamError::invalid(key, text, Self::allowed()))
