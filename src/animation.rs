@@ -41,17 +41,10 @@ pub fn frame_time(time: f32, k: f64, fps: f64) -> f32 {
 
 /// The parameters of frame `frame` (from 0 at `params.time`; a fraction is a motion-blur
 /// subframe) at `fps` frames a second: what the bindings' `frame` and `frame_time` build,
-/// checked here for all of them alike. `frame` is finite and at least 0; `fps` is finite,
-/// from [`MIN_FPS`] to [`MAX_FPS`] as `--fps` (a fraction too: Blender's 29.97); the frame's
-/// time stays within the `time` parameter's range.
+/// checked here for all of them alike, with `--animate`'s ranges: `fps` from [`MIN_FPS`]
+/// to [`MAX_FPS`] (a fraction too: Blender's 29.97), `frame` from 0 to the last frame of
+/// the longest animation, [`MAX_SECONDS`] at `fps`.
 pub fn frame_params(params: &Params, frame: f64, fps: f64) -> Result<Params, ParamError> {
-    if !(frame.is_finite() && frame >= 0.0) {
-        return Err(ParamError::invalid(
-            "frame",
-            frame,
-            "a frame number from 0 (frame 0 is at `time`; a fraction is a subframe)",
-        ));
-    }
     if !(fps.is_finite() && (MIN_FPS as f64..=MAX_FPS as f64).contains(&fps)) {
         return Err(ParamError::invalid(
             "fps",
@@ -59,19 +52,19 @@ pub fn frame_params(params: &Params, frame: f64, fps: f64) -> Result<Params, Par
             format!("frames per second, {MIN_FPS} to {MAX_FPS}"),
         ));
     }
-    let mut p = params.clone();
-    p.time = frame_time(params.time, frame, fps);
-    if p.validate().is_err() {
-        let time = Params::spec("time").expect("time is a parameter");
+    let last = MAX_SECONDS as f64 * fps;
+    if !(frame.is_finite() && (0.0..=last).contains(&frame)) {
         return Err(ParamError::invalid(
             "frame",
             frame,
             format!(
-                "a frame whose time stays within `time`'s range, {}",
-                time.range_text()
+                "a frame number from 0 (at `time`; a fraction is a subframe) to {last}, the \
+                 last of the longest animation ({MAX_SECONDS} s) at {fps} fps"
             ),
         ));
     }
+    let mut p = params.clone();
+    p.time = frame_time(params.time, frame, fps);
     Ok(p)
 }
 
