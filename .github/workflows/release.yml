@@ -87,13 +87,13 @@ jobs:
           python -m pip install "bpy==$LP_BPY"
           python tests/tools/extension_install.py out/dist/little_planet_blender-*-${{ matrix.platform }}.zip "$RUNNER_TEMP/blender-user"
 
-  # The crate as crates.io would take it: its files only (Cargo.toml's `include`), built
-  # from the packaged copy.
+  # The crates as crates.io would take them: their files only (Cargo.toml's `include`),
+  # each built from its packaged copy (the kernels' crate first: little-planet depends on it).
   crate:
     runs-on: ubuntu-latest
     steps:
       - uses: actions/checkout@v4
-      - run: cargo package --locked
+      - run: cargo package --locked -p little-planet-core -p little-planet
       - uses: actions/upload-artifact@v4
         with:
           name: crate

@@ -57,3 +57,75 @@ fn python_and_javascript_refuse_the_same_calls_with_the_same_messages() {
         "a refused export wrote nothing"
     );
 }
+
+/// The text of `## heading`'s section of a Markdown file, up to the next `## `.
+fn section<'a>(text: &'a str, heading: &str) -> &'a str {
+    let start = text
+        .find(&format!("\n## {heading}\n"))
+        .unwrap_or_else(|| panic!("no section {heading}"));
+    let rest = &text[start + heading.len() + 4..];
+    &rest[..rest.find("\n## ").unwrap_or(rest.len())]
+}
+
+/// README's and ARCHITECTURE's words on the bindings' calls name every call each module
+/// has, as the modules themselves list them (Python's `__all__`, the npm module's exports).
+#[test]
+fn the_docs_name_every_call_of_each_binding() {
+    let (Some(package), Some(python), Some(web)) = (
+        need(Tool::PythonPackage),
+        need(Tool::PythonNumpy),
+        need(Tool::WebCore),
+    ) else {
+        return;
+    };
+    let names = |cmd: &mut Command| -> Vec<String> {
+        let o = cmd.output().unwrap();
+        assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+        serde_json::from_slice(&o.stdout).unwrap()
+    };
+    let py_calls = names(Command::new(python).env("PYTHONPATH", package).args([
+        "-c",
+        "import json, little_planet as lp; \
+         print(json.dumps([n for n in lp.__all__ if callable(getattr(lp, n))]))",
+    ]));
+    let js_calls = names(Command::new("node").args([
+        "--input-type=module",
+        "-e",
+        &format!(
+            "const lp = await import({:?}); \
+             console.log(JSON.stringify(Object.keys(lp).filter((k) => typeof lp[k] === 'function')))",
+            web.join("index.js").display().to_string()
+        ),
+    ]));
+    assert!(
+        py_calls.len() >= 8 && js_calls.len() >= 10,
+        "{py_calls:?} {js_calls:?}"
+    );
+    let root = Path::new(env!("CARGO_MANIFEST_DIR"));
+    let readme = std::fs::read_to_string(root.join("README.md")).unwrap();
+    let architecture = std::fs::read_to_string(root.join("ARCHITECTURE.md")).unwrap();
+    let from_python = section(&readme, "From Python");
+    for call in &py_calls {
+        assert!(
+            from_python.contains(&format!("lp.{call}")),
+            "README's From Python does not name lp.{call}"
+        );
+    }
+    let in_browser = section(&readme, "In the browser");
+    let js_bullet = architecture
+        .split("\n- ")
+        .find(|b| b.starts_with("**Something JavaScript needs**"))
+        .expect("ARCHITECTURE's JavaScript bullet");
+    for call in &js_calls {
+        let named = format!("`{call}`");
+        let called = format!("{call}(");
+        assert!(
+            in_browser.contains(&named) || in_browser.contains(&called),
+            "README's In the browser does not name {call}"
+        );
+        assert!(
+            js_bullet.contains(&named),
+            "ARCHITECTURE's JavaScript bullet does not name {call}"
+        );
+    }
+}
