@@ -14,11 +14,8 @@ LP_ZIGLANG=0.17.1          # the wheels' linker for Linux and macOS
 
 # Cargo's target directory, wherever CARGO_TARGET_DIR or .cargo/config puts it.
 lp_target_dir() {
-  if [ -z "${LP_TARGET_DIR:-}" ]; then
-    LP_TARGET_DIR=$(cargo metadata --format-version 1 --no-deps \
-      | python3 -c 'import json, sys; print(json.load(sys.stdin)["target_directory"])')
-  fi
-  echo "$LP_TARGET_DIR"
+  cargo metadata --format-version 1 --no-deps \
+    | python3 -c 'import json, sys; print(json.load(sys.stdin)["target_directory"])'
 }
 
 # lp_apt WHO PACKAGE...: installs the Debian packages given (apt-get update first), saying

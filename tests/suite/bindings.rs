@@ -6,7 +6,8 @@ use crate::common::{Tool, need, temp_dir};
 use std::path::Path;
 use std::process::Command;
 
-fn run(cmd: &mut Command) -> Vec<Option<String>> {
+/// The JSON a tool prints; fails the test when it fails.
+fn run<T: serde::de::DeserializeOwned>(cmd: &mut Command) -> T {
     let o = cmd.output().unwrap();
     assert!(
         o.status.success(),
@@ -29,12 +30,12 @@ fn python_and_javascript_refuse_the_same_calls_with_the_same_messages() {
     let root = Path::new(env!("CARGO_MANIFEST_DIR"));
     let table = root.join("tests/data/bad_calls.json");
     let out = temp_dir("bad-calls");
-    let from_python = run(Command::new(python)
+    let from_python: Vec<Option<String>> = run(Command::new(python)
         .env("PYTHONPATH", package)
         .arg(root.join("tests/tools/bad_calls.py"))
         .arg(&table)
         .arg(&out));
-    let from_js = run(Command::new("node")
+    let from_js: Vec<Option<String>> = run(Command::new("node")
         .arg(root.join("tests/tools/bad_calls.mjs"))
         .arg(&web)
         .arg(&table));
@@ -78,17 +79,12 @@ fn the_docs_name_every_call_of_each_binding() {
     ) else {
         return;
     };
-    let names = |cmd: &mut Command| -> Vec<String> {
-        let o = cmd.output().unwrap();
-        assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
-        serde_json::from_slice(&o.stdout).unwrap()
-    };
-    let py_calls = names(Command::new(python).env("PYTHONPATH", package).args([
+    let py_calls: Vec<String> = run(Command::new(python).env("PYTHONPATH", package).args([
         "-c",
         "import json, little_planet as lp; \
          print(json.dumps([n for n in lp.__all__ if callable(getattr(lp, n))]))",
     ]));
-    let js_calls = names(Command::new("node").args([
+    let js_calls: Vec<String> = run(Command::new("node").args([
         "--input-type=module",
         "-e",
         &format!(

@@ -24,6 +24,7 @@ mod figures;
 mod noise_batch;
 mod noise_reference;
 mod normals;
+mod paper_bytes;
 mod params_parse;
 mod python;
 mod random_planets;
