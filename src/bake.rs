@@ -252,7 +252,12 @@ pub fn encode_png_rgb(width: u32, height: u32, rgb: &[u8]) -> Vec<u8> {
 /// Checks `--texture N` where it enters: N even, from [`MIN_TEXTURE`] to [`MAX_TEXTURE`],
 /// and a mesh the maps can lie on (the UV sphere, with smooth normals).
 pub fn check_texture(n: u32, params: &Params) -> Result<(), crate::ParamError> {
-    let invalid = |allowed: String| crate::ParamError::invalid("--texture", n, allowed);
+    check_width("--texture", n, params)
+}
+
+/// [`check_texture`], naming the argument `key` (the bindings' `width` and `texture`).
+pub fn check_width(key: &str, n: u32, params: &Params) -> Result<(), crate::ParamError> {
+    let invalid = |allowed: String| crate::ParamError::invalid(key, n, allowed);
     if !(MIN_TEXTURE..=MAX_TEXTURE).contains(&n) || !n.is_multiple_of(2) {
         return Err(invalid(format!(
             "an even width from {MIN_TEXTURE} to {MAX_TEXTURE} (the maps are N x N/2, e.g. 2048 \

@@ -39,6 +39,8 @@
 // errors.
 pub mod animation;
 pub mod bake;
+// The bindings' calls, described once (the Python and JavaScript stubs come from it).
+pub mod calls;
 mod error;
 pub mod export;
 mod planet;

@@ -30,8 +30,7 @@ pub(crate) struct Phong {
 }
 
 /// How a shell is composited, as the original's three.js materials were.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize)]
-#[serde(rename_all = "lowercase")]
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub(crate) enum Blending {
     /// Drawn as it is (the ground, the sun).
     Opaque,
@@ -40,6 +39,17 @@ pub(crate) enum Blending {
     Additive,
     /// Alpha blending at the opacity (the clouds, the atmosphere).
     Alpha,
+}
+
+impl Blending {
+    /// The name `scene.json` gives it.
+    pub(crate) const fn name(self) -> &'static str {
+        match self {
+            Blending::Opaque => "opaque",
+            Blending::Additive => "additive",
+            Blending::Alpha => "alpha",
+        }
+    }
 }
 
 /// How `shell` is composited (the renderer's pipelines and the Blender scene's node trees

@@ -166,7 +166,7 @@ def meshes_at(params, names, scene):
     k, fps = frame_index(scene)
     meshes = {}
     if all(n in names for n in lp.ANIMATED):
-        meshes.update(zip(lp.ANIMATED, lp.frame(params, k, fps), strict=True))
+        meshes.update(lp.frame(params, k, fps))
     rest = [n for n in names if n not in meshes]
     if rest:
         meshes.update(lp.build(dict(params, time=lp.frame_time(params, k, fps)), rest))

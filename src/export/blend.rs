@@ -64,21 +64,107 @@ pub fn find_blender(explicit: Option<&Path>) -> Result<PathBuf, ExportError> {
 }
 
 /// The `scene.json` the script reads: everything it needs to know of the planet, so that
-/// it names no shell, texture or frame and repeats no rule of its own: the render
-/// settings; per shell its objects (the shell's node, or its frames' nodes in an
-/// animation), where it sits (the light's position or null), whether it casts shadows,
-/// whether it is animated (rebuilt every frame by the add-on), whether its triangles change
-/// with time (the add-on motion-blurs only the shells whose do not) and its material (the Phong
-/// constants with their roughness and glossy scale, the blending, whether colours
-/// multiply it); the baked maps' image names when the `.glb` carries them; the
-/// parameters.
-pub fn scene_json(
+/// it names no shell, texture or frame and repeats no rule of its own. The add-on reads the
+/// same shape (`little_planet.scene_json`).
+#[derive(Clone, Debug, serde::Serialize)]
+pub struct Scene {
+    /// The render size, pixels.
+    pub size: [u32; 2],
+    /// Cycles samples per pixel.
+    pub samples: u32,
+    pub fov_y_deg: f32,
+    /// The sRGB curve, which the materials apply to linear colours (`display_colour`).
+    pub srgb: Srgb,
+    /// The original's camera, in the planet's Y-up frame (`new_planet` places it, for the
+    /// `.blend` and the add-on alike).
+    pub camera: Camera,
+    pub light: SceneLight,
+    /// Every shell, in export order.
+    pub shells: Vec<SceneShell>,
+    /// The baked maps' image names, where the `.glb` carries them.
+    pub textures: Option<Textures>,
+    /// The parameters, as `planet.toml`.
+    pub params: toml::Table,
+    pub animation: Option<SceneAnimation>,
+}
+
+#[derive(Clone, Debug, serde::Serialize)]
+pub struct Srgb {
+    pub gamma: f64,
+    pub scale: f64,
+    pub offset: f64,
+}
+
+#[derive(Clone, Debug, serde::Serialize)]
+pub struct Camera {
+    pub position: [f32; 3],
+    pub near: f32,
+    pub far: f32,
+}
+
+#[derive(Clone, Debug, serde::Serialize)]
+pub struct SceneLight {
+    pub position: [f32; 3],
+    pub strength: f32,
+}
+
+/// One shell of the scene.
+#[derive(Clone, Debug, serde::Serialize)]
+pub struct SceneShell {
+    pub name: &'static str,
+    /// The shell's node, or its frames' nodes in an animation.
+    pub objects: Vec<String>,
+    /// Where it sits (the light's position), or null at the origin.
+    pub location: Option<[f32; 3]>,
+    pub casts_shadow: bool,
+    /// Rebuilt every frame by the add-on.
+    pub animated: bool,
+    /// Its triangles change with time (the add-on motion-blurs only the shells whose do
+    /// not).
+    pub topology_changes: bool,
+    pub material: SceneMaterial,
+}
+
+/// A shell's material: the Phong constants with their roughness and glossy scale, the
+/// blending, whether colours multiply it.
+#[derive(Clone, Debug, serde::Serialize)]
+pub struct SceneMaterial {
+    pub ambient: [f32; 3],
+    pub diffuse: [f32; 3],
+    pub specular: [f32; 3],
+    pub shininess: Option<f32>,
+    pub roughness: f32,
+    pub glossy_scale: f32,
+    pub opacity: f32,
+    pub unlit: bool,
+    /// `opaque`, `additive` or `alpha`.
+    pub blending: &'static str,
+    pub colored: bool,
+}
+
+#[derive(Clone, Debug, serde::Serialize)]
+pub struct Textures {
+    pub color: &'static str,
+    pub normal: &'static str,
+}
+
+/// Frames 1 to N play (with a loop, frame N + 1 is frame 1 again); the importer reads glTF
+/// seconds at the scene's rate, set before the import.
+#[derive(Clone, Debug, serde::Serialize)]
+pub struct SceneAnimation {
+    pub fps: u32,
+    pub frame_start: usize,
+    pub frame_end: usize,
+}
+
+/// The [`Scene`] of `params` with these options, animation and baked maps.
+pub fn scene(
     params: &Params,
     opts: &BlendOptions,
     animation: Option<&Animation>,
     textures: bool,
-) -> serde_json::Value {
-    let shells: Vec<serde_json::Value> = Shell::ALL
+) -> Scene {
+    let shells = Shell::ALL
         .iter()
         .map(|&s| {
             let m = phong(s, params);
@@ -88,50 +174,57 @@ pub fn scene_json(
                 }
                 _ => vec![s.name().to_string()],
             };
-            serde_json::json!({
-                "name": s.name(),
-                "objects": objects,
-                "location": s.at_light().then_some(LIGHT_POSITION),
-                "casts_shadow": s.casts_shadow(),
-                "animated": s.is_animated(),
-                "topology_changes": s.changes_topology(),
-                "material": {
-                    "ambient": m.ambient,
-                    "diffuse": m.diffuse,
-                    "specular": m.specular,
-                    "shininess": m.shininess,
-                    "roughness": m.roughness(),
-                    "glossy_scale": m.glossy_scale(),
-                    "opacity": m.opacity,
-                    "unlit": m.unlit,
-                    "blending": m.blending,
-                    "colored": m.colored,
+            SceneShell {
+                name: s.name(),
+                objects,
+                location: s.at_light().then_some(LIGHT_POSITION),
+                casts_shadow: s.casts_shadow(),
+                animated: s.is_animated(),
+                topology_changes: s.changes_topology(),
+                material: SceneMaterial {
+                    ambient: m.ambient,
+                    diffuse: m.diffuse,
+                    specular: m.specular,
+                    shininess: m.shininess,
+                    roughness: m.roughness(),
+                    glossy_scale: m.glossy_scale(),
+                    opacity: m.opacity,
+                    unlit: m.unlit,
+                    blending: m.blending.name(),
+                    colored: m.colored,
                 },
-            })
+            }
         })
         .collect();
     let [color, normal] = TEXTURE_NAMES;
-    serde_json::json!({
-        "size": [opts.size.0, opts.size.1],
-        "samples": opts.samples,
-        "fov_y_deg": CAMERA_FOV_Y_DEG,
-        // The sRGB curve, which the materials apply to linear colours (`display_colour`).
-        "srgb": {"gamma": srgb::GAMMA, "scale": srgb::SCALE, "offset": srgb::OFFSET},
-        // The original's camera and light, in the planet's Y-up frame (`new_planet`
-        // places them, for the `.blend` and the add-on alike).
-        "camera": {"position": CAMERA_POSITION, "near": CAMERA_NEAR, "far": CAMERA_FAR},
-        "light": {"position": LIGHT_POSITION, "strength": std::f32::consts::PI},
-        "shells": shells,
-        "textures": textures.then(|| serde_json::json!({"color": color, "normal": normal})),
-        "params": params.to_toml_table(),
-        // Frames 1 to N play (with a loop, frame N + 1 is frame 1 again); the importer
-        // reads glTF seconds at the scene's rate, set before the import.
-        "animation": animation.map(|a| serde_json::json!({
-            "fps": a.fps,
-            "frame_start": crate::animation::FIRST_FRAME,
-            "frame_end": crate::animation::FIRST_FRAME - 1 + if a.looped { a.steps() } else { a.frame_count() },
-        })),
-    })
+    Scene {
+        size: [opts.size.0, opts.size.1],
+        samples: opts.samples,
+        fov_y_deg: CAMERA_FOV_Y_DEG,
+        srgb: Srgb {
+            gamma: srgb::GAMMA,
+            scale: srgb::SCALE,
+            offset: srgb::OFFSET,
+        },
+        camera: Camera {
+            position: CAMERA_POSITION,
+            near: CAMERA_NEAR,
+            far: CAMERA_FAR,
+        },
+        light: SceneLight {
+            position: LIGHT_POSITION,
+            strength: std::f32::consts::PI,
+        },
+        shells,
+        textures: textures.then_some(Textures { color, normal }),
+        params: params.to_toml_table(),
+        animation: animation.map(|a| SceneAnimation {
+            fps: a.fps,
+            frame_start: crate::animation::FIRST_FRAME,
+            frame_end: crate::animation::FIRST_FRAME - 1
+                + if a.looped { a.steps() } else { a.frame_count() },
+        }),
+    }
 }
 
 /// A folder of our own under the system's temporary folder, removed when dropped.
@@ -212,7 +305,7 @@ pub fn encode_blend(
     let animation = add.frames.map(|f| f.animation);
     write(
         "scene.json",
-        serde_json::to_string(&scene_json(
+        serde_json::to_string(&scene(
             params,
             opts,
             animation.as_ref(),

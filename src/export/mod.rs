@@ -298,6 +298,28 @@ pub fn encode<'a>(
     encode_with(planet, params, format, &ExportOptions::default())
 }
 
+/// The bytes of the one file of `format` (a format of one file: `.glb`, `.gltf`, `.usdc`)
+/// for `params`, as `planet export` writes it: the bindings' `export_glb` / `exportGlb`
+/// and `export_usd` / `exportUsd`.
+pub fn file_bytes(
+    params: &Params,
+    format: FileFormat,
+    light: gltf::Light,
+) -> Result<Vec<u8>, ExportError> {
+    let name = format.file().expect("a format of one file");
+    let planet = Planet::build(params, |_| {});
+    let opts = ExportOptions {
+        light,
+        ..ExportOptions::default()
+    };
+    let files = encode_with(&planet, params, format.choice(), &opts)?;
+    let file = files
+        .iter()
+        .find(|f| f.name == name)
+        .expect("the format writes its file");
+    Ok(file.bytes())
+}
+
 /// [`encode`], with the options: the Blender that makes `Format::Blend`, baked textures.
 /// Each of the format's file formats writes its own files; the baked maps go beside those
 /// that name them by file, once.

@@ -10,13 +10,14 @@
 
 use super::kept::Kept;
 use crate::animation::frame_params;
+use crate::calls::{self, ArrayData};
 use crate::export::{ExportOptions, Format};
 use crate::keyword::Keyword;
-use crate::params::{ParamKind, Value};
+use crate::params::{Scalar, Value};
 use crate::{Mesh, Params, Planet, Shell, shells, sphere::BaseSphere};
 use pyo3::exceptions::{PyOSError, PyValueError};
 use pyo3::prelude::*;
-use pyo3::types::{PyDict, PyList, PyTuple};
+use pyo3::types::{PyDict, PyTuple};
 use rayon::prelude::*;
 use std::ffi::c_int;
 use std::sync::Arc;
@@ -123,22 +124,10 @@ impl PyParams {
     }
 
     fn get(&self, py: Python<'_>, key: &str) -> PyResult<Py<PyAny>> {
-        let spec = Params::spec(key).map_err(value_error)?;
-        let text = self.inner.value_text(key);
-        Ok(match spec.kind {
-            ParamKind::Number => text
-                .parse::<f64>()
-                .expect("a number")
-                .into_pyobject(py)?
-                .into_any()
-                .unbind(),
-            ParamKind::Integer => text
-                .parse::<i64>()
-                .expect("an integer")
-                .into_pyobject(py)?
-                .into_any()
-                .unbind(),
-            ParamKind::Color | ParamKind::Keyword(_) => text.into_pyobject(py)?.into_any().unbind(),
+        Ok(match self.inner.value(key).map_err(value_error)? {
+            Scalar::Number(n) => n.into_pyobject(py)?.into_any().unbind(),
+            Scalar::Integer(n) => n.into_pyobject(py)?.into_any().unbind(),
+            Scalar::Text(t) => t.into_pyobject(py)?.into_any().unbind(),
         })
     }
 }
@@ -169,23 +158,7 @@ fn given_params(params: Option<&Bound<'_, PyAny>>) -> PyResult<Params> {
 /// The bytes a numpy array views: owned by Rust, read-only, kept alive by the array.
 #[pyclass(frozen)]
 struct Buffer {
-    data: Data,
-}
-
-enum Data {
-    F32(Vec<f32>),
-    U32(Arc<Vec<u32>>),
-    F32x2(Arc<Vec<[f32; 2]>>),
-}
-
-impl Data {
-    fn bytes(&self) -> &[u8] {
-        match self {
-            Data::F32(v) => bytemuck::cast_slice(v),
-            Data::U32(v) => bytemuck::cast_slice(v),
-            Data::F32x2(v) => bytemuck::cast_slice(v),
-        }
-    }
+    data: ArrayData,
 }
 
 #[pymethods]
@@ -221,7 +194,7 @@ impl Buffer {
 /// A numpy array of `shape` and `dtype` over `data`, without a copy.
 fn array<'py>(
     py: Python<'py>,
-    data: Data,
+    data: ArrayData,
     dtype: &str,
     width: usize,
 ) -> PyResult<Bound<'py, PyAny>> {
@@ -235,55 +208,27 @@ fn array<'py>(
     }
 }
 
-fn flat3(v: Vec<[f32; 3]>) -> Vec<f32> {
-    // [f32; 3] and f32 share alignment: the same allocation, no copy.
-    bytemuck::allocation::cast_vec(v)
-}
-
-/// One shell's mesh as a dict of numpy arrays: `positions` (N, 3), `normals` (N, 3),
-/// `colors` (N, 3, linear) or None, `texcoords` (N, 2) or None, `indices` (M,) uint32,
-/// three per triangle, counter-clockwise.
+/// One shell's mesh as a dict: its `name`, and each of `calls::MESH_ARRAYS` as a numpy
+/// array over Rust's buffer (or None where the shell has none).
 fn mesh_dict<'py>(py: Python<'py>, mesh: Mesh) -> PyResult<Bound<'py, PyDict>> {
     let d = PyDict::new(py);
     d.set_item("name", &mesh.name)?;
-    d.set_item(
-        "positions",
-        array(py, Data::F32(flat3(mesh.positions)), "float32", 3)?,
-    )?;
-    d.set_item(
-        "normals",
-        array(py, Data::F32(flat3(mesh.normals)), "float32", 3)?,
-    )?;
-    match mesh.colors {
-        Some(c) => d.set_item("colors", array(py, Data::F32(flat3(c)), "float32", 3)?)?,
-        None => d.set_item("colors", py.None())?,
+    for (a, data) in calls::mesh_arrays(mesh) {
+        match data {
+            Some(data) => d.set_item(a.key, array(py, data, a.dtype, a.width)?)?,
+            None => d.set_item(a.key, py.None())?,
+        }
     }
-    match mesh.texcoords {
-        Some(t) => d.set_item("texcoords", array(py, Data::F32x2(t), "float32", 2)?)?,
-        None => d.set_item("texcoords", py.None())?,
-    }
-    d.set_item("indices", array(py, Data::U32(mesh.indices), "uint32", 1)?)?;
     Ok(d)
 }
 
-/// The shells named by `shells` (all when None).
-fn shells_of(shells: Option<Vec<String>>) -> PyResult<Vec<Shell>> {
-    match shells {
-        None => Ok(Shell::ALL.to_vec()),
-        Some(names) => names
-            .iter()
-            .map(|n| {
-                Shell::ALL
-                    .iter()
-                    .copied()
-                    .find(|s| s.name() == n)
-                    .ok_or_else(|| {
-                        let all: Vec<&str> = Shell::ALL.iter().map(|s| s.name()).collect();
-                        value_error(format!("invalid shell {n:?}: one of {}", all.join(", ")))
-                    })
-            })
-            .collect(),
+/// A dict of `meshes`, keyed by shell name in their order.
+fn shells_dict<'py>(py: Python<'py>, meshes: Vec<(Shell, Mesh)>) -> PyResult<Bound<'py, PyDict>> {
+    let d = PyDict::new(py);
+    for (s, m) in meshes {
+        d.set_item(s.name(), mesh_dict(py, m)?)?;
     }
+    Ok(d)
 }
 
 /// `build(params=None, shells=None)`: the planet's shells (all, or those named), each a
@@ -297,7 +242,7 @@ fn build<'py>(
     shells: Option<Vec<String>>,
 ) -> PyResult<Bound<'py, PyDict>> {
     let p = params_of(params)?;
-    let wanted = shells_of(shells)?;
+    let wanted = calls::shells_named(shells.as_deref()).map_err(value_error)?;
     let meshes: Vec<(Shell, Mesh)> = py.detach(|| {
         let base = base_sphere(&p);
         wanted
@@ -305,11 +250,7 @@ fn build<'py>(
             .map(|&s| (s, build_shell(s, &p, &base)))
             .collect()
     });
-    let d = PyDict::new(py);
-    for (s, m) in meshes {
-        d.set_item(s.name(), mesh_dict(py, m)?)?;
-    }
-    Ok(d)
+    shells_dict(py, meshes)
 }
 
 /// `edges(indices)`: the edges of triangles `indices` (a uint32 buffer, three per
@@ -342,8 +283,8 @@ fn edges<'py>(
     PyTuple::new(
         py,
         [
-            array(py, Data::U32(Arc::new(e)), "int32", 2)?,
-            array(py, Data::U32(Arc::new(c)), "int32", 1)?,
+            array(py, ArrayData::U32(Arc::new(e)), "int32", 2)?,
+            array(py, ArrayData::U32(Arc::new(c)), "int32", 1)?,
         ],
     )
 }
@@ -382,8 +323,8 @@ fn frame_time_of(params: Option<&Bound<'_, PyAny>>, frame: f64, fps: f64) -> PyR
 
 /// `frame(params, frame, fps=DEFAULT_FPS)`: the animated shells of animation frame `frame`,
 /// exactly as frame `frame` of `planet export --animate` (same parameters, same fps), as a
-/// tuple of mesh dicts in `ANIMATED` order (water, clouds). The GIL is released while Rust
-/// builds them, side by side.
+/// dict of meshes keyed by name in `ANIMATED` order. The GIL is released while Rust builds
+/// them, side by side.
 #[pyfunction]
 #[pyo3(signature = (params, frame, fps = crate::animation::DEFAULT_FPS as f64))]
 fn frame<'py>(
@@ -391,20 +332,16 @@ fn frame<'py>(
     params: Option<&Bound<'py, PyAny>>,
     frame: f64,
     fps: f64,
-) -> PyResult<Bound<'py, PyTuple>> {
+) -> PyResult<Bound<'py, PyDict>> {
     let p = frame_params(&params_of(params)?, frame, fps).map_err(value_error)?;
-    let meshes: Vec<Mesh> = py.detach(|| {
+    let meshes: Vec<(Shell, Mesh)> = py.detach(|| {
         let base = base_sphere(&p);
         Shell::ANIMATED
             .par_iter()
-            .map(|&shell| build_shell(shell, &p, &base))
+            .map(|&shell| (shell, build_shell(shell, &p, &base)))
             .collect()
     });
-    let dicts = meshes
-        .into_iter()
-        .map(|m| mesh_dict(py, m))
-        .collect::<PyResult<Vec<_>>>()?;
-    PyTuple::new(py, dicts)
+    shells_dict(py, meshes)
 }
 
 /// `export(params=None, out="out", format="glb", texture=None, light="blender")`: writes
@@ -430,7 +367,7 @@ fn export(
         )));
     }
     if let Some(n) = texture {
-        crate::bake::check_texture(n, &p).map_err(value_error)?;
+        crate::bake::check_width("texture", n, &p).map_err(value_error)?;
     }
     py.detach(|| {
         let planet = Planet::build(&p, |_| {});
@@ -454,7 +391,7 @@ fn bake<'py>(
     width: u32,
 ) -> PyResult<Bound<'py, PyTuple>> {
     let p = params_of(params)?;
-    crate::bake::check_texture(width, &p).map_err(value_error)?;
+    crate::bake::check_width("width", width, &p).map_err(value_error)?;
     let t = py.detach(|| {
         let base = base_sphere(&p);
         let ground = shells::build(Shell::Ground, &p, &base);
@@ -469,41 +406,74 @@ fn bake<'py>(
     )
 }
 
-/// `specs()`: the parameter table, one dict per parameter in panel order: `key`, `group`
-/// (the original's panel heading), `kind` ("number", "integer", "color", "keyword"),
-/// `default` (typed), `min` / `max` (None without a range), `names` (a keyword's
-/// choices), `rebuilds` (the shells a change rebuilds) and `effect` (its documentation).
+/// `specs()`: the parameter table, one dict per parameter in panel order, in the shape of
+/// the core's `SpecRow` (as JavaScript's `specs()`).
 #[pyfunction]
-fn specs(py: Python<'_>) -> PyResult<Bound<'_, PyList>> {
-    let defaults = PyParams {
-        inner: Params::default(),
-    };
-    let out = PyList::empty(py);
-    for s in Params::specs() {
-        let d = PyDict::new(py);
-        d.set_item("key", s.key)?;
-        d.set_item("group", s.group.name())?;
-        let (kind, names): (&str, Option<&[&str]>) = match s.kind {
-            ParamKind::Number => ("number", None),
-            ParamKind::Integer => ("integer", None),
-            ParamKind::Color => ("color", None),
-            ParamKind::Keyword(n) => ("keyword", Some(n)),
-        };
-        d.set_item("kind", kind)?;
-        d.set_item("default", defaults.get(py, s.key)?)?;
-        d.set_item("min", s.range.map(|r| r.0))?;
-        d.set_item("max", s.range.map(|r| r.1))?;
-        d.set_item("names", names.map(|n| n.to_vec()))?;
-        let rebuilds: Vec<&str> = Shell::ALL
-            .iter()
-            .filter(|&&sh| s.rebuilt_shells().has(sh))
-            .map(|sh| sh.name())
-            .collect();
-        d.set_item("rebuilds", rebuilds)?;
-        d.set_item("effect", s.effect)?;
-        out.append(d)?;
+fn specs(py: Python<'_>) -> PyResult<Bound<'_, PyAny>> {
+    let text = serde_json::to_string(&Params::spec_rows()).expect("the table serialises");
+    py.import("json")?.call_method1("loads", (text,))
+}
+
+/// `export_glb(params=None, light="blender")`: `planet export`'s `planet.glb`, as bytes.
+#[pyfunction]
+#[pyo3(signature = (params = None, light = "blender"))]
+fn export_glb<'py>(
+    py: Python<'py>,
+    params: Option<&Bound<'py, PyAny>>,
+    light: &str,
+) -> PyResult<Bound<'py, pyo3::types::PyBytes>> {
+    let light = crate::export::gltf::Light::parse_arg("light", light).map_err(value_error)?;
+    file_bytes(py, params, crate::export::FileFormat::Glb, light)
+}
+
+/// `export_usd(params=None)`: `planet export --format usd`'s `planet.usdc`, as bytes.
+#[pyfunction]
+#[pyo3(signature = (params = None))]
+fn export_usd<'py>(
+    py: Python<'py>,
+    params: Option<&Bound<'py, PyAny>>,
+) -> PyResult<Bound<'py, pyo3::types::PyBytes>> {
+    let light = crate::export::gltf::Light::default();
+    file_bytes(py, params, crate::export::FileFormat::Usd, light)
+}
+
+fn file_bytes<'py>(
+    py: Python<'py>,
+    params: Option<&Bound<'py, PyAny>>,
+    format: crate::export::FileFormat,
+    light: crate::export::gltf::Light,
+) -> PyResult<Bound<'py, pyo3::types::PyBytes>> {
+    let p = params_of(params)?;
+    let bytes = py
+        .detach(|| crate::export::file_bytes(&p, format, light))
+        .map_err(value_error)?;
+    Ok(pyo3::types::PyBytes::new(py, &bytes))
+}
+
+/// `noise(kernel, coords)`: the kernel at the points of `coords` (one array-like per
+/// axis), as a float32 array.
+#[pyfunction]
+fn noise<'py>(
+    py: Python<'py>,
+    kernel: &str,
+    coords: Vec<Bound<'py, PyAny>>,
+) -> PyResult<Bound<'py, PyAny>> {
+    let np = py.import("numpy")?;
+    let mut axes = Vec::with_capacity(coords.len());
+    for c in coords {
+        let a = np.call_method1("ascontiguousarray", (c, "float32"))?;
+        axes.push(pyo3::buffer::PyBuffer::<f32>::get(&a.call_method0("ravel")?)?.to_vec(py)?);
     }
-    Ok(out)
+    let out = py
+        .detach(|| calls::noise(kernel, &axes))
+        .map_err(value_error)?;
+    array(py, ArrayData::F32(out), "float32", 1)
+}
+
+/// `isa()`: the instruction set the kernels run on here.
+#[pyfunction]
+fn isa() -> &'static str {
+    crate::simd::isa().target_name()
 }
 
 /// `scene_json(params=None)`: the `scene.json` that `--format blend`'s script reads (the
@@ -518,7 +488,10 @@ fn scene_json(params: Option<&Bound<'_, PyAny>>) -> PyResult<String> {
         size: crate::export::blend::DEFAULT_SIZE,
         samples: crate::export::blend::DEFAULT_SAMPLES,
     };
-    Ok(crate::export::blend::scene_json(&p, &opts, None, false).to_string())
+    Ok(
+        serde_json::to_string(&crate::export::blend::scene(&p, &opts, None, false))
+            .expect("plain data serialises"),
+    )
 }
 
 /// The native module, `little_planet._native`.
@@ -533,6 +506,10 @@ fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(bake, m)?)?;
     m.add_function(wrap_pyfunction!(specs, m)?)?;
     m.add_function(wrap_pyfunction!(scene_json, m)?)?;
+    m.add_function(wrap_pyfunction!(export_glb, m)?)?;
+    m.add_function(wrap_pyfunction!(export_usd, m)?)?;
+    m.add_function(wrap_pyfunction!(noise, m)?)?;
+    m.add_function(wrap_pyfunction!(isa, m)?)?;
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;
     m.add("DEFAULT_FPS", crate::animation::DEFAULT_FPS as f64)?;
     m.add(

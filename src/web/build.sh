@@ -53,7 +53,7 @@ wasm_opt() {
 }
 bytes_bindgen=$(stat -c %s "$pkg.part/little_planet_core_bg.wasm")
 wasm_opt "$pkg.part/little_planet_core_bg.wasm"
-cp src/web/index.js "$pkg.part/"
+cp src/web/index.js "$pkg.part/"  # index.js and index.d.ts: written from src/calls.rs
 cat > "$pkg.part/package.json" <<JSON
 {
   "name": "little-planet",
@@ -67,7 +67,7 @@ cat > "$pkg.part/package.json" <<JSON
   "sideEffects": false
 }
 JSON
-node src/web/types.mjs "$pkg.part"
+cp src/web/index.d.ts "$pkg.part/"
 rm -f "$pkg.part/little_planet_core.d.ts" "$pkg.part/little_planet_core_bg.wasm.d.ts" "$pkg.part/.gitignore"
 rm -rf "$pkg"
 mv "$pkg.part" "$pkg"

@@ -1,18 +1,23 @@
-// little-planet for JavaScript: the planet of "My Little Planet" as typed arrays and the
-// CLI's export bytes, from the same Rust core, compiled to WebAssembly. Call `await load()`
-// once (in Node, `await load(bytes)` with the .wasm file's bytes), then the rest.
+// Written from src/calls.rs; a unit test keeps it in step. Do not edit by hand.
+// little-planet for JavaScript: the planet of "My Little Planet" as typed arrays and
+// the CLI's export bytes, from the same Rust core, compiled to WebAssembly. Call
+// `await load()` once (in Node, `await load(bytes)` with the .wasm file's bytes), then
+// the rest.
 import init from "./little_planet_core.js";
 
 export {
+  shells,
+  animated,
+  defaultFps,
   specs,
   params,
+  toml,
   build,
   frame,
   frameTime,
-  defaultFps,
   exportGlb,
   exportUsd,
-  toml,
+  bake,
   noise,
   isa,
 } from "./little_planet_core.js";

@@ -1,17 +1,18 @@
-//! The planet's core for JavaScript (wasm-bindgen): the calls of the Python module, for
-//! pages that draw the planet themselves (three.js, the original's engine). Parameters come
-//! as a plain object of the table's keys, checked by the table: a bad value throws an
-//! `Error` with the CLI's message. Shells come as typed arrays ready for a
+//! The planet's core for JavaScript (wasm-bindgen): the calls `little_planet::calls`
+//! describes, for pages that draw the planet themselves (three.js, the original's engine).
+//! Parameters come as a plain object of the table's keys, checked by the table: a bad value
+//! throws an `Error` with the CLI's message. Shells come as typed arrays ready for a
 //! `THREE.BufferGeometry`; exports as the CLI's bytes. `index.js` and `index.d.ts` (written
-//! by src/web/build.sh from the table) are the package's typed front.
+//! from the same description, kept in step by a unit test) are the package's typed front.
 
 use js_sys::{Array, Float32Array, Object, Reflect, Uint8Array, Uint32Array};
 use little_planet::animation::frame_params;
+use little_planet::calls::{self, ArrayData};
 use little_planet::export::gltf::Light;
-use little_planet::export::{self, ExportOptions, FileFormat};
+use little_planet::export::{self, FileFormat};
 use little_planet::keyword::Keyword;
-use little_planet::params::{ParamKind, Value};
-use little_planet::{Mesh, ParamError, Params, Planet, Shell};
+use little_planet::params::{Scalar, Value};
+use little_planet::{Mesh, Params, Shell};
 use wasm_bindgen::prelude::*;
 
 /// A JavaScript `Error` with `e`'s message.
@@ -61,79 +62,45 @@ fn params_of(values: &JsValue) -> Result<Params, JsValue> {
     Ok(p)
 }
 
-/// A mesh as an object of typed arrays: `positions`, `normals` (`Float32Array`, 3 a
-/// vertex), `colors` (linear RGB) and `uvs` where the shell has them, `indices`
-/// (`Uint32Array`, 3 a triangle).
-fn mesh_object(m: &Mesh) -> Object {
+/// A mesh as an object: its `name`, and each of `calls::MESH_ARRAYS` as a typed array
+/// (`Float32Array`, `Uint32Array`), absent where the shell has none.
+fn mesh_object(m: Mesh) -> Object {
     let obj = Object::new();
-    set(
-        &obj,
-        "positions",
-        Float32Array::from(m.positions.as_flattened()),
-    );
-    set(
-        &obj,
-        "normals",
-        Float32Array::from(m.normals.as_flattened()),
-    );
-    if let Some(c) = &m.colors {
-        set(&obj, "colors", Float32Array::from(c.as_flattened()));
+    set(&obj, "name", m.name.as_str());
+    for (a, data) in calls::mesh_arrays(m) {
+        match data {
+            Some(ArrayData::U32(v)) => set(&obj, a.key, Uint32Array::from(&v[..])),
+            Some(ArrayData::F32(v)) => set(&obj, a.key, Float32Array::from(&v[..])),
+            Some(ArrayData::F32x2(v)) => set(&obj, a.key, Float32Array::from(v.as_flattened())),
+            None => {}
+        }
     }
-    if let Some(uv) = &m.texcoords {
-        set(&obj, "uvs", Float32Array::from(uv.as_flattened()));
-    }
-    set(&obj, "indices", Uint32Array::from(&m.indices[..]));
     obj
 }
 
-/// `specs()`: every parameter's row of the table, in panel order: `key`, `group`, `kind`
-/// (`number`, `integer`, `color`, `keyword`), `default`, `min` and `max` (numbers),
-/// `names` (keywords), `rebuilds` (the shells a change rebuilds) and `effect`.
-#[wasm_bindgen]
-pub fn specs() -> Array {
-    let defaults = Params::default();
-    Params::specs()
-        .iter()
-        .map(|s| {
-            let obj = Object::new();
-            set(&obj, "key", s.key);
-            set(&obj, "group", s.group.to_string());
-            let kind = match s.kind {
-                ParamKind::Number => "number",
-                ParamKind::Integer => "integer",
-                ParamKind::Color => "color",
-                ParamKind::Keyword(names) => {
-                    let names: Array = names.iter().map(|n| JsValue::from(*n)).collect();
-                    set(&obj, "names", names);
-                    "keyword"
-                }
-            };
-            set(&obj, "kind", kind);
-            set(&obj, "default", value_of(&defaults, s.key, s.kind));
-            if let Some((lo, hi)) = s.range {
-                set(&obj, "min", lo);
-                set(&obj, "max", hi);
-            }
-            let rebuilds: Array = Shell::ALL
-                .iter()
-                .filter(|&&sh| s.rebuilt_shells().has(sh))
-                .map(|sh| JsValue::from(sh.name()))
-                .collect();
-            set(&obj, "rebuilds", rebuilds);
-            set(&obj, "effect", s.effect);
-            JsValue::from(obj)
-        })
-        .collect()
+/// An object of `meshes`, keyed by shell name in their order.
+fn shells_object(meshes: impl IntoIterator<Item = (Shell, Mesh)>) -> Object {
+    let obj = Object::new();
+    for (shell, mesh) in meshes {
+        set(&obj, shell.name(), mesh_object(mesh));
+    }
+    obj
 }
 
-/// Parameter `key` of `p` as JavaScript holds it: a number, or a string.
-fn value_of(p: &Params, key: &str, kind: ParamKind) -> JsValue {
-    let text = p.value_text(key);
-    match kind {
-        ParamKind::Number | ParamKind::Integer => {
-            JsValue::from(text.parse::<f64>().expect("a number"))
-        }
-        ParamKind::Color | ParamKind::Keyword(_) => JsValue::from(text),
+/// `specs()`: every parameter's row of the table, in panel order, in the shape of the
+/// core's `SpecRow` (as Python's `specs()`).
+#[wasm_bindgen]
+pub fn specs() -> JsValue {
+    let text = serde_json::to_string(&Params::spec_rows()).expect("the table serialises");
+    js_sys::JSON::parse(&text).expect("JSON")
+}
+
+/// A parameter's value as JavaScript holds it: a number, or a string.
+fn scalar(v: Scalar) -> JsValue {
+    match v {
+        Scalar::Number(n) => JsValue::from(n),
+        Scalar::Integer(n) => JsValue::from(n as f64),
+        Scalar::Text(t) => JsValue::from(t),
     }
 }
 
@@ -142,23 +109,24 @@ fn value_of(p: &Params, key: &str, kind: ParamKind) -> JsValue {
 pub fn params(values: JsValue) -> Result<Object, JsValue> {
     let p = params_of(&values)?;
     let obj = Object::new();
-    for s in Params::specs() {
-        set(&obj, s.key, value_of(&p, s.key, s.kind));
+    for (key, value) in p.values() {
+        set(&obj, key, scalar(value));
     }
     Ok(obj)
 }
 
-/// `build(values)`: every shell of the planet (ground, water, clouds, atmosphere, sun), as
-/// `Planet::build` and `planet export` make them.
+/// `build(values, shells)`: the planet's shells (all, or those named in `shells`), as
+/// `planet export` makes them, keyed by name.
 #[wasm_bindgen]
-pub fn build(values: JsValue) -> Result<Object, JsValue> {
+pub fn build(values: JsValue, shells: Option<Vec<String>>) -> Result<Object, JsValue> {
     let p = params_of(&values)?;
-    let planet = Planet::build(&p, |_| {});
-    let obj = Object::new();
-    for (shell, mesh) in planet.iter() {
-        set(&obj, shell.name(), mesh_object(mesh));
-    }
-    Ok(obj)
+    let wanted = calls::shells_named(shells.as_deref()).map_err(error)?;
+    let base = little_planet::sphere::BaseSphere::new(p.sphere, p.segments);
+    Ok(shells_object(
+        wanted
+            .into_iter()
+            .map(|s| (s, little_planet::shells::build(s, &p, &base))),
+    ))
 }
 
 /// `frame(values, k, fps = defaultFps())`: the animated shells (water, clouds) of frame `k` of `planet
@@ -168,12 +136,9 @@ pub fn frame(values: JsValue, k: f64, fps: Option<f64>) -> Result<Object, JsValu
     let fps = fps.unwrap_or(little_planet::animation::DEFAULT_FPS as f64);
     let p = frame_params(&params_of(&values)?, k, fps).map_err(error)?;
     let base = little_planet::sphere::BaseSphere::new(p.sphere, p.segments);
-    let obj = Object::new();
-    for shell in Shell::ANIMATED {
-        let mesh = little_planet::shells::build(shell, &p, &base);
-        set(&obj, shell.name(), mesh_object(&mesh));
-    }
-    Ok(obj)
+    Ok(shells_object(
+        Shell::ANIMATED.map(|s| (s, little_planet::shells::build(s, &p, &base))),
+    ))
 }
 
 /// `frameTime(values, k, fps = defaultFps())`: the time tau of frame `k` of `planet export
@@ -195,19 +160,9 @@ pub fn default_fps() -> f64 {
 
 /// The bytes of the one file of `format`, as `planet export` encodes it.
 fn encoded(values: &JsValue, format: FileFormat, light: Light) -> Result<Uint8Array, JsValue> {
-    let name = format.file().expect("a format of one file");
     let p = params_of(values)?;
-    let planet = Planet::build(&p, |_| {});
-    let opts = ExportOptions {
-        light,
-        ..ExportOptions::default()
-    };
-    let files = export::encode_with(&planet, &p, format.choice(), &opts).map_err(error)?;
-    let file = files
-        .iter()
-        .find(|f| f.name == name)
-        .expect("the format writes its file");
-    Ok(Uint8Array::from(&file.bytes()[..]))
+    let bytes = export::file_bytes(&p, format, light).map_err(error)?;
+    Ok(Uint8Array::from(&bytes[..]))
 }
 
 /// `exportGlb(values, light = "blender")`: `planet export`'s `planet.glb`, byte for byte;
@@ -233,37 +188,45 @@ pub fn toml(values: JsValue) -> Result<String, JsValue> {
     Ok(params_of(&values)?.to_toml_string())
 }
 
-/// The kernels behind the shells, on arrays of coordinates (the simd128 batches):
-/// `noise("snoise3", [x, y, z])` and likewise `snoise4`, `cnoise3`, `cnoise4`.
+/// `noise(kernel, coords)`: the kernels behind the shells on arrays of coordinates (the
+/// simd128 batches), `noise("snoise3", [x, y, z])` and likewise `snoise4`, `cnoise3`,
+/// `cnoise4`.
 #[wasm_bindgen]
 pub fn noise(kernel: &str, coords: Vec<Float32Array>) -> Result<Float32Array, JsValue> {
-    use little_planet::noise::batch;
     let c: Vec<Vec<f32>> = coords.iter().map(|a| a.to_vec()).collect();
-    let n = c.first().map_or(0, Vec::len);
-    let dims = match kernel {
-        "snoise3" | "cnoise3" => 3,
-        "snoise4" | "cnoise4" => 4,
-        _ => {
-            return Err(error(ParamError::invalid(
-                "kernel",
-                kernel,
-                "one of snoise3, snoise4, cnoise3, cnoise4",
-            )));
-        }
-    };
-    if c.len() != dims || c.iter().any(|a| a.len() != n) {
-        return Err(error(format!(
-            "{kernel}: {dims} arrays of coordinates of one length"
-        )));
-    }
-    let mut out = vec![0.0f32; n];
-    match kernel {
-        "snoise3" => batch::snoise3_batch(&c[0], &c[1], &c[2], &mut out),
-        "cnoise3" => batch::cnoise3_batch(&c[0], &c[1], &c[2], &mut out),
-        "snoise4" => batch::snoise4_batch(&c[0], &c[1], &c[2], &c[3], &mut out),
-        _ => batch::cnoise4_batch(&c[0], &c[1], &c[2], &c[3], &mut out),
-    }
+    let out = calls::noise(kernel, &c).map_err(error)?;
     Ok(Float32Array::from(&out[..]))
+}
+
+/// `bake(values, width = 1024)`: the ground's colour and normal maps, `width` x
+/// `width / 2`, as `[color, normal]` PNG bytes: the maps `--texture` writes.
+#[wasm_bindgen]
+pub fn bake(values: JsValue, width: Option<u32>) -> Result<Array, JsValue> {
+    let width = width.unwrap_or(1024);
+    let p = params_of(&values)?;
+    little_planet::bake::check_width("width", width, &p).map_err(error)?;
+    let base = little_planet::sphere::BaseSphere::new(p.sphere, p.segments);
+    let ground = little_planet::shells::build(Shell::Ground, &p, &base);
+    let t = little_planet::bake::bake_ground(&p, &ground, width);
+    Ok([t.color_png, t.normal_png]
+        .iter()
+        .map(|png| JsValue::from(Uint8Array::from(&png[..])))
+        .collect())
+}
+
+/// `shells()`: the shells in export order.
+#[wasm_bindgen]
+pub fn shells() -> Vec<String> {
+    Shell::ALL.iter().map(|s| s.name().to_string()).collect()
+}
+
+/// `animated()`: the shells that move with time, which `frame` builds.
+#[wasm_bindgen]
+pub fn animated() -> Vec<String> {
+    Shell::ANIMATED
+        .iter()
+        .map(|s| s.name().to_string())
+        .collect()
 }
 
 /// The instruction set the kernels run on here: `simd128`, or `baseline` without it.

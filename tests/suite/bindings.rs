@@ -68,10 +68,12 @@ fn section<'a>(text: &'a str, heading: &str) -> &'a str {
     &rest[..rest.find("\n## ").unwrap_or(rest.len())]
 }
 
-/// README's and ARCHITECTURE's words on the bindings' calls name every call each module
-/// has, as the modules themselves list them (Python's `__all__`, the npm module's exports).
+/// Each built module has exactly the calls `little_planet::calls` describes for it (Python's
+/// `__all__`, the npm module's exports), and README's and ARCHITECTURE's words on the
+/// bindings name every one of them.
 #[test]
-fn the_docs_name_every_call_of_each_binding() {
+fn the_modules_and_the_docs_have_the_models_calls() {
+    use little_planet::calls;
     let (Some(package), Some(python), Some(web)) = (
         need(Tool::PythonPackage),
         need(Tool::PythonNumpy),
@@ -79,12 +81,12 @@ fn the_docs_name_every_call_of_each_binding() {
     ) else {
         return;
     };
-    let py_calls: Vec<String> = run(Command::new(python).env("PYTHONPATH", package).args([
+    let mut py_calls: Vec<String> = run(Command::new(python).env("PYTHONPATH", package).args([
         "-c",
         "import json, little_planet as lp; \
-         print(json.dumps([n for n in lp.__all__ if callable(getattr(lp, n))]))",
+         print(json.dumps([n for n in lp.__all__ if n not in ('Params', '__version__')]))",
     ]));
-    let js_calls: Vec<String> = run(Command::new("node").args([
+    let mut js_calls: Vec<String> = run(Command::new("node").args([
         "--input-type=module",
         "-e",
         &format!(
@@ -93,15 +95,27 @@ fn the_docs_name_every_call_of_each_binding() {
             web.join("index.js").display().to_string()
         ),
     ]));
-    assert!(
-        py_calls.len() >= 8 && js_calls.len() >= 10,
-        "{py_calls:?} {js_calls:?}"
+    let mut want_py: Vec<String> = calls::python_calls().map(|c| c.python_name()).collect();
+    let mut want_js: Vec<String> = calls::javascript_calls()
+        .map(|c| c.javascript_name())
+        .collect();
+    for v in [&mut py_calls, &mut js_calls, &mut want_py, &mut want_js] {
+        v.sort();
+    }
+    assert_eq!(
+        py_calls, want_py,
+        "the Python module's calls are the model's"
     );
+    assert_eq!(
+        js_calls, want_js,
+        "the JavaScript module's calls are the model's"
+    );
+
     let root = Path::new(env!("CARGO_MANIFEST_DIR"));
     let readme = std::fs::read_to_string(root.join("README.md")).unwrap();
     let architecture = std::fs::read_to_string(root.join("ARCHITECTURE.md")).unwrap();
     let from_python = section(&readme, "From Python");
-    for call in &py_calls {
+    for call in &want_py {
         assert!(
             from_python.contains(&format!("lp.{call}")),
             "README's From Python does not name lp.{call}"
@@ -112,7 +126,7 @@ fn the_docs_name_every_call_of_each_binding() {
         .split("\n- ")
         .find(|b| b.starts_with("**Something JavaScript needs**"))
         .expect("ARCHITECTURE's JavaScript bullet");
-    for call in &js_calls {
+    for call in &want_js {
         let named = format!("`{call}`");
         let called = format!("{call}(");
         assert!(

@@ -1,6 +1,6 @@
 //! The Python module `little_planet` (src/python) as a Python user runs it: its arrays are
 //! the library's meshes bit for bit, its errors are the CLI's, and it releases the GIL (its
-//! type stub is the parameter table's: a unit test of `src/python/stub.rs`). The package is `src/python/build.sh`'s
+//! type stub is written from `src/calls.rs`: a unit test keeps it). The package is `src/python/build.sh`'s
 //! (`tests/run.sh` builds it); without it, the tools' policy skips.
 
 use crate::common::{Tool, need};
@@ -111,7 +111,7 @@ fn build_and_frame_give_the_librarys_meshes_bit_for_bit() {
         "cloud_color=#ddccbb",
         "sphere=uv",
     ];
-    let mut args = vec!["export", "--quiet", "--out", "cli"];
+    let mut args = vec!["export", "--quiet", "--out", "cli", "--format", "all"];
     for s in &sets {
         args.extend(["--set", s]);
     }
@@ -123,6 +123,21 @@ fn build_and_frame_give_the_librarys_meshes_bit_for_bit() {
             "{name}: Python's export differs from the CLI's"
         );
     }
+    assert!(
+        std::fs::read(dir.join("planet.usdc")).unwrap()
+            == std::fs::read(dir.join("cli/planet.usdc")).unwrap(),
+        "export_usd's bytes are not planet export's"
+    );
+    // noise() is the library's batch, bit for bit.
+    let pts: Vec<f32> = (0..97).map(|i| i as f32 * 0.0625 - 3.0).collect();
+    let (y, z): (Vec<f32>, Vec<f32>) = pts.iter().map(|&x| (x * 0.5, -x)).unzip();
+    let mut want = vec![0.0f32; pts.len()];
+    little_planet::noise::batch::snoise3_batch(&pts, &y, &z, &mut want);
+    assert_eq!(
+        f32s(&std::fs::read(dir.join("snoise3.bin")).unwrap()),
+        want,
+        "noise()"
+    );
 }
 
 /// A bad value raises ValueError with the CLI's message; nothing else is accepted quietly.

@@ -146,12 +146,28 @@ fn the_javascript_module_is_the_native_core() {
         ..Params::default()
     };
     let frames = Frames::new(&params, Animation::new(1.0, 8, false).unwrap(), |_| {});
-    for shell in [Shell::Water, Shell::Clouds] {
+    for shell in Shell::ANIMATED {
         assert!(
             read(&format!("frame_{shell}_positions.bin")) == bits(&frames.mesh(shell, 3).positions),
             "frame 3's {shell}"
         );
     }
+
+    // bake() is `--texture`'s maps.
+    let params = Params {
+        segments: 24,
+        ..Params::default()
+    };
+    let ground = Planet::build(&params, |_| {});
+    let maps = little_planet::bake::bake_ground(&params, &ground[Shell::Ground], 64);
+    assert!(
+        read("bake_color.png") == maps.color_png,
+        "bake's colour map"
+    );
+    assert!(
+        read("bake_normal.png") == maps.normal_png,
+        "bake's normal map"
+    );
 
     // Each refusal is the CLI's message.
     let refused = report["refused"].as_object().unwrap();

@@ -104,5 +104,5 @@ print("RESULT " + json.dumps({
     "moving_vs_still": float((np.abs(a - b) > 1 / 255).mean()),
     "blurred_vs_sharp": float((np.abs(a - c) > 1 / 255).mean()),
     "clouds_vs_none": float((np.abs(a - d) > 1 / 255).mean()),
-    "water_after": bool(np.array_equal(coords("water"), lp.frame(params, 2, fps)[0]["positions"].reshape(-1))),
+    "water_after": bool(np.array_equal(coords("water"), lp.frame(params, 2, fps)["water"]["positions"].reshape(-1))),
 }))

@@ -42,8 +42,7 @@ def coords(root, name):
 def expected(root, scene, name="water"):
     """The module's shell of `root`'s parameters at `scene`'s frame."""
     k, fps = addon.frame_index(scene)
-    water, clouds = lp.frame(addon.params_of(root.little_planet), k, fps)
-    return {"water": water, "clouds": clouds}[name]["positions"].reshape(-1)
+    return lp.frame(addon.params_of(root.little_planet), k, fps)[name]["positions"].reshape(-1)
 
 
 def right(root, scene):

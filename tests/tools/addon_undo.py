@@ -29,8 +29,7 @@ def expected(scene):
     addon = sys.modules["little_planet_blender"]
     root = bpy.data.objects["little planet"]
     k, fps = addon.frame_index(scene)
-    w, _ = addon.lp.frame(addon.params_of(root.little_planet), k, fps)
-    return w["positions"].ravel()
+    return addon.lp.frame(addon.params_of(root.little_planet), k, fps)["water"]["positions"].ravel()
 
 
 def in_window(op, **kw):

@@ -14,7 +14,9 @@ const num = (x) => (typeof x === "string" ? Number({ nan: NaN, inf: Infinity, "-
 const calls = {
   frame: (c, p) => lp.frame(p, num(c.frame), num(c.fps)),
   frame_time: (c, p) => lp.frameTime(p, num(c.frame), num(c.fps)),
-  build: (c, p) => lp.build(p),
+  build: (c, p) => lp.build(p, c.shells),
+  noise: (c) => lp.noise(c.kernel, c.coords.map((a) => Float32Array.from(a))),
+  bake: (c, p) => lp.bake(p, c.width),
   params: (c, p) => lp.params(p),
   light: (c, p) => lp.exportGlb(p, c.light),
 };

@@ -5,6 +5,8 @@ JavaScript's). A call that does not raise ValueError prints null in its place.
 import json
 import sys
 
+import numpy as np
+
 import little_planet as lp
 
 
@@ -20,7 +22,11 @@ def call(c, out):
     if name == "frame_time":
         return lp.frame_time(p, num(c["frame"]), num(c["fps"]))
     if name == "build":
-        return lp.build(p)
+        return lp.build(p, c.get("shells"))
+    if name == "noise":
+        return lp.noise(c["kernel"], [np.array(a, dtype=np.float32) for a in c["coords"]])
+    if name == "bake":
+        return lp.bake(p, c["width"])
     if name == "params":
         return lp.Params(**p)
     if name == "light":

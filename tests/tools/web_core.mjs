@@ -44,7 +44,20 @@ for (const [name, values] of Object.entries(cases)) {
   await writeFile(path.join(out, `${name}.toml`), lp.toml(values));
 }
 const f = lp.frame({ segments: 24, time: 1.5 }, 3, 8);
-for (const shell of ["water", "clouds"]) await bin(`frame_${shell}_positions.bin`, f[shell].positions);
+assert.deepEqual(Object.keys(f), lp.animated());
+for (const shell of lp.animated()) await bin(`frame_${shell}_positions.bin`, f[shell].positions);
+// The model's shapes: each mesh named, texture coordinates where the sphere has them,
+// shells by name in the order named, the maps `--texture` writes.
+const named = lp.build({ segments: 16 }, ["water", "ground"]);
+assert.deepEqual(Object.keys(named), ["water", "ground"]);
+assert.equal(named.ground.name, "ground");
+assert.equal(named.ground.texcoords.length, (named.ground.positions.length / 3) * 2);
+assert.equal(lp.build({ segments: 16, sphere: "ico" }, ["ground"]).ground.texcoords, undefined);
+assert.deepEqual(lp.shells(), ["ground", "water", "clouds", "atmosphere", "sun"]);
+assert.throws(() => lp.build({}, ["moon"]), /`shells`/);
+const [color, normal] = lp.bake({ segments: 24 }, 64);
+await writeFile(path.join(out, "bake_color.png"), color);
+await writeFile(path.join(out, "bake_normal.png"), normal);
 
 // The table's refusals, as Errors with the CLI's message; the module keeps working after them.
 const refused = {};
@@ -68,7 +81,7 @@ assert.throws(() => lp.frame({}, 1, 0), Error);
 assert.deepStrictEqual(lp.frame({ segments: 12 }, 2).clouds.positions, lp.frame({ segments: 12 }, 2, lp.defaultFps()).clouds.positions);
 assert.throws(() => lp.build([1, 2]), /an object of parameters/);
 // At the bounds, as written.
-for (const s of lp.specs().filter((s) => s.min !== undefined && s.key !== "segments")) {
+for (const s of lp.specs().filter((s) => s.min !== null && s.key !== "segments")) {
   assert.equal(Math.fround(lp.params({ [s.key]: s.max })[s.key]), Math.fround(s.max), s.key);
   assert.equal(Math.fround(lp.params({ [s.key]: s.min })[s.key]), Math.fround(s.min), s.key);
 }

@@ -21,6 +21,6 @@ with open(sys.argv[1], "wb") as out:
             for key in ("positions", "normals", "colors", "indices"):
                 if mesh.get(key) is not None:
                     out.write(mesh[key].tobytes())
-        for mesh in lp.frame(p, 3, 24.0):
+        for mesh in lp.frame(p, 3, 24.0).values():
             out.write(mesh["positions"].tobytes() + mesh["normals"].tobytes() + mesh["indices"].tobytes())
 print(f"{platform.machine()}: {len(planets)} planets, little_planet {lp.__version__} from {lp.__file__}")

@@ -641,6 +641,100 @@ pub enum Value {
     Other(String),
 }
 
+/// A parameter's value as the bindings hand it out: Python's `float`, `int` or `str`,
+/// JavaScript's number or string, serialised so (untagged) into `specs()`' defaults.
+#[derive(Clone, Debug, PartialEq, serde::Serialize)]
+#[serde(untagged)]
+pub enum Scalar {
+    Number(f64),
+    Integer(i64),
+    Text(String),
+}
+
+/// One parameter's row as the bindings' `specs()` give it, the same shape in Python and
+/// JavaScript: `min`, `max` and `names` are null where the kind has none.
+#[derive(Clone, Debug, PartialEq, serde::Serialize)]
+pub struct SpecRow {
+    pub key: &'static str,
+    /// The panel heading.
+    pub group: &'static str,
+    /// `number`, `integer`, `color` or `keyword`.
+    pub kind: &'static str,
+    pub default: Scalar,
+    pub min: Option<f64>,
+    pub max: Option<f64>,
+    /// A keyword's choices.
+    pub names: Option<&'static [&'static str]>,
+    /// The shells a change rebuilds.
+    pub rebuilds: Vec<&'static str>,
+    pub effect: &'static str,
+}
+
+impl ParamKind {
+    /// The kind's name in the bindings' `specs()`.
+    pub fn name(self) -> &'static str {
+        match self {
+            ParamKind::Number => "number",
+            ParamKind::Integer => "integer",
+            ParamKind::Color => "color",
+            ParamKind::Keyword(_) => "keyword",
+        }
+    }
+}
+
+impl ParamSpec {
+    /// This row as the bindings give it.
+    pub fn row(&self) -> SpecRow {
+        SpecRow {
+            key: self.key,
+            group: self.group.name(),
+            kind: self.kind.name(),
+            default: Params::default()
+                .value(self.key)
+                .expect("a key of the table"),
+            min: self.range.map(|r| r.0),
+            max: self.range.map(|r| r.1),
+            names: match self.kind {
+                ParamKind::Keyword(names) => Some(names),
+                _ => None,
+            },
+            rebuilds: Shell::ALL
+                .iter()
+                .filter(|&&s| self.rebuilt_shells().has(s))
+                .map(|s| s.name())
+                .collect(),
+            effect: self.effect,
+        }
+    }
+}
+
+impl Params {
+    /// Every row of the table as the bindings' `specs()` give it, in panel order.
+    pub fn spec_rows() -> Vec<SpecRow> {
+        Params::specs().iter().map(ParamSpec::row).collect()
+    }
+
+    /// Parameter `key`'s value as the bindings hand it out (`Params.to_dict()`,
+    /// `params()`): numbers as numbers, whole ones as integers, the rest as text.
+    pub fn value(&self, key: &str) -> Result<Scalar, ParamError> {
+        let spec = Params::spec(key)?;
+        let text = self.value_text(key);
+        Ok(match spec.kind {
+            ParamKind::Number => Scalar::Number(text.parse().expect("a number")),
+            ParamKind::Integer => Scalar::Integer(text.parse().expect("an integer")),
+            ParamKind::Color | ParamKind::Keyword(_) => Scalar::Text(text),
+        })
+    }
+
+    /// Every parameter with its value, in panel order.
+    pub fn values(&self) -> Vec<(&'static str, Scalar)> {
+        Params::specs()
+            .iter()
+            .map(|s| (s.key, self.value(s.key).expect("a key of the table")))
+            .collect()
+    }
+}
+
 /// A number as `--set` writes it: whole numbers as integers, others in the shortest form of
 /// the `f32` the table keeps (an `f32` that went through an `f64` comes back as itself).
 pub fn number_text(n: f64) -> String {

@@ -5,7 +5,7 @@
     planet["water"]["positions"].shape  # (N, 3) float32, a view of Rust's buffer
 
 The parameters are the CLI's (`planet params`), checked by the same table; `frame` gives
-the water and clouds of any animation frame exactly as `planet export --animate` does.
+the animated shells of any animation frame exactly as `planet export --animate` does.
 """
 
 from ._native import (
@@ -18,8 +18,12 @@ from ._native import (
     build,
     edges,
     export,
+    export_glb,
+    export_usd,
     frame,
     frame_time,
+    isa,
+    noise,
     scene_json,
     specs,
 )
@@ -34,8 +38,12 @@ __all__ = [
     "build",
     "edges",
     "export",
+    "export_glb",
+    "export_usd",
     "frame",
     "frame_time",
+    "isa",
+    "noise",
     "scene_json",
     "specs",
 ]

@@ -1,10 +1,16 @@
-# Generated from the parameter table by src/python/stub.rs; a unit test keeps it in step.
+# Written from src/calls.rs and the parameter table; a unit test keeps it in step.
 # Do not edit by hand.
 import os
+from collections.abc import Sequence
 from typing import Literal, TypedDict
 
 import numpy as np
 import numpy.typing as npt
+
+# The JavaScript module's calls that this one leaves out, and why:
+# No `load`: Python loads its native module on import.
+# No `params`: in Python, `Params(**values)` checks and `.to_dict()` lists.
+# No `toml`: in Python, `Params.to_toml()`.
 
 __version__: str
 SHELLS: list[str]
@@ -19,15 +25,15 @@ class Mesh(TypedDict):
 
     name: str
     positions: npt.NDArray[np.float32]
-    """(N, 3) vertex positions."""
+    """Vertex positions, 3 a vertex. Shape (N, 3)."""
     normals: npt.NDArray[np.float32]
-    """(N, 3) unit vertex normals."""
+    """Unit vertex normals, 3 a vertex. Shape (N, 3)."""
     colors: npt.NDArray[np.float32] | None
-    """(N, 3) linear vertex colours, where the shell has them (the ground)."""
+    """Linear RGB vertex colours, 3 a vertex, where the shell has them (the ground). Shape (N, 3)."""
     texcoords: npt.NDArray[np.float32] | None
-    """(N, 2) (u, t): u around from 0 to 1, t from the north pole (0) to the south (1)."""
+    """(u, t), 2 a vertex, on the UV sphere: u around from 0 to 1, t from the north pole (0) to the south (1). Shape (N, 2)."""
     indices: npt.NDArray[np.uint32]
-    """(3 M,) three per triangle, counter-clockwise seen from outside."""
+    """Counter-clockwise triangles seen from outside, 3 a triangle. Shape (3 M,)."""
 
 class Spec(TypedDict):
     """One row of the parameter table."""
@@ -132,28 +138,38 @@ class Params:
     seed: int
     """Seed: 0 is the original planet; any other value shifts the noise offsets of the ground, water and clouds by amounts derived from it, giving another planet. (0 to 4294967295; default 0; group Mesh.)"""
 
-def build(params: Params | dict[str, float | int | str] | None = None, shells: list[str] | None = None) -> dict[str, Mesh]:
-    """The planet's shells (all, or those named), keyed by name. Releases the GIL."""
+def specs() -> list[Spec]:
+    """The parameter table, one row per parameter in panel order."""
 
-def frame(params: Params | dict[str, float | int | str] | None, frame: float, fps: float = 24.0) -> tuple[Mesh, Mesh]:
-    """The animated shells (water, clouds, as `ANIMATED`) of animation frame `frame`: frame `frame` of
-    `planet export --animate` at `fps`, bit for bit. Releases the GIL."""
+def build(params: Params | dict[str, float | int | str] | None = None, shells: list[str] | None = None) -> dict[str, Mesh]:
+    """The planet's shells (all, or those named), keyed by name, as `planet export` builds them."""
+
+def frame(params: Params | dict[str, float | int | str] | None, frame: float, fps: float = DEFAULT_FPS) -> dict[str, Mesh]:
+    """The animated shells (water, clouds) of frame `frame` of `planet export --animate` at `fps`, keyed by name, bit for bit."""
+
+def frame_time(params: Params | dict[str, float | int | str] | None, frame: float, fps: float = DEFAULT_FPS) -> float:
+    """The time tau of frame `frame` of `planet export --animate` at `fps`: time + 4 frame / fps."""
 
 def edges(indices: npt.NDArray[np.uint32]) -> tuple[npt.NDArray[np.int32], npt.NDArray[np.int32]]:
-    """The edges of triangles `indices` as Blender keeps them: (E, 2) vertex pairs, each
-    edge once, and each corner's edge (to the next corner). Releases the GIL."""
-
-def frame_time(params: Params | dict[str, float | int | str] | None, frame: float, fps: float = 24.0) -> float:
-    """The time tau of animation frame `frame`: time + 4 frame / fps."""
+    """The edges of triangles `indices` as Blender keeps them: (E, 2) vertex pairs, each edge once, and each corner's edge (to the next corner)."""
 
 def export(params: Params | dict[str, float | int | str] | None = None, out: str | os.PathLike[str] = "out", format: Literal["glb", "gltf", "obj", "usd", "all"] = "glb", texture: int | None = None, light: Literal["blender", "viewer"] = "blender") -> list[str]:
     """Writes the planet as `planet export` does, all files or none; the paths written."""
 
+def export_glb(params: Params | dict[str, float | int | str] | None = None, light: Literal["blender", "viewer"] = "blender") -> bytes:
+    """`planet export`'s planet.glb, byte for byte (`light` as `--light`: `viewer` for three.js and the web's viewers)."""
+
+def export_usd(params: Params | dict[str, float | int | str] | None = None) -> bytes:
+    """`planet export --format usd`'s planet.usdc, byte for byte."""
+
 def bake(params: Params | dict[str, float | int | str] | None = None, width: int = 1024) -> tuple[bytes, bytes]:
-    """The ground's colour and normal maps, width x width / 2, as PNG bytes."""
+    """The ground's colour and normal maps, width x width / 2, as PNG bytes: the maps `--texture` writes."""
 
 def scene_json(params: Params | dict[str, float | int | str] | None = None) -> str:
-    """The scene description `--format blend` builds from (materials, render, camera, light)."""
+    """The scene description `--format blend` builds from (materials, render, camera, light), as JSON text."""
 
-def specs() -> list[Spec]:
-    """The parameter table, in panel order."""
+def noise(kernel: Literal["snoise3", "snoise4", "cnoise3", "cnoise4"], coords: Sequence[npt.ArrayLike]) -> npt.NDArray[np.float32]:
+    """The paper's noise at points given as arrays of coordinates, one per axis ([x, y, z], or [x, y, z, w] for the 4D kernels), through the shells' kernels."""
+
+def isa() -> str:
+    """The instruction set the kernels run on here (for example avx2, neon, simd128)."""
