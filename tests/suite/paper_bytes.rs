@@ -3,13 +3,15 @@
 //! `tests/data/export_hashes.txt`, written from 3cd3948's exports (the last landing before
 //! the kernels' crate) and unchanged since. What is hashed is what a new parameter must not
 //! move: the glTF's buffer (the `.bin`, the `.glb`'s BIN chunk), the OBJ and MTL files, the
-//! baked PNGs and the `.usdc`; not `planet.toml` or the glTF JSON, which carry the
-//! parameter record. `LITTLE_PLANET_BLESS=1` rewrites the file (only for a change that
+//! baked PNGs and the `.usdc`'s arrays (every attribute's values and time samples, read by
+//! Pixar's library: `tests/tools/usd_arrays.py`); not `planet.toml`, the glTF JSON or the
+//! USD layer's customData, which carry the parameter record. `LITTLE_PLANET_BLESS=1` rewrites the file (only for a change that
 //! means to move them).
 
 use little_planet::animation::{Animation, Frames};
 use little_planet::export::{self, ExportOptions, Format};
 use little_planet::{Params, Planet};
+use crate::common::{Tool, need, temp_dir};
 use std::path::Path;
 
 /// FNV-1a, 64 bits: stable across Rust versions and platforms, unlike std's hasher.
@@ -52,7 +54,11 @@ fn hashes(
         let bytes = f.bytes();
         let hashed = match f.name.rsplit('.').next().unwrap() {
             "glb" => glb_bin(&bytes),
-            "bin" | "obj" | "mtl" | "png" | "usdc" => &bytes[..],
+            "bin" | "obj" | "mtl" | "png" => &bytes[..],
+            "usdc" => {
+                out.push(format!("{case} {} arrays {}", f.name, usd_arrays(case, &bytes)));
+                continue;
+            }
             _ => continue,
         };
         out.push(format!("{case} {} {:016x}", f.name, fnv1a(hashed)));
@@ -60,8 +66,28 @@ fn hashes(
     out
 }
 
+/// The hash of a `.usdc`'s arrays, as `tests/tools/usd_arrays.py` reads them.
+fn usd_arrays(case: &str, usdc: &[u8]) -> String {
+    let python = need(Tool::UsdPython).expect("usd-core: checked by the test");
+    let file = temp_dir("paper-bytes").join(format!("{case}.usdc"));
+    std::fs::write(&file, usdc).unwrap();
+    let script = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/tools/usd_arrays.py");
+    let o = std::process::Command::new(python)
+        .arg(script)
+        .arg(&file)
+        .output()
+        .unwrap();
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let hashes: std::collections::BTreeMap<String, String> =
+        serde_json::from_slice(&o.stdout).unwrap();
+    hashes.into_values().next().unwrap()
+}
+
 #[test]
 fn the_papers_meshes_and_maps_keep_their_bytes() {
+    if need(Tool::UsdPython).is_none() {
+        return;
+    }
     let mut have = Vec::new();
     have.extend(hashes("default64", &["segments=64"], None, None));
     have.extend(hashes("anim", &["segments=32"], Some((0.5, 4)), None));
