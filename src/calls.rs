@@ -100,7 +100,7 @@ impl Ty {
             Ty::Frame => format!(
                 "{{ {} }}",
                 Shell::ANIMATED
-                    .map(|s| format!("{}: Shell;", s.name()))
+                    .map(|s| format!("{}?: Shell;", s.name()))
                     .join(" ")
             ),
             Ty::Bytes => "Uint8Array".into(),
@@ -284,7 +284,7 @@ pub const CALLS: &[Call] = &[
         ],
         Ty::Shells,
         "The planet's shells (all, or those named), keyed by name, as `planet export` \
-         builds them.",
+         builds them; a shell switched off (`water`, `clouds`, `atmosphere`) is left out.",
     ),
     both(
         "frame",
@@ -294,7 +294,7 @@ pub const CALLS: &[Call] = &[
             opt("fps", Ty::Float, FPS),
         ],
         Ty::Frame,
-        "The animated shells ({ANIMATED_SHELLS}) of frame `frame` of \
+        "The animated shells ({ANIMATED_SHELLS}, those switched on) of frame `frame` of \
          `planet export --animate` at `fps`, keyed by name, bit for bit.",
     ),
     both(
@@ -650,7 +650,9 @@ pub fn python_stub() -> String {
         "\nclass Spec(TypedDict):\n    \"\"\"One row of the parameter table.\"\"\"\n\n    \
          key: str\n    group: str\n    kind: Literal[\"number\", \"integer\", \"color\", \"keyword\"]\n    \
          default: float | int | str\n    min: float | None\n    max: float | None\n    \
-         names: list[str] | None\n    rebuilds: list[str]\n    effect: str\n\n",
+         names: list[str] | None\n    rebuilds: list[str]\n    shell: str | None\n    \
+         \"\"\"The one shell the parameter shapes or colours, where there is one.\"\"\"\n    \
+         switch: bool\n    \"\"\"Whether it is that shell's on/off switch.\"\"\"\n    effect: str\n\n",
     );
     s.push_str("class Params:\n");
     s.push_str(
@@ -735,7 +737,9 @@ pub fn typescript_stub() -> String {
          key: keyof Params;\n  group: string;\n  kind: \"number\" | \"integer\" | \"color\" | \"keyword\";\n  \
          default: number | string;\n  min: number | null;\n  max: number | null;\n  \
          names: string[] | null;\n  /** The shells a change rebuilds. */\n  rebuilds: ShellName[];\n  \
-         effect: string;\n}\n\n",
+         /** The one shell the parameter shapes or colours, where there is one. */\n  \
+         shell: ShellName | null;\n  /** Whether it is that shell's on/off switch. */\n  \
+         switch: boolean;\n  effect: string;\n}\n\n",
     );
     let names: Vec<String> = Shell::ALL
         .iter()

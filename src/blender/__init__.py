@@ -184,9 +184,19 @@ def rebuild(root, names, scene, params, record=True):
     pending = {n: TOPOLOGY.submit(blender_mesh.topology_of, meshes[n], lp.edges) for n in CHANGING if n in meshes}
     for name in names:
         if name in objs:
+            obj = objs[name]
+            # A shell switched off (`water`, `clouds`, `atmosphere`) is in no render: hidden,
+            # its mesh emptied, until it is switched on again.
+            off = name not in meshes
+            if obj.hide_render != off:
+                obj.hide_render = obj.hide_viewport = off
+            if off:
+                if len(obj.data.vertices):
+                    obj.data.clear_geometry()
+                continue
             prepared = pending[name].result if name in pending else None
             blender_mesh.set_mesh(
-                objs[name].data, meshes[name], name in CHANGING, exact, lp.edges, prepared, name in lp.ANIMATED
+                obj.data, meshes[name], name in CHANGING, exact, lp.edges, prepared, name in lp.ANIMATED
             )
     if record:
         root["little_planet_built"] = json.dumps(dict(params, exact_normals=exact))
@@ -403,13 +413,21 @@ class LITTLEPLANET_PT_panel(bpy.types.Panel):
         self.layout.prop(props, "exact_normals")
         group = None
         col = self.layout
+        switches = {s["shell"]: s["key"] for s in specs() if s["switch"]}
         for s in specs():
             if s["group"] != group:
-                group = s["group"]
+                group, said = s["group"], set()
                 box = self.layout.box()
                 box.label(text=group)
                 col = box.column()
-            col.prop(props, s["key"])
+            switch = switches.get(s["shell"])
+            off = switch is not None and not s["switch"] and getattr(props, switch) == "off"
+            if off and s["shell"] not in said:
+                said.add(s["shell"])
+                col.label(text=f"{s['shell']} is off (Worlds: {switch})", icon="HIDE_ON")
+            row = col.row()
+            row.enabled = not off
+            row.prop(props, s["key"])
 
 
 def wrap(text, width=60):

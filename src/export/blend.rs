@@ -79,7 +79,7 @@ pub struct Scene {
     /// `.blend` and the add-on alike).
     pub camera: Camera,
     pub light: SceneLight,
-    /// Every shell, in export order.
+    /// Every shell the planet has, in export order.
     pub shells: Vec<SceneShell>,
     /// The baked maps' image names, where the `.glb` carries them.
     pub textures: Option<Textures>,
@@ -166,6 +166,7 @@ pub fn scene(
 ) -> Scene {
     let shells = Shell::ALL
         .iter()
+        .filter(|&&s| params.shells().has(s))
         .map(|&s| {
             let m = phong(s, params);
             let objects: Vec<String> = match animation {

@@ -242,7 +242,8 @@ fn build<'py>(
     shells: Option<Vec<String>>,
 ) -> PyResult<Bound<'py, PyDict>> {
     let p = params_of(params)?;
-    let wanted = calls::shells_named(shells.as_deref()).map_err(value_error)?;
+    let mut wanted = calls::shells_named(shells.as_deref()).map_err(value_error)?;
+    wanted.retain(|&s| p.shells().has(s));
     let meshes: Vec<(Shell, Mesh)> = py.detach(|| {
         let base = base_sphere(&p);
         wanted
@@ -338,6 +339,7 @@ fn frame<'py>(
         let base = base_sphere(&p);
         Shell::ANIMATED
             .par_iter()
+            .filter(|&&shell| p.shells().has(shell))
             .map(|&shell| (shell, build_shell(shell, &p, &base)))
             .collect()
     });

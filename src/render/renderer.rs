@@ -374,9 +374,9 @@ impl Renderer {
         self.meshes[shell].upload(&gpu.device, &gpu.queue, &vertices, &mesh.indices);
     }
 
-    /// Uploads every shell of `planet`.
+    /// Uploads every shell of `planet` (a shell switched off as its empty mesh).
     pub fn set_planet(&mut self, gpu: &Gpu, planet: &Planet) {
-        for (shell, mesh) in planet.iter() {
+        for (shell, mesh) in planet.every() {
             self.set_shell(gpu, shell, mesh);
         }
     }

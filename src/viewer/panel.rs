@@ -9,7 +9,7 @@ use crate::export::Format;
 use crate::export::gltf::Light;
 use crate::params::{Color, Group, Panel, ParamKind, ParamSpec, Params};
 use crate::render::Shading;
-use crate::shell::Shell;
+use crate::shell::{Shell, ShellSet};
 
 /// What the panel asks the window to do this frame.
 #[derive(Clone, Debug, Default, PartialEq)]
@@ -187,9 +187,28 @@ fn parameters(ui: &mut egui::Ui, state: &mut UiState) {
             .default_open(group.is_original())
             .show(ui, |ui| {
                 let edited = |s: &&ParamSpec| s.group == group && s.panel != Panel::Clock;
+                let present = state.params.shells();
+                // The rows of a shell switched off stay, greyed, under one line that says so.
+                let mut said = ShellSet::NONE;
                 for spec in specs.iter().filter(edited) {
-                    if let Some(v) = table.get(spec.key) {
-                        param_row(ui, state, spec, v);
+                    let Some(v) = table.get(spec.key) else {
+                        continue;
+                    };
+                    let off = spec
+                        .shell
+                        .filter(|&s| !present.has(s) && Params::switch_of(s) != Some(spec.key));
+                    match off {
+                        Some(shell) => {
+                            if !said.has(shell) {
+                                said = said.union(ShellSet::of(&[shell]));
+                                ui.label(format!(
+                                    "{shell} is off (Worlds: {})",
+                                    Params::switch_of(shell).unwrap_or_default()
+                                ));
+                            }
+                            ui.add_enabled_ui(false, |ui| param_row(ui, state, spec, v));
+                        }
+                        None => param_row(ui, state, spec, v),
                     }
                 }
             });

@@ -46,6 +46,12 @@ export interface Params {
   surface_intensity: number;
   /** Surface noise offset o: added to every ground noise coordinate; moves the continents. (Advanced; 0 to 10000; default 0) */
   noise_offset: number;
+  /** The water shell: on (the paper's) or off (a dry world: no sea, though the ground's colour bands still follow the sea level). (Worlds; one of on, off; default on) */
+  water: "on" | "off";
+  /** The clouds: on (the paper's) or off. (Worlds; one of on, off; default on) */
+  clouds: "on" | "off";
+  /** The atmosphere shell: on (the paper's) or off (an airless world). (Worlds; one of on, off; default on) */
+  atmosphere: "on" | "off";
   /** Segments of the base sphere: a UV sphere has segments x segments quads, (segments + 1)^2 vertices; an ico sphere about as many vertices. (Mesh; 3 to 65000; default 256) */
   segments: number;
   /** Base sphere: uv (the original's, with poles and a seam) or ico (geodesic, none). (Mesh; one of uv, ico; default uv) */
@@ -71,6 +77,10 @@ export interface ParamSpec {
   names: string[] | null;
   /** The shells a change rebuilds. */
   rebuilds: ShellName[];
+  /** The one shell the parameter shapes or colours, where there is one. */
+  shell: ShellName | null;
+  /** Whether it is that shell's on/off switch. */
+  switch: boolean;
   effect: string;
 }
 
@@ -115,11 +125,11 @@ export function params(params?: Partial<Params>): Params;
 /** The planet.toml every export writes beside its files. */
 export function toml(params?: Partial<Params>): string;
 
-/** The planet's shells (all, or those named), keyed by name, as `planet export` builds them. */
+/** The planet's shells (all, or those named), keyed by name, as `planet export` builds them; a shell switched off (`water`, `clouds`, `atmosphere`) is left out. */
 export function build(params?: Partial<Params>, shells?: ShellName[]): Planet;
 
-/** The animated shells (water, clouds) of frame `frame` of `planet export --animate` at `fps`, keyed by name, bit for bit. (`fps` omitted: `defaultFps()`) */
-export function frame(params: Partial<Params> | undefined, frame: number, fps?: number): { water: Shell; clouds: Shell; };
+/** The animated shells (water, clouds, those switched on) of frame `frame` of `planet export --animate` at `fps`, keyed by name, bit for bit. (`fps` omitted: `defaultFps()`) */
+export function frame(params: Partial<Params> | undefined, frame: number, fps?: number): { water?: Shell; clouds?: Shell; };
 
 /** The time tau of frame `frame` of `planet export --animate` at `fps`: time + 4 frame / fps. (`fps` omitted: `defaultFps()`) */
 export function frameTime(params: Partial<Params> | undefined, frame: number, fps?: number): number;

@@ -120,7 +120,8 @@ pub fn params(values: JsValue) -> Result<Object, JsValue> {
 #[wasm_bindgen]
 pub fn build(values: JsValue, shells: Option<Vec<String>>) -> Result<Object, JsValue> {
     let p = params_of(&values)?;
-    let wanted = calls::shells_named(shells.as_deref()).map_err(error)?;
+    let mut wanted = calls::shells_named(shells.as_deref()).map_err(error)?;
+    wanted.retain(|&s| p.shells().has(s));
     let base = little_planet::sphere::BaseSphere::new(p.sphere, p.segments);
     Ok(shells_object(
         wanted
@@ -137,7 +138,10 @@ pub fn frame(values: JsValue, k: f64, fps: Option<f64>) -> Result<Object, JsValu
     let p = frame_params(&params_of(&values)?, k, fps).map_err(error)?;
     let base = little_planet::sphere::BaseSphere::new(p.sphere, p.segments);
     Ok(shells_object(
-        Shell::ANIMATED.map(|s| (s, little_planet::shells::build(s, &p, &base))),
+        Shell::ANIMATED
+            .into_iter()
+            .filter(|&s| p.shells().has(s))
+            .map(|s| (s, little_planet::shells::build(s, &p, &base))),
     ))
 }
 

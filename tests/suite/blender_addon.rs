@@ -128,6 +128,16 @@ fn the_addon_builds_animates_saves_reopens_and_renders_the_planet() {
     assert_eq!(r["held"], 3, "the property's limit holds segments: {r}");
     assert_eq!(r["bounds_refused"], serde_json::json!([]), "{r}");
     assert!(r["bounds_built"].as_u64() >= Some(30), "{r}");
+    assert_eq!(
+        r["switched_off"],
+        serde_json::json!([true, true, 0]),
+        "water=off: {r}"
+    );
+    assert_eq!(
+        r["switched_on"],
+        serde_json::json!([false, false, true]),
+        "water=on: {r}"
+    );
     for shell in ["atmosphere", "clouds", "ground", "sun", "water"] {
         assert!(
             r["materials"]

@@ -38,3 +38,4 @@ mod web;
 mod web_core;
 mod web_viewer;
 mod workflows;
+mod worlds;

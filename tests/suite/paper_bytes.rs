@@ -8,10 +8,10 @@
 //! USD layer's customData, which carry the parameter record. `LITTLE_PLANET_BLESS=1` rewrites the file (only for a change that
 //! means to move them).
 
+use crate::common::{Tool, need, temp_dir};
 use little_planet::animation::{Animation, Frames};
 use little_planet::export::{self, ExportOptions, Format};
 use little_planet::{Params, Planet};
-use crate::common::{Tool, need, temp_dir};
 use std::path::Path;
 
 /// FNV-1a, 64 bits: stable across Rust versions and platforms, unlike std's hasher.
@@ -56,7 +56,11 @@ fn hashes(
             "glb" => glb_bin(&bytes),
             "bin" | "obj" | "mtl" | "png" => &bytes[..],
             "usdc" => {
-                out.push(format!("{case} {} arrays {}", f.name, usd_arrays(case, &bytes)));
+                out.push(format!(
+                    "{case} {} arrays {}",
+                    f.name,
+                    usd_arrays(case, &bytes)
+                ));
                 continue;
             }
             _ => continue,

@@ -124,6 +124,14 @@ for s in sys.modules["little_planet_blender"].lp.specs():
             bounds_refused.append(f"{s['key']} = {bound}")
     setattr(props, s["key"], s["default"])
 
+# A shell switched off is hidden and emptied; switched on again, it is back as it was.
+water = bpy.data.objects["water"]
+before = len(water.data.vertices)
+props.water = "off"
+switched_off = [water.hide_render, water.hide_viewport, len(water.data.vertices)]
+props.water = "on"
+switched_on = [water.hide_render, water.hide_viewport, len(water.data.vertices) == before > 0]
+
 scene.render.resolution_x = scene.render.resolution_y = 48
 scene.cycles.samples = 2
 scene.cycles.seed = 7
@@ -144,6 +152,7 @@ assert {o.name: len(o.data.vertices) for o in bpy.data.objects if o.type == "MES
 print("RESULT " + json.dumps({
     "r1": r1, "r10": r10, "ground_vertices": ground_vertices, "held": held,
     "bounds_built": bounds_built, "bounds_refused": bounds_refused,
+    "switched_off": switched_off, "switched_on": switched_on,
     "colour_moved": white != red and any(c[1] < 0.01 and c[0] > 0.5 for c in red),
     "materials": sorted(m.name for m in bpy.data.materials if m.users),
     "free_normals": blender_mesh.FREE_NORMALS, "attribute_shading": attribute_shading,

@@ -49,5 +49,8 @@ assert rows["sphere"]["names"] == ["uv", "ico"] and rows["sphere"]["min"] is Non
 pts = np.arange(97, dtype=np.float32) * np.float32(0.0625) - np.float32(3.0)  # exact in float32
 open("snoise3.bin", "wb").write(lp.noise("snoise3", [pts, pts * 0.5, -pts]).tobytes())
 assert lp.isa(), lp.isa()
+# A shell switched off is in no build and no frame.
+dry = lp.Params(segments=16, water="off", clouds="off")
+assert list(lp.build(dry)) == ["ground", "atmosphere", "sun"] and lp.frame(dry, 1) == {}, list(lp.build(dry))
 assert p.replace(sea_level=0) != p and p.sea_level == 12.5
 print(sorted(str(w).split("/")[-1] for w in written))

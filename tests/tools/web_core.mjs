@@ -55,6 +55,8 @@ assert.equal(named.ground.texcoords.length, (named.ground.positions.length / 3) 
 assert.equal(lp.build({ segments: 16, sphere: "ico" }, ["ground"]).ground.texcoords, undefined);
 assert.deepEqual(lp.shells(), ["ground", "water", "clouds", "atmosphere", "sun"]);
 assert.throws(() => lp.build({}, ["moon"]), /`shells`/);
+assert.deepEqual(Object.keys(lp.build({ segments: 8, water: "off", clouds: "off" })), ["ground", "atmosphere", "sun"]);
+assert.deepEqual(Object.keys(lp.frame({ segments: 8, clouds: "off" }, 1)), ["water"]);
 const [color, normal] = lp.bake({ segments: 24 }, 64);
 await writeFile(path.join(out, "bake_color.png"), color);
 await writeFile(path.join(out, "bake_normal.png"), normal);

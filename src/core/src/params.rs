@@ -76,7 +76,16 @@ pub enum Octaves {
     Listing,
 }
 
+/// Whether an optional shell is built: on (the paper's planet has every shell) or off (in
+/// no export, render or frame).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Switch {
+    On,
+    Off,
+}
+
 keyword_enum!(SphereKind { Uv = "uv", Ico = "ico" });
+keyword_enum!(Switch { On = "on", Off = "off" });
 keyword_enum!(Octaves { Figures = "figures", Listing = "listing" });
 keyword_enum!(NormalMethod { Analytic = "analytic", Average = "average", Flat = "flat" });
 
@@ -157,6 +166,7 @@ text_param!(Color, ParamKind::Color);
 text_param!(SphereKind, ParamKind::Keyword(SphereKind::NAMES));
 text_param!(NormalMethod, ParamKind::Keyword(NormalMethod::NAMES));
 text_param!(Octaves, ParamKind::Keyword(Octaves::NAMES));
+text_param!(Switch, ParamKind::Keyword(Switch::NAMES));
 
 /// A group of parameters: the original's panel groups, then this re-make's own.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -165,6 +175,8 @@ pub enum Group {
     Planet,
     Space,
     Advanced,
+    /// This re-make's worlds beyond the paper's: which shells there are.
+    Worlds,
     /// This re-make's keys: the base sphere, the normals, time and seed.
     Mesh,
 }
@@ -175,13 +187,17 @@ keyword_enum!(Group {
     Planet = "Planet",
     Space = "Space!",
     Advanced = "Advanced",
+    Worlds = "Worlds",
     Mesh = "Mesh"
 });
 
 impl Group {
     /// Whether the original's panel had the group (the viewer opens those at start).
     pub fn is_original(self) -> bool {
-        !matches!(self, Group::Mesh)
+        match self {
+            Group::Weather | Group::Planet | Group::Space | Group::Advanced => true,
+            Group::Worlds | Group::Mesh => false,
+        }
     }
 }
 
@@ -215,6 +231,9 @@ pub struct ParamSpec {
     /// Whether a change makes a new base sphere (its memory is checked).
     pub base_sphere: bool,
     pub panel: Panel,
+    /// The one shell the parameter shapes or colours, where there is one: its row says so
+    /// while that shell is off.
+    pub shell: Option<Shell>,
     pub effect: &'static str,
 }
 
@@ -259,7 +278,7 @@ macro_rules! define_params {
     ($( $group:ident { $(
         $(#[doc = $doc:literal])+
         $field:ident : $ty:ty = $default:expr, range: $range:expr, rebuilds: [$($shell:ident),*]
-            $(, base_sphere: $base:literal)? $(, panel: $panel:expr)?;
+            $(, base_sphere: $base:literal)? $(, panel: $panel:expr)? $(, of: $of:ident)?;
     )* } )*) => {
         /// Every parameter of the planet. `Default` is the paper's default planet.
         #[derive(Clone, Debug, PartialEq)]
@@ -285,6 +304,7 @@ macro_rules! define_params {
                 rebuilds: ShellSet::of(&[$(Shell::$shell),*]),
                 base_sphere: false $(|| $base)?,
                 panel: define_params!(@panel $($panel)?),
+                shell: None $(.or(Some(Shell::$of)))?,
                 effect: concat!($($doc),+).trim(),
             }, )*)*]
         });
@@ -361,7 +381,7 @@ define_params! {
         temperature: f32 = REFERENCE_TEMPERATURE, range: Some((-100.0, 100.0)), rebuilds: [Water];
         /// Humidity in percent. Raising it raises the cloud density by the same amount / 100,
         /// clamped to 0..1 (density used = cloud_density + (humidity - 80) / 100).
-        humidity: f32 = REFERENCE_HUMIDITY, range: Some((0.0, 100.0)), rebuilds: [];
+        humidity: f32 = REFERENCE_HUMIDITY, range: Some((0.0, 100.0)), rebuilds: [], of: Clouds;
     }
     Planet {
         /// Mountain altitude A: the elevation is A times the nine-octave noise sum.
@@ -377,35 +397,44 @@ define_params! {
     }
     Space {
         /// Atmosphere colour: its ambient and specular colour.
-        atmosphere_color: Color = Color([0xdd, 0xdd, 0x00]), range: None, rebuilds: [];
+        atmosphere_color: Color = Color([0xdd, 0xdd, 0x00]), range: None, rebuilds: [], of: Atmosphere;
         /// Atmosphere altitude above the radius-300 ground sphere (default radius 400).
-        atmosphere_altitude: f32 = 100.0, range: Some((0.0, 500.0)), rebuilds: [Atmosphere];
+        atmosphere_altitude: f32 = 100.0, range: Some((0.0, 500.0)), rebuilds: [Atmosphere], of: Atmosphere;
     }
     Advanced {
         /// Atmosphere opacity (alpha of the atmosphere shell).
-        atmosphere_opacity: f32 = 0.2, range: Some((0.0, 1.0)), rebuilds: [];
+        atmosphere_opacity: f32 = 0.2, range: Some((0.0, 1.0)), rebuilds: [], of: Atmosphere;
         /// Cloud animation ca: how fast the clouds change with time.
-        cloud_animation: f32 = 0.5, range: Some((0.0, 50.0)), rebuilds: [Clouds];
+        cloud_animation: f32 = 0.5, range: Some((0.0, 50.0)), rebuilds: [Clouds], of: Clouds;
         /// Cloud colour (diffuse and ambient colour of the clouds).
-        cloud_color: Color = Color([0xff, 0xff, 0xff]), range: None, rebuilds: [];
+        cloud_color: Color = Color([0xff, 0xff, 0xff]), range: None, rebuilds: [], of: Clouds;
         /// Cloud density: the clouds' opacity.
-        cloud_density: f32 = 0.8, range: Some((0.0, 1.0)), rebuilds: [];
+        cloud_density: f32 = 0.8, range: Some((0.0, 1.0)), rebuilds: [], of: Clouds;
         /// Cloud height ch: how far the cloud noise pushes the cloud shell in and out.
-        cloud_height: f32 = 16.0, range: Some((0.0, 1000.0)), rebuilds: [Clouds];
+        cloud_height: f32 = 16.0, range: Some((0.0, 1000.0)), rebuilds: [Clouds], of: Clouds;
         /// Cloud limit: a cloud is wherever the cloud noise f >= this limit (higher = fewer).
-        cloud_limit: f32 = 0.25, range: Some((-1.0, 1.0)), rebuilds: [Clouds];
+        cloud_limit: f32 = 0.25, range: Some((-1.0, 1.0)), rebuilds: [Clouds], of: Clouds;
         /// Cloud variation cv: spatial frequency of the cloud noise (higher = smaller clouds).
-        cloud_variation: f32 = 0.007, range: Some((0.0, 0.02)), rebuilds: [Clouds];
+        cloud_variation: f32 = 0.007, range: Some((0.0, 0.02)), rebuilds: [Clouds], of: Clouds;
         /// Ocean roughness rho: height of the waves on the water shell.
-        ocean_roughness: f32 = 1.5, range: Some((0.0, 5.0)), rebuilds: [Water];
+        ocean_roughness: f32 = 1.5, range: Some((0.0, 5.0)), rebuilds: [Water], of: Water;
         /// Ocean intensity k: spatial and temporal frequency of the waves.
-        ocean_intensity: f32 = 0.15, range: Some((0.0, 1.0)), rebuilds: [Water];
+        ocean_intensity: f32 = 0.15, range: Some((0.0, 1.0)), rebuilds: [Water], of: Water;
         /// Surface intensity s: spatial frequency of the ground noise (lower = broader
         /// continents and mountains).
         surface_intensity: f32 = 0.01, range: Some((0.0, 0.1)), rebuilds: [Ground];
         /// Surface noise offset o: added to every ground noise coordinate; moves the
         /// continents.
         noise_offset: f32 = 0.0, range: Some((0.0, 10000.0)), rebuilds: [Ground];
+    }
+    Worlds {
+        /// The water shell: on (the paper's) or off (a dry world: no sea, though the
+        /// ground's colour bands still follow the sea level).
+        water: Switch = Switch::On, range: None, rebuilds: [Water], of: Water;
+        /// The clouds: on (the paper's) or off.
+        clouds: Switch = Switch::On, range: None, rebuilds: [Clouds], of: Clouds;
+        /// The atmosphere shell: on (the paper's) or off (an airless world).
+        atmosphere: Switch = Switch::On, range: None, rebuilds: [Atmosphere], of: Atmosphere;
     }
     Mesh {
         /// Segments of the base sphere: a UV sphere has segments x segments quads,
@@ -435,6 +464,27 @@ define_params! {
 }
 
 impl Params {
+    /// The shells this planet has: the ground and the sun always, the water, clouds and
+    /// atmosphere where their switch is on.
+    pub fn shells(&self) -> ShellSet {
+        ShellSet::filter(|s| match s {
+            Shell::Ground | Shell::Sun => true,
+            Shell::Water => self.water == Switch::On,
+            Shell::Clouds => self.clouds == Switch::On,
+            Shell::Atmosphere => self.atmosphere == Switch::On,
+        })
+    }
+
+    /// The parameter that switches `shell` on and off, where one does.
+    pub fn switch_of(shell: Shell) -> Option<&'static str> {
+        match shell {
+            Shell::Ground | Shell::Sun => None,
+            Shell::Water => Some("water"),
+            Shell::Clouds => Some("clouds"),
+            Shell::Atmosphere => Some("atmosphere"),
+        }
+    }
+
     /// The row of parameter `key`.
     pub fn spec(key: &str) -> Result<&'static ParamSpec, ParamError> {
         Self::specs()
@@ -667,6 +717,10 @@ pub struct SpecRow {
     pub names: Option<&'static [&'static str]>,
     /// The shells a change rebuilds.
     pub rebuilds: Vec<&'static str>,
+    /// The one shell the parameter shapes or colours, where there is one.
+    pub shell: Option<&'static str>,
+    /// Whether the parameter is that shell's on/off switch.
+    pub switch: bool,
     pub effect: &'static str,
 }
 
@@ -703,6 +757,8 @@ impl ParamSpec {
                 .filter(|&&s| self.rebuilt_shells().has(s))
                 .map(|s| s.name())
                 .collect(),
+            shell: self.shell.map(Shell::name),
+            switch: self.shell.and_then(Params::switch_of) == Some(self.key),
             effect: self.effect,
         }
     }

@@ -74,7 +74,8 @@ pub(crate) fn document<'a>(
             ..Default::default()
         }));
     }
-    if let Some(frames) = add.frames {
+    // With every animated shell switched off there is nothing to play: no animation.
+    if let Some(frames) = add.frames.filter(|_| !flipbooks.is_empty()) {
         b.flipbook_animation(&flipbooks, frames);
     }
 

@@ -46,6 +46,10 @@ class Spec(TypedDict):
     max: float | None
     names: list[str] | None
     rebuilds: list[str]
+    shell: str | None
+    """The one shell the parameter shapes or colours, where there is one."""
+    switch: bool
+    """Whether it is that shell's on/off switch."""
     effect: str
 
 class Params:
@@ -75,6 +79,9 @@ class Params:
         ocean_intensity: float = ...,
         surface_intensity: float = ...,
         noise_offset: float = ...,
+        water: Literal["on", "off"] = ...,
+        clouds: Literal["on", "off"] = ...,
+        atmosphere: Literal["on", "off"] = ...,
         segments: int = ...,
         sphere: Literal["uv", "ico"] = ...,
         normals: Literal["analytic", "average", "flat"] = ...,
@@ -125,6 +132,12 @@ class Params:
     """Surface intensity s: spatial frequency of the ground noise (lower = broader continents and mountains). (0 to 0.1; default 0.01; group Advanced.)"""
     noise_offset: float
     """Surface noise offset o: added to every ground noise coordinate; moves the continents. (0 to 10000; default 0; group Advanced.)"""
+    water: Literal["on", "off"]
+    """The water shell: on (the paper's) or off (a dry world: no sea, though the ground's colour bands still follow the sea level). (one of on, off; default on; group Worlds.)"""
+    clouds: Literal["on", "off"]
+    """The clouds: on (the paper's) or off. (one of on, off; default on; group Worlds.)"""
+    atmosphere: Literal["on", "off"]
+    """The atmosphere shell: on (the paper's) or off (an airless world). (one of on, off; default on; group Worlds.)"""
     segments: int
     """Segments of the base sphere: a UV sphere has segments x segments quads, (segments + 1)^2 vertices; an ico sphere about as many vertices. (3 to 65000; default 256; group Mesh.)"""
     sphere: Literal["uv", "ico"]
@@ -142,10 +155,10 @@ def specs() -> list[Spec]:
     """The parameter table, one row per parameter in panel order."""
 
 def build(params: Params | dict[str, float | int | str] | None = None, shells: list[str] | None = None) -> dict[str, Mesh]:
-    """The planet's shells (all, or those named), keyed by name, as `planet export` builds them."""
+    """The planet's shells (all, or those named), keyed by name, as `planet export` builds them; a shell switched off (`water`, `clouds`, `atmosphere`) is left out."""
 
 def frame(params: Params | dict[str, float | int | str] | None, frame: float, fps: float = DEFAULT_FPS) -> dict[str, Mesh]:
-    """The animated shells (water, clouds) of frame `frame` of `planet export --animate` at `fps`, keyed by name, bit for bit."""
+    """The animated shells (water, clouds, those switched on) of frame `frame` of `planet export --animate` at `fps`, keyed by name, bit for bit."""
 
 def frame_time(params: Params | dict[str, float | int | str] | None, frame: float, fps: float = DEFAULT_FPS) -> float:
     """The time tau of frame `frame` of `planet export --animate` at `fps`: time + 4 frame / fps."""

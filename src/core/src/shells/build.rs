@@ -112,6 +112,12 @@ pub fn build_into<'a>(
     base: &BaseSphere,
     buffers: &'a mut ShellBuffers,
 ) -> &'a Mesh {
+    if !params.shells().has(shell) {
+        // Switched off: an empty mesh, which every consumer leaves out.
+        buffers.flat = Mesh::empty(shell.name());
+        buffers.result = Which::Flat;
+        return buffers.mesh();
+    }
     let method = params.normals;
     match shell {
         Shell::Ground | Shell::Water => {
