@@ -9,8 +9,10 @@ use little_planet::{Params, Planet, Shell};
 
 /// `segments=32` and `key=off` for each of `off`.
 fn params_with(off: &[&str]) -> Params {
-    let mut p = Params::default();
-    p.segments = 32;
+    let mut p = Params {
+        segments: 32,
+        ..Params::default()
+    };
     for key in off {
         p.set(key, "off").unwrap();
     }
