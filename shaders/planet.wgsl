@@ -195,6 +195,10 @@ fn ground_color(q: vec3<f32>, e: f32, t: f32) -> vec3<f32> {
     let c = cnoise3(q);
     let forest = vec3<f32>(0.0, GROUND_FOREST + GROUND_FOREST_NOISE * cnoise3(GROUND_FOREST_SCALE * q), 0.0);
     let dim = 1.0 - GROUND_DIM * c;
+    // The grey palette (view.ground.w = 1): one grey, dimmed as rock is.
+    if view.ground.w > 0.5 {
+        return clamp(vec3<f32>(GROUND_GREY * dim), vec3<f32>(0.0), vec3<f32>(1.0));
+    }
     let sand = GROUND_SAND * dim;
     let rock = vec3<f32>(GROUND_ROCK) * dim;
     let snow = vec3<f32>(1.0 - GROUND_SNOW_DIM * c);

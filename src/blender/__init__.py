@@ -186,9 +186,11 @@ def rebuild(root, names, scene, params, record=True):
         if name in objs:
             obj = objs[name]
             # A shell switched off (`water`, `clouds`, `atmosphere`) is in no render: hidden,
-            # its mesh emptied, until it is switched on again.
+            # its mesh emptied, until it is switched on again. Only a change of the switch
+            # touches the object's visibility: a user's own hiding stays.
             off = name not in meshes
-            if obj.hide_render != off:
+            if bool(obj.get("little_planet_off", False)) != off:
+                obj["little_planet_off"] = off
                 obj.hide_render = obj.hide_viewport = off
             if off:
                 if len(obj.data.vertices):

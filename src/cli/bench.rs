@@ -128,6 +128,8 @@ fn noise_rows() -> Vec<Row> {
 /// The shells' times, milliseconds, all cores.
 struct ShellTimes {
     ground_1024: f64,
+    /// The same ground with the moon's 400 craters.
+    craters_1024: f64,
     /// The viewer's per-frame update: water and clouds, buffers kept between frames.
     frame_256: f64,
     export_default: f64,
@@ -139,7 +141,18 @@ fn shell_times() -> ShellTimes {
         ..Params::default()
     };
     let base1024 = BaseSphere::new(p1024.sphere, 1024);
-    let ground_1024 = best(3, || shells::build(Shell::Ground, &p1024, &base1024)) * 1e3;
+    let craters = Params {
+        craters: 400,
+        ..p1024.clone()
+    };
+    // Alternated, so that both see the same machine.
+    let (mut ground_1024, mut craters_1024) = (f64::INFINITY, f64::INFINITY);
+    for _ in 0..5 {
+        ground_1024 =
+            ground_1024.min(best(1, || shells::build(Shell::Ground, &p1024, &base1024)) * 1e3);
+        craters_1024 =
+            craters_1024.min(best(1, || shells::build(Shell::Ground, &craters, &base1024)) * 1e3);
+    }
 
     let mut p256 = Params::default();
     let mut animator = shells::Animator::new(&p256);
@@ -161,6 +174,7 @@ fn shell_times() -> ShellTimes {
     let _ = std::fs::remove_dir_all(&dir);
     ShellTimes {
         ground_1024,
+        craters_1024,
         frame_256,
         export_default,
     }
@@ -186,6 +200,7 @@ fn print_json(isa: Isa, rows: &[Row], chosen: &[(Family, &choice::Choice)], t: &
             "noise": rows,
             "chosen": chosen,
             "ground_1024_ms": t.ground_1024,
+            "ground_1024_400_craters_ms": t.craters_1024,
             "frame_256_ms": t.frame_256,
             "export_default_ms": t.export_default,
         })
@@ -228,6 +243,10 @@ fn print_table(isa: Isa, rows: &[Row], chosen: &[(Family, &choice::Choice)], t: 
     println!(
         "  ground, 1024 segments, all cores {:8.1} ms",
         t.ground_1024
+    );
+    println!(
+        "  the same, 400 craters             {:8.1} ms",
+        t.craters_1024
     );
     println!("  water + clouds frame, 256        {:8.2} ms", t.frame_256);
     println!(

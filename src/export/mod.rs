@@ -353,11 +353,46 @@ pub fn encode_with<'a>(
         files.push(EncodedFile::owned(color, t.color_png.clone()));
         files.push(EncodedFile::owned(normal, t.normal_png.clone()));
     }
+    if let Some(c) = crater_catalogue(params) {
+        let text = serde_json::to_string_pretty(&c).expect("plain data serialises");
+        files.push(EncodedFile::owned(CRATERS_FILE, (text + "\n").into_bytes()));
+    }
     files.push(EncodedFile::owned(
         "planet.toml",
         params.to_toml_string().into_bytes(),
     ));
     Ok(files)
+}
+
+/// The crater catalogue every export writes beside its files where the planet has craters.
+pub const CRATERS_FILE: &str = "craters.json";
+
+/// The planet's craters as `craters.json` and the glTF ground node's `extras.craters`
+/// hold them: the planet radius, the shape's parameters, and per crater its centre (a unit
+/// vector), radius (unit-sphere lengths), floor and smoothness, in catalogue order, so that
+/// a reader can evaluate MODEL.md's formula ("Craters"). `None` without craters.
+pub fn crater_catalogue(params: &Params) -> Option<serde_json::Value> {
+    if params.craters == 0 {
+        return None;
+    }
+    let craters: Vec<serde_json::Value> = crate::shells::craters::catalogue(params)
+        .iter()
+        .map(|c| {
+            serde_json::json!({
+                "centre": c.centre,
+                "radius": c.radius,
+                "floor": c.floor,
+                "smoothness": c.smoothness,
+            })
+        })
+        .collect();
+    Some(serde_json::json!({
+        "planet_radius": crate::shells::PLANET_RADIUS,
+        "depth": params.crater_depth,
+        "rim_steepness": params.crater_rim_steepness,
+        "rim_width": params.crater_rim_width,
+        "craters": craters,
+    }))
 }
 
 /// Encodes and writes `planet` into `dir`, all files or none. Returns the paths written.

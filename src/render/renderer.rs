@@ -42,7 +42,7 @@ uniform_struct! {
         light: [f32; 4],
         /// x: viewport left edge and y: its width (pixels); z: split column (pixels).
         viewport: [f32; 4],
-        /// x: sea level O; y: pole size P; z: band altitude D.
+        /// x: sea level O; y: pole size P; z: band altitude D; w: 1 for the grey palette.
         ground: [f32; 4],
         /// x: the shading mode (`SHADING_*`); y: 1 if the target is sRGB.
         modes: [u32; 4],
@@ -405,7 +405,7 @@ impl Renderer {
                 look.ground.sea_level,
                 look.ground.pole_size,
                 BAND_ALTITUDE,
-                0.0,
+                if look.ground.grey { 1.0 } else { 0.0 },
             ],
             modes: [
                 view.shading.code(),

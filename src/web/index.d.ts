@@ -52,6 +52,22 @@ export interface Params {
   clouds: "on" | "off";
   /** The atmosphere shell: on (the paper's) or off (an airless world). (Worlds; one of on, off; default on) */
   atmosphere: "on" | "off";
+  /** The ground's colours: earth (the paper's bands) or grey (a moon's). (Worlds; one of earth, grey; default earth) */
+  palette: "earth" | "grey";
+  /** Craters on the ground (0 = none, the paper's), with the shape of Lague's Solar-System; centres and sizes drawn from the seed (MODEL.md, "Craters"). (Worlds; 0 to 10000; default 0) */
+  craters: number;
+  /** The smallest crater radius, in planet radii. (Worlds; 0.001 to 0.5; default 0.01) */
+  crater_radius_min: number;
+  /** The largest crater radius, in planet radii. (Worlds; 0.001 to 0.5; default 0.1) */
+  crater_radius_max: number;
+  /** How far the sizes lean to small craters (0: uniform between the radii). (Worlds; 0 to 0.95; default 0.6) */
+  crater_size_bias: number;
+  /** Crater depth: the shape's factor (1: a crater as deep as Lague's on a planet of this radius). (Worlds; 0 to 10; default 1) */
+  crater_depth: number;
+  /** How steeply a crater's rim rises. (Worlds; 0 to 2; default 0.13) */
+  crater_rim_steepness: number;
+  /** How far a crater's rim reaches beyond its radius, in radii. (Worlds; 0 to 5; default 1.6) */
+  crater_rim_width: number;
   /** Segments of the base sphere: a UV sphere has segments x segments quads, (segments + 1)^2 vertices; an ico sphere about as many vertices. (Mesh; 3 to 65000; default 256) */
   segments: number;
   /** Base sphere: uv (the original's, with poles and a seam) or ico (geodesic, none). (Mesh; one of uv, ico; default uv) */

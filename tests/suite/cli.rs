@@ -395,6 +395,9 @@ fn exports_are_identical_on_every_instruction_set() {
                 "64",
                 "--format",
                 "all",
+                // The craters' lanes too: each lane finds its craters apart.
+                "--set",
+                "craters=400",
                 "--out",
                 &out,
             ])

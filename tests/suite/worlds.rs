@@ -158,3 +158,89 @@ fn a_render_without_clouds_is_a_render_of_invisible_clouds() {
         "the clouds are in the default render"
     );
 }
+
+/// Lague's crater shape (`MODEL.md`, "Craters"), in f64, from an exported catalogue.
+fn crater_height(catalogue: &serde_json::Value, n: [f64; 3]) -> f64 {
+    let f = |v: &serde_json::Value| v.as_f64().unwrap();
+    let (big_r, depth) = (f(&catalogue["planet_radius"]), f(&catalogue["depth"]));
+    let (steep, width) = (f(&catalogue["rim_steepness"]), f(&catalogue["rim_width"]));
+    let smin = |a: f64, b: f64, k: f64| {
+        let h = ((b - a + k) / (2.0 * k)).clamp(0.0, 1.0);
+        a * h + b * (1.0 - h) - k * h * (1.0 - h)
+    };
+    let mut sum = 0.0;
+    for c in catalogue["craters"].as_array().unwrap() {
+        let centre: Vec<f64> = c["centre"].as_array().unwrap().iter().map(f).collect();
+        let (r, floor, k) = (f(&c["radius"]), f(&c["floor"]), f(&c["smoothness"]));
+        let d = (0..3)
+            .map(|a| (n[a] - centre[a]).powi(2))
+            .sum::<f64>()
+            .sqrt();
+        let x = d / r;
+        let cavity = x * x - 1.0;
+        let rim = steep * (x - 1.0 - width).min(0.0).powi(2);
+        sum += r * smin(smin(cavity, floor, -k), rim, k);
+    }
+    big_r * depth * sum
+}
+
+/// The ground with craters, less the same ground without them, is at every vertex the sum
+/// of the exported catalogue's crater shapes; the glTF's ground node carries the same
+/// catalogue, and a planet without craters none.
+#[test]
+fn craters_are_the_catalogues_shapes_at_every_vertex() {
+    let p = Params {
+        segments: 96,
+        craters: 400,
+        crater_depth: 2.0,
+        ..Params::default()
+    };
+    let planet = Planet::build(&p, |_| {});
+    let files = export::encode(&planet, &p, Format::Glb).unwrap();
+    let file = |name: &str| files.iter().find(|f| f.name == name).map(|f| f.bytes());
+    let catalogue: serde_json::Value =
+        serde_json::from_slice(&file("craters.json").expect("craters.json")).unwrap();
+    assert_eq!(catalogue["craters"].as_array().unwrap().len(), 400);
+    let (doc, _, _) = gltf::import_slice(file("planet.glb").unwrap()).unwrap();
+    let ground = doc.nodes().find(|n| n.name() == Some("ground")).unwrap();
+    let extras: serde_json::Value =
+        serde_json::from_str(ground.extras().as_ref().unwrap().get()).unwrap();
+    assert_eq!(
+        extras["craters"], catalogue,
+        "the glTF's catalogue is craters.json's"
+    );
+
+    let plain = Params {
+        craters: 0,
+        ..p.clone()
+    };
+    let plain_planet = Planet::build(&plain, |_| {});
+    let flat_files = export::encode(&plain_planet, &plain, Format::Glb).unwrap();
+    assert!(flat_files.iter().all(|f| f.name != "craters.json"));
+
+    let base = common::base_for(&p);
+    let with = little_planet::shells::build(Shell::Ground, &p, &base);
+    let without = little_planet::shells::build(Shell::Ground, &plain, &base);
+    let (mut inside, mut worst) = (0, 0.0f64);
+    for ((a, b), n) in with
+        .positions
+        .iter()
+        .zip(&without.positions)
+        .zip(&base.dirs)
+    {
+        let len = |v: &[f32; 3]| v.iter().map(|&x| (x as f64).powi(2)).sum::<f64>().sqrt();
+        let n = n.map(|x| x as f64);
+        let want = crater_height(&catalogue, n);
+        let got = len(a) - len(b);
+        worst = worst.max((got - want).abs());
+        inside += usize::from(want.abs() > 0.01);
+    }
+    assert!(
+        worst < 2e-3,
+        "the ground moved by the craters' shapes, to {worst}"
+    );
+    assert!(
+        inside > with.positions.len() / 10,
+        "{inside} vertices in a crater"
+    );
+}

@@ -76,6 +76,14 @@ pub enum Octaves {
     Listing,
 }
 
+/// The ground's colours: the paper's bands (earth), or one grey dimmed by the same colour
+/// noise (grey: a moon's).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Palette {
+    Earth,
+    Grey,
+}
+
 /// Whether an optional shell is built: on (the paper's planet has every shell) or off (in
 /// no export, render or frame).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -86,6 +94,7 @@ pub enum Switch {
 
 keyword_enum!(SphereKind { Uv = "uv", Ico = "ico" });
 keyword_enum!(Switch { On = "on", Off = "off" });
+keyword_enum!(Palette { Earth = "earth", Grey = "grey" });
 keyword_enum!(Octaves { Figures = "figures", Listing = "listing" });
 keyword_enum!(NormalMethod { Analytic = "analytic", Average = "average", Flat = "flat" });
 
@@ -167,6 +176,7 @@ text_param!(SphereKind, ParamKind::Keyword(SphereKind::NAMES));
 text_param!(NormalMethod, ParamKind::Keyword(NormalMethod::NAMES));
 text_param!(Octaves, ParamKind::Keyword(Octaves::NAMES));
 text_param!(Switch, ParamKind::Keyword(Switch::NAMES));
+text_param!(Palette, ParamKind::Keyword(Palette::NAMES));
 
 /// A group of parameters: the original's panel groups, then this re-make's own.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -435,6 +445,24 @@ define_params! {
         clouds: Switch = Switch::On, range: None, rebuilds: [Clouds], of: Clouds;
         /// The atmosphere shell: on (the paper's) or off (an airless world).
         atmosphere: Switch = Switch::On, range: None, rebuilds: [Atmosphere], of: Atmosphere;
+        /// The ground's colours: earth (the paper's bands) or grey (a moon's).
+        palette: Palette = Palette::Earth, range: None, rebuilds: [Ground];
+        /// Craters on the ground (0 = none, the paper's), with the shape of Lague's
+        /// Solar-System; centres and sizes drawn from the seed (MODEL.md, "Craters").
+        craters: u32 = 0, range: Some((0.0, 10000.0)), rebuilds: [Ground];
+        /// The smallest crater radius, in planet radii.
+        crater_radius_min: f32 = 0.01, range: Some((0.001, 0.5)), rebuilds: [Ground];
+        /// The largest crater radius, in planet radii.
+        crater_radius_max: f32 = 0.1, range: Some((0.001, 0.5)), rebuilds: [Ground];
+        /// How far the sizes lean to small craters (0: uniform between the radii).
+        crater_size_bias: f32 = 0.6, range: Some((0.0, 0.95)), rebuilds: [Ground];
+        /// Crater depth: the shape's factor (1: a crater as deep as Lague's on a planet of
+        /// this radius).
+        crater_depth: f32 = 1.0, range: Some((0.0, 10.0)), rebuilds: [Ground];
+        /// How steeply a crater's rim rises.
+        crater_rim_steepness: f32 = 0.13, range: Some((0.0, 2.0)), rebuilds: [Ground];
+        /// How far a crater's rim reaches beyond its radius, in radii.
+        crater_rim_width: f32 = 1.6, range: Some((0.0, 5.0)), rebuilds: [Ground];
     }
     Mesh {
         /// Segments of the base sphere: a UV sphere has segments x segments quads,
@@ -556,9 +584,16 @@ pub enum Preset {
     Poles,
     /// Less surface variation and higher mountains (Figure 3).
     Highlands,
+    /// A moon: 400 craters, low hills, a grey ground and nothing but the ground.
+    Moon,
 }
 
-keyword_enum!(Preset { Default = "default", Poles = "poles", Highlands = "highlands" });
+keyword_enum!(Preset {
+    Default = "default",
+    Poles = "poles",
+    Highlands = "highlands",
+    Moon = "moon"
+});
 
 impl Preset {
     /// What the preset is, for `planet params` and `--help`.
@@ -567,6 +602,7 @@ impl Preset {
             Preset::Default => "the paper's default planet (Figure 4)",
             Preset::Poles => "larger poles and a lower sea (Figure 2)",
             Preset::Highlands => "less surface variation and higher mountains (Figure 3)",
+            Preset::Moon => "a moon: 400 craters, a grey ground, no water, clouds or air",
         }
     }
 
@@ -582,6 +618,14 @@ impl Preset {
             Preset::Highlands => {
                 p.surface_intensity = 0.007;
                 p.altitude = 80.0;
+            }
+            Preset::Moon => {
+                p.craters = 400;
+                p.altitude = 6.0;
+                p.palette = Palette::Grey;
+                p.water = Switch::Off;
+                p.clouds = Switch::Off;
+                p.atmosphere = Switch::Off;
             }
         }
         p

@@ -67,10 +67,16 @@ pub(crate) fn document<'a>(
             b.mesh(mesh, mat, tangents)
         });
         let translation = shell.at_light().then_some(LIGHT_POSITION);
+        let extras = match shell {
+            Shell::Ground => crate::export::crater_catalogue(params)
+                .and_then(|c| raw_extras(&serde_json::json!({ "craters": c }))),
+            _ => None,
+        };
         nodes.push(b.root.push(json::Node {
             mesh: m,
             name: Some(mesh.name.clone()),
             translation,
+            extras,
             ..Default::default()
         }));
     }

@@ -58,7 +58,7 @@ class Params:
 
     def __init__(
         self,
-        preset: Literal["default", "poles", "highlands"] | None = None,
+        preset: Literal["default", "poles", "highlands", "moon"] | None = None,
         *,
         temperature: float = ...,
         humidity: float = ...,
@@ -82,6 +82,14 @@ class Params:
         water: Literal["on", "off"] = ...,
         clouds: Literal["on", "off"] = ...,
         atmosphere: Literal["on", "off"] = ...,
+        palette: Literal["earth", "grey"] = ...,
+        craters: int = ...,
+        crater_radius_min: float = ...,
+        crater_radius_max: float = ...,
+        crater_size_bias: float = ...,
+        crater_depth: float = ...,
+        crater_rim_steepness: float = ...,
+        crater_rim_width: float = ...,
         segments: int = ...,
         sphere: Literal["uv", "ico"] = ...,
         normals: Literal["analytic", "average", "flat"] = ...,
@@ -138,6 +146,22 @@ class Params:
     """The clouds: on (the paper's) or off. (one of on, off; default on; group Worlds.)"""
     atmosphere: Literal["on", "off"]
     """The atmosphere shell: on (the paper's) or off (an airless world). (one of on, off; default on; group Worlds.)"""
+    palette: Literal["earth", "grey"]
+    """The ground's colours: earth (the paper's bands) or grey (a moon's). (one of earth, grey; default earth; group Worlds.)"""
+    craters: int
+    """Craters on the ground (0 = none, the paper's), with the shape of Lague's Solar-System; centres and sizes drawn from the seed (MODEL.md, 'Craters'). (0 to 10000; default 0; group Worlds.)"""
+    crater_radius_min: float
+    """The smallest crater radius, in planet radii. (0.001 to 0.5; default 0.01; group Worlds.)"""
+    crater_radius_max: float
+    """The largest crater radius, in planet radii. (0.001 to 0.5; default 0.1; group Worlds.)"""
+    crater_size_bias: float
+    """How far the sizes lean to small craters (0: uniform between the radii). (0 to 0.95; default 0.6; group Worlds.)"""
+    crater_depth: float
+    """Crater depth: the shape's factor (1: a crater as deep as Lague's on a planet of this radius). (0 to 10; default 1; group Worlds.)"""
+    crater_rim_steepness: float
+    """How steeply a crater's rim rises. (0 to 2; default 0.13; group Worlds.)"""
+    crater_rim_width: float
+    """How far a crater's rim reaches beyond its radius, in radii. (0 to 5; default 1.6; group Worlds.)"""
     segments: int
     """Segments of the base sphere: a UV sphere has segments x segments quads, (segments + 1)^2 vertices; an ico sphere about as many vertices. (3 to 65000; default 256; group Mesh.)"""
     sphere: Literal["uv", "ico"]

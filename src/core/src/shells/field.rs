@@ -46,6 +46,11 @@ pub trait RadialField: Sync {
     fn color_srgb<R: Real>(&self, _q: [R; 3], _d: R, _t: R) -> [R; 3] {
         [R::splat(1.0); 3]
     }
+    /// The craters the field adds to [`RadialField::sample`]'s displacement (the
+    /// ground's), which the lanes find apart.
+    fn craters(&self) -> Option<&super::craters::Craters> {
+        None
+    }
 }
 
 /// The exact unit normal of the displaced surface at direction `n` (the vector is at
@@ -89,7 +94,17 @@ impl<F: RadialField> LaneFn for Chunk<'_, F> {
         while i < n {
             let dir: [V; 3] = load_each(self.dirs, i);
             let p = [dir[0] * rl, dir[1] * rl, dir[2] * rl];
-            let s = self.field.sample(p);
+            let mut s = self.field.sample(p);
+            if let Some(c) = self.field.craters() {
+                let mut h = V::splat(0.0);
+                let mut g = [V::splat(0.0); 3];
+                c.add_lanes(dir, &mut h, &mut g);
+                s.d = s.d + h;
+                s.value = s.value + h;
+                for a in 0..3 {
+                    s.grad[a] = s.grad[a] + g[a];
+                }
+            }
             let q = [
                 p[0] + dir[0] * s.d,
                 p[1] + dir[1] * s.d,

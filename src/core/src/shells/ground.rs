@@ -2,6 +2,7 @@
 //! The octaves follow either loop of the original (`Params::octaves`): `s / k`, as the
 //! paper's figures were made (the default), or `s k`, as the paper prints it.
 
+use super::craters::Craters;
 use super::field::{RadialField, Sample};
 use super::{PLANET_RADIUS, seed_offset};
 use crate::color::{mix3, smoothstep};
@@ -9,6 +10,7 @@ use crate::noise::choice::{self, Family};
 use crate::noise::{cnoise3_r, snoise3_grad_r, snoise3_r, snoise3_simplex};
 use crate::params::{Octaves, Params};
 use crate::simd::{LaneFn, Real, Simd, gather3, splat_each};
+use std::sync::Arc;
 
 /// Octaves of the elevation sum, as the paper's loop (`i = 1..9`).
 pub const OCTAVES: usize = 9;
@@ -35,6 +37,8 @@ pub mod palette {
     pub(crate) const SAND: [f32; 3] = [0.75, 0.68, 0.39];
     /// Rock, and the bottom below every band: a grey.
     pub const ROCK: f32 = 0.3;
+    /// The grey palette's one colour (`palette = grey`), dimmed as rock is.
+    pub const GREY: f32 = 0.55;
     /// The forest's green, and how far the half-frequency noise moves it.
     pub const FOREST: f32 = 0.3;
     pub(crate) const FOREST_NOISE: f32 = 0.2;
@@ -52,9 +56,10 @@ pub mod palette {
     /// A band's blend width, in band altitudes.
     pub const BLEND: f32 = 0.1;
     /// Every constant by its WGSL name, for the prelude.
-    pub const ALL: [(&str, &[f32]); 12] = [
+    pub const ALL: [(&str, &[f32]); 13] = [
         ("SAND", &SAND),
         ("ROCK", &[ROCK]),
+        ("GREY", &[GREY]),
         ("FOREST", &[FOREST]),
         ("FOREST_NOISE", &[FOREST_NOISE]),
         ("FOREST_SCALE", &[FOREST_SCALE]),
@@ -81,6 +86,10 @@ pub struct GroundField {
     /// The sea level the colour bands follow (`Params::effective_sea_level`).
     pub sea_level: f32,
     pub pole_size: f32,
+    /// One grey in place of the bands (`Params::palette`).
+    pub grey: bool,
+    /// The craters (`Params::craters`), which add to the elevation.
+    pub craters: Option<Arc<Craters>>,
 }
 
 impl GroundField {
@@ -99,6 +108,8 @@ impl GroundField {
             offset: [o + s[0], o + s[1], o + s[2]],
             sea_level: params.effective_sea_level(),
             pole_size: params.pole_size,
+            grey: params.palette == crate::params::Palette::Grey,
+            craters: Craters::new(params, PLANET_RADIUS).map(Arc::new),
         }
     }
 
@@ -112,7 +123,15 @@ impl GroundField {
     /// `e(p) = A * sum_{k=1..9} (1/k) S3(f_k p + o)`, `f_k` = `s / k` or `s k`
     /// (`Params::octaves`).
     pub fn elevation(&self, p: [f32; 3]) -> f32 {
-        self.elevation_r(p)
+        self.elevation_r(p) + self.craters_at(p).0
+    }
+
+    /// The craters' height and gradient at base point `p` (zero without craters).
+    fn craters_at(&self, p: [f32; 3]) -> (f32, [f32; 3]) {
+        match &self.craters {
+            Some(c) => c.height_grad(p.map(|x| x / PLANET_RADIUS)),
+            None => (0.0, [0.0; 3]),
+        }
     }
 
     /// The simplex of every octave that contains `p` (see `noise::snoise3_simplex`).
@@ -153,7 +172,9 @@ impl GroundField {
 
     /// `e(p)` and its gradient `A * sum (1/k) f_k grad S3(f_k p + o)`.
     pub fn elevation_grad(&self, p: [f32; 3]) -> (f32, [f32; 3]) {
-        self.elevation_grad_r(p)
+        let (e, g) = self.elevation_grad_r(p);
+        let (h, hg) = self.craters_at(p);
+        (e + h, [g[0] + hg[0], g[1] + hg[1], g[2] + hg[2]])
     }
 
     /// `e(p)` and its gradient over any [`Real`] (one point, or SIMD lanes).
@@ -201,6 +222,9 @@ impl GroundField {
         let c = cnoise3_r(q);
         let half = k(0.5);
         let dim = k(1.0) - k(DIM) * c;
+        if self.grey {
+            return [(k(GREY) * dim).max(k(0.0)).min(k(1.0)); 3];
+        }
         let sand = SAND.map(|s| k(s) * dim);
         let rock = [k(ROCK) * dim; 3];
         let snow = [k(1.0) - k(SNOW_DIM) * c; 3];
@@ -293,6 +317,9 @@ impl RadialField for GroundField {
     #[inline(always)]
     fn color_srgb<R: Real>(&self, q: [R; 3], e: R, t: R) -> [R; 3] {
         self.color_srgb_r(q, e, t)
+    }
+    fn craters(&self) -> Option<&Craters> {
+        self.craters.as_deref()
     }
 }
 

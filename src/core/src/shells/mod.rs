@@ -8,6 +8,7 @@ mod animate;
 mod atmosphere;
 mod build;
 mod clouds;
+pub mod craters;
 pub(crate) mod field;
 mod ground;
 mod looping;
