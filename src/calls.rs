@@ -696,6 +696,7 @@ pub fn python_stub() -> String {
             .map(|a| {
                 let ty = a.ty.python().expect("a Python type");
                 match a.default {
+                    Some("None") if ty.ends_with("None") => format!("{}: {ty} = None", a.name),
                     Some("None") => format!("{}: {ty} | None = None", a.name),
                     Some(d) => format!("{}: {ty} = {d}", a.name),
                     None => format!("{}: {ty}", a.name),
@@ -710,7 +711,7 @@ pub fn python_stub() -> String {
             doc(c)
         ));
     }
-    s.replace("| None | None", "| None")
+    s
 }
 
 /// The text of the npm package's `index.d.ts`.

@@ -7,6 +7,7 @@
 //! a grid of cells over the cube's faces, and the result is the same bits as summing the
 //! whole catalogue in order (the skipped terms are `+0.0`).
 
+use super::SplitMix;
 use crate::params::Params;
 use crate::simd::{Real, Simd};
 use rayon::prelude::*;
@@ -27,24 +28,6 @@ pub struct Crater {
 /// The floors and smoothnesses, from the smallest crater to the largest (Lague's defaults).
 pub const FLOOR: [f64; 2] = [-1.2, -0.2];
 pub const SMOOTHNESS: [f64; 2] = [0.4, 1.5];
-
-/// SplitMix64, the catalogue's generator (and the seed offsets').
-struct SplitMix(u64);
-
-impl SplitMix {
-    fn next(&mut self) -> u64 {
-        self.0 = self.0.wrapping_add(0x9e37_79b9_7f4a_7c15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xbf58_476d_1ce4_e5b9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94d0_49bb_1331_11eb);
-        z ^ (z >> 31)
-    }
-
-    /// Uniform in [0, 1), 53 bits.
-    fn unit(&mut self) -> f64 {
-        (self.next() >> 11) as f64 * (1.0 / (1u64 << 53) as f64)
-    }
-}
 
 /// The craters of `params`, in order: `params.craters` of them, from the seed.
 ///

@@ -37,15 +37,24 @@ pub(crate) fn seed_offset<const N: usize>(seed: u32, shell: u64) -> [f32; N] {
     if seed == 0 {
         return [0.0; N];
     }
-    let mut state = (seed as u64) << 8 | shell;
-    let mut out = [0.0; N];
-    for o in &mut out {
-        state = state.wrapping_add(0x9e37_79b9_7f4a_7c15);
-        let mut z = state;
+    let mut rng = SplitMix((seed as u64) << 8 | shell);
+    std::array::from_fn(|_| (rng.next() % 6400) as f32 / 64.0)
+}
+
+/// SplitMix64: the seed offsets' and the crater catalogue's generator.
+pub(crate) struct SplitMix(pub(crate) u64);
+
+impl SplitMix {
+    pub(crate) fn next(&mut self) -> u64 {
+        self.0 = self.0.wrapping_add(0x9e37_79b9_7f4a_7c15);
+        let mut z = self.0;
         z = (z ^ (z >> 30)).wrapping_mul(0xbf58_476d_1ce4_e5b9);
         z = (z ^ (z >> 27)).wrapping_mul(0x94d0_49bb_1331_11eb);
-        z ^= z >> 31;
-        *o = (z % 6400) as f32 / 64.0;
+        z ^ (z >> 31)
     }
-    out
+
+    /// Uniform in [0, 1), 53 bits.
+    pub(crate) fn unit(&mut self) -> f64 {
+        (self.next() >> 11) as f64 * (1.0 / (1u64 << 53) as f64)
+    }
 }
