@@ -22,6 +22,65 @@ fn faded_noise4(x: vec4<f32>, w_b: f32) -> Noise4 {
 }
 
 @group(0) @binding(0) var<uniform> view: View;
+// The rings' 1D texture (`shells::rings::ring_texels`): display colour, straight opacity.
+@group(0) @binding(1) var ring_texture: texture_2d<f32>;
+@group(0) @binding(2) var ring_sampler: sampler;
+
+// The axial tilt (`shells::Tilt`): the meshes are tilted, the fields are the untilted
+// planet's, so a fragment's point is untilted before a field is evaluated at it and the
+// field's normal tilted back.
+fn untilt(q: vec3<f32>) -> vec3<f32> {
+    if view.tilt.z == 0.0 {
+        return q;
+    }
+    let c = view.tilt.x;
+    let s = view.tilt.y;
+    return vec3<f32>(q.x, c * q.y + s * q.z, c * q.z - s * q.y);
+}
+
+fn tilt(v: vec3<f32>) -> vec3<f32> {
+    if view.tilt.z == 0.0 {
+        return v;
+    }
+    let c = view.tilt.x;
+    let s = view.tilt.y;
+    return vec3<f32>(v.x, c * v.y - s * v.z, s * v.y + c * v.z);
+}
+
+// The rings' texel at distance r from the centre (transparent beyond their radii).
+fn ring_texel(r: f32) -> vec4<f32> {
+    let u = (r - view.rings.x) / (view.rings.y - view.rings.x);
+    if u < 0.0 || u > 1.0 {
+        return vec4<f32>(0.0);
+    }
+    return textureSampleLevel(ring_texture, ring_sampler, vec2<f32>(u, 0.5), 0.0);
+}
+
+// The light reaching point p through the rings: the ray to the sun meets the ring plane
+// (normal n) at p - (p.n)/(L.n) L, where the rings' opacity takes its share.
+fn ring_shadow(p: vec3<f32>) -> f32 {
+    if view.rings.z == 0.0 {
+        return 1.0;
+    }
+    let n = tilt(vec3<f32>(0.0, 1.0, 0.0));
+    let l = light_dir(p);
+    let ln = dot(l, n);
+    if abs(ln) < 1e-6 {
+        return 1.0;
+    }
+    let t = -dot(p, n) / ln;
+    if t <= 0.0 {
+        return 1.0;
+    }
+    return 1.0 - ring_texel(length(p + t * l)).a;
+}
+
+// The planet's shadow on a ring point p: behind the planet from the sun (p.L < 0) and
+// within its radius of the line through the centre along L.
+fn planet_shadow(p: vec3<f32>, l: vec3<f32>) -> f32 {
+    let pl = dot(p, l);
+    return select(1.0, 0.0, pl < 0.0 && length(p - pl * l) < PLANET_RADIUS);
+}
 
 struct VsIn {
     @location(0) position: vec3<f32>,
@@ -94,6 +153,18 @@ fn exact_normal(n: vec3<f32>, r: f32, d: f32, g: vec3<f32>) -> vec3<f32> {
 // fragment's direction, as `GroundField`, `WaterField` and `CloudField` do on the CPU.
 // The atmosphere and the sun keep `fallback`, their (exact) sphere normal.
 fn pixel_normal(q: vec3<f32>, shell: u32, fallback: vec3<f32>) -> vec3<f32> {
+    switch shell {
+        case SHELL_GROUND, SHELL_WATER, SHELL_CLOUDS: {
+            return tilt(field_normal(untilt(q), shell));
+        }
+        default: {
+            return fallback;
+        }
+    }
+}
+
+// The exact normal of the untilted shell's field at point q.
+fn field_normal(q: vec3<f32>, shell: u32) -> vec3<f32> {
     let n = normalize(q);
     let f = view.fields;
     switch shell {
@@ -127,7 +198,7 @@ fn pixel_normal(q: vec3<f32>, shell: u32, fallback: vec3<f32>) -> vec3<f32> {
             return exact_normal(n, CLOUD_RADIUS, s.value * h, (cv * h) * s.grad.xyz);
         }
         default: {
-            return fallback;
+            return n;
         }
     }
 }
@@ -155,8 +226,9 @@ fn phong(q: vec3<f32>, n: vec3<f32>, m: Material) -> vec4<f32> {
     let l = light_dir(q);
     let v = normalize(view.eye.xyz - q);
     let r = 2.0 * dot(n, l) * n - l;
-    let kd = max(dot(n, l), 0.0);
-    let ks = pow(max(dot(r, v), 0.0), m.diffuse.a);
+    let shadow = ring_shadow(q);
+    let kd = max(dot(n, l), 0.0) * shadow;
+    let ks = pow(max(dot(r, v), 0.0), m.diffuse.a) * shadow;
     return output(m.ambient.rgb + kd * m.diffuse.rgb + ks * m.specular.rgb, m.ambient.a);
 }
 
@@ -234,8 +306,9 @@ fn ground_color(q: vec3<f32>, e: f32, t: f32) -> vec3<f32> {
 fn fs_ground(v: VsOut) -> @location(0) vec4<f32> {
     let n = shading_normal(v, SHELL_GROUND);
     let m = view.materials[SHELL_GROUND];
-    let col = ground_color(v.q, v.aux.x, v.aux.y);
-    return output(col * (m.ambient.rgb + m.diffuse.rgb * dot(light_dir(v.q), n)), m.ambient.a);
+    let col = ground_color(untilt(v.q), v.aux.x, v.aux.y);
+    let lit = dot(light_dir(v.q), n) * ring_shadow(v.q);
+    return output(col * (m.ambient.rgb + m.diffuse.rgb * lit), m.ambient.a);
 }
 
 // Water: blue Phong at opacity 0.6, blended additively by its pipeline.
@@ -255,6 +328,17 @@ fn fs_clouds(v: VsOut) -> @location(0) vec4<f32> {
 @fragment
 fn fs_atmosphere(v: VsOut) -> @location(0) vec4<f32> {
     return phong(v.q, shading_normal(v, SHELL_ATMOSPHERE), view.materials[SHELL_ATMOSPHERE]);
+}
+
+// The rings, seen from either side: their texel's colour, lit by |N.L| where the planet
+// does not shadow them, at their texel's opacity.
+@fragment
+fn fs_rings(v: VsOut) -> @location(0) vec4<f32> {
+    let m = view.materials[SHELL_RINGS];
+    let tex = ring_texel(length(v.q));
+    let l = light_dir(v.q);
+    let lit = abs(dot(normalize(v.normal), l)) * planet_shadow(v.q, l);
+    return output(tex.rgb * (m.ambient.rgb + m.diffuse.rgb * lit), tex.a * m.ambient.a);
 }
 
 // The sun: unlit, in its diffuse colour.

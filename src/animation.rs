@@ -190,7 +190,7 @@ const fn frame_bytes_per_vertex(shell: Shell) -> u64 {
     match shell {
         Shell::Water => 24,
         Shell::Clouds => 32,
-        Shell::Ground | Shell::Atmosphere | Shell::Sun => 0,
+        Shell::Ground | Shell::Atmosphere | Shell::Rings | Shell::Sun => 0,
     }
 }
 

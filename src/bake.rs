@@ -189,6 +189,8 @@ pub fn bake_ground(params: &Params, ground: &Mesh, width: u32) -> GroundTextures
     let height = width / 2;
     let field = GroundField::new(params);
     let tangents = tangents(ground);
+    // The bands' normals are the untilted planet's, the mesh's basis the tilted one's.
+    let tilt = crate::shells::Tilt::of(params);
     let texels = width as usize * height as usize;
     let mut color = vec![0u8; texels * 3];
     let mut normal = vec![0u8; texels * 3];
@@ -215,7 +217,8 @@ pub fn bake_ground(params: &Params, ground: &Mesh, width: u32) -> GroundTextures
                 c.copy_from_slice(&lin.map(|v| to_u8(linear_to_srgb(v))));
                 let (u, t) = coords[i];
                 let basis = tangent_basis_at(ground, &tangents, params.segments, u, t);
-                let ts = encode_normal(basis, Vec3::from(mesh.normals[i]));
+                let n = mesh.normals[i];
+                let ts = encode_normal(basis, Vec3::from(tilt.map_or(n, |t| t.apply(n))));
                 nm.copy_from_slice(&ts.to_array().map(|v| to_u8(v * 0.5 + 0.5)));
             });
     }
@@ -236,15 +239,20 @@ pub fn bake_ground(params: &Params, ground: &Mesh, width: u32) -> GroundTextures
 
 /// An RGB8 image as PNG bytes (fixed settings, so the bytes are deterministic).
 pub fn encode_png_rgb(width: u32, height: u32, rgb: &[u8]) -> Vec<u8> {
+    encode_png(width, height, png::ColorType::Rgb, rgb)
+}
+
+/// An 8-bit image of `color` as PNG bytes (fixed settings, so the bytes are deterministic).
+pub fn encode_png(width: u32, height: u32, color: png::ColorType, rgb: &[u8]) -> Vec<u8> {
     let mut out = Vec::new();
     {
         let mut enc = png::Encoder::new(&mut out, width, height);
-        enc.set_color(png::ColorType::Rgb);
+        enc.set_color(color);
         enc.set_depth(png::BitDepth::Eight);
         enc.set_compression(png::Compression::Fast);
         let mut w = enc.write_header().expect("writing to a Vec cannot fail");
         w.write_image_data(rgb)
-            .expect("the buffer is width x height x 3");
+            .expect("the buffer is width x height x the colour's samples");
     }
     out
 }

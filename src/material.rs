@@ -58,7 +58,7 @@ pub(crate) const fn blending(shell: Shell) -> Blending {
     match shell {
         Shell::Ground | Shell::Sun => Blending::Opaque,
         Shell::Water => Blending::Additive,
-        Shell::Clouds | Shell::Atmosphere => Blending::Alpha,
+        Shell::Clouds | Shell::Atmosphere | Shell::Rings => Blending::Alpha,
     }
 }
 
@@ -136,6 +136,12 @@ pub(crate) fn phong(shell: Shell, params: &Params) -> Phong {
                 colored: false,
             }
         }
+        // The ground's light (no specular), times the rings' texture's colour and opacity.
+        Shell::Rings => Phong {
+            blending: blending(shell),
+            colored: false,
+            ..phong(Shell::Ground, params)
+        },
         Shell::Sun => Phong {
             ambient: [0.0; 3],
             diffuse: [1.0; 3],

@@ -250,6 +250,18 @@ def material(name, m, mesh, textures, srgb, animated=False):
     elif m["colored"]:
         colour = display_colour(t, mesh, textures, srgb)
         shader = phong(t, m, 1.0, colour, normal_map(t, mesh, textures))
+    elif m.get("texture") and bpy.data.images.get(m["texture"]) is not None:
+        # The rings: their image's colour, lit on either face, at its alpha.
+        source = t.node("ShaderNodeTexImage")
+        source.image = bpy.data.images.get(m["texture"])
+        source.interpolation = "Linear"
+        source.extension = "EXTEND"
+        lit = phong(t, m, 1.0, colour=source)
+        clear = t.node("ShaderNodeBsdfTransparent")
+        shader = t.node("ShaderNodeMixShader")
+        t.links.new(source.outputs["Alpha"], shader.inputs[0])
+        t.links.new(clear.outputs[0], shader.inputs[1])
+        t.links.new(lit.outputs[0], shader.inputs[2])
     elif m["blending"] == "additive":
         # What is behind, plus the lit shell times its opacity.
         shader = t.add(t.node("ShaderNodeBsdfTransparent"), phong(t, m, m["opacity"], shading=shading))
@@ -259,7 +271,12 @@ def material(name, m, mesh, textures, srgb, animated=False):
         shader = t.node("ShaderNodeMixShader", Fac=m["opacity"])
         t.links.new(clear.outputs[0], shader.inputs[1])
         t.links.new(lit.outputs[0], shader.inputs[2])
-    if m["blending"] != "opaque":
+    if m.get("double_sided"):
+        # Seen from both faces, and shadowing through its alpha (Cycles does so itself).
+        mat.blend_method = "BLEND"
+        if hasattr(mat, "shadow_method"):
+            mat.shadow_method = "HASHED"
+    elif m["blending"] != "opaque":
         shader = front_only(t, shader)
         mat.blend_method = "BLEND"
         mat.use_backface_culling = True

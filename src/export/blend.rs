@@ -140,6 +140,10 @@ pub struct SceneMaterial {
     /// `opaque`, `additive` or `alpha`.
     pub blending: &'static str,
     pub colored: bool,
+    /// The image whose colour and alpha the shell takes (the rings'), by name.
+    pub texture: Option<&'static str>,
+    /// Both faces drawn, and casting shadows through its alpha (the rings).
+    pub double_sided: bool,
 }
 
 #[derive(Clone, Debug, serde::Serialize)]
@@ -193,6 +197,8 @@ pub fn scene(
                     unlit: m.unlit,
                     blending: m.blending.name(),
                     colored: m.colored,
+                    texture: (s == Shell::Rings).then_some(crate::export::RING_TEXTURE_NAMES[0]),
+                    double_sided: s.double_sided(),
                 },
             }
         })

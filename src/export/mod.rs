@@ -15,6 +15,24 @@ pub use blend::BlendOptions;
 /// looks them up by.
 pub const TEXTURE_NAMES: [&str; 2] = ["ground_color", "ground_normal"];
 
+/// The rings' texture (`shells::rings::ring_texels`): `rings.png`, RGBA, which glTF embeds
+/// and USD reads (colour and opacity), and `rings_opacity.png`, its opacity as grey, for
+/// the OBJ set's `map_d` (a scalar map, as MTL reads it).
+pub const RING_TEXTURE_NAMES: [&str; 2] = ["rings", "rings_opacity"];
+
+/// The rings' texture as PNGs: (RGBA, opacity as grey), [`RING_TEXTURE_NAMES`].
+pub fn ring_pngs(params: &Params) -> (Vec<u8>, Vec<u8>) {
+    use crate::shells::rings::{RING_TEXELS, ring_texels};
+    let texels = ring_texels(params);
+    let w = RING_TEXELS as u32;
+    let rgba: Vec<u8> = texels.iter().flatten().copied().collect();
+    let grey: Vec<u8> = texels.iter().map(|t| t[3]).collect();
+    (
+        crate::bake::encode_png(w, 1, png::ColorType::Rgba, &rgba),
+        crate::bake::encode_png(w, 1, png::ColorType::Grayscale, &grey),
+    )
+}
+
 /// The OBJ set's file of baked map `name` (one of [`TEXTURE_NAMES`]).
 pub fn texture_file(name: &str) -> String {
     format!("{name}.png")
@@ -352,6 +370,12 @@ pub fn encode_with<'a>(
         let [color, normal] = TEXTURE_NAMES.map(texture_file);
         files.push(EncodedFile::owned(color, t.color_png.clone()));
         files.push(EncodedFile::owned(normal, t.normal_png.clone()));
+    }
+    if planet.has(Shell::Rings) && format.file_formats().iter().any(|f| f.maps_beside()) {
+        let (rgba, opacity) = ring_pngs(params);
+        let [a, b] = RING_TEXTURE_NAMES.map(texture_file);
+        files.push(EncodedFile::owned(a, rgba));
+        files.push(EncodedFile::owned(b, opacity));
     }
     if let Some(c) = crater_catalogue(params) {
         let text = serde_json::to_string_pretty(&c).expect("plain data serialises");

@@ -3,7 +3,7 @@
 //! `vt`, `vn`, and `f v/vt/vn`. The MTL carries the Phong constants of the original
 //! (Ka, Kd, Ks, Ns, and d for opacity).
 
-use super::{EncodedFile, Job, TEXTURE_NAMES, texture_file};
+use super::{EncodedFile, Job, RING_TEXTURE_NAMES, TEXTURE_NAMES, texture_file};
 use crate::animation::{Frames, frame_name};
 use crate::atomic;
 use crate::color::linear_to_srgb;
@@ -39,7 +39,11 @@ pub(crate) fn files<'a>(job: &Job<'_, 'a>) -> Vec<EncodedFile<'a>> {
                 obj_text(mesh, &mtl).into_bytes(),
             )),
         }
-        let maps = (shell == Shell::Ground && textured).then(|| TEXTURE_NAMES.map(texture_file));
+        let maps = match shell {
+            Shell::Ground if textured => Some(TEXTURE_NAMES.map(texture_file)),
+            Shell::Rings => Some(RING_TEXTURE_NAMES.map(texture_file)),
+            _ => None,
+        };
         let maps = maps.as_ref().map(|[c, n]| (c.as_str(), n.as_str()));
         files.push(EncodedFile::owned(
             mtl,
@@ -79,8 +83,9 @@ pub fn encode_mtl(shell: Shell, params: &Params) -> String {
     encode_mtl_with_maps(shell, params, None)
 }
 
-/// [`encode_mtl`] with texture maps `(colour, normal)`: `map_Kd` and `map_Bump` (which
-/// Blender's and tobj's OBJ readers take as the normal map).
+/// [`encode_mtl`] with texture maps: the ground's `(colour, normal)` as `map_Kd` and
+/// `map_Bump` (which Blender's and tobj's OBJ readers take as the normal map), the rings'
+/// `(colour, opacity)` as `map_Kd` and `map_d`.
 pub fn encode_mtl_with_maps(shell: Shell, params: &Params, maps: Option<(&str, &str)>) -> String {
     let m = phong(shell, params);
     let ns = m.shininess.unwrap_or(1.0);
@@ -95,8 +100,12 @@ pub fn encode_mtl_with_maps(shell: Shell, params: &Params, maps: Option<(&str, &
         ns,
         m.opacity
     );
-    if let Some((color, normal)) = maps {
-        out.push_str(&format!("map_Kd {color}\nmap_Bump {normal}\n"));
+    match maps {
+        Some((color, opacity)) if shell == Shell::Rings => {
+            out.push_str(&format!("map_Kd {color}\nmap_d {opacity}\n"));
+        }
+        Some((color, normal)) => out.push_str(&format!("map_Kd {color}\nmap_Bump {normal}\n")),
+        None => {}
     }
     out
 }

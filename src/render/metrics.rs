@@ -17,7 +17,7 @@ use crate::params::Params;
 use crate::scene::LIGHT_POSITION;
 use crate::shell::Shell;
 use crate::shells::exact_normal;
-use crate::shells::{CloudField, GroundField, RadialField, WaterField};
+use crate::shells::{CloudField, GroundField, RadialField, Tilt, WaterField};
 use glam::Vec3;
 use rayon::prelude::*;
 use serde::Serialize;
@@ -40,6 +40,7 @@ pub(crate) struct ExactNormals {
     ground: GroundField,
     water: WaterField,
     clouds: CloudField,
+    tilt: Option<Tilt>,
 }
 
 impl ExactNormals {
@@ -48,6 +49,7 @@ impl ExactNormals {
             ground: GroundField::new(params),
             water: WaterField::new(params),
             clouds: CloudField::new(params),
+            tilt: Tilt::of(params),
         }
     }
 
@@ -59,12 +61,19 @@ impl ExactNormals {
             let s = f.sample(dir.map(|c| c * r));
             exact_normal(dir, r, s.d, s.grad)
         }
-        match shell {
-            Shell::Ground => of(&self.ground, q),
-            Shell::Water => of(&self.water, q),
-            Shell::Clouds => of(&self.clouds, q),
-            Shell::Atmosphere | Shell::Sun => crate::mesh::normalize(q),
-        }
+        // The fields are the untilted planet's: undo the tilt, then tilt the normal.
+        let (undo, apply) = match self.tilt {
+            Some(t) if !shell.at_light() => (t.undo(q), Some(t)),
+            _ => (q, None),
+        };
+        let n = match shell {
+            Shell::Ground => of(&self.ground, undo),
+            Shell::Water => of(&self.water, undo),
+            Shell::Clouds => of(&self.clouds, undo),
+            Shell::Rings => [0.0, 1.0, 0.0],
+            Shell::Atmosphere | Shell::Sun => crate::mesh::normalize(undo),
+        };
+        apply.map_or(n, |t| t.apply(n))
     }
 }
 

@@ -13,7 +13,8 @@ use crate::planet::Planet;
 use crate::scene::LIGHT_POSITION;
 use crate::scene::OrbitCamera;
 use crate::shell::{PerShell, Shell};
-use crate::shells::{BAND_ALTITUDE, CloudField, GroundField, OCTAVES, WaterField};
+use crate::shells::rings::{self, RING_TEXELS};
+use crate::shells::{BAND_ALTITUDE, CloudField, GroundField, OCTAVES, Tilt, WaterField};
 
 /// The wireframe's colour: black, mostly opaque.
 const WIRE_COLOR: [f32; 4] = [0.0, 0.0, 0.0, 0.6];
@@ -44,6 +45,10 @@ uniform_struct! {
         viewport: [f32; 4],
         /// x: sea level O; y: pole size P; z: band altitude D; w: 1 for the grey palette.
         ground: [f32; 4],
+        /// The axial tilt (`shells::Tilt`): x: cos, y: sin; z: 1 where the planet is tilted.
+        tilt: [f32; 4],
+        /// The rings: x: inner radius, y: outer radius; z: 1 where they are on.
+        rings: [f32; 4],
         /// x: the shading mode (`SHADING_*`); y: 1 if the target is sRGB.
         modes: [u32; 4],
         /// rgba: wireframe colour.
@@ -63,6 +68,11 @@ pub struct Look {
     pub ground: GroundField,
     pub water: WaterField,
     pub clouds: CloudField,
+    pub tilt: Option<Tilt>,
+    /// The rings' radii, where they are on.
+    pub rings: Option<[f32; 2]>,
+    /// The rings' texture (`shells::rings::ring_texels`), which their shadow reads too.
+    pub ring_texels: Vec<[u8; 4]>,
 }
 
 impl Look {
@@ -72,6 +82,12 @@ impl Look {
             ground: GroundField::new(params),
             water: WaterField::new(params),
             clouds: CloudField::new(params),
+            tilt: Tilt::of(params),
+            rings: params
+                .shells()
+                .has(Shell::Rings)
+                .then(|| rings::ring_radii(params)),
+            ring_texels: rings::ring_texels(params),
         }
     }
 }
@@ -160,6 +176,8 @@ pub struct Renderer {
     pub(crate) layout: wgpu::PipelineLayout,
     pub(crate) bind_group: wgpu::BindGroup,
     pub(crate) uniform: wgpu::Buffer,
+    /// The rings' 1D texture (RING_TEXELS x 1), written with the uniform.
+    ring_texture: wgpu::Texture,
     shells: [wgpu::RenderPipeline; Shell::COUNT],
     wire: wgpu::RenderPipeline,
     divider: wgpu::RenderPipeline,
@@ -205,6 +223,8 @@ struct PipelineDesc {
     depth_compare: wgpu::CompareFunction,
     /// Whether it reads the mesh's vertex buffer (the divider makes its own corners).
     with_vertices: bool,
+    /// Whether back faces are drawn too (the rings).
+    double_sided: bool,
 }
 
 impl PipelineDesc {
@@ -219,6 +239,7 @@ impl PipelineDesc {
             depth_write: true,
             depth_compare: wgpu::CompareFunction::Less,
             with_vertices: true,
+            double_sided: s.double_sided(),
         }
     }
 
@@ -233,6 +254,7 @@ impl PipelineDesc {
             depth_write: false,
             depth_compare: wgpu::CompareFunction::LessEqual,
             with_vertices: true,
+            double_sided: false,
         }
     }
 
@@ -247,6 +269,7 @@ impl PipelineDesc {
             depth_write: false,
             depth_compare: wgpu::CompareFunction::Always,
             with_vertices: false,
+            double_sided: false,
         }
     }
 
@@ -271,7 +294,8 @@ impl PipelineDesc {
             },
             primitive: wgpu::PrimitiveState {
                 topology: self.topology,
-                cull_mode: (self.topology == wgpu::PrimitiveTopology::TriangleList)
+                cull_mode: (self.topology == wgpu::PrimitiveTopology::TriangleList
+                    && !self.double_sided)
                     .then_some(wgpu::Face::Back),
                 front_face: wgpu::FrontFace::Ccw,
                 ..Default::default()
@@ -303,20 +327,46 @@ impl PipelineDesc {
     }
 }
 
-/// The frame uniform's buffer, its bind group and their layout (group 0, binding 0).
-fn frame_binding(device: &wgpu::Device) -> (wgpu::BindGroupLayout, wgpu::Buffer, wgpu::BindGroup) {
-    let bind_layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
+/// The frame's bindings (group 0): the uniform (binding 0), the rings' texture (1) and
+/// its sampler (2, linear, clamped).
+struct FrameBinding {
+    layout: wgpu::BindGroupLayout,
+    uniform: wgpu::Buffer,
+    ring_texture: wgpu::Texture,
+    group: wgpu::BindGroup,
+}
+
+fn frame_binding(device: &wgpu::Device) -> FrameBinding {
+    let entry = |binding, ty| wgpu::BindGroupLayoutEntry {
+        binding,
+        visibility: wgpu::ShaderStages::VERTEX_FRAGMENT,
+        ty,
+        count: None,
+    };
+    let layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
         label: Some("frame"),
-        entries: &[wgpu::BindGroupLayoutEntry {
-            binding: 0,
-            visibility: wgpu::ShaderStages::VERTEX_FRAGMENT,
-            ty: wgpu::BindingType::Buffer {
-                ty: wgpu::BufferBindingType::Uniform,
-                has_dynamic_offset: false,
-                min_binding_size: None,
-            },
-            count: None,
-        }],
+        entries: &[
+            entry(
+                0,
+                wgpu::BindingType::Buffer {
+                    ty: wgpu::BufferBindingType::Uniform,
+                    has_dynamic_offset: false,
+                    min_binding_size: None,
+                },
+            ),
+            entry(
+                1,
+                wgpu::BindingType::Texture {
+                    sample_type: wgpu::TextureSampleType::Float { filterable: true },
+                    view_dimension: wgpu::TextureViewDimension::D2,
+                    multisampled: false,
+                },
+            ),
+            entry(
+                2,
+                wgpu::BindingType::Sampler(wgpu::SamplerBindingType::Filtering),
+            ),
+        ],
     });
     let uniform = device.create_buffer(&wgpu::BufferDescriptor {
         label: Some("frame"),
@@ -324,15 +374,52 @@ fn frame_binding(device: &wgpu::Device) -> (wgpu::BindGroupLayout, wgpu::Buffer,
         usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
         mapped_at_creation: false,
     });
-    let bind_group = device.create_bind_group(&wgpu::BindGroupDescriptor {
-        label: Some("frame"),
-        layout: &bind_layout,
-        entries: &[wgpu::BindGroupEntry {
-            binding: 0,
-            resource: uniform.as_entire_binding(),
-        }],
+    // Display values, as the exports' PNG holds them (the shaders blend display values).
+    let ring_texture = device.create_texture(&wgpu::TextureDescriptor {
+        label: Some("rings"),
+        size: wgpu::Extent3d {
+            width: RING_TEXELS as u32,
+            height: 1,
+            depth_or_array_layers: 1,
+        },
+        mip_level_count: 1,
+        sample_count: 1,
+        dimension: wgpu::TextureDimension::D2,
+        format: wgpu::TextureFormat::Rgba8Unorm,
+        usage: wgpu::TextureUsages::TEXTURE_BINDING | wgpu::TextureUsages::COPY_DST,
+        view_formats: &[],
     });
-    (bind_layout, uniform, bind_group)
+    let sampler = device.create_sampler(&wgpu::SamplerDescriptor {
+        label: Some("rings"),
+        mag_filter: wgpu::FilterMode::Linear,
+        min_filter: wgpu::FilterMode::Linear,
+        ..Default::default()
+    });
+    let view = ring_texture.create_view(&Default::default());
+    let group = device.create_bind_group(&wgpu::BindGroupDescriptor {
+        label: Some("frame"),
+        layout: &layout,
+        entries: &[
+            wgpu::BindGroupEntry {
+                binding: 0,
+                resource: uniform.as_entire_binding(),
+            },
+            wgpu::BindGroupEntry {
+                binding: 1,
+                resource: wgpu::BindingResource::TextureView(&view),
+            },
+            wgpu::BindGroupEntry {
+                binding: 2,
+                resource: wgpu::BindingResource::Sampler(&sampler),
+            },
+        ],
+    });
+    FrameBinding {
+        layout,
+        uniform,
+        ring_texture,
+        group,
+    }
 }
 
 impl Renderer {
@@ -343,10 +430,10 @@ impl Renderer {
             label: Some("planet.wgsl"),
             source: wgpu::ShaderSource::Wgsl(shader_source().into()),
         });
-        let (bind_layout, uniform, bind_group) = frame_binding(device);
+        let frame = frame_binding(device);
         let layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
             label: Some("planet"),
-            bind_group_layouts: &[Some(&bind_layout)],
+            bind_group_layouts: &[Some(&frame.layout)],
             immediate_size: 0,
         });
         let pipeline = |d: PipelineDesc| d.create(device, &layout, &module, format, samples);
@@ -358,8 +445,9 @@ impl Renderer {
             samples,
             module,
             layout,
-            bind_group,
-            uniform,
+            bind_group: frame.group,
+            uniform: frame.uniform,
+            ring_texture: frame.ring_texture,
             shells,
             wire,
             divider,
@@ -407,6 +495,14 @@ impl Renderer {
                 BAND_ALTITUDE,
                 if look.ground.grey { 1.0 } else { 0.0 },
             ],
+            tilt: match look.tilt {
+                Some(t) => [t.cos, t.sin, 1.0, 0.0],
+                None => [1.0, 0.0, 0.0, 0.0],
+            },
+            rings: match look.rings {
+                Some([inner, outer]) => [inner, outer, 1.0, 0.0],
+                None => [0.0; 4],
+            },
             modes: [
                 view.shading.code(),
                 if self.format.is_srgb() {
@@ -428,6 +524,20 @@ impl Renderer {
         let u = self.view_uniform(view, look, viewport);
         gpu.queue
             .write_buffer(&self.uniform, 0, bytemuck::bytes_of(&u));
+        gpu.queue.write_texture(
+            self.ring_texture.as_image_copy(),
+            bytemuck::cast_slice(&look.ring_texels),
+            wgpu::TexelCopyBufferLayout {
+                offset: 0,
+                bytes_per_row: Some(4 * RING_TEXELS as u32),
+                rows_per_image: None,
+            },
+            wgpu::Extent3d {
+                width: RING_TEXELS as u32,
+                height: 1,
+                depth_or_array_layers: 1,
+            },
+        );
     }
 
     fn ensure_targets(&mut self, gpu: &Gpu, size: [u32; 2]) {

@@ -10,11 +10,11 @@ pub use orbit::OrbitCamera;
 pub const LIGHT_POSITION: [f32; 3] = [10000.0, 5000.0, 5000.0];
 
 /// The original's camera position, looking at the origin.
-pub(crate) const CAMERA_POSITION: [f32; 3] = [0.0, 0.0, 1000.0];
+pub const CAMERA_POSITION: [f32; 3] = [0.0, 0.0, 1000.0];
 /// The original camera's distance from the origin.
 pub(crate) const CAMERA_DISTANCE: f32 = CAMERA_POSITION[2];
 /// The original's vertical field of view, in degrees.
-pub(crate) const CAMERA_FOV_Y_DEG: f32 = 75.0;
+pub const CAMERA_FOV_Y_DEG: f32 = 75.0;
 /// The original's near and far planes.
 pub(crate) const CAMERA_NEAR: f32 = 1.0;
 pub(crate) const CAMERA_FAR: f32 = 100000.0;

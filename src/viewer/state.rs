@@ -88,7 +88,11 @@ mod tests {
         assert!(a.rebuilds(&c).is_empty());
         assert!(a.rebuilds(&a).is_empty());
         c.segments = 64;
-        assert_eq!(a.rebuilds(&c), ShellSet::filter(|s| s != Shell::Sun));
+        // The rings are no base sphere's: their annulus is their own.
+        assert_eq!(
+            a.rebuilds(&c),
+            ShellSet::filter(|s| s != Shell::Sun && s != Shell::Rings)
+        );
     }
 
     #[test]

@@ -68,6 +68,22 @@ export interface Params {
   crater_rim_steepness: number;
   /** How far a crater's rim reaches beyond its radius, in radii. (Worlds; 0 to 5; default 1.6) */
   crater_rim_width: number;
+  /** Axial tilt in degrees: the planet and its rings lean their north pole this far from +Y towards +Z, the original camera (0 = upright, the paper's). (Worlds; -90 to 90; default 0) */
+  axial_tilt: number;
+  /** The rings: off (the paper's) or on, an annulus in the equatorial plane. (Rings; one of on, off; default off) */
+  rings: "on" | "off";
+  /** The rings' inner radius, in planet radii (less than ring_outer). (Rings; 1.1 to 5; default 1.4) */
+  ring_inner: number;
+  /** The rings' outer radius, in planet radii. (Rings; 1.1 to 5; default 2.3) */
+  ring_outer: number;
+  /** The rings' base colour, which the ringlets lighten and darken. (Rings; a colour "#rrggbb"; default #d8c6a0) */
+  ring_color: string;
+  /** The rings' opacity where they are densest. (Rings; 0 to 1; default 0.8) */
+  ring_opacity: number;
+  /** How much the seeded ringlets vary the rings' opacity and colour (0: even). (Rings; 0 to 1; default 0.6) */
+  ring_ringlets: number;
+  /** Gaps in the rings (as Saturn's Cassini division), placed by the seed. (Rings; 0 to 8; default 2) */
+  ring_gaps: number;
   /** Segments of the base sphere: a UV sphere has segments x segments quads, (segments + 1)^2 vertices; an ico sphere about as many vertices. (Mesh; 3 to 65000; default 256) */
   segments: number;
   /** Base sphere: uv (the original's, with poles and a seam) or ico (geodesic, none). (Mesh; one of uv, ico; default uv) */
@@ -100,7 +116,7 @@ export interface ParamSpec {
   effect: string;
 }
 
-export type ShellName = "ground" | "water" | "clouds" | "atmosphere" | "sun";
+export type ShellName = "ground" | "water" | "clouds" | "atmosphere" | "rings" | "sun";
 
 /** A shell's mesh as typed arrays, ready for a THREE.BufferGeometry. */
 export interface Shell {
@@ -120,7 +136,7 @@ export interface Shell {
 /** The shells built, by name. */
 export type Planet = { [name in ShellName]?: Shell };
 
-/** The shells in export order: ground, water, clouds, atmosphere, sun. */
+/** The shells in export order: ground, water, clouds, atmosphere, rings, sun. */
 export function shells(): ShellName[];
 
 /** The shells that move with time, which `frame` builds: water, clouds. */

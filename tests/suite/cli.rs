@@ -91,7 +91,9 @@ fn format_all_writes_every_file_and_planet_toml_regenerates_it() {
     ]
     .map(String::from)
     .to_vec();
-    for s in little_planet::Shell::ALL.into_iter().filter(|s| s.in_obj()) {
+    // The shells of the default planet (the rings are off).
+    let shells = little_planet::Params::default().shells();
+    for s in shells.iter().filter(|s| s.in_obj()) {
         want.push(format!("{s}.obj"));
         want.push(format!("{s}.mtl"));
     }

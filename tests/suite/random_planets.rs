@@ -70,6 +70,15 @@ fn draw(rng: &mut Rng, index: usize) -> Case {
                 let most = if rng.below(2) == 0 { 6 } else { 30 };
                 (3 + rng.below(most)).to_string()
             }
+            _ if spec.key == "ring_outer" => {
+                // More than ring_inner, as validation asks: within the range above it (with
+                // ring_inner drawn at most 4.9, set again after it, the later winning).
+                let inner = p.ring_inner.min(4.9);
+                p.set("ring_inner", &inner.to_string()).unwrap();
+                args.extend(["--set".to_string(), format!("ring_inner={inner}")]);
+                let hi = spec.range.unwrap().1 as f32;
+                (inner + 0.01 + (hi - inner - 0.01) * rng.unit() as f32).to_string()
+            }
             (ParamKind::Keyword(names), _) => rng.pick(names).to_string(),
             (ParamKind::Color, _) => format!("#{:06x}", rng.below(1 << 24)),
             (kind, Some((lo, hi))) => {

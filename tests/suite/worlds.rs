@@ -31,9 +31,10 @@ fn a_shell_switched_off_is_in_no_export_and_no_frame() {
         let p = params_with(off);
         let gone: Vec<Shell> = Shell::ALL
             .into_iter()
-            .filter(|s| off.contains(&Params::switch_of(*s).unwrap_or("")))
+            .filter(|s| off.contains(&Params::switch_of(*s).unwrap_or("")) || *s == Shell::Rings)
             .collect();
-        assert_eq!(gone.len(), off.len());
+        assert_eq!(gone.len(), off.len() + 1, "and the rings, off by default");
+        assert!(gone.iter().all(|s| !p.shells().has(*s)));
         let animation = Animation::new(0.25, 8, false).unwrap();
         let export_params = animation.params(&p);
         let frames = Frames::new(&export_params, animation, |_| {});
@@ -243,4 +244,318 @@ fn craters_are_the_catalogues_shapes_at_every_vertex() {
         inside > with.positions.len() / 10,
         "{inside} vertices in a crater"
     );
+}
+
+#[cfg(feature = "gpu")]
+/// The rings of `ringed_plain`: a bare sphere (altitude 0, nothing but the ground and the
+/// rings) tilted -25 degrees (the sun low over the rings, their shadow on the planet in
+/// view), so that a pixel's point is where a ray meets radius 300.
+const RINGED_PLAIN: [&str; 12] = [
+    "--set",
+    "rings=on",
+    "--set",
+    "axial_tilt=-25",
+    "--set",
+    "altitude=0",
+    "--set",
+    "water=off",
+    "--set",
+    "clouds=off",
+    "--set",
+    "atmosphere=off",
+];
+
+#[cfg(feature = "gpu")]
+fn ringed_plain() -> Params {
+    let mut p = Params::default();
+    for pair in RINGED_PLAIN.chunks(2) {
+        p.set_assignment(pair[1]).unwrap();
+    }
+    p
+}
+
+type V3 = [f64; 3];
+
+fn dot(a: V3, b: V3) -> f64 {
+    a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
+}
+
+#[cfg(feature = "gpu")]
+fn add(a: V3, b: V3, k: f64) -> V3 {
+    [a[0] + k * b[0], a[1] + k * b[1], a[2] + k * b[2]]
+}
+
+#[cfg(feature = "gpu")]
+fn unit(a: V3) -> V3 {
+    let l = dot(a, a).sqrt();
+    a.map(|c| c / l)
+}
+
+#[cfg(feature = "gpu")]
+/// What the renderer's shadows need of the rings, recomputed here from their texture.
+struct Rings {
+    texels: Vec<[u8; 4]>,
+    radii: [f64; 2],
+    normal: V3,
+    light: V3,
+}
+
+#[cfg(feature = "gpu")]
+impl Rings {
+    fn new(p: &Params) -> Rings {
+        let t = (p.axial_tilt as f64).to_radians();
+        Rings {
+            texels: little_planet::shells::rings::ring_texels(p),
+            radii: [p.ring_inner as f64 * 300.0, p.ring_outer as f64 * 300.0],
+            normal: [0.0, t.cos(), t.sin()],
+            light: little_planet::scene::LIGHT_POSITION.map(f64::from),
+        }
+    }
+
+    /// The texture at radius r, filtered linearly between texel centres (0 outside).
+    fn texel(&self, r: f64) -> [f64; 4] {
+        let u = (r - self.radii[0]) / (self.radii[1] - self.radii[0]);
+        if !(0.0..=1.0).contains(&u) {
+            return [0.0; 4];
+        }
+        let n = self.texels.len();
+        let x = (u * n as f64 - 0.5).clamp(0.0, n as f64 - 1.0);
+        let (i, f) = (x.floor() as usize, x.fract());
+        let j = (i + 1).min(n - 1);
+        std::array::from_fn(|c| {
+            (self.texels[i][c] as f64 * (1.0 - f) + self.texels[j][c] as f64 * f) / 255.0
+        })
+    }
+
+    /// Where the line from `p` along `d` meets the ring plane (its parameter), if ahead.
+    fn plane_hit(&self, p: V3, d: V3) -> Option<f64> {
+        let dn = dot(d, self.normal);
+        let t = -dot(p, self.normal) / dn;
+        (dn.abs() > 1e-9 && t > 0.0).then_some(t)
+    }
+
+    /// The rings' opacity on the way from `p` to the sun.
+    fn shadow_alpha(&self, p: V3) -> f64 {
+        let l = unit(add(self.light, p, -1.0));
+        self.plane_hit(p, l).map_or(0.0, |t| {
+            self.texel(dot(add(p, l, t), add(p, l, t)).sqrt())[3]
+        })
+    }
+}
+
+#[cfg(feature = "gpu")]
+/// The ray from the original camera through pixel (x, y) of a `size`-square render.
+fn camera_ray(x: u32, y: u32, size: u32) -> (V3, V3) {
+    let k = (little_planet::scene::CAMERA_FOV_Y_DEG as f64).to_radians() / 2.0;
+    let nx = ((x as f64 + 0.5) / size as f64) * 2.0 - 1.0;
+    let ny = 1.0 - ((y as f64 + 0.5) / size as f64) * 2.0;
+    (
+        little_planet::scene::CAMERA_POSITION.map(f64::from),
+        unit([nx * k.tan(), ny * k.tan(), -1.0]),
+    )
+}
+
+#[cfg(feature = "gpu")]
+/// Where a ray meets the sphere of radius r about the origin first, if it does.
+fn sphere_hit(o: V3, d: V3, r: f64) -> Option<f64> {
+    let b = dot(o, d);
+    let c = dot(o, o) - r * r;
+    let disc = b * b - c;
+    (disc > 0.0).then(|| -b - disc.sqrt())
+}
+
+#[cfg(feature = "gpu")]
+#[test]
+fn the_rings_shadow_the_planet_by_their_opacity_and_the_planet_shadows_them() {
+    let Some(_) = common::gpu() else { return };
+    let dir = common::temp_dir("worlds-rings");
+    const SIZE: u32 = 512;
+    let render = |name: &str, rings: &str| {
+        let size = format!("{SIZE}x{SIZE}");
+        let mut args = vec!["render", "--size", &size, "--segments", "256"];
+        args.extend(RINGED_PLAIN);
+        args.extend(["--set", rings, "--out", name]);
+        let o = common::planet(&dir, &args);
+        assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+        little_planet::render::RgbaImage::read_png(&dir.join(name)).unwrap()
+    };
+    let ringed = render("ringed.png", "rings=on");
+    let bare = render("bare.png", "rings=off");
+    let p = ringed_plain();
+    let rings = Rings::new(&p);
+    let sum = |c: [u8; 4]| c[..3].iter().map(|&v| v as f64).sum::<f64>();
+    let (mut shadowed, mut lit_ring, mut dark_ring, mut bad) = (0, 0, 0, Vec::new());
+    for y in 0..SIZE {
+        for x in 0..SIZE {
+            let (o, d) = camera_ray(x, y, SIZE);
+            let ring_t = rings.plane_hit(o, d);
+            let on_ring = |t: f64, margin: f64| {
+                let r = dot(add(o, d, t), add(o, d, t)).sqrt();
+                r > rings.radii[0] - margin && r < rings.radii[1] + margin
+            };
+            match sphere_hit(o, d, 300.0) {
+                // A planet pixel that no ring covers: lit as the bare planet's, times the
+                // light the rings let through, where that varies slowly.
+                Some(ts) if ring_t.is_none_or(|tr| tr > ts || !on_ring(tr, 3.0)) => {
+                    let q = add(o, d, ts);
+                    let n = unit(q);
+                    let l = unit(add(rings.light, q, -1.0));
+                    let lambert = dot(n, l);
+                    let a = rings.shadow_alpha(q);
+                    let near = [-2.0, 2.0].map(|k| rings.shadow_alpha(add(q, [0.0, k, 0.0], 1.0)));
+                    let b = sum(bare.get(x, y));
+                    if lambert < 0.3 || b < 90.0 || near.iter().any(|v| (v - a).abs() > 0.03) {
+                        continue;
+                    }
+                    let want = b * (0.1 + lambert * (1.0 - a)) / (0.1 + lambert);
+                    let got = sum(ringed.get(x, y));
+                    shadowed += usize::from(a > 0.3);
+                    if (got - want).abs() > 4.0 + 0.03 * b {
+                        bad.push(format!(
+                            "planet ({x}, {y}): {got} for {want:.1} (opacity {a:.2})"
+                        ));
+                    }
+                }
+                // A ring pixel over the black background: its texel, lit where the planet
+                // does not shadow it, at its opacity.
+                None if ring_t.is_some_and(|tr| on_ring(tr, -3.0)) => {
+                    let h = add(o, d, ring_t.unwrap());
+                    let r = dot(h, h).sqrt();
+                    let tex = rings.texel(r);
+                    if [-1.5, 1.5]
+                        .iter()
+                        .any(|k| (rings.texel(r + k)[3] - tex[3]).abs() > 0.03)
+                        || tex[3] < 0.3
+                    {
+                        continue;
+                    }
+                    let l = unit(add(rings.light, h, -1.0));
+                    let hl = dot(h, l);
+                    let in_shadow = hl < 0.0 && dot(add(h, l, -hl), add(h, l, -hl)).sqrt() < 300.0;
+                    let lit = if in_shadow {
+                        0.0
+                    } else {
+                        dot(rings.normal, l).abs()
+                    };
+                    let want: f64 = (0..3).map(|c| 255.0 * tex[3] * tex[c] * (0.1 + lit)).sum();
+                    let got = sum(ringed.get(x, y));
+                    if in_shadow {
+                        dark_ring += 1;
+                    } else {
+                        lit_ring += 1;
+                    }
+                    if (got - want).abs() > 5.0 + 0.04 * want {
+                        bad.push(format!(
+                            "ring ({x}, {y}): {got} for {want:.1} (shadowed: {in_shadow})"
+                        ));
+                    }
+                }
+                _ => {}
+            }
+        }
+    }
+    assert!(
+        shadowed > 200 && lit_ring > 2000 && dark_ring > 200,
+        "{shadowed} planet pixels under the rings, {lit_ring} lit and {dark_ring} shadowed ring pixels"
+    );
+    assert!(
+        bad.len() * 200 < shadowed + lit_ring + dark_ring,
+        "{} of {} pixels off: {:?}",
+        bad.len(),
+        shadowed + lit_ring + dark_ring,
+        &bad[..bad.len().min(20)]
+    );
+}
+
+/// The rings in every format: glTF's is an annulus within its radii in the tilted
+/// equatorial plane, blended, double-sided, coloured by the texture the renderer reads;
+/// OBJ's material maps its colour and opacity; the `.blend`'s scene names the image.
+#[test]
+fn the_rings_are_an_annulus_with_their_texture_in_every_format() {
+    let mut p = Params::preset("ringed").unwrap();
+    p.segments = 32;
+    p.validate().unwrap();
+    let planet = Planet::build(&p, |_| {});
+    let files = export::encode(&planet, &p, Format::All).unwrap();
+    let file = |name: &str| {
+        files
+            .iter()
+            .find(|f| f.name == name)
+            .unwrap_or_else(|| panic!("{name} is written"))
+            .bytes()
+    };
+    let (doc, buffers, images) = gltf::import_slice(file("planet.glb")).unwrap();
+    let node = doc.nodes().find(|n| n.name() == Some("rings")).unwrap();
+    let prim = node.mesh().unwrap().primitives().next().unwrap();
+    let reader = prim.reader(|b| Some(&buffers[b.index()]));
+    let t = (p.axial_tilt as f64).to_radians();
+    let normal = [0.0, t.cos(), t.sin()];
+    let [inner, outer] = [p.ring_inner, p.ring_outer].map(|r| r as f64 * 300.0);
+    let positions: Vec<[f32; 3]> = reader.read_positions().unwrap().collect();
+    assert!(positions.len() >= 256 * 2);
+    let (mut at_inner, mut at_outer) = (0, 0);
+    for q in &positions {
+        let q = q.map(f64::from);
+        let r = dot(q, q).sqrt();
+        assert!(dot(q, normal).abs() < 1e-3, "{q:?} lies in the ring plane");
+        assert!(
+            r > inner - 1e-3 && r < outer + 1e-3,
+            "{q:?} lies within the radii"
+        );
+        at_inner += usize::from((r - inner).abs() < 1e-3);
+        at_outer += usize::from((r - outer).abs() < 1e-3);
+    }
+    assert!(
+        at_inner >= 256 && at_outer >= 256,
+        "both edges have 256 or more segments"
+    );
+    // u runs across the radius.
+    let uv: Vec<[f32; 2]> = reader.read_tex_coords(0).unwrap().into_f32().collect();
+    for (q, uv) in positions.iter().zip(&uv) {
+        let r = dot(q.map(f64::from), q.map(f64::from)).sqrt();
+        assert!((uv[0] as f64 - (r - inner) / (outer - inner)).abs() < 1e-4);
+    }
+    let m = prim.material();
+    assert_eq!(m.alpha_mode(), gltf::material::AlphaMode::Blend);
+    assert!(m.double_sided());
+    let tex = m.pbr_metallic_roughness().base_color_texture().unwrap();
+    let image = &images[tex.texture().source().index()];
+    assert_eq!((image.width, image.height), (1024, 1));
+    assert_eq!(image.format, gltf::image::Format::R8G8B8A8);
+    let texels: Vec<u8> = little_planet::shells::rings::ring_texels(&p)
+        .into_iter()
+        .flatten()
+        .collect();
+    assert_eq!(image.pixels, texels, "the texture is the renderer's");
+    // OBJ: the material maps colour and opacity, both files beside it.
+    let mtl = String::from_utf8(file("rings.mtl")).unwrap();
+    assert!(
+        mtl.contains("map_Kd rings.png") && mtl.contains("map_d rings_opacity.png"),
+        "{mtl}"
+    );
+    let mut png = png::Decoder::new(std::io::Cursor::new(file("rings_opacity.png")))
+        .read_info()
+        .unwrap();
+    let mut grey = vec![0; png.output_buffer_size().unwrap()];
+    let info = png.next_frame(&mut grey).unwrap();
+    assert_eq!((info.width, info.height), (1024, 1));
+    assert_eq!(info.color_type, png::ColorType::Grayscale);
+    let alpha: Vec<u8> = texels.chunks(4).map(|t| t[3]).collect();
+    assert_eq!(grey, alpha, "map_d is the texture's opacity");
+    let obj = String::from_utf8(file("rings.obj")).unwrap();
+    let (models, _) = tobj::load_obj_buf(&mut obj.as_bytes(), &tobj::GPU_LOAD_OPTIONS, |_| {
+        tobj::load_mtl_buf(&mut mtl.as_bytes())
+    })
+    .unwrap();
+    assert_eq!(models[0].mesh.positions.len() / 3, positions.len());
+    // The Blender scene's rings take the glTF's image and cast shadows.
+    let opts = export::BlendOptions {
+        blender: Default::default(),
+        size: (64, 64),
+        samples: 1,
+    };
+    let scene = export::blend::scene(&p, &opts, None, false);
+    let rings = scene.shells.iter().find(|s| s.name == "rings").unwrap();
+    assert_eq!(rings.material.texture, Some("rings"));
+    assert!(rings.casts_shadow && rings.material.double_sided);
 }

@@ -13,7 +13,8 @@ import little_planet as lp
 
 p = lp.Params(segments=40, sea_level=12.5, cloud_color="#ddccbb", sphere="uv")
 planet = lp.build(p)
-assert list(planet) == lp.SHELLS, list(planet)
+# Every shell but the rings, which are off by default.
+assert list(planet) == [s for s in lp.SHELLS if s != "rings"], list(planet)
 for name, m in planet.items():
     assert m["positions"].dtype == np.float32 and m["positions"].shape[1] == 3
     # A read-only view of Rust's buffer, not a copy.

@@ -187,6 +187,8 @@ pub enum Group {
     Advanced,
     /// This re-make's worlds beyond the paper's: which shells there are.
     Worlds,
+    /// The rings and their texture.
+    Rings,
     /// This re-make's keys: the base sphere, the normals, time and seed.
     Mesh,
 }
@@ -198,6 +200,7 @@ keyword_enum!(Group {
     Space = "Space!",
     Advanced = "Advanced",
     Worlds = "Worlds",
+    Rings = "Rings",
     Mesh = "Mesh"
 });
 
@@ -206,7 +209,7 @@ impl Group {
     pub fn is_original(self) -> bool {
         match self {
             Group::Weather | Group::Planet | Group::Space | Group::Advanced => true,
-            Group::Worlds | Group::Mesh => false,
+            Group::Worlds | Group::Rings | Group::Mesh => false,
         }
     }
 }
@@ -463,6 +466,26 @@ define_params! {
         crater_rim_steepness: f32 = 0.13, range: Some((0.0, 2.0)), rebuilds: [Ground];
         /// How far a crater's rim reaches beyond its radius, in radii.
         crater_rim_width: f32 = 1.6, range: Some((0.0, 5.0)), rebuilds: [Ground];
+        /// Axial tilt in degrees: the planet and its rings lean their north pole this far
+        /// from +Y towards +Z, the original camera (0 = upright, the paper's).
+        axial_tilt: f32 = 0.0, range: Some((-90.0, 90.0)),
+            rebuilds: [Ground, Water, Clouds, Atmosphere, Rings];
+    }
+    Rings {
+        /// The rings: off (the paper's) or on, an annulus in the equatorial plane.
+        rings: Switch = Switch::Off, range: None, rebuilds: [Rings], of: Rings;
+        /// The rings' inner radius, in planet radii (less than ring_outer).
+        ring_inner: f32 = 1.4, range: Some((1.1, 5.0)), rebuilds: [Rings], of: Rings;
+        /// The rings' outer radius, in planet radii.
+        ring_outer: f32 = 2.3, range: Some((1.1, 5.0)), rebuilds: [Rings], of: Rings;
+        /// The rings' base colour, which the ringlets lighten and darken.
+        ring_color: Color = Color([0xd8, 0xc6, 0xa0]), range: None, rebuilds: [], of: Rings;
+        /// The rings' opacity where they are densest.
+        ring_opacity: f32 = 0.8, range: Some((0.0, 1.0)), rebuilds: [], of: Rings;
+        /// How much the seeded ringlets vary the rings' opacity and colour (0: even).
+        ring_ringlets: f32 = 0.6, range: Some((0.0, 1.0)), rebuilds: [], of: Rings;
+        /// Gaps in the rings (as Saturn's Cassini division), placed by the seed.
+        ring_gaps: u32 = 2, range: Some((0.0, 8.0)), rebuilds: [], of: Rings;
     }
     Mesh {
         /// Segments of the base sphere: a UV sphere has segments x segments quads,
@@ -500,6 +523,7 @@ impl Params {
             Shell::Water => self.water == Switch::On,
             Shell::Clouds => self.clouds == Switch::On,
             Shell::Atmosphere => self.atmosphere == Switch::On,
+            Shell::Rings => self.rings == Switch::On,
         })
     }
 
@@ -510,6 +534,7 @@ impl Params {
             Shell::Water => Some("water"),
             Shell::Clouds => Some("clouds"),
             Shell::Atmosphere => Some("atmosphere"),
+            Shell::Rings => Some("rings"),
         }
     }
 
@@ -549,6 +574,13 @@ impl Params {
                 ));
             }
         }
+        if self.rings == Switch::On && self.ring_outer <= self.ring_inner {
+            return Err(ParamError::invalid(
+                "ring_outer",
+                self.value_text("ring_outer"),
+                format!("more than ring_inner ({})", self.value_text("ring_inner")),
+            ));
+        }
         Ok(())
     }
 
@@ -586,13 +618,16 @@ pub enum Preset {
     Highlands,
     /// A moon: 400 craters, low hills, a grey ground and nothing but the ground.
     Moon,
+    /// A planet with rings, tilted towards the camera.
+    Ringed,
 }
 
 keyword_enum!(Preset {
     Default = "default",
     Poles = "poles",
     Highlands = "highlands",
-    Moon = "moon"
+    Moon = "moon",
+    Ringed = "ringed"
 });
 
 impl Preset {
@@ -603,6 +638,7 @@ impl Preset {
             Preset::Poles => "larger poles and a lower sea (Figure 2)",
             Preset::Highlands => "less surface variation and higher mountains (Figure 3)",
             Preset::Moon => "a moon: 400 craters, a grey ground, no water, clouds or air",
+            Preset::Ringed => "a planet with rings and a 25-degree tilt, its clouds thinned",
         }
     }
 
@@ -626,6 +662,13 @@ impl Preset {
                 p.water = Switch::Off;
                 p.clouds = Switch::Off;
                 p.atmosphere = Switch::Off;
+            }
+            Preset::Ringed => {
+                p.rings = Switch::On;
+                p.axial_tilt = 25.0;
+                p.ring_inner = 1.35;
+                p.ring_outer = 2.1;
+                p.cloud_density = 0.5;
             }
         }
         p

@@ -43,6 +43,9 @@ shells! {
     Clouds = "clouds",
     /// The transparent atmosphere sphere.
     Atmosphere = "atmosphere",
+    /// The rings: an annulus in the equatorial plane, coloured and made transparent by a
+    /// 1D texture (off by default).
+    Rings = "rings",
     /// The small unlit sphere at the light.
     Sun = "sun",
 }
@@ -102,8 +105,16 @@ impl Shell {
     /// scene turns the others' shadows off).
     pub const fn casts_shadow(self) -> bool {
         match self {
-            Shell::Ground => true,
+            Shell::Ground | Shell::Rings => true,
             Shell::Water | Shell::Clouds | Shell::Atmosphere | Shell::Sun => false,
+        }
+    }
+
+    /// Whether both faces of the shell are drawn (the rings, seen from above and below).
+    pub const fn double_sided(self) -> bool {
+        match self {
+            Shell::Rings => true,
+            Shell::Ground | Shell::Water | Shell::Clouds | Shell::Atmosphere | Shell::Sun => false,
         }
     }
 
@@ -111,7 +122,7 @@ impl Shell {
     pub const fn is_animated(self) -> bool {
         match self {
             Shell::Water | Shell::Clouds => true,
-            Shell::Ground | Shell::Atmosphere | Shell::Sun => false,
+            Shell::Ground | Shell::Atmosphere | Shell::Rings | Shell::Sun => false,
         }
     }
 
@@ -120,14 +131,14 @@ impl Shell {
     pub const fn changes_topology(self) -> bool {
         match self {
             Shell::Clouds => true,
-            Shell::Ground | Shell::Water | Shell::Atmosphere | Shell::Sun => false,
+            Shell::Ground | Shell::Water | Shell::Atmosphere | Shell::Rings | Shell::Sun => false,
         }
     }
 
     /// Whether an OBJ export holds the shell: the sun is only in glTF, beside its light.
     pub const fn in_obj(self) -> bool {
         match self {
-            Shell::Ground | Shell::Water | Shell::Clouds | Shell::Atmosphere => true,
+            Shell::Ground | Shell::Water | Shell::Clouds | Shell::Atmosphere | Shell::Rings => true,
             Shell::Sun => false,
         }
     }
@@ -136,7 +147,9 @@ impl Shell {
     pub const fn is_fixed(self) -> bool {
         match self {
             Shell::Sun => true,
-            Shell::Ground | Shell::Water | Shell::Clouds | Shell::Atmosphere => false,
+            Shell::Ground | Shell::Water | Shell::Clouds | Shell::Atmosphere | Shell::Rings => {
+                false
+            }
         }
     }
 
@@ -145,20 +158,24 @@ impl Shell {
     pub const fn at_light(self) -> bool {
         match self {
             Shell::Sun => true,
-            Shell::Ground | Shell::Water | Shell::Clouds | Shell::Atmosphere => false,
+            Shell::Ground | Shell::Water | Shell::Clouds | Shell::Atmosphere | Shell::Rings => {
+                false
+            }
         }
     }
 
     /// Where the renderer draws the shell in [`Shell::DRAW_ORDER`], lowest first: the
     /// opaque ground and sun, then the transparent shells from the inside out, each
-    /// blending over what lies below it.
+    /// blending over what lies below it (the rings before the atmosphere, which covers
+    /// their far side behind the planet's limb).
     pub const fn draw_rank(self) -> u8 {
         match self {
             Shell::Ground => 0,
             Shell::Sun => 1,
             Shell::Water => 2,
             Shell::Clouds => 3,
-            Shell::Atmosphere => 4,
+            Shell::Rings => 4,
+            Shell::Atmosphere => 5,
         }
     }
 }
@@ -273,6 +290,7 @@ mod tests {
                 Shell::Sun,
                 Shell::Water,
                 Shell::Clouds,
+                Shell::Rings,
                 Shell::Atmosphere
             ]
         );

@@ -42,7 +42,7 @@ pub(crate) fn document<'a>(
             f.info_of(shell)
                 .map(|i| (f, i.copied().collect::<Vec<_>>()))
         }) {
-            let mat = b.root.push(material(shell, params, None));
+            let mat = b.root.push(material(shell, params, None, None));
             let children: Vec<_> = info
                 .iter()
                 .enumerate()
@@ -60,9 +60,10 @@ pub(crate) fn document<'a>(
         // accessors, so its node is kept, named, without a mesh.
         let m = (mesh.vertex_count() > 0).then(|| {
             let ground = shell == Shell::Ground;
+            let ring = (shell == Shell::Rings).then(|| b.ring_texture(params));
             let mat = b
                 .root
-                .push(material(shell, params, maps.filter(|_| ground)));
+                .push(material(shell, params, maps.filter(|_| ground), ring));
             let tangents = textures.filter(|_| ground).map(|t| t.tangents.as_slice());
             b.mesh(mesh, mat, tangents)
         });

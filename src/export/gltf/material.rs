@@ -17,15 +17,17 @@ use std::borrow::Cow;
 /// KHR_materials_specular where it is not white (the atmosphere's yellow; 0 for the
 /// ground, which had none), and the unlit sun as emission. Water was blended additively in
 /// the original, which glTF cannot say: BLEND is the closest.
-/// `maps`: the ground's (colour, normal) textures.
+/// `maps`: the ground's (colour, normal) textures. The rings take colour and opacity from
+/// their texture (`ring`), blended, both sides drawn.
 pub(super) fn material(
     shell: Shell,
     params: &Params,
     maps: Option<(json::Index<json::Texture>, json::Index<json::Texture>)>,
+    ring: Option<json::Index<json::Texture>>,
 ) -> json::Material {
     let m = phong(shell, params);
     let base = srgb_to_linear3(m.diffuse);
-    let blend = m.opacity < 1.0;
+    let blend = m.opacity < 1.0 || ring.is_some();
     let specular = if m.shininess.is_none() && !m.unlit {
         Some(json::extensions::material::Specular {
             specular_factor: json::extensions::material::SpecularFactor(0.0),
@@ -48,13 +50,13 @@ pub(super) fn material(
         } else {
             json::material::AlphaMode::Opaque
         }),
-        double_sided: false,
+        double_sided: shell.double_sided(),
         name: Some(shell.name().into()),
         pbr_metallic_roughness: json::material::PbrMetallicRoughness {
             base_color_factor: json::material::PbrBaseColorFactor([
                 base[0], base[1], base[2], m.opacity,
             ]),
-            base_color_texture: maps.map(|(c, _)| json::texture::Info {
+            base_color_texture: maps.map(|(c, _)| c).or(ring).map(|c| json::texture::Info {
                 index: c,
                 tex_coord: 0,
                 extensions: None,
@@ -82,6 +84,47 @@ pub(super) fn material(
 }
 
 impl Builder<'_> {
+    /// The rings' texture (`rings.png`, RGBA) in the buffer, sampled linearly and clamped.
+    pub(super) fn ring_texture(&mut self, params: &Params) -> json::Index<json::Texture> {
+        use json::texture::{MagFilter, MinFilter, WrappingMode};
+        let sampler = self.root.push(json::texture::Sampler {
+            mag_filter: Some(Valid(MagFilter::Linear)),
+            min_filter: Some(Valid(MinFilter::Linear)),
+            wrap_s: Valid(WrappingMode::ClampToEdge),
+            wrap_t: Valid(WrappingMode::ClampToEdge),
+            name: None,
+            extensions: None,
+            extras: None,
+        });
+        let png = crate::export::ring_pngs(params).0;
+        self.png_texture(crate::export::RING_TEXTURE_NAMES[0], png, sampler)
+    }
+
+    /// A PNG image in the buffer and its texture, named `name`.
+    fn png_texture(
+        &mut self,
+        name: &str,
+        png: Vec<u8>,
+        sampler: json::Index<json::texture::Sampler>,
+    ) -> json::Index<json::Texture> {
+        let view = self.view(Cow::Owned(png), None);
+        let image = self.root.push(json::Image {
+            buffer_view: Some(view),
+            mime_type: Some(json::image::MimeType("image/png".into())),
+            name: Some(name.into()),
+            uri: None,
+            extensions: None,
+            extras: None,
+        });
+        self.root.push(json::Texture {
+            name: Some(name.into()),
+            sampler: Some(sampler),
+            source: image,
+            extensions: None,
+            extras: None,
+        })
+    }
+
     /// The ground's colour and normal maps: PNG images in the buffer, one sampler
     /// (trilinear, repeating around, clamped at the poles).
     pub(super) fn textures(
@@ -98,24 +141,7 @@ impl Builder<'_> {
             extensions: None,
             extras: None,
         });
-        let mut texture = |name: &str, png: Vec<u8>| {
-            let view = self.view(Cow::Owned(png), None);
-            let image = self.root.push(json::Image {
-                buffer_view: Some(view),
-                mime_type: Some(json::image::MimeType("image/png".into())),
-                name: Some(name.into()),
-                uri: None,
-                extensions: None,
-                extras: None,
-            });
-            self.root.push(json::Texture {
-                name: Some(name.into()),
-                sampler: Some(sampler),
-                source: image,
-                extensions: None,
-                extras: None,
-            })
-        };
+        let mut texture = |name: &str, png: Vec<u8>| self.png_texture(name, png, sampler);
         (
             texture(crate::export::TEXTURE_NAMES[0], t.color_png.clone()),
             texture(crate::export::TEXTURE_NAMES[1], t.normal_png.clone()),

@@ -13,7 +13,7 @@ use crate::animation::{Frames, MeshInfo};
 use crate::bake::GroundTextures;
 use crate::color::srgb_to_linear3;
 use crate::export::stream::Attr;
-use crate::export::{TEXTURE_NAMES, texture_file};
+use crate::export::{RING_TEXTURE_NAMES, TEXTURE_NAMES, texture_file};
 use crate::material::phong;
 use crate::mesh::Mesh;
 use crate::params::Params;
@@ -284,6 +284,9 @@ fn mesh_common(prim: &mut Prim<'_>, shell: Shell, params: &Params) {
             ("interpolation", Value::Token("constant".into())),
         ],
     );
+    if shell.double_sided() {
+        prim.uniform("doubleSided", "bool", Value::Bool(true));
+    }
     prim.uniform("subdivisionScheme", "token", Value::Token("none".into()));
     prim.metadata.push((
         "apiSchemas",
@@ -360,7 +363,14 @@ fn material(shell: Shell, params: &Params, maps: bool) -> Prim<'static> {
     let mut surface = Prim::new("surface", "Shader");
     surface.uniform("info:id", "token", Value::Token("UsdPreviewSurface".into()));
     let base = srgb_to_linear3(m.diffuse);
-    if maps {
+    let ring = shell == Shell::Rings;
+    if ring {
+        surface.connect(
+            "inputs:diffuseColor",
+            "color3f",
+            format!("{path}/ring_map.outputs:rgb"),
+        );
+    } else if maps {
         surface.connect(
             "inputs:diffuseColor",
             "color3f",
@@ -384,7 +394,15 @@ fn material(shell: Shell, params: &Params, maps: bool) -> Prim<'static> {
         surface.attr("inputs:emissiveColor", "color3f", Value::Vec3f(base));
     }
     surface.attr("inputs:metallic", "float", Value::Float(0.0));
-    surface.attr("inputs:opacity", "float", Value::Float(m.opacity));
+    if ring {
+        surface.connect(
+            "inputs:opacity",
+            "float",
+            format!("{path}/ring_map.outputs:a"),
+        );
+    } else {
+        surface.attr("inputs:opacity", "float", Value::Float(m.opacity));
+    }
     surface.attr("inputs:roughness", "float", Value::Float(m.roughness()));
     if m.shininess.is_none() && !m.unlit {
         surface.attr("inputs:specularColor", "color3f", Value::Vec3f([0.0; 3]));
@@ -392,18 +410,32 @@ fn material(shell: Shell, params: &Params, maps: bool) -> Prim<'static> {
     }
     surface.declare("outputs:surface", "token");
     mat.children.push(surface);
-    if maps {
+    if ring {
+        mat.children
+            .push(primvar_reader("st_reader", "float2", "st"));
+        let mut map = texture(
+            "ring_map",
+            &texture_file(RING_TEXTURE_NAMES[0]),
+            "sRGB",
+            None,
+            &path,
+            "clamp",
+        );
+        map.declare("outputs:a", "float");
+        mat.children.push(map);
+    } else if maps {
         mat.children
             .push(primvar_reader("st_reader", "float2", "st"));
         let [color, normal] = TEXTURE_NAMES.map(texture_file);
         mat.children
-            .push(texture("color_map", &color, "sRGB", None, &path));
+            .push(texture("color_map", &color, "sRGB", None, &path, "repeat"));
         mat.children.push(texture(
             "normal_map",
             &normal,
             "raw",
             Some(([2.0, 2.0, 2.0, 1.0], [-1.0, -1.0, -1.0, 0.0])),
             &path,
+            "repeat",
         ));
     } else if m.colored {
         mat.children
@@ -426,13 +458,14 @@ fn primvar_reader(name: &str, kind: &'static str, varname: &str) -> Prim<'static
 }
 
 /// A `UsdUVTexture` of `file`, read at the material's `st_reader`; `scale_bias` maps a
-/// normal map's 0..1 to -1..1.
+/// normal map's 0..1 to -1..1; `wrap_s`: around the UV sphere, `repeat`.
 fn texture(
     name: &str,
     file: &str,
     color_space: &str,
     scale_bias: Option<([f32; 4], [f32; 4])>,
     material: &str,
+    wrap_s: &str,
 ) -> Prim<'static> {
     let mut t = Prim::new(name, "Shader");
     t.uniform("info:id", "token", Value::Token("UsdUVTexture".into()));
@@ -453,7 +486,7 @@ fn texture(
         "float2",
         format!("{material}/st_reader.outputs:result"),
     );
-    t.attr("inputs:wrapS", "token", Value::Token("repeat".into()));
+    t.attr("inputs:wrapS", "token", Value::Token(wrap_s.into()));
     t.attr("inputs:wrapT", "token", Value::Token("clamp".into()));
     t.declare("outputs:rgb", "float3");
     t

@@ -14,7 +14,7 @@ import numpy.typing as npt
 
 __version__: str
 SHELLS: list[str]
-"""The shells in export order: ground, water, clouds, atmosphere, sun."""
+"""The shells in export order: ground, water, clouds, atmosphere, rings, sun."""
 ANIMATED: list[str]
 """The shells that move with time, which `frame` builds: water, clouds."""
 DEFAULT_FPS: float
@@ -58,7 +58,7 @@ class Params:
 
     def __init__(
         self,
-        preset: Literal["default", "poles", "highlands", "moon"] | None = None,
+        preset: Literal["default", "poles", "highlands", "moon", "ringed"] | None = None,
         *,
         temperature: float = ...,
         humidity: float = ...,
@@ -90,6 +90,14 @@ class Params:
         crater_depth: float = ...,
         crater_rim_steepness: float = ...,
         crater_rim_width: float = ...,
+        axial_tilt: float = ...,
+        rings: Literal["on", "off"] = ...,
+        ring_inner: float = ...,
+        ring_outer: float = ...,
+        ring_color: str = ...,
+        ring_opacity: float = ...,
+        ring_ringlets: float = ...,
+        ring_gaps: int = ...,
         segments: int = ...,
         sphere: Literal["uv", "ico"] = ...,
         normals: Literal["analytic", "average", "flat"] = ...,
@@ -162,6 +170,22 @@ class Params:
     """How steeply a crater's rim rises. (0 to 2; default 0.13; group Worlds.)"""
     crater_rim_width: float
     """How far a crater's rim reaches beyond its radius, in radii. (0 to 5; default 1.6; group Worlds.)"""
+    axial_tilt: float
+    """Axial tilt in degrees: the planet and its rings lean their north pole this far from +Y towards +Z, the original camera (0 = upright, the paper's). (-90 to 90; default 0; group Worlds.)"""
+    rings: Literal["on", "off"]
+    """The rings: off (the paper's) or on, an annulus in the equatorial plane. (one of on, off; default off; group Rings.)"""
+    ring_inner: float
+    """The rings' inner radius, in planet radii (less than ring_outer). (1.1 to 5; default 1.4; group Rings.)"""
+    ring_outer: float
+    """The rings' outer radius, in planet radii. (1.1 to 5; default 2.3; group Rings.)"""
+    ring_color: str
+    """The rings' base colour, which the ringlets lighten and darken. (a colour "#rrggbb"; default #d8c6a0; group Rings.)"""
+    ring_opacity: float
+    """The rings' opacity where they are densest. (0 to 1; default 0.8; group Rings.)"""
+    ring_ringlets: float
+    """How much the seeded ringlets vary the rings' opacity and colour (0: even). (0 to 1; default 0.6; group Rings.)"""
+    ring_gaps: int
+    """Gaps in the rings (as Saturn's Cassini division), placed by the seed. (0 to 8; default 2; group Rings.)"""
     segments: int
     """Segments of the base sphere: a UV sphere has segments x segments quads, (segments + 1)^2 vertices; an ico sphere about as many vertices. (3 to 65000; default 256; group Mesh.)"""
     sphere: Literal["uv", "ico"]

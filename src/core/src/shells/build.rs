@@ -10,10 +10,12 @@
 //! | atmosphere | the sphere's normal | angle-weighted | unwelded |
 //! | sun | the sphere's normal, whatever the method | | |
 
+use super::Tilt;
 use super::atmosphere::atmosphere;
 use super::clouds::CloudField;
 use super::field::displace_into;
 use super::ground::GroundField;
+use super::rings::rings;
 use super::sun::sun;
 use super::water::WaterField;
 use crate::clip::{ClipScratch, Cut, CutVertices};
@@ -52,6 +54,14 @@ impl ShellBuffers {
             Which::Displaced => &self.displaced,
             Which::Cut => &self.cut,
             Which::Flat => &self.flat,
+        }
+    }
+
+    fn mesh_mut(&mut self) -> &mut Mesh {
+        match self.result {
+            Which::Displaced => &mut self.displaced,
+            Which::Cut => &mut self.cut,
+            Which::Flat => &mut self.flat,
         }
     }
 
@@ -163,9 +173,23 @@ pub fn build_into<'a>(
             buffers.displaced = atmosphere(params, base);
             buffers.finish(method, Which::Displaced);
         }
+        Shell::Rings => {
+            // A plane: its one normal whatever the method.
+            buffers.displaced = rings(params);
+            buffers.result = Which::Displaced;
+        }
         Shell::Sun => {
             buffers.displaced = sun();
             buffers.result = Which::Displaced;
+        }
+    }
+    if let Some(tilt) = Tilt::of(params).filter(|_| !shell.at_light()) {
+        let mesh = buffers.mesh_mut();
+        for p in &mut mesh.positions {
+            *p = tilt.apply(*p);
+        }
+        for n in &mut mesh.normals {
+            *n = tilt.apply(*n);
         }
     }
     buffers.mesh()

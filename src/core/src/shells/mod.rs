@@ -12,8 +12,11 @@ pub mod craters;
 pub(crate) mod field;
 mod ground;
 mod looping;
+pub mod rings;
 mod sun;
 mod water;
+
+use crate::params::Params;
 
 pub use animate::Animator;
 pub use build::{ShellBuffers, build, build_into};
@@ -39,6 +42,41 @@ pub(crate) fn seed_offset<const N: usize>(seed: u32, shell: u64) -> [f32; N] {
     }
     let mut rng = SplitMix((seed as u64) << 8 | shell);
     std::array::from_fn(|_| (rng.next() % 6400) as f32 / 64.0)
+}
+
+/// The axial tilt (`axial_tilt`): a rotation about +X that leans the north pole (+Y)
+/// towards +Z (the original camera, so that the rings open towards it), applied to every shell but the sun after it is built. `None` at 0, where
+/// the meshes are the untilted ones, bit for bit.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Tilt {
+    pub cos: f32,
+    pub sin: f32,
+}
+
+impl Tilt {
+    pub fn of(params: &Params) -> Option<Tilt> {
+        (params.axial_tilt != 0.0).then(|| {
+            let (s, c) = (params.axial_tilt as f64).to_radians().sin_cos();
+            Tilt {
+                cos: c as f32,
+                sin: s as f32,
+            }
+        })
+    }
+
+    /// The tilted point or vector: `(x, c y - s z, s y + c z)`.
+    #[inline]
+    pub fn apply(self, v: [f32; 3]) -> [f32; 3] {
+        let (c, s) = (self.cos, self.sin);
+        [v[0], c * v[1] - s * v[2], s * v[1] + c * v[2]]
+    }
+
+    /// The untilted point or vector (the inverse of [`Tilt::apply`]).
+    #[inline]
+    pub fn undo(self, v: [f32; 3]) -> [f32; 3] {
+        let (c, s) = (self.cos, self.sin);
+        [v[0], c * v[1] + s * v[2], c * v[2] - s * v[1]]
+    }
 }
 
 /// SplitMix64: the seed offsets' and the crater catalogue's generator.
