@@ -22,6 +22,7 @@ pub enum Ty {
     Params,
     Float,
     Int,
+    Bool,
     Text,
     /// A file system path (Python only: the browser has none).
     Path,
@@ -67,6 +68,7 @@ impl Ty {
             Ty::Params => "Params | dict[str, float | int | str] | None".into(),
             Ty::Float => "float".into(),
             Ty::Int => "int".into(),
+            Ty::Bool => "bool".into(),
             Ty::Text => "str".into(),
             Ty::Path => "str | os.PathLike[str]".into(),
             Ty::Choice(names) => py_literal(names),
@@ -91,6 +93,7 @@ impl Ty {
         Some(match self {
             Ty::Params => "Partial<Params> | undefined".into(),
             Ty::Float | Ty::Int => "number".into(),
+            Ty::Bool => "boolean".into(),
             Ty::Text => "string".into(),
             Ty::Choice(names) => ts_union(names),
             Ty::Formats => ts_union(&format_names()),
@@ -362,12 +365,23 @@ pub const CALLS: &[Call] = &[
         "The ground's colour and normal maps, width x width / 2, as PNG bytes: the maps \
          `--texture` writes.",
     ),
+    both(
+        "ring_texture",
+        &[opt("params", Ty::Params, "None")],
+        Ty::Bytes,
+        "The rings' texture: 1024 RGBA8 texels from the inner edge out (colour as sRGB \
+         display values, straight opacity), the pixels of the exports' rings.png.",
+    ),
     Call {
         name: "scene_json",
-        args: &[opt("params", Ty::Params, "None")],
+        args: &[
+            opt("params", Ty::Params, "None"),
+            opt("every_shell", Ty::Bool, "False"),
+        ],
         returns: Ty::Text,
         doc: "The scene description `--format blend` builds from (materials, render, \
-              camera, light), as JSON text.",
+              camera, light), as JSON text; with `every_shell`, of the shells switched off \
+              too (the add-on's planet hides them).",
         has: Has::Python("the add-on's Blender scene; a page builds its own."),
         constant: false,
     },

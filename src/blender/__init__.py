@@ -74,8 +74,10 @@ except Exception as e:  # a module built for another platform or Python
     )
 
 # What scene.json says of the shells: whose triangles change with time (the clouds, cut
-# anew each frame), and which a motion-blur subframe moves (animated, one topology).
-SCENE_SHELLS = json.loads(lp.scene_json(None))["shells"] if lp else []
+# anew each frame), and which a motion-blur subframe moves (animated, one topology). A
+# planet has an object and a material for every shell, hidden and emptied while its switch
+# is off (`rebuild`), so that switching it on shows it.
+SCENE_SHELLS = json.loads(lp.scene_json(None, every_shell=True))["shells"] if lp else []
 CHANGING = [s["name"] for s in SCENE_SHELLS if s["topology_changes"]]
 BLURRED = [s["name"] for s in SCENE_SHELLS if s["animated"] and not s["topology_changes"]]
 
@@ -185,13 +187,15 @@ def rebuild(root, names, scene, params, record=True):
     for name in names:
         if name in objs:
             obj = objs[name]
-            # A shell switched off (`water`, `clouds`, `atmosphere`) is in no render: hidden,
-            # its mesh emptied, until it is switched on again. Only a change of the switch
-            # touches the object's visibility: a user's own hiding stays.
+            # A shell switched off (`water`, `clouds`, `atmosphere`, `rings`) is in no
+            # render: hidden from it, its mesh emptied (so the viewport draws nothing, while
+            # the object stays selectable and duplicates with the planet), until it is
+            # switched on again. Only a change of the switch touches the object's
+            # visibility: a user's own hiding stays.
             off = name not in meshes
             if bool(obj.get("little_planet_off", False)) != off:
                 obj["little_planet_off"] = off
-                obj.hide_render = obj.hide_viewport = off
+                obj.hide_render = off
             if off:
                 if len(obj.data.vertices):
                     obj.data.clear_geometry()
@@ -275,10 +279,28 @@ def refuse(root, message, popup):
         wm.popup_menu(lambda menu, _: menu.layout.label(text=message), title="Little Planet", icon="ERROR")
 
 
+def ring_image(params):
+    """The rings' texture of `params` (`lp.ring_texture`) as the packed image their material
+    reads, by the name scene.json gives it."""
+    name = next(s["material"]["texture"] for s in SCENE_SHELLS if s["material"]["texture"])
+    texels = lp.ring_texture(params)
+    width = len(texels) // 4
+    image = bpy.data.images.get(name)
+    if image is None or tuple(image.size) != (width, 1):
+        if image is not None:
+            bpy.data.images.remove(image)
+        image = bpy.data.images.new(name, width, 1, alpha=True)
+    image.pixels.foreach_set([b / 255.0 for b in texels])
+    image.pack()
+
+
 def update_materials(root, params):
-    """The shells' materials from the shading inputs (colours, opacities) of `params`."""
+    """The shells' materials from the shading inputs (colours, opacities) of `params`, for
+    every shell, those switched off too."""
     shells = {name: [obj] for name, obj in shells_of(root).items()}
-    blender_scene.set_materials(shells, json.loads(lp.scene_json(params)), None)
+    ring_image(params)
+    cfg = json.loads(lp.scene_json(params, every_shell=True))
+    blender_scene.set_materials(shells, cfg, None)
 
 
 # Set while an edit is copied to a planet's linked duplicates, whose updates then wait.
@@ -331,7 +353,7 @@ def add_planet(context):
     """The planet (`blender_scene.new_planet`, as `--format blend` builds it), made live:
     its root holds the parameters, and every shell and material is built now."""
     scene = context.scene
-    cfg = json.loads(lp.scene_json(None))
+    cfg = json.loads(lp.scene_json(None, every_shell=True))
     root, shells = blender_scene.new_planet(scene, cfg)
     root.little_planet.is_planet = True
     for shell in cfg["shells"]:

@@ -168,9 +168,21 @@ pub fn scene(
     animation: Option<&Animation>,
     textures: bool,
 ) -> Scene {
+    scene_of(params, opts, animation, textures, params.shells())
+}
+
+/// [`scene`] of the shells in `shells` (the add-on's planet has every shell, hidden while
+/// its switch is off).
+pub fn scene_of(
+    params: &Params,
+    opts: &BlendOptions,
+    animation: Option<&Animation>,
+    textures: bool,
+    shells: crate::shell::ShellSet,
+) -> Scene {
     let shells = Shell::ALL
         .iter()
-        .filter(|&&s| params.shells().has(s))
+        .filter(|&&s| shells.has(s))
         .map(|&s| {
             let m = phong(s, params);
             let objects: Vec<String> = match animation {

@@ -416,6 +416,18 @@ fn specs(py: Python<'_>) -> PyResult<Bound<'_, PyAny>> {
     py.import("json")?.call_method1("loads", (text,))
 }
 
+/// `ring_texture(params=None)`: the rings' 1024 RGBA8 texels, as bytes.
+#[pyfunction]
+#[pyo3(signature = (params = None))]
+fn ring_texture<'py>(
+    py: Python<'py>,
+    params: Option<&Bound<'py, PyAny>>,
+) -> PyResult<Bound<'py, pyo3::types::PyBytes>> {
+    let p = params_of(params)?;
+    let texels = crate::shells::rings::ring_texels(&p);
+    Ok(pyo3::types::PyBytes::new(py, texels.as_flattened()))
+}
+
 /// `export_glb(params=None, light="blender")`: `planet export`'s `planet.glb`, as bytes.
 #[pyfunction]
 #[pyo3(signature = (params = None, light = "blender"))]
@@ -482,18 +494,23 @@ fn isa() -> &'static str {
 /// shells' materials, the render settings, the camera and light), as JSON text: the add-on
 /// builds its scene from it with the same script.
 #[pyfunction]
-#[pyo3(signature = (params = None))]
-fn scene_json(params: Option<&Bound<'_, PyAny>>) -> PyResult<String> {
+#[pyo3(signature = (params = None, every_shell = false))]
+fn scene_json(params: Option<&Bound<'_, PyAny>>, every_shell: bool) -> PyResult<String> {
     let p = params_of(params)?;
+    let shells = if every_shell {
+        crate::shell::ShellSet::ALL
+    } else {
+        p.shells()
+    };
     let opts = crate::export::BlendOptions {
         blender: std::path::PathBuf::new(),
         size: crate::export::blend::DEFAULT_SIZE,
         samples: crate::export::blend::DEFAULT_SAMPLES,
     };
-    Ok(
-        serde_json::to_string(&crate::export::blend::scene(&p, &opts, None, false))
-            .expect("plain data serialises"),
-    )
+    Ok(serde_json::to_string(&crate::export::blend::scene_of(
+        &p, &opts, None, false, shells,
+    ))
+    .expect("plain data serialises"))
 }
 
 /// The native module, `little_planet._native`.
@@ -506,6 +523,7 @@ fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(frame_time_of, m)?)?;
     m.add_function(wrap_pyfunction!(export, m)?)?;
     m.add_function(wrap_pyfunction!(bake, m)?)?;
+    m.add_function(wrap_pyfunction!(ring_texture, m)?)?;
     m.add_function(wrap_pyfunction!(specs, m)?)?;
     m.add_function(wrap_pyfunction!(scene_json, m)?)?;
     m.add_function(wrap_pyfunction!(export_glb, m)?)?;

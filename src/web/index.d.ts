@@ -175,6 +175,9 @@ export function exportUsd(params?: Partial<Params>): Uint8Array;
 /** The ground's colour and normal maps, width x width / 2, as PNG bytes: the maps `--texture` writes. (`width` omitted: 1024) */
 export function bake(params?: Partial<Params>, width?: number): [Uint8Array, Uint8Array];
 
+/** The rings' texture: 1024 RGBA8 texels from the inner edge out (colour as sRGB display values, straight opacity), the pixels of the exports' rings.png. */
+export function ringTexture(params?: Partial<Params>): Uint8Array;
+
 /** The paper's noise at points given as arrays of coordinates, one per axis ([x, y, z], or [x, y, z, w] for the 4D kernels), through the shells' kernels. */
 export function noise(kernel: "snoise3" | "snoise4" | "cnoise3" | "cnoise4", coords: Float32Array[]): Float32Array;
 

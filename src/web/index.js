@@ -18,6 +18,7 @@ export {
   exportGlb,
   exportUsd,
   bake,
+  ringTexture,
   noise,
   isa,
 } from "./little_planet_core.js";

@@ -218,6 +218,15 @@ pub fn bake(values: JsValue, width: Option<u32>) -> Result<Array, JsValue> {
         .collect())
 }
 
+/// `ringTexture(values)`: the rings' 1024 RGBA8 texels, the pixels of the exports'
+/// `rings.png`.
+#[wasm_bindgen(js_name = ringTexture)]
+pub fn ring_texture(values: JsValue) -> Result<Uint8Array, JsValue> {
+    let p = params_of(&values)?;
+    let texels = little_planet::shells::rings::ring_texels(&p);
+    Ok(Uint8Array::from(texels.as_flattened()))
+}
+
 /// `shells()`: the shells in export order.
 #[wasm_bindgen]
 pub fn shells() -> Vec<String> {

@@ -130,13 +130,23 @@ fn the_addon_builds_animates_saves_reopens_and_renders_the_planet() {
     assert!(r["bounds_built"].as_u64() >= Some(30), "{r}");
     assert_eq!(
         r["switched_off"],
-        serde_json::json!([true, true, 0]),
+        serde_json::json!([true, false, 0]),
         "water=off: {r}"
     );
     assert_eq!(
         r["switched_on"],
         serde_json::json!([false, false, true]),
         "water=on: {r}"
+    );
+    assert_eq!(
+        r["rings_off"],
+        serde_json::json!([true, 0]),
+        "rings=off: {r}"
+    );
+    assert_eq!(
+        r["rings_on"],
+        serde_json::json!([false, 512 * 9, [1024, 1], true, ["rings"]]),
+        "rings=on: {r}"
     );
     for shell in ["atmosphere", "clouds", "ground", "sun", "water"] {
         assert!(

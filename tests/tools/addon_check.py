@@ -132,6 +132,21 @@ switched_off = [water.hide_render, water.hide_viewport, len(water.data.vertices)
 props.water = "on"
 switched_on = [water.hide_render, water.hide_viewport, len(water.data.vertices) == before > 0]
 
+# The rings, off by default, are an object hidden and empty; switched on, the annulus,
+# its material reading the rings' texture as a packed image.
+rings = bpy.data.objects["rings"]
+rings_off = [rings.hide_render, len(rings.data.vertices)]
+props.rings = "on"
+image = bpy.data.images.get("rings")
+rings_on = [
+    rings.hide_render,
+    len(rings.data.vertices),
+    list(image.size) if image else None,
+    image is not None and image.packed_file is not None,
+    [n.image.name for n in rings.active_material.node_tree.nodes if n.type == "TEX_IMAGE" and n.image],
+]
+props.rings = "off"
+
 scene.render.resolution_x = scene.render.resolution_y = 48
 scene.cycles.samples = 2
 scene.cycles.seed = 7
@@ -153,6 +168,7 @@ print("RESULT " + json.dumps({
     "r1": r1, "r10": r10, "ground_vertices": ground_vertices, "held": held,
     "bounds_built": bounds_built, "bounds_refused": bounds_refused,
     "switched_off": switched_off, "switched_on": switched_on,
+    "rings_off": rings_off, "rings_on": rings_on,
     "colour_moved": white != red and any(c[1] < 0.01 and c[0] > 0.5 for c in red),
     "materials": sorted(m.name for m in bpy.data.materials if m.users),
     "free_normals": blender_mesh.FREE_NORMALS, "attribute_shading": attribute_shading,

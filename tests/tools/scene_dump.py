@@ -29,6 +29,8 @@ if len(args) > 1:
 
 report = {}
 for obj in bpy.context.scene.objects:
+    if obj.get("little_planet_off"):
+        continue  # the add-on's shell switched off (hidden, empty), which an export leaves out
     entry = {
         "type": obj.type,
         "parent": obj.parent.name if obj.parent else None,

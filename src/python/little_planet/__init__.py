@@ -24,6 +24,7 @@ from ._native import (
     frame_time,
     isa,
     noise,
+    ring_texture,
     scene_json,
     specs,
 )
@@ -44,6 +45,7 @@ __all__ = [
     "frame_time",
     "isa",
     "noise",
+    "ring_texture",
     "scene_json",
     "specs",
 ]

@@ -226,8 +226,11 @@ def export_usd(params: Params | dict[str, float | int | str] | None = None) -> b
 def bake(params: Params | dict[str, float | int | str] | None = None, width: int = 1024) -> tuple[bytes, bytes]:
     """The ground's colour and normal maps, width x width / 2, as PNG bytes: the maps `--texture` writes."""
 
-def scene_json(params: Params | dict[str, float | int | str] | None = None) -> str:
-    """The scene description `--format blend` builds from (materials, render, camera, light), as JSON text."""
+def ring_texture(params: Params | dict[str, float | int | str] | None = None) -> bytes:
+    """The rings' texture: 1024 RGBA8 texels from the inner edge out (colour as sRGB display values, straight opacity), the pixels of the exports' rings.png."""
+
+def scene_json(params: Params | dict[str, float | int | str] | None = None, every_shell: bool = False) -> str:
+    """The scene description `--format blend` builds from (materials, render, camera, light), as JSON text; with `every_shell`, of the shells switched off too (the add-on's planet hides them)."""
 
 def noise(kernel: Literal["snoise3", "snoise4", "cnoise3", "cnoise4"], coords: Sequence[npt.ArrayLike]) -> npt.NDArray[np.float32]:
     """The paper's noise at points given as arrays of coordinates, one per axis ([x, y, z], or [x, y, z, w] for the 4D kernels), through the shells' kernels."""
