@@ -80,6 +80,8 @@ except Exception as e:  # a module built for another platform or Python
 SCENE_SHELLS = json.loads(lp.scene_json(None, every_shell=True))["shells"] if lp else []
 CHANGING = [s["name"] for s in SCENE_SHELLS if s["topology_changes"]]
 BLURRED = [s["name"] for s in SCENE_SHELLS if s["animated"] and not s["topology_changes"]]
+# The name scene.json gives the rings' image (each planet's is this, or Blender's ".001"...).
+RING_IMAGE = next((s["material"]["texture"] for s in SCENE_SHELLS if s["material"]["texture"]), "rings")
 
 
 def specs():
@@ -279,27 +281,31 @@ def refuse(root, message, popup):
         wm.popup_menu(lambda menu, _: menu.layout.label(text=message), title="Little Planet", icon="ERROR")
 
 
-def ring_image(params):
-    """The rings' texture of `params` (`lp.ring_texture`) as the packed image their material
-    reads, by the name scene.json gives it."""
-    name = next(s["material"]["texture"] for s in SCENE_SHELLS if s["material"]["texture"])
+def ring_image(root, params):
+    """The rings' texture of `params` (`lp.ring_texture`) as a packed image of planet
+    `root`'s own (two planets' rings may differ; a duplicate gets its own at its first
+    edit), whose name the planet keeps. Returns the name."""
     texels = lp.ring_texture(params)
     width = len(texels) // 4
-    image = bpy.data.images.get(name)
-    if image is None or tuple(image.size) != (width, 1):
-        if image is not None:
-            bpy.data.images.remove(image)
-        image = bpy.data.images.new(name, width, 1, alpha=True)
+    image = bpy.data.images.get(root.get("little_planet_rings", ""))
+    if image is None or image.get("little_planet_root") != root.name or tuple(image.size) != (width, 1):
+        image = bpy.data.images.new(RING_IMAGE, width, 1, alpha=True)
+        image["little_planet_root"] = root.name
+        root["little_planet_rings"] = image.name
     image.pixels.foreach_set([b / 255.0 for b in texels])
     image.pack()
+    return image.name
 
 
 def update_materials(root, params):
     """The shells' materials from the shading inputs (colours, opacities) of `params`, for
-    every shell, those switched off too."""
+    every shell, those switched off too; the rings' reading the planet's own image."""
     shells = {name: [obj] for name, obj in shells_of(root).items()}
-    ring_image(params)
+    image = ring_image(root, params)
     cfg = json.loads(lp.scene_json(params, every_shell=True))
+    for shell in cfg["shells"]:
+        if shell["material"]["texture"]:
+            shell["material"]["texture"] = image
     blender_scene.set_materials(shells, cfg, None)
 
 

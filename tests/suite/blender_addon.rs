@@ -382,6 +382,7 @@ fn planets_in_scenes_duplicates_and_appends_stay_right() {
         "lock_interface",
         "two_planets_independent",
         "two_planets_frame",
+        "rings_apart",
         "second_scene",
         "back_in_first_scene",
         "linked_shares_meshes",

@@ -69,6 +69,17 @@ r["two_planets_independent"] = bool(np.array_equal(before, coords(first, "water"
 scene.frame_set(5)
 r["two_planets_frame"] = right(first, scene) and right(second, scene)
 
+
+def ring_pixels(root):
+    """The pixels of the image the planet's rings material reads."""
+    nodes = shell(root, "rings").active_material.node_tree.nodes
+    image = next(n.image for n in nodes if n.type == "TEX_IMAGE")
+    return np.array(image.pixels[:])
+
+
+second.little_planet.ring_color = (1.0, 0.0, 0.0)
+r["rings_apart"] = not np.array_equal(ring_pixels(first), ring_pixels(second))
+
 # The first planet in a second scene too, at another frame.
 other = bpy.data.scenes.new("other")
 other.render.fps, other.frame_start = 24, 1
