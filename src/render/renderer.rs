@@ -71,23 +71,26 @@ pub struct Look {
     pub tilt: Option<Tilt>,
     /// The rings' radii, where they are on.
     pub rings: Option<[f32; 2]>,
-    /// The rings' texture (`shells::rings::ring_texels`), which their shadow reads too.
+    /// The rings' texture (`shells::rings::ring_texels`), which their shadow reads too;
+    /// empty where they are off (the viewer makes a `Look` every frame).
     pub ring_texels: Vec<[u8; 4]>,
 }
 
 impl Look {
     pub fn new(params: &Params) -> Look {
+        let on = params.shells().has(Shell::Rings);
         Look {
             materials: Shell::ALL.map(|s| phong(s, params)),
             ground: GroundField::new(params),
             water: WaterField::new(params),
             clouds: CloudField::new(params),
             tilt: Tilt::of(params),
-            rings: params
-                .shells()
-                .has(Shell::Rings)
-                .then(|| rings::ring_radii(params)),
-            ring_texels: rings::ring_texels(params),
+            rings: on.then(|| rings::ring_radii(params)),
+            ring_texels: if on {
+                rings::ring_texels(params)
+            } else {
+                Vec::new()
+            },
         }
     }
 }
@@ -524,6 +527,10 @@ impl Renderer {
         let u = self.view_uniform(view, look, viewport);
         gpu.queue
             .write_buffer(&self.uniform, 0, bytemuck::bytes_of(&u));
+        // Without rings the shaders read no texel.
+        if look.ring_texels.len() != RING_TEXELS {
+            return;
+        }
         gpu.queue.write_texture(
             self.ring_texture.as_image_copy(),
             bytemuck::cast_slice(&look.ring_texels),
