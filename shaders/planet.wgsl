@@ -300,15 +300,58 @@ fn ground_color(q: vec3<f32>, e: f32, t: f32) -> vec3<f32> {
     return clamp(col, vec3<f32>(0.0), vec3<f32>(1.0));
 }
 
-// Ground: the per-pixel colour times ambient 0.1 plus the unclamped diffuse dot(l, n);
-// no specular.
+fn linear_to_srgb(c: vec3<f32>) -> vec3<f32> {
+    let lo = c * SRGB_SLOPE;
+    let hi = SRGB_SCALE * pow(c, vec3<f32>(1.0 / SRGB_GAMMA)) - SRGB_OFFSET;
+    return select(hi, lo, c <= vec3<f32>(SRGB_LINEAR_KNEE));
+}
+
+// The night lights' weight at untilted ground point q (elevation e, pole coordinate t), as
+// `NightLights::weight` computes it on the CPU (`shells::lights`, the prelude's LIGHTS_*).
+fn night_weight(q: vec3<f32>, e: f32, t: f32) -> f32 {
+    let d = view.ground.z;
+    let o = view.ground.x;
+    let coast = sstep(o + LIGHTS_COAST.x * d, o + LIGHTS_COAST.y * d, e);
+    var land = band(GROUND_FOREST_BAND, d, o, GROUND_BLEND * d, e);
+    if coast == 0.0 || land == 0.0 {
+        return 0.0;
+    }
+    let p = view.ground.y;
+    let pd = sstep(0.5 - p, 0.0, abs(0.5 - t)) + (p / 2.0) * cnoise3(q);
+    land = land * select(1.0, 0.0, p > pd);
+    let n = normalize(q);
+    let r = snoise3_grad(LIGHTS_REGION * n + view.night_regions.xyz).x;
+    let region = sstep(LIGHTS_REGION_EDGES.x, LIGHTS_REGION_EDGES.y, r);
+    let h = 1.0 - LIGHTS_REACH * view.night_towns.w * region;
+    let towns = sstep(h, h + LIGHTS_EDGE, snoise3_grad(LIGHTS_TOWN * n + view.night_towns.xyz).x);
+    return land * coast * towns;
+}
+
+// The night lights' display colour at ground point q (tilted) of shading normal n: their
+// emission (linear colour times intensity times weight) on the night side only,
+// smoothstep(0.1, -0.1, N.L).
+fn night_glow(q: vec3<f32>, e: f32, t: f32, n: vec3<f32>) -> vec3<f32> {
+    if view.night.w == 0.0 {
+        return vec3<f32>(0.0);
+    }
+    let dark = sstep(0.1, -0.1, dot(n, light_dir(q)));
+    if dark == 0.0 {
+        return vec3<f32>(0.0);
+    }
+    let w = night_weight(untilt(q), e, t) * dark * view.night.w;
+    return linear_to_srgb(min(srgb_to_linear(view.night.rgb) * w, vec3<f32>(1.0)));
+}
+
+// Ground: the per-pixel colour times ambient 0.1 plus the unclamped diffuse dot(l, n), no
+// specular; the night lights added on the night side.
 @fragment
 fn fs_ground(v: VsOut) -> @location(0) vec4<f32> {
     let n = shading_normal(v, SHELL_GROUND);
     let m = view.materials[SHELL_GROUND];
     let col = ground_color(untilt(v.q), v.aux.x, v.aux.y);
     let lit = dot(light_dir(v.q), n) * ring_shadow(v.q);
-    return output(col * (m.ambient.rgb + m.diffuse.rgb * lit), m.ambient.a);
+    let glow = night_glow(v.q, v.aux.x, v.aux.y, n);
+    return output(col * (m.ambient.rgb + m.diffuse.rgb * lit) + glow, m.ambient.a);
 }
 
 // Water: blue Phong at opacity 0.6, blended additively by its pipeline.

@@ -17,9 +17,10 @@
 //! Only the ground is baked: the water and clouds change every frame (a baked normal map
 //! would hold one frame), and the clouds' cut mesh has no texture coordinates.
 
-use crate::color::linear_to_srgb;
+use crate::color::{linear_to_srgb, srgb_to_linear3};
 use crate::mesh::Mesh;
 use crate::params::Params;
+use crate::shells::lights::NightLights;
 use crate::shells::{GroundField, displace_ground};
 use crate::sphere::{BaseSphere, uv_cell_triangles};
 use glam::{Mat3, Vec3};
@@ -47,6 +48,10 @@ pub struct GroundTextures {
     /// `color` and `normal` as PNG files, encoded once for every format.
     pub color_png: Vec<u8>,
     pub normal_png: Vec<u8>,
+    /// The night lights' emission (`shells::lights`), where they are on: RGB8 sRGB display
+    /// values of their colour times their weight, as a PNG (glTF emissiveTexture, whose
+    /// strength is `night_lights`).
+    pub emissive_png: Option<Vec<u8>>,
 }
 
 /// The unit direction of the UV sphere at texture coordinate `(u, t)` (`sphere::uv_sphere`'s
@@ -194,20 +199,18 @@ pub fn bake_ground(params: &Params, ground: &Mesh, width: u32) -> GroundTextures
     let texels = width as usize * height as usize;
     let mut color = vec![0u8; texels * 3];
     let mut normal = vec![0u8; texels * 3];
+    let lights = NightLights::of(params);
+    let mut emissive = vec![0u8; if lights.is_some() { texels * 3 } else { 0 }];
     let rows_per_band = (BAND_TEXELS / width as usize).max(1);
     for y0 in (0..height).step_by(rows_per_band) {
         let y1 = (y0 + rows_per_band as u32).min(height);
-        let coords: Vec<(f64, f64)> = (y0..y1)
-            .flat_map(|y| (0..width).map(move |x| texel_uv(x, y, width, height)))
-            .collect();
-        let band = BaseSphere::points(
-            coords.iter().map(|&(u, t)| uv_direction(u, t)).collect(),
-            coords.iter().map(|&(_, t)| t as f32).collect(),
-        );
-        let mesh = displace_ground(&band, &field);
+        let (coords, mesh) = texel_band(&field, y0..y1, width);
         let start = y0 as usize * width as usize * 3;
         let end = y1 as usize * width as usize * 3;
         let colors = mesh.colors.as_ref().expect("the ground has colours");
+        if let Some(l) = &lights {
+            emission(l, &field, &mesh, &coords, &mut emissive[start..end]);
+        }
         color[start..end]
             .par_chunks_mut(3)
             .zip(normal[start..end].par_chunks_mut(3))
@@ -222,9 +225,18 @@ pub fn bake_ground(params: &Params, ground: &Mesh, width: u32) -> GroundTextures
                 nm.copy_from_slice(&ts.to_array().map(|v| to_u8(v * 0.5 + 0.5)));
             });
     }
-    let (color_png, normal_png) = rayon::join(
-        || encode_png_rgb(width, height, &color),
-        || encode_png_rgb(width, height, &normal),
+    let ((color_png, normal_png), emissive_png) = rayon::join(
+        || {
+            rayon::join(
+                || encode_png_rgb(width, height, &color),
+                || encode_png_rgb(width, height, &normal),
+            )
+        },
+        || {
+            lights
+                .is_some()
+                .then(|| encode_png_rgb(width, height, &emissive))
+        },
     );
     GroundTextures {
         width,
@@ -234,7 +246,63 @@ pub fn bake_ground(params: &Params, ground: &Mesh, width: u32) -> GroundTextures
         tangents,
         color_png,
         normal_png,
+        emissive_png,
     }
+}
+
+/// The texel centres' `(u, t)` of rows `rows` of a `width` x `width / 2` map, and the ground
+/// displaced at their points (untilted), as the mesh's vertices are.
+fn texel_band(
+    field: &GroundField,
+    rows: std::ops::Range<u32>,
+    width: u32,
+) -> (Vec<(f64, f64)>, Mesh) {
+    let height = width / 2;
+    let coords: Vec<(f64, f64)> = rows
+        .flat_map(|y| (0..width).map(move |x| texel_uv(x, y, width, height)))
+        .collect();
+    let band = BaseSphere::points(
+        coords.iter().map(|&(u, t)| uv_direction(u, t)).collect(),
+        coords.iter().map(|&(_, t)| t as f32).collect(),
+    );
+    let mesh = displace_ground(&band, field);
+    (coords, mesh)
+}
+
+/// The night lights' emission at the texels `coords` of `band` (their ground points,
+/// untilted): RGB8 display values of their linear colour times the weight.
+fn emission(
+    lights: &NightLights,
+    field: &GroundField,
+    band: &Mesh,
+    coords: &[(f64, f64)],
+    out: &mut [u8],
+) {
+    let glow = srgb_to_linear3(lights.color);
+    out.par_chunks_mut(3).enumerate().for_each(|(i, texel)| {
+        let w = lights.weight_at(field, band.positions[i], coords[i].1 as f32);
+        texel.copy_from_slice(&glow.map(|g| to_u8(linear_to_srgb(g * w))));
+    });
+}
+
+/// The night lights' emission map alone, `width` x `width / 2` RGB8 texels, row 0 north (the
+/// texels of [`GroundTextures::emissive_png`]; black where they are off). `width` must be
+/// checked first ([`check_texture`]).
+pub fn bake_night(params: &Params, width: u32) -> Vec<u8> {
+    let height = width / 2;
+    let mut out = vec![0u8; width as usize * height as usize * 3];
+    let Some(lights) = NightLights::of(params) else {
+        return out;
+    };
+    let field = GroundField::new(params);
+    let rows_per_band = (BAND_TEXELS / width as usize).max(1);
+    for y0 in (0..height).step_by(rows_per_band) {
+        let y1 = (y0 + rows_per_band as u32).min(height);
+        let (coords, mesh) = texel_band(&field, y0..y1, width);
+        let range = y0 as usize * width as usize * 3..y1 as usize * width as usize * 3;
+        emission(&lights, &field, &mesh, &coords, &mut out[range]);
+    }
+    out
 }
 
 /// An RGB8 image as PNG bytes (fixed settings, so the bytes are deterministic).

@@ -366,6 +366,17 @@ pub const CALLS: &[Call] = &[
          `--texture` writes.",
     ),
     both(
+        "night_texture",
+        &[
+            opt("params", Ty::Params, "None"),
+            opt("width", Ty::Int, "1024"),
+        ],
+        Ty::Bytes,
+        "The night lights' emission map, width x width / 2 RGB8 texels, row 0 north (sRGB \
+         display values; black where night_lights is 0): the pixels of the exports' \
+         ground_emissive.png.",
+    ),
+    both(
         "ring_texture",
         &[opt("params", Ty::Params, "None")],
         Ty::Bytes,

@@ -240,7 +240,8 @@ def follow(root, scene):
         return
     names, shading = changes(root, params)
     rebuild(root, names, scene, params)
-    if shading:
+    # The night lights' map follows the ground.
+    if shading or (params["night_lights"] > 0 and "ground" in names):
         update_materials(root, params)
     root.little_planet.error = ""
 
@@ -297,16 +298,50 @@ def ring_image(root, params):
     return image.name
 
 
+# The width of the night lights' map in the add-on (`lp.night_texture`): its towns span a
+# few texels.
+NIGHT_WIDTH = 2048
+
+
+def night_image(root, params):
+    """The night lights' emission map of `params` (`lp.night_texture`) as a packed image of
+    planet `root`'s own, or None where they are off or the ground has no UVs (the ico
+    sphere). Returns the name."""
+    if params["night_lights"] <= 0 or params["sphere"] != "uv" or params["normals"] == "flat":
+        return None
+    import numpy as np
+
+    w, h = NIGHT_WIDTH, NIGHT_WIDTH // 2
+    rgb = np.frombuffer(lp.night_texture(params, w), dtype=np.uint8).reshape(h, w, 3)
+    rgba = np.ones((h, w, 4), dtype=np.float32)
+    rgba[:, :, :3] = rgb[::-1] / 255.0  # Blender's rows run from the bottom
+    image = bpy.data.images.get(root.get("little_planet_night", ""))
+    if image is None or image.get("little_planet_root") != root.name:
+        image = bpy.data.images.new("ground_emissive", w, h)
+        image["little_planet_root"] = root.name
+        root["little_planet_night"] = image.name
+    image.pixels.foreach_set(rgba.ravel())
+    image.pack()
+    return image.name
+
+
 def update_materials(root, params):
     """The shells' materials from the shading inputs (colours, opacities) of `params`, for
-    every shell, those switched off too; the rings' reading the planet's own image."""
+    every shell, those switched off too; the rings' and the night lights' reading the
+    planet's own images; the light where `sun_azimuth` puts it."""
     shells = {name: [obj] for name, obj in shells_of(root).items()}
     image = ring_image(root, params)
+    night = night_image(root, params)
     cfg = json.loads(lp.scene_json(params, every_shell=True))
     for shell in cfg["shells"]:
         if shell["material"]["texture"]:
             shell["material"]["texture"] = image
+        if shell["material"]["night"]:
+            shell["material"]["night"]["image"] = night or ""
+        if shell["location"] is not None and shell["name"] in shells:
+            shells[shell["name"]][0].location = shell["location"]
     blender_scene.set_materials(shells, cfg, None)
+    blender_scene.place_light(root, cfg)
 
 
 # Set while an edit is copied to a planet's linked duplicates, whose updates then wait.

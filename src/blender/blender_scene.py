@@ -227,6 +227,39 @@ def phong(t, m, k, colour=None, normal=None, shading=None):
     return shader
 
 
+def night_lights(t, night, mesh):
+    """The night lights (SCENE.json's `night`): their baked emission map over the mesh's
+    UVs at their strength, gated by the sun, smoothstep(0.1, -0.1, N . sun) with the normal
+    in the planet's frame (the ground's object space), so Cycles shows them on the night side
+    only. None without them, or without their image or the mesh's UVs."""
+    image = bpy.data.images.get(night["image"]) if night else None
+    if image is None or not mesh.uv_layers:
+        return None
+    source = t.node("ShaderNodeTexImage")
+    source.image = image
+    source.interpolation = "Linear"
+    normal = t.node("ShaderNodeVectorTransform")
+    normal.vector_type, normal.convert_from, normal.convert_to = "NORMAL", "WORLD", "OBJECT"
+    t.links.new(t.node("ShaderNodeNewGeometry").outputs["Normal"], normal.inputs["Vector"])
+    dot = t.node("ShaderNodeVectorMath")
+    dot.operation = "DOT_PRODUCT"
+    t.links.new(normal.outputs["Vector"], dot.inputs[0])
+    dot.inputs[1].default_value = night["sun"]
+    gate = t.node("ShaderNodeMapRange")
+    gate.interpolation_type = "SMOOTHSTEP"
+    t.links.new(dot.outputs["Value"], gate.inputs["Value"])
+    gate.inputs["From Min"].default_value = 0.1
+    gate.inputs["From Max"].default_value = -0.1
+    strength = t.node("ShaderNodeMath")
+    strength.operation = "MULTIPLY"
+    t.links.new(gate.outputs["Result"], strength.inputs[0])
+    strength.inputs[1].default_value = night["strength"]
+    glow = t.node("ShaderNodeEmission")
+    t.links.new(source.outputs["Color"], glow.inputs["Color"])
+    t.links.new(strength.outputs["Value"], glow.inputs["Strength"])
+    return glow
+
+
 def front_only(t, shader):
     """`shader` on front faces, nothing on back faces (the original culled them)."""
     geo = t.node("ShaderNodeNewGeometry")
@@ -250,6 +283,9 @@ def material(name, m, mesh, textures, srgb, animated=False):
     elif m["colored"]:
         colour = display_colour(t, mesh, textures, srgb)
         shader = phong(t, m, 1.0, colour, normal_map(t, mesh, textures))
+        glow = night_lights(t, m.get("night"), mesh)
+        if glow is not None:
+            shader = t.add(shader, glow)
     elif m.get("texture") and bpy.data.images.get(m["texture"]) is not None:
         # The rings: their image's colour, lit on either face, at its alpha.
         source = t.node("ShaderNodeTexImage")
@@ -336,8 +372,6 @@ def new_planet(scene, cfg):
     shell's `objects` an empty mesh object, a flipbook's frames under an empty named for
     the shell), the light and the original's camera, which becomes the scene camera; the
     render settings. Returns the root and, per shell, its mesh objects."""
-    from mathutils import Vector
-
     coll = bpy.data.collections.new("Little Planet")
     scene.collection.children.link(coll)
 
@@ -369,9 +403,9 @@ def new_planet(scene, cfg):
         shells[shell["name"]] = objs
     sun = bpy.data.lights.new("light", "SUN")
     sun.energy = cfg["light"]["strength"]
-    light = add("light", sun, root, cfg["light"]["position"])
-    light.rotation_mode = "QUATERNION"
-    light.rotation_quaternion = (-Vector(cfg["light"]["position"])).to_track_quat("-Z", "Y")
+    light = add("light", sun, root)
+    light["little_planet_light"] = True
+    place_light(root, cfg)
     cam_data = bpy.data.cameras.new("camera")
     cam_data.sensor_fit = "VERTICAL"
     cam_data.angle_y = math.radians(cfg["fov_y_deg"])
@@ -380,6 +414,18 @@ def new_planet(scene, cfg):
     scene.camera = add("camera", cam_data, root, cfg["camera"]["position"])
     setup_render(scene, cfg)
     return root, shells
+
+
+def place_light(root, cfg):
+    """The planet's light (a child of `root`) at SCENE.json's position, shining at the
+    planet's centre."""
+    from mathutils import Vector
+
+    for light in root.children:
+        if light.get("little_planet_light"):
+            light.location = cfg["light"]["position"]
+            light.rotation_mode = "QUATERNION"
+            light.rotation_quaternion = (-Vector(cfg["light"]["position"])).to_track_quat("-Z", "Y")
 
 
 def set_materials(shells, cfg, textures):

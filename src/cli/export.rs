@@ -87,6 +87,11 @@ pub fn run(args: ExportArgs) -> anyhow::Result<()> {
     let blend = blend_options(&args, format)?;
     if let Some(n) = args.texture {
         little_planet::bake::check_texture(n, &params)?;
+    } else if params.night_lights > 0.0 && !args.quiet {
+        eprintln!(
+            "note: the night lights travel as an emissive map, which only --texture bakes: \
+             add --texture N (e.g. --texture 2048) to export them"
+        );
     }
     let animation = animation(&args, &params, format)?;
     let params = animation.map_or(params.clone(), |a| a.params(&params));

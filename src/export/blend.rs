@@ -14,7 +14,7 @@ use crate::error::ExportError;
 use crate::material::phong;
 use crate::params::Params;
 use crate::planet::Planet;
-use crate::scene::{CAMERA_FAR, CAMERA_FOV_Y_DEG, CAMERA_NEAR, CAMERA_POSITION, LIGHT_POSITION};
+use crate::scene::{CAMERA_FAR, CAMERA_FOV_Y_DEG, CAMERA_NEAR, CAMERA_POSITION, light_position};
 use crate::shell::Shell;
 use std::path::{Path, PathBuf};
 use std::process::Command;
@@ -144,6 +144,19 @@ pub struct SceneMaterial {
     pub texture: Option<&'static str>,
     /// Both faces drawn, and casting shadows through its alpha (the rings).
     pub double_sided: bool,
+    /// The night lights of the ground, where they are on.
+    pub night: Option<SceneNight>,
+}
+
+/// The ground's night lights: their baked emission map (by name) at `strength`, shown where
+/// the ground faces away from the sun, `smoothstep(0.1, -0.1, N . sun)` with the normal in
+/// the planet's frame.
+#[derive(Clone, Debug, serde::Serialize)]
+pub struct SceneNight {
+    pub image: &'static str,
+    pub strength: f32,
+    /// The unit direction to the light, in the planet's Y-up frame.
+    pub sun: [f32; 3],
 }
 
 #[derive(Clone, Debug, serde::Serialize)]
@@ -194,7 +207,7 @@ pub fn scene_of(
             SceneShell {
                 name: s.name(),
                 objects,
-                location: s.at_light().then_some(LIGHT_POSITION),
+                location: s.at_light().then_some(light_position(params)),
                 casts_shadow: s.casts_shadow(),
                 animated: s.is_animated(),
                 topology_changes: s.changes_topology(),
@@ -211,6 +224,13 @@ pub fn scene_of(
                     colored: m.colored,
                     texture: (s == Shell::Rings).then_some(crate::export::RING_TEXTURE_NAMES[0]),
                     double_sided: s.double_sided(),
+                    night: (s == Shell::Ground && params.night_lights > 0.0).then(|| SceneNight {
+                        image: crate::export::EMISSIVE_TEXTURE_NAME,
+                        strength: params.night_lights,
+                        sun: glam::Vec3::from(light_position(params))
+                            .normalize()
+                            .to_array(),
+                    }),
                 },
             }
         })
@@ -231,7 +251,7 @@ pub fn scene_of(
             far: CAMERA_FAR,
         },
         light: SceneLight {
-            position: LIGHT_POSITION,
+            position: light_position(params),
             strength: std::f32::consts::PI,
         },
         shells,

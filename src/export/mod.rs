@@ -14,6 +14,9 @@ pub use blend::BlendOptions;
 /// the glTF formats embed the same PNGs in their buffer), and what the Blender scene
 /// looks them up by.
 pub const TEXTURE_NAMES: [&str; 2] = ["ground_color", "ground_normal"];
+/// The baked night lights' emission (`bake::GroundTextures::emissive_png`), named as
+/// [`TEXTURE_NAMES`] are.
+pub const EMISSIVE_TEXTURE_NAME: &str = "ground_emissive";
 
 /// The rings' texture (`shells::rings::ring_texels`): `rings.png`, RGBA, which glTF embeds
 /// and USD reads (colour and opacity), and `rings_opacity.png`, its opacity as grey, for
@@ -370,6 +373,12 @@ pub fn encode_with<'a>(
         let [color, normal] = TEXTURE_NAMES.map(texture_file);
         files.push(EncodedFile::owned(color, t.color_png.clone()));
         files.push(EncodedFile::owned(normal, t.normal_png.clone()));
+        if let Some(png) = &t.emissive_png {
+            files.push(EncodedFile::owned(
+                texture_file(EMISSIVE_TEXTURE_NAME),
+                png.clone(),
+            ));
+        }
     }
     if planet.has(Shell::Rings) && format.file_formats().iter().any(|f| f.maps_beside()) {
         let (rgba, opacity) = ring_pngs(params);

@@ -104,7 +104,17 @@ pub fn encode_mtl_with_maps(shell: Shell, params: &Params, maps: Option<(&str, &
         Some((color, opacity)) if shell == Shell::Rings => {
             out.push_str(&format!("map_Kd {color}\nmap_d {opacity}\n"));
         }
-        Some((color, normal)) => out.push_str(&format!("map_Kd {color}\nmap_Bump {normal}\n")),
+        Some((color, normal)) => {
+            out.push_str(&format!("map_Kd {color}\nmap_Bump {normal}\n"));
+            // The night lights' baked emission (`bake`), at their intensity.
+            if params.night_lights > 0.0 {
+                let k = params.night_lights;
+                out.push_str(&format!(
+                    "Ke {k} {k} {k}\nmap_Ke {}\n",
+                    texture_file(crate::export::EMISSIVE_TEXTURE_NAME)
+                ));
+            }
+        }
         None => {}
     }
     out

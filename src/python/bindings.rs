@@ -416,6 +416,20 @@ fn specs(py: Python<'_>) -> PyResult<Bound<'_, PyAny>> {
     py.import("json")?.call_method1("loads", (text,))
 }
 
+/// `night_texture(params=None, width=1024)`: the night lights' emission map, RGB8, as bytes.
+#[pyfunction]
+#[pyo3(signature = (params = None, width = 1024))]
+fn night_texture<'py>(
+    py: Python<'py>,
+    params: Option<&Bound<'py, PyAny>>,
+    width: u32,
+) -> PyResult<Bound<'py, pyo3::types::PyBytes>> {
+    let p = params_of(params)?;
+    crate::bake::check_width("width", width, &p).map_err(value_error)?;
+    let texels = py.detach(|| crate::bake::bake_night(&p, width));
+    Ok(pyo3::types::PyBytes::new(py, &texels))
+}
+
 /// `ring_texture(params=None)`: the rings' 1024 RGBA8 texels, as bytes.
 #[pyfunction]
 #[pyo3(signature = (params = None))]
@@ -524,6 +538,7 @@ fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(export, m)?)?;
     m.add_function(wrap_pyfunction!(bake, m)?)?;
     m.add_function(wrap_pyfunction!(ring_texture, m)?)?;
+    m.add_function(wrap_pyfunction!(night_texture, m)?)?;
     m.add_function(wrap_pyfunction!(specs, m)?)?;
     m.add_function(wrap_pyfunction!(scene_json, m)?)?;
     m.add_function(wrap_pyfunction!(export_glb, m)?)?;

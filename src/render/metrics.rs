@@ -14,7 +14,6 @@
 
 use super::probe::ProbeBuffers;
 use crate::params::Params;
-use crate::scene::LIGHT_POSITION;
 use crate::shell::Shell;
 use crate::shells::exact_normal;
 use crate::shells::{CloudField, GroundField, RadialField, Tilt, WaterField};
@@ -87,7 +86,7 @@ fn angle_deg(a: [f32; 3], b: [f32; 3]) -> f64 {
 pub fn measure(probe: &ProbeBuffers, params: &Params) -> NormalStats {
     let exact = ExactNormals::new(params);
     let n = probe.normal.len();
-    let light = LIGHT_POSITION;
+    let light = crate::scene::light_position(params);
     // Per pixel: (shell, lambert term, error angle).
     let per_pixel: Vec<Option<(Shell, f32, f64)>> = (0..n)
         .into_par_iter()

@@ -10,9 +10,9 @@ use super::{DEPTH_FORMAT, Shading, View, shader_source};
 use crate::material::{Phong, phong};
 use crate::params::Params;
 use crate::planet::Planet;
-use crate::scene::LIGHT_POSITION;
 use crate::scene::OrbitCamera;
 use crate::shell::{PerShell, Shell};
+use crate::shells::lights::NightLights;
 use crate::shells::rings::{self, RING_TEXELS};
 use crate::shells::{BAND_ALTITUDE, CloudField, GroundField, OCTAVES, Tilt, WaterField};
 
@@ -49,6 +49,13 @@ uniform_struct! {
         tilt: [f32; 4],
         /// The rings: x: inner radius, y: outer radius; z: 1 where they are on.
         rings: [f32; 4],
+        /// The night lights (`shells::lights`): rgb: their display colour; w: their
+        /// intensity (0: off).
+        night: [f32; 4],
+        /// xyz: the towns' noise offset; w: the density.
+        night_towns: [f32; 4],
+        /// xyz: the regions' noise offset.
+        night_regions: [f32; 4],
         /// x: the shading mode (`SHADING_*`); y: 1 if the target is sRGB.
         modes: [u32; 4],
         /// rgba: wireframe colour.
@@ -74,6 +81,9 @@ pub struct Look {
     /// The rings' texture (`shells::rings::ring_texels`), which their shadow reads too;
     /// empty where they are off (the viewer makes a `Look` every frame).
     pub ring_texels: Vec<[u8; 4]>,
+    /// The light's position (`scene::light_position`).
+    pub light: [f32; 3],
+    pub night_lights: Option<NightLights>,
 }
 
 impl Look {
@@ -91,6 +101,8 @@ impl Look {
             } else {
                 Vec::new()
             },
+            light: crate::scene::light_position(params),
+            night_lights: NightLights::of(params),
         }
     }
 }
@@ -490,7 +502,7 @@ impl Renderer {
         ViewUniform {
             view_proj: cam.view_proj(w / h).to_cols_array(),
             eye: [eye.x, eye.y, eye.z, 1.0],
-            light: [LIGHT_POSITION[0], LIGHT_POSITION[1], LIGHT_POSITION[2], 1.0],
+            light: [look.light[0], look.light[1], look.light[2], 1.0],
             viewport: [x, w, x + (w / 2.0).round(), 0.0],
             ground: [
                 look.ground.sea_level,
@@ -504,6 +516,28 @@ impl Renderer {
             },
             rings: match look.rings {
                 Some([inner, outer]) => [inner, outer, 1.0, 0.0],
+                None => [0.0; 4],
+            },
+            night: match &look.night_lights {
+                Some(n) => [n.color[0], n.color[1], n.color[2], n.intensity],
+                None => [0.0; 4],
+            },
+            night_towns: match &look.night_lights {
+                Some(n) => [
+                    n.town_offset[0],
+                    n.town_offset[1],
+                    n.town_offset[2],
+                    n.density,
+                ],
+                None => [0.0; 4],
+            },
+            night_regions: match &look.night_lights {
+                Some(n) => [
+                    n.region_offset[0],
+                    n.region_offset[1],
+                    n.region_offset[2],
+                    0.0,
+                ],
                 None => [0.0; 4],
             },
             modes: [

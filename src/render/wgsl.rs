@@ -13,8 +13,8 @@ use super::Shading;
 use crate::color::srgb;
 use crate::keyword::Keyword;
 use crate::shell::Shell;
-use crate::shells::palette;
 use crate::shells::{CLOUD_RADIUS, OCTAVE_WEIGHTS, OCTAVES, PLANET_RADIUS};
+use crate::shells::{lights, palette};
 use std::fmt::Write;
 
 /// A Rust type with a WGSL uniform counterpart of the same size and layout.
@@ -149,22 +149,13 @@ pub fn constants() -> String {
         "const OCTAVE_WEIGHTS: array<f32, {OCTAVES}> = array<f32, {OCTAVES}>({});",
         weights.join(", ")
     );
-    for (name, values) in palette::ALL {
-        let list = values
-            .iter()
-            .map(|v| format!("{v:?}"))
-            .collect::<Vec<_>>()
-            .join(", ");
-        let ty = match values.len() {
-            1 => "f32".to_string(),
-            n => format!("vec{n}<f32>"),
-        };
-        let value = if values.len() == 1 {
-            list
-        } else {
-            format!("{ty}({list})")
-        };
-        let _ = writeln!(s, "const GROUND_{name}: {ty} = {value};");
+    for (prefix, table) in [
+        ("GROUND", &palette::ALL[..]),
+        ("LIGHTS", &lights::consts::ALL[..]),
+    ] {
+        for &(name, values) in table {
+            constant(&mut s, prefix, name, values);
+        }
     }
     for (name, v) in [
         ("GAMMA", srgb::GAMMA),
@@ -172,12 +163,27 @@ pub fn constants() -> String {
         ("OFFSET", srgb::OFFSET),
         ("SLOPE", srgb::SLOPE),
         ("DISPLAY_KNEE", srgb::DISPLAY_KNEE),
+        ("LINEAR_KNEE", srgb::LINEAR_KNEE),
     ] {
         let _ = writeln!(s, "const SRGB_{name}: f32 = {:?};", v as f32);
     }
     let _ = writeln!(s, "const TARGET_SRGB: u32 = {TARGET_SRGB}u;");
     let _ = writeln!(s, "const PROBE_SHELL_BASE: u32 = {PROBE_SHELL_BASE}u;");
     s
+}
+
+/// `const {prefix}_{name}: f32 = ...;` (or a vector of its values) into `s`.
+fn constant(s: &mut String, prefix: &str, name: &str, values: &[f32]) {
+    let list = values
+        .iter()
+        .map(|v| format!("{v:?}"))
+        .collect::<Vec<_>>()
+        .join(", ");
+    let (ty, value) = match values.len() {
+        1 => ("f32".to_string(), list),
+        n => (format!("vec{n}<f32>"), format!("vec{n}<f32>({list})")),
+    };
+    let _ = writeln!(s, "const {prefix}_{name}: {ty} = {value};");
 }
 
 /// `modes.y` when the target is sRGB: the shader writes linear values, which the target

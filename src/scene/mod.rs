@@ -9,6 +9,17 @@ pub use orbit::OrbitCamera;
 /// The original's light position `L`: a white point light, and the sun sphere's centre.
 pub const LIGHT_POSITION: [f32; 3] = [10000.0, 5000.0, 5000.0];
 
+/// The light's position for `params`: [`LIGHT_POSITION`] turned `sun_azimuth` degrees about
+/// +Y (from +X towards -Z); at 0 the original's, bit for bit.
+pub fn light_position(params: &crate::Params) -> [f32; 3] {
+    if params.sun_azimuth == 0.0 {
+        return LIGHT_POSITION;
+    }
+    let (s, c) = (params.sun_azimuth as f64).to_radians().sin_cos();
+    let [x, y, z] = LIGHT_POSITION.map(f64::from);
+    [(c * x + s * z) as f32, y as f32, (c * z - s * x) as f32]
+}
+
 /// The original's camera position, looking at the origin.
 pub const CAMERA_POSITION: [f32; 3] = [0.0, 0.0, 1000.0];
 /// The original camera's distance from the origin.

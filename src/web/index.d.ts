@@ -84,6 +84,14 @@ export interface Params {
   ring_ringlets: number;
   /** Gaps in the rings (as Saturn's Cassini division), placed by the seed. (Rings; 0 to 8; default 2) */
   ring_gaps: number;
+  /** The sun's azimuth in degrees: the light turns this far about the planet's axis (+Y) from the original's place (0); 180 puts it behind the planet. (Lights; -180 to 180; default 0) */
+  sun_azimuth: number;
+  /** Night lights: how bright the warm points of light on the night side of the land are, where people would live (0 = none, the paper's; MODEL.md, "Night lights"). (Lights; 0 to 10; default 0) */
+  night_lights: number;
+  /** The night lights' colour. (Lights; a colour "#rrggbb"; default #ffc86e) */
+  night_light_color: string;
+  /** How many places are lit, of those people would live in (0: none, 1: most). (Lights; 0 to 1; default 0.5) */
+  night_light_density: number;
   /** Segments of the base sphere: a UV sphere has segments x segments quads, (segments + 1)^2 vertices; an ico sphere about as many vertices. (Mesh; 3 to 65000; default 256) */
   segments: number;
   /** Base sphere: uv (the original's, with poles and a seam) or ico (geodesic, none). (Mesh; one of uv, ico; default uv) */
@@ -174,6 +182,9 @@ export function exportUsd(params?: Partial<Params>): Uint8Array;
 
 /** The ground's colour and normal maps, width x width / 2, as PNG bytes: the maps `--texture` writes. (`width` omitted: 1024) */
 export function bake(params?: Partial<Params>, width?: number): [Uint8Array, Uint8Array];
+
+/** The night lights' emission map, width x width / 2 RGB8 texels, row 0 north (sRGB display values; black where night_lights is 0): the pixels of the exports' ground_emissive.png. (`width` omitted: 1024) */
+export function nightTexture(params?: Partial<Params>, width?: number): Uint8Array;
 
 /** The rings' texture: 1024 RGBA8 texels from the inner edge out (colour as sRGB display values, straight opacity), the pixels of the exports' rings.png. */
 export function ringTexture(params?: Partial<Params>): Uint8Array;

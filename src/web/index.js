@@ -18,6 +18,7 @@ export {
   exportGlb,
   exportUsd,
   bake,
+  nightTexture,
   ringTexture,
   noise,
   isa,

@@ -218,6 +218,18 @@ pub fn bake(values: JsValue, width: Option<u32>) -> Result<Array, JsValue> {
         .collect())
 }
 
+/// `nightTexture(values, width = 1024)`: the night lights' emission map, RGB8 texels, row
+/// 0 north: the pixels of the exports' `ground_emissive.png`.
+#[wasm_bindgen(js_name = nightTexture)]
+pub fn night_texture(values: JsValue, width: Option<u32>) -> Result<Uint8Array, JsValue> {
+    let width = width.unwrap_or(1024);
+    let p = params_of(&values)?;
+    little_planet::bake::check_width("width", width, &p).map_err(error)?;
+    Ok(Uint8Array::from(
+        &little_planet::bake::bake_night(&p, width)[..],
+    ))
+}
+
 /// `ringTexture(values)`: the rings' 1024 RGBA8 texels, the pixels of the exports'
 /// `rings.png`.
 #[wasm_bindgen(js_name = ringTexture)]

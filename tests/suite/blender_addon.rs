@@ -148,6 +148,23 @@ fn the_addon_builds_animates_saves_reopens_and_renders_the_planet() {
         serde_json::json!([false, 512 * 9, [1024, 1], true, ["rings"]]),
         "rings=on: {r}"
     );
+    let at = |azimuth: f32| {
+        let p = little_planet::Params {
+            sun_azimuth: azimuth,
+            ..little_planet::Params::default()
+        };
+        little_planet::scene::light_position(&p).map(|v| (v as f64 * 10.0).round() / 10.0)
+    };
+    assert_eq!(
+        r["night_on"],
+        serde_json::json!([[2048, 1024], true, ["ground_emissive"], at(150.0), true]),
+        "night_lights=2, sun_azimuth=150: {r}"
+    );
+    assert_eq!(
+        r["night_off"],
+        serde_json::json!([[], at(0.0)]),
+        "night_lights=0: {r}"
+    );
     for shell in ["atmosphere", "clouds", "ground", "sun", "water"] {
         assert!(
             r["materials"]

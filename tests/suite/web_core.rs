@@ -169,6 +169,15 @@ fn the_javascript_module_is_the_native_core() {
         "bake's normal map"
     );
 
+    // nightTexture() is the emissive map's texels, lit somewhere.
+    let mut night = params.clone();
+    night.night_lights = 2.0;
+    night.night_light_density = 1.0;
+    night.sea_level = -10.0;
+    let texels = little_planet::bake::bake_night(&night, 64);
+    assert!(read("night.bin") == texels, "nightTexture's texels");
+    assert!(texels.iter().any(|&b| b > 0), "some texel lit");
+
     // Each refusal is the CLI's message.
     let refused = report["refused"].as_object().unwrap();
     assert_eq!(refused.len(), 7, "{refused:?}");

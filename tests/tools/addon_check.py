@@ -147,6 +147,38 @@ rings_on = [
 ]
 props.rings = "off"
 
+# The night lights: their map a packed image of the planet's own that the ground's material
+# reads (gated by the sun), the light where sun_azimuth puts it; off, no map is read.
+ground = bpy.data.objects["ground"]
+light = next(o for o in root.children if o.get("little_planet_light"))
+
+
+def lit_texels(image):
+    import numpy as np
+
+    px = np.empty(len(image.pixels), dtype=np.float32)
+    image.pixels.foreach_get(px)
+    return int((px.reshape(-1, 4)[:, :3].max(axis=1) > 0).sum())
+
+
+def ground_images():
+    return sorted(n.image.name for n in ground.active_material.node_tree.nodes if n.type == "TEX_IMAGE" and n.image)
+
+
+props.night_lights = 2.0
+props.sun_azimuth = 150.0
+night = bpy.data.images.get(root.get("little_planet_night", ""))
+night_on = [
+    list(night.size) if night else None,
+    night is not None and night.packed_file is not None,
+    ground_images(),
+    [round(v, 1) for v in light.location],
+    lit_texels(night) > 0 if night else False,
+]
+props.night_lights = 0.0
+props.sun_azimuth = 0.0
+night_off = [ground_images(), [round(v, 1) for v in light.location]]
+
 scene.render.resolution_x = scene.render.resolution_y = 48
 scene.cycles.samples = 2
 scene.cycles.seed = 7
@@ -168,7 +200,7 @@ print("RESULT " + json.dumps({
     "r1": r1, "r10": r10, "ground_vertices": ground_vertices, "held": held,
     "bounds_built": bounds_built, "bounds_refused": bounds_refused,
     "switched_off": switched_off, "switched_on": switched_on,
-    "rings_off": rings_off, "rings_on": rings_on,
+    "rings_off": rings_off, "rings_on": rings_on, "night_on": night_on, "night_off": night_off,
     "colour_moved": white != red and any(c[1] < 0.01 and c[0] > 0.5 for c in red),
     "materials": sorted(m.name for m in bpy.data.materials if m.users),
     "free_normals": blender_mesh.FREE_NORMALS, "attribute_shading": attribute_shading,

@@ -17,6 +17,7 @@ const calls = {
   build: (c, p) => lp.build(p, c.shells),
   noise: (c) => lp.noise(c.kernel, c.coords.map((a) => Float32Array.from(a))),
   bake: (c, p) => lp.bake(p, c.width),
+  night_texture: (c, p) => lp.nightTexture(p, c.width),
   params: (c, p) => lp.params(p),
   light: (c, p) => lp.exportGlb(p, c.light),
 };

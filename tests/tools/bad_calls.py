@@ -27,6 +27,8 @@ def call(c, out):
         return lp.noise(c["kernel"], [np.array(a, dtype=np.float32) for a in c["coords"]])
     if name == "bake":
         return lp.bake(p, c["width"])
+    if name == "night_texture":
+        return lp.night_texture(p, c["width"])
     if name == "params":
         return lp.Params(**p)
     if name == "light":

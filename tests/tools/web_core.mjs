@@ -61,6 +61,10 @@ assert.deepEqual(Object.keys(lp.frame({ segments: 8, clouds: "off" }, 1)), ["wat
 const [color, normal] = lp.bake({ segments: 24 }, 64);
 await writeFile(path.join(out, "bake_color.png"), color);
 await writeFile(path.join(out, "bake_normal.png"), normal);
+// The night lights' map, as the exports' ground_emissive.png holds it.
+const night = lp.nightTexture({ segments: 24, night_lights: 2, night_light_density: 1, sea_level: -10 }, 64);
+assert.equal(night.length, 64 * 32 * 3);
+await writeFile(path.join(out, "night.bin"), night);
 
 // The table's refusals, as Errors with the CLI's message; the module keeps working after them.
 const refused = {};

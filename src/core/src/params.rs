@@ -189,6 +189,8 @@ pub enum Group {
     Worlds,
     /// The rings and their texture.
     Rings,
+    /// The sun's place and the night side's lights.
+    Lights,
     /// This re-make's keys: the base sphere, the normals, time and seed.
     Mesh,
 }
@@ -201,6 +203,7 @@ keyword_enum!(Group {
     Advanced = "Advanced",
     Worlds = "Worlds",
     Rings = "Rings",
+    Lights = "Lights",
     Mesh = "Mesh"
 });
 
@@ -209,7 +212,7 @@ impl Group {
     pub fn is_original(self) -> bool {
         match self {
             Group::Weather | Group::Planet | Group::Space | Group::Advanced => true,
-            Group::Worlds | Group::Rings | Group::Mesh => false,
+            Group::Worlds | Group::Rings | Group::Lights | Group::Mesh => false,
         }
     }
 }
@@ -487,6 +490,18 @@ define_params! {
         /// Gaps in the rings (as Saturn's Cassini division), placed by the seed.
         ring_gaps: u32 = 2, range: Some((0.0, 8.0)), rebuilds: [], of: Rings;
     }
+    Lights {
+        /// The sun's azimuth in degrees: the light turns this far about the planet's axis
+        /// (+Y) from the original's place (0); 180 puts it behind the planet.
+        sun_azimuth: f32 = 0.0, range: Some((-180.0, 180.0)), rebuilds: [];
+        /// Night lights: how bright the warm points of light on the night side of the land
+        /// are, where people would live (0 = none, the paper's; MODEL.md, "Night lights").
+        night_lights: f32 = 0.0, range: Some((0.0, 10.0)), rebuilds: [];
+        /// The night lights' colour.
+        night_light_color: Color = Color([0xff, 0xc8, 0x6e]), range: None, rebuilds: [];
+        /// How many places are lit, of those people would live in (0: none, 1: most).
+        night_light_density: f32 = 0.5, range: Some((0.0, 1.0)), rebuilds: [];
+    }
     Mesh {
         /// Segments of the base sphere: a UV sphere has segments x segments quads,
         /// (segments + 1)^2 vertices; an ico sphere about as many vertices.
@@ -620,6 +635,10 @@ pub enum Preset {
     Moon,
     /// A planet with rings, tilted towards the camera.
     Ringed,
+    /// The night side: the sun behind the planet, the night lights on.
+    Night,
+    /// Dusk on a ringed world: the terminator across its face, the lights coming on.
+    Twilight,
 }
 
 keyword_enum!(Preset {
@@ -627,7 +646,9 @@ keyword_enum!(Preset {
     Poles = "poles",
     Highlands = "highlands",
     Moon = "moon",
-    Ringed = "ringed"
+    Ringed = "ringed",
+    Night = "night",
+    Twilight = "twilight"
 });
 
 impl Preset {
@@ -639,6 +660,10 @@ impl Preset {
             Preset::Highlands => "less surface variation and higher mountains (Figure 3)",
             Preset::Moon => "a moon: 400 craters, a grey ground, no water, clouds or air",
             Preset::Ringed => "a planet with rings and a 25-degree tilt, its clouds thinned",
+            Preset::Night => "the night side: the sun behind the planet, its night lights on",
+            Preset::Twilight => {
+                "dusk on a tilted ringed world, the night lights along the terminator"
+            }
         }
     }
 
@@ -669,6 +694,22 @@ impl Preset {
                 p.ring_inner = 1.35;
                 p.ring_outer = 2.1;
                 p.cloud_density = 0.5;
+            }
+            Preset::Night => {
+                p.sun_azimuth = 150.0;
+                p.night_lights = 3.0;
+                p.night_light_density = 0.8;
+                p.cloud_density = 0.35;
+            }
+            Preset::Twilight => {
+                p.sun_azimuth = 70.0;
+                p.night_lights = 3.0;
+                p.night_light_density = 0.7;
+                p.rings = Switch::On;
+                p.ring_inner = 1.35;
+                p.ring_outer = 2.1;
+                p.axial_tilt = 20.0;
+                p.cloud_density = 0.4;
             }
         }
         p

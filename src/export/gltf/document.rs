@@ -7,7 +7,7 @@ use super::material::material;
 use super::{Additions, Light};
 use crate::params::Params;
 use crate::planet::Planet;
-use crate::scene::{CAMERA_FAR, CAMERA_FOV_Y_DEG, CAMERA_NEAR, CAMERA_POSITION, LIGHT_POSITION};
+use crate::scene::{CAMERA_FAR, CAMERA_FOV_Y_DEG, CAMERA_NEAR, CAMERA_POSITION, light_position};
 use crate::shell::Shell;
 use glam::{Quat, Vec3};
 use gltf::json;
@@ -67,7 +67,7 @@ pub(crate) fn document<'a>(
             let tangents = textures.filter(|_| ground).map(|t| t.tangents.as_slice());
             b.mesh(mesh, mat, tangents)
         });
-        let translation = shell.at_light().then_some(LIGHT_POSITION);
+        let translation = shell.at_light().then_some(light_position(params));
         let extras = match shell {
             Shell::Ground => crate::export::crater_catalogue(params)
                 .and_then(|c| raw_extras(&serde_json::json!({ "craters": c }))),
@@ -86,7 +86,7 @@ pub(crate) fn document<'a>(
         b.flipbook_animation(&flipbooks, frames);
     }
 
-    nodes.push(b.light_node(add.light));
+    nodes.push(b.light_node(add.light, light_position(params)));
     nodes.push(b.camera_node());
 
     b.finish(nodes, bin_uri)
@@ -131,7 +131,7 @@ impl<'a> Builder<'a> {
 
     /// The light, as the KHR_lights_punctual extension declares it, and its node; the
     /// extensions the document uses.
-    pub(super) fn light_node(&mut self, light: Light) -> json::Index<json::Node> {
+    pub(super) fn light_node(&mut self, light: Light, at: [f32; 3]) -> json::Index<json::Node> {
         // The original's light was a point light without falloff: every surface got the same
         // intensity, from the direction of L. A glTF point light falls off with the square of
         // the distance (from 10000 away the planet would be lit 1e-8 as bright, and unevenly),
@@ -153,16 +153,31 @@ impl<'a> Builder<'a> {
             }),
         });
         self.root.extensions_used.push("KHR_lights_punctual".into());
-        if self.root.materials.iter().any(|m| m.extensions.is_some()) {
+        let used = |f: fn(&json::extensions::material::Material) -> bool| {
+            self.root
+                .materials
+                .iter()
+                .any(|m| m.extensions.as_ref().is_some_and(f))
+        };
+        let (specular, strength) = (
+            used(|e| e.specular.is_some()),
+            used(|e| e.emissive_strength.is_some()),
+        );
+        if specular {
             self.root
                 .extensions_used
                 .push("KHR_materials_specular".into());
         }
-        let l = Vec3::from(LIGHT_POSITION);
+        if strength {
+            self.root
+                .extensions_used
+                .push("KHR_materials_emissive_strength".into());
+        }
+        let l = Vec3::from(at);
         let rot = Quat::from_rotation_arc(Vec3::NEG_Z, (-l).normalize());
         self.root.push(json::Node {
             name: Some("light".into()),
-            translation: Some(LIGHT_POSITION),
+            translation: Some(at),
             rotation: Some(json::scene::UnitQuaternion(rot.to_array())),
             extensions: Some(json::extensions::scene::Node {
                 khr_lights_punctual: Some(klp::KhrLightsPunctual {

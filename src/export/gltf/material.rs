@@ -17,12 +17,12 @@ use std::borrow::Cow;
 /// KHR_materials_specular where it is not white (the atmosphere's yellow; 0 for the
 /// ground, which had none), and the unlit sun as emission. Water was blended additively in
 /// the original, which glTF cannot say: BLEND is the closest.
-/// `maps`: the ground's (colour, normal) textures. The rings take colour and opacity from
-/// their texture (`ring`), blended, both sides drawn.
+/// `maps`: the ground's textures. The rings take colour and opacity from their texture
+/// (`ring`), blended, both sides drawn.
 pub(super) fn material(
     shell: Shell,
     params: &Params,
-    maps: Option<(json::Index<json::Texture>, json::Index<json::Texture>)>,
+    maps: Option<Maps>,
     ring: Option<json::Index<json::Texture>>,
 ) -> json::Material {
     let m = phong(shell, params);
@@ -43,6 +43,11 @@ pub(super) fn material(
     } else {
         None
     };
+    // The night lights: the baked emission at their intensity (KHR_materials_emissive_strength).
+    let emissive = maps.and_then(|m| m.emissive);
+    let strength = emissive.map(|_| json::extensions::material::EmissiveStrength {
+        emissive_strength: json::extensions::material::EmissiveStrengthFactor(params.night_lights),
+    });
     json::Material {
         alpha_cutoff: None,
         alpha_mode: Valid(if blend {
@@ -56,7 +61,7 @@ pub(super) fn material(
             base_color_factor: json::material::PbrBaseColorFactor([
                 base[0], base[1], base[2], m.opacity,
             ]),
-            base_color_texture: maps.map(|(c, _)| c).or(ring).map(|c| json::texture::Info {
+            base_color_texture: maps.map(|m| m.color).or(ring).map(|c| json::texture::Info {
                 index: c,
                 tex_coord: 0,
                 extensions: None,
@@ -68,19 +73,42 @@ pub(super) fn material(
             extensions: None,
             extras: None,
         },
-        normal_texture: maps.map(|(_, n)| json::material::NormalTexture {
-            index: n,
+        normal_texture: maps.map(|m| json::material::NormalTexture {
+            index: m.normal,
             scale: 1.0,
             tex_coord: 0,
             extensions: None,
             extras: None,
         }),
         occlusion_texture: None,
-        emissive_texture: None,
-        emissive_factor: json::material::EmissiveFactor(if m.unlit { base } else { [0.0; 3] }),
-        extensions: specular.map(|s| json::extensions::material::Material { specular: Some(s) }),
+        emissive_texture: emissive.map(|e| json::texture::Info {
+            index: e,
+            tex_coord: 0,
+            extensions: None,
+            extras: None,
+        }),
+        emissive_factor: json::material::EmissiveFactor(if m.unlit || emissive.is_some() {
+            if m.unlit { base } else { [1.0; 3] }
+        } else {
+            [0.0; 3]
+        }),
+        extensions: (specular.is_some() || strength.is_some()).then_some(
+            json::extensions::material::Material {
+                specular,
+                emissive_strength: strength,
+            },
+        ),
         extras: None,
     }
+}
+
+/// The ground's baked textures in the document: colour, normal and, with night lights,
+/// emission.
+#[derive(Clone, Copy)]
+pub(super) struct Maps {
+    pub color: json::Index<json::Texture>,
+    pub normal: json::Index<json::Texture>,
+    pub emissive: Option<json::Index<json::Texture>>,
 }
 
 impl Builder<'_> {
@@ -127,10 +155,7 @@ impl Builder<'_> {
 
     /// The ground's colour and normal maps: PNG images in the buffer, one sampler
     /// (trilinear, repeating around, clamped at the poles).
-    pub(super) fn textures(
-        &mut self,
-        t: &GroundTextures,
-    ) -> (json::Index<json::Texture>, json::Index<json::Texture>) {
+    pub(super) fn textures(&mut self, t: &GroundTextures) -> Maps {
         use json::texture::{MagFilter, MinFilter, WrappingMode};
         let sampler = self.root.push(json::texture::Sampler {
             mag_filter: Some(Valid(MagFilter::Linear)),
@@ -142,9 +167,13 @@ impl Builder<'_> {
             extras: None,
         });
         let mut texture = |name: &str, png: Vec<u8>| self.png_texture(name, png, sampler);
-        (
-            texture(crate::export::TEXTURE_NAMES[0], t.color_png.clone()),
-            texture(crate::export::TEXTURE_NAMES[1], t.normal_png.clone()),
-        )
+        Maps {
+            color: texture(crate::export::TEXTURE_NAMES[0], t.color_png.clone()),
+            normal: texture(crate::export::TEXTURE_NAMES[1], t.normal_png.clone()),
+            emissive: t
+                .emissive_png
+                .clone()
+                .map(|png| texture(crate::export::EMISSIVE_TEXTURE_NAME, png)),
+        }
     }
 }

@@ -18,7 +18,7 @@ use crate::material::phong;
 use crate::mesh::Mesh;
 use crate::params::Params;
 use crate::planet::Planet;
-use crate::scene::{CAMERA_FAR, CAMERA_FOV_Y_DEG, CAMERA_NEAR, CAMERA_POSITION, LIGHT_POSITION};
+use crate::scene::{CAMERA_FAR, CAMERA_FOV_Y_DEG, CAMERA_NEAR, CAMERA_POSITION, light_position};
 use crate::shell::Shell;
 use glam::{Mat4, Quat, Vec3};
 
@@ -57,7 +57,7 @@ pub fn layer<'a>(
         };
         mesh_common(&mut prim, shell, params);
         if shell.at_light() {
-            let t = LIGHT_POSITION.map(f64::from);
+            let t = light_position(params).map(f64::from);
             prim.attr("xformOp:translate", "double3", Value::Vec3d(t));
             prim.uniform(
                 "xformOpOrder",
@@ -67,7 +67,7 @@ pub fn layer<'a>(
         }
         root.children.push(prim);
     }
-    root.children.push(light());
+    root.children.push(light(light_position(params)));
     root.children.push(camera());
     let mut materials = Prim::new("materials", "Scope");
     for (shell, _) in planet.iter() {
@@ -300,9 +300,9 @@ fn material_path(shell: Shell) -> String {
 }
 
 /// The light: a DistantLight shining from `L` towards the origin (its local -Z).
-fn light() -> Prim<'static> {
+fn light(at: [f32; 3]) -> Prim<'static> {
     let mut prim = Prim::new("light", "DistantLight");
-    let l = Vec3::from(LIGHT_POSITION);
+    let l = Vec3::from(at);
     let rot = Quat::from_rotation_arc(Vec3::NEG_Z, (-l).normalize());
     let m = Mat4::from_rotation_translation(rot, l);
     prim.attr("inputs:angle", "float", Value::Float(0.53));
@@ -390,8 +390,15 @@ fn material(shell: Shell, params: &Params, maps: bool) -> Prim<'static> {
     } else {
         surface.attr("inputs:diffuseColor", "color3f", Value::Vec3f(base));
     }
+    let glow = maps && shell == Shell::Ground && params.night_lights > 0.0;
     if m.unlit {
         surface.attr("inputs:emissiveColor", "color3f", Value::Vec3f(base));
+    } else if glow {
+        surface.connect(
+            "inputs:emissiveColor",
+            "color3f",
+            format!("{path}/emissive_map.outputs:rgb"),
+        );
     }
     surface.attr("inputs:metallic", "float", Value::Float(0.0));
     if ring {
@@ -437,6 +444,18 @@ fn material(shell: Shell, params: &Params, maps: bool) -> Prim<'static> {
             &path,
             "repeat",
         ));
+        if glow {
+            // The night lights' baked emission at their intensity.
+            let k = params.night_lights;
+            mat.children.push(texture(
+                "emissive_map",
+                &texture_file(crate::export::EMISSIVE_TEXTURE_NAME),
+                "sRGB",
+                Some(([k, k, k, 1.0], [0.0; 4])),
+                &path,
+                "repeat",
+            ));
+        }
     } else if m.colored {
         mat.children
             .push(primvar_reader("vertex_color", "float3", "displayColor"));

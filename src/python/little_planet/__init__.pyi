@@ -98,6 +98,10 @@ class Params:
         ring_opacity: float = ...,
         ring_ringlets: float = ...,
         ring_gaps: int = ...,
+        sun_azimuth: float = ...,
+        night_lights: float = ...,
+        night_light_color: str = ...,
+        night_light_density: float = ...,
         segments: int = ...,
         sphere: Literal["uv", "ico"] = ...,
         normals: Literal["analytic", "average", "flat"] = ...,
@@ -186,6 +190,14 @@ class Params:
     """How much the seeded ringlets vary the rings' opacity and colour (0: even). (0 to 1; default 0.6; group Rings.)"""
     ring_gaps: int
     """Gaps in the rings (as Saturn's Cassini division), placed by the seed. (0 to 8; default 2; group Rings.)"""
+    sun_azimuth: float
+    """The sun's azimuth in degrees: the light turns this far about the planet's axis (+Y) from the original's place (0); 180 puts it behind the planet. (-180 to 180; default 0; group Lights.)"""
+    night_lights: float
+    """Night lights: how bright the warm points of light on the night side of the land are, where people would live (0 = none, the paper's; MODEL.md, 'Night lights'). (0 to 10; default 0; group Lights.)"""
+    night_light_color: str
+    """The night lights' colour. (a colour "#rrggbb"; default #ffc86e; group Lights.)"""
+    night_light_density: float
+    """How many places are lit, of those people would live in (0: none, 1: most). (0 to 1; default 0.5; group Lights.)"""
     segments: int
     """Segments of the base sphere: a UV sphere has segments x segments quads, (segments + 1)^2 vertices; an ico sphere about as many vertices. (3 to 65000; default 256; group Mesh.)"""
     sphere: Literal["uv", "ico"]
@@ -225,6 +237,9 @@ def export_usd(params: Params | dict[str, float | int | str] | None = None) -> b
 
 def bake(params: Params | dict[str, float | int | str] | None = None, width: int = 1024) -> tuple[bytes, bytes]:
     """The ground's colour and normal maps, width x width / 2, as PNG bytes: the maps `--texture` writes."""
+
+def night_texture(params: Params | dict[str, float | int | str] | None = None, width: int = 1024) -> bytes:
+    """The night lights' emission map, width x width / 2 RGB8 texels, row 0 north (sRGB display values; black where night_lights is 0): the pixels of the exports' ground_emissive.png."""
 
 def ring_texture(params: Params | dict[str, float | int | str] | None = None) -> bytes:
     """The rings' texture: 1024 RGBA8 texels from the inner edge out (colour as sRGB display values, straight opacity), the pixels of the exports' rings.png."""

@@ -220,7 +220,6 @@ impl GroundField {
         use palette::*;
         let k = R::splat;
         let c = cnoise3_r(q);
-        let half = k(0.5);
         let dim = k(1.0) - k(DIM) * c;
         if self.grey {
             return [(k(GREY) * dim).max(k(0.0)).min(k(1.0)); 3];
@@ -237,9 +236,7 @@ impl GroundField {
         let mut w_rock = band(ROCK_BAND, d, o, w, e);
         let mut w_snow = band(SNOW_BAND, d, o, w, e);
 
-        let p = self.pole_size;
-        let pd = smoothstep(k(0.5 - p), k(0.0), (half - t).abs()) + k(p / 2.0) * c;
-        let is_pole = k(p).gt(pd);
+        let is_pole = self.is_pole_r(c, t);
         let not_pole = k(1.0) - is_pole;
         w_sand = w_sand * not_pole;
         w_ground = w_ground * not_pole;
@@ -265,6 +262,35 @@ impl GroundField {
             col[1].max(zero).min(one),
             col[2].max(zero).min(one),
         ]
+    }
+}
+
+impl GroundField {
+    /// The pole rule: 1 where the ice cap is, at colour noise `c = cnoise3(q)` and pole
+    /// coordinate `t`, else 0.
+    #[inline(always)]
+    pub(crate) fn is_pole_r<R: Real>(&self, c: R, t: R) -> R {
+        let k = R::splat;
+        let p = self.pole_size;
+        let pd = smoothstep(k(0.5 - p), k(0.0), (k(0.5) - t).abs()) + k(p / 2.0) * c;
+        k(p).gt(pd)
+    }
+
+    /// The weight of the forest band (land neither sand, rock, snow nor ice: where the
+    /// night lights may be) at displaced point `q`, elevation `e`, pole coordinate `t`.
+    pub(crate) fn habitable(&self, q: [f32; 3], e: f32, t: f32) -> f32 {
+        let d = BAND_ALTITUDE;
+        let w = band(
+            palette::FOREST_BAND,
+            d,
+            self.sea_level,
+            palette::BLEND * d,
+            e,
+        );
+        if w == 0.0 {
+            return 0.0;
+        }
+        w * (1.0 - self.is_pole_r(cnoise3_r(q), t))
     }
 }
 

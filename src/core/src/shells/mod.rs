@@ -11,6 +11,7 @@ mod clouds;
 pub mod craters;
 pub(crate) mod field;
 mod ground;
+pub mod lights;
 mod looping;
 pub mod rings;
 mod sun;
