@@ -58,7 +58,7 @@ class Params:
 
     def __init__(
         self,
-        preset: Literal["default", "poles", "highlands", "moon", "ringed"] | None = None,
+        preset: Literal["default", "poles", "highlands", "moon", "ringed", "night", "twilight"] | None = None,
         *,
         temperature: float = ...,
         humidity: float = ...,
