@@ -169,6 +169,10 @@ fn field_normal(q: vec3<f32>, shell: u32) -> vec3<f32> {
     let f = view.fields;
     switch shell {
         case SHELL_GROUND: {
+            // A gas giant's ground is the sphere.
+            if view.gas.w > 0.5 {
+                return n;
+            }
             let p = n * PLANET_RADIUS;
             var e = 0.0;
             var g = vec3<f32>(0.0);
@@ -342,13 +346,70 @@ fn night_glow(q: vec3<f32>, e: f32, t: f32, n: vec3<f32>) -> vec3<f32> {
     return linear_to_srgb(min(srgb_to_linear(view.night.rgb) * w, vec3<f32>(1.0)));
 }
 
+fn gas_mix(a: vec3<f32>, b: vec3<f32>, w: f32) -> vec3<f32> {
+    return a + w * (b - a);
+}
+
+// The angle the gas giant's band at latitude phi has turned by at time tau.
+fn gas_drift(phi: f32, tau: f32) -> f32 {
+    return view.gas.z * GAS_DRIFT * tau * cos(2.0 * view.gas.x * phi);
+}
+
+// A gas giant's colour at unit direction n (untilted) at time tau, as `GasGiant::color_at`
+// computes it on the CPU (`shells::gas`, the prelude's GAS_*).
+fn gas_color_at(n: vec3<f32>, tau: f32) -> vec3<f32> {
+    let phi = asin(clamp(n.y, -1.0, 1.0));
+    let th = -gas_drift(phi, tau);
+    let s = sin(th);
+    let c = cos(th);
+    let x = vec3<f32>(n.x * c - n.z * s, n.y, n.x * s + n.z * c);
+    let k = GAS_WARP_FREQUENCY * vec3<f32>(x.x, GAS_STRETCH * x.y, x.z) + view.gas_offset.xyz;
+    let k2 = 2.0 * k + vec3<f32>(5.2, 1.3, 7.7);
+    let warped = phi + view.gas.y * GAS_WARP * (snoise3_grad(k).x + 0.5 * snoise3_grad(k2).x);
+    let band = cos(view.gas.x * warped);
+    let profile = ((1.0 - GAS_PROFILE) + GAS_PROFILE * cos(warped)) * band * band;
+    var col = gas_mix(view.gas_belt.rgb, view.gas_zone.rgb, profile);
+    let lambda = atan2(n.z, n.x);
+    let count = u32(view.gas_zone.w);
+    for (var i = 0u; i < count; i++) {
+        let st = view.storms[i];
+        let centre = st.y + gas_drift(st.x, tau);
+        let pi = 3.14159265358979;
+        let dl = (lambda - centre + pi) - floor((lambda - centre + pi) / (2.0 * pi)) * (2.0 * pi) - pi;
+        let e = dl * cos(st.x);
+        let u = phi - st.x;
+        let d = length(vec2<f32>(e / GAS_OVAL, u)) / st.z;
+        if d < 1.0 {
+            let arm = cos(GAS_ARMS * d - 2.0 * st.w * atan2(u, e));
+            col = gas_mix(col, view.gas_storm.rgb, sstep(1.0, 0.3, d) * (0.7 + 0.3 * arm));
+        }
+    }
+    return col;
+}
+
+// The gas giant's colour at untilted point q now: the loop's two windows where it has them.
+fn gas_color(q: vec3<f32>) -> vec3<f32> {
+    let n = normalize(q);
+    let t = view.gas_time;
+    let a = gas_color_at(n, t.x);
+    if t.w == 0.0 {
+        return a;
+    }
+    return (t.z * a + t.w * gas_color_at(n, t.y)) / (t.z + t.w);
+}
+
 // Ground: the per-pixel colour times ambient 0.1 plus the unclamped diffuse dot(l, n), no
 // specular; the night lights added on the night side.
 @fragment
 fn fs_ground(v: VsOut) -> @location(0) vec4<f32> {
     let n = shading_normal(v, SHELL_GROUND);
     let m = view.materials[SHELL_GROUND];
-    let col = ground_color(untilt(v.q), v.aux.x, v.aux.y);
+    var col: vec3<f32>;
+    if view.gas.w > 0.5 {
+        col = gas_color(untilt(v.q));
+    } else {
+        col = ground_color(untilt(v.q), v.aux.x, v.aux.y);
+    }
     let lit = dot(light_dir(v.q), n) * ring_shadow(v.q);
     let glow = night_glow(v.q, v.aux.x, v.aux.y, n);
     return output(col * (m.ambient.rgb + m.diffuse.rgb * lit) + glow, m.ambient.a);

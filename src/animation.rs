@@ -145,7 +145,11 @@ impl Animation {
     /// animated shell's `frame_bytes_per_vertex`. An upper estimate, to refuse what
     /// cannot fit.
     pub fn estimate_bytes(&self, params: &Params) -> u64 {
-        let per_vertex: u64 = Shell::ANIMATED.map(frame_bytes_per_vertex).iter().sum();
+        let per_vertex: u64 = params
+            .moving_shells()
+            .iter()
+            .map(frame_bytes_per_vertex)
+            .sum();
         self.frame_count() as u64 * base_vertices(params.segments) * per_vertex
     }
 
@@ -185,12 +189,14 @@ pub fn frame_name(shell: Shell, k: usize) -> String {
 
 /// At most how many bytes a frame of `shell` takes per base-sphere vertex: the water's
 /// vertices (position and normal, 24 bytes each), the clouds' (at most about as many
-/// again with their indices); nothing for a shell that does not move.
+/// again with their indices), a drifting gas giant's ground (and its colour); nothing for a
+/// shell that does not move.
 const fn frame_bytes_per_vertex(shell: Shell) -> u64 {
     match shell {
         Shell::Water => 24,
         Shell::Clouds => 32,
-        Shell::Ground | Shell::Atmosphere | Shell::Rings | Shell::Sun => 0,
+        Shell::Ground => 36,
+        Shell::Atmosphere | Shell::Rings | Shell::Sun => 0,
     }
 }
 
@@ -202,6 +208,8 @@ pub struct MeshInfo {
     pub indices: usize,
     pub bounds: ([f32; 3], [f32; 3]),
     pub texcoords: bool,
+    /// Whether it has vertex colours (a gas giant's ground).
+    pub colors: bool,
     /// Whether the frame's triangles and texture coordinates are the base sphere's own,
     /// which every such frame shares (the water, unless its normals are flat and unweld it).
     pub base_topology: bool,
@@ -215,6 +223,7 @@ impl MeshInfo {
             indices: m.indices.len(),
             bounds: m.bounds(),
             texcoords: m.texcoords.is_some(),
+            colors: m.colors.is_some(),
             base_topology: std::sync::Arc::ptr_eq(&m.indices, &base.indices)
                 && match (&m.texcoords, &base.uv) {
                     (Some(a), Some(b)) => std::sync::Arc::ptr_eq(a, b),
@@ -238,14 +247,10 @@ pub struct Frames {
     /// The base sphere every frame is displaced from: its triangles and texture
     /// coordinates are the water frames' own.
     pub base: BaseSphere,
-    /// Per frame: each animated shell's counts and bounds, in [`Shell::ANIMATED`] order.
-    pub info: Vec<[MeshInfo; Shell::ANIMATED_COUNT]>,
-}
-
-/// The slot of a shell in [`Frames::info`]: its place in [`Shell::ANIMATED`]; `None` for a
-/// shell that is not animated.
-fn slot(shell: Shell) -> Option<usize> {
-    Shell::ANIMATED.iter().position(|&s| s == shell)
+    /// The shells that move (`Params::moving_shells`), in [`Shell::ALL`] order.
+    pub shells: Vec<Shell>,
+    /// Per frame: each moving shell's counts and bounds, in `shells` order.
+    pub info: Vec<Vec<MeshInfo>>,
 }
 
 impl Frames {
@@ -256,14 +261,18 @@ impl Frames {
             animation,
             start: params.clone(),
             base: BaseSphere::new(params.sphere, params.segments),
+            shells: params.moving_shells().iter().collect(),
             info: Vec::new(),
         };
-        let info: Vec<[MeshInfo; Shell::ANIMATED_COUNT]> = (0..animation.frame_count())
+        let info: Vec<Vec<MeshInfo>> = (0..animation.frame_count())
             .into_par_iter()
             .map(|k| {
                 let meshes = f.frame(k);
                 progress(k);
-                meshes.each_ref().map(|(_, m)| MeshInfo::of(m, &f.base))
+                meshes
+                    .iter()
+                    .map(|(_, m)| MeshInfo::of(m, &f.base))
+                    .collect()
             })
             .collect();
         f.info = info;
@@ -272,7 +281,7 @@ impl Frames {
 
     /// Whether `shell` is animated here, and its frames' counts.
     pub fn info_of(&self, shell: Shell) -> Option<impl Iterator<Item = &MeshInfo>> {
-        let s = slot(shell)?;
+        let s = self.shells.iter().position(|&s| s == shell)?;
         Some(self.info.iter().map(move |i| &i[s]))
     }
 
@@ -292,10 +301,13 @@ impl Frames {
         build(shell, &self.frame_params(k), &self.base)
     }
 
-    /// Frame `k`'s animated shells, in [`Shell::ANIMATED`] order.
-    pub fn frame(&self, k: usize) -> [(Shell, Mesh); Shell::ANIMATED_COUNT] {
+    /// Frame `k`'s moving shells, in [`Frames::shells`] order.
+    pub fn frame(&self, k: usize) -> Vec<(Shell, Mesh)> {
         let p = self.frame_params(k);
-        Shell::ANIMATED.map(|shell| (shell, build(shell, &p, &self.base)))
+        self.shells
+            .iter()
+            .map(|&shell| (shell, build(shell, &p, &self.base)))
+            .collect()
     }
 
     /// Frames `ks` of `shell`, built in parallel.

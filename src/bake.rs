@@ -204,7 +204,7 @@ pub fn bake_ground(params: &Params, ground: &Mesh, width: u32) -> GroundTextures
     let rows_per_band = (BAND_TEXELS / width as usize).max(1);
     for y0 in (0..height).step_by(rows_per_band) {
         let y1 = (y0 + rows_per_band as u32).min(height);
-        let (coords, mesh) = texel_band(&field, y0..y1, width);
+        let (coords, mesh) = texel_band(params, &field, y0..y1, width);
         let start = y0 as usize * width as usize * 3;
         let end = y1 as usize * width as usize * 3;
         let colors = mesh.colors.as_ref().expect("the ground has colours");
@@ -253,6 +253,7 @@ pub fn bake_ground(params: &Params, ground: &Mesh, width: u32) -> GroundTextures
 /// The texel centres' `(u, t)` of rows `rows` of a `width` x `width / 2` map, and the ground
 /// displaced at their points (untilted), as the mesh's vertices are.
 fn texel_band(
+    params: &Params,
     field: &GroundField,
     rows: std::ops::Range<u32>,
     width: u32,
@@ -265,7 +266,14 @@ fn texel_band(
         coords.iter().map(|&(u, t)| uv_direction(u, t)).collect(),
         coords.iter().map(|&(_, t)| t as f32).collect(),
     );
-    let mesh = displace_ground(&band, field);
+    let mesh = match crate::shells::gas::GasGiant::of(params) {
+        Some(gas) => {
+            let mut m = Mesh::empty("ground");
+            gas.paint_into(&band, &mut m);
+            m
+        }
+        None => displace_ground(&band, field),
+    };
     (coords, mesh)
 }
 
@@ -298,7 +306,7 @@ pub fn bake_night(params: &Params, width: u32) -> Vec<u8> {
     let rows_per_band = (BAND_TEXELS / width as usize).max(1);
     for y0 in (0..height).step_by(rows_per_band) {
         let y1 = (y0 + rows_per_band as u32).min(height);
-        let (coords, mesh) = texel_band(&field, y0..y1, width);
+        let (coords, mesh) = texel_band(params, &field, y0..y1, width);
         let range = y0 as usize * width as usize * 3..y1 as usize * width as usize * 3;
         emission(&lights, &field, &mesh, &coords, &mut out[range]);
     }

@@ -102,8 +102,11 @@ impl Ty {
             Ty::Shells => "Planet".into(),
             Ty::Frame => format!(
                 "{{ {} }}",
-                Shell::ANIMATED
+                Shell::ALL
+                    .iter()
+                    .filter(|s| s.is_animated() || **s == Shell::Ground)
                     .map(|s| format!("{}?: Shell;", s.name()))
+                    .collect::<Vec<_>>()
                     .join(" ")
             ),
             Ty::Bytes => "Uint8Array".into(),
@@ -297,8 +300,9 @@ pub const CALLS: &[Call] = &[
             opt("fps", Ty::Float, FPS),
         ],
         Ty::Frame,
-        "The animated shells ({ANIMATED_SHELLS}, those switched on) of frame `frame` of \
-         `planet export --animate` at `fps`, keyed by name, bit for bit.",
+        "The moving shells ({ANIMATED_SHELLS}, those switched on, and a gas giant's ground \
+         while its bands drift) of frame `frame` of `planet export --animate` at `fps`, keyed \
+         by name, bit for bit.",
     ),
     both(
         "frame_time",

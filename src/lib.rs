@@ -51,6 +51,7 @@ pub use little_planet_core::{noise, params};
 pub use error::{ExportError, RenderError};
 pub use little_planet_core::{
     Mesh, NormalMethod, Octaves, ParamError, Params, Preset, Shared, Shell, ShellSet, SphereKind,
+    Surface,
 };
 pub use planet::Planet;
 

@@ -213,13 +213,15 @@ def rebuild(root, names, scene, params, record=True):
 def changes(root, params):
     """What in `params` differs from the parameters the planet was built with (everything
     when nothing was built yet): the shells to rebuild, always with the water and clouds,
-    which move every frame; and whether a shading input (a colour, an opacity: a parameter
+    which move every frame (and a gas giant's drifting ground); and whether a shading input (a colour, an opacity: a parameter
     that rebuilds no shell) changed, so that the materials must follow."""
     try:
         built = json.loads(root.get("little_planet_built", "{}"))
     except ValueError:
         built = {}
     names = set(lp.ANIMATED)
+    if params["surface"] == "gas" and params["gas_drift"] > 0:
+        names.add("ground")  # a gas giant's bands drift with time
     if built.get("exact_normals", True) != root.little_planet.exact_normals:
         names.update(lp.SHELLS)
     shading = False

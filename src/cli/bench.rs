@@ -10,7 +10,7 @@ use little_planet::peers;
 use little_planet::shells::{GroundField, PLANET_RADIUS};
 use little_planet::simd::{self, Isa, Variant, with_isa};
 use little_planet::sphere::{BaseSphere, uv_sphere};
-use little_planet::{Params, Planet, shells};
+use little_planet::{Params, Planet, Preset, shells};
 use serde_json::json;
 use std::time::Instant;
 
@@ -130,6 +130,10 @@ struct ShellTimes {
     ground_1024: f64,
     /// The same ground with the moon's 400 craters.
     craters_1024: f64,
+    /// A gas giant's ground (`ringed`'s bands and storms) at 1024 segments.
+    gas_1024: f64,
+    /// The night lights' 2048 x 1024 map (`night`), as the add-on bakes it.
+    night_2048: f64,
     /// The viewer's per-frame update: water and clouds, buffers kept between frames.
     frame_256: f64,
     export_default: f64,
@@ -146,7 +150,14 @@ fn shell_times() -> ShellTimes {
         ..p1024.clone()
     };
     // Alternated, so that both see the same machine.
+    let gas = Params {
+        segments: 1024,
+        ..Preset::Ringed.params()
+    };
+    let night = Preset::Night.params();
     let (mut ground_1024, mut craters_1024) = (f64::INFINITY, f64::INFINITY);
+    let gas_1024 = best(3, || shells::build(Shell::Ground, &gas, &base1024)) * 1e3;
+    let night_2048 = best(2, || little_planet::bake::bake_night(&night, 2048)) * 1e3;
     for _ in 0..5 {
         ground_1024 =
             ground_1024.min(best(1, || shells::build(Shell::Ground, &p1024, &base1024)) * 1e3);
@@ -175,6 +186,8 @@ fn shell_times() -> ShellTimes {
     ShellTimes {
         ground_1024,
         craters_1024,
+        gas_1024,
+        night_2048,
         frame_256,
         export_default,
     }
@@ -201,6 +214,8 @@ fn print_json(isa: Isa, rows: &[Row], chosen: &[(Family, &choice::Choice)], t: &
             "chosen": chosen,
             "ground_1024_ms": t.ground_1024,
             "ground_1024_400_craters_ms": t.craters_1024,
+            "gas_giant_1024_ms": t.gas_1024,
+            "night_lights_map_2048_ms": t.night_2048,
             "frame_256_ms": t.frame_256,
             "export_default_ms": t.export_default,
         })
@@ -247,6 +262,11 @@ fn print_table(isa: Isa, rows: &[Row], chosen: &[(Family, &choice::Choice)], t: 
     println!(
         "  the same, 400 craters             {:8.1} ms",
         t.craters_1024
+    );
+    println!("  gas giant ground, 1024           {:8.1} ms", t.gas_1024);
+    println!(
+        "  night lights map, 2048 x 1024     {:8.1} ms",
+        t.night_2048
     );
     println!("  water + clouds frame, 256        {:8.2} ms", t.frame_256);
     println!(

@@ -193,13 +193,14 @@ pub fn scene_of(
     textures: bool,
     shells: crate::shell::ShellSet,
 ) -> Scene {
+    let moving = params.moving_shells();
     let shells = Shell::ALL
         .iter()
         .filter(|&&s| shells.has(s))
         .map(|&s| {
             let m = phong(s, params);
             let objects: Vec<String> = match animation {
-                Some(a) if s.is_animated() => {
+                Some(a) if moving.has(s) => {
                     (0..a.frame_count()).map(|k| frame_name(s, k)).collect()
                 }
                 _ => vec![s.name().to_string()],
@@ -209,7 +210,7 @@ pub fn scene_of(
                 objects,
                 location: s.at_light().then_some(light_position(params)),
                 casts_shadow: s.casts_shadow(),
-                animated: s.is_animated(),
+                animated: moving.has(s),
                 topology_changes: s.changes_topology(),
                 material: SceneMaterial {
                     ambient: m.ambient,

@@ -405,7 +405,7 @@ pub const CRATERS_FILE: &str = "craters.json";
 /// vector), radius (unit-sphere lengths), floor and smoothness, in catalogue order, so that
 /// a reader can evaluate MODEL.md's formula ("Craters"). `None` without craters.
 pub fn crater_catalogue(params: &Params) -> Option<serde_json::Value> {
-    if params.craters == 0 {
+    if params.craters == 0 || params.surface == crate::Surface::Gas {
         return None;
     }
     let craters: Vec<serde_json::Value> = crate::shells::craters::catalogue(params)

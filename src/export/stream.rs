@@ -26,6 +26,8 @@ pub enum Attr {
     Texcoords,
     /// USD's `(s, t)`: the texture coordinates as the mesh holds them.
     St,
+    /// The linear vertex colours (a gas giant's ground).
+    Colors,
     /// In the width [`IndexWidth::for_vertices`] chose.
     Indices(IndexWidth),
     /// USD's `faceVertexCounts`: 3 per triangle, as i32.
@@ -59,6 +61,7 @@ fn attr_bytes(mesh: &Mesh, attr: Attr) -> Vec<u8> {
             let uv = mesh.texcoords.as_ref().map_or(&[][..], |t| &t[..]);
             f32_bytes(uv).into_owned()
         }
+        Attr::Colors => f32_bytes(mesh.colors.as_deref().unwrap_or(&[])).into_owned(),
         Attr::Indices(width) => width.bytes(&mesh.indices).into_owned(),
         Attr::FaceCounts => std::iter::repeat_n(3i32.to_le_bytes(), mesh.triangle_count())
             .flatten()

@@ -322,7 +322,8 @@ fn frame_time_of(params: Option<&Bound<'_, PyAny>>, frame: f64, fps: f64) -> PyR
     Ok(p.time)
 }
 
-/// `frame(params, frame, fps=DEFAULT_FPS)`: the animated shells of animation frame `frame`,
+/// `frame(params, frame, fps=DEFAULT_FPS)`: the moving shells of animation frame `frame` (the
+/// water and clouds, and a drifting gas giant's ground),
 /// exactly as frame `frame` of `planet export --animate` (same parameters, same fps), as a
 /// dict of meshes keyed by name in `ANIMATED` order. The GIL is released while Rust builds
 /// them, side by side.
@@ -337,7 +338,8 @@ fn frame<'py>(
     let p = frame_params(&params_of(params)?, frame, fps).map_err(value_error)?;
     let meshes: Vec<(Shell, Mesh)> = py.detach(|| {
         let base = base_sphere(&p);
-        Shell::ANIMATED
+        let moving: Vec<Shell> = p.moving_shells().iter().collect();
+        moving
             .par_iter()
             .filter(|&&shell| p.shells().has(shell))
             .map(|&shell| (shell, build_shell(shell, &p, &base)))

@@ -12,6 +12,7 @@ use crate::params::Params;
 use crate::planet::Planet;
 use crate::scene::OrbitCamera;
 use crate::shell::{PerShell, Shell};
+use crate::shells::gas::{GasGiant, consts::MAX_STORMS};
 use crate::shells::lights::NightLights;
 use crate::shells::rings::{self, RING_TEXELS};
 use crate::shells::{BAND_ALTITUDE, CloudField, GroundField, OCTAVES, Tilt, WaterField};
@@ -56,6 +57,19 @@ uniform_struct! {
         night_towns: [f32; 4],
         /// xyz: the regions' noise offset.
         night_regions: [f32; 4],
+        /// A gas giant (`shells::gas`): x: bands, y: turbulence, z: drift; w: 1 where the
+        /// surface is gas.
+        gas: [f32; 4],
+        /// rgb: the zones' colour (display values); w: the number of storms.
+        gas_zone: [f32; 4],
+        gas_belt: [f32; 4],
+        gas_storm: [f32; 4],
+        /// xyz: the wave noise's offset.
+        gas_offset: [f32; 4],
+        /// x, y: the loop's two window times (x alone without a loop); z, w: their weights.
+        gas_time: [f32; 4],
+        /// Per storm: latitude, longitude, radius, spin.
+        storms: [[f32; 4]; MAX_STORMS],
         /// x: the shading mode (`SHADING_*`); y: 1 if the target is sRGB.
         modes: [u32; 4],
         /// rgba: wireframe colour.
@@ -84,6 +98,7 @@ pub struct Look {
     /// The light's position (`scene::light_position`).
     pub light: [f32; 3],
     pub night_lights: Option<NightLights>,
+    pub gas: Option<GasGiant>,
 }
 
 impl Look {
@@ -103,6 +118,7 @@ impl Look {
             },
             light: crate::scene::light_position(params),
             night_lights: NightLights::of(params),
+            gas: GasGiant::of(params),
         }
     }
 }
@@ -540,6 +556,32 @@ impl Renderer {
                 ],
                 None => [0.0; 4],
             },
+            gas: match &look.gas {
+                Some(g) => [g.bands, g.turbulence, g.drift, 1.0],
+                None => [0.0; 4],
+            },
+            gas_zone: look.gas.as_ref().map_or([0.0; 4], |g| {
+                [g.zone[0], g.zone[1], g.zone[2], g.storms.len() as f32]
+            }),
+            gas_belt: look
+                .gas
+                .as_ref()
+                .map_or([0.0; 4], |g| [g.belt[0], g.belt[1], g.belt[2], 0.0]),
+            gas_storm: look
+                .gas
+                .as_ref()
+                .map_or([0.0; 4], |g| [g.storm[0], g.storm[1], g.storm[2], 0.0]),
+            gas_offset: look
+                .gas
+                .as_ref()
+                .map_or([0.0; 4], |g| [g.offset[0], g.offset[1], g.offset[2], 0.0]),
+            gas_time: look.gas.as_ref().map_or([0.0; 4], GasGiant::time_windows),
+            storms: std::array::from_fn(|i| {
+                look.gas
+                    .as_ref()
+                    .and_then(|g| g.storms.get(i))
+                    .map_or([0.0; 4], |s| [s.latitude, s.longitude, s.radius, s.spin])
+            }),
             modes: [
                 view.shading.code(),
                 if self.format.is_srgb() {

@@ -14,7 +14,7 @@ use crate::color::srgb;
 use crate::keyword::Keyword;
 use crate::shell::Shell;
 use crate::shells::{CLOUD_RADIUS, OCTAVE_WEIGHTS, OCTAVES, PLANET_RADIUS};
-use crate::shells::{lights, palette};
+use crate::shells::{gas, lights, palette};
 use std::fmt::Write;
 
 /// A Rust type with a WGSL uniform counterpart of the same size and layout.
@@ -152,6 +152,7 @@ pub fn constants() -> String {
     for (prefix, table) in [
         ("GROUND", &palette::ALL[..]),
         ("LIGHTS", &lights::consts::ALL[..]),
+        ("GAS", &gas::consts::ALL[..]),
     ] {
         for &(name, values) in table {
             constant(&mut s, prefix, name, values);

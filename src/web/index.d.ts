@@ -52,6 +52,8 @@ export interface Params {
   clouds: "on" | "off";
   /** The atmosphere shell: on (the paper's) or off (an airless world). (Worlds; one of on, off; default on) */
   atmosphere: "on" | "off";
+  /** The surface: rock (the paper's) or gas (a giant: no relief and no sea, its colour in latitude bands and storms that drift with time; the group Giant). (Worlds; one of rock, gas; default rock) */
+  surface: "rock" | "gas";
   /** The ground's colours: earth (the paper's bands) or grey (a moon's). (Worlds; one of earth, grey; default earth) */
   palette: "earth" | "grey";
   /** Craters on the ground (0 = none, the paper's), with the shape of Lague's Solar-System; centres and sizes drawn from the seed (MODEL.md, "Craters"). (Worlds; 0 to 10000; default 0) */
@@ -92,6 +94,20 @@ export interface Params {
   night_light_color: string;
   /** How many places are lit, of those people would live in (0: none, 1: most). (Lights; 0 to 1; default 0.5) */
   night_light_density: number;
+  /** A gas giant's light bands (zones) from pole to pole (MODEL.md, "Gas giants"). (Giant; 1 to 40; default 7) */
+  gas_bands: number;
+  /** The zones' colour. (Giant; a colour "#rrggbb"; default #e8d5b0) */
+  gas_zone_color: string;
+  /** The belts' colour, between the zones. (Giant; a colour "#rrggbb"; default #a86e48) */
+  gas_belt_color: string;
+  /** The storms' colour. (Giant; a colour "#rrggbb"; default #c45a3c) */
+  gas_storm_color: string;
+  /** How far the bands' edges wave (0: straight bands). (Giant; 0 to 3; default 0.6) */
+  gas_turbulence: number;
+  /** Storms: oval swirls of a few degrees, placed by the seed. (Giant; 0 to 16; default 3) */
+  gas_storms: number;
+  /** How fast the bands drift with time, each at its own speed and direction (0: still). (Giant; 0 to 10; default 1) */
+  gas_drift: number;
   /** Segments of the base sphere: a UV sphere has segments x segments quads, (segments + 1)^2 vertices; an ico sphere about as many vertices. (Mesh; 3 to 65000; default 256) */
   segments: number;
   /** Base sphere: uv (the original's, with poles and a seam) or ico (geodesic, none). (Mesh; one of uv, ico; default uv) */
@@ -168,8 +184,8 @@ export function toml(params?: Partial<Params>): string;
 /** The planet's shells (all, or those named), keyed by name, as `planet export` builds them; a shell switched off (`water`, `clouds`, `atmosphere`) is left out. */
 export function build(params?: Partial<Params>, shells?: ShellName[]): Planet;
 
-/** The animated shells (water, clouds, those switched on) of frame `frame` of `planet export --animate` at `fps`, keyed by name, bit for bit. (`fps` omitted: `defaultFps()`) */
-export function frame(params: Partial<Params> | undefined, frame: number, fps?: number): { water?: Shell; clouds?: Shell; };
+/** The moving shells (water, clouds, those switched on, and a gas giant's ground while its bands drift) of frame `frame` of `planet export --animate` at `fps`, keyed by name, bit for bit. (`fps` omitted: `defaultFps()`) */
+export function frame(params: Partial<Params> | undefined, frame: number, fps?: number): { ground?: Shell; water?: Shell; clouds?: Shell; };
 
 /** The time tau of frame `frame` of `planet export --animate` at `fps`: time + 4 frame / fps. (`fps` omitted: `defaultFps()`) */
 export function frameTime(params: Partial<Params> | undefined, frame: number, fps?: number): number;

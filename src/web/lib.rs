@@ -130,7 +130,8 @@ pub fn build(values: JsValue, shells: Option<Vec<String>>) -> Result<Object, JsV
     ))
 }
 
-/// `frame(values, k, fps = defaultFps())`: the animated shells (water, clouds) of frame `k` of `planet
+/// `frame(values, k, fps = defaultFps())`: the moving shells (water, clouds, a drifting gas
+/// giant's ground) of frame `k` of `planet
 /// export --animate` with these parameters at `fps` frames a second.
 #[wasm_bindgen]
 pub fn frame(values: JsValue, k: f64, fps: Option<f64>) -> Result<Object, JsValue> {
@@ -138,8 +139,8 @@ pub fn frame(values: JsValue, k: f64, fps: Option<f64>) -> Result<Object, JsValu
     let p = frame_params(&params_of(&values)?, k, fps).map_err(error)?;
     let base = little_planet::sphere::BaseSphere::new(p.sphere, p.segments);
     Ok(shells_object(
-        Shell::ANIMATED
-            .into_iter()
+        p.moving_shells()
+            .iter()
             .filter(|&s| p.shells().has(s))
             .map(|s| (s, little_planet::shells::build(s, &p, &base))),
     ))

@@ -81,7 +81,8 @@ fn the_addon_builds_animates_saves_reopens_and_renders_the_planet() {
     };
     let frames = Frames::new(&params, Animation::new(1.0, 24, false).unwrap(), |_| {});
     for f in [1usize, 2, 4] {
-        let [(_, water), (_, clouds)] = frames.frame(f - 1);
+        let [(_, water), (_, clouds)]: [(little_planet::Shell, little_planet::Mesh); 2] =
+            frames.frame(f - 1).try_into().unwrap();
         assert_eq!(
             f32s(&dir.join(format!("water_{f}.bin"))),
             water.positions.concat(),
@@ -165,6 +166,11 @@ fn the_addon_builds_animates_saves_reopens_and_renders_the_planet() {
         serde_json::json!([[], at(0.0)]),
         "night_lights=0: {r}"
     );
+    assert_eq!(
+        r["gas"],
+        serde_json::json!([[300.0], true, true]),
+        "surface=gas: a sphere, no water, bands that drift from frame to frame: {r}"
+    );
     for shell in ["atmosphere", "clouds", "ground", "sun", "water"] {
         assert!(
             r["materials"]
@@ -184,7 +190,8 @@ fn the_addon_builds_animates_saves_reopens_and_renders_the_planet() {
         .arg("--")
         .arg(&dir);
     run(cmd);
-    let [(_, water), (_, clouds)] = frames.frame(0);
+    let [(_, water), (_, clouds)]: [(little_planet::Shell, little_planet::Mesh); 2] =
+        frames.frame(0).try_into().unwrap();
     assert_eq!(
         f32s(&dir.join("water_reopened.bin")),
         water.positions.concat()

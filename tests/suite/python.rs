@@ -85,7 +85,7 @@ fn build_and_frame_give_the_librarys_meshes_bit_for_bit() {
         Animation::new(1.0, 30, false).unwrap(),
         |_| {},
     );
-    let [(_, w), (_, c)] = frames.frame(5);
+    let [(_, w), (_, c)]: [(Shell, little_planet::Mesh); 2] = frames.frame(5).try_into().unwrap();
     assert_eq!(
         f32s(&std::fs::read(dir.join("w5.pos")).unwrap()),
         w.positions.concat()

@@ -716,3 +716,172 @@ fn night_lights_show_on_the_night_side_only_in_cycles() {
     assert_eq!(day, 0, "lit pixels on the day side: {lit:?}");
     std::fs::remove_dir_all(&dir).unwrap();
 }
+
+/// A bare gas giant: no clouds, air or storms, waving bands, 128 segments.
+const GAS_PLAIN: [&str; 12] = [
+    "--set",
+    "surface=gas",
+    "--set",
+    "clouds=off",
+    "--set",
+    "atmosphere=off",
+    "--set",
+    "gas_storms=0",
+    "--set",
+    "gas_turbulence=1",
+    "--segments",
+    "128",
+];
+
+/// Each latitude ring of a ground's vertices (by its height), its colours in the order of
+/// longitude: what a gas giant's bands are measured on.
+fn rings_of(positions: &[[f32; 3]], colors: &[[f32; 3]]) -> Vec<(f64, Vec<[f32; 3]>)> {
+    let mut rings: std::collections::BTreeMap<i64, Vec<(f64, [f32; 3])>> = Default::default();
+    for (p, c) in positions.iter().zip(colors) {
+        let r = dot(p.map(f64::from), p.map(f64::from)).sqrt();
+        let y = p[1] as f64 / r;
+        if y.abs() > 0.97 {
+            continue; // the pole fans: a few vertices each
+        }
+        let lon = (p[2] as f64).atan2(p[0] as f64);
+        rings
+            .entry((y * 1e4).round() as i64)
+            .or_default()
+            .push((lon, *c));
+    }
+    rings
+        .into_iter()
+        .map(|(y, mut v)| {
+            v.sort_by(|a, b| a.0.total_cmp(&b.0));
+            // The seam's two copies of a vertex: keep one.
+            v.dedup_by(|a, b| (a.0 - b.0).abs() < 1e-9);
+            (
+                (y as f64 / 1e4).asin(),
+                v.into_iter().map(|(_, c)| c).collect(),
+            )
+        })
+        .collect()
+}
+
+/// The ground's positions and colours of node `name` of the `.glb` at `path`.
+fn glb_ground(path: &std::path::Path, name: &str) -> (Vec<[f32; 3]>, Vec<[f32; 3]>) {
+    let (doc, buffers, _) = gltf::import(path).unwrap();
+    let node = doc
+        .nodes()
+        .find(|n| n.name() == Some(name))
+        .unwrap_or_else(|| panic!("no node {name}"));
+    let prim = node.mesh().unwrap().primitives().next().unwrap();
+    let r = prim.reader(|b| Some(&buffers[b.index()]));
+    let positions = r.read_positions().unwrap().collect();
+    let colors = r.read_colors(0).expect("COLOR_0").into_rgb_f32().collect();
+    (positions, colors)
+}
+
+fn color_distance(a: [f32; 3], b: [f32; 3]) -> f64 {
+    (0..3)
+        .map(|i| (a[i] - b[i]) as f64 * (a[i] - b[i]) as f64)
+        .sum()
+}
+
+/// A gas giant's colour varies across latitude far more than along it: the mean squared
+/// colour gradient across the rings (between neighbouring rings, per radian) is many times
+/// the gradient along them (between neighbours on a ring, per radian of arc).
+#[test]
+fn a_gas_giants_colour_varies_across_latitude_far_more_than_along_it() {
+    let dir = common::temp_dir("worlds-gas");
+    let mut args = vec!["export", "--format", "glb", "--out", "."];
+    args.extend(GAS_PLAIN);
+    let o = common::planet(&dir, &args);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let (positions, colors) = glb_ground(&dir.join("planet.glb"), "ground");
+    assert!(
+        positions
+            .iter()
+            .all(|p| (dot(p.map(f64::from), p.map(f64::from)).sqrt() - 300.0).abs() < 1e-3),
+        "a gas giant's ground is the sphere of radius 300"
+    );
+    let rings = rings_of(&positions, &colors);
+    let (mut across, mut along, mut pairs) = (0.0, 0.0, 0);
+    for w in rings.windows(2) {
+        let ((phi0, a), (phi1, b)) = (&w[0], &w[1]);
+        let n = a.len();
+        assert_eq!(n, b.len(), "a UV sphere's rings have one vertex count");
+        let dlat = phi1 - phi0;
+        let dlon = std::f64::consts::TAU / n as f64 * phi0.cos();
+        for j in 0..n {
+            across += color_distance(a[j], b[j]) / (dlat * dlat);
+            along += color_distance(a[j], a[(j + 1) % n]) / (dlon * dlon);
+            pairs += 1;
+        }
+    }
+    let (across, along) = (across / pairs as f64, along / pairs as f64);
+    eprintln!(
+        "{} rings: mean squared gradient across latitude {across:.4}, along it {along:.4}",
+        rings.len()
+    );
+    assert!(rings.len() > 100, "{} rings", rings.len());
+    assert!(across > 10.0 * along, "across {across}, along {along}");
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+/// With `--animate` a gas giant's bands drift, each at its own speed: every ring of the last
+/// frame is the first frame's ring turned by `theta(phi) = gas_drift DRIFT tau cos(2 bands
+/// phi)` (MODEL.md), so rings at different latitudes turn by different angles.
+#[test]
+fn an_animated_gas_giants_bands_drift_at_their_own_speeds() {
+    let dir = common::temp_dir("worlds-gas-drift");
+    let mut args = vec![
+        "export",
+        "--format",
+        "glb",
+        "--animate",
+        "10",
+        "--fps",
+        "1",
+        "--out",
+        ".",
+    ];
+    args.extend(GAS_PLAIN);
+    let o = common::planet(&dir, &args);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let glb = dir.join("planet.glb");
+    let first = glb_ground(&glb, "ground_0001");
+    let last = glb_ground(&glb, "ground_0011");
+    assert_eq!(first.0, last.0, "the ground itself stays");
+    let (a, b) = (rings_of(&first.0, &first.1), rings_of(&last.0, &last.1));
+    let p = Params {
+        surface: little_planet::Surface::Gas,
+        ..Params::default()
+    };
+    let gas = little_planet::shells::gas::GasGiant::of(&p).unwrap();
+    let tau = 40.0; // 10 s at 4 per second
+    let (mut checked, mut shifts) = (0, std::collections::BTreeSet::new());
+    for ((phi, ring0), (_, ring1)) in a.iter().zip(&b) {
+        let n = ring0.len();
+        let step = std::f64::consts::TAU / n as f64;
+        let want = gas.drift_angle(*phi as f32, tau) as f64 / step;
+        // The shift s that makes ring1[i] = ring0[i - s] best.
+        let cost = |s: i64| -> f64 {
+            (0..n)
+                .map(|i| {
+                    color_distance(
+                        ring1[i],
+                        ring0[(i as i64 - s).rem_euclid(n as i64) as usize],
+                    )
+                })
+                .sum()
+        };
+        let best = (-(n as i64) / 2..n as i64 / 2)
+            .min_by(|&x, &y| cost(x).total_cmp(&cost(y)))
+            .unwrap();
+        assert!(
+            (best as f64 - want).abs() <= 1.5,
+            "the ring at latitude {phi:.3} turned by {best} vertices, not {want:.2}"
+        );
+        checked += 1;
+        shifts.insert(best);
+    }
+    eprintln!("{checked} rings, turned by {shifts:?} vertices");
+    assert!(checked > 100 && shifts.len() > 10, "{shifts:?}");
+    std::fs::remove_dir_all(&dir).unwrap();
+}

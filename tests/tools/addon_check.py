@@ -179,6 +179,27 @@ props.night_lights = 0.0
 props.sun_azimuth = 0.0
 night_off = [ground_images(), [round(v, 1) for v in light.location]]
 
+
+# A gas giant: the ground a sphere whose colours the frame handler moves (the bands drift).
+def ground_colours():
+    import numpy as np
+
+    attr = ground.data.color_attributes[0]
+    c = np.empty(len(attr.data) * 4, dtype=np.float32)
+    attr.data.foreach_get("color", c)
+    return c
+
+
+props.surface = "gas"
+scene.frame_set(1)
+gas_first = ground_colours()
+radii = {round(v.co.length, 2) for v in ground.data.vertices}
+scene.frame_set(40)
+gas_moved = ground_colours()
+gas = [sorted(radii), bool(bpy.data.objects["water"].hide_render), bool((gas_first != gas_moved).any())]
+scene.frame_set(1)
+props.surface = "rock"
+
 scene.render.resolution_x = scene.render.resolution_y = 48
 scene.cycles.samples = 2
 scene.cycles.seed = 7
@@ -200,7 +221,7 @@ print("RESULT " + json.dumps({
     "r1": r1, "r10": r10, "ground_vertices": ground_vertices, "held": held,
     "bounds_built": bounds_built, "bounds_refused": bounds_refused,
     "switched_off": switched_off, "switched_on": switched_on,
-    "rings_off": rings_off, "rings_on": rings_on, "night_on": night_on, "night_off": night_off,
+    "rings_off": rings_off, "rings_on": rings_on, "night_on": night_on, "night_off": night_off, "gas": gas,
     "colour_moved": white != red and any(c[1] < 0.01 and c[0] > 0.5 for c in red),
     "materials": sorted(m.name for m in bpy.data.materials if m.users),
     "free_normals": blender_mesh.FREE_NORMALS, "attribute_shading": attribute_shading,

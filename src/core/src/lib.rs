@@ -28,5 +28,5 @@ pub mod sphere;
 
 pub use error::ParamError;
 pub use mesh::{Mesh, Shared};
-pub use params::{NormalMethod, Octaves, Params, Preset, SphereKind};
+pub use params::{NormalMethod, Octaves, Params, Preset, SphereKind, Surface};
 pub use shell::{Shell, ShellSet};

@@ -84,6 +84,14 @@ pub enum Palette {
     Grey,
 }
 
+/// What the ground is: rock (the paper's: displaced by the noise, coloured by height) or
+/// gas (a giant's cloud deck: no relief, no sea, coloured by latitude bands and storms).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Surface {
+    Rock,
+    Gas,
+}
+
 /// Whether an optional shell is built: on (the paper's planet has every shell) or off (in
 /// no export, render or frame).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -95,6 +103,7 @@ pub enum Switch {
 keyword_enum!(SphereKind { Uv = "uv", Ico = "ico" });
 keyword_enum!(Switch { On = "on", Off = "off" });
 keyword_enum!(Palette { Earth = "earth", Grey = "grey" });
+keyword_enum!(Surface { Rock = "rock", Gas = "gas" });
 keyword_enum!(Octaves { Figures = "figures", Listing = "listing" });
 keyword_enum!(NormalMethod { Analytic = "analytic", Average = "average", Flat = "flat" });
 
@@ -177,6 +186,7 @@ text_param!(NormalMethod, ParamKind::Keyword(NormalMethod::NAMES));
 text_param!(Octaves, ParamKind::Keyword(Octaves::NAMES));
 text_param!(Switch, ParamKind::Keyword(Switch::NAMES));
 text_param!(Palette, ParamKind::Keyword(Palette::NAMES));
+text_param!(Surface, ParamKind::Keyword(Surface::NAMES));
 
 /// A group of parameters: the original's panel groups, then this re-make's own.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -191,6 +201,8 @@ pub enum Group {
     Rings,
     /// The sun's place and the night side's lights.
     Lights,
+    /// A gas giant's bands and storms (`surface = gas`).
+    Giant,
     /// This re-make's keys: the base sphere, the normals, time and seed.
     Mesh,
 }
@@ -204,6 +216,7 @@ keyword_enum!(Group {
     Worlds = "Worlds",
     Rings = "Rings",
     Lights = "Lights",
+    Giant = "Giant",
     Mesh = "Mesh"
 });
 
@@ -212,7 +225,7 @@ impl Group {
     pub fn is_original(self) -> bool {
         match self {
             Group::Weather | Group::Planet | Group::Space | Group::Advanced => true,
-            Group::Worlds | Group::Rings | Group::Lights | Group::Mesh => false,
+            Group::Worlds | Group::Rings | Group::Lights | Group::Giant | Group::Mesh => false,
         }
     }
 }
@@ -451,6 +464,9 @@ define_params! {
         clouds: Switch = Switch::On, range: None, rebuilds: [Clouds], of: Clouds;
         /// The atmosphere shell: on (the paper's) or off (an airless world).
         atmosphere: Switch = Switch::On, range: None, rebuilds: [Atmosphere], of: Atmosphere;
+        /// The surface: rock (the paper's) or gas (a giant: no relief and no sea, its colour
+        /// in latitude bands and storms that drift with time; the group Giant).
+        surface: Surface = Surface::Rock, range: None, rebuilds: [Ground, Water];
         /// The ground's colours: earth (the paper's bands) or grey (a moon's).
         palette: Palette = Palette::Earth, range: None, rebuilds: [Ground];
         /// Craters on the ground (0 = none, the paper's), with the shape of Lague's
@@ -502,6 +518,22 @@ define_params! {
         /// How many places are lit, of those people would live in (0: none, 1: most).
         night_light_density: f32 = 0.5, range: Some((0.0, 1.0)), rebuilds: [];
     }
+    Giant {
+        /// A gas giant's light bands (zones) from pole to pole (MODEL.md, "Gas giants").
+        gas_bands: u32 = 7, range: Some((1.0, 40.0)), rebuilds: [Ground];
+        /// The zones' colour.
+        gas_zone_color: Color = Color([0xe8, 0xd5, 0xb0]), range: None, rebuilds: [Ground];
+        /// The belts' colour, between the zones.
+        gas_belt_color: Color = Color([0xa8, 0x6e, 0x48]), range: None, rebuilds: [Ground];
+        /// The storms' colour.
+        gas_storm_color: Color = Color([0xc4, 0x5a, 0x3c]), range: None, rebuilds: [Ground];
+        /// How far the bands' edges wave (0: straight bands).
+        gas_turbulence: f32 = 0.6, range: Some((0.0, 3.0)), rebuilds: [Ground];
+        /// Storms: oval swirls of a few degrees, placed by the seed.
+        gas_storms: u32 = 3, range: Some((0.0, 16.0)), rebuilds: [Ground];
+        /// How fast the bands drift with time, each at its own speed and direction (0: still).
+        gas_drift: f32 = 1.0, range: Some((0.0, 10.0)), rebuilds: [Ground];
+    }
     Mesh {
         /// Segments of the base sphere: a UV sphere has segments x segments quads,
         /// (segments + 1)^2 vertices; an ico sphere about as many vertices.
@@ -535,11 +567,19 @@ impl Params {
     pub fn shells(&self) -> ShellSet {
         ShellSet::filter(|s| match s {
             Shell::Ground | Shell::Sun => true,
-            Shell::Water => self.water == Switch::On,
+            Shell::Water => self.water == Switch::On && self.surface == Surface::Rock,
             Shell::Clouds => self.clouds == Switch::On,
             Shell::Atmosphere => self.atmosphere == Switch::On,
             Shell::Rings => self.rings == Switch::On,
         })
+    }
+
+    /// The shells that move with time: the water and clouds ([`Shell::ANIMATED`]), and a gas
+    /// giant's ground while its bands drift. The frames of `--animate`, the bindings'
+    /// `frame` and the add-on's frame handler build these.
+    pub fn moving_shells(&self) -> ShellSet {
+        let drifting = self.surface == Surface::Gas && self.gas_drift > 0.0;
+        ShellSet::filter(|s| s.is_animated() || (s == Shell::Ground && drifting))
     }
 
     /// The parameter that switches `shell` on and off, where one does.
@@ -633,7 +673,7 @@ pub enum Preset {
     Highlands,
     /// A moon: 400 craters, low hills, a grey ground and nothing but the ground.
     Moon,
-    /// A planet with rings, tilted towards the camera.
+    /// A gas giant with rings, tilted towards the camera.
     Ringed,
     /// The night side: the sun behind the planet, the night lights on.
     Night,
@@ -659,7 +699,7 @@ impl Preset {
             Preset::Poles => "larger poles and a lower sea (Figure 2)",
             Preset::Highlands => "less surface variation and higher mountains (Figure 3)",
             Preset::Moon => "a moon: 400 craters, a grey ground, no water, clouds or air",
-            Preset::Ringed => "a planet with rings and a 25-degree tilt, its clouds thinned",
+            Preset::Ringed => "a gas giant with rings and a 25-degree tilt",
             Preset::Night => "the night side: the sun behind the planet, its night lights on",
             Preset::Twilight => {
                 "dusk on a tilted ringed world, the night lights along the terminator"
@@ -689,11 +729,15 @@ impl Preset {
                 p.atmosphere = Switch::Off;
             }
             Preset::Ringed => {
+                p.surface = Surface::Gas;
+                p.clouds = Switch::Off;
+                p.atmosphere_altitude = 12.0;
+                p.atmosphere_color = Color([0xf0, 0xe0, 0xb8]);
+                p.atmosphere_opacity = 0.15;
                 p.rings = Switch::On;
                 p.axial_tilt = 25.0;
                 p.ring_inner = 1.35;
                 p.ring_outer = 2.1;
-                p.cloud_density = 0.5;
             }
             Preset::Night => {
                 p.sun_azimuth = 150.0;

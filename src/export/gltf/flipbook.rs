@@ -64,6 +64,10 @@ impl<'a> Builder<'a> {
         let mut attributes = BTreeMap::new();
         attributes.insert(Valid(json::mesh::Semantic::Positions), positions);
         attributes.insert(Valid(json::mesh::Semantic::Normals), normals);
+        if info.colors {
+            let c = deferred(self, Attr::Colors, n * 12, n, Type::Vec3, None, None);
+            attributes.insert(Valid(json::mesh::Semantic::Colors(0)), c);
+        }
         let shared = info.base_topology;
         if info.texcoords {
             let uv = if shared {

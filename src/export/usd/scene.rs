@@ -247,6 +247,11 @@ fn frames_mesh(shell: Shell, f: &Frames) -> Prim<'_> {
     prim.attr_with("normals", "normal3f[]", normals);
     let points = samples(Attr::Positions, Elem::Vec3f, &|i| i.vertices);
     prim.attr_with("points", "point3f[]", points);
+    if info.iter().any(|i| i.colors) {
+        let mut c = samples(Attr::Colors, Elem::Vec3f, &|i| i.vertices);
+        c.push(("interpolation", Value::Token("vertex".into())));
+        prim.attr_with("primvars:displayColor", "color3f[]", c);
+    }
     if info.iter().any(|i| i.texcoords) {
         let mut st = match (shared, f.base.uv.as_ref()) {
             (true, Some(uv)) => {

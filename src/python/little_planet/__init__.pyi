@@ -82,6 +82,7 @@ class Params:
         water: Literal["on", "off"] = ...,
         clouds: Literal["on", "off"] = ...,
         atmosphere: Literal["on", "off"] = ...,
+        surface: Literal["rock", "gas"] = ...,
         palette: Literal["earth", "grey"] = ...,
         craters: int = ...,
         crater_radius_min: float = ...,
@@ -102,6 +103,13 @@ class Params:
         night_lights: float = ...,
         night_light_color: str = ...,
         night_light_density: float = ...,
+        gas_bands: int = ...,
+        gas_zone_color: str = ...,
+        gas_belt_color: str = ...,
+        gas_storm_color: str = ...,
+        gas_turbulence: float = ...,
+        gas_storms: int = ...,
+        gas_drift: float = ...,
         segments: int = ...,
         sphere: Literal["uv", "ico"] = ...,
         normals: Literal["analytic", "average", "flat"] = ...,
@@ -158,6 +166,8 @@ class Params:
     """The clouds: on (the paper's) or off. (one of on, off; default on; group Worlds.)"""
     atmosphere: Literal["on", "off"]
     """The atmosphere shell: on (the paper's) or off (an airless world). (one of on, off; default on; group Worlds.)"""
+    surface: Literal["rock", "gas"]
+    """The surface: rock (the paper's) or gas (a giant: no relief and no sea, its colour in latitude bands and storms that drift with time; the group Giant). (one of rock, gas; default rock; group Worlds.)"""
     palette: Literal["earth", "grey"]
     """The ground's colours: earth (the paper's bands) or grey (a moon's). (one of earth, grey; default earth; group Worlds.)"""
     craters: int
@@ -198,6 +208,20 @@ class Params:
     """The night lights' colour. (a colour "#rrggbb"; default #ffc86e; group Lights.)"""
     night_light_density: float
     """How many places are lit, of those people would live in (0: none, 1: most). (0 to 1; default 0.5; group Lights.)"""
+    gas_bands: int
+    """A gas giant's light bands (zones) from pole to pole (MODEL.md, 'Gas giants'). (1 to 40; default 7; group Giant.)"""
+    gas_zone_color: str
+    """The zones' colour. (a colour "#rrggbb"; default #e8d5b0; group Giant.)"""
+    gas_belt_color: str
+    """The belts' colour, between the zones. (a colour "#rrggbb"; default #a86e48; group Giant.)"""
+    gas_storm_color: str
+    """The storms' colour. (a colour "#rrggbb"; default #c45a3c; group Giant.)"""
+    gas_turbulence: float
+    """How far the bands' edges wave (0: straight bands). (0 to 3; default 0.6; group Giant.)"""
+    gas_storms: int
+    """Storms: oval swirls of a few degrees, placed by the seed. (0 to 16; default 3; group Giant.)"""
+    gas_drift: float
+    """How fast the bands drift with time, each at its own speed and direction (0: still). (0 to 10; default 1; group Giant.)"""
     segments: int
     """Segments of the base sphere: a UV sphere has segments x segments quads, (segments + 1)^2 vertices; an ico sphere about as many vertices. (3 to 65000; default 256; group Mesh.)"""
     sphere: Literal["uv", "ico"]
@@ -218,7 +242,7 @@ def build(params: Params | dict[str, float | int | str] | None = None, shells: l
     """The planet's shells (all, or those named), keyed by name, as `planet export` builds them; a shell switched off (`water`, `clouds`, `atmosphere`) is left out."""
 
 def frame(params: Params | dict[str, float | int | str] | None, frame: float, fps: float = DEFAULT_FPS) -> dict[str, Mesh]:
-    """The animated shells (water, clouds, those switched on) of frame `frame` of `planet export --animate` at `fps`, keyed by name, bit for bit."""
+    """The moving shells (water, clouds, those switched on, and a gas giant's ground while its bands drift) of frame `frame` of `planet export --animate` at `fps`, keyed by name, bit for bit."""
 
 def frame_time(params: Params | dict[str, float | int | str] | None, frame: float, fps: float = DEFAULT_FPS) -> float:
     """The time tau of frame `frame` of `planet export --animate` at `fps`: time + 4 frame / fps."""

@@ -14,6 +14,7 @@ use super::Tilt;
 use super::atmosphere::atmosphere;
 use super::clouds::CloudField;
 use super::field::displace_into;
+use super::gas::GasGiant;
 use super::ground::GroundField;
 use super::rings::rings;
 use super::sun::sun;
@@ -133,7 +134,10 @@ pub fn build_into<'a>(
         Shell::Ground | Shell::Water => {
             let mesh = displaced_over(&mut buffers.displaced, shell, base);
             match shell {
-                Shell::Ground => displace_into(base, &GroundField::new(params), mesh),
+                Shell::Ground => match GasGiant::of(params) {
+                    Some(gas) => gas.paint_into(base, mesh),
+                    None => displace_into(base, &GroundField::new(params), mesh),
+                },
                 _ => displace_into(base, &WaterField::new(params), mesh),
             }
             buffers.finish(method, Which::Displaced);

@@ -200,7 +200,8 @@ static BLOCKS: std::sync::LazyLock<Vec<([f32; 3], f32)>> = std::sync::LazyLock::
 impl Craters {
     /// The craters of `params`, or `None` where it has none.
     pub fn new(params: &Params, planet_radius: f32) -> Option<Craters> {
-        if params.craters == 0 {
+        // A gas giant has no ground to cut them into.
+        if params.craters == 0 || params.surface == crate::params::Surface::Gas {
             return None;
         }
         let rim_end = 1.0 + params.crater_rim_width;

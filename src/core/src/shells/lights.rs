@@ -63,7 +63,8 @@ pub struct NightLights {
 impl NightLights {
     /// The night lights of `params`; `None` where they are off.
     pub fn of(params: &Params) -> Option<NightLights> {
-        (params.night_lights > 0.0).then(|| {
+        // A gas giant has no land to live on.
+        (params.night_lights > 0.0 && params.surface == crate::params::Surface::Rock).then(|| {
             let s = seed_offset::<6>(params.seed, 4);
             NightLights {
                 intensity: params.night_lights,

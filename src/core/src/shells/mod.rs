@@ -10,6 +10,7 @@ mod build;
 mod clouds;
 pub mod craters;
 pub(crate) mod field;
+pub mod gas;
 mod ground;
 pub mod lights;
 mod looping;
