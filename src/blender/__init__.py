@@ -309,7 +309,7 @@ def night_image(root, params):
     """The night lights' emission map of `params` (`lp.night_texture`) as a packed image of
     planet `root`'s own, or None where they are off or the ground has no UVs (the ico
     sphere). Returns the name."""
-    if params["night_lights"] <= 0 or params["sphere"] != "uv" or params["normals"] == "flat":
+    if params["night_lights"] <= 0 or params["surface"] != "rock" or params["sphere"] != "uv" or params["normals"] == "flat":
         return None
     import numpy as np
 

@@ -87,7 +87,7 @@ pub fn run(args: ExportArgs) -> anyhow::Result<()> {
     let blend = blend_options(&args, format)?;
     if let Some(n) = args.texture {
         little_planet::bake::check_texture(n, &params)?;
-    } else if params.night_lights > 0.0 && !args.quiet {
+    } else if params.has_night_lights() && !args.quiet {
         eprintln!(
             "note: the night lights travel as an emissive map, which only --texture bakes: \
              add --texture N (e.g. --texture 2048) to export them"

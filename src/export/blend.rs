@@ -225,7 +225,7 @@ pub fn scene_of(
                     colored: m.colored,
                     texture: (s == Shell::Rings).then_some(crate::export::RING_TEXTURE_NAMES[0]),
                     double_sided: s.double_sided(),
-                    night: (s == Shell::Ground && params.night_lights > 0.0).then(|| SceneNight {
+                    night: (s == Shell::Ground && params.has_night_lights()).then(|| SceneNight {
                         image: crate::export::EMISSIVE_TEXTURE_NAME,
                         strength: params.night_lights,
                         sun: glam::Vec3::from(light_position(params))

@@ -107,7 +107,7 @@ pub fn encode_mtl_with_maps(shell: Shell, params: &Params, maps: Option<(&str, &
         Some((color, normal)) => {
             out.push_str(&format!("map_Kd {color}\nmap_Bump {normal}\n"));
             // The night lights' baked emission (`bake`), at their intensity.
-            if params.night_lights > 0.0 {
+            if params.has_night_lights() {
                 let k = params.night_lights;
                 out.push_str(&format!(
                     "Ke {k} {k} {k}\nmap_Ke {}\n",

@@ -37,7 +37,7 @@ fn native_noise(kernel: &str) -> Vec<f32> {
 }
 
 /// The `--set` arguments of each case of web_core.mjs.
-const CASES: [(&str, &[&str]); 3] = [
+const CASES: [(&str, &[&str]); 4] = [
     ("default48", &["segments=48"]),
     (
         "other",
@@ -57,6 +57,18 @@ const CASES: [(&str, &[&str]); 3] = [
             "sphere=ico",
             "octaves=listing",
             "altitude=80",
+        ],
+    ),
+    (
+        "worlds",
+        &[
+            "segments=24",
+            "surface=gas",
+            "gas_storms=5",
+            "time=3",
+            "rings=on",
+            "axial_tilt=25",
+            "sun_azimuth=40",
         ],
     ),
 ];

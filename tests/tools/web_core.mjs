@@ -30,10 +30,13 @@ const cases = {
   default48: { segments: 48 },
   other: { segments: 40, seed: 7, sea_level: 10, normals: "average", cloud_color: "#ddccbb", surface_intensity: 0.1 },
   ico: { segments: 20, sphere: "ico", octaves: "listing", altitude: 80 },
+  // A drifting gas giant with storms, rings, a tilt and a turned sun: no water.
+  worlds: { segments: 24, surface: "gas", gas_storms: 5, time: 3, rings: "on", axial_tilt: 25, sun_azimuth: 40 },
 };
 for (const [name, values] of Object.entries(cases)) {
   const planet = lp.build(values);
-  assert.deepEqual(Object.keys(planet), ["ground", "water", "clouds", "atmosphere", "sun"]);
+  const shells = name === "worlds" ? ["ground", "clouds", "atmosphere", "rings", "sun"] : ["ground", "water", "clouds", "atmosphere", "sun"];
+  assert.deepEqual(Object.keys(planet), shells);
   for (const [shell, m] of Object.entries(planet)) {
     assert.ok(m.positions instanceof Float32Array && m.indices instanceof Uint32Array);
     assert.equal(m.positions.length, m.normals.length);

@@ -582,6 +582,12 @@ impl Params {
         ShellSet::filter(|s| s.is_animated() || (s == Shell::Ground && drifting))
     }
 
+    /// Whether the planet has night lights: `night_lights` above 0 on a rocky planet (a gas
+    /// giant has no land to live on).
+    pub fn has_night_lights(&self) -> bool {
+        self.night_lights > 0.0 && self.surface == Surface::Rock
+    }
+
     /// The parameter that switches `shell` on and off, where one does.
     pub fn switch_of(shell: Shell) -> Option<&'static str> {
         match shell {

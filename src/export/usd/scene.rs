@@ -395,7 +395,7 @@ fn material(shell: Shell, params: &Params, maps: bool) -> Prim<'static> {
     } else {
         surface.attr("inputs:diffuseColor", "color3f", Value::Vec3f(base));
     }
-    let glow = maps && shell == Shell::Ground && params.night_lights > 0.0;
+    let glow = maps && shell == Shell::Ground && params.has_night_lights();
     if m.unlit {
         surface.attr("inputs:emissiveColor", "color3f", Value::Vec3f(base));
     } else if glow {

@@ -63,8 +63,7 @@ pub struct NightLights {
 impl NightLights {
     /// The night lights of `params`; `None` where they are off.
     pub fn of(params: &Params) -> Option<NightLights> {
-        // A gas giant has no land to live on.
-        (params.night_lights > 0.0 && params.surface == crate::params::Surface::Rock).then(|| {
+        params.has_night_lights().then(|| {
             let s = seed_offset::<6>(params.seed, 4);
             NightLights {
                 intensity: params.night_lights,
