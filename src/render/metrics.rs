@@ -40,6 +40,8 @@ pub(crate) struct ExactNormals {
     water: WaterField,
     clouds: CloudField,
     tilt: Option<Tilt>,
+    /// A gas giant's ground is the sphere.
+    gas: bool,
 }
 
 impl ExactNormals {
@@ -49,6 +51,7 @@ impl ExactNormals {
             water: WaterField::new(params),
             clouds: CloudField::new(params),
             tilt: Tilt::of(params),
+            gas: params.surface == crate::Surface::Gas,
         }
     }
 
@@ -66,6 +69,7 @@ impl ExactNormals {
             _ => (q, None),
         };
         let n = match shell {
+            Shell::Ground if self.gas => crate::mesh::normalize(undo),
             Shell::Ground => of(&self.ground, undo),
             Shell::Water => of(&self.water, undo),
             Shell::Clouds => of(&self.clouds, undo),
