@@ -213,8 +213,9 @@ def rebuild(root, names, scene, params, record=True):
 def changes(root, params):
     """What in `params` differs from the parameters the planet was built with (everything
     when nothing was built yet): the shells to rebuild, always with the water and clouds,
-    which move every frame (and a gas giant's drifting ground); and whether a shading input (a colour, an opacity: a parameter
-    that rebuilds no shell) changed, so that the materials must follow."""
+    which move every frame (and a gas giant's drifting ground); and whether a shading
+    input (a colour, an opacity: a parameter that rebuilds no shell) changed, so that the
+    materials must follow."""
     try:
         built = json.loads(root.get("little_planet_built", "{}"))
     except ValueError:
@@ -242,8 +243,9 @@ def follow(root, scene):
         return
     names, shading = changes(root, params)
     rebuild(root, names, scene, params)
-    # The night lights' map follows the ground.
-    if shading or (params["night_lights"] > 0 and "ground" in names):
+    # The night lights' map follows the ground (a gas giant, whose ground moves every
+    # frame, has none).
+    if shading or (has_night_lights(params) and "ground" in names):
         update_materials(root, params)
     root.little_planet.error = ""
 
@@ -300,6 +302,11 @@ def ring_image(root, params):
     return image.name
 
 
+def has_night_lights(params):
+    """`Params::has_night_lights`: lights above 0 on a rocky planet."""
+    return params["night_lights"] > 0 and params["surface"] == "rock"
+
+
 # The width of the night lights' map in the add-on (`lp.night_texture`): its towns span a
 # few texels.
 NIGHT_WIDTH = 2048
@@ -309,7 +316,7 @@ def night_image(root, params):
     """The night lights' emission map of `params` (`lp.night_texture`) as a packed image of
     planet `root`'s own, or None where they are off or the ground has no UVs (the ico
     sphere). Returns the name."""
-    if params["night_lights"] <= 0 or params["surface"] != "rock" or params["sphere"] != "uv" or params["normals"] == "flat":
+    if not has_night_lights(params) or params["sphere"] != "uv" or params["normals"] == "flat":
         return None
     import numpy as np
 
