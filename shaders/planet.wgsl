@@ -264,6 +264,14 @@ fn band(ab: vec2<f32>, d: f32, o: f32, w: f32, e: f32) -> f32 {
     return sstep(a - w, a, e) - sstep(b - w, b, e);
 }
 
+// The pole rule (`GroundField::is_pole_r`): 1 where the ice cap is, at colour noise c and
+// pole coordinate t.
+fn pole(c: f32, t: f32) -> f32 {
+    let p = view.ground.y;
+    let pd = sstep(0.5 - p, 0.0, abs(0.5 - t)) + (p / 2.0) * c;
+    return select(0.0, 1.0, p > pd);
+}
+
 // The original's ground colour at displaced point q with elevation e and pole coordinate t,
 // per pixel: the same formulas as `GroundField::color_srgb` on the CPU, with its palette
 // (`shells::ground::palette`, the prelude's GROUND_*).
@@ -287,9 +295,7 @@ fn ground_color(q: vec3<f32>, e: f32, t: f32) -> vec3<f32> {
     var w_rock = band(GROUND_ROCK_BAND, d, o, w, e);
     var w_snow = band(GROUND_SNOW_BAND, d, o, w, e);
 
-    let p = view.ground.y;
-    let pd = sstep(0.5 - p, 0.0, abs(0.5 - t)) + (p / 2.0) * c;
-    let is_pole = select(0.0, 1.0, p > pd);
+    let is_pole = pole(c, t);
     let not_pole = 1.0 - is_pole;
     w_sand = w_sand * not_pole;
     w_ground = w_ground * not_pole;
@@ -320,9 +326,7 @@ fn night_weight(q: vec3<f32>, e: f32, t: f32) -> f32 {
     if coast == 0.0 || land == 0.0 {
         return 0.0;
     }
-    let p = view.ground.y;
-    let pd = sstep(0.5 - p, 0.0, abs(0.5 - t)) + (p / 2.0) * cnoise3(q);
-    land = land * select(1.0, 0.0, p > pd);
+    land = land * (1.0 - pole(cnoise3(q), t));
     let n = normalize(q);
     let r = snoise3_grad(LIGHTS_REGION * n + view.night_regions.xyz).x;
     let region = sstep(LIGHTS_REGION_EDGES.x, LIGHTS_REGION_EDGES.y, r);

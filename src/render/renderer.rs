@@ -168,6 +168,11 @@ impl FieldsUniform {
     }
 }
 
+/// `f` of an optional layer's data, or zeros where the layer is off (the uniform's vectors).
+fn or_zero<T>(layer: &Option<T>, f: impl Fn(&T) -> [f32; 4]) -> [f32; 4] {
+    layer.as_ref().map_or([0.0; 4], f)
+}
+
 /// Pixels of the target to draw into: `[x, y, width, height]`.
 pub(crate) type Viewport = [f32; 4];
 
@@ -515,6 +520,7 @@ impl Renderer {
             ],
             specular: [p.specular[0], p.specular[1], p.specular[2], 0.0],
         };
+        let v4 = |v: [f32; 3], w: f32| [v[0], v[1], v[2], w];
         ViewUniform {
             view_proj: cam.view_proj(w / h).to_cols_array(),
             eye: [eye.x, eye.y, eye.z, 1.0],
@@ -534,48 +540,15 @@ impl Renderer {
                 Some([inner, outer]) => [inner, outer, 1.0, 0.0],
                 None => [0.0; 4],
             },
-            night: match &look.night_lights {
-                Some(n) => [n.color[0], n.color[1], n.color[2], n.intensity],
-                None => [0.0; 4],
-            },
-            night_towns: match &look.night_lights {
-                Some(n) => [
-                    n.town_offset[0],
-                    n.town_offset[1],
-                    n.town_offset[2],
-                    n.density,
-                ],
-                None => [0.0; 4],
-            },
-            night_regions: match &look.night_lights {
-                Some(n) => [
-                    n.region_offset[0],
-                    n.region_offset[1],
-                    n.region_offset[2],
-                    0.0,
-                ],
-                None => [0.0; 4],
-            },
-            gas: match &look.gas {
-                Some(g) => [g.bands, g.turbulence, g.drift, 1.0],
-                None => [0.0; 4],
-            },
-            gas_zone: look.gas.as_ref().map_or([0.0; 4], |g| {
-                [g.zone[0], g.zone[1], g.zone[2], g.storms.len() as f32]
-            }),
-            gas_belt: look
-                .gas
-                .as_ref()
-                .map_or([0.0; 4], |g| [g.belt[0], g.belt[1], g.belt[2], 0.0]),
-            gas_storm: look
-                .gas
-                .as_ref()
-                .map_or([0.0; 4], |g| [g.storm[0], g.storm[1], g.storm[2], 0.0]),
-            gas_offset: look
-                .gas
-                .as_ref()
-                .map_or([0.0; 4], |g| [g.offset[0], g.offset[1], g.offset[2], 0.0]),
-            gas_time: look.gas.as_ref().map_or([0.0; 4], GasGiant::time_windows),
+            night: or_zero(&look.night_lights, |n| v4(n.color, n.intensity)),
+            night_towns: or_zero(&look.night_lights, |n| v4(n.town_offset, n.density)),
+            night_regions: or_zero(&look.night_lights, |n| v4(n.region_offset, 0.0)),
+            gas: or_zero(&look.gas, |g| [g.bands, g.turbulence, g.drift, 1.0]),
+            gas_zone: or_zero(&look.gas, |g| v4(g.zone, g.storms.len() as f32)),
+            gas_belt: or_zero(&look.gas, |g| v4(g.belt, 0.0)),
+            gas_storm: or_zero(&look.gas, |g| v4(g.storm, 0.0)),
+            gas_offset: or_zero(&look.gas, |g| v4(g.offset, 0.0)),
+            gas_time: or_zero(&look.gas, GasGiant::time_windows),
             storms: std::array::from_fn(|i| {
                 look.gas
                     .as_ref()

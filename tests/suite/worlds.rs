@@ -564,7 +564,7 @@ fn the_rings_are_an_annulus_with_their_texture_in_every_format() {
 /// A bare sphere (altitude 0: every pixel's point is where its ray meets radius 300, all of
 /// it coast in the forest band above a sea at -5), lit from behind and to the right, its
 /// night lights at full density (`night_lights` set by the caller).
-const NIGHT_PLAIN: [&str; 14] = [
+const NIGHT_PLAIN: [&str; 7] = [
     "altitude=0",
     "sea_level=-5",
     "water=off",
@@ -572,41 +572,35 @@ const NIGHT_PLAIN: [&str; 14] = [
     "atmosphere=off",
     "sun_azimuth=120",
     "night_light_density=1",
-    "--size",
-    "192x192",
-    "--segments",
-    "128",
-    "--samples",
-    "16",
-    "",
 ];
 
 #[cfg(feature = "gpu")]
-/// `NIGHT_PLAIN`'s parameters as `--set` arguments, then the options, with the night lights
-/// at `lights`.
-fn night_args(lights: &str) -> Vec<String> {
-    let mut args = Vec::new();
-    for a in NIGHT_PLAIN.iter().filter(|a| !a.is_empty()) {
-        if a.contains('=') {
-            args.push("--set".to_string());
-        }
-        args.push(a.to_string());
+/// `command`'s arguments `first`, then `NIGHT_PLAIN` with the night lights at `lights` as
+/// `--set`s, 192 pixels square at 128 segments; the render or export into `dir`.
+fn night_run(dir: &std::path::Path, first: &[&str], lights: &str) {
+    let lights = format!("night_lights={lights}");
+    let mut args = first.to_vec();
+    for a in NIGHT_PLAIN.iter().chain([&lights.as_str()]) {
+        args.extend(["--set", a]);
     }
-    args.extend(["--set".into(), format!("night_lights={lights}")]);
-    args
+    args.extend(["--size", "192x192", "--segments", "128"]);
+    let o = common::planet(dir, &args);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
 }
 
 #[cfg(feature = "gpu")]
-/// For each pixel of two 192-square renders of `NIGHT_PLAIN` (`on` with the night lights,
+/// Every pixel of two 192-square pictures of `NIGHT_PLAIN` (`on` with the night lights,
 /// `off` without) that the lights brighten by more than `threshold` (the sum of its
-/// channels), `N . L` at its point of the sphere; and how many planet pixels there are.
-fn lit_by_night_lights(
+/// channels) faces away from the sun, `N . L <= 0.13` at its point of the sphere (the gate
+/// ends at 0.1; the rest is the pixel's footprint), and there are many of them.
+fn assert_lit_on_the_night_side_only(
+    who: &str,
     on: &little_planet::render::RgbaImage,
     off: &little_planet::render::RgbaImage,
     threshold: f64,
-) -> (Vec<f64>, usize) {
+) {
     let mut p = Params::default();
-    for a in NIGHT_PLAIN.iter().filter(|a| a.contains('=')) {
+    for a in NIGHT_PLAIN {
         p.set_assignment(a).unwrap();
     }
     let light = little_planet::scene::light_position(&p).map(f64::from);
@@ -626,48 +620,38 @@ fn lit_by_night_lights(
             }
         }
     }
-    (lit, planet)
+    let day = lit.iter().filter(|&&nl| nl > 0.13).count();
+    eprintln!(
+        "{who}: {} of {planet} planet pixels lit by the night lights, {day} on the day side",
+        lit.len()
+    );
+    assert!(
+        lit.len() > planet / 50,
+        "{who}: only {} of {planet} pixels lit",
+        lit.len()
+    );
+    assert_eq!(day, 0, "{who}: lit pixels on the day side: {lit:?}");
 }
 
 /// The night lights show on the night side only, `smoothstep(0.1, -0.1, N . L)`, in
-/// `planet render`: every pixel they brighten faces away from the sun (to the pixel's
-/// footprint), and there are many.
+/// `planet render`.
 #[cfg(feature = "gpu")]
 #[test]
 fn night_lights_show_on_the_night_side_only_in_planet_render() {
     let Some(_) = common::gpu() else { return };
     let dir = common::temp_dir("worlds-night");
     let render = |name: &str, lights: &str| {
-        let mut args: Vec<String> = vec!["render".into()];
-        args.extend(
-            night_args(lights)
-                .into_iter()
-                .filter(|a| a != "--samples" && a != "16"),
-        );
-        args.extend(["--out".into(), name.into()]);
-        let args: Vec<&str> = args.iter().map(String::as_str).collect();
-        let o = common::planet(&dir, &args);
-        assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+        night_run(&dir, &["render", "--out", name], lights);
         little_planet::render::RgbaImage::read_png(&dir.join(name)).unwrap()
     };
-    let (lit, planet) = lit_by_night_lights(&render("on.png", "4"), &render("off.png", "0"), 6.0);
-    let day = lit.iter().filter(|&&nl| nl > 0.13).count();
-    eprintln!(
-        "{} of {planet} planet pixels lit by the night lights, {day} on the day side",
-        lit.len()
-    );
-    assert!(
-        lit.len() > planet / 50,
-        "only {} of {planet} pixels lit",
-        lit.len()
-    );
-    assert_eq!(day, 0, "lit pixels on the day side: {lit:?}");
+    let (on, off) = (render("on.png", "4"), render("off.png", "0"));
+    assert_lit_on_the_night_side_only("planet render", &on, &off, 6.0);
     std::fs::remove_dir_all(&dir).unwrap();
 }
 
 #[cfg(feature = "gpu")]
 /// The same in Cycles: `planet export --format blend --texture` carries the lights as an
-/// emissive map gated by the sun, so the pixels they brighten face away from it.
+/// emissive map gated by the sun.
 #[test]
 fn night_lights_show_on_the_night_side_only_in_cycles() {
     let Some(blender) = common::blender() else {
@@ -675,24 +659,16 @@ fn night_lights_show_on_the_night_side_only_in_cycles() {
     };
     let dir = common::temp_dir("worlds-night-cycles");
     let render = |name: &str, lights: &str| {
-        let out = dir.join(name);
-        let mut args: Vec<String> = vec![
-            "export".into(),
-            "--format".into(),
-            "blend".into(),
-            "--texture".into(),
-            "1024".into(),
-            "--out".into(),
-            out.display().to_string(),
-        ];
-        args.extend(night_args(lights));
-        let args: Vec<&str> = args.iter().map(String::as_str).collect();
-        let o = common::planet(&dir, &args);
-        assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
-        let png = out.join("cycles.png");
+        let export = ["export", "--format", "blend", "--texture", "1024"];
+        night_run(
+            &dir,
+            &[&export[..], &["--samples", "16", "--out", name]].concat(),
+            lights,
+        );
+        let png = dir.join(name).join("cycles.png");
         let text = common::run_blender(
             &blender,
-            Some(&out.join("planet.blend")),
+            Some(&dir.join(name).join("planet.blend")),
             &format!(
                 "import bpy; s = bpy.context.scene; s.render.filepath = {png:?}; \
                  s.render.image_settings.file_format = 'PNG'; \
@@ -702,18 +678,8 @@ fn night_lights_show_on_the_night_side_only_in_cycles() {
         assert!(png.is_file(), "no render:\n{text}");
         little_planet::render::RgbaImage::read_png(&png).unwrap()
     };
-    let (lit, planet) = lit_by_night_lights(&render("on", "4"), &render("off", "0"), 12.0);
-    let day = lit.iter().filter(|&&nl| nl > 0.13).count();
-    eprintln!(
-        "Cycles: {} of {planet} planet pixels lit by the night lights, {day} on the day side",
-        lit.len()
-    );
-    assert!(
-        lit.len() > planet / 50,
-        "only {} of {planet} pixels lit",
-        lit.len()
-    );
-    assert_eq!(day, 0, "lit pixels on the day side: {lit:?}");
+    let (on, off) = (render("on", "4"), render("off", "0"));
+    assert_lit_on_the_night_side_only("Cycles", &on, &off, 12.0);
     std::fs::remove_dir_all(&dir).unwrap();
 }
 

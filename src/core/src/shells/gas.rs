@@ -22,7 +22,7 @@
 
 use super::looping::Fade;
 use super::{PLANET_RADIUS, SplitMix, seed_offset};
-use crate::color::{smoothstep, srgb_to_linear};
+use crate::color::{mix3, smoothstep, srgb_to_linear};
 use crate::mesh::Mesh;
 use crate::noise::snoise3;
 use crate::params::{Params, Surface};
@@ -49,18 +49,16 @@ pub mod consts {
     pub const ARMS: f32 = 7.0;
     /// The most storms (the renderer's uniform holds this many).
     pub const MAX_STORMS: usize = 16;
-    /// Every scalar constant by its WGSL name.
-    pub const ALL: [(&str, &[f32]); 10] = [
+    /// The constants the shader's colour reads, by their WGSL names (the storms' radii and
+    /// latitudes only draw the catalogue, on the CPU).
+    pub const ALL: [(&str, &[f32]); 7] = [
         ("PROFILE", &[PROFILE]),
         ("WARP", &[WARP]),
         ("WARP_FREQUENCY", &[WARP_FREQUENCY]),
         ("STRETCH", &[STRETCH]),
         ("DRIFT", &[DRIFT]),
-        ("STORM_RADII", &STORM_RADII),
-        ("STORM_LATITUDE", &[STORM_LATITUDE]),
         ("OVAL", &[OVAL]),
         ("ARMS", &[ARMS]),
-        ("MAX_STORMS", &[MAX_STORMS as f32]),
     ];
 }
 use consts::*;
@@ -86,12 +84,8 @@ pub struct GasGiant {
     pub drift: f32,
     pub offset: [f32; 3],
     pub storms: Vec<Storm>,
-    pub time: f32,
-    pub loop_period: f32,
-}
-
-fn mix(a: [f32; 3], b: [f32; 3], w: f32) -> [f32; 3] {
-    std::array::from_fn(|i| a[i] + w * (b[i] - a[i]))
+    /// The colour's time windows now (`GasGiant::time_windows`).
+    windows: [f32; 4],
 }
 
 impl GasGiant {
@@ -121,8 +115,10 @@ impl GasGiant {
                 drift: params.gas_drift,
                 offset: seed_offset::<3>(params.seed, 5),
                 storms,
-                time: params.time,
-                loop_period: params.loop_period,
+                windows: match Fade::new(params.time, params.loop_period) {
+                    None => [params.time, 0.0, 1.0, 0.0],
+                    Some(f) => [f.times[0], f.times[1], f.weights[0], f.weights[1]],
+                },
             }
         })
     }
@@ -130,10 +126,7 @@ impl GasGiant {
     /// The times and weights of the colour's windows now: `[tau, 0, 1, 0]` without a loop,
     /// the loop's `[tau', tau' - T, a, b]` with one.
     pub fn time_windows(&self) -> [f32; 4] {
-        match Fade::new(self.time, self.loop_period) {
-            None => [self.time, 0.0, 1.0, 0.0],
-            Some(f) => [f.times[0], f.times[1], f.weights[0], f.weights[1]],
-        }
+        self.windows
     }
 
     /// The angle the band at latitude `phi` has turned by at time `tau`.
@@ -164,7 +157,7 @@ impl GasGiant {
         let warped = phi + self.turbulence * WARP * (snoise3(k) + 0.5 * snoise3(k2));
         let band = cos(self.bands * warped);
         let profile = ((1.0 - PROFILE) + PROFILE * cos(warped)) * band * band;
-        let mut col = mix(self.belt, self.zone, profile);
+        let mut col = mix3(self.belt, self.zone, profile);
         if self.storms.is_empty() {
             return col;
         }
@@ -178,7 +171,7 @@ impl GasGiant {
             let d = ((e / OVAL) * (e / OVAL) + u * u).sqrt() / st.radius;
             if d < 1.0 {
                 let arm = cos(ARMS * d - 2.0 * st.spin * (u as f64).atan2(e as f64) as f32);
-                col = mix(
+                col = mix3(
                     col,
                     self.storm,
                     smoothstep(1.0f32, 0.3, d) * (0.7 + 0.3 * arm),

@@ -12,7 +12,7 @@
 //!   S3(REGION n + o_r))` gathers them into regions.
 //!
 //! The offsets `o_t`, `o_r` come from the seed (shell number 4). The exporters bake it into
-//! an emissive map (`bake`), the renderer evaluates it per pixel (`lights.wgsl`'s
+//! an emissive map (`bake`), the renderer evaluates it per pixel (`planet.wgsl`'s
 //! `night_weight`), both from these constants.
 
 use super::{GroundField, PLANET_RADIUS, seed_offset};
