@@ -9,6 +9,7 @@
 LP_BPY=4.5.17              # Blender 4.5 as a module: USD import, the extension builder
 LP_USD_CORE=26.11          # Pixar's USD library and its validators
 LP_CHECK_JSONSCHEMA=0.39.0 # the workflows' schema check (its GitHub schemas vendored)
+LP_PILLOW=12.3.0           # a real reader of the texture maps' PNG and TIFF files
 LP_MATURIN=1.16.0          # the wheels
 LP_ZIGLANG=0.17.1          # the wheels' linker for Linux and macOS
 
@@ -30,12 +31,15 @@ lp_apt() {
   apt-get install -y -qq --no-install-recommends "$@" >/dev/null
 }
 
-# lp_test_venv WHO: the tests' Python 3.11 venv, $target_dir/venv, with usd-core, bpy and
-# check-jsonschema at their pins (about 1 GB; pip's cache makes a second install quick).
+# lp_test_venv WHO: the tests' Python 3.11 venv, $target_dir/venv, with usd-core, bpy,
+# check-jsonschema and Pillow at their pins (about 1 GB; pip's cache makes a second install
+# quick).
 lp_test_venv() {
   local venv
   venv="$(lp_target_dir)/venv"
   if "$venv/bin/python" -c "import pxr.UsdValidation, bpy, check_jsonschema" >/dev/null 2>&1; then
+    "$venv/bin/python" -c "import PIL" >/dev/null 2>&1 \
+      || "$venv/bin/pip" install -q --disable-pip-version-check "pillow==$LP_PILLOW"
     return 0
   fi
   local python311
@@ -48,5 +52,5 @@ lp_test_venv() {
   rm -rf "$venv"
   "$python311" -m venv "$venv"
   "$venv/bin/pip" install -q --disable-pip-version-check "usd-core==$LP_USD_CORE" \
-    "bpy==$LP_BPY" "check-jsonschema==$LP_CHECK_JSONSCHEMA"
+    "bpy==$LP_BPY" "check-jsonschema==$LP_CHECK_JSONSCHEMA" "pillow==$LP_PILLOW"
 }

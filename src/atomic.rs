@@ -107,17 +107,8 @@ pub fn write_file(path: &Path, bytes: Vec<u8>) -> Result<(), ExportError> {
 
 /// Writes every file of `files` as one set: all are replaced, or none is.
 pub fn write_set(files: &[SetFile<'_>]) -> Result<(), ExportError> {
-    let temps: Vec<PathBuf> = files.iter().map(|(p, _)| temp_path(p)).collect();
-    let fail = |path: &Path, source: io::Error, temps: &[PathBuf]| {
-        for t in temps {
-            let _ = fs::remove_file(t);
-        }
-        clear_pending();
-        ExportError::Write {
-            path: path.to_path_buf(),
-            source,
-        }
-    };
+    let paths: Vec<PathBuf> = files.iter().map(|(p, _)| p.clone()).collect();
+    let temps: Vec<PathBuf> = paths.iter().map(|p| temp_path(p)).collect();
     // 1. Temporaries, complete and on disk.
     for ((path, parts), tmp) in files.iter().zip(&temps) {
         register(tmp);
@@ -126,33 +117,83 @@ pub fn write_set(files: &[SetFile<'_>]) -> Result<(), ExportError> {
         }
         checkpoint();
     }
-    let mut dirs: Vec<&Path> = files.iter().map(|(p, _)| folder_of(p)).collect();
+    commit(&paths, &temps)
+}
+
+/// Writes the files `paths` as one set, as [`write_set`] does, but all at once: `fill`
+/// gets a writer for each (in order) and writes them side by side, so that a file made
+/// band by band for several files at a time (the texture maps) is never held whole.
+/// An error of `fill` (the index of the file, and why) leaves the old set.
+pub fn write_streamed(
+    paths: &[PathBuf],
+    fill: impl FnOnce(&mut [io::BufWriter<fs::File>]) -> Result<(), (usize, io::Error)>,
+) -> Result<(), ExportError> {
+    let temps: Vec<PathBuf> = paths.iter().map(|p| temp_path(p)).collect();
+    let mut writers = Vec::with_capacity(paths.len());
+    for (path, tmp) in paths.iter().zip(&temps) {
+        register(tmp);
+        match fs::File::create(tmp) {
+            Ok(f) => writers.push(io::BufWriter::with_capacity(1 << 20, f)),
+            Err(e) => return Err(fail(path, e, &temps)),
+        }
+    }
+    if let Err((k, e)) = fill(&mut writers) {
+        return Err(fail(&paths[k], e, &temps));
+    }
+    for (k, w) in writers.into_iter().enumerate() {
+        let synced = w
+            .into_inner()
+            .map_err(|e| e.into_error())
+            .and_then(|f| f.sync_all());
+        if let Err(e) = synced {
+            return Err(fail(&paths[k], e, &temps));
+        }
+        checkpoint();
+    }
+    commit(paths, &temps)
+}
+
+/// Removes the temporaries of a failed set and names the file that failed.
+fn fail(path: &Path, source: io::Error, temps: &[PathBuf]) -> ExportError {
+    for t in temps {
+        let _ = fs::remove_file(t);
+    }
+    clear_pending();
+    ExportError::Write {
+        path: path.to_path_buf(),
+        source,
+    }
+}
+
+/// Steps 2 to 5: the temporaries `temps`, complete and on disk, become `paths`.
+fn commit(paths: &[PathBuf], temps: &[PathBuf]) -> Result<(), ExportError> {
+    let mut dirs: Vec<&Path> = paths.iter().map(|p| folder_of(p)).collect();
     dirs.dedup();
     // 2. Backups of the files being replaced.
-    let backups = match backup_all(files) {
+    let backups = match backup_all(paths) {
         Ok(b) => b,
-        Err((path, e)) => return Err(fail(&path, e, &temps)),
+        Err((path, e)) => return Err(fail(&path, e, temps)),
     };
     // 3. The journal: the commit point.
-    let journal = folder_of(&files[0].0).join(format!("{JOURNAL}{}", std::process::id()));
-    let entries: Vec<(PathBuf, PathBuf)> = files
+    let journal = folder_of(&paths[0]).join(format!("{JOURNAL}{}", std::process::id()));
+    let entries: Vec<(PathBuf, PathBuf)> = paths
         .iter()
-        .zip(&temps)
-        .map(|((p, _), t)| (absolute(t), absolute(p)))
+        .zip(temps)
+        .map(|(p, t)| (absolute(t), absolute(p)))
         .collect();
     if let Err(e) = write_journal(&journal, &entries).and_then(|_| sync_dirs(&dirs)) {
         remove_all(backups.iter().flatten());
-        return Err(fail(&journal, e, &temps));
+        return Err(fail(&journal, e, temps));
     }
     // Committed: an interrupt must leave the temporaries for `recover` to rename.
     clear_pending();
     checkpoint();
     // 4. The renames; undone from the backups if one fails.
-    if let Err((path, e)) = rename_all(files, &temps, &backups) {
+    if let Err((path, e)) = rename_all(paths, temps, &backups) {
         remove_all(backups.iter().flatten());
         let _ = fs::remove_file(&journal);
         let _ = sync_dirs(&dirs);
-        return Err(fail(&path, e, &temps));
+        return Err(fail(&path, e, temps));
     }
     let finish = sync_dirs(&dirs)
         .and_then(|_| fs::remove_file(&journal))
@@ -168,9 +209,9 @@ pub fn write_set(files: &[SetFile<'_>]) -> Result<(), ExportError> {
 
 /// Hard-links each file of `files` that exists to its backup name; on a failure removes
 /// the backups made and names the file.
-fn backup_all(files: &[SetFile<'_>]) -> Result<Vec<Option<PathBuf>>, (PathBuf, io::Error)> {
+fn backup_all(files: &[PathBuf]) -> Result<Vec<Option<PathBuf>>, (PathBuf, io::Error)> {
     let mut backups: Vec<Option<PathBuf>> = Vec::with_capacity(files.len());
-    for (path, _) in files {
+    for path in files {
         let backup = if path.is_file() {
             let b = backup_path(path);
             let _ = fs::remove_file(&b);
@@ -191,13 +232,13 @@ fn backup_all(files: &[SetFile<'_>]) -> Result<Vec<Option<PathBuf>>, (PathBuf, i
 /// Renames each temporary over its file. If one fails, the renames done are undone (the
 /// old file back from its backup, a new one removed) and the failing file is named.
 fn rename_all(
-    files: &[SetFile<'_>],
+    files: &[PathBuf],
     temps: &[PathBuf],
     backups: &[Option<PathBuf>],
 ) -> Result<(), (PathBuf, io::Error)> {
-    for (k, ((path, _), tmp)) in files.iter().zip(temps).enumerate() {
+    for (k, (path, tmp)) in files.iter().zip(temps).enumerate() {
         if let Err(e) = fs::rename(tmp, path) {
-            for ((done, _), backup) in files[..k].iter().zip(backups) {
+            for (done, backup) in files[..k].iter().zip(backups) {
                 let _ = match backup {
                     Some(b) => fs::rename(b, done),
                     None => fs::remove_file(done),

@@ -14,14 +14,18 @@
 //! Blender's Normal Map node). The exporters write the tangents too (glTF TANGENT), so a
 //! viewer need not recompute them.
 //!
+//! The texels are sampled as `planet maps` samples them (`maps::ground_at`, the same
+//! directions and 8-bit encodings): `planet maps` makes these maps and more without a mesh.
+//!
 //! Only the ground is baked: the water and clouds change every frame (a baked normal map
 //! would hold one frame), and the clouds' cut mesh has no texture coordinates.
 
-use crate::color::{linear_to_srgb, srgb_to_linear3};
+use crate::color::srgb_to_linear3;
+use crate::maps::srgb8;
 use crate::mesh::Mesh;
 use crate::params::Params;
+use crate::shells::GroundField;
 use crate::shells::lights::NightLights;
-use crate::shells::{GroundField, displace_ground};
 use crate::sphere::{BaseSphere, uv_cell_triangles};
 use glam::{Mat3, Vec3};
 use rayon::prelude::*;
@@ -217,7 +221,7 @@ pub fn bake_ground(params: &Params, ground: &Mesh, width: u32) -> GroundTextures
             .enumerate()
             .for_each(|(i, (c, nm))| {
                 let lin = colors[i];
-                c.copy_from_slice(&lin.map(|v| to_u8(linear_to_srgb(v))));
+                c.copy_from_slice(&lin.map(srgb8));
                 let (u, t) = coords[i];
                 let basis = tangent_basis_at(ground, &tangents, params.segments, u, t);
                 let n = mesh.normals[i];
@@ -266,15 +270,8 @@ fn texel_band(
         coords.iter().map(|&(u, t)| uv_direction(u, t)).collect(),
         coords.iter().map(|&(_, t)| t as f32).collect(),
     );
-    let mesh = match crate::shells::gas::GasGiant::of(params) {
-        Some(gas) => {
-            let mut m = Mesh::empty("ground");
-            gas.paint_into(&band, &mut m);
-            m
-        }
-        None => displace_ground(&band, field),
-    };
-    (coords, mesh)
+    let gas = crate::shells::gas::GasGiant::of(params);
+    (coords, crate::maps::ground_at(field, gas.as_ref(), &band))
 }
 
 /// The night lights' emission at the texels `coords` of `band` (their ground points,
@@ -289,7 +286,7 @@ fn emission(
     let glow = srgb_to_linear3(lights.color);
     out.par_chunks_mut(3).enumerate().for_each(|(i, texel)| {
         let w = lights.weight_at(field, band.positions[i], coords[i].1 as f32);
-        texel.copy_from_slice(&glow.map(|g| to_u8(linear_to_srgb(g * w))));
+        texel.copy_from_slice(&glow.map(|g| srgb8(g * w)));
     });
 }
 

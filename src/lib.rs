@@ -43,6 +43,7 @@ pub mod bake;
 pub mod calls;
 mod error;
 pub mod export;
+pub mod maps;
 mod planet;
 // The kernels and the plain data they read: a crate of their own (src/core), built once.
 pub(crate) use little_planet_core::{mesh, shell};

@@ -3,6 +3,7 @@
 mod accuracy;
 mod bench;
 mod export;
+mod maps;
 mod params;
 #[cfg(feature = "gpu")]
 mod render;
@@ -38,6 +39,14 @@ enum Command {
     /// Every file is written to a temporary name and renamed into place at the end, so a
     /// failed export changes nothing. `planet params` lists every parameter.
     Export(export::ExportArgs),
+    /// Write texture maps of the planet, without a mesh: height, albedo, normals,
+    /// roughness, water, clouds, emission and biomes (default: every layer, into out/maps).
+    ///
+    /// Each texel is the planet's field at its centre's direction, through the meshes'
+    /// kernels: seamless, and a cube's face edges agree. maps.json lists what each file
+    /// holds (layer, face, size, bits, a 16-bit map's scale and offset, the biome ids) and
+    /// the parameters. The maps are made and written in bands, so any size fits in memory.
+    Maps(maps::MapsArgs),
     /// List every parameter with its default, range and effect.
     Params(params::ParamsArgs),
     /// Measure each normal method's angular error against the true surface normal.
@@ -77,9 +86,11 @@ impl Cli {
     /// Whether the command opens a GPU adapter (render, compare, view).
     pub fn uses_gpu(&self) -> bool {
         match self.command {
-            Command::Export(_) | Command::Params(_) | Command::Accuracy(_) | Command::Bench(_) => {
-                false
-            }
+            Command::Export(_)
+            | Command::Maps(_)
+            | Command::Params(_)
+            | Command::Accuracy(_)
+            | Command::Bench(_) => false,
             #[cfg(feature = "gpu")]
             Command::Render(_) | Command::Compare(_) | Command::View(_) => true,
         }
@@ -89,6 +100,7 @@ impl Cli {
 pub fn run(cli: Cli) -> anyhow::Result<()> {
     match cli.command {
         Command::Export(a) => export::run(a),
+        Command::Maps(a) => maps::run(a),
         Command::Params(a) => params::run(a),
         Command::Accuracy(a) => accuracy::run(a),
         Command::Bench(a) => bench::run(a),

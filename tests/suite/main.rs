@@ -21,6 +21,7 @@ mod color;
 mod export_files;
 mod external_tools;
 mod figures;
+mod maps;
 mod noise_batch;
 mod noise_reference;
 mod normals;

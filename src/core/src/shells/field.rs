@@ -189,3 +189,106 @@ pub(crate) fn displace_into<F: RadialField>(base: &BaseSphere, field: &F, mesh: 
             choice::run_chosen(F::NOISE, chunk);
         });
 }
+
+/// A field sampled at bare points ([`sample_points`]): per point, the displacement `d`,
+/// the noise value, and a 3D gradient (the water's of `d`, the clouds' of the value).
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct Samples {
+    pub d: Vec<f32>,
+    pub value: Vec<f32>,
+    pub value_grad: Vec<[f32; 3]>,
+}
+
+/// One chunk of [`sample_points`], run in lanes.
+struct SampleChunk<'a, F> {
+    field: &'a F,
+    dirs: [&'a [f32]; 3],
+    d: &'a mut [f32],
+    value: &'a mut [f32],
+    grad: &'a mut [[f32; 3]],
+}
+
+impl<F: RadialField> LaneFn for SampleChunk<'_, F> {
+    type Output = ();
+    #[inline(always)]
+    fn call<V: Simd>(self) {
+        let n = self.d.len();
+        let rl = V::splat(self.field.radius());
+        let mut i = 0;
+        while i < n {
+            let dir: [V; 3] = load_each(self.dirs, i);
+            let s = self.field.sample([dir[0] * rl, dir[1] * rl, dir[2] * rl]);
+            let k = V::LANES.min(n - i);
+            s.d.store(self.d, i);
+            s.value.store(self.value, i);
+            V::write_points(s.grad, &mut self.grad[i..i + k]);
+            i += V::LANES;
+        }
+    }
+}
+
+fn sample_with<F: RadialField>(base: &BaseSphere, field: &F) -> Samples {
+    let n = base.vertex_count();
+    let mut out = Samples {
+        d: vec![0.0; n],
+        value: vec![0.0; n],
+        value_grad: vec![[0.0; 3]; n],
+    };
+    let columns = base.dir_columns();
+    out.d
+        .par_chunks_mut(CHUNK)
+        .zip(out.value.par_chunks_mut(CHUNK))
+        .zip(out.value_grad.par_chunks_mut(CHUNK))
+        .enumerate()
+        .for_each(|(c, ((d, value), grad))| {
+            let range = c * CHUNK..c * CHUNK + d.len();
+            let chunk = SampleChunk {
+                field,
+                dirs: std::array::from_fn(|k| &columns[k][range.clone()]),
+                d,
+                value,
+                grad,
+            };
+            choice::run_chosen(F::NOISE, chunk);
+        });
+    out
+}
+
+/// The water's or the clouds' field of `params` at the points of `base` (their
+/// directions), through the meshes' lane kernels: the water's `d` is its surface's height
+/// above the radius `R`, the clouds' `value` the noise `f` their cut keeps where
+/// `f >= cloud_limit`, with the gradient of `f` in space. The texture maps sample the
+/// shells here.
+pub fn sample_points(shell: Shell, params: &crate::params::Params, base: &BaseSphere) -> Samples {
+    match shell {
+        Shell::Water => sample_with(base, &super::WaterField::new(params)),
+        Shell::Clouds => {
+            let field = super::CloudField::new(params);
+            let mut s = sample_with(base, &CloudGradient(field));
+            // `CloudGradient` sampled `d` as `f`; the displacement is `f ch`.
+            let h = params.cloud_height;
+            s.d.iter_mut().for_each(|d| *d *= h);
+            s
+        }
+        other => panic!("sample_points samples the water or the clouds, not {other}"),
+    }
+}
+
+/// The clouds with a height of 1, so that the sampled gradient is the noise's own.
+struct CloudGradient(super::CloudField);
+
+impl RadialField for CloudGradient {
+    const NOISE: Family = Family::Simplex4;
+    fn radius(&self) -> f32 {
+        self.0.radius()
+    }
+    #[inline(always)]
+    fn sample<R: Real>(&self, p: [R; 3]) -> Sample<R> {
+        let (f, grad) = self.0.cover_grad_r(p);
+        Sample {
+            d: f,
+            grad,
+            value: f,
+        }
+    }
+}

@@ -294,6 +294,153 @@ impl GroundField {
     }
 }
 
+/// What covers the ground at a point: the colour band that shows most there, the ice, or
+/// the sea over it. The texture maps' `biome` layer writes the number (`Biome as u8`).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[repr(u8)]
+pub enum Biome {
+    /// Under the water shell.
+    Ocean = 0,
+    /// Dry ground below the sand band: the palette's bottom rock.
+    Lowland = 1,
+    Sand = 2,
+    Forest = 3,
+    Rock = 4,
+    Snow = 5,
+    /// The pole rule's ice cap.
+    Ice = 6,
+    /// A gas giant's clouds (`surface = gas`), which have no bands of ground.
+    Gas = 7,
+}
+
+impl Biome {
+    pub const ALL: [Biome; 8] = [
+        Biome::Ocean,
+        Biome::Lowland,
+        Biome::Sand,
+        Biome::Forest,
+        Biome::Rock,
+        Biome::Snow,
+        Biome::Ice,
+        Biome::Gas,
+    ];
+
+    pub const fn name(self) -> &'static str {
+        match self {
+            Biome::Ocean => "ocean",
+            Biome::Lowland => "lowland",
+            Biome::Sand => "sand",
+            Biome::Forest => "forest",
+            Biome::Rock => "rock",
+            Biome::Snow => "snow",
+            Biome::Ice => "ice",
+            Biome::Gas => "gas",
+        }
+    }
+}
+
+impl GroundField {
+    /// The band that shows most in [`GroundField::color_srgb`] at displaced point `q`,
+    /// elevation `e` and pole coordinate `t`: each band's share of the colour after the
+    /// bands mixed over it (the ocean is the water shell's to say).
+    pub fn biome(&self, q: [f32; 3], e: f32, t: f32) -> Biome {
+        use palette::*;
+        let (d, o, w) = (BAND_ALTITUDE, self.sea_level, BLEND * BAND_ALTITUDE);
+        // The pole rule's noise moves its edge by at most `p / 2` (the noise stays within
+        // +-1.1; 2 is safe): beyond that it cannot be ice, and the noise is not needed.
+        let p = self.pole_size;
+        let edge = smoothstep(0.5 - p, 0.0, (0.5 - t).abs());
+        if p > 0.0 && edge - p < p && self.is_pole_r(cnoise3_r(q), t) > 0.0 {
+            return Biome::Ice;
+        }
+        let sand = smoothstep(SAND_BAND[0] * d, SAND_BAND[1] * d, e);
+        let forest = band(FOREST_BAND, d, o, w, e);
+        let rock = band(ROCK_BAND, d, o, w, e);
+        let snow = band(SNOW_BAND, d, o, w, e).min(1.0);
+        // Mixed in this order, each band hides a share of those before it.
+        let mut left = 1.0;
+        let mut best = (0.0, Biome::Lowland);
+        for (weight, biome) in [
+            (snow, Biome::Snow),
+            (rock, Biome::Rock),
+            (forest, Biome::Forest),
+            (sand, Biome::Sand),
+            (1.0, Biome::Lowland),
+        ] {
+            let share = left * weight;
+            if share > best.0 {
+                best = (share, biome);
+            }
+            left *= 1.0 - weight;
+        }
+        best.1
+    }
+}
+
+impl GroundField {
+    /// The least and the greatest elevation, craters included, over the unit directions
+    /// `dirs` (three arrays of components), in lanes across the cores: the range the
+    /// 16-bit height maps are scaled to, without the colours and normals of a displacement.
+    pub fn elevation_range(&self, dirs: [&[f32]; 3]) -> (f32, f32) {
+        use rayon::prelude::*;
+        const CHUNK: usize = 4096;
+        let n = dirs[0].len();
+        (0..n.div_ceil(CHUNK))
+            .into_par_iter()
+            .map(|c| {
+                let range = c * CHUNK..(c * CHUNK + CHUNK).min(n);
+                let run = RangeRun {
+                    field: self,
+                    dirs: std::array::from_fn(|k| &dirs[k][range.clone()]),
+                };
+                choice::run_chosen(Family::Simplex3, run)
+            })
+            .reduce(
+                || (f32::INFINITY, f32::NEG_INFINITY),
+                |a, b| (a.0.min(b.0), a.1.max(b.1)),
+            )
+    }
+}
+
+/// [`GroundField::elevation_range`] on one chunk, in lanes.
+struct RangeRun<'a> {
+    field: &'a GroundField,
+    dirs: [&'a [f32]; 3],
+}
+
+impl LaneFn for RangeRun<'_> {
+    type Output = (f32, f32);
+    #[inline(always)]
+    fn call<V: Simd>(self) -> (f32, f32) {
+        let n = self.dirs[0].len();
+        let r = V::splat(PLANET_RADIUS);
+        let (mut lo, mut hi) = (V::splat(f32::INFINITY), V::splat(f32::NEG_INFINITY));
+        let mut i = 0;
+        while i < n {
+            // Past the end, `load` repeats the last point, which changes no extreme.
+            let dir: [V; 3] = crate::simd::load_each(self.dirs, i);
+            let mut e = self.field.elevation_r([dir[0] * r, dir[1] * r, dir[2] * r]);
+            if let Some(c) = &self.field.craters {
+                let mut h = V::splat(0.0);
+                let mut g = [V::splat(0.0); 3];
+                c.add_lanes(dir, &mut h, &mut g);
+                e = e + h;
+            }
+            lo = lo.min(e);
+            hi = hi.max(e);
+            i += V::LANES;
+        }
+        let (lo, hi) = (lo.to_array(), hi.to_array());
+        (
+            lo[..V::LANES].iter().copied().fold(f32::INFINITY, f32::min),
+            hi[..V::LANES]
+                .iter()
+                .copied()
+                .fold(f32::NEG_INFINITY, f32::max),
+        )
+    }
+}
+
 /// [`GroundField::elevation_batch`] on one chunk, in lanes.
 struct ElevationRun<'a> {
     field: &'a GroundField,

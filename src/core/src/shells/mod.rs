@@ -23,10 +23,10 @@ use crate::params::Params;
 pub use animate::Animator;
 pub use build::{ShellBuffers, build, build_into};
 pub use clouds::CloudField;
-pub use field::displace_ground;
 pub use field::{RadialField, Sample, exact_normal};
+pub use field::{Samples, displace_ground, sample_points};
 pub use ground::BAND_ALTITUDE;
-pub use ground::{GroundField, OCTAVE_WEIGHTS, OCTAVES, palette};
+pub use ground::{Biome, GroundField, OCTAVE_WEIGHTS, OCTAVES, palette};
 pub use looping::TimeInputs;
 pub use water::WaterField;
 
