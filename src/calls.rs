@@ -11,6 +11,7 @@
 
 use crate::export::Format;
 use crate::export::gltf::Light;
+use crate::maps::{Image, Layer, Layout, MapSpec, Texels};
 use crate::params::{ParamKind, Params, Preset};
 use crate::{Mesh, ParamError, Shell};
 use std::sync::Arc;
@@ -41,6 +42,10 @@ pub enum Ty {
     Bytes,
     /// The baked colour and normal maps, as PNG bytes.
     Maps,
+    /// A list of map layers (`planet maps --layers`).
+    Layers,
+    /// The texture maps by file stem, and their sidecar (`maps.json`).
+    MapArrays,
     /// The paths written.
     Paths,
     /// Triangle indices (three a triangle).
@@ -78,6 +83,8 @@ impl Ty {
             Ty::Shells | Ty::Frame => "dict[str, Mesh]".into(),
             Ty::Bytes => "bytes".into(),
             Ty::Maps => "tuple[bytes, bytes]".into(),
+            Ty::Layers => format!("list[{}] | None", py_literal(Layer::NAMES)),
+            Ty::MapArrays => "tuple[dict[str, npt.NDArray[Any]], dict[str, Any]]".into(),
             Ty::Paths => "list[str]".into(),
             Ty::Indices => "npt.NDArray[np.uint32]".into(),
             Ty::Edges => "tuple[npt.NDArray[np.int32], npt.NDArray[np.int32]]".into(),
@@ -111,6 +118,11 @@ impl Ty {
             ),
             Ty::Bytes => "Uint8Array".into(),
             Ty::Maps => "[Uint8Array, Uint8Array]".into(),
+            Ty::Layers => format!("({})[] | undefined", ts_union(Layer::NAMES)),
+            Ty::MapArrays => {
+                "[Record<string, Uint8Array | Uint16Array | Float32Array>, Record<string, unknown>]"
+                    .into()
+            }
             Ty::Specs => "ParamSpec[]".into(),
             Ty::Values => "Params".into(),
             Ty::Coords => "Float32Array[]".into(),
@@ -381,6 +393,21 @@ pub const CALLS: &[Call] = &[
          ground_emissive.png.",
     ),
     both(
+        "maps",
+        &[
+            opt("params", Ty::Params, "None"),
+            opt("size", Ty::Int, "1024"),
+            opt("layout", Ty::Choice(Layout::NAMES), "\"equirect\""),
+            opt("layers", Ty::Layers, "None"),
+            opt("float32", Ty::Bool, "False"),
+        ],
+        Ty::MapArrays,
+        "The texture maps `planet maps` writes (`layers`: all the planet has), in memory: \
+         each file's samples keyed by its stem (`height`, `albedo_px`), rows from the top \
+         (H x W, or H x W x 3; 8- or 16-bit, or float heights and depths with `float32`), \
+         and maps.json's contents (sizes, scales, offsets, biome ids, the parameters).",
+    ),
+    both(
         "ring_texture",
         &[opt("params", Ty::Params, "None")],
         Ty::Bytes,
@@ -481,11 +508,14 @@ pub const MESH_ARRAYS: [MeshArray; 5] = [
     },
 ];
 
-/// A mesh array's data, owned (the Python module hands it to numpy without a copy).
+/// A mesh array's or a map's data, owned (the Python module hands it to numpy without a
+/// copy).
 pub enum ArrayData {
     F32(Vec<f32>),
     F32x2(Arc<Vec<[f32; 2]>>),
     U32(Arc<Vec<u32>>),
+    U8(Vec<u8>),
+    U16(Vec<u16>),
 }
 
 impl ArrayData {
@@ -494,8 +524,87 @@ impl ArrayData {
             ArrayData::F32(v) => bytemuck::cast_slice(v),
             ArrayData::F32x2(v) => bytemuck::cast_slice(v),
             ArrayData::U32(v) => bytemuck::cast_slice(v),
+            ArrayData::U8(v) => v,
+            ArrayData::U16(v) => bytemuck::cast_slice(v),
         }
     }
+
+    /// numpy's name of the element type.
+    pub fn dtype(&self) -> &'static str {
+        match self {
+            ArrayData::F32(_) | ArrayData::F32x2(_) => "float32",
+            ArrayData::U32(_) => "uint32",
+            ArrayData::U8(_) => "uint8",
+            ArrayData::U16(_) => "uint16",
+        }
+    }
+}
+
+/// One map of [`maps`]: its file's stem, its shape (rows, columns, channels) and samples.
+pub struct MapArray {
+    pub stem: String,
+    pub shape: [usize; 3],
+    pub data: ArrayData,
+}
+
+/// The `maps` call of both bindings: the spec checked as `planet maps` checks it (and
+/// against the memory, since the maps are held whole), then every image in memory, and
+/// `maps.json`'s text.
+pub fn maps(
+    params: &Params,
+    size: u32,
+    layout: &str,
+    layers: Option<&[String]>,
+    float: bool,
+) -> Result<(Vec<MapArray>, String), ParamError> {
+    use crate::keyword::Keyword;
+    let layout = Layout::parse_arg("layout", layout)?;
+    let layers = layers
+        .map(|names| {
+            names
+                .iter()
+                .map(|n| Layer::parse_arg("layers", n))
+                .collect::<Result<Vec<_>, _>>()
+        })
+        .transpose()?;
+    let spec = MapSpec::new(params, layout, size, layers.as_deref(), float)?;
+    let need = spec.raw_bytes() + crate::maps::estimate_bytes(&spec);
+    if let Some(available) = crate::memory::available_bytes()
+        && need > available
+    {
+        return Err(ParamError::invalid(
+            "size",
+            size,
+            format!(
+                "maps that fit in the memory available ({} needed, {} available): a smaller \
+                 size, fewer layers, or `planet maps`, which writes them in bands",
+                crate::memory::human_bytes(need),
+                crate::memory::human_bytes(available)
+            ),
+        ));
+    }
+    let (w, h) = spec.image_size();
+    let (images, side) = crate::maps::bake_all(params, &spec);
+    let arrays = images
+        .into_iter()
+        .map(|(img, texels): (Image, Texels)| {
+            let name = img.file_name();
+            let stem = name
+                .rsplit_once('.')
+                .map_or(name.clone(), |(s, _)| s.to_string());
+            let data = match texels {
+                Texels::U8(v) => ArrayData::U8(v),
+                Texels::U16(v) => ArrayData::U16(v),
+                Texels::F32(v) => ArrayData::F32(v),
+            };
+            MapArray {
+                stem,
+                shape: [h as usize, w as usize, img.layer.channels() as usize],
+                data,
+            }
+        })
+        .collect();
+    Ok((arrays, side.json()))
 }
 
 fn flat3(v: Vec<[f32; 3]>) -> Vec<f32> {
@@ -638,7 +747,7 @@ pub fn python_stub() -> String {
          # Do not edit by hand.\n\
          import os\n\
          from collections.abc import Sequence\n\
-         from typing import Literal, TypedDict\n\n\
+         from typing import Any, Literal, TypedDict\n\n\
          import numpy as np\n\
          import numpy.typing as npt\n\n",
     );
@@ -812,7 +921,12 @@ pub fn typescript_stub() -> String {
             .iter()
             .filter_map(|a| match a.default {
                 Some(d) if d != "None" && a.ty != Ty::Params => {
-                    let d = if d == FPS { "`defaultFps()`" } else { d };
+                    let d = match d {
+                        FPS => "`defaultFps()`",
+                        "False" => "false",
+                        "True" => "true",
+                        d => d,
+                    };
                     Some(format!("`{}` omitted: {d}", a.name))
                 }
                 _ => None,

@@ -243,6 +243,10 @@ def follow(root, scene):
         return
     names, shading = changes(root, params)
     rebuild(root, names, scene, params)
+    if "ground" in names and root.get("little_planet_maps_hooked"):
+        # Baked maps are of the ground they were baked from: a new ground unhooks them.
+        del root["little_planet_maps_hooked"]
+        shading = True
     # The night lights' map follows the ground (a gas giant, whose ground moves every
     # frame, has none).
     if shading or (has_night_lights(params) and "ground" in names):
@@ -349,8 +353,81 @@ def update_materials(root, params):
             shell["material"]["night"]["image"] = night or ""
         if shell["location"] is not None and shell["name"] in shells:
             shells[shell["name"]][0].location = shell["location"]
-    blender_scene.set_materials(shells, cfg, None)
+    blender_scene.set_materials(shells, cfg, baked_textures(root))
     blender_scene.place_light(root, cfg)
+
+
+def baked_textures(root):
+    """The ground's colour and normal maps that "Bake maps" hooked to its material (the
+    names `blender_scene.set_materials` takes), or None."""
+    if not root.get("little_planet_maps_hooked"):
+        return None
+    names = json.loads(root["little_planet_maps_hooked"])
+    if not all(bpy.data.images.get(n) for n in names.values()):
+        return None
+    return names
+
+
+def map_image(root, name, a, colour):
+    """Numpy map `a` (H x W or H x W x 3, rows from the top: `lp.maps`') as a packed image
+    `name` of planet `root`'s own, float where the samples are wider than a byte."""
+    import numpy as np
+
+    h, w = a.shape[:2]
+    wide = a.dtype != np.uint8
+    image = bpy.data.images.get(name)
+    if image is None or tuple(image.size) != (w, h) or bool(image.is_float) != wide:
+        if image is not None:
+            bpy.data.images.remove(image)
+        image = bpy.data.images.new(name, w, h, float_buffer=wide)
+    image.colorspace_settings.name = "sRGB" if colour else "Non-Color"
+    scale = {np.uint8: 255.0, np.uint16: 65535.0}.get(a.dtype.type, 1.0)
+    rgba = np.ones((h, w, 4), dtype=np.float32)
+    v = a.astype(np.float32) / scale
+    rgba[:, :, :3] = v[:, :, :3] if v.ndim == 3 else v[:, :, None]
+    image.pixels.foreach_set(rgba[::-1].ravel())  # Blender's rows run from the bottom
+    image["little_planet_root"] = root.name
+    image.pack()
+    return image
+
+
+def bake_maps(root, width):
+    """"Bake maps": every map of `lp.maps` (equirectangular, `width` wide) as packed images
+    named "PLANET STEM", the sidecar kept on the planet (`little_planet_maps`), and the
+    ground's material reading the colour map and `lp.bake`'s tangent-space normal map (the
+    one baked against this mesh's tangents, as `--texture`'s). Raises ValueError with the
+    core's message for what cannot be baked."""
+    import os
+    import tempfile
+
+    params = params_of(root.little_planet)
+    arrays, side = lp.maps(params, width)
+    colour_layers = {"albedo", "emission"}
+    names = {}
+    for f in side["files"]:
+        stem = os.path.splitext(f["file"])[0]
+        image = map_image(root, f"{root.name} {stem}", arrays[stem], f["layer"] in colour_layers)
+        if "scale" in f:
+            image["little_planet_scale"], image["little_planet_offset"] = f["scale"], f["offset"]
+        names[stem] = image.name
+    root["little_planet_maps"] = json.dumps(dict(side, images=names))
+    if params["sphere"] != "uv" or params["normals"] == "flat":
+        return names  # no texture coordinates to hook the maps to
+    _, normal = lp.bake(params, width)
+    with tempfile.TemporaryDirectory() as tmp:
+        path = os.path.join(tmp, "ground_normal.png")
+        with open(path, "wb") as out:
+            out.write(normal)
+        name = f"{root.name} ground_normal"
+        old = bpy.data.images.get(name)
+        if old is not None:
+            bpy.data.images.remove(old)
+        image = bpy.data.images.load(path)
+        image.name = name
+        image.pack()
+    root["little_planet_maps_hooked"] = json.dumps({"color": names["albedo"], "normal": image.name})
+    update_materials(root, params)
+    return names
 
 
 # Set while an edit is copied to a planet's linked duplicates, whose updates then wait.
@@ -447,6 +524,35 @@ class LITTLEPLANET_OT_add(bpy.types.Operator):
         return {"FINISHED"}
 
 
+class LITTLEPLANET_OT_bake_maps(bpy.types.Operator):
+    """Bake the planet's texture maps (as `planet maps`) into packed images, and hook the
+    colour and normal maps to the ground's material"""
+
+    bl_idname = "object.little_planet_bake_maps"
+    bl_label = "Bake maps"
+    bl_options = {"REGISTER", "UNDO"}
+
+    width: bpy.props.IntProperty(
+        name="Width", description="The maps' width (they are W x W/2)", default=2048, min=16, max=16384
+    )
+
+    @classmethod
+    def poll(cls, context):
+        return lp is not None and planet_of(context.object) is not None
+
+    def execute(self, context):
+        root = planet_of(context.object)
+        try:
+            names = bake_maps(root, self.width)
+        except ValueError as e:  # the core's word: what cannot be baked, and what can
+            refuse(root, str(e), popup=False)
+            self.report({"ERROR"}, str(e))
+            return {"CANCELLED"}
+        root.little_planet.error = ""
+        self.report({"INFO"}, f"baked {len(names)} maps of {self.width} x {self.width // 2}")
+        return {"FINISHED"}
+
+
 def planet_of(obj):
     """The planet `obj` belongs to (its root empty, or a shell's parent), or None."""
     while obj is not None:
@@ -485,6 +591,7 @@ class LITTLEPLANET_PT_panel(bpy.types.Panel):
             box.label(text="(the planet's meshes change every frame)")
             box.prop(render, "use_lock_interface")
         self.layout.prop(props, "exact_normals")
+        self.layout.operator(LITTLEPLANET_OT_bake_maps.bl_idname, icon="TEXTURE")
         group = None
         col = self.layout
         switches = {s["shell"]: s["key"] for s in specs() if s["switch"]}
@@ -522,7 +629,7 @@ def register():
     CLASSES.clear()
     if lp is not None:
         CLASSES.append(make_props())
-    CLASSES.extend([LITTLEPLANET_OT_add, LITTLEPLANET_PT_panel])
+    CLASSES.extend([LITTLEPLANET_OT_add, LITTLEPLANET_OT_bake_maps, LITTLEPLANET_PT_panel])
     for c in CLASSES:
         bpy.utils.register_class(c)
     if lp is not None:

@@ -134,6 +134,8 @@ struct ShellTimes {
     gas_1024: f64,
     /// The night lights' 2048 x 1024 map (`night`), as the add-on bakes it.
     night_2048: f64,
+    /// Every layer `planet maps` makes of the default planet at 4096 x 2048, written.
+    maps_4096: f64,
     /// The viewer's per-frame update: water and clouds, buffers kept between frames.
     frame_256: f64,
     export_default: f64,
@@ -182,12 +184,24 @@ fn shell_times() -> ShellTimes {
         let planet = Planet::build(&params, |_| {});
         little_planet::export::write(&planet, &params, little_planet::export::Format::Glb, &dir)
     }) * 1e3;
+    let spec = little_planet::maps::MapSpec::new(
+        &params,
+        little_planet::maps::Layout::Equirect,
+        4096,
+        None,
+        false,
+    )
+    .expect("the default planet's maps");
+    let maps_dir = dir.join("maps");
+    let _ = little_planet::atomic::prepare_dir(&maps_dir);
+    let maps_4096 = best(3, || little_planet::maps::write(&params, &spec, &maps_dir)) * 1e3;
     let _ = std::fs::remove_dir_all(&dir);
     ShellTimes {
         ground_1024,
         craters_1024,
         gas_1024,
         night_2048,
+        maps_4096,
         frame_256,
         export_default,
     }
@@ -216,6 +230,7 @@ fn print_json(isa: Isa, rows: &[Row], chosen: &[(Family, &choice::Choice)], t: &
             "ground_1024_400_craters_ms": t.craters_1024,
             "gas_giant_1024_ms": t.gas_1024,
             "night_lights_map_2048_ms": t.night_2048,
+            "maps_4096_all_layers_ms": t.maps_4096,
             "frame_256_ms": t.frame_256,
             "export_default_ms": t.export_default,
         })
@@ -268,6 +283,7 @@ fn print_table(isa: Isa, rows: &[Row], chosen: &[(Family, &choice::Choice)], t: 
         "  night lights map, 2048 x 1024     {:8.1} ms",
         t.night_2048
     );
+    println!("  maps, every layer, 4096 x 2048    {:8.1} ms", t.maps_4096);
     println!("  water + clouds frame, 256        {:8.2} ms", t.frame_256);
     println!(
         "  default export (.glb), in process{:8.1} ms",

@@ -26,7 +26,7 @@ pub struct MapsArgs {
     layers: Option<Vec<Layer>>,
     /// Heights and depths as 32-bit float TIFFs (height.tif) instead of 16-bit PNGs.
     #[arg(long)]
-    float: bool,
+    float32: bool,
     /// The clouds of every frame of an animation this many seconds long
     /// (clouds_0001.png, ...; tau advances 4 per second from `time`).
     #[arg(long, value_name = "SECONDS", allow_negative_numbers = true)]
@@ -53,7 +53,7 @@ pub fn run(args: MapsArgs) -> anyhow::Result<()> {
         args.layout,
         args.size,
         args.layers.as_deref(),
-        args.float,
+        args.float32,
     )?;
     let params = match args.animate {
         Some(seconds) => {

@@ -12,6 +12,7 @@
 
 mod encode;
 mod sample;
+pub mod zip;
 
 pub use encode::{Encoder, Sample, Texels, encode};
 pub use sample::{cube_direction, equirect_direction};
@@ -233,7 +234,7 @@ impl MapSpec {
             return Err(ParamError::invalid(
                 key,
                 size,
-                "at most 4 GiB a float TIFF: a smaller size, or 16-bit PNGs (no --float)",
+                "at most 4 GiB a float TIFF: a smaller size, or 16-bit PNGs (no --float32)",
             ));
         }
         Ok(spec)
@@ -504,6 +505,49 @@ pub fn bake_all(params: &Params, spec: &MapSpec) -> (Vec<(Image, Texels)>, Sidec
     (maps, side)
 }
 
+/// Every file of the maps of `spec`, in the order of [`MapSpec::images`], then `maps.json`
+/// and `planet.toml`, written into `outs` (one writer each) band by band.
+fn stream<W: io::Write + Send>(
+    params: &Params,
+    spec: &MapSpec,
+    outs: &mut [W],
+) -> Result<(), (usize, io::Error)> {
+    let images = spec.images();
+    let (w, h) = spec.image_size();
+    let (maps, rest) = outs.split_at_mut(images.len());
+    let mut encoders = Vec::with_capacity(maps.len());
+    for (k, (wr, img)) in maps.iter_mut().zip(&images).enumerate() {
+        let enc = Encoder::new(wr, w, h, img.layer.channels(), img.sample);
+        encoders.push(enc.map_err(|e| (k, e))?);
+    }
+    let ranges = bake(params, spec, |band| {
+        use rayon::prelude::*;
+        let mut slots: Vec<Option<&mut Encoder<_>>> = encoders.iter_mut().map(Some).collect();
+        let jobs: Vec<(usize, &mut Encoder<_>, &Texels)> = band
+            .iter()
+            .map(|(i, t)| (*i, slots[*i].take().expect("one band an image"), t))
+            .collect();
+        jobs.into_par_iter()
+            .try_for_each(|(i, enc, t)| enc.write(t).map_err(|e| (i, e)))
+    })?;
+    for (k, enc) in encoders.into_iter().enumerate() {
+        enc.finish().map_err(|e| (k, e))?;
+    }
+    let n = images.len();
+    let side = sidecar(params, spec, &ranges).json();
+    rest[0].write_all(side.as_bytes()).map_err(|e| (n, e))?;
+    rest[1]
+        .write_all(params.to_toml_string().as_bytes())
+        .map_err(|e| (n + 1, e))
+}
+
+/// The names of the files of `spec`: its images', then `maps.json` and `planet.toml`.
+pub fn file_names(spec: &MapSpec) -> Vec<String> {
+    let mut names: Vec<String> = spec.images().iter().map(Image::file_name).collect();
+    names.extend(["maps.json".into(), "planet.toml".into()]);
+    names
+}
+
 /// Writes the maps of `spec` into `dir`, with `maps.json` and `planet.toml`, all or none
 /// (`atomic::write_streamed`); the paths written.
 pub fn write(
@@ -511,42 +555,17 @@ pub fn write(
     spec: &MapSpec,
     dir: &Path,
 ) -> Result<Vec<PathBuf>, crate::error::ExportError> {
-    let images = spec.images();
-    let (w, h) = spec.image_size();
-    let mut paths: Vec<PathBuf> = images.iter().map(|i| dir.join(i.file_name())).collect();
-    paths.push(dir.join("maps.json"));
-    paths.push(dir.join("planet.toml"));
-    let toml = params.to_toml_string();
-    crate::atomic::write_streamed(&paths, |writers| {
-        let (maps, rest) = writers.split_at_mut(images.len());
-        let mut encoders = Vec::with_capacity(maps.len());
-        for (k, (wr, img)) in maps.iter_mut().zip(&images).enumerate() {
-            let enc = Encoder::new(wr, w, h, img.layer.channels(), img.sample);
-            encoders.push(Some(enc.map_err(|e| (k, e))?));
-        }
-        let ranges = bake(params, spec, |band| {
-            use rayon::prelude::*;
-            let mut jobs: Vec<(usize, &mut Encoder<_>, &Texels)> = Vec::new();
-            let mut slots: Vec<Option<&mut Encoder<_>>> =
-                encoders.iter_mut().map(|e| e.as_mut()).collect();
-            for (i, t) in band {
-                jobs.push((*i, slots[*i].take().expect("one band an image"), t));
-            }
-            jobs.into_par_iter()
-                .map(|(i, enc, t)| enc.write(t).map_err(|e| (i, e)))
-                .collect::<Result<Vec<()>, _>>()
-                .map(|_| ())
-        })?;
-        for (k, enc) in encoders.into_iter().enumerate() {
-            enc.expect("every encoder").finish().map_err(|e| (k, e))?;
-        }
-        let side = sidecar(params, spec, &ranges).json();
-        let n = images.len();
-        io::Write::write_all(&mut rest[0], side.as_bytes()).map_err(|e| (n, e))?;
-        io::Write::write_all(&mut rest[1], toml.as_bytes()).map_err(|e| (n + 1, e))?;
-        Ok(())
-    })?;
+    let paths: Vec<PathBuf> = file_names(spec).iter().map(|n| dir.join(n)).collect();
+    crate::atomic::write_streamed(&paths, |writers| stream(params, spec, writers))?;
     Ok(paths)
+}
+
+/// The files [`write`] writes, by name, as bytes (the page's download).
+pub fn encode_files(params: &Params, spec: &MapSpec) -> io::Result<Vec<(String, Vec<u8>)>> {
+    let names = file_names(spec);
+    let mut outs: Vec<Vec<u8>> = vec![Vec::new(); names.len()];
+    stream(params, spec, &mut outs).map_err(|(_, e)| e)?;
+    Ok(names.into_iter().zip(outs).collect())
 }
 
 /// Bytes a bake holds at peak besides its output: a band's shells and layers (about 160

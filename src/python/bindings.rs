@@ -432,6 +432,42 @@ fn night_texture<'py>(
     Ok(pyo3::types::PyBytes::new(py, &texels))
 }
 
+/// `maps(params=None, size=1024, layout="equirect", layers=None, float32=False)`: the maps
+/// `planet maps` writes, as numpy arrays keyed by file stem (H x W or H x W x 3), and
+/// maps.json as a dict.
+#[pyfunction]
+#[pyo3(signature = (params = None, size = 1024, layout = "equirect", layers = None, float32 = false))]
+fn maps<'py>(
+    py: Python<'py>,
+    params: Option<&Bound<'py, PyAny>>,
+    size: u32,
+    layout: &str,
+    layers: Option<Vec<String>>,
+    float32: bool,
+) -> PyResult<Bound<'py, PyTuple>> {
+    let p = params_of(params)?;
+    let layout = layout.to_string();
+    let (arrays, side) = py
+        .detach(|| calls::maps(&p, size, &layout, layers.as_deref(), float32))
+        .map_err(value_error)?;
+    let np = py.import("numpy")?;
+    let out = PyDict::new(py);
+    for m in arrays {
+        let dtype = m.data.dtype();
+        let buf = Bound::new(py, Buffer { data: m.data })?;
+        let a = np.call_method1("frombuffer", (buf, dtype))?;
+        let [h, w, c] = m.shape;
+        let a = if c > 1 {
+            a.call_method1("reshape", ((h, w, c),))?
+        } else {
+            a.call_method1("reshape", ((h, w),))?
+        };
+        out.set_item(m.stem, a)?;
+    }
+    let side = py.import("json")?.call_method1("loads", (side,))?;
+    PyTuple::new(py, [out.into_any(), side])
+}
+
 /// `ring_texture(params=None)`: the rings' 1024 RGBA8 texels, as bytes.
 #[pyfunction]
 #[pyo3(signature = (params = None))]
@@ -541,6 +577,7 @@ fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(bake, m)?)?;
     m.add_function(wrap_pyfunction!(ring_texture, m)?)?;
     m.add_function(wrap_pyfunction!(night_texture, m)?)?;
+    m.add_function(wrap_pyfunction!(maps, m)?)?;
     m.add_function(wrap_pyfunction!(specs, m)?)?;
     m.add_function(wrap_pyfunction!(scene_json, m)?)?;
     m.add_function(wrap_pyfunction!(export_glb, m)?)?;

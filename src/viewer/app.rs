@@ -70,6 +70,8 @@ pub(crate) enum Request {
         text: String,
     },
     Export(Format, Light),
+    /// Texture maps (`planet maps`) of this layout and size.
+    Maps(crate::maps::Layout, u32),
     /// A message for the status line (a file that could not be read).
     Status(String),
 }
@@ -78,6 +80,8 @@ pub(crate) enum Request {
 pub(crate) trait Host {
     /// Starts `job`; the status line for now.
     fn export(&mut self, job: ExportJob) -> String;
+    /// Starts writing the maps of `spec` for `params` (`planet maps`); the status line.
+    fn maps(&mut self, params: Params, spec: crate::maps::MapSpec) -> String;
     /// The status line of an export that finished since the last call.
     fn finished(&mut self) -> Option<String>;
     /// Keeps a screenshot (F12); the status line.
@@ -343,6 +347,18 @@ impl Viewer {
         });
     }
 
+    /// Checks the maps the panel or the page asks for (as `planet maps` does), then hands
+    /// them to the host.
+    fn start_maps(&mut self, layout: crate::maps::Layout, size: u32) {
+        let params = self.state.params_now();
+        let spec = crate::maps::MapSpec::new(&params, layout, size, None, false)
+            .and_then(|spec| crate::maps::check_memory(&spec).map(|_| spec));
+        self.state.status = match spec {
+            Ok(spec) => self.host.maps(params, spec),
+            Err(e) => format!("maps refused: {e}"),
+        };
+    }
+
     /// Sets the panel from a `planet.toml`'s text; a refused file keeps the planet.
     fn load_toml(&mut self, name: &str, text: &str) {
         let mut p = Params::default();
@@ -374,6 +390,7 @@ impl Viewer {
                     animation: None,
                     light,
                 }),
+                Request::Maps(layout, size) => self.start_maps(layout, size),
             }
         }
         for file in ctx.input(|i| i.raw.dropped_files.clone()) {
@@ -452,6 +469,9 @@ impl Viewer {
         }
         if let Some(r) = actions.export {
             self.start_export(r);
+        }
+        if let Some((layout, size)) = actions.maps {
+            self.start_maps(layout, size);
         }
         if actions.screenshot {
             self.request_screenshot(&ctx);

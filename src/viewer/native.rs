@@ -60,6 +60,29 @@ impl Host for Folder {
         format!("exporting {format} into {} ...", self.out_dir.display())
     }
 
+    fn maps(&mut self, params: crate::Params, spec: crate::maps::MapSpec) -> String {
+        let dir = self.out_dir.join("maps");
+        let (tx, rx) = channel();
+        let shown = dir.display().to_string();
+        std::thread::spawn(move || {
+            let t = Instant::now();
+            let msg = match crate::atomic::prepare_dir(&dir)
+                .and_then(|_| crate::maps::write(&params, &spec, &dir))
+            {
+                Ok(files) => format!(
+                    "wrote {} maps and maps.json into {} in {:.0} ms",
+                    files.len() - 2,
+                    dir.display(),
+                    t.elapsed().as_secs_f64() * 1e3
+                ),
+                Err(e) => format!("maps failed: {e}"),
+            };
+            let _ = tx.send(msg);
+        });
+        self.done = Some(rx);
+        format!("writing maps into {shown} ...")
+    }
+
     fn finished(&mut self) -> Option<String> {
         let msg = self.done.as_ref()?.try_recv().ok()?;
         self.done = None;

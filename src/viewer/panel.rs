@@ -15,6 +15,8 @@ use crate::shell::{Shell, ShellSet};
 #[derive(Clone, Debug, Default, PartialEq)]
 pub(crate) struct Actions {
     pub export: Option<ExportRequest>,
+    /// Texture maps of the planet shown (`planet maps`): the layout and size.
+    pub maps: Option<(crate::maps::Layout, u32)>,
     pub screenshot: bool,
     pub reset_camera: bool,
     /// Load a `planet.toml` (the page's file picker).
@@ -56,6 +58,9 @@ pub(crate) struct PanelState {
     pub light: Light,
     /// Where exports and screenshots go (`--out`, or downloads), as the button says it.
     pub export_label: String,
+    /// The maps' layout and size (`planet maps --layout --size`).
+    pub maps_layout: crate::maps::Layout,
+    pub maps_size: u32,
 }
 
 impl Default for PanelState {
@@ -67,6 +72,8 @@ impl Default for PanelState {
             looped: false,
             light: Light::default(),
             export_label: "export to out".into(),
+            maps_layout: crate::maps::Layout::Equirect,
+            maps_size: 2048,
         }
     }
 }
@@ -303,6 +310,30 @@ fn output_controls(ui: &mut egui::Ui, panel: &mut PanelState, actions: &mut Acti
                         .suffix(" fps"),
                 );
                 ui.checkbox(&mut panel.looped, "loop");
+            });
+            ui.horizontal(|ui| {
+                egui::ComboBox::from_id_salt("maps layout")
+                    .selected_text(panel.maps_layout.name())
+                    .show_ui(ui, |ui| {
+                        for l in crate::maps::Layout::ALL {
+                            ui.selectable_value(&mut panel.maps_layout, l, l.name());
+                        }
+                    });
+                ui.add(
+                    egui::DragValue::new(&mut panel.maps_size)
+                        .range(crate::maps::MIN_SIZE..=8192)
+                        .speed(16),
+                )
+                .on_hover_text("the equirectangular width (the map is N x N/2), or the cube's face");
+                if ui
+                    .button("texture maps")
+                    .on_hover_text(
+                        "planet maps: height, albedo, normals, roughness, water, clouds, emission and biomes, with maps.json",
+                    )
+                    .clicked()
+                {
+                    actions.maps = Some((panel.maps_layout, panel.maps_size));
+                }
             });
             ui.horizontal(|ui| {
                 if ui.button("screenshot (F12)").clicked() {

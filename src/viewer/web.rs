@@ -101,6 +101,27 @@ impl Host for Page {
         )
     }
 
+    fn maps(&mut self, params: crate::Params, spec: crate::maps::MapSpec) -> String {
+        let t = web_time::Instant::now();
+        let zip = crate::maps::encode_files(&params, &spec)
+            .map_err(|e| format!("maps failed: {e}"))
+            .and_then(|files| {
+                crate::maps::zip::store(&files)
+                    .map(|z| (files.len() - 2, z))
+                    .ok_or_else(|| "maps refused: over a zip's 4 GiB: a smaller size".into())
+            });
+        match zip {
+            Ok((n, bytes)) => match offer("planet-maps.zip", &bytes, "application/zip") {
+                Ok(()) => format!(
+                    "downloaded planet-maps.zip ({n} maps and maps.json) in {:.0} ms",
+                    t.elapsed().as_secs_f64() * 1e3
+                ),
+                Err(e) => format!("download of planet-maps.zip failed: {e:?}"),
+            },
+            Err(e) => e,
+        }
+    }
+
     fn finished(&mut self) -> Option<String> {
         None
     }
@@ -262,5 +283,20 @@ pub fn download(format: &str, light: Option<String>) -> Result<(), JsValue> {
         .parse()
         .map_err(refused)?;
     ask(Request::Export(format, light));
+    Ok(())
+}
+
+/// Downloads the texture maps of the planet shown (`planet maps`, every layer) as
+/// `planet-maps.zip`, in `layout` (`equirect`, the default, or `cube`) at `size` (2048), as
+/// the panel's button does.
+#[wasm_bindgen(js_name = downloadMaps)]
+pub fn download_maps(layout: Option<String>, size: Option<u32>) -> Result<(), JsValue> {
+    let refused = |e: String| JsValue::from(js_sys::Error::new(&e));
+    let layout: crate::maps::Layout = layout
+        .as_deref()
+        .unwrap_or("equirect")
+        .parse()
+        .map_err(refused)?;
+    ask(Request::Maps(layout, size.unwrap_or(2048)));
     Ok(())
 }

@@ -202,6 +202,9 @@ export function bake(params?: Partial<Params>, width?: number): [Uint8Array, Uin
 /** The night lights' emission map, width x width / 2 RGB8 texels, row 0 north (sRGB display values; black where night_lights is 0): the pixels of the exports' ground_emissive.png. (`width` omitted: 1024) */
 export function nightTexture(params?: Partial<Params>, width?: number): Uint8Array;
 
+/** The texture maps `planet maps` writes (`layers`: all the planet has), in memory: each file's samples keyed by its stem (`height`, `albedo_px`), rows from the top (H x W, or H x W x 3; 8- or 16-bit, or float heights and depths with `float32`), and maps.json's contents (sizes, scales, offsets, biome ids, the parameters). (`size` omitted: 1024; `layout` omitted: "equirect"; `float32` omitted: false) */
+export function maps(params?: Partial<Params>, size?: number, layout?: "equirect" | "cube", layers?: ("height" | "albedo" | "normal" | "normal_tangent" | "roughness" | "water" | "depth" | "clouds" | "emission" | "biome")[] | undefined, float32?: boolean): [Record<string, Uint8Array | Uint16Array | Float32Array>, Record<string, unknown>];
+
 /** The rings' texture: 1024 RGBA8 texels from the inner edge out (colour as sRGB display values, straight opacity), the pixels of the exports' rings.png. */
 export function ringTexture(params?: Partial<Params>): Uint8Array;
 

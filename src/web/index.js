@@ -19,6 +19,7 @@ export {
   exportUsd,
   bake,
   nightTexture,
+  maps,
   ringTexture,
   noise,
   isa,

@@ -5,7 +5,7 @@
 //! `THREE.BufferGeometry`; exports as the CLI's bytes. `index.js` and `index.d.ts` (written
 //! from the same description, kept in step by a unit test) are the package's typed front.
 
-use js_sys::{Array, Float32Array, Object, Reflect, Uint8Array, Uint32Array};
+use js_sys::{Array, Float32Array, Object, Reflect, Uint8Array, Uint16Array, Uint32Array};
 use little_planet::animation::frame_params;
 use little_planet::calls::{self, ArrayData};
 use little_planet::export::gltf::Light;
@@ -62,17 +62,25 @@ fn params_of(values: &JsValue) -> Result<Params, JsValue> {
     Ok(p)
 }
 
+/// A typed array of `data`'s samples.
+fn typed(data: ArrayData) -> JsValue {
+    match data {
+        ArrayData::U32(v) => Uint32Array::from(&v[..]).into(),
+        ArrayData::F32(v) => Float32Array::from(&v[..]).into(),
+        ArrayData::F32x2(v) => Float32Array::from(v.as_flattened()).into(),
+        ArrayData::U8(v) => Uint8Array::from(&v[..]).into(),
+        ArrayData::U16(v) => Uint16Array::from(&v[..]).into(),
+    }
+}
+
 /// A mesh as an object: its `name`, and each of `calls::MESH_ARRAYS` as a typed array
 /// (`Float32Array`, `Uint32Array`), absent where the shell has none.
 fn mesh_object(m: Mesh) -> Object {
     let obj = Object::new();
     set(&obj, "name", m.name.as_str());
     for (a, data) in calls::mesh_arrays(m) {
-        match data {
-            Some(ArrayData::U32(v)) => set(&obj, a.key, Uint32Array::from(&v[..])),
-            Some(ArrayData::F32(v)) => set(&obj, a.key, Float32Array::from(&v[..])),
-            Some(ArrayData::F32x2(v)) => set(&obj, a.key, Float32Array::from(v.as_flattened())),
-            None => {}
+        if let Some(d) = data {
+            set(&obj, a.key, typed(d));
         }
     }
     obj
@@ -229,6 +237,34 @@ pub fn night_texture(values: JsValue, width: Option<u32>) -> Result<Uint8Array, 
     Ok(Uint8Array::from(
         &little_planet::bake::bake_night(&p, width)[..],
     ))
+}
+
+/// `maps(values, size = 1024, layout = "equirect", layers, float32 = false)`: the maps
+/// `planet maps` writes, as typed arrays keyed by file stem (rows from the top, RGB
+/// interleaved), and maps.json's contents.
+#[wasm_bindgen]
+pub fn maps(
+    values: JsValue,
+    size: Option<u32>,
+    layout: Option<String>,
+    layers: Option<Vec<String>>,
+    float32: Option<bool>,
+) -> Result<Array, JsValue> {
+    let p = params_of(&values)?;
+    let (arrays, side) = calls::maps(
+        &p,
+        size.unwrap_or(1024),
+        layout.as_deref().unwrap_or("equirect"),
+        layers.as_deref(),
+        float32.unwrap_or(false),
+    )
+    .map_err(error)?;
+    let obj = Object::new();
+    for m in arrays {
+        set(&obj, &m.stem, typed(m.data));
+    }
+    let side = js_sys::JSON::parse(&side).map_err(|_| error("maps.json did not parse"))?;
+    Ok([JsValue::from(obj), side].into_iter().collect())
 }
 
 /// `ringTexture(values)`: the rings' 1024 RGBA8 texels, the pixels of the exports'

@@ -23,22 +23,19 @@ fn files(dir: &Path) -> BTreeMap<String, Vec<u8>> {
         .collect()
 }
 
-/// `planet export --format all` of a small planet with `seed` into `dir`; `kill_at` makes
-/// it kill itself at that step of the commit.
-fn export(dir: &Path, seed: &str, kill_at: Option<usize>) -> std::process::ExitStatus {
+/// `planet` with `args` (a small planet's files) and `seed` into `dir`; `kill_at` makes it
+/// kill itself at that step of the commit.
+fn export(
+    args: &[&str],
+    dir: &Path,
+    seed: &str,
+    kill_at: Option<usize>,
+) -> std::process::ExitStatus {
     let mut cmd = Command::new(env!("CARGO_BIN_EXE_planet"));
-    cmd.args([
-        "export",
-        "--format",
-        "all",
-        "--segments",
-        "24",
-        "-q",
-        "--seed",
-        seed,
-    ])
-    .arg("--out")
-    .arg(dir);
+    cmd.args(args)
+        .args(["-q", "--seed", seed])
+        .arg("--out")
+        .arg(dir);
     if let Some(k) = kill_at {
         cmd.env("LITTLE_PLANET_KILL_AT", k.to_string());
     }
@@ -47,7 +44,26 @@ fn export(dir: &Path, seed: &str, kill_at: Option<usize>) -> std::process::ExitS
 
 #[test]
 fn a_killed_export_leaves_the_old_set_or_the_new_one() {
-    let root = common::temp_dir("atomic-kill");
+    killed_at_every_step(
+        "atomic-kill",
+        &["export", "--format", "all", "--segments", "24"],
+    );
+}
+
+/// `planet maps` commits its streamed files the same way.
+#[test]
+fn killed_maps_leave_the_old_set_or_the_new_one() {
+    killed_at_every_step(
+        "atomic-kill-maps",
+        &["maps", "--size", "32", "--layers", "height,albedo"],
+    );
+}
+
+/// Runs `planet args` over an older set, killed at each step of its commit in turn, and
+/// finds after each the old set whole or the new one.
+fn killed_at_every_step(name: &str, args: &[&str]) {
+    let root = common::temp_dir(name);
+    let export = |dir: &Path, seed: &str, kill: Option<usize>| export(args, dir, seed, kill);
     let (old_dir, new_dir) = (root.join("old"), root.join("new"));
     assert!(export(&old_dir, "0", None).success());
     assert!(export(&new_dir, "5", None).success());
@@ -88,9 +104,10 @@ fn a_killed_export_leaves_the_old_set_or_the_new_one() {
         step += 1;
         assert!(step < 200, "the commit never finished");
     }
-    // 12 files: a temporary and a backup each, the journal, 12 renames, the tidy-up.
+    // N files: a temporary and a backup each, the journal, N renames, the tidy-up.
+    let count = old.len();
     assert!(
-        saw_old >= 24 && saw_new >= 12,
+        saw_old >= 2 * count && saw_new >= count,
         "old {saw_old}, new {saw_new}"
     );
     let _ = std::fs::remove_dir_all(&root);

@@ -166,6 +166,59 @@ fn the_addon_builds_animates_saves_reopens_and_renders_the_planet() {
         serde_json::json!([[], at(0.0)]),
         "night_lights=0: {r}"
     );
+    // "Bake maps": every layer of `planet maps` a packed image, the heights decoding to
+    // lp.maps' samples, the ground's material reading the colour and normal maps until the
+    // ground changes; an odd width refused in the panel with the core's message.
+    let m = &r["maps_on"];
+    assert_eq!(m[0], serde_json::json!(["FINISHED"]), "{r}");
+    let mut stems: Vec<&str> = little_planet::maps::MapSpec::new(
+        &little_planet::Params::default(),
+        little_planet::maps::Layout::Equirect,
+        64,
+        None,
+        false,
+    )
+    .unwrap()
+    .layers
+    .iter()
+    .map(|l| l.name())
+    .collect();
+    stems.sort();
+    assert_eq!(m[1], serde_json::json!(stems), "{r}");
+    assert_eq!(
+        [&m[2], &m[3], &m[4]],
+        [
+            &serde_json::json!([64, 32]),
+            &serde_json::json!(true),
+            &serde_json::json!(true)
+        ],
+        "the heights' packed float image decodes to lp.maps': {r}"
+    );
+    let hooked: Vec<&str> = m[5]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|v| v.as_str().unwrap())
+        .collect();
+    assert!(
+        hooked.len() == 2
+            && hooked[0].ends_with(" albedo")
+            && hooked[1].ends_with(" ground_normal"),
+        "the ground reads the baked maps: {r}"
+    );
+    assert_eq!(
+        r["maps_unhooked"],
+        serde_json::json!([]),
+        "a new ground unhooks them: {r}"
+    );
+    assert_eq!(r["refused_bake"][0], "CANCELLED", "{r}");
+    assert!(
+        r["refused_bake"][1]
+            .as_str()
+            .unwrap()
+            .contains("an even width"),
+        "the refusal shows in the panel: {r}"
+    );
     assert_eq!(
         r["gas"],
         serde_json::json!([[300.0], true, true]),

@@ -66,6 +66,27 @@ fn read_tiff(path: &Path) -> Vec<f32> {
         .collect()
 }
 
+/// A map file's samples as little-endian bytes (a typed array's, a numpy array's).
+pub fn file_samples_le(path: &Path) -> Vec<u8> {
+    if path.extension().is_some_and(|e| e == "tif") {
+        return read_tiff(path)
+            .iter()
+            .flat_map(|v| v.to_le_bytes())
+            .collect();
+    }
+    let decoder = png::Decoder::new(std::io::BufReader::new(std::fs::File::open(path).unwrap()));
+    let mut reader = decoder.read_info().unwrap();
+    let mut buf = vec![0; reader.output_buffer_size().unwrap()];
+    let info = reader.next_frame(&mut buf).unwrap();
+    buf.truncate(info.buffer_size());
+    if info.bit_depth == png::BitDepth::Sixteen {
+        for c in buf.chunks_exact_mut(2) {
+            c.swap(0, 1);
+        }
+    }
+    buf
+}
+
 fn sidecar(dir: &Path) -> Value {
     serde_json::from_str(&std::fs::read_to_string(dir.join("maps.json")).unwrap()).unwrap()
 }
@@ -262,7 +283,7 @@ fn height_texels_are_the_vertex_elevations() {
             "128",
             "--layers",
             "height",
-            "--float",
+            "--float32",
         ],
     );
     let (w, h, _, samples) = read_png(&dir16.join("height.png"));

@@ -195,3 +195,44 @@ fn every_bound_is_taken_as_written() {
         .unwrap();
     assert!(checked >= 30, "{checked} bounds");
 }
+
+/// The maps of `planet maps` read back by Pillow at the bit depths maps.json declares
+/// (8-bit grey and RGB, 16-bit grey, 32-bit float TIFF), and `maps` gives the same samples
+/// as numpy arrays, with the same sidecar: an equirectangular map with every layer of the
+/// `night` preset and float heights, and a cube map.
+#[test]
+fn maps_read_back_by_pillow_and_as_numpy_arrays() {
+    let Some(_) = need(Tool::PythonPackage) else {
+        return;
+    };
+    let Some(py) = need(Tool::PillowPython) else {
+        return;
+    };
+    for (name, args, tail) in [
+        (
+            "python-maps-equirect",
+            &["--preset", "night", "--size", "96", "--float32"][..],
+            &["96", "equirect", "float32"][..],
+        ),
+        (
+            "python-maps-cube",
+            &["--layout", "cube", "--size", "32"][..],
+            &["32", "cube"][..],
+        ),
+    ] {
+        let dir = crate::common::temp_dir(name);
+        let mut all = vec!["maps", "--quiet", "--out", "."];
+        all.extend_from_slice(args);
+        let out = crate::common::planet(&dir, &all);
+        assert!(
+            out.status.success(),
+            "{}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+        let mut script_args = vec![dir.to_str().unwrap()];
+        script_args.extend_from_slice(tail);
+        let printed = python(&py, "python_maps.py", &script_args, &dir);
+        print!("{printed}");
+        assert!(printed.contains("ok "), "{printed}");
+    }
+}

@@ -45,6 +45,8 @@ pub enum Tool {
     WebSite,
     /// check-jsonschema (PyPI, with GitHub's workflow schema vendored) in the same venv.
     WorkflowSchema,
+    /// Pillow and numpy (PyPI) in the same venv: a real reader of the texture maps.
+    PillowPython,
     /// A Python 3.11 or later with numpy (`python3` on PATH, else Debian's
     /// `/usr/bin/python3`, which Blender uses).
     PythonNumpy,
@@ -61,7 +63,7 @@ impl Tool {
             Tool::PythonNumpy => "Python 3.11+ with numpy: apt-get install python3-numpy",
             Tool::AddonZip => "the add-on: bash src/python/build.sh",
             Tool::Chromium => "Chromium: apt-get install chromium",
-            Tool::UsdPython | Tool::BpyPython | Tool::WorkflowSchema => {
+            Tool::UsdPython | Tool::BpyPython | Tool::WorkflowSchema | Tool::PillowPython => {
                 "the tests' venv, target/venv: tests/run.sh makes it (lp_test_venv in .ci/env.sh, with the pins)"
             }
             Tool::ThreeJs => "three.js: npm ci --prefix tests/tools",
@@ -97,6 +99,7 @@ impl Tool {
                 "import bpy; assert bpy.app.version >= (4, 2) and hasattr(bpy.ops.wm, 'usd_import')",
             ),
             Tool::WorkflowSchema => venv_python("import check_jsonschema"),
+            Tool::PillowPython => venv_python("import PIL, numpy"),
             Tool::ThreeJs => {
                 let three = Path::new(env!("CARGO_MANIFEST_DIR"))
                     .join("tests/tools/node_modules/three/build/three.module.js");

@@ -33,7 +33,9 @@ fn serve(dir: PathBuf) -> String {
             let path = path.split('?').next().unwrap_or(path);
             let file = match path {
                 "/page.html" => Some(tools.join("three_render.html")),
+                "/cube.html" => Some(tools.join("three_cube.html")),
                 "/planet.glb" => Some(dir.join("planet.glb")),
+                p if p.starts_with("/maps/") && !p.contains("..") => Some(dir.join(&p[6..])),
                 p if p.starts_with("/node_modules/") && !p.contains("..") => {
                     Some(tools.join(&p[1..]))
                 }
@@ -119,4 +121,101 @@ fn three_js_renders_the_viewer_light_as_planet_render_does() {
         bright > 0.25,
         "the default light is blown out in three.js: disc {bright}"
     );
+}
+
+/// The cube map of `planet maps --layout cube` as a real reader assembles it: three.js's
+/// `CubeTextureLoader` loads the six faces, and WebGL's cube sampling at the direction of
+/// each of 96 texels' centres (the library's `cube_direction`) returns that texel's colour,
+/// so the faces' order and orientation are OpenGL's, as maps.json says.
+#[test]
+fn three_js_samples_the_cube_maps_texels_at_their_directions() {
+    let Some(chromium) = need(Tool::Chromium) else {
+        return;
+    };
+    let Some(_) = need(Tool::ThreeJs) else {
+        return;
+    };
+    use little_planet::maps::{Face, cube_direction};
+    let size = 32u32;
+    let dir = common::temp_dir("web-cube");
+    let out = common::planet(
+        &dir,
+        &[
+            "maps", "--quiet", "--out", ".", "--layout", "cube", "--size", "32", "--layers",
+            "albedo",
+        ],
+    );
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    // 16 texels a face, spread over it, edges and corners included.
+    let mut texels = Vec::new();
+    for face in Face::ALL {
+        for (i, j) in [
+            (0, 0),
+            (31, 0),
+            (0, 31),
+            (31, 31),
+            (5, 9),
+            (26, 3),
+            (17, 17),
+            (2, 22),
+        ]
+        .into_iter()
+        .chain((0..8).map(|k| (4 * k + 1, (7 * k + 3) % 32)))
+        {
+            texels.push((face, i, j));
+        }
+    }
+    let dirs: Vec<[f32; 3]> = texels
+        .iter()
+        .map(|&(f, x, y)| cube_direction(f, x, y, size).0)
+        .collect();
+    std::fs::write(dir.join("dirs.json"), serde_json::to_string(&dirs).unwrap()).unwrap();
+    let url = serve(dir.clone());
+    let o = Command::new(&chromium)
+        .args([
+            "--headless=new",
+            "--no-sandbox",
+            "--use-angle=swiftshader",
+            "--enable-unsafe-swiftshader",
+            "--virtual-time-budget=20000",
+            "--dump-dom",
+        ])
+        .arg(format!("{url}/cube.html"))
+        .output()
+        .unwrap();
+    let dom = String::from_utf8_lossy(&o.stdout);
+    let text = dom
+        .split("<pre id=\"out\">")
+        .nth(1)
+        .and_then(|t| t.split("</pre>").next())
+        .unwrap_or_default();
+    let read: Vec<u8> = serde_json::from_str(text).unwrap_or_else(|e| {
+        panic!(
+            "the page's texels ({e}): {text}\n{}",
+            String::from_utf8_lossy(&o.stderr)
+        )
+    });
+    assert_eq!(read.len(), 4 * texels.len());
+    let mut faces = std::collections::HashMap::new();
+    for face in Face::ALL {
+        let img = RgbaImage::read_png(&dir.join(format!("albedo_{}.png", face.name()))).unwrap();
+        faces.insert(face, img);
+    }
+    let mut wrong = Vec::new();
+    for (k, &(f, x, y)) in texels.iter().enumerate() {
+        let want = &faces[&f].get(x, y)[..3];
+        let got = &read[4 * k..4 * k + 3];
+        if want
+            .iter()
+            .zip(got)
+            .any(|(a, b)| (*a as i32 - *b as i32).abs() > 1)
+        {
+            wrong.push(format!("{f:?} ({x}, {y}): {got:?} for {want:?}"));
+        }
+    }
+    assert!(wrong.is_empty(), "three.js read other texels: {wrong:?}");
 }

@@ -11,6 +11,19 @@ use little_planet::{Params, Planet, Shell};
 use std::path::Path;
 use std::process::Command;
 
+/// JSON values equal, numbers by value (JavaScript writes 0.0 as 0).
+fn same(a: &serde_json::Value, b: &serde_json::Value) -> bool {
+    use serde_json::Value::*;
+    match (a, b) {
+        (Number(x), Number(y)) => x.as_f64() == y.as_f64(),
+        (Array(x), Array(y)) => x.len() == y.len() && x.iter().zip(y).all(|(p, q)| same(p, q)),
+        (Object(x), Object(y)) => {
+            x.len() == y.len() && x.iter().all(|(k, v)| y.get(k).is_some_and(|w| same(v, w)))
+        }
+        _ => a == b,
+    }
+}
+
 fn bits<T: bytemuck::Pod>(v: &[T]) -> Vec<u8> {
     bytemuck::cast_slice(v).to_vec()
 }
@@ -189,6 +202,50 @@ fn the_javascript_module_is_the_native_core() {
     let texels = little_planet::bake::bake_night(&night, 64);
     assert!(read("night.bin") == texels, "nightTexture's texels");
     assert!(texels.iter().any(|&b| b > 0), "some texel lit");
+
+    // maps() is `planet maps`' files, sample for sample, and its sidecar.
+    for (name, args) in [
+        (
+            "equirect",
+            &[
+                "--segments",
+                "24",
+                "--set",
+                "night_lights=2",
+                "--size",
+                "64",
+                "--float32",
+            ][..],
+        ),
+        (
+            "cube",
+            &["--segments", "24", "--layout", "cube", "--size", "16"][..],
+        ),
+    ] {
+        let dir = temp_dir(&format!("web-core-maps-{name}"));
+        let mut all = vec!["maps", "--quiet", "--out", "."];
+        all.extend_from_slice(args);
+        let o = crate::common::planet(&dir, &all);
+        assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+        let side: serde_json::Value =
+            serde_json::from_slice(&std::fs::read(dir.join("maps.json")).unwrap()).unwrap();
+        let js: serde_json::Value =
+            serde_json::from_slice(&read(&format!("maps_{name}.json"))).unwrap();
+        assert!(
+            same(&js, &side),
+            "{name}: maps()'s sidecar is maps.json:\n{js}\n{side}"
+        );
+        for f in side["files"].as_array().unwrap() {
+            let file = f["file"].as_str().unwrap();
+            let stem = file.rsplit_once('.').unwrap().0;
+            let ours = read(&format!("maps_{name}_{stem}.bin"));
+            let theirs = crate::maps::file_samples_le(&dir.join(file));
+            assert!(
+                ours == theirs,
+                "{name}: maps()'s {stem} is not planet maps' {file}"
+            );
+        }
+    }
 
     // Each refusal is the CLI's message.
     let refused = report["refused"].as_object().unwrap();

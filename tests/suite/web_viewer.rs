@@ -17,11 +17,15 @@ use std::process::Command;
 
 /// The page's cases: name, link, the downloads to make.
 const CASES: [(&str, &str, &[&str]); 4] = [
-    ("default", "play=off", &["glb", "glb:viewer", "usd", "obj"]),
+    (
+        "default",
+        "play=off",
+        &["glb", "glb:viewer", "usd", "obj", "maps:equirect"],
+    ),
     (
         "other",
         "seed=7&sea_level=10&cloud_color=%23ddccbb&normals=average&play=off",
-        &["glb", "usd"],
+        &["glb", "usd", "maps:cube"],
     ),
     ("refused", "seed=7&sea_level=1e9&play=off", &[]),
     ("playing", "", &[]),
@@ -43,8 +47,26 @@ fn params_of(link: &str) -> Params {
     p
 }
 
-/// `planet export` of `link`'s parameters as `format` (`glb:viewer`: with that light).
+/// `planet export` of `link`'s parameters as `format` (`glb:viewer`: with that light), or
+/// `planet maps` at 64 (`maps:cube`: in that layout), as the page's download asks.
 fn cli_export(name: &str, link: &str, format: &str) -> std::path::PathBuf {
+    if let Some(layout) = format.strip_prefix("maps:") {
+        let dir = common::temp_dir(&format!("web-viewer-cli-{name}-maps-{layout}"));
+        let mut args = vec![
+            "maps", "--quiet", "--out", ".", "--layout", layout, "--size", "64",
+        ];
+        let sets = sets(link);
+        for kv in &sets {
+            args.extend(["--set", kv]);
+        }
+        let out = common::planet(&dir, &args);
+        assert!(
+            out.status.success(),
+            "{}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+        return dir;
+    }
     let (format, light) = format.split_once(':').unwrap_or((format, "blender"));
     let mut args = vec![
         "--format".to_string(),
@@ -57,6 +79,34 @@ fn cli_export(name: &str, link: &str, format: &str) -> std::path::PathBuf {
     }
     let args: Vec<&str> = args.iter().map(String::as_str).collect();
     common::export_into(&format!("web-viewer-cli-{name}-{format}-{light}"), &args)
+}
+
+/// The files of a zip of stored entries (the page's maps download), by its central
+/// directory.
+fn unzip(z: &[u8]) -> Vec<(String, Vec<u8>)> {
+    let u16_at = |i: usize| u16::from_le_bytes([z[i], z[i + 1]]) as usize;
+    let u32_at = |i: usize| u32::from_le_bytes(z[i..i + 4].try_into().unwrap()) as usize;
+    let end = z.len() - 22;
+    assert_eq!(u32_at(end), 0x0605_4b50, "a zip's end record");
+    let mut at = u32_at(end + 16);
+    (0..u16_at(end + 10))
+        .map(|_| {
+            assert_eq!(u32_at(at), 0x0201_4b50, "a central directory entry");
+            assert_eq!(u16_at(at + 10), 0, "stored");
+            let (size, n) = (u32_at(at + 24), u16_at(at + 28));
+            let name = String::from_utf8(z[at + 46..at + 46 + n].to_vec()).unwrap();
+            let local = u32_at(at + 42);
+            let data = local + 30 + u16_at(local + 26) + u16_at(local + 28);
+            let bytes = z[data..data + size].to_vec();
+            assert_eq!(
+                u32_at(at + 16) as u32,
+                crc32fast::hash(&bytes),
+                "{name}'s CRC"
+            );
+            at += 46 + n + u16_at(at + 30) + u16_at(at + 32);
+            (name, bytes)
+        })
+        .collect()
 }
 
 fn changed_pixels(a: &RgbaImage, b: &RgbaImage) -> usize {
@@ -142,8 +192,25 @@ fn the_page_draws_links_and_downloads_as_the_cli_does() {
                 .iter()
                 .map(|v| v.as_str().unwrap().to_string())
                 .collect();
-            assert_eq!(got, want, "{name} {format}: the files");
             let sub = dir.join(name).join(format.replace(':', "-"));
+            if format.starts_with("maps:") {
+                // One zip of the files `planet maps` writes, each byte for byte.
+                assert_eq!(got, ["planet-maps.zip"], "{name} {format}: {r}");
+                let zip = std::fs::read(sub.join("planet-maps.zip")).unwrap();
+                let entries = unzip(&zip);
+                let names: Vec<&str> = entries.iter().map(|(n, _)| n.as_str()).collect();
+                let mut sorted = names.clone();
+                sorted.sort();
+                assert_eq!(sorted, want, "{name} {format}: the zip's files");
+                for (file, bytes) in &entries {
+                    assert!(
+                        *bytes == std::fs::read(cli.join(file)).unwrap(),
+                        "{name} {format}: {file} differs from planet maps'"
+                    );
+                }
+                continue;
+            }
+            assert_eq!(got, want, "{name} {format}: the files");
             for file in &want {
                 let (a, b) = (
                     std::fs::read(sub.join(file)).unwrap(),

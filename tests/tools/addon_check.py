@@ -180,6 +180,37 @@ props.sun_azimuth = 0.0
 night_off = [ground_images(), [round(v, 1) for v in light.location]]
 
 
+# "Bake maps": every layer a packed image of the planet's, 16-bit heights as floats that decode
+# to lp.maps' samples, and the ground's material reading the colour and normal maps; an edit
+# of the ground unhooks them (they are of the old ground); a refusal shows in the panel.
+addon = sys.modules["little_planet_blender"]
+bpy.context.view_layer.objects.active = root
+baked = bpy.ops.object.little_planet_bake_maps(width=64)
+side = json.loads(root["little_planet_maps"])
+height = bpy.data.images[side["images"]["height"]]
+arrays, _ = addon.lp.maps(addon.params_of(props), 64)
+hp = np.empty(len(height.pixels), dtype=np.float32)
+height.pixels.foreach_get(hp)
+hp = hp.reshape(32, 64, 4)[::-1, :, 0]
+maps_on = [
+    list(baked),
+    sorted(side["images"]),
+    list(height.size),
+    all(bpy.data.images[n].packed_file is not None for n in side["images"].values()),
+    bool(np.abs(hp * 65535 - arrays["height"]).max() < 0.5),
+    ground_images(),
+]
+props.altitude = 30.0
+maps_unhooked = ground_images()
+try:
+    bpy.ops.object.little_planet_bake_maps(width=1001)
+    refused_bake = ["FINISHED"]
+except RuntimeError:  # an operator that reports an error raises in a script
+    refused_bake = ["CANCELLED"]
+refused_bake.append(props.error)
+props.altitude = 40.0
+
+
 # A gas giant: the ground a sphere whose colours the frame handler moves (the bands drift).
 def ground_colours():
     import numpy as np
@@ -222,6 +253,7 @@ print("RESULT " + json.dumps({
     "bounds_built": bounds_built, "bounds_refused": bounds_refused,
     "switched_off": switched_off, "switched_on": switched_on,
     "rings_off": rings_off, "rings_on": rings_on, "night_on": night_on, "night_off": night_off, "gas": gas,
+    "maps_on": maps_on, "maps_unhooked": maps_unhooked, "refused_bake": refused_bake,
     "colour_moved": white != red and any(c[1] < 0.01 and c[0] > 0.5 for c in red),
     "materials": sorted(m.name for m in bpy.data.materials if m.users),
     "free_normals": blender_mesh.FREE_NORMALS, "attribute_shading": attribute_shading,

@@ -68,6 +68,20 @@ await writeFile(path.join(out, "bake_normal.png"), normal);
 const night = lp.nightTexture({ segments: 24, night_lights: 2, night_light_density: 1, sea_level: -10 }, 64);
 assert.equal(night.length, 64 * 32 * 3);
 await writeFile(path.join(out, "night.bin"), night);
+// The texture maps, each file's samples as a typed array (their bytes little-endian), and
+// maps.json's contents.
+for (const [name, args] of [
+  ["equirect", [{ segments: 24, night_lights: 2 }, 64, "equirect", undefined, true]],
+  ["cube", [{ segments: 24 }, 16, "cube"]],
+]) {
+  const [arrays, side] = lp.maps(...args);
+  assert.deepEqual(Object.keys(arrays).sort(), side.files.map((f) => f.file.replace(/\.[a-z]+$/, "")).sort());
+  for (const [stem, a] of Object.entries(arrays)) {
+    await writeFile(path.join(out, `maps_${name}_${stem}.bin`), new Uint8Array(a.buffer, a.byteOffset, a.byteLength));
+  }
+  await writeFile(path.join(out, `maps_${name}.json`), JSON.stringify(side));
+}
+assert.throws(() => lp.maps({}, 64, "cube", ["normal_tangent"]), /use --layout equirect/);
 
 // The table's refusals, as Errors with the CLI's message; the module keeps working after them.
 const refused = {};

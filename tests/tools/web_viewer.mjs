@@ -6,7 +6,8 @@
 // its console's errors and its timings.
 //   node tests/tools/web_viewer.mjs SITE OUT '[{"name": "default", "link": "play=off",
 //     "formats": ["glb", "glb:viewer", "usd", "obj"]}, ...]'
-// formats: the exports to download (format:light for a glTF light). A case with "page"
+// formats: the exports to download (format:light for a glTF light; maps:LAYOUT for the
+// texture maps' zip at 64). A case with "page"
 // opens that page of this folder instead (three_module.html) and screenshots it.
 import { chromium } from "playwright-core";
 import { createServer } from "node:http";
@@ -112,7 +113,7 @@ for (const { name, link, formats = [], page: other } of cases) {
     const sub = join(dir, f.replace(":", "-"));
     await mkdir(sub, { recursive: true });
     const names = [];
-    const want = { glb: 2, usd: 2, obj: 9 }[format];
+    const want = { glb: 2, usd: 2, obj: 9, maps: 1 }[format];
     const got = new Promise((ok) => {
       const on = async (d) => {
         await d.saveAs(join(sub, d.suggestedFilename()));
@@ -121,7 +122,11 @@ for (const { name, link, formats = [], page: other } of cases) {
       };
       page.on("download", on);
     });
-    await page.evaluate(([fm, l]) => window.littlePlanet.download(fm, l), [format, light ?? null]);
+    if (format === "maps") {
+      await page.evaluate((layout) => window.littlePlanet.downloadMaps(layout, 64), light);
+    } else {
+      await page.evaluate(([fm, l]) => window.littlePlanet.download(fm, l), [format, light ?? null]);
+    }
     await Promise.race([got, page.waitForTimeout(60000)]);
     result.downloads[f] = names.sort();
   }

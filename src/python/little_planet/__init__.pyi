@@ -2,7 +2,7 @@
 # Do not edit by hand.
 import os
 from collections.abc import Sequence
-from typing import Literal, TypedDict
+from typing import Any, Literal, TypedDict
 
 import numpy as np
 import numpy.typing as npt
@@ -264,6 +264,9 @@ def bake(params: Params | dict[str, float | int | str] | None = None, width: int
 
 def night_texture(params: Params | dict[str, float | int | str] | None = None, width: int = 1024) -> bytes:
     """The night lights' emission map, width x width / 2 RGB8 texels, row 0 north (sRGB display values; black where night_lights is 0): the pixels of the exports' ground_emissive.png."""
+
+def maps(params: Params | dict[str, float | int | str] | None = None, size: int = 1024, layout: Literal["equirect", "cube"] = "equirect", layers: list[Literal["height", "albedo", "normal", "normal_tangent", "roughness", "water", "depth", "clouds", "emission", "biome"]] | None = None, float32: bool = False) -> tuple[dict[str, npt.NDArray[Any]], dict[str, Any]]:
+    """The texture maps `planet maps` writes (`layers`: all the planet has), in memory: each file's samples keyed by its stem (`height`, `albedo_px`), rows from the top (H x W, or H x W x 3; 8- or 16-bit, or float heights and depths with `float32`), and maps.json's contents (sizes, scales, offsets, biome ids, the parameters)."""
 
 def ring_texture(params: Params | dict[str, float | int | str] | None = None) -> bytes:
     """The rings' texture: 1024 RGBA8 texels from the inner edge out (colour as sRGB display values, straight opacity), the pixels of the exports' rings.png."""
