@@ -6,7 +6,7 @@
 //! vertex's values. MODEL.md, "Texture maps", states each layer.
 //!
 //! The maps are made in bands of rows ([`BAND_TEXELS`] texels), every layer of a band at
-//! once, and written band by band ([`write`]), so memory holds a band and the encoders'
+//! once, and written band by band ([`write()`]), so memory holds a band and the encoders'
 //! state whatever the size. 16-bit heights and depths are scaled to the map's own range:
 //! a first pass over the ground finds it.
 
@@ -560,7 +560,7 @@ pub fn write(
     Ok(paths)
 }
 
-/// The files [`write`] writes, by name, as bytes (the page's download).
+/// The files [`write()`] writes, by name, as bytes (the page's download).
 pub fn encode_files(params: &Params, spec: &MapSpec) -> io::Result<Vec<(String, Vec<u8>)>> {
     let names = file_names(spec);
     let mut outs: Vec<Vec<u8>> = vec![Vec::new(); names.len()];

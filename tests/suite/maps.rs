@@ -238,8 +238,10 @@ fn the_cube_faces_edges_and_the_seam_join_like_neighbours() {
 /// The planet of these tests: the UV sphere of 256 segments, so that the texels of a map
 /// 128 wide are at the directions of its vertices of odd column and of row 2 modulo 4.
 fn shared_params() -> Params {
-    let mut p = Params::default();
-    p.segments = 256;
+    let p = Params {
+        segments: 256,
+        ..Params::default()
+    };
     p.validate().unwrap();
     p
 }
