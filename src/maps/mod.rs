@@ -138,20 +138,24 @@ impl Layer {
         }
     }
 
-    /// Why `params` has no such map, if it has none.
+    /// What `params` needs for this map, where it has none.
     fn missing(self, params: &Params, layout: Layout) -> Option<&'static str> {
         let shells = params.shells();
         match self {
-            Layer::NormalTangent if layout == Layout::Cube => {
-                Some("a tangent-space normal map is the UV sphere's: use --layout equirect")
-            }
+            Layer::NormalTangent if layout == Layout::Cube => Some(
+                "the equirectangular layout: a tangent-space normal map is the UV sphere's \
+                 (use --layout equirect)",
+            ),
             Layer::Water | Layer::Depth if !shells.has(Shell::Water) => {
-                Some("the water is off (water = false, or surface = gas)")
+                Some("a planet with water: its water is off (water = off, or surface = gas)")
             }
-            Layer::Clouds if !shells.has(Shell::Clouds) => Some("the clouds are off"),
-            Layer::Emission if !params.has_night_lights() => {
-                Some("the night lights are off (set night_lights above 0, on a rocky world)")
+            Layer::Clouds if !shells.has(Shell::Clouds) => {
+                Some("a planet with clouds: its clouds are off (clouds = off)")
             }
+            Layer::Emission if !params.has_night_lights() => Some(
+                "a planet with night lights: they are off (set night_lights above 0, on a \
+                 rocky world)",
+            ),
             _ => None,
         }
     }
@@ -183,7 +187,7 @@ impl MapSpec {
         float: bool,
     ) -> Result<MapSpec, ParamError> {
         let (key, max) = match layout {
-            Layout::Equirect => ("width", MAX_WIDTH),
+            Layout::Equirect => ("size", MAX_WIDTH),
             Layout::Cube => ("size", MAX_FACE),
         };
         let even = layout == Layout::Cube || size.is_multiple_of(2);
@@ -353,6 +357,9 @@ pub struct FileEntry {
     pub scale: Option<f32>,
     #[serde(skip_serializing_if = "Option::is_none")]
     pub offset: Option<f32>,
+    /// How a sample `v` becomes planet units, for heights and depths.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub decode: Option<&'static str>,
     pub meaning: &'static str,
 }
 
@@ -421,6 +428,10 @@ pub fn sidecar(params: &Params, spec: &MapSpec, ranges: &Ranges) -> Sidecar {
                 },
                 scale: scale.map(|s| s.scale),
                 offset: scale.map(|s| s.offset),
+                decode: scale.map(|_| match img.sample {
+                    Sample::U16 => "offset + scale * v / 65535",
+                    _ => "offset + scale * v",
+                }),
                 meaning: img.layer.meaning(),
             }
         })
@@ -587,11 +598,12 @@ pub fn check_memory(spec: &MapSpec) -> Result<(), ParamError> {
         return Ok(());
     }
     Err(ParamError::invalid(
-        "--animate",
+        "images",
         spec.images().len(),
         format!(
-            "images that fit in the memory available ({} needed, {} available): fewer \
-             frames (a shorter --animate or a lower --fps), or the clouds apart (--layers)",
+            "as many images as fit in the memory available ({} needed, {} available): \
+             fewer frames (a shorter --animate or a lower --fps), or the clouds apart \
+             (--layers)",
             crate::memory::human_bytes(need),
             crate::memory::human_bytes(available)
         ),

@@ -439,7 +439,7 @@ fn maps_json_lists_every_file_as_it_is() {
 fn a_layer_the_planet_has_not_is_refused() {
     let dir = temp_dir("maps-refused");
     for (args, says) in [
-        (&["--layers", "emission"][..], "night lights are off"),
+        (&["--layers", "emission"][..], "a planet with night lights"),
         (
             &["--layout", "cube", "--layers", "normal_tangent"][..],
             "use --layout equirect",

@@ -18,6 +18,7 @@ const calls = {
   noise: (c) => lp.noise(c.kernel, c.coords.map((a) => Float32Array.from(a))),
   bake: (c, p) => lp.bake(p, c.width),
   night_texture: (c, p) => lp.nightTexture(p, c.width),
+  maps: (c, p) => lp.maps(p, c.size ?? 64, c.layout, c.layers),
   params: (c, p) => lp.params(p),
   light: (c, p) => lp.exportGlb(p, c.light),
 };

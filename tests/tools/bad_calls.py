@@ -29,6 +29,8 @@ def call(c, out):
         return lp.bake(p, c["width"])
     if name == "night_texture":
         return lp.night_texture(p, c["width"])
+    if name == "maps":
+        return lp.maps(p, c.get("size", 64), c.get("layout", "equirect"), c.get("layers"))
     if name == "params":
         return lp.Params(**p)
     if name == "light":
