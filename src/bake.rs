@@ -206,14 +206,15 @@ pub fn bake_ground(params: &Params, ground: &Mesh, width: u32) -> GroundTextures
     let lights = NightLights::of(params);
     let mut emissive = vec![0u8; if lights.is_some() { texels * 3 } else { 0 }];
     let rows_per_band = (BAND_TEXELS / width as usize).max(1);
+    let columns = crate::maps::equirect_columns(width);
     for y0 in (0..height).step_by(rows_per_band) {
         let y1 = (y0 + rows_per_band as u32).min(height);
-        let (coords, mesh) = texel_band(params, &field, y0..y1, width);
+        let (band, mesh) = texel_band(params, &field, &columns, y0..y1);
         let start = y0 as usize * width as usize * 3;
         let end = y1 as usize * width as usize * 3;
         let colors = mesh.colors.as_ref().expect("the ground has colours");
         if let Some(l) = &lights {
-            emission(l, &field, &mesh, &coords, &mut emissive[start..end]);
+            emission(l, &field, &band, &mesh, &mut emissive[start..end]);
         }
         color[start..end]
             .par_chunks_mut(3)
@@ -222,7 +223,8 @@ pub fn bake_ground(params: &Params, ground: &Mesh, width: u32) -> GroundTextures
             .for_each(|(i, (c, nm))| {
                 let lin = colors[i];
                 c.copy_from_slice(&lin.map(srgb8));
-                let (u, t) = coords[i];
+                let w = width as usize;
+                let (u, t) = texel_uv((i % w) as u32, y0 + (i / w) as u32, width, height);
                 let basis = tangent_basis_at(ground, &tangents, params.segments, u, t);
                 let n = mesh.normals[i];
                 let ts = encode_normal(basis, Vec3::from(tilt.map_or(n, |t| t.apply(n))));
@@ -254,38 +256,33 @@ pub fn bake_ground(params: &Params, ground: &Mesh, width: u32) -> GroundTextures
     }
 }
 
-/// The texel centres' `(u, t)` of rows `rows` of a `width` x `width / 2` map, and the ground
-/// displaced at their points (untilted), as the mesh's vertices are.
+/// The texels of rows `rows` of a `width` x `width / 2` map (`columns`:
+/// `maps::equirect_columns(width)`), and the ground displaced at their points (untilted),
+/// as the mesh's vertices are: `planet maps`' own sampling.
 fn texel_band(
     params: &Params,
     field: &GroundField,
+    columns: &[(f64, f64)],
     rows: std::ops::Range<u32>,
-    width: u32,
-) -> (Vec<(f64, f64)>, Mesh) {
-    let height = width / 2;
-    let coords: Vec<(f64, f64)> = rows
-        .flat_map(|y| (0..width).map(move |x| texel_uv(x, y, width, height)))
-        .collect();
-    let band = BaseSphere::points(
-        coords.iter().map(|&(u, t)| uv_direction(u, t)).collect(),
-        coords.iter().map(|&(_, t)| t as f32).collect(),
-    );
+) -> (BaseSphere, Mesh) {
+    let band = crate::maps::equirect_points(columns, rows, columns.len() as u32 / 2);
     let gas = crate::shells::gas::GasGiant::of(params);
-    (coords, crate::maps::ground_at(field, gas.as_ref(), &band))
+    let mesh = crate::maps::ground_at(field, gas.as_ref(), &band);
+    (band, mesh)
 }
 
-/// The night lights' emission at the texels `coords` of `band` (their ground points,
+/// The night lights' emission at the texels of `band` (`ground`, their ground points,
 /// untilted): RGB8 display values of their linear colour times the weight.
 fn emission(
     lights: &NightLights,
     field: &GroundField,
-    band: &Mesh,
-    coords: &[(f64, f64)],
+    band: &BaseSphere,
+    ground: &Mesh,
     out: &mut [u8],
 ) {
     let glow = srgb_to_linear3(lights.color);
     out.par_chunks_mut(3).enumerate().for_each(|(i, texel)| {
-        let w = lights.weight_at(field, band.positions[i], coords[i].1 as f32);
+        let w = lights.weight_at(field, ground.positions[i], band.pole_t[i]);
         texel.copy_from_slice(&glow.map(|g| srgb8(g * w)));
     });
 }
@@ -301,11 +298,12 @@ pub fn bake_night(params: &Params, width: u32) -> Vec<u8> {
     };
     let field = GroundField::new(params);
     let rows_per_band = (BAND_TEXELS / width as usize).max(1);
+    let columns = crate::maps::equirect_columns(width);
     for y0 in (0..height).step_by(rows_per_band) {
         let y1 = (y0 + rows_per_band as u32).min(height);
-        let (coords, mesh) = texel_band(params, &field, y0..y1, width);
+        let (band, mesh) = texel_band(params, &field, &columns, y0..y1);
         let range = y0 as usize * width as usize * 3..y1 as usize * width as usize * 3;
-        emission(&lights, &field, &mesh, &coords, &mut out[range]);
+        emission(&lights, &field, &band, &mesh, &mut out[range]);
     }
     out
 }

@@ -568,21 +568,7 @@ pub fn maps(
         })
         .transpose()?;
     let spec = MapSpec::new(params, layout, size, layers.as_deref(), float)?;
-    let need = spec.raw_bytes() + crate::maps::estimate_bytes(&spec);
-    if let Some(available) = crate::memory::available_bytes()
-        && need > available
-    {
-        return Err(ParamError::invalid(
-            "size",
-            size,
-            format!(
-                "maps that fit in the memory available ({} needed, {} available): a smaller \
-                 size, fewer layers, or `planet maps`, which writes them in bands",
-                crate::memory::human_bytes(need),
-                crate::memory::human_bytes(available)
-            ),
-        ));
-    }
+    crate::maps::check_memory(&spec, true)?;
     let (w, h) = spec.image_size();
     let (images, side) = crate::maps::bake_all(params, &spec);
     let arrays = images

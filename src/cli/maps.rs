@@ -63,7 +63,7 @@ pub fn run(args: MapsArgs) -> anyhow::Result<()> {
         }
         None => params,
     };
-    maps::check_memory(&spec)?;
+    maps::check_memory(&spec, false)?;
     little_planet::atomic::prepare_dir(&args.out)?;
     let files = maps::write(&params, &spec, &args.out)?;
     if !args.quiet {

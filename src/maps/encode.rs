@@ -1,6 +1,6 @@
 //! The maps' file formats, written row band by row band: PNG (8 or 16 bits, grey or RGB),
-//! and a 32-bit float TIFF (one uncompressed strip, little-endian, which Pillow, GDAL,
-//! Photoshop and Blender read).
+//! and a 32-bit float TIFF (a baseline TIFF: one uncompressed little-endian strip, which
+//! Pillow reads in `tests/tools/python_maps.py`).
 
 use std::io::{self, Write};
 use std::sync::{Arc, Mutex};
@@ -162,21 +162,6 @@ impl<W: Write> Encoder<W> {
     }
 }
 
-/// A whole map as the bytes of its file (the browser's zip, the tests).
-pub fn encode(
-    width: u32,
-    height: u32,
-    channels: u32,
-    sample: Sample,
-    texels: &Texels,
-) -> io::Result<Vec<u8>> {
-    let mut out = Vec::new();
-    let mut enc = Encoder::new(&mut out, width, height, channels, sample)?;
-    enc.write(texels)?;
-    enc.finish()?;
-    Ok(out)
-}
-
 /// The largest float TIFF: classic TIFF's offsets are 32-bit.
 pub(super) const MAX_TIFF_BYTES: u64 = u32::MAX as u64 - 4096;
 
@@ -231,7 +216,10 @@ mod tests {
     #[test]
     fn the_float_tiff_holds_its_samples_after_the_header() {
         let values = vec![1.5, -2.0, 3.25, 0.0, 7.0, 1e-3];
-        let bytes = encode(3, 2, 1, Sample::F32, &Texels::F32(values.clone())).unwrap();
+        let mut bytes = Vec::new();
+        let mut enc = Encoder::new(&mut bytes, 3, 2, 1, Sample::F32).unwrap();
+        enc.write(&Texels::F32(values.clone())).unwrap();
+        enc.finish().unwrap();
         assert_eq!(&bytes[..4], b"II\x2a\x00");
         assert_eq!(bytes.len(), tiff_header(3, 2).len() + 24);
         let tail: Vec<f32> = bytes[bytes.len() - 24..]

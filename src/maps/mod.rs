@@ -7,16 +7,16 @@
 //!
 //! The maps are made in bands of rows ([`BAND_TEXELS`] texels), every layer of a band at
 //! once, and written band by band ([`write()`]), so memory holds a band and the encoders'
-//! state whatever the size. 16-bit heights and depths are scaled to the map's own range:
-//! a first pass over the ground finds it.
+//! state whatever the size. 16-bit heights are scaled to the map's own range, which a
+//! first pass of the elevation alone finds; 16-bit depths to a bound of theirs.
 
 mod encode;
 mod sample;
 pub mod zip;
 
-pub use encode::{Encoder, Sample, Texels, encode};
+pub use encode::{Encoder, Sample, Texels};
 pub use sample::{cube_direction, equirect_direction};
-pub(crate) use sample::{ground_at, srgb8};
+pub(crate) use sample::{equirect_columns, equirect_points, ground_at, srgb8};
 
 use crate::animation::Animation;
 use crate::keyword::keyword_enum;
@@ -70,8 +70,8 @@ keyword_enum!(Layer {
 });
 
 /// The cube map's faces in the order of OpenGL, KTX2 and glTF (`+X, -X, +Y, -Y, +Z, -Z`),
-/// each oriented as OpenGL's cube map samples it, row 0 at `t = 0` (what three.js's
-/// `CubeTextureLoader`, Unity's and Godot's cube maps read as `px, nx, py, ny, pz, nz`).
+/// each oriented as OpenGL's cube map samples it, row 0 at `t = 0`: what three.js's
+/// `CubeTextureLoader` reads as `px, nx, py, ny, pz, nz` (`tests/suite/web.rs`).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub enum Face {
     Px,
@@ -474,7 +474,7 @@ pub fn bake<E: Send>(
         .collect();
     let make = |k: usize| -> Vec<(usize, Texels)> {
         let (face, rows) = work[k].clone();
-        let band = ctx.band(face, rows, &ranges);
+        let mut band = ctx.band(face, rows, &ranges);
         (0..images.len())
             .filter(|&i| images[i].face == face)
             .map(|i| (i, band.take(&images[i])))
@@ -588,24 +588,38 @@ pub fn estimate_bytes(spec: &MapSpec) -> u64 {
 }
 
 /// Fails when a bake of `spec` would not fit in the memory available now (as
-/// `memory::check` for meshes): in bands, only the clouds' frames of an animation grow it.
-pub fn check_memory(spec: &MapSpec) -> Result<(), ParamError> {
+/// `memory::check` for meshes): in bands (`planet maps`), only the clouds' frames of an
+/// animation grow it; `whole` (the bindings' `maps`), every image is held too.
+pub fn check_memory(spec: &MapSpec, whole: bool) -> Result<(), ParamError> {
     let Some(available) = crate::memory::available_bytes() else {
         return Ok(());
     };
-    let need = estimate_bytes(spec);
+    let need = estimate_bytes(spec) + if whole { spec.raw_bytes() } else { 0 };
     if need <= available {
         return Ok(());
     }
-    Err(ParamError::invalid(
-        "images",
-        spec.images().len(),
-        format!(
-            "as many images as fit in the memory available ({} needed, {} available): \
-             fewer frames (a shorter --animate or a lower --fps), or the clouds apart \
-             (--layers)",
-            crate::memory::human_bytes(need),
-            crate::memory::human_bytes(available)
-        ),
-    ))
+    let sizes = format!(
+        "{} needed, {} available",
+        crate::memory::human_bytes(need),
+        crate::memory::human_bytes(available)
+    );
+    Err(if whole {
+        ParamError::invalid(
+            "size",
+            spec.size,
+            format!(
+                "maps that fit in the memory available ({sizes}): a smaller size, fewer \
+                 layers, or `planet maps`, which writes them in bands"
+            ),
+        )
+    } else {
+        ParamError::invalid(
+            "images",
+            spec.images().len(),
+            format!(
+                "as many images as fit in the memory available ({sizes}): fewer frames (a \
+                 shorter --animate or a lower --fps), or the clouds apart (--layers)"
+            ),
+        )
+    })
 }

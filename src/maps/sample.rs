@@ -42,6 +42,38 @@ pub fn cube_direction(face: Face, x: u32, y: u32, size: u32) -> ([f32; 3], f32) 
     (d.map(|c| c as f32), pole as f32)
 }
 
+/// The `sin` and `cos` of `2 pi u` of each column of an equirectangular map `width` wide.
+pub(crate) fn equirect_columns(width: u32) -> Vec<(f64, f64)> {
+    (0..width)
+        .map(|x| (texel_uv(x, 0, width, 1).0 * 2.0 * std::f64::consts::PI).sin_cos())
+        .collect()
+}
+
+/// The texel directions and pole coordinates of rows `rows` of an equirectangular map of
+/// `height` rows whose columns are `columns` ([`equirect_columns`]), made in parallel: a
+/// row's latitude once, and the products [`uv_direction`] takes, so the same bits.
+pub(crate) fn equirect_points(columns: &[(f64, f64)], rows: Range<u32>, height: u32) -> BaseSphere {
+    let w = columns.len();
+    let texels = (rows.end - rows.start) as usize * w;
+    let (mut dirs, mut pole) = (vec![[0.0f32; 3]; texels], vec![0.0f32; texels]);
+    dirs.par_chunks_mut(w)
+        .zip(pole.par_chunks_mut(w))
+        .zip(rows)
+        .for_each(|((d, p), y)| {
+            let (_, t) = texel_uv(0, y, 1, height);
+            let (sin_t, cos_t) = ((1.0 - t) * std::f64::consts::PI).sin_cos();
+            for ((d, p), &(sin_p, cos_p)) in d.iter_mut().zip(p.iter_mut()).zip(columns) {
+                *d = [
+                    (-cos_p * sin_t) as f32,
+                    cos_t as f32,
+                    (sin_p * sin_t) as f32,
+                ];
+                *p = t as f32;
+            }
+        });
+    BaseSphere::points(dirs, pole)
+}
+
 /// What every band of one bake reads.
 pub(super) struct Context {
     spec: MapSpec,
@@ -63,12 +95,12 @@ pub(super) struct Band {
 }
 
 impl Band {
-    /// The rows of `image`, taken out.
-    pub(super) fn take(&self, image: &Image) -> Texels {
+    /// The rows of `image`, taken out (each image's once a band).
+    pub(super) fn take(&mut self, image: &Image) -> Texels {
         self.maps
-            .iter()
+            .iter_mut()
             .find(|(l, f, _)| *l == image.layer && *f == image.frame)
-            .map(|(_, _, t)| t.clone())
+            .map(|(_, _, t)| std::mem::replace(t, Texels::U8(Vec::new())))
             .expect("every image's layer is made")
     }
 }
@@ -148,12 +180,7 @@ impl Context {
             water: params.shells().has(Shell::Water),
             roughness,
             columns: match spec.layout {
-                Layout::Equirect => {
-                    let (w, h) = spec.image_size();
-                    (0..w)
-                        .map(|x| (texel_uv(x, 0, w, h).0 * 2.0 * std::f64::consts::PI).sin_cos())
-                        .collect()
-                }
+                Layout::Equirect => equirect_columns(spec.image_size().0),
                 Layout::Cube => Vec::new(),
             },
         }
@@ -176,35 +203,22 @@ impl Context {
     /// The texel directions and pole coordinates of `rows` of `face`.
     fn points(&self, face: Option<Face>, rows: Range<u32>) -> BaseSphere {
         let (w, h) = self.spec.image_size();
-        let texels = (rows.end - rows.start) as usize * w as usize;
-        let mut dirs = vec![[0.0f32; 3]; texels];
-        let mut pole = vec![0.0f32; texels];
-        dirs.par_chunks_mut(w as usize)
-            .zip(pole.par_chunks_mut(w as usize))
-            .zip(rows)
-            .for_each(|((d, p), y)| match face {
-                // A row's latitude once, and the columns' longitudes from the table: the
-                // products `uv_direction` takes, so the same bits.
-                None => {
-                    let (_, t) = texel_uv(0, y, w, h);
-                    let (sin_t, cos_t) = ((1.0 - t) * std::f64::consts::PI).sin_cos();
-                    for (x, (d, p)) in d.iter_mut().zip(p.iter_mut()).enumerate() {
-                        let (sin_p, cos_p) = self.columns[x];
-                        *d = [
-                            (-cos_p * sin_t) as f32,
-                            cos_t as f32,
-                            (sin_p * sin_t) as f32,
-                        ];
-                        *p = t as f32;
-                    }
-                }
-                Some(f) => {
-                    for (x, (d, p)) in d.iter_mut().zip(p.iter_mut()).enumerate() {
-                        (*d, *p) = cube_direction(f, x as u32, y, w);
-                    }
-                }
-            });
-        BaseSphere::points(dirs, pole)
+        match face {
+            None => equirect_points(&self.columns, rows, h),
+            Some(f) => {
+                let texels = (rows.end - rows.start) as usize * w as usize;
+                let (mut dirs, mut pole) = (vec![[0.0f32; 3]; texels], vec![0.0f32; texels]);
+                dirs.par_chunks_mut(w as usize)
+                    .zip(pole.par_chunks_mut(w as usize))
+                    .zip(rows)
+                    .for_each(|((d, p), y)| {
+                        for (x, (d, p)) in d.iter_mut().zip(p.iter_mut()).enumerate() {
+                            (*d, *p) = cube_direction(f, x as u32, y, w);
+                        }
+                    });
+                BaseSphere::points(dirs, pole)
+            }
+        }
     }
 
     /// The ground at `base`'s points: displaced, or a gas giant's sphere.
@@ -240,10 +254,7 @@ impl Context {
                 let base = self.points(face, rows);
                 let (l, h) = match self.gas {
                     Some(_) => (0.0, 0.0),
-                    None => {
-                        let c = base.columns.get_or_init(|| columns_of(&base.dirs));
-                        self.field.elevation_range([&c[0], &c[1], &c[2]])
-                    }
+                    None => self.field.elevation_range(&base),
                 };
                 (lo, hi) = (lo.min(l), hi.max(h));
                 if deeps {
@@ -373,11 +384,6 @@ pub(crate) fn ground_at(field: &GroundField, gas: Option<&GasGiant>, base: &Base
         }
         None => shells::displace_ground(base, field),
     }
-}
-
-/// Directions as three arrays of components (what `BaseSphere::columns` holds).
-fn columns_of(dirs: &[[f32; 3]]) -> [Vec<f32>; 3] {
-    std::array::from_fn(|k| dirs.iter().map(|d| d[k]).collect())
 }
 
 /// The unit normal `n` in the UV sphere's tangent frame at direction `d`: `T` east (the

@@ -352,7 +352,7 @@ impl Viewer {
     fn start_maps(&mut self, layout: crate::maps::Layout, size: u32) {
         let params = self.state.params_now();
         let spec = crate::maps::MapSpec::new(&params, layout, size, None, false)
-            .and_then(|spec| crate::maps::check_memory(&spec).map(|_| spec));
+            .and_then(|spec| crate::maps::check_memory(&spec, false).map(|_| spec));
         self.state.status = match spec {
             Ok(spec) => self.host.maps(params, spec),
             Err(e) => format!("maps refused: {e}"),

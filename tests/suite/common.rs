@@ -60,16 +60,26 @@ pub fn length(v: [f32; 3]) -> f32 {
 
 /// Runs `planet export --quiet` with `args` into a fresh folder `name`, which it returns.
 pub fn export_into(name: &str, args: &[&str]) -> PathBuf {
+    command_into("export", name, args)
+}
+
+/// Runs `planet maps --quiet` with `args` into a fresh folder `name`, which it returns.
+pub fn maps_into(name: &str, args: &[&str]) -> PathBuf {
+    command_into("maps", name, args)
+}
+
+/// Runs `planet COMMAND --quiet --out DIR` with `args`, DIR a fresh folder `name`; DIR.
+fn command_into(command: &str, name: &str, args: &[&str]) -> PathBuf {
     let dir = temp_dir(name);
     let out = Command::new(env!("CARGO_BIN_EXE_planet"))
-        .args(["export", "--quiet", "--out"])
+        .args([command, "--quiet", "--out"])
         .arg(&dir)
         .args(args)
         .output()
         .unwrap();
     assert!(
         out.status.success(),
-        "export failed: {}",
+        "{command} failed: {}",
         String::from_utf8_lossy(&out.stderr)
     );
     dir

@@ -4,45 +4,34 @@
 //! seam join like any two neighbouring texels, a height texel at a vertex's direction is the
 //! vertex's elevation, and the clouds map is the clouds mesh's cut.
 
-use crate::common::{planet, temp_dir};
+use crate::common::{maps_into, planet, temp_dir};
 use little_planet::maps::{Face, cube_direction};
 use little_planet::{Params, Planet, Shell};
 use serde_json::Value;
 use std::path::Path;
 
-/// Runs `planet maps --quiet --out DIR` with `args`; the folder.
-fn maps_into(name: &str, args: &[&str]) -> std::path::PathBuf {
-    let dir = temp_dir(name);
-    let mut all = vec!["maps", "--quiet", "--out", dir.to_str().unwrap()];
-    all.extend_from_slice(args);
-    let out = planet(&dir, &all);
-    assert!(
-        out.status.success(),
-        "planet maps failed: {}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    dir
-}
-
 /// A PNG's size, channels and samples (16-bit ones as they are).
 fn read_png(path: &Path) -> (u32, u32, usize, Vec<u16>) {
+    let (info, bytes) = decode_png(path);
+    let samples = match info.bit_depth {
+        png::BitDepth::Sixteen => bytes
+            .chunks_exact(2)
+            .map(|c| u16::from_be_bytes([c[0], c[1]]))
+            .collect(),
+        png::BitDepth::Eight => bytes.iter().map(|&b| b as u16).collect(),
+        d => panic!("unexpected bit depth {d:?}"),
+    };
+    (info.width, info.height, info.color_type.samples(), samples)
+}
+
+/// A PNG's frame and its bytes (16-bit samples big-endian, as the file holds them).
+fn decode_png(path: &Path) -> (png::OutputInfo, Vec<u8>) {
     let decoder = png::Decoder::new(std::io::BufReader::new(std::fs::File::open(path).unwrap()));
     let mut reader = decoder.read_info().unwrap();
     let mut buf = vec![0; reader.output_buffer_size().unwrap()];
     let info = reader.next_frame(&mut buf).unwrap();
-    let channels = info.color_type.samples();
-    let samples = match info.bit_depth {
-        png::BitDepth::Sixteen => buf[..info.buffer_size()]
-            .chunks_exact(2)
-            .map(|c| u16::from_be_bytes([c[0], c[1]]))
-            .collect(),
-        png::BitDepth::Eight => buf[..info.buffer_size()]
-            .iter()
-            .map(|&b| b as u16)
-            .collect(),
-        d => panic!("unexpected bit depth {d:?}"),
-    };
-    (info.width, info.height, channels, samples)
+    buf.truncate(info.buffer_size());
+    (info, buf)
 }
 
 /// The floats of a one-strip float TIFF, by its StripOffsets tag.
@@ -74,11 +63,7 @@ pub fn file_samples_le(path: &Path) -> Vec<u8> {
             .flat_map(|v| v.to_le_bytes())
             .collect();
     }
-    let decoder = png::Decoder::new(std::io::BufReader::new(std::fs::File::open(path).unwrap()));
-    let mut reader = decoder.read_info().unwrap();
-    let mut buf = vec![0; reader.output_buffer_size().unwrap()];
-    let info = reader.next_frame(&mut buf).unwrap();
-    buf.truncate(info.buffer_size());
+    let (info, mut buf) = decode_png(path);
     if info.bit_depth == png::BitDepth::Sixteen {
         for c in buf.chunks_exact_mut(2) {
             c.swap(0, 1);

@@ -220,15 +220,7 @@ fn maps_read_back_by_pillow_and_as_numpy_arrays() {
             &["32", "cube"][..],
         ),
     ] {
-        let dir = crate::common::temp_dir(name);
-        let mut all = vec!["maps", "--quiet", "--out", "."];
-        all.extend_from_slice(args);
-        let out = crate::common::planet(&dir, &all);
-        assert!(
-            out.status.success(),
-            "{}",
-            String::from_utf8_lossy(&out.stderr)
-        );
+        let dir = crate::common::maps_into(name, args);
         let mut script_args = vec![dir.to_str().unwrap()];
         script_args.extend_from_slice(tail);
         let printed = python(&py, "python_maps.py", &script_args, &dir);

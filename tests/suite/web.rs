@@ -137,18 +137,9 @@ fn three_js_samples_the_cube_maps_texels_at_their_directions() {
     };
     use little_planet::maps::{Face, cube_direction};
     let size = 32u32;
-    let dir = common::temp_dir("web-cube");
-    let out = common::planet(
-        &dir,
-        &[
-            "maps", "--quiet", "--out", ".", "--layout", "cube", "--size", "32", "--layers",
-            "albedo",
-        ],
-    );
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
+    let dir = common::maps_into(
+        "web-cube",
+        &["--layout", "cube", "--size", "32", "--layers", "albedo"],
     );
     // 16 texels a face, spread over it, edges and corners included.
     let mut texels = Vec::new();

@@ -222,11 +222,7 @@ fn the_javascript_module_is_the_native_core() {
             &["--segments", "24", "--layout", "cube", "--size", "16"][..],
         ),
     ] {
-        let dir = temp_dir(&format!("web-core-maps-{name}"));
-        let mut all = vec!["maps", "--quiet", "--out", "."];
-        all.extend_from_slice(args);
-        let o = crate::common::planet(&dir, &all);
-        assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+        let dir = crate::common::maps_into(&format!("web-core-maps-{name}"), args);
         let side: serde_json::Value =
             serde_json::from_slice(&std::fs::read(dir.join("maps.json")).unwrap()).unwrap();
         let js: serde_json::Value =

@@ -51,21 +51,12 @@ fn params_of(link: &str) -> Params {
 /// `planet maps` at 64 (`maps:cube`: in that layout), as the page's download asks.
 fn cli_export(name: &str, link: &str, format: &str) -> std::path::PathBuf {
     if let Some(layout) = format.strip_prefix("maps:") {
-        let dir = common::temp_dir(&format!("web-viewer-cli-{name}-maps-{layout}"));
-        let mut args = vec![
-            "maps", "--quiet", "--out", ".", "--layout", layout, "--size", "64",
-        ];
         let sets = sets(link);
+        let mut args = vec!["--layout", layout, "--size", "64"];
         for kv in &sets {
             args.extend(["--set", kv]);
         }
-        let out = common::planet(&dir, &args);
-        assert!(
-            out.status.success(),
-            "{}",
-            String::from_utf8_lossy(&out.stderr)
-        );
-        return dir;
+        return common::maps_into(&format!("web-viewer-cli-{name}-maps-{layout}"), &args);
     }
     let (format, light) = format.split_once(':').unwrap_or((format, "blender"));
     let mut args = vec![

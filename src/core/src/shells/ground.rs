@@ -378,13 +378,14 @@ impl GroundField {
 }
 
 impl GroundField {
-    /// The least and the greatest elevation, craters included, over the unit directions
-    /// `dirs` (three arrays of components), in lanes across the cores: the range the
-    /// 16-bit height maps are scaled to, without the colours and normals of a displacement.
-    pub fn elevation_range(&self, dirs: [&[f32]; 3]) -> (f32, f32) {
+    /// The least and the greatest elevation, craters included, over the points of `base`,
+    /// in lanes across the cores: the range the 16-bit height maps are scaled to, without
+    /// the colours and normals of a displacement.
+    pub fn elevation_range(&self, base: &crate::sphere::BaseSphere) -> (f32, f32) {
         use rayon::prelude::*;
         const CHUNK: usize = 4096;
-        let n = dirs[0].len();
+        let dirs = base.dir_columns();
+        let n = base.vertex_count();
         (0..n.div_ceil(CHUNK))
             .into_par_iter()
             .map(|c| {
